@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: MIT
+# Benchmarks print a table and one JSON line; they are never run as tests.
+# The bare-Embree baseline is measured here, so this one program uses Embree directly.
+add_executable(direct_light_bench direct_light_bench.cpp)
+target_link_libraries(direct_light_bench PRIVATE luxplan::core luxplan::transport embree TBB::tbb
+                                                  fmt::fmt luxplan::warnings)
+target_compile_definitions(direct_light_bench PRIVATE
+  LUXPLAN_BENCH_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/data/office_floor/office_floor.plan.json")

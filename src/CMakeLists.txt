@@ -1,0 +1,41 @@
+# SPDX-License-Identifier: MIT
+# luxplan::core — scene model, importers, photometry, compliance. No Qt, VTK or Embree here.
+
+# The EN 12464-1 requirements table is compiled in, so the binaries need no data path.
+set(LUXPLAN_REQUIREMENTS_JSON "${PROJECT_SOURCE_DIR}/data/requirements/en12464-1.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${LUXPLAN_REQUIREMENTS_JSON}")
+file(READ "${LUXPLAN_REQUIREMENTS_JSON}" LUXPLAN_REQUIREMENTS_TEXT)
+configure_file(compliance/requirements_data.cpp.in
+               "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" @ONLY)
+
+add_library(luxplan_core
+  core/error.cpp
+  core/geometry.cpp
+  core/progress.cpp
+  core/scene.cpp
+  core/triangulate.cpp
+  io/atomic_file.cpp
+  io/json_file.cpp
+  io/obj_reader.cpp
+  io/plan_reader.cpp
+  io/plan_geometry.cpp
+  io/luminaire_file.cpp
+  io/project.cpp
+  photometry/photometry.cpp
+  photometry/ies_reader.cpp
+  photometry/eulumdat_reader.cpp
+  photometry/summary.cpp
+  compliance/grid.cpp
+  compliance/requirements.cpp
+  compliance/statistics.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp"
+)
+add_library(luxplan::core ALIAS luxplan_core)
+target_include_directories(luxplan_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(luxplan_core PUBLIC LUXPLAN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(luxplan_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE CGAL::CGAL fmt::fmt spdlog::spdlog luxplan::warnings)
+set_target_properties(luxplan_core PROPERTIES EXPORT_NAME core POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: MIT
+add_executable(luxplan
+  main.cpp
+  analysis.cpp
+  analyze_command.cpp
+  luminaire_command.cpp
+  terminal.cpp
+)
+target_link_libraries(luxplan PRIVATE luxplan::core luxplan::transport CLI11::CLI11 fmt::fmt
+                                      spdlog::spdlog luxplan::warnings)
+install(TARGETS luxplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: MIT
+#include "analysis.h"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "luxplan/core/error.h"
+
+namespace luxplan::cli {
+
+AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
+                       Progress& progress, Diagnostics& diagnostics) {
+  const auto start = std::chrono::steady_clock::now();
+  const Scene& scene = project.scene;
+  AnalysisResult result;
+
+  // All grid points and probes go through one parallel direct-light pass.
+  std::vector<transport::SamplePoint> samples;
+  for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
+    result.grids.push_back(compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics));
+    for (const Vec3& p : result.grids.back().points) samples.push_back({p, Vec3(0, 0, 1)});
+  }
+  const std::size_t gridSamples = samples.size();
+  samples.insert(samples.end(), probes.begin(), probes.end());
+
+  progress.report("building ray-casting structure", 0);
+  const auto buildStart = std::chrono::steady_clock::now();
+  const transport::RayCaster caster(scene);
+  result.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildStart).count();
+
+  const std::vector<double> direct =
+      transport::directIlluminance(scene.luminaires, samples, caster, progress, &result.direct);
+
+  const double mf = project.settings.maintenanceFactor;
+  std::size_t offset = 0;
+  for (const compliance::CalcGrid& grid : result.grids) {
+    std::span<const double> values(direct.data() + offset, grid.points.size());
+    result.rooms.push_back(compliance::evaluateRoom(scene, grid, values, project.settings));
+    std::vector<double> maintained(values.begin(), values.end());
+    for (double& e : maintained) e *= mf;
+    result.gridIlluminance.push_back(std::move(maintained));
+    offset += grid.points.size();
+  }
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    ProbeResult probe;
+    probe.point = probes[i];
+    probe.direct = mf * direct[gridSamples + i];
+    probe.total = probe.direct + probe.indirect;
+    result.probes.push_back(probe);
+  }
+  result.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(file.string(), "cannot open file");
+  std::string line;
+  int lineNumber = 0;
+  std::vector<transport::SamplePoint> probes;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++lineNumber;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    std::string field;
+    while (std::getline(ss, field, ',')) {
+      const auto b = field.find_first_not_of(" \t");
+      const auto e = field.find_last_not_of(" \t");
+      fields.push_back(b == std::string::npos ? std::string() : field.substr(b, e - b + 1));
+    }
+    if (!header) {
+      if (fields != std::vector<std::string>{"x", "y", "z", "nx", "ny", "nz"})
+        throw Error(file.string(), lineNumber, "expected the header x,y,z,nx,ny,nz");
+      header = true;
+      continue;
+    }
+    if (fields.size() != 6)
+      throw Error(file.string(), lineNumber, "expected 6 values, found " + std::to_string(fields.size()));
+    double v[6];
+    for (int k = 0; k < 6; ++k) {
+      std::size_t used = 0;
+      try {
+        v[k] = std::stod(fields[static_cast<std::size_t>(k)], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != fields[static_cast<std::size_t>(k)].size() || !std::isfinite(v[k]))
+        throw Error(file.string(), lineNumber,
+                    "value " + std::to_string(k + 1) + " (\"" + fields[static_cast<std::size_t>(k)] +
+                        "\") is not a finite number");
+    }
+    const Vec3 normal(v[3], v[4], v[5]);
+    if (normal.norm() < 1e-12) throw Error(file.string(), lineNumber, "the normal is the zero vector");
+    probes.push_back({Vec3(v[0], v[1], v[2]), normal.normalized()});
+  }
+  if (!header) throw Error(file.string(), "empty file: expected the header x,y,z,nx,ny,nz");
+  return probes;
+}
+
+}  // namespace luxplan::cli

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+// One analysis run: grids, light transport at grids and probes, per-room compliance.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "luxplan/compliance/grid.h"
+#include "luxplan/compliance/statistics.h"
+#include "luxplan/io/project.h"
+#include "luxplan/transport/direct_light.h"
+
+namespace luxplan::cli {
+
+/// A user probe and its result; illuminances are maintained values in lx.
+struct ProbeResult {
+  transport::SamplePoint point;
+  double total = 0;
+  double direct = 0;
+  double indirect = 0;
+};
+
+struct AnalysisResult {
+  std::vector<compliance::CalcGrid> grids;          ///< one per room
+  std::vector<std::vector<double>> gridIlluminance; ///< maintained lx at each grid point
+  std::vector<compliance::RoomResult> rooms;
+  std::vector<ProbeResult> probes;
+  std::string transport = "direct only";  ///< what light transport was computed
+  transport::DirectStats direct;
+  double buildSeconds = 0;  ///< ray-casting structure build, s
+  double totalSeconds = 0;
+};
+
+/// Runs the analysis of `project` with its luminaires at its grids and at `probes`.
+AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
+                       Progress& progress, Diagnostics& diagnostics);
+
+/// Reads probes from a CSV file with the header x,y,z,nx,ny,nz (m; the normal is normalised).
+std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file);
+
+}  // namespace luxplan::cli

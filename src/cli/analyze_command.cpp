@@ -1,0 +1,234 @@
+// SPDX-License-Identifier: MIT
+// `luxplan analyze`: per-room illuminance and compliance of a luminaire layout.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "analysis.h"
+#include "commands.h"
+#include "luxplan/io/atomic_file.h"
+#include "luxplan/io/luminaire_file.h"
+#include "terminal.h"
+
+namespace luxplan::cli {
+namespace {
+
+struct AnalyzeOptions {
+  std::string scene;
+  std::string luminaires;
+  std::string probes;
+  std::string json;
+  std::string csv;
+  std::string unit;
+  std::string up;
+  std::optional<double> maintenanceFactor;
+  std::string gridRule;
+  std::optional<double> border;
+  std::optional<double> workPlaneHeight;
+  bool directOnly = false;
+  bool quiet = false;
+};
+
+nlohmann::json settingsJson(const io::Project& project, const AnalysisResult& result) {
+  const compliance::Settings& s = project.settings;
+  return {{"maintenance_factor", s.maintenanceFactor},
+          {"grid_rule", compliance::toString(s.gridRule)},
+          {"grid_points", "cell centres, d/p rounded as the rule says, p = 0.2*5^log10(d) <= 10 m"},
+          {"border_m", s.borderZone},
+          {"workplane_height_m", s.workPlaneHeight},
+          {"transport", result.transport},
+          {"values", "maintained illuminance = computed x maintenance factor"},
+          {"visibility", "one Embree occlusion ray per luminaire and point"}};
+}
+
+nlohmann::json roomJson(const Scene& scene, const compliance::CalcGrid& grid,
+                        const compliance::RoomResult& r) {
+  const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
+  return {{"name", room.name},
+          {"storey", room.storey},
+          {"type", room.type},
+          {"area_m2", r.areaM2},
+          {"points", r.pointCount},
+          {"Em_lx", r.average},
+          {"Emin_lx", r.minimum},
+          {"Emax_lx", r.maximum},
+          {"U0", r.uniformity},
+          {"target_Em_lx", r.targetIlluminance},
+          {"target_U0", r.targetUniformity},
+          {"pass", r.pass},
+          {"requirement",
+           {{"type", r.requirement.type},
+            {"task", r.requirement.task},
+            {"Em_lx", r.requirement.maintainedIlluminance},
+            {"U0", r.requirement.uniformity},
+            {"within_standard", r.requirement.withinStandard},
+            {"fallback", r.requirementFromFallback},
+            {"source", r.requirement.reference}}},
+          {"grid",
+           {{"workplane_z_m", grid.workPlaneZ},
+            {"border_m", grid.borderZone},
+            {"dimension_m", grid.dimension},
+            {"max_spacing_m", grid.maxSpacing},
+            {"spacing_m", {grid.spacingU, grid.spacingV}},
+            {"count", {grid.countU, grid.countV}}}}};
+}
+
+std::string csvText(const Scene& scene, const AnalysisResult& result) {
+  std::string out = "room,storey,type,area_m2,points,Em_lx,Emin_lx,Emax_lx,U0,target_Em_lx,target_U0,pass\n";
+  auto quote = [](const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+  };
+  for (const auto& r : result.rooms) {
+    const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
+    out += fmt::format("{},{},{},{:.3f},{},{:.2f},{:.2f},{:.2f},{:.4f},{:.1f},{:.2f},{}\n", quote(room.name),
+                       quote(room.storey), quote(room.type), r.areaM2, r.pointCount, r.average, r.minimum,
+                       r.maximum, r.uniformity, r.targetIlluminance, r.targetUniformity,
+                       r.pass ? "true" : "false");
+  }
+  if (!result.probes.empty()) {
+    out += "\nprobe,x,y,z,nx,ny,nz,E_lx,E_direct_lx,E_indirect_lx\n";
+    for (std::size_t i = 0; i < result.probes.size(); ++i) {
+      const ProbeResult& p = result.probes[i];
+      out += fmt::format("{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f}\n", i + 1, p.point.position.x(),
+                         p.point.position.y(), p.point.position.z(), p.point.normal.x(), p.point.normal.y(),
+                         p.point.normal.z(), p.total, p.direct, p.indirect);
+    }
+  }
+  return out;
+}
+
+std::string tableText(const Scene& scene, const AnalysisResult& result) {
+  Table table({"room", "area m²", "Em lx", "Emin lx", "Emax lx", "U0", "target Em", "target U0", "verdict"});
+  for (const auto& r : result.rooms) {
+    const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
+    table.addRow({room.name, fmt::format("{:.1f}", r.areaM2), fmt::format("{:.0f}", r.average),
+                  fmt::format("{:.0f}", r.minimum), fmt::format("{:.0f}", r.maximum),
+                  fmt::format("{:.2f}", r.uniformity), fmt::format("{:.0f}", r.targetIlluminance),
+                  fmt::format("{:.2f}", r.targetUniformity), r.pass ? "pass" : "FAIL"});
+  }
+  return table.render();
+}
+
+int run(const AnalyzeOptions& options) {
+  Diagnostics diagnostics;
+  io::LoadOptions load;
+  if (!options.unit.empty()) load.unit = io::parseLengthUnit(options.unit, "--unit");
+  if (!options.up.empty()) load.yUp = options.up == "y";
+  io::Project project = io::loadProject(options.scene, load, diagnostics);
+  if (!options.luminaires.empty()) project.scene.luminaires = io::readLuminaireFile(options.luminaires, diagnostics);
+  if (options.maintenanceFactor) project.settings.maintenanceFactor = *options.maintenanceFactor;
+  if (!options.gridRule.empty()) project.settings.gridRule = *compliance::parseGridRule(options.gridRule);
+  if (options.border) project.settings.borderZone = *options.border;
+  if (options.workPlaneHeight) project.settings.workPlaneHeight = *options.workPlaneHeight;
+  std::vector<transport::SamplePoint> probes;
+  if (!options.probes.empty()) probes = readProbes(options.probes);
+  if (project.scene.luminaires.empty())
+    diagnostics.warn(options.scene + ": no luminaires (give --luminaires L.json or list them in the project)");
+
+  ProgressBar bar(!options.quiet && stderrIsTerminal());
+  AnalysisResult result = analyze(project, probes, bar.progress(), diagnostics);
+  bar.finish();
+  for (const std::string& w : diagnostics.warnings) spdlog::warn("{}", w);
+
+  const Scene& scene = project.scene;
+  // Every output is staged before any is committed: an error leaves nothing half-written.
+  io::AtomicOutputs outputs;
+  if (!options.json.empty()) {
+    nlohmann::json doc;
+    doc["luxplan_version"] = LUXPLAN_VERSION;
+    doc["model"] = project.file.string();
+    doc["transport"] = result.transport;
+    doc["settings"] = settingsJson(project, result);
+    doc["rooms"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < result.rooms.size(); ++i)
+      doc["rooms"].push_back(roomJson(scene, result.grids[i], result.rooms[i]));
+    doc["luminaires"] = nlohmann::json::array();
+    for (const Luminaire& l : scene.luminaires)
+      doc["luminaires"].push_back({{"id", l.id},
+                                   {"position", {l.position.x(), l.position.y(), l.position.z()}},
+                                   {"aim", {l.aim.x(), l.aim.y(), l.aim.z()}},
+                                   {"spin_deg", l.spinDeg},
+                                   {"photometry", l.photometrySource},
+                                   {"flux_lm", l.photometry->flux()},
+                                   {"power_w", l.powerW}});
+    doc["probes"] = nlohmann::json::array();
+    for (const ProbeResult& p : result.probes)
+      doc["probes"].push_back({{"position", {p.point.position.x(), p.point.position.y(), p.point.position.z()}},
+                               {"normal", {p.point.normal.x(), p.point.normal.y(), p.point.normal.z()}},
+                               {"E_lx", p.total},
+                               {"E_direct_lx", p.direct},
+                               {"E_indirect_lx", p.indirect}});
+    doc["warnings"] = diagnostics.warnings;
+    doc["statistics"] = {{"triangles", scene.triangleCount()},
+                         {"rays", result.direct.rays},
+                         {"direct_seconds", result.direct.seconds},
+                         {"build_seconds", result.buildSeconds},
+                         {"total_seconds", result.totalSeconds}};
+    outputs.stage(options.json, doc.dump(2) + "\n");
+  }
+  if (!options.csv.empty()) outputs.stage(options.csv, csvText(scene, result));
+  outputs.commit();
+
+  if (!options.quiet) {
+    std::cout << fmt::format("{} — {} rooms, {} luminaires, {} triangles\n", project.name, scene.rooms.size(),
+                             scene.luminaires.size(), scene.triangleCount());
+    std::cout << fmt::format("Light transport: {}. Maintained illuminance (maintenance factor {:.2f}) on the "
+                             "work plane, {} grid.\n\n",
+                             result.transport, project.settings.maintenanceFactor,
+                             compliance::toString(project.settings.gridRule));
+    std::cout << tableText(scene, result);
+    std::size_t failing = 0;
+    for (const auto& r : result.rooms) failing += r.pass ? 0 : 1;
+    std::cout << fmt::format("\n{} of {} rooms meet their target. {} rays in {:.3f} s.\n",
+                             result.rooms.size() - failing, result.rooms.size(), result.direct.rays,
+                             result.direct.seconds);
+    if (!result.probes.empty()) {
+      Table probes({"probe", "x", "y", "z", "E lx", "E direct lx", "E indirect lx"});
+      for (std::size_t i = 0; i < result.probes.size(); ++i) {
+        const ProbeResult& p = result.probes[i];
+        probes.addRow({std::to_string(i + 1), fmt::format("{:.3f}", p.point.position.x()),
+                       fmt::format("{:.3f}", p.point.position.y()), fmt::format("{:.3f}", p.point.position.z()),
+                       fmt::format("{:.2f}", p.total), fmt::format("{:.2f}", p.direct),
+                       fmt::format("{:.2f}", p.indirect)});
+      }
+      std::cout << "\n" << probes.render();
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+std::function<int()> addAnalyzeCommand(CLI::App& app) {
+  auto options = std::make_shared<AnalyzeOptions>();
+  CLI::App* cmd = app.add_subcommand("analyze", "Illuminance per room and compliance of a luminaire layout");
+  cmd->add_option("scene", options->scene, "Model: .obj, .plan.json or .luxplan.json project")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--luminaires,-l", options->luminaires, "Luminaire layout JSON (replaces the project's)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--probes", options->probes, "CSV of probe points with header x,y,z,nx,ny,nz (m)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--json", options->json, "Write results as JSON to this file");
+  cmd->add_option("--csv", options->csv, "Write per-room results (and probes) as CSV to this file");
+  cmd->add_option("--unit", options->unit, "Length unit of an OBJ model")->check(CLI::IsMember({"mm", "cm", "m", "ft"}));
+  cmd->add_option("--up", options->up, "Up axis of an OBJ model (default y)")->check(CLI::IsMember({"y", "z"}));
+  cmd->add_option("--maintenance-factor", options->maintenanceFactor, "Maintenance factor (default 0.80)")
+      ->check(CLI::Range(0.01, 1.0));
+  cmd->add_option("--grid-rule", options->gridRule, "Grid point rule (default EN12464-1:2021)")
+      ->check(CLI::IsMember({"EN12464-1:2021", "EN12464-1:2011", "2021", "2011"}));
+  cmd->add_option("--border", options->border, "Border zone excluded along walls, m (default 0.5)")
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--workplane-height", options->workPlaneHeight, "Work-plane height above floor, m (default 0.80)")
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_flag("--direct-only", options->directOnly, "Compute direct light only (interreflections not yet available)");
+  cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");
+  return [options, cmd]() { return cmd->parsed() ? run(*options) : -1; };
+}
+
+}  // namespace luxplan::cli

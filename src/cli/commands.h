@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: MIT
+// The CLI's subcommands: each registers its options on the app and runs when chosen.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace luxplan::cli {
+
+/// Exit codes, documented in --help.
+enum ExitCode : int { kExitOk = 0, kExitInternal = 1, kExitBadInput = 2 };
+
+/// Registers `analyze`; the returned function runs it and returns the exit code.
+std::function<int()> addAnalyzeCommand(CLI::App& app);
+/// Registers `luminaire`.
+std::function<int()> addLuminaireCommand(CLI::App& app);
+
+}  // namespace luxplan::cli

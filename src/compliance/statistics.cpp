@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#include "luxplan/compliance/statistics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "luxplan/core/error.h"
+
+namespace luxplan::compliance {
+
+RoomResult requirementFor(const Room& room) {
+  RoomResult result;
+  if (auto row = findRequirement(room.type)) {
+    result.requirement = *row;
+  } else {
+    result.requirement = fallbackRequirement();
+    result.requirementFromFallback = true;
+  }
+  result.targetIlluminance =
+      room.calculation.targetIlluminance.value_or(result.requirement.maintainedIlluminance);
+  result.targetUniformity = room.calculation.targetUniformity.value_or(result.requirement.uniformity);
+  return result;
+}
+
+RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<const double> illuminance,
+                        const Settings& settings) {
+  LUXPLAN_CHECK(illuminance.size() == grid.points.size());
+  const Room& room = scene.rooms.at(static_cast<std::size_t>(grid.room));
+  RoomResult result = requirementFor(room);
+  result.room = grid.room;
+  result.areaM2 = std::abs(signedArea(room.footprint));
+  result.pointCount = illuminance.size();
+  if (!illuminance.empty()) {
+    // Every grid cell has the same area, so the area-weighted mean is the plain mean.
+    double sum = 0;
+    for (double e : illuminance) sum += e;
+    const double mf = settings.maintenanceFactor;
+    result.average = mf * sum / static_cast<double>(illuminance.size());
+    result.minimum = mf * *std::min_element(illuminance.begin(), illuminance.end());
+    result.maximum = mf * *std::max_element(illuminance.begin(), illuminance.end());
+    result.uniformity = result.average > 0 ? result.minimum / result.average : 0;
+  }
+  result.pass = !illuminance.empty() && result.average >= result.targetIlluminance &&
+                result.uniformity >= result.targetUniformity;
+  return result;
+}
+
+}  // namespace luxplan::compliance

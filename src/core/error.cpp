@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+#include "luxplan/core/error.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace luxplan {
+namespace {
+std::string compose(const std::string& file, int line, const std::string& place,
+                    const std::string& message) {
+  std::string text = file;
+  if (line > 0) text += ":" + std::to_string(line);
+  if (!place.empty()) text += (text.empty() ? "" : ": ") + place;
+  return text.empty() ? message : text + ": " + message;
+}
+}  // namespace
+
+Error::Error(std::string file, std::string message)
+    : std::runtime_error(compose(file, 0, {}, message)),
+      m_file(std::move(file)),
+      m_message(std::move(message)) {}
+
+Error::Error(std::string file, int line, std::string message)
+    : std::runtime_error(compose(file, line, {}, message)),
+      m_file(std::move(file)),
+      m_line(line),
+      m_message(std::move(message)) {}
+
+Error::Error(std::string file, std::string place, std::string message)
+    : std::runtime_error(compose(file, 0, place, message)),
+      m_file(std::move(file)),
+      m_place(std::move(place)),
+      m_message(std::move(message)) {}
+
+namespace detail {
+void checkFailed(const char* expression, const char* file, int line) {
+  std::fprintf(stderr, "luxplan: internal check failed at %s:%d: %s\n", file, line, expression);
+  std::abort();
+}
+}  // namespace detail
+}  // namespace luxplan

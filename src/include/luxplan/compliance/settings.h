@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+// Calculation settings of the compliance check (EN 12464-1 work-plane grids, maintenance factor).
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace luxplan::compliance {
+
+/// How many grid points a side gets (EN 12464-1 edition).
+enum class GridRule {
+  En12464_2021,  ///< points per side = d / p rounded to the nearest whole number
+  En12464_2011,  ///< points per side = d / p rounded up
+};
+const char* toString(GridRule rule);
+std::optional<GridRule> parseGridRule(const std::string& text);
+
+/// Project-wide defaults; rooms override them through Room::calculation.
+struct Settings {
+  GridRule gridRule = GridRule::En12464_2021;
+  double borderZone = 0.5;         ///< band along the walls excluded from the grid, m
+  double workPlaneHeight = 0.80;   ///< above the floor, m
+  double maintenanceFactor = 0.80; ///< maintained / initial illuminance (0, 1]
+};
+
+}  // namespace luxplan::compliance

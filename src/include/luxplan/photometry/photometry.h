@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: MIT
+// Luminous intensity distributions: measured (IES LM-63, EULUMDAT) and built-in.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "luxplan/core/geometry.h"
+
+namespace luxplan::photometry {
+
+/// Which part of the C-plane circle the source file measured; the table is always expanded to
+/// the full 0..360 circle, this records what the file said.
+enum class Symmetry {
+  None,           ///< full 0..360 measured
+  Axial,          ///< one C-plane (rotationally symmetric)
+  C0C180,         ///< symmetric about the C0-C180 plane (0..180 measured)
+  C90C270,        ///< symmetric about the C90-C270 plane (90..270 measured)
+  Quadrant,       ///< symmetric about both planes (0..90 measured)
+};
+const char* toString(Symmetry symmetry);
+
+/// Descriptive data a luminaire file carries besides its intensity table.
+struct Metadata {
+  std::string name;          ///< luminaire name or catalogue number
+  std::string manufacturer;  ///< maker, empty when the file gives none
+  std::string sourceFormat;  ///< "IES LM-63-2002", "EULUMDAT", "built-in", ...
+  double declaredFluxLm = 0;  ///< total lamp flux the file declares in lm; 0 when it declares none
+                              ///< (absolute photometry)
+  double lightOutputRatio = 0;  ///< luminaire flux / lamp flux declared by the file (0..1); 0 if unknown
+  double inputPowerW = 0;       ///< input power in W; 0 when the file gives none
+  double widthM = 0, lengthM = 0, heightM = 0;  ///< luminous opening in m (informative)
+};
+
+/// Intensity I(C, γ) in cd over the full sphere, Type C convention: γ is measured from the
+/// nadir (the luminaire's aim, local −z), C from local +x towards local +y.
+/// Stored on a (C, γ) grid expanded to C in [0, 360] and γ in [0, 180]; values in between are
+/// interpolated bilinearly; angles need not be evenly spaced.
+class Photometry {
+ public:
+  Photometry() = default;
+  /// Builds a distribution from a C-plane / γ table. `cAnglesDeg` ascending, covering [0, 360]
+  /// (first 0, last 360); `gammaAnglesDeg` ascending, covering [0, 180]; `candela[c][g]` in cd.
+  Photometry(std::vector<double> cAnglesDeg, std::vector<double> gammaAnglesDeg,
+             std::vector<std::vector<double>> candela, Symmetry symmetry, Metadata metadata);
+
+  /// An isotropic source emitting `fluxLm` lm (I = Φ / 4π in every direction).
+  static Photometry isotropic(double fluxLm);
+  /// A Lambertian emitter facing its aim: I = I0 cos γ for γ ≤ 90°, zero above, Φ = π I0.
+  static Photometry lambertian(double fluxLm);
+  /// Builds a distribution from the C-planes a file measured, mirrored to the full circle as
+  /// `symmetry` says: Axial one plane (any angle), Quadrant 0..90, C0C180 0..180, C90C270
+  /// 90..270, None 0..360 (a last angle below 360 wraps to C0). `gammaAnglesDeg` ascending
+  /// within [0, 180]; outside the measured γ range the intensity is zero. `candela[c][g]` in cd.
+  /// The readers validate their input first; a table that breaks these rules is a bug.
+  static Photometry fromMeasuredPlanes(std::vector<double> cAnglesDeg,
+                                       std::vector<double> gammaAnglesDeg,
+                                       std::vector<std::vector<double>> candela, Symmetry symmetry,
+                                       Metadata metadata);
+
+  /// Intensity in cd at C-plane angle `cDeg` (any value, wrapped) and γ `gammaDeg` in [0, 180].
+  double intensity(double cDeg, double gammaDeg) const;
+  /// Intensity in cd towards a unit direction in the luminaire's local frame (aim = −z,
+  /// C0 = +x, C90 = +y).
+  double intensity(const Vec3& localDirection) const;
+
+  /// Total luminous flux in lm, integrated over the sphere from the interpolated table.
+  double flux() const { return m_flux; }
+  /// Largest tabulated intensity in cd.
+  double peakIntensity() const;
+
+  /// A copy whose intensities are multiplied by `factor` (also the declared flux and power).
+  Photometry scaled(double factor) const;
+
+  Symmetry symmetry() const { return m_symmetry; }
+  const Metadata& metadata() const { return m_metadata; }
+  const std::vector<double>& cAngles() const { return m_c; }
+  const std::vector<double>& gammaAngles() const { return m_gamma; }
+  /// candela()[c][g] in cd, on cAngles() × gammaAngles().
+  const std::vector<std::vector<double>>& candela() const { return m_candela; }
+
+ private:
+  std::vector<double> m_c;
+  std::vector<double> m_gamma;
+  std::vector<std::vector<double>> m_candela;
+  Symmetry m_symmetry = Symmetry::Axial;
+  Metadata m_metadata;
+  double m_flux = 0;
+};
+
+/// Reads an IES LM-63 file (1986, IESNA91, LM-63-1995, -2002, -2019). Throws luxplan::Error with
+/// file and line on malformed input.
+Photometry readIes(const std::filesystem::path& file);
+/// Reads a EULUMDAT (.ldt) file. Throws luxplan::Error with file and line on malformed input.
+Photometry readEulumdat(const std::filesystem::path& file);
+/// Reads a photometry file by its extension (.ies, .ldt; case-insensitive).
+Photometry readFile(const std::filesystem::path& file);
+
+/// Figures a lighting designer reads off a photometry (see `luxplan luminaire`).
+struct Summary {
+  double integratedFluxLm = 0;   ///< flux from integrating the distribution, lm
+  double declaredFluxLm = 0;     ///< lamp flux declared in the file, lm (0: none)
+  double lightOutputRatio = 0;   ///< declared LOR (0..1), or integrated / declared when not given
+  double inputPowerW = 0;        ///< W (0: unknown)
+  double efficacyLmPerW = 0;     ///< integrated flux / input power, lm/W (0 when power unknown)
+  double peakIntensityCd = 0;    ///< cd
+  double beamAngleDeg = 0;       ///< full angle where I falls to 50 % of the peak, in C0-C180
+  double fieldAngleDeg = 0;      ///< full angle where I falls to 10 % of the peak, in C0-C180
+};
+Summary summarize(const Photometry& photometry);
+
+}  // namespace luxplan::photometry

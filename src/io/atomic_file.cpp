@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+#include "luxplan/io/atomic_file.h"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <system_error>
+
+#include "luxplan/core/error.h"
+
+namespace luxplan::io {
+
+AtomicOutputs::~AtomicOutputs() {
+  for (const Staged& s : m_staged) {
+    std::error_code ignored;
+    std::filesystem::remove(s.temporary, ignored);
+  }
+}
+
+void AtomicOutputs::stage(const std::filesystem::path& target, const std::string& content) {
+  const std::filesystem::path directory =
+      target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+  if (!std::filesystem::is_directory(directory))
+    throw Error(target.string(), "cannot write: directory " + directory.string() + " does not exist");
+  const std::filesystem::path temporary =
+      directory / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" +
+                   std::to_string(m_staged.size()));
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(target.string(), "cannot write file");
+    m_staged.push_back({temporary, target});
+    out << content;
+    out.flush();
+    if (!out) throw Error(target.string(), "write failed (disk full?)");
+  }
+}
+
+void AtomicOutputs::commit() {
+  for (const Staged& s : m_staged) {
+    std::error_code error;
+    std::filesystem::rename(s.temporary, s.target, error);
+    if (error) throw Error(s.target.string(), "cannot move the finished file into place: " + error.message());
+  }
+  m_staged.clear();
+}
+
+void writeFileAtomically(const std::filesystem::path& target, const std::string& content) {
+  AtomicOutputs outputs;
+  outputs.stage(target, content);
+  outputs.commit();
+}
+
+}  // namespace luxplan::io

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+#include "luxplan/io/luminaire_file.h"
+
+#include <map>
+#include <set>
+
+#include "luxplan/core/error.h"
+
+namespace luxplan::io {
+
+std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::string& key,
+                                       const std::filesystem::path& baseDir, Diagnostics& diagnostics) {
+  std::map<std::string, std::shared_ptr<const photometry::Photometry>> loaded;
+  std::vector<Luminaire> luminaires;
+  std::set<std::string> ids;
+  object.forEachObject(key, [&](const JsonObject& entry) {
+    Luminaire lum;
+    lum.id = entry.string("id");
+    if (!ids.insert(lum.id).second) entry.fail("duplicate luminaire id \"" + lum.id + "\"", "id");
+    lum.position = entry.vec3("position");
+    if (auto aim = entry.optionalVec3("aim")) {
+      if (aim->norm() < 1e-9) entry.fail("aim must not be the zero vector", "aim");
+      lum.aim = aim->normalized();
+    }
+    lum.spinDeg = entry.optionalNumber("spin_deg").value_or(0.0);
+    const std::string source = entry.string("photometry");
+    const std::optional<double> flux = entry.optionalNumber("flux_lm");
+    if (flux && *flux <= 0) entry.fail("flux_lm must be positive", "flux_lm");
+    photometry::Photometry base;
+    if (source == "isotropic" || source == "lambertian") {
+      if (!flux) entry.fail("flux_lm is required for the built-in photometry \"" + source + "\"");
+      base = source == "isotropic" ? photometry::Photometry::isotropic(*flux)
+                                   : photometry::Photometry::lambertian(*flux);
+      lum.photometrySource = source;
+    } else {
+      const std::filesystem::path path = (baseDir / source).lexically_normal();
+      auto it = loaded.find(path.string());
+      if (it == loaded.end())
+        it = loaded.emplace(path.string(), std::make_shared<const photometry::Photometry>(
+                                               photometry::readFile(path)))
+                 .first;
+      base = *it->second;
+      lum.photometrySource = path.string();
+      if (flux) {
+        if (base.flux() <= 0) entry.fail("photometry " + source + " emits no light", "photometry");
+        base = base.scaled(*flux / base.flux());
+      }
+    }
+    lum.powerW = entry.optionalNumber("power_w").value_or(base.metadata().inputPowerW);
+    if (lum.powerW < 0) entry.fail("power_w must not be negative", "power_w");
+    lum.photometry = std::make_shared<const photometry::Photometry>(std::move(base));
+    entry.finish(diagnostics);
+    luminaires.push_back(std::move(lum));
+  });
+  return luminaires;
+}
+
+std::vector<Luminaire> readLuminaireFile(const std::filesystem::path& file, Diagnostics& diagnostics) {
+  const nlohmann::json root = readJsonFile(file);
+  JsonObject object(root, file.string(), "");
+  if (!object.has("luminaires")) object.fail("missing required key \"luminaires\"");
+  std::vector<Luminaire> luminaires = parseLuminaires(object, "luminaires", file.parent_path(), diagnostics);
+  object.optionalString("format");
+  object.finish(diagnostics);
+  return luminaires;
+}
+
+}  // namespace luxplan::io

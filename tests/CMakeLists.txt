@@ -1,0 +1,41 @@
+# SPDX-License-Identifier: MIT
+include(GoogleTest)
+
+# Real third-party files live beside the repository (../shared/data); CI lays them out the same way.
+get_filename_component(LUXPLAN_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+function(luxplan_add_test_binary name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
+                                        luxplan::warnings)
+  target_compile_definitions(${name} PRIVATE
+    LUXPLAN_SHARED_DATA_DIR="${LUXPLAN_SHARED_DATA_DIR}"
+    LUXPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LUXPLAN_CLI_PATH="$<TARGET_FILE:luxplan>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+luxplan_add_test_binary(core_tests
+  SOURCES
+    core/geometry_test.cpp
+    core/obj_reader_test.cpp
+    core/plan_reader_test.cpp
+    core/project_test.cpp
+    core/photometry_test.cpp
+    core/ies_reader_test.cpp
+    core/eulumdat_reader_test.cpp
+    core/grid_test.cpp
+    core/statistics_test.cpp
+  LIBS luxplan::core)
+
+luxplan_add_test_binary(transport_tests
+  SOURCES
+    transport/direct_light_test.cpp
+  LIBS luxplan::transport)
+
+luxplan_add_test_binary(cli_tests
+  SOURCES
+    cli/cli_test.cpp
+  LIBS luxplan::core nlohmann_json::nlohmann_json)
+add_dependencies(cli_tests luxplan)

@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+// End-to-end runs of the luxplan executable, as a user runs it.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+struct Run {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr
+};
+
+Run luxplan(const std::string& arguments) {
+  const std::string command = std::string(LUXPLAN_CLI_PATH) + " " + arguments + " 2>&1";
+  Run run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "luxplan-cli" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+nlohmann::json readJson(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+const std::string kApartment = std::string(LUXPLAN_SOURCE_DIR) + "/data/apartment/apartment.luxplan.json";
+
+TEST(Cli, AnalyzeApartmentWritesJsonAndCsv) {
+  const fs::path dir = freshDir("apartment");
+  const Run run = luxplan("analyze " + kApartment + " --json " + (dir / "out.json").string() + " --csv " +
+                          (dir / "out.csv").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("direct only"));
+  EXPECT_THAT(run.output, HasSubstr("Em lx"));
+  const nlohmann::json doc = readJson(dir / "out.json");
+  ASSERT_EQ(doc["rooms"].size(), 9u);
+  for (const auto& room : doc["rooms"]) {
+    for (const char* key : {"name", "storey", "area_m2", "Em_lx", "Emin_lx", "Emax_lx", "U0", "target_Em_lx",
+                            "target_U0", "pass"})
+      EXPECT_TRUE(room.contains(key)) << key;
+    EXPECT_GT(room["Em_lx"].get<double>(), 0) << room["name"];
+    EXPECT_LE(room["Emin_lx"].get<double>(), room["Em_lx"].get<double>());
+    EXPECT_GE(room["Emax_lx"].get<double>(), room["Em_lx"].get<double>());
+  }
+  EXPECT_EQ(doc["settings"]["transport"], "direct only");
+  EXPECT_DOUBLE_EQ(doc["settings"]["maintenance_factor"].get<double>(), 0.8);
+  EXPECT_TRUE(fs::exists(dir / "out.csv"));
+}
+
+TEST(Cli, ProbesMatchTheInverseSquareLaw) {
+  const fs::path dir = freshDir("probes");
+  std::ofstream(dir / "lum.json") << R"({"luminaires": [{"id": "P", "position": [2, 2, 2.5],
+      "photometry": "isotropic", "flux_lm": 12566.370614359172}]})";  // I = 1000 cd
+  std::ofstream(dir / "probes.csv") << "x,y,z,nx,ny,nz\n2,2,0.5,0,0,1\n4,2,0.5,0,0,1\n";
+  std::ofstream(dir / "room.obj") << "v 0 0 0\nv 6 0 0\nv 6 6 0\nv 0 6 0\nf 1 2 3 4\n";
+  const Run run = luxplan("analyze " + (dir / "room.obj").string() + " --up z --maintenance-factor 1 -l " +
+                          (dir / "lum.json").string() + " --probes " + (dir / "probes.csv").string() +
+                          " --json " + (dir / "out.json").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const nlohmann::json doc = readJson(dir / "out.json");
+  ASSERT_EQ(doc["probes"].size(), 2u);
+  EXPECT_NEAR(doc["probes"][0]["E_lx"].get<double>(), 1000.0 / 4.0, 1e-9);  // r = 2 m, cos 1
+  const double r = std::sqrt(8.0);
+  EXPECT_NEAR(doc["probes"][1]["E_lx"].get<double>(), 1000.0 * (2 / r) / (r * r), 1e-9);
+  EXPECT_DOUBLE_EQ(doc["probes"][1]["E_indirect_lx"].get<double>(), 0.0);
+}
+
+TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
+  const fs::path dir = freshDir("bad");
+  std::ofstream(dir / "lum.json") << "{\"luminaires\": [{\"id\": \"L\", \"position\": [1, NaN, 2]}]}";
+  const Run run = luxplan("analyze " + kApartment + " -l " + (dir / "lum.json").string() + " --json " +
+                          (dir / "out.json").string());
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_THAT(run.output, HasSubstr("lum.json:1"));
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+
+  std::ofstream(dir / "probes.csv") << "x,y,z,nx,ny,nz\n1,2,3,0,0\n";
+  const Run probes = luxplan("analyze " + kApartment + " --probes " + (dir / "probes.csv").string());
+  EXPECT_EQ(probes.exitCode, 2);
+  EXPECT_THAT(probes.output, HasSubstr("probes.csv:2"));
+
+  EXPECT_EQ(luxplan("analyze /nonexistent.obj").exitCode, 2);
+}
+
+TEST(Cli, LuminaireReportsTheFiguresAsJson) {
+  const fs::path dir = freshDir("luminaire");
+  const Run run = luxplan("luminaire " + std::string(LUXPLAN_SHARED_DATA_DIR) + "/ldt/sample_05.ldt --json " +
+                          (dir / "l.json").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const nlohmann::json doc = readJson(dir / "l.json");
+  for (const char* key : {"name", "manufacturer", "integrated_flux_lm", "declared_flux_lm", "light_output_ratio",
+                          "input_power_w", "efficacy_lm_per_w", "peak_intensity_cd", "beam_angle_deg",
+                          "field_angle_deg"})
+    EXPECT_TRUE(doc.contains(key)) << key;
+  EXPECT_NEAR(doc["input_power_w"].get<double>(), 12.1, 1e-9);
+  EXPECT_NEAR(doc["declared_flux_lm"].get<double>(), 1014, 1e-9);
+  EXPECT_NEAR(doc["efficacy_lm_per_w"].get<double>(),
+              doc["integrated_flux_lm"].get<double>() / 12.1, 1e-9);
+}
+
+TEST(Cli, HelpDocumentsExitCodes) {
+  const Run run = luxplan("--help");
+  EXPECT_EQ(run.exitCode, 0);
+  EXPECT_THAT(run.output, HasSubstr("Exit codes"));
+  EXPECT_THAT(run.output, HasSubstr("2 bad input"));
+}
+
+}  // namespace

@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: MIT
+#include "luxplan/transport/direct_light.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "luxplan/photometry/photometry.h"
+
+namespace luxplan::transport {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Luminaire makeLuminaire(photometry::Photometry p, const Vec3& position, const Vec3& aim = Vec3(0, 0, -1),
+                        double spinDeg = 0) {
+  Luminaire l;
+  l.id = "L";
+  l.position = position;
+  l.aim = aim.normalized();
+  l.spinDeg = spinDeg;
+  l.photometry = std::make_shared<const photometry::Photometry>(std::move(p));
+  return l;
+}
+
+// Adds the quad a-b-c-d (counter-clockwise seen from the side its normal points to).
+void addQuad(Scene& scene, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, SurfaceRole role) {
+  const std::uint32_t m = scene.materialIndex("black", 0.0);
+  const std::uint32_t e = scene.addElement({"quad", "test"});
+  const auto ia = scene.addVertex(a), ib = scene.addVertex(b), ic = scene.addVertex(c), id = scene.addVertex(d);
+  scene.addTriangle({ia, ib, ic}, m, role, -1, e);
+  scene.addTriangle({ia, ic, id}, m, role, -1, e);
+}
+
+// An axis-aligned box room [0,X]×[0,Y]×[0,Z] with faces pointing inwards.
+Scene boxRoom(double x, double y, double z) {
+  Scene s;
+  addQuad(s, {0, 0, 0}, {x, 0, 0}, {x, y, 0}, {0, y, 0}, SurfaceRole::Floor);
+  addQuad(s, {0, 0, z}, {0, y, z}, {x, y, z}, {x, 0, z}, SurfaceRole::Ceiling);
+  addQuad(s, {0, 0, 0}, {0, y, 0}, {0, y, z}, {0, 0, z}, SurfaceRole::Wall);
+  addQuad(s, {x, 0, 0}, {x, 0, z}, {x, y, z}, {x, y, 0}, SurfaceRole::Wall);
+  addQuad(s, {0, 0, 0}, {0, 0, z}, {x, 0, z}, {x, 0, 0}, SurfaceRole::Wall);
+  addQuad(s, {0, y, 0}, {x, y, 0}, {x, y, z}, {0, y, z}, SurfaceRole::Wall);
+  return s;
+}
+
+TEST(DirectLight, IsotropicFollowsInverseSquareAndCosineLaw) {
+  const Scene empty;
+  const RayCaster caster(empty);
+  const double flux = 10000, h = 2.5;
+  const Luminaire lum = makeLuminaire(photometry::Photometry::isotropic(flux), {1, -2, h});
+  const double intensity = flux / (4 * kPi);
+  for (double x = -6; x <= 6; x += 0.75) {
+    for (double y = -6; y <= 6; y += 0.75) {
+      const SamplePoint p{{x, y, 0}, {0, 0, 1}};
+      const double r2 = (p.position - lum.position).squaredNorm();
+      const double expected = intensity * (h / std::sqrt(r2)) / r2;  // I cosθ / r²
+      EXPECT_NEAR(directIlluminance(lum, p, caster), expected, 1e-9 * expected);
+    }
+  }
+}
+
+TEST(DirectLight, LambertianFollowsCosineSquaredOverRSquared) {
+  const Scene empty;
+  const RayCaster caster(empty);
+  const double flux = 3000, h = 2.0;
+  const Luminaire lum = makeLuminaire(photometry::Photometry::lambertian(flux), {0, 0, h});
+  const double i0 = flux / kPi;
+  for (double x = 0; x <= 8; x += 0.5) {
+    const SamplePoint p{{x, 0.3 * x, 0}, {0, 0, 1}};
+    const double r2 = (p.position - lum.position).squaredNorm();
+    const double cosine = h / std::sqrt(r2);
+    const double expected = i0 * cosine * cosine / r2;
+    // The built-in Lambertian is tabulated in 1° steps and interpolated linearly; between
+    // nodes cos γ differs from its chord by at most (1°)²/8 · cos γ ≈ 3.8e-5 relative.
+    EXPECT_NEAR(directIlluminance(lum, p, caster), expected, 4e-5 * expected + 1e-12);
+  }
+  // Nothing above the luminaire's horizon.
+  EXPECT_EQ(directIlluminance(lum, {{1, 0, h + 1}, {0, 0, -1}}, caster), 0.0);
+}
+
+TEST(DirectLight, BackFacingPointReceivesNothing) {
+  const Scene empty;
+  const RayCaster caster(empty);
+  const Luminaire lum = makeLuminaire(photometry::Photometry::isotropic(1000), {0, 0, 2});
+  EXPECT_EQ(directIlluminance(lum, {{0.5, 0, 0}, {0, 0, -1}}, caster), 0.0);
+}
+
+TEST(DirectLight, AimRotatesThePhotometry) {
+  const Scene empty;
+  const RayCaster caster(empty);
+  const double flux = 2000;
+  // Aimed along +x: the peak I0 = Φ/π falls on a wall facing −x.
+  const Luminaire lum = makeLuminaire(photometry::Photometry::lambertian(flux), {0, 0, 1.5}, {1, 0, 0});
+  const double d = 3;
+  const double onAxis = directIlluminance(lum, {{d, 0, 1.5}, {-1, 0, 0}}, caster);
+  EXPECT_NEAR(onAxis, flux / kPi / (d * d), 1e-9);
+  // Straight down from an aim along +x is γ = 90°: no light.
+  EXPECT_NEAR(directIlluminance(lum, {{0, 0, 0}, {0, 0, 1}}, caster), 0.0, 1e-12);
+}
+
+TEST(DirectLight, OccluderCastsAShadow) {
+  Scene scene;
+  // A 1 m square blocker at z = 1 centred under the luminaire.
+  addQuad(scene, {-0.5, -0.5, 1}, {0.5, -0.5, 1}, {0.5, 0.5, 1}, {-0.5, 0.5, 1}, SurfaceRole::Furniture);
+  const RayCaster caster(scene);
+  const Luminaire lum = makeLuminaire(photometry::Photometry::isotropic(1000), {0, 0, 2});
+  EXPECT_EQ(directIlluminance(lum, {{0, 0, 0}, {0, 0, 1}}, caster), 0.0);
+  // The shadow on z = 0 has half-width 1 m (similar triangles); outside it the light arrives.
+  EXPECT_EQ(directIlluminance(lum, {{0.95, 0, 0}, {0, 0, 1}}, caster), 0.0);
+  EXPECT_GT(directIlluminance(lum, {{1.05, 0, 0}, {0, 0, 1}}, caster), 0.0);
+}
+
+// Integrates the direct illuminance over the inner surfaces of a black box room with the
+// midpoint rule on an n×n grid per face; probes lie on the surfaces themselves.
+double fluxOnRoom(const Luminaire& lum, double x, double y, double z, int n, std::uint64_t* rays = nullptr) {
+  const Scene room = boxRoom(x, y, z);
+  const RayCaster caster(room);
+  std::vector<SamplePoint> points;
+  std::vector<double> areas;
+  auto face = [&](const Vec3& origin, const Vec3& u, const Vec3& v, const Vec3& normal) {
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        points.push_back({origin + (i + 0.5) / n * u + (j + 0.5) / n * v, normal});
+        areas.push_back(u.norm() * v.norm() / (n * n));
+      }
+  };
+  face({0, 0, 0}, {x, 0, 0}, {0, y, 0}, {0, 0, 1});
+  face({0, 0, z}, {x, 0, 0}, {0, y, 0}, {0, 0, -1});
+  face({0, 0, 0}, {0, y, 0}, {0, 0, z}, {1, 0, 0});
+  face({x, 0, 0}, {0, y, 0}, {0, 0, z}, {-1, 0, 0});
+  face({0, 0, 0}, {x, 0, 0}, {0, 0, z}, {0, 1, 0});
+  face({0, y, 0}, {x, 0, 0}, {0, 0, z}, {0, -1, 0});
+  DirectStats stats;
+  const std::vector<Luminaire> lums{lum};
+  const std::vector<double> e = directIlluminance(lums, points, caster, Progress::none(), &stats);
+  if (rays) *rays = stats.rays;
+  double flux = 0;
+  for (std::size_t i = 0; i < e.size(); ++i) flux += e[i] * areas[i];
+  return flux;
+}
+
+TEST(DirectLight, BlackRoomReceivesTheWholeFluxOfAnIsotropicSource) {
+  const double flux = 10000;
+  const Luminaire lum = makeLuminaire(photometry::Photometry::isotropic(flux), {2, 2, 1.5});
+  std::uint64_t rays = 0;
+  const double received = fluxOnRoom(lum, 4, 4, 3, 200, &rays);
+  // Midpoint rule on 2 cm cells: the error is far below the 0.5 % the issue asks for (measured
+  // 1e-5 relative); every probe sees the source, so one ray each.
+  EXPECT_NEAR(received, flux, 0.005 * flux);
+  EXPECT_NEAR(received, flux, 1e-4 * flux);
+  EXPECT_EQ(rays, 6u * 200u * 200u);
+}
+
+TEST(DirectLight, BlackRoomReceivesTheFluxOfAMeasuredDownlight) {
+  photometry::Photometry p = photometry::readFile(LUXPLAN_SHARED_DATA_DIR "/ldt/sample_05.ldt");
+  const double flux = p.flux();
+  // Off-centre, tilted and spun: what leaves the luminaire still all lands on the room.
+  const Luminaire lum = makeLuminaire(std::move(p), {1.3, 2.6, 2.2}, {0.3, -0.2, -1}, 35);
+  const double received = fluxOnRoom(lum, 4, 4, 3, 250);
+  // The downlight's narrow beam is resolved by 1.6 cm cells to better than 0.1 %.
+  EXPECT_NEAR(received, flux, 0.001 * flux);
+}
+
+TEST(DirectLight, SpinTurnsTheCPlanes) {
+  // A distribution that shines only into the C0 half-space (|C| < 90°).
+  std::vector<double> c{0, 90, 90.0001, 269.9999, 270, 360};
+  std::vector<double> g{0, 90, 180};
+  std::vector<std::vector<double>> cd(c.size(), std::vector<double>(g.size(), 0.0));
+  for (std::size_t i = 0; i < c.size(); ++i)
+    if (c[i] <= 90 || c[i] >= 270) cd[i] = {100, 100, 100};
+  photometry::Photometry half(c, g, cd, photometry::Symmetry::None, {});
+  const Scene empty;
+  const RayCaster caster(empty);
+  const SamplePoint plusX{{1, 0, 0}, {0, 0, 1}}, plusY{{0, 1, 0}, {0, 0, 1}};
+  const Luminaire unspun = makeLuminaire(half, {0, 0, 1});
+  EXPECT_GT(directIlluminance(unspun, plusX, caster), 0.0);
+  EXPECT_EQ(directIlluminance(unspun, {{-1, 0, 0}, {0, 0, 1}}, caster), 0.0);
+  // Spun by 90° about the downward aim... C0 now points to world −y or +y; which one follows
+  // from a right-handed spin about the local z axis (the opposite of the aim): +y.
+  const Luminaire spun = makeLuminaire(half, {0, 0, 1}, {0, 0, -1}, 90);
+  EXPECT_GT(directIlluminance(spun, plusY, caster), 0.0);
+  EXPECT_EQ(directIlluminance(spun, {{0, -1, 0}, {0, 0, 1}}, caster), 0.0);
+}
+
+}  // namespace
+}  // namespace luxplan::transport

@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: MIT
+# luxplan::transport — ray casting (Embree, kept private to this module) and light transport.
+add_library(luxplan_transport
+  src/ray_caster.cpp
+  src/direct_light.cpp
+)
+add_library(luxplan::transport ALIAS luxplan_transport)
+target_include_directories(luxplan_transport PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(luxplan_transport
+  PUBLIC luxplan::core
+  PRIVATE embree TBB::tbb luxplan::warnings)
+set_target_properties(luxplan_transport PROPERTIES EXPORT_NAME transport POSITION_INDEPENDENT_CODE ON)

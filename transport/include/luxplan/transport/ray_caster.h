@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+// Visibility queries against the scene's triangles. Embree stays behind this header.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include "luxplan/core/scene.h"
+
+namespace luxplan::transport {
+
+/// A segment whose interior is tested for occlusion; lengths in m.
+struct Segment {
+  Vec3 from;
+  Vec3 to;
+};
+
+/// An Embree 3 scene of all triangles of a Scene (built once, then read-only and thread-safe).
+class RayCaster {
+ public:
+  explicit RayCaster(const Scene& scene);
+  ~RayCaster();
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  /// True when a triangle blocks the open segment from `from` to `to`. The ends are pulled in by
+  /// a small relative offset so that a point on a surface does not shadow itself.
+  bool occluded(const Vec3& from, const Vec3& to) const;
+  /// occluded() for many segments at once, in parallel; `blocked[i]` = 1 when segment i is blocked.
+  void occluded(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const;
+
+  /// Distance offset applied at both ends of every segment, m.
+  static constexpr double kEndOffset = 1e-5;
+
+  std::size_t triangleCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace luxplan::transport
