@@ -184,19 +184,19 @@ int run(const AnalyzeOptions& options) {
     std::cout << tableText(scene, result);
     std::size_t failing = 0;
     for (const auto& r : result.rooms) failing += r.pass ? 0 : 1;
-    std::cout << fmt::format("\n{} of {} rooms meet their target. {} rays in {:.3f} s.\n",
+    std::cout << fmt::format("\n{} of {} rooms meet their target. {} visibility rays, {:.1f} ms in all.\n",
                              result.rooms.size() - failing, result.rooms.size(), result.direct.rays,
-                             result.direct.seconds);
+                             1e3 * result.totalSeconds);
     if (!result.probes.empty()) {
-      Table probes({"probe", "x", "y", "z", "E lx", "E direct lx", "E indirect lx"});
+      Table probeTable({"probe", "x", "y", "z", "E lx", "E direct lx", "E indirect lx"});
       for (std::size_t i = 0; i < result.probes.size(); ++i) {
         const ProbeResult& p = result.probes[i];
-        probes.addRow({std::to_string(i + 1), fmt::format("{:.3f}", p.point.position.x()),
+        probeTable.addRow({std::to_string(i + 1), fmt::format("{:.3f}", p.point.position.x()),
                        fmt::format("{:.3f}", p.point.position.y()), fmt::format("{:.3f}", p.point.position.z()),
                        fmt::format("{:.2f}", p.total), fmt::format("{:.2f}", p.direct),
                        fmt::format("{:.2f}", p.indirect)});
       }
-      std::cout << "\n" << probes.render();
+      std::cout << "\n" << probeTable.render();
     }
   }
   return kExitOk;

@@ -16,14 +16,14 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliRun {
   int exitCode = -1;
   std::string output;  // stdout and stderr
 };
 
-Run luxplan(const std::string& arguments) {
+CliRun luxplan(const std::string& arguments) {
   const std::string command = std::string(LUXPLAN_CLI_PATH) + " " + arguments + " 2>&1";
-  Run run;
+  CliRun run;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return run;
   std::array<char, 4096> buffer{};
@@ -50,7 +50,7 @@ const std::string kApartment = std::string(LUXPLAN_SOURCE_DIR) + "/data/apartmen
 
 TEST(Cli, AnalyzeApartmentWritesJsonAndCsv) {
   const fs::path dir = freshDir("apartment");
-  const Run run = luxplan("analyze " + kApartment + " --json " + (dir / "out.json").string() + " --csv " +
+  const CliRun run = luxplan("analyze " + kApartment + " --json " + (dir / "out.json").string() + " --csv " +
                           (dir / "out.csv").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("direct only"));
@@ -76,7 +76,7 @@ TEST(Cli, ProbesMatchTheInverseSquareLaw) {
       "photometry": "isotropic", "flux_lm": 12566.370614359172}]})";  // I = 1000 cd
   std::ofstream(dir / "probes.csv") << "x,y,z,nx,ny,nz\n2,2,0.5,0,0,1\n4,2,0.5,0,0,1\n";
   std::ofstream(dir / "room.obj") << "v 0 0 0\nv 6 0 0\nv 6 6 0\nv 0 6 0\nf 1 2 3 4\n";
-  const Run run = luxplan("analyze " + (dir / "room.obj").string() + " --up z --maintenance-factor 1 -l " +
+  const CliRun run = luxplan("analyze " + (dir / "room.obj").string() + " --up z --maintenance-factor 1 -l " +
                           (dir / "lum.json").string() + " --probes " + (dir / "probes.csv").string() +
                           " --json " + (dir / "out.json").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
@@ -91,7 +91,7 @@ TEST(Cli, ProbesMatchTheInverseSquareLaw) {
 TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
   const fs::path dir = freshDir("bad");
   std::ofstream(dir / "lum.json") << "{\"luminaires\": [{\"id\": \"L\", \"position\": [1, NaN, 2]}]}";
-  const Run run = luxplan("analyze " + kApartment + " -l " + (dir / "lum.json").string() + " --json " +
+  const CliRun run = luxplan("analyze " + kApartment + " -l " + (dir / "lum.json").string() + " --json " +
                           (dir / "out.json").string());
   EXPECT_EQ(run.exitCode, 2);
   EXPECT_THAT(run.output, HasSubstr("lum.json:1"));
@@ -99,7 +99,7 @@ TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 
   std::ofstream(dir / "probes.csv") << "x,y,z,nx,ny,nz\n1,2,3,0,0\n";
-  const Run probes = luxplan("analyze " + kApartment + " --probes " + (dir / "probes.csv").string());
+  const CliRun probes = luxplan("analyze " + kApartment + " --probes " + (dir / "probes.csv").string());
   EXPECT_EQ(probes.exitCode, 2);
   EXPECT_THAT(probes.output, HasSubstr("probes.csv:2"));
 
@@ -108,7 +108,7 @@ TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
 
 TEST(Cli, LuminaireReportsTheFiguresAsJson) {
   const fs::path dir = freshDir("luminaire");
-  const Run run = luxplan("luminaire " + std::string(LUXPLAN_SHARED_DATA_DIR) + "/ldt/sample_05.ldt --json " +
+  const CliRun run = luxplan("luminaire " + std::string(LUXPLAN_SHARED_DATA_DIR) + "/ldt/sample_05.ldt --json " +
                           (dir / "l.json").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const nlohmann::json doc = readJson(dir / "l.json");
@@ -123,7 +123,7 @@ TEST(Cli, LuminaireReportsTheFiguresAsJson) {
 }
 
 TEST(Cli, HelpDocumentsExitCodes) {
-  const Run run = luxplan("--help");
+  const CliRun run = luxplan("--help");
   EXPECT_EQ(run.exitCode, 0);
   EXPECT_THAT(run.output, HasSubstr("Exit codes"));
   EXPECT_THAT(run.output, HasSubstr("2 bad input"));

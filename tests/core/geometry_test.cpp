@@ -31,7 +31,8 @@ TEST(Geometry, ContainsAndDistance) {
   EXPECT_FALSE(contains(l, {3, 3}));
   EXPECT_TRUE(contains(l, {4, 1}));  // on the boundary
   EXPECT_DOUBLE_EQ(distanceToBoundary(l, {1, 1}), 1.0);
-  EXPECT_NEAR(distanceToBoundary(l, {3, 3}), std::sqrt(2.0), 1e-12);
+  EXPECT_DOUBLE_EQ(distanceToBoundary(l, {3, 3}), 1.0);   // to the inner edge x = 2
+  EXPECT_NEAR(distanceToBoundary(l, {5, 3}), std::sqrt(2.0), 1e-12);  // outside, to the corner (4, 2)
 }
 
 TEST(Geometry, SimplePolygons) {

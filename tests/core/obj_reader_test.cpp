@@ -28,9 +28,9 @@ TEST(ObjReader, MeasuredCornellBoxInMillimetres) {
   ObjOptions options;
   options.unit = LengthUnit::Millimetre;
   const Scene s = readObj(kShared + "/obj/cornell_box.obj", options, d);
-  // 18 quads (one face per line) → 36 triangles; 9 objects.
+  // 18 quads → 36 triangles; 9 objects, but "front_wall" has no faces (the box is open).
   EXPECT_EQ(s.triangleCount(), 36u);
-  EXPECT_EQ(s.elements().size(), 9u);
+  EXPECT_EQ(s.elements().size(), 8u);
   // The file's y (0..548.8 mm) becomes z; x 0..556 mm stays; its z 0..559.2 becomes −y.
   const auto box = s.bounds();
   EXPECT_NEAR(box.max().z() - box.min().z(), 0.5488, 1e-9);

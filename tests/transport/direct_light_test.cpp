@@ -95,7 +95,9 @@ TEST(DirectLight, AimRotatesThePhotometry) {
   const Luminaire lum = makeLuminaire(photometry::Photometry::lambertian(flux), {0, 0, 1.5}, {1, 0, 0});
   const double d = 3;
   const double onAxis = directIlluminance(lum, {{d, 0, 1.5}, {-1, 0, 0}}, caster);
-  EXPECT_NEAR(onAxis, flux / kPi / (d * d), 1e-9);
+  // The 1° table is scaled to emit exactly Φ, which raises I0 above Φ/π by the chord error
+  // of its interpolation (< 4e-5 relative, see LambertianFollowsCosineSquaredOverRSquared).
+  EXPECT_NEAR(onAxis, flux / kPi / (d * d), 4e-5 * flux / kPi / (d * d));
   // Straight down from an aim along +x is γ = 90°: no light.
   EXPECT_NEAR(directIlluminance(lum, {{0, 0, 0}, {0, 0, 1}}, caster), 0.0, 1e-12);
 }
