@@ -243,6 +243,46 @@ def dump(value, indent=0, width=100):
     return "[\n" + ",\n".join(items) + "\n" + " " * indent + "]"
 
 
+# Targets (lx) of the requirement rows the room types map to, for sizing the sample layout.
+TARGETS = {"office": 500, "conference": 500, "reception": 300, "archive": 200, "corridor": 100,
+           "stairs": 100, "rest_room": 100, "sanitary": 200}
+LINEAR = {"office", "conference", "reception", "archive"}
+
+
+def layout(plan):
+    """A uniform array per room, as practitioners lay it out, sized by the lumen method
+    (flux = E A / (UF MF)) with MF 0.8 and the direct-light utilisation factor UF of each
+    luminaire on these rooms' calculation areas. Linear LED luminaires (sample_01.ldt, rescaled)
+    in work rooms, round downlights (round_opening_with_height.ies, rescaled) elsewhere."""
+    luminaires = []
+    storey = plan["storeys"][0]
+    ceiling = storey.get("elevation", 0.0) + plan["defaults"]["room_height"] - 0.03
+    for room in storey["rooms"]:
+        xs = [p[0] for p in room["polygon"]]
+        ys = [p[1] for p in room["polygon"]]
+        x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+        spacing = 1.8 if room["type"] in LINEAR else 2.0
+        nx = max(1, round((x1 - x0) / spacing))
+        ny = max(1, round((y1 - y0) / spacing))
+        area = (x1 - x0) * (y1 - y0)
+        utilisation = 1.0 if room["type"] in LINEAR else 0.8
+        flux = TARGETS[room["type"]] * 1.1 * area / (utilisation * 0.8) / (nx * ny)
+        for i in range(nx):
+            for j in range(ny):
+                entry = {"id": f"{room['name']}/{i * ny + j + 1}",
+                         "position": [r(x0 + (i + 0.5) * (x1 - x0) / nx),
+                                      r(y0 + (j + 0.5) * (y1 - y0) / ny), r(ceiling)]}
+                if room["type"] in LINEAR:
+                    entry["photometry"] = "../photometry/sample_01.ldt"
+                    # C0 of the linear luminaire runs across it; spin it along the room's long side.
+                    entry["spin_deg"] = 90 if (y1 - y0) > (x1 - x0) else 0
+                else:
+                    entry["photometry"] = "../photometry/round_opening_with_height.ies"
+                entry["flux_lm"] = float(round(flux))
+                luminaires.append(entry)
+    return {"format": "luxplan-luminaires", "luminaires": luminaires}
+
+
 def main():
     root = pathlib.Path(__file__).resolve().parent.parent
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -250,8 +290,20 @@ def main():
                         default=root / "data" / "office_floor" / "office_floor.plan.json")
     args = parser.parse_args()
     args.output.parent.mkdir(parents=True, exist_ok=True)
-    args.output.write_text(dump(build()) + "\n", encoding="utf-8")
+    plan = build()
+    args.output.write_text(dump(plan) + "\n", encoding="utf-8")
     print(f"wrote {args.output}")
+    stem = args.output.name.removesuffix(".plan.json")
+    luminaires = args.output.with_name(stem + ".luminaires.json")
+    luminaires.write_text(dump(layout(plan)) + "\n", encoding="utf-8")
+    print(f"wrote {luminaires}")
+    project = args.output.with_name(stem + ".luxplan.json")
+    project.write_text(dump({"format": "luxplan-project", "version": 1, "name": "Office floor",
+                             "geometry": {"file": args.output.name},
+                             "luminaires": luminaires.name,
+                             "settings": {"maintenance_factor": 0.8, "grid_rule": "EN12464-1:2021"}})
+                       + "\n", encoding="utf-8")
+    print(f"wrote {project}")
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 add_library(luxplan_transport
   src/ray_caster.cpp
   src/direct_light.cpp
+  src/solids.cpp
 )
 add_library(luxplan::transport ALIAS luxplan_transport)
 target_include_directories(luxplan_transport PUBLIC

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "luxplan/core/error.h"
+#include "luxplan/transport/solids.h"
 
 namespace luxplan::cli {
 
@@ -16,19 +17,22 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   const Scene& scene = project.scene;
   AnalysisResult result;
 
-  // All grid points and probes go through one parallel direct-light pass.
-  std::vector<transport::SamplePoint> samples;
-  for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
-    result.grids.push_back(compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics));
-    for (const Vec3& p : result.grids.back().points) samples.push_back({p, Vec3(0, 0, 1)});
-  }
-  const std::size_t gridSamples = samples.size();
-  samples.insert(samples.end(), probes.begin(), probes.end());
-
   progress.report("building ray-casting structure", 0);
   const auto buildStart = std::chrono::steady_clock::now();
   const transport::RayCaster caster(scene);
   result.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildStart).count();
+
+  // Grid points inside cupboards, counters or beds measure nothing a person sees: drop them.
+  // All remaining grid points and the probes go through one parallel direct-light pass.
+  std::vector<transport::SamplePoint> samples;
+  for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
+    compliance::CalcGrid grid = compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics);
+    grid.excludeInsideFurniture(transport::insideFurniture(scene, caster, grid.points));
+    for (const Vec3& p : grid.points) samples.push_back({p, Vec3(0, 0, 1)});
+    result.grids.push_back(std::move(grid));
+  }
+  const std::size_t gridSamples = samples.size();
+  samples.insert(samples.end(), probes.begin(), probes.end());
 
   const std::vector<double> direct =
       transport::directIlluminance(scene.luminaires, samples, caster, progress, &result.direct);

@@ -29,6 +29,7 @@ struct AnalyzeOptions {
   std::optional<double> border;
   std::optional<double> workPlaneHeight;
   bool directOnly = false;
+  bool gridPoints = false;
   bool quiet = false;
 };
 
@@ -41,7 +42,8 @@ nlohmann::json settingsJson(const io::Project& project, const AnalysisResult& re
           {"workplane_height_m", s.workPlaneHeight},
           {"transport", result.transport},
           {"values", "maintained illuminance = computed x maintenance factor"},
-          {"visibility", "one Embree occlusion ray per luminaire and point"}};
+          {"visibility", "one Embree occlusion ray per luminaire and point"},
+          {"furniture", "grid points inside closed furniture are excluded"}};
 }
 
 nlohmann::json roomJson(const Scene& scene, const compliance::CalcGrid& grid,
@@ -73,7 +75,8 @@ nlohmann::json roomJson(const Scene& scene, const compliance::CalcGrid& grid,
             {"dimension_m", grid.dimension},
             {"max_spacing_m", grid.maxSpacing},
             {"spacing_m", {grid.spacingU, grid.spacingV}},
-            {"count", {grid.countU, grid.countV}}}}};
+            {"count", {grid.countU, grid.countV}},
+            {"excluded_inside_furniture", grid.excludedInsideFurniture}}}};
 }
 
 std::string csvText(const Scene& scene, const AnalysisResult& result) {
@@ -145,8 +148,18 @@ int run(const AnalyzeOptions& options) {
     doc["transport"] = result.transport;
     doc["settings"] = settingsJson(project, result);
     doc["rooms"] = nlohmann::json::array();
-    for (std::size_t i = 0; i < result.rooms.size(); ++i)
-      doc["rooms"].push_back(roomJson(scene, result.grids[i], result.rooms[i]));
+    for (std::size_t i = 0; i < result.rooms.size(); ++i) {
+      nlohmann::json room = roomJson(scene, result.grids[i], result.rooms[i]);
+      if (options.gridPoints) {
+        nlohmann::json points = nlohmann::json::array();
+        for (std::size_t k = 0; k < result.grids[i].points.size(); ++k) {
+          const Vec3& p = result.grids[i].points[k];
+          points.push_back({p.x(), p.y(), p.z(), result.gridIlluminance[i][k]});
+        }
+        room["grid"]["points_xyz_E"] = std::move(points);
+      }
+      doc["rooms"].push_back(std::move(room));
+    }
     doc["luminaires"] = nlohmann::json::array();
     for (const Luminaire& l : scene.luminaires)
       doc["luminaires"].push_back({{"id", l.id},
@@ -187,6 +200,10 @@ int run(const AnalyzeOptions& options) {
     std::cout << fmt::format("\n{} of {} rooms meet their target. {} visibility rays, {:.1f} ms in all.\n",
                              result.rooms.size() - failing, result.rooms.size(), result.direct.rays,
                              1e3 * result.totalSeconds);
+    std::size_t excluded = 0;
+    for (const auto& g : result.grids) excluded += g.excludedInsideFurniture;
+    if (excluded > 0)
+      std::cout << fmt::format("{} grid points inside furniture were left out (listed per room in --json).\n", excluded);
     if (!result.probes.empty()) {
       Table probeTable({"probe", "x", "y", "z", "E lx", "E direct lx", "E indirect lx"});
       for (std::size_t i = 0; i < result.probes.size(); ++i) {
@@ -227,6 +244,8 @@ std::function<int()> addAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--workplane-height", options->workPlaneHeight, "Work-plane height above floor, m (default 0.80)")
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_flag("--direct-only", options->directOnly, "Compute direct light only (interreflections not yet available)");
+  cmd->add_flag("--grid-points", options->gridPoints,
+                "Include every grid point [x, y, z, E_lx] in the --json output");
   cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");
   return [options, cmd]() { return cmd->parsed() ? run(*options) : -1; };
 }

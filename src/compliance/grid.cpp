@@ -35,6 +35,19 @@ double gridDimension(double sideA, double sideB) {
   return longer >= 2 * shorter ? shorter : longer;
 }
 
+void CalcGrid::excludeInsideFurniture(std::span<const std::uint8_t> drop) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (drop[i]) continue;
+    points[kept] = points[i];
+    cells[kept] = cells[i];
+    ++kept;
+  }
+  excludedInsideFurniture += points.size() - kept;
+  points.resize(kept);
+  cells.resize(kept);
+}
+
 CalcGrid makeGrid(const Scene& scene, int room, const Settings& settings, Diagnostics& diagnostics) {
   const Room& r = scene.rooms.at(static_cast<std::size_t>(room));
   const Polygon2& outline = r.footprint;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "luxplan/photometry/photometry.h"
+#include "luxplan/transport/solids.h"
 
 namespace luxplan::transport {
 namespace {
@@ -184,6 +185,46 @@ TEST(DirectLight, SpinTurnsTheCPlanes) {
   const Luminaire spun = makeLuminaire(half, {0, 0, 1}, {0, 0, -1}, 90);
   EXPECT_GT(directIlluminance(spun, plusY, caster), 0.0);
   EXPECT_EQ(directIlluminance(spun, {{0, -1, 0}, {0, 0, 1}}, caster), 0.0);
+}
+
+}  // namespace
+}  // namespace luxplan::transport
+
+namespace luxplan::transport {
+namespace {
+
+// A closed box [x0,x1]×[y0,y1]×[0,h] with outward faces but no bottom, as plans generate them.
+void addFurnitureBox(Scene& s, double x0, double y0, double x1, double y1, double h) {
+  const std::uint32_t m = s.materialIndex("wood", 0.4);
+  const std::uint32_t e = s.addElement({"box", "test"});
+  auto quad = [&](Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
+    const auto ia = s.addVertex(a), ib = s.addVertex(b), ic = s.addVertex(c), id = s.addVertex(d);
+    s.addTriangle({ia, ib, ic}, m, SurfaceRole::Furniture, -1, e);
+    s.addTriangle({ia, ic, id}, m, SurfaceRole::Furniture, -1, e);
+  };
+  quad({x0, y0, h}, {x1, y0, h}, {x1, y1, h}, {x0, y1, h});  // top, up
+  quad({x0, y0, 0}, {x1, y0, 0}, {x1, y0, h}, {x0, y0, h});  // −y
+  quad({x1, y1, 0}, {x0, y1, 0}, {x0, y1, h}, {x1, y1, h});  // +y
+  quad({x0, y1, 0}, {x0, y0, 0}, {x0, y0, h}, {x0, y1, h});  // −x
+  quad({x1, y0, 0}, {x1, y1, 0}, {x1, y1, h}, {x1, y0, h});  // +x
+}
+
+TEST(Solids, PointsInsideClosedFurnitureOnly) {
+  Scene scene = boxRoom(6, 5, 2.6);
+  addFurnitureBox(scene, 1, 1, 2, 3, 0.9);  // a counter
+  addFurnitureBox(scene, 0, 4, 1, 5, 1.2);  // a cabinet in the corner: two sides on the walls
+  // A lone table top at 0.75 m (open geometry: a single up-facing quad).
+  const std::uint32_t m = scene.materialIndex("wood", 0.4);
+  const std::uint32_t e = scene.addElement({"table", "test"});
+  const auto a = scene.addVertex({3, 1, 0.75}), b = scene.addVertex({5, 1, 0.75}),
+             c = scene.addVertex({5, 3, 0.75}), d = scene.addVertex({3, 3, 0.75});
+  scene.addTriangle({a, b, c}, m, SurfaceRole::Furniture, -1, e);
+  scene.addTriangle({a, c, d}, m, SurfaceRole::Furniture, -1, e);
+  const RayCaster caster(scene);
+  const std::vector<Vec3> points{{1.5, 2, 0.8}, {1.5, 2, 0.95}, {2.5, 2, 0.8},
+                                 {4, 2, 0.5},   {4, 2, 0.8},    {0.5, 4.5, 0.8}};
+  const std::vector<std::uint8_t> inside = insideFurniture(scene, caster, points);
+  EXPECT_EQ(inside, (std::vector<std::uint8_t>{1, 0, 0, 0, 0, 1}));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <embree3/rtcore.h>
 #include <tbb/parallel_for.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -85,6 +86,25 @@ void RayCaster::occluded(std::span<const Segment> segments, std::span<std::uint8
                       for (std::size_t i = range.begin(); i != range.end(); ++i)
                         blocked[i] = m_impl->occluded(segments[i].from, segments[i].to) ? 1 : 0;
                     });
+}
+
+std::optional<Hit> RayCaster::firstHit(const Vec3& origin, const Vec3& direction, double maxDistance) const {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit query{};
+  query.ray.org_x = static_cast<float>(origin.x());
+  query.ray.org_y = static_cast<float>(origin.y());
+  query.ray.org_z = static_cast<float>(origin.z());
+  query.ray.dir_x = static_cast<float>(direction.x());
+  query.ray.dir_y = static_cast<float>(direction.y());
+  query.ray.dir_z = static_cast<float>(direction.z());
+  query.ray.tnear = static_cast<float>(kEndOffset);
+  query.ray.tfar = std::isinf(maxDistance) ? std::numeric_limits<float>::infinity() : static_cast<float>(maxDistance);
+  query.ray.mask = std::numeric_limits<unsigned>::max();
+  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(m_impl->scene, &context, &query);
+  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  return Hit{query.ray.tfar, query.hit.primID};
 }
 
 std::size_t RayCaster::triangleCount() const { return m_impl->triangles; }

@@ -2,6 +2,8 @@
 // EN 12464-1 calculation grids on the work plane of each room.
 #pragma once
 
+#include <cstdint>
+#include <span>
 #include <vector>
 
 #include "luxplan/compliance/settings.h"
@@ -34,6 +36,11 @@ struct CalcGrid {
   double spacingU = 0, spacingV = 0;  ///< actual spacing, m
   std::vector<Vec3> points;           ///< cell centres inside the area, m
   std::vector<std::array<int, 2>> cells;  ///< (iu, iv) of each point
+  std::size_t excludedInsideFurniture = 0;  ///< points dropped because they lie inside furniture
+
+  /// Drops the points whose `drop` flag is set (and their cells), counting them as inside
+  /// furniture.
+  void excludeInsideFurniture(std::span<const std::uint8_t> drop);
 };
 
 /// Builds the grid of `scene.rooms[room]`: axes along the footprint's longest edge, the area

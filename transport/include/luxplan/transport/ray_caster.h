@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
+#include <optional>
 #include <span>
 
 #include "luxplan/core/scene.h"
@@ -14,6 +16,12 @@ namespace luxplan::transport {
 struct Segment {
   Vec3 from;
   Vec3 to;
+};
+
+/// The first surface a ray meets.
+struct Hit {
+  double distance = 0;       ///< along the unit direction, m
+  std::uint32_t triangle = 0;  ///< index into Scene::triangles()
 };
 
 /// An Embree 3 scene of all triangles of a Scene (built once, then read-only and thread-safe).
@@ -29,6 +37,11 @@ class RayCaster {
   bool occluded(const Vec3& from, const Vec3& to) const;
   /// occluded() for many segments at once, in parallel; `blocked[i]` = 1 when segment i is blocked.
   void occluded(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const;
+
+  /// The nearest triangle hit by the ray from `origin` along the unit `direction`, up to
+  /// `maxDistance` m; nullopt when nothing is hit.
+  std::optional<Hit> firstHit(const Vec3& origin, const Vec3& direction,
+                              double maxDistance = std::numeric_limits<double>::infinity()) const;
 
   /// Distance offset applied at both ends of every segment, m.
   static constexpr double kEndOffset = 1e-5;
