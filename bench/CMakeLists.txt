@@ -5,4 +5,4 @@ add_executable(direct_light_bench direct_light_bench.cpp)
 target_link_libraries(direct_light_bench PRIVATE luxplan::core luxplan::transport embree TBB::tbb
                                                   fmt::fmt luxplan::warnings)
 target_compile_definitions(direct_light_bench PRIVATE
-  LUXPLAN_BENCH_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/data/office_floor/office_floor.plan.json")
+  LUXPLAN_BENCH_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/data/office_floor/office_floor.luxplan.json")

@@ -125,24 +125,21 @@ int main(int argc, char** argv) {
 
   // The same segments, as the analysis casts them, for the bare loop.
   std::vector<RTCRay> bareRays;
-  for (const auto& p : points)
-    for (const Luminaire& l : scene.luminaires) {
-      const Vec3 d = p.position - l.position;
-      const double r = d.norm();
-      if (r <= 0 || -p.normal.dot(d) <= 0) continue;
-      if (l.intensityTowards(d / r) <= 0) continue;
-      RTCRay ray{};
-      ray.org_x = static_cast<float>(l.position.x());
-      ray.org_y = static_cast<float>(l.position.y());
-      ray.org_z = static_cast<float>(l.position.z());
-      ray.dir_x = static_cast<float>(d.x() / r);
-      ray.dir_y = static_cast<float>(d.y() / r);
-      ray.dir_z = static_cast<float>(d.z() / r);
-      ray.tnear = 1e-5f;
-      ray.tfar = static_cast<float>(r - 1e-5);
-      ray.mask = ~0u;
-      bareRays.push_back(ray);
-    }
+  for (const transport::Segment& segment : transport::directLightSegments(scene.luminaires, points)) {
+    const Vec3 d = segment.to - segment.from;
+    const double r = d.norm();
+    RTCRay ray{};
+    ray.org_x = static_cast<float>(segment.from.x());
+    ray.org_y = static_cast<float>(segment.from.y());
+    ray.org_z = static_cast<float>(segment.from.z());
+    ray.dir_x = static_cast<float>(d.x() / r);
+    ray.dir_y = static_cast<float>(d.y() / r);
+    ray.dir_z = static_cast<float>(d.z() / r);
+    ray.tnear = static_cast<float>(transport::RayCaster::kEndOffset);
+    ray.tfar = static_cast<float>(r - transport::RayCaster::kEndOffset);
+    ray.mask = ~0u;
+    bareRays.push_back(ray);
+  }
   const BareEmbree bare(scene);
   std::size_t blocked = 0;
   for (int run = 0; run < repeat; ++run) {

@@ -297,6 +297,20 @@ double Photometry::peakIntensity() const {
   return peak;
 }
 
+double Photometry::cutoffGamma() const {
+  // The interpolant is non-zero up to the next tabulated angle after the last non-zero value.
+  std::size_t last = 0;
+  bool any = false;
+  for (const auto& plane : m_candela)
+    for (std::size_t g = 0; g < plane.size(); ++g)
+      if (plane[g] > 0) {
+        last = std::max(last, g);
+        any = true;
+      }
+  if (!any) return 0.0;
+  return m_gamma[std::min(last + 1, m_gamma.size() - 1)];
+}
+
 Photometry Photometry::scaled(double factor) const {
   LUXPLAN_CHECK(std::isfinite(factor) && factor >= 0.0);
   Photometry copy = *this;

@@ -6,36 +6,75 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <numbers>
 
 namespace luxplan::transport {
 namespace {
 
-// Unoccluded contribution and whether a ray must decide visibility.
-double unoccluded(const Luminaire& luminaire, const Mat3& worldToLocal, const SamplePoint& point) {
-  const Vec3 d = point.position - luminaire.position;
-  const double r2 = d.squaredNorm();
-  if (r2 <= 0) return 0;
-  const Vec3 omega = d / std::sqrt(r2);
-  const double cosine = -point.normal.dot(omega);
-  if (cosine <= 0) return 0;
-  const double intensity = luminaire.photometry->intensity(worldToLocal * omega);
-  return intensity * cosine / r2;
+// What the inner loop needs of a luminaire, computed once per call.
+struct Emitter {
+  const Luminaire* luminaire;
+  Mat3 worldToLocal;
+  Vec3 aim;
+  double cutoffCosine;  // directions with aim·ω below this receive no light
+};
+
+Emitter makeEmitter(const Luminaire& l) {
+  const double cutoff = l.photometry->cutoffGamma();
+  // Slightly generous so that rounding never skips a lit direction.
+  const double cutoffCosine = cutoff >= 180 ? -2.0 : std::cos((cutoff + 1e-6) * std::numbers::pi / 180) - 1e-12;
+  return {&l, l.localToWorld().transpose(), l.aim.normalized(), cutoffCosine};
+}
+
+// Whether the pair needs a visibility ray: the point faces the luminaire and lies inside the
+// photometry's cut-off cone. Sets the unit direction, the cosine at the point and r².
+bool needsRay(const Emitter& e, const SamplePoint& point, Vec3& omega, double& cosine, double& r2) {
+  const Vec3 d = point.position - e.luminaire->position;
+  r2 = d.squaredNorm();
+  if (r2 <= 0) return false;
+  omega = d / std::sqrt(r2);
+  cosine = -point.normal.dot(omega);
+  return cosine > 0 && e.aim.dot(omega) >= e.cutoffCosine;
+}
+
+// Direct illuminance at one point from one emitter; counts the ray it casts. The cheap tests
+// come first, then visibility; the intensity table is read only for visible pairs.
+double contribution(const Emitter& e, const SamplePoint& point, const RayCaster& caster, std::uint64_t& rays) {
+  Vec3 omega;
+  double cosine = 0, r2 = 0;
+  if (!needsRay(e, point, omega, cosine, r2)) return 0;
+  ++rays;
+  if (caster.occluded(e.luminaire->position, omega, std::sqrt(r2))) return 0;
+  return e.luminaire->photometry->intensity(e.worldToLocal * omega) * cosine / r2;
 }
 
 }  // namespace
 
 double directIlluminance(const Luminaire& luminaire, const SamplePoint& point, const RayCaster& caster) {
-  const double e = unoccluded(luminaire, luminaire.localToWorld().transpose(), point);
-  if (e <= 0) return 0;
-  return caster.occluded(luminaire.position, point.position) ? 0 : e;
+  std::uint64_t rays = 0;
+  return contribution(makeEmitter(luminaire), point, caster, rays);
+}
+
+std::vector<Segment> directLightSegments(std::span<const Luminaire> luminaires,
+                                         std::span<const SamplePoint> points) {
+  std::vector<Segment> segments;
+  for (const Luminaire& l : luminaires) {
+    const Emitter e = makeEmitter(l);
+    Vec3 omega;
+    double cosine = 0, r2 = 0;
+    for (const SamplePoint& p : points)
+      if (needsRay(e, p, omega, cosine, r2)) segments.push_back({l.position, p.position});
+  }
+  return segments;
 }
 
 std::vector<double> directIlluminance(std::span<const Luminaire> luminaires,
                                       std::span<const SamplePoint> points, const RayCaster& caster,
                                       Progress& progress, DirectStats* stats) {
   const auto start = std::chrono::steady_clock::now();
-  std::vector<Mat3> worldToLocal;
-  for (const Luminaire& l : luminaires) worldToLocal.push_back(l.localToWorld().transpose());
+  std::vector<Emitter> emitters;
+  for (const Luminaire& l : luminaires) emitters.push_back(makeEmitter(l));
   std::vector<double> illuminance(points.size(), 0.0);
   std::atomic<std::uint64_t> rays{0};
   std::atomic<std::size_t> done{0};
@@ -46,12 +85,7 @@ std::vector<double> directIlluminance(std::span<const Luminaire> luminaires,
                       std::uint64_t localRays = 0;
                       for (std::size_t i = range.begin(); i != range.end(); ++i) {
                         double sum = 0;
-                        for (std::size_t j = 0; j < luminaires.size(); ++j) {
-                          const double e = unoccluded(luminaires[j], worldToLocal[j], points[i]);
-                          if (e <= 0) continue;
-                          ++localRays;
-                          if (!caster.occluded(luminaires[j].position, points[i].position)) sum += e;
-                        }
+                        for (const Emitter& e : emitters) sum += contribution(e, points[i], caster, localRays);
                         illuminance[i] = sum;
                       }
                       rays += localRays;

@@ -27,15 +27,20 @@ struct RayCaster::Impl {
     const Vec3 d = to - from;
     const double length = d.norm();
     if (length <= 2 * kEndOffset) return false;
+    return occluded(from, Vec3(d / length), length);
+  }
+
+  bool occluded(const Vec3& from, const Vec3& direction, double length) const {
+    if (length <= 2 * kEndOffset) return false;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRay ray;
     ray.org_x = static_cast<float>(from.x());
     ray.org_y = static_cast<float>(from.y());
     ray.org_z = static_cast<float>(from.z());
-    ray.dir_x = static_cast<float>(d.x() / length);
-    ray.dir_y = static_cast<float>(d.y() / length);
-    ray.dir_z = static_cast<float>(d.z() / length);
+    ray.dir_x = static_cast<float>(direction.x());
+    ray.dir_y = static_cast<float>(direction.y());
+    ray.dir_z = static_cast<float>(direction.z());
     // Embree works in float: keep the end offsets above float resolution at building scale.
     const double offset = std::max(kEndOffset, 1e-6 * from.cwiseAbs().maxCoeff());
     ray.tnear = static_cast<float>(offset);
@@ -78,6 +83,10 @@ RayCaster::RayCaster(const Scene& scene) : m_impl(std::make_unique<Impl>()) {
 RayCaster::~RayCaster() = default;
 
 bool RayCaster::occluded(const Vec3& from, const Vec3& to) const { return m_impl->occluded(from, to); }
+
+bool RayCaster::occluded(const Vec3& origin, const Vec3& direction, double length) const {
+  return m_impl->occluded(origin, direction, length);
+}
 
 void RayCaster::occluded(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const {
   LUXPLAN_CHECK(segments.size() == blocked.size());

@@ -69,6 +69,9 @@ class Photometry {
   double flux() const { return m_flux; }
   /// Largest tabulated intensity in cd.
   double peakIntensity() const;
+  /// Largest γ in degrees at which any C-plane has a non-zero intensity (0 for a dark table):
+  /// no light leaves the luminaire beyond it, so callers can skip those directions.
+  double cutoffGamma() const;
 
   /// A copy whose intensities are multiplied by `factor` (also the declared flux and power).
   Photometry scaled(double factor) const;

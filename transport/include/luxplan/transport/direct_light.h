@@ -30,9 +30,15 @@ struct DirectStats {
 double directIlluminance(const Luminaire& luminaire, const SamplePoint& point, const RayCaster& caster);
 
 /// Direct illuminance in lx at every point from all luminaires, in parallel (TBB). One
-/// visibility ray per (luminaire, point) pair that receives light. Throws Cancelled.
+/// visibility ray per (luminaire, point) pair that faces the luminaire inside its photometry's
+/// cut-off cone. Throws Cancelled.
 std::vector<double> directIlluminance(std::span<const Luminaire> luminaires,
                                       std::span<const SamplePoint> points, const RayCaster& caster,
                                       Progress& progress, DirectStats* stats = nullptr);
+
+/// The visibility segments (luminaire to point) that directIlluminance() casts for these
+/// inputs, in luminaire-major order; for benchmarks and tests.
+std::vector<Segment> directLightSegments(std::span<const Luminaire> luminaires,
+                                         std::span<const SamplePoint> points);
 
 }  // namespace luxplan::transport

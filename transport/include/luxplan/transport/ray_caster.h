@@ -35,6 +35,9 @@ class RayCaster {
   /// True when a triangle blocks the open segment from `from` to `to`. The ends are pulled in by
   /// a small relative offset so that a point on a surface does not shadow itself.
   bool occluded(const Vec3& from, const Vec3& to) const;
+  /// occluded() for the segment from `origin` along the unit `direction` for `length` m, when
+  /// the caller has the direction already.
+  bool occluded(const Vec3& origin, const Vec3& direction, double length) const;
   /// occluded() for many segments at once, in parallel; `blocked[i]` = 1 when segment i is blocked.
   void occluded(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const;
 
