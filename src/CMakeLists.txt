@@ -13,6 +13,7 @@ add_library(luxplan_core
   core/geometry.cpp
   core/progress.cpp
   core/scene.cpp
+  core/text.cpp
   core/triangulate.cpp
   io/atomic_file.cpp
   io/json_file.cpp

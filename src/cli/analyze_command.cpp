@@ -28,6 +28,7 @@ struct AnalyzeOptions {
   std::string gridRule;
   std::optional<double> border;
   std::optional<double> workPlaneHeight;
+  std::optional<double> gridSpacing;
   bool directOnly = false;
   bool gridPoints = false;
   bool quiet = false;
@@ -40,6 +41,7 @@ nlohmann::json settingsJson(const io::Project& project, const AnalysisResult& re
           {"grid_points", "cell centres, d/p rounded as the rule says, p = 0.2*5^log10(d) <= 10 m"},
           {"border_m", s.borderZone},
           {"workplane_height_m", s.workPlaneHeight},
+          {"grid_spacing_m", s.gridSpacing ? nlohmann::json(*s.gridSpacing) : nlohmann::json("EN 12464-1 rule")},
           {"transport", result.transport},
           {"values", "maintained illuminance = computed x maintenance factor"},
           {"visibility", "one Embree occlusion ray per luminaire and point"},
@@ -79,8 +81,10 @@ nlohmann::json roomJson(const Scene& scene, const compliance::CalcGrid& grid,
             {"excluded_inside_furniture", grid.excludedInsideFurniture}}}};
 }
 
-std::string csvText(const Scene& scene, const AnalysisResult& result) {
-  std::string out = "room,storey,type,area_m2,points,Em_lx,Emin_lx,Emax_lx,U0,target_Em_lx,target_U0,pass\n";
+std::string csvText(const Scene& scene, const AnalysisResult& result, double maintenanceFactor) {
+  std::string out =
+      "room,storey,type,area_m2,points,Em_lx,Emin_lx,Emax_lx,U0,target_Em_lx,target_U0,pass,maintenance_factor,"
+      "transport\n";
   auto quote = [](const std::string& s) {
     std::string q = "\"";
     for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -88,10 +92,10 @@ std::string csvText(const Scene& scene, const AnalysisResult& result) {
   };
   for (const auto& r : result.rooms) {
     const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
-    out += fmt::format("{},{},{},{:.3f},{},{:.2f},{:.2f},{:.2f},{:.4f},{:.1f},{:.2f},{}\n", quote(room.name),
-                       quote(room.storey), quote(room.type), r.areaM2, r.pointCount, r.average, r.minimum,
-                       r.maximum, r.uniformity, r.targetIlluminance, r.targetUniformity,
-                       r.pass ? "true" : "false");
+    out += fmt::format("{},{},{},{:.3f},{},{:.2f},{:.2f},{:.2f},{:.4f},{:.1f},{:.2f},{},{:.3f},{}\n",
+                       quote(room.name), quote(room.storey), quote(room.type), r.areaM2, r.pointCount,
+                       r.average, r.minimum, r.maximum, r.uniformity, r.targetIlluminance, r.targetUniformity,
+                       r.pass ? "true" : "false", maintenanceFactor, quote(result.transport));
   }
   if (!result.probes.empty()) {
     out += "\nprobe,x,y,z,nx,ny,nz,E_lx,E_direct_lx,E_indirect_lx\n";
@@ -128,6 +132,7 @@ int run(const AnalyzeOptions& options) {
   if (!options.gridRule.empty()) project.settings.gridRule = *compliance::parseGridRule(options.gridRule);
   if (options.border) project.settings.borderZone = *options.border;
   if (options.workPlaneHeight) project.settings.workPlaneHeight = *options.workPlaneHeight;
+  if (options.gridSpacing) project.settings.gridSpacing = *options.gridSpacing;
   std::vector<transport::SamplePoint> probes;
   if (!options.probes.empty()) probes = readProbes(options.probes);
   if (project.scene.luminaires.empty())
@@ -184,7 +189,7 @@ int run(const AnalyzeOptions& options) {
                          {"total_seconds", result.totalSeconds}};
     outputs.stage(options.json, doc.dump(2) + "\n");
   }
-  if (!options.csv.empty()) outputs.stage(options.csv, csvText(scene, result));
+  if (!options.csv.empty()) outputs.stage(options.csv, csvText(scene, result, project.settings.maintenanceFactor));
   outputs.commit();
 
   if (!options.quiet) {
@@ -243,6 +248,9 @@ std::function<int()> addAnalyzeCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--workplane-height", options->workPlaneHeight, "Work-plane height above floor, m (default 0.80)")
       ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--grid-spacing", options->gridSpacing,
+                  "Force this grid spacing in every room, m (default: the EN 12464-1 rule)")
+      ->check(CLI::Range(0.01, 10.0));
   cmd->add_flag("--direct-only", options->directOnly, "Compute direct light only (interreflections not yet available)");
   cmd->add_flag("--grid-points", options->gridPoints,
                 "Include every grid point [x, y, z, E_lx] in the --json output");

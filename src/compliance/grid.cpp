@@ -84,7 +84,8 @@ CalcGrid makeGrid(const Scene& scene, int room, const Settings& settings, Diagno
   grid.lengthV = maxV - minV - 2 * border;
   grid.origin = (minU + border) * grid.axisU + (minV + border) * grid.axisV;
   grid.dimension = gridDimension(grid.lengthU, grid.lengthV);
-  grid.maxSpacing = r.calculation.gridSpacing.value_or(gridSpacing(grid.dimension));
+  grid.maxSpacing =
+      r.calculation.gridSpacing.value_or(settings.gridSpacing.value_or(gridSpacing(grid.dimension)));
   grid.countU = gridPointCount(grid.lengthU, grid.maxSpacing, settings.gridRule);
   grid.countV = gridPointCount(grid.lengthV, grid.maxSpacing, settings.gridRule);
   grid.spacingU = grid.lengthU / grid.countU;

@@ -5,10 +5,12 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/text.h"
 
 namespace luxplan::io {
 
@@ -36,18 +38,6 @@ struct MtlMaterial {
   double reflectance = -1;  // < 0: no Kd given
   bool emissive = false;
 };
-
-std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return std::string(s.substr(b, e - b + 1));
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
 
 // Reads lines, joining backslash continuations, counting the physical line of each.
 class LineReader {
@@ -138,7 +128,7 @@ std::map<std::string, MtlMaterial> readMtl(const std::filesystem::path& file, Di
 
 // A role spelled out by a group, object or material name, if any.
 std::optional<SurfaceRole> roleFromName(const std::string& name) {
-  const std::string n = lower(name);
+  const std::string n = toLower(name);
   auto has = [&](const char* word) { return n.find(word) != std::string::npos; };
   if (has("glass") || has("glazing") || has("window")) return SurfaceRole::Glazing;
   if (has("door")) return SurfaceRole::Door;
@@ -296,23 +286,30 @@ Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diag
 
   for (const Vec3& p : positions) scene.addVertex(p);
   // Roles from normals need the vertical extent: floors are the lowest up-facing faces,
-  // ceilings the highest down-facing ones.
+  // ceilings the highest down-facing ones, other horizontal faces belong to furniture. A group
+  // with such a furniture face that stays below the ceiling is furniture as a whole, so the
+  // sides of a cabinet are not taken for walls.
   const Eigen::AlignedBox3d box = scene.bounds();
   const double levelTolerance = 0.05;  // m
-  for (const PendingFace& f : faces) {
+  auto roleFromNormal = [&](const PendingFace& f) {
     const Vec3 a = positions[f.vertices[0]], b = positions[f.vertices[1]], c = positions[f.vertices[2]];
     const Vec3 n = (b - a).cross(c - a).normalized();
     const double z = (a.z() + b.z() + c.z()) / 3;
-    SurfaceRole role = SurfaceRole::Other;
-    if (f.namedRole) {
-      role = *f.namedRole;
-    } else if (std::abs(n.z()) <= 0.7) {
-      role = SurfaceRole::Wall;
-    } else if (n.z() > 0) {
-      role = z <= box.min().z() + levelTolerance ? SurfaceRole::Floor : SurfaceRole::Furniture;
-    } else {
-      role = z >= box.max().z() - levelTolerance ? SurfaceRole::Ceiling : SurfaceRole::Furniture;
-    }
+    if (std::abs(n.z()) <= 0.7) return SurfaceRole::Wall;
+    if (n.z() > 0) return z <= box.min().z() + levelTolerance ? SurfaceRole::Floor : SurfaceRole::Furniture;
+    return z >= box.max().z() - levelTolerance ? SurfaceRole::Ceiling : SurfaceRole::Furniture;
+  };
+  std::vector<char> hasFurnitureFace(scene.elements().size(), 0);
+  std::vector<double> elementTop(scene.elements().size(), -std::numeric_limits<double>::infinity());
+  for (const PendingFace& f : faces) {
+    for (auto v : f.vertices) elementTop[f.element] = std::max(elementTop[f.element], positions[v].z());
+    if (!f.namedRole && roleFromNormal(f) == SurfaceRole::Furniture) hasFurnitureFace[f.element] = 1;
+  }
+  for (const PendingFace& f : faces) {
+    SurfaceRole role = f.namedRole ? *f.namedRole : roleFromNormal(f);
+    if (!f.namedRole && role == SurfaceRole::Wall && hasFurnitureFace[f.element] &&
+        elementTop[f.element] < box.max().z() - levelTolerance)
+      role = SurfaceRole::Furniture;
     double rho = defaultReflectance(role);
     if (auto it = library.find(f.material); it != library.end() && it->second.reflectance >= 0)
       rho = it->second.reflectance;

@@ -25,6 +25,7 @@ compliance::Settings readSettings(const JsonObject& object, Diagnostics& diagnos
   }
   if (object.has("border")) settings.borderZone = object.numberIn("border", 0, 10);
   if (object.has("workplane_height")) settings.workPlaneHeight = object.numberIn("workplane_height", 0, 10);
+  if (object.has("grid_spacing")) settings.gridSpacing = object.numberIn("grid_spacing", 0.01, 10);
   if (object.has("maintenance_factor")) {
     settings.maintenanceFactor = object.numberIn("maintenance_factor", 0, 1);
     if (settings.maintenanceFactor <= 0) object.fail("maintenance factor must be positive", "maintenance_factor");

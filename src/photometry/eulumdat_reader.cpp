@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/text.h"
 #include "luxplan/photometry/photometry.h"
 
 namespace luxplan::photometry {
@@ -17,13 +18,6 @@ namespace {
 
 constexpr int kMaxCount = 10000;  // more planes, angles or lamp sets is a corrupt count
 constexpr double kAngleTolerance = 1e-6;
-
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\n\f\v");
-  if (first == std::string::npos) return {};
-  const auto last = text.find_last_not_of(" \t\r\n\f\v");
-  return text.substr(first, last - first + 1);
-}
 
 std::string formatNumber(double value) {
   std::ostringstream out;
@@ -110,25 +104,7 @@ class LineReader {
 };
 
 std::vector<std::string> readLines(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string(), "cannot open file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
-  std::vector<std::string> lines;
-  std::string line;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char ch = text[i];
-    if (ch == '\r' || ch == '\n') {
-      lines.push_back(line);
-      line.clear();
-      if (ch == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-    } else {
-      line += ch;
-    }
-  }
-  if (!line.empty()) lines.push_back(line);
+  std::vector<std::string> lines = splitLines(readTextFile(file));
   while (!lines.empty() && trim(lines.back()).empty()) lines.pop_back();
   return lines;
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/text.h"
 #include "luxplan/photometry/photometry.h"
 
 namespace luxplan::photometry {
@@ -24,13 +25,6 @@ constexpr int kMaxCount = 10000;
 // Resolution of the Type C grid a Type B table is resampled onto, in degrees.
 constexpr int kTypeBStepsPerDegree = 1;
 
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\n\f\v");
-  if (first == std::string::npos) return {};
-  const auto last = text.find_last_not_of(" \t\r\n\f\v");
-  return text.substr(first, last - first + 1);
-}
-
 std::string upper(std::string text) {
   for (char& ch : text) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   return text;
@@ -40,24 +34,6 @@ std::string formatNumber(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
-}
-
-// Splits text into lines; CRLF, LF and lone CR all end a line.
-std::vector<std::string> splitLines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::string line;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char ch = text[i];
-    if (ch == '\r' || ch == '\n') {
-      lines.push_back(line);
-      line.clear();
-      if (ch == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
-    } else {
-      line += ch;
-    }
-  }
-  if (!line.empty()) lines.push_back(line);
-  return lines;
 }
 
 struct Token {
@@ -248,13 +224,7 @@ Photometry typeBToTypeC(const std::vector<double>& h, const std::vector<double>&
 
 Photometry readIes(const std::filesystem::path& file) {
   const std::string fileName = file.string();
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(fileName, "cannot open file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  std::string text = buffer.str();
-  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 byte-order mark
-  const std::vector<std::string> lines = splitLines(text);
+  const std::vector<std::string> lines = splitLines(readTextFile(file));
   const int lineCount = static_cast<int>(lines.size());
   if (lines.empty()) throw Error(fileName, "file is empty");
 

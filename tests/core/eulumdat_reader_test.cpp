@@ -10,29 +10,16 @@
 
 #include "luxplan/core/error.h"
 #include "luxplan/photometry/photometry.h"
+#include "test_files.h"
 
 namespace luxplan::photometry {
 namespace {
 
+using luxplan::testing::readText;
+using luxplan::testing::replaced;
+using luxplan::testing::writeTemp;
+
 const std::string kLdtDir = LUXPLAN_SHARED_DATA_DIR "/ldt";
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Writes `text` to `name` in a directory of the running test's own, so tests run in parallel
-// (ctest -j) never share a file.
-std::filesystem::path writeTemp(const std::string& name, const std::string& text) {
-  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "luxplan" /
-                                    (std::string(test->test_suite_name()) + "." + test->name());
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / name, std::ios::binary) << text;
-  return dir / name;
-}
 
 std::vector<std::string> splitLines(const std::string& text) {
   std::vector<std::string> lines;

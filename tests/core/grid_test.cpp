@@ -78,6 +78,20 @@ TEST(Grid, RoomOverridesAndEdition2011) {
   EXPECT_DOUBLE_EQ(grid.workPlaneZ, 0.0);
 }
 
+TEST(Grid, ForcedSpacingFromProjectAndRoom) {
+  Scene scene = sceneWithRoom({{0, 0}, {6, 0}, {6, 5}, {0, 5}});
+  Settings settings;
+  settings.gridSpacing = 0.5;
+  Diagnostics d;
+  CalcGrid grid = makeGrid(scene, 0, settings, d);
+  EXPECT_EQ(grid.countU, 10);  // 5 m / 0.5 m
+  EXPECT_EQ(grid.countV, 8);   // 4 m / 0.5 m
+  scene.rooms[0].calculation.gridSpacing = 1.0;  // the room's own wins
+  grid = makeGrid(scene, 0, settings, d);
+  EXPECT_EQ(grid.countU, 5);
+  EXPECT_EQ(grid.countV, 4);
+}
+
 TEST(Grid, LShapedRoomKeepsOnlyPointsInsideTheInwardOffset) {
   const Polygon2 l{{0, 0}, {8, 0}, {8, 3}, {3, 3}, {3, 7}, {0, 7}};
   const Scene scene = sceneWithRoom(l);

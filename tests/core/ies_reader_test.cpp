@@ -12,39 +12,18 @@
 
 #include "luxplan/core/error.h"
 #include "luxplan/photometry/photometry.h"
+#include "test_files.h"
 
 namespace luxplan::photometry {
 namespace {
 
+using luxplan::testing::readText;
+using luxplan::testing::replaced;
+using luxplan::testing::writeTemp;
+
 constexpr double kPi = std::numbers::pi;
 constexpr double kDeg = kPi / 180.0;
 const std::string kIesDir = LUXPLAN_SHARED_DATA_DIR "/ies";
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-// Writes `text` to `name` in a directory of the running test's own, so tests run in parallel
-// (ctest -j) never share a file.
-std::filesystem::path writeTemp(const std::string& name, const std::string& text) {
-  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "luxplan" /
-                                    (std::string(test->test_suite_name()) + "." + test->name());
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / name, std::ios::binary) << text;
-  return dir / name;
-}
-
-// `text` with the first occurrence of `from` replaced; fails the test when it is missing.
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "'" << from << "' not in the file";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
 
 // The error readIes throws for `text`, written to a temporary file.
 Error iesError(const std::string& name, const std::string& text) {

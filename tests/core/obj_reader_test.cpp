@@ -47,6 +47,12 @@ TEST(ObjReader, MeasuredCornellBoxInMillimetres) {
   }
   EXPECT_TRUE(red);
   EXPECT_TRUE(green);
+  // The two blocks (objects with a top below the ceiling) are furniture, sides included: their
+  // five quads each add up to 0.137348 + 0.247030 m² (summed from the file's vertices).
+  double furniture = 0;
+  for (std::size_t t = 0; t < s.triangleCount(); ++t)
+    if (s.faceRoles()[t] == SurfaceRole::Furniture) furniture += s.faceArea(t);
+  EXPECT_NEAR(furniture, 0.384378, 2e-6);
   // Kd 1 1 1 (white) is reflectance 1, physically impossible: clamped and reported.
   bool clamped = false;
   for (const auto& w : d.warnings) clamped |= w.find("clamped") != std::string::npos;

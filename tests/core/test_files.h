@@ -11,14 +11,28 @@
 
 namespace luxplan::testing {
 
-/// A fresh directory under the test temp dir, named after the running test.
-inline std::filesystem::path testDirectory() {
+/// The running test's own directory under the test temp dir, so tests run in parallel
+/// (ctest -j) never share a file.
+inline std::filesystem::path testDirectoryPath() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "luxplan" /
-                                    (std::string(info->test_suite_name()) + "." + info->name());
+  return std::filesystem::path(::testing::TempDir()) / "luxplan" /
+         (std::string(info->test_suite_name()) + "." + info->name());
+}
+
+/// The running test's directory, emptied.
+inline std::filesystem::path testDirectory() {
+  const std::filesystem::path dir = testDirectoryPath();
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+/// Writes `text` to `name` in the running test's directory (kept between calls of one test).
+inline std::filesystem::path writeTemp(const std::string& name, const std::string& text) {
+  const std::filesystem::path dir = testDirectoryPath();
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / name, std::ios::binary) << text;
+  return dir / name;
 }
 
 inline std::filesystem::path writeFile(const std::filesystem::path& path, const std::string& text) {
@@ -31,6 +45,14 @@ inline std::string readText(const std::filesystem::path& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+/// `text` with the first occurrence of `from` replaced; fails the test when it is missing.
+inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "'" << from << "' not in the file";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
 }
 
 }  // namespace luxplan::testing

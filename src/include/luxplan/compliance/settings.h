@@ -21,6 +21,7 @@ struct Settings {
   double borderZone = 0.5;         ///< band along the walls excluded from the grid, m
   double workPlaneHeight = 0.80;   ///< above the floor, m
   double maintenanceFactor = 0.80; ///< maintained / initial illuminance (0, 1]
+  std::optional<double> gridSpacing;  ///< forced grid spacing for every room, m (unset: the rule)
 };
 
 }  // namespace luxplan::compliance
