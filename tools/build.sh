@@ -4,6 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${LUXPLAN_JOBS:-2}"
+# Paths relative to the checkout in ccache's keys, so a fresh clone elsewhere hits the cache.
+export CCACHE_BASEDIR="$PWD"
 if [ ! -f build/release/build.ninja ]; then
   cmake --preset release >/dev/null
 fi

@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "analysis.h"
 #include "commands.h"
+#include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/io/luminaire_file.h"
 #include "terminal.h"
@@ -121,7 +123,17 @@ std::string tableText(const Scene& scene, const AnalysisResult& result) {
   return table.render();
 }
 
+// Fails before any work when an output could not be written at the end.
+void checkWritable(const std::string& target) {
+  if (target.empty()) return;
+  const std::filesystem::path parent = std::filesystem::path(target).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+    throw Error(target, "cannot write: directory " + parent.string() + " does not exist");
+}
+
 int run(const AnalyzeOptions& options) {
+  checkWritable(options.json);
+  checkWritable(options.csv);
   Diagnostics diagnostics;
   io::LoadOptions load;
   if (!options.unit.empty()) load.unit = io::parseLengthUnit(options.unit, "--unit");
