@@ -8,10 +8,16 @@ namespace luxplan {
 namespace {
 std::string compose(const std::string& file, int line, const std::string& place,
                     const std::string& message) {
+  // Built with append() only: GCC 12 warns falsely (-Wrestrict) on chained operator+ at -O3.
   std::string text = file;
-  if (line > 0) text += ":" + std::to_string(line);
-  if (!place.empty()) text += (text.empty() ? "" : ": ") + place;
-  return text.empty() ? message : text + ": " + message;
+  if (line > 0) text.append(":").append(std::to_string(line));
+  if (!place.empty()) {
+    if (!text.empty()) text.append(": ");
+    text.append(place);
+  }
+  if (text.empty()) return message;
+  text.append(": ").append(message);
+  return text;
 }
 }  // namespace
 

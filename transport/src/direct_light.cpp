@@ -83,11 +83,11 @@ std::vector<double> directIlluminance(std::span<const Luminaire> luminaires,
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       progress.check();
                       std::uint64_t localRays = 0;
-                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                        double sum = 0;
-                        for (const Emitter& e : emitters) sum += contribution(e, points[i], caster, localRays);
-                        illuminance[i] = sum;
-                      }
+                      // Luminaire-major inside the block: consecutive rays share an origin and
+                      // head to neighbouring points, so they walk the same part of the BVH.
+                      for (const Emitter& e : emitters)
+                        for (std::size_t i = range.begin(); i != range.end(); ++i)
+                          illuminance[i] += contribution(e, points[i], caster, localRays);
                       rays += localRays;
                       const std::size_t finished = done += range.size();
                       progress.report("direct light", static_cast<double>(finished) / points.size());
