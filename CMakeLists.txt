@@ -35,6 +35,7 @@ find_package(spdlog REQUIRED)
 find_package(TBB REQUIRED)
 find_package(embree 3.13 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(OpenMesh REQUIRED CONFIG)  # CGAL ships a FindOpenMesh module that fails here
 
 add_subdirectory(src)
 add_subdirectory(transport)

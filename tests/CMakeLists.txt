@@ -32,6 +32,8 @@ luxplan_add_test_binary(core_tests
 luxplan_add_test_binary(transport_tests
   SOURCES
     transport/direct_light_test.cpp
+    transport/patch_mesh_test.cpp
+    transport/radiosity_test.cpp
   LIBS luxplan::transport)
 
 luxplan_add_test_binary(cli_tests

@@ -4,6 +4,12 @@ add_library(luxplan_transport
   src/ray_caster.cpp
   src/direct_light.cpp
   src/solids.cpp
+  src/patch_region.cpp
+  src/patch_mesh.cpp
+  src/hierarchy.cpp
+  src/radiosity_links.cpp
+  src/radiosity_solve.cpp
+  src/form_factor.cpp
 )
 add_library(luxplan::transport ALIAS luxplan_transport)
 target_include_directories(luxplan_transport PUBLIC
@@ -11,5 +17,5 @@ target_include_directories(luxplan_transport PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(luxplan_transport
   PUBLIC luxplan::core
-  PRIVATE embree TBB::tbb luxplan::warnings)
+  PRIVATE embree TBB::tbb CGAL::CGAL OpenMeshCore luxplan::warnings)
 set_target_properties(luxplan_transport PROPERTIES EXPORT_NAME transport POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "analysis.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -12,7 +14,7 @@
 namespace luxplan::cli {
 
 AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
-                       Progress& progress, Diagnostics& diagnostics) {
+                       const AnalysisOptions& options, Progress& progress, Diagnostics& diagnostics) {
   const auto start = std::chrono::steady_clock::now();
   const Scene& scene = project.scene;
   AnalysisResult result;
@@ -37,12 +39,38 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   const std::vector<double> direct =
       transport::directIlluminance(scene.luminaires, samples, caster, progress, &result.direct);
 
+  // Interreflections: hierarchical radiosity over the scene, gathered at the same points.
+  std::vector<double> indirect(samples.size(), 0.0);
+  if (options.interreflections) {
+    result.transport = "direct + indirect (hierarchical radiosity)";
+    const transport::RadiosityModel model(scene, caster, options.radiosity, progress);
+    result.radiosity = model.stats();
+    const transport::RadiositySolution solution =
+        transport::solveRadiosity(model, transport::patchDirectIrradiance(model, scene.luminaires, progress), progress);
+    result.solveIterations = solution.iterations;
+    result.solveResidual = solution.residual;
+    result.solveConverged = solution.converged;
+    result.solveSeconds = solution.seconds;
+    if (!solution.converged)
+      diagnostics.warn(fmt::format("radiosity did not converge in {} iterations (last relative change {:.2e})",
+                                   solution.iterations, solution.residual));
+    std::vector<transport::GatherPoint> gather;
+    gather.reserve(samples.size());
+    for (const compliance::CalcGrid& grid : result.grids)
+      for (const Vec3& p : grid.points) gather.push_back({p, Vec3(0, 0, 1), 1.0, grid.room});
+    for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
+    const auto gatherStart = std::chrono::steady_clock::now();
+    indirect = transport::gatherIrradiance(model, solution, gather, progress, &result.gatherRays);
+    result.gatherSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - gatherStart).count();
+  }
+
   const double mf = project.settings.maintenanceFactor;
   std::size_t offset = 0;
   for (const compliance::CalcGrid& grid : result.grids) {
-    std::span<const double> values(direct.data() + offset, grid.points.size());
+    std::vector<double> values(grid.points.size());
+    for (std::size_t k = 0; k < values.size(); ++k) values[k] = direct[offset + k] + indirect[offset + k];
     result.rooms.push_back(compliance::evaluateRoom(scene, grid, values, project.settings));
-    std::vector<double> maintained(values.begin(), values.end());
+    std::vector<double> maintained = values;
     for (double& e : maintained) e *= mf;
     result.gridIlluminance.push_back(std::move(maintained));
     offset += grid.points.size();
@@ -51,6 +79,7 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     ProbeResult probe;
     probe.point = probes[i];
     probe.direct = mf * direct[gridSamples + i];
+    probe.indirect = mf * indirect[gridSamples + i];
     probe.total = probe.direct + probe.indirect;
     result.probes.push_back(probe);
   }

@@ -9,6 +9,7 @@
 #include "luxplan/compliance/statistics.h"
 #include "luxplan/io/project.h"
 #include "luxplan/transport/direct_light.h"
+#include "luxplan/transport/radiosity.h"
 
 namespace luxplan::cli {
 
@@ -27,13 +28,25 @@ struct AnalysisResult {
   std::vector<ProbeResult> probes;
   std::string transport = "direct only";  ///< what light transport was computed
   transport::DirectStats direct;
+  transport::RadiosityStats radiosity;     ///< zero when interreflections were not computed
+  int solveIterations = 0;
+  double solveResidual = 0;
+  bool solveConverged = false;
+  double solveSeconds = 0;
+  double gatherSeconds = 0;
+  std::uint64_t gatherRays = 0;
   double buildSeconds = 0;  ///< ray-casting structure build, s
   double totalSeconds = 0;
 };
 
+struct AnalysisOptions {
+  bool interreflections = true;  ///< false: direct light only
+  transport::RadiositySettings radiosity;
+};
+
 /// Runs the analysis of `project` with its luminaires at its grids and at `probes`.
 AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
-                       Progress& progress, Diagnostics& diagnostics);
+                       const AnalysisOptions& options, Progress& progress, Diagnostics& diagnostics);
 
 /// Reads probes from a CSV file with the header x,y,z,nx,ny,nz (m; the normal is normalised).
 std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file);

@@ -32,13 +32,29 @@ struct AnalyzeOptions {
   std::optional<double> workPlaneHeight;
   std::optional<double> gridSpacing;
   bool directOnly = false;
+  transport::RadiositySettings radiosity;
   bool gridPoints = false;
   bool quiet = false;
 };
 
-nlohmann::json settingsJson(const io::Project& project, const AnalysisResult& result) {
+nlohmann::json settingsJson(const io::Project& project, const AnalysisResult& result,
+                            const AnalyzeOptions& options) {
   const compliance::Settings& s = project.settings;
-  return {{"maintenance_factor", s.maintenanceFactor},
+  const transport::RadiositySettings& rs = options.radiosity;
+  nlohmann::json radiosity = nullptr;
+  if (!options.directOnly)
+    radiosity = {{"method", "hierarchical radiosity, gather + push-pull"},
+                 {"patch_size_m", rs.patchSize},
+                 {"epsilon_m2", rs.epsilon},
+                 {"min_area_m2", rs.minArea},
+                 {"visibility_rays", rs.visibilityRays},
+                 {"tolerance", rs.tolerance},
+                 {"solver", rs.gaussSeidel ? "Gauss-Seidel" : "Jacobi"},
+                 {"direct_samples_per_patch", rs.directSamples},
+                 {"iterations", result.solveIterations},
+                 {"residual", result.solveResidual},
+                 {"converged", result.solveConverged}};
+  return {{"radiosity", radiosity},{"maintenance_factor", s.maintenanceFactor},
           {"grid_rule", compliance::toString(s.gridRule)},
           {"grid_points", "cell centres, d/p rounded as the rule says, p = 0.2*5^log10(d) <= 10 m"},
           {"border_m", s.borderZone},
@@ -151,7 +167,10 @@ int run(const AnalyzeOptions& options) {
     diagnostics.warn(options.scene + ": no luminaires (give --luminaires L.json or list them in the project)");
 
   ProgressBar bar(!options.quiet && stderrIsTerminal());
-  AnalysisResult result = analyze(project, probes, bar.progress(), diagnostics);
+  AnalysisOptions analysisOptions;
+  analysisOptions.interreflections = !options.directOnly;
+  analysisOptions.radiosity = options.radiosity;
+  AnalysisResult result = analyze(project, probes, analysisOptions, bar.progress(), diagnostics);
   bar.finish();
   for (const std::string& w : diagnostics.warnings) spdlog::warn("{}", w);
 
@@ -163,7 +182,7 @@ int run(const AnalyzeOptions& options) {
     doc["luxplan_version"] = LUXPLAN_VERSION;
     doc["model"] = project.file.string();
     doc["transport"] = result.transport;
-    doc["settings"] = settingsJson(project, result);
+    doc["settings"] = settingsJson(project, result, options);
     doc["rooms"] = nlohmann::json::array();
     for (std::size_t i = 0; i < result.rooms.size(); ++i) {
       nlohmann::json room = roomJson(scene, result.grids[i], result.rooms[i]);
@@ -198,6 +217,16 @@ int run(const AnalyzeOptions& options) {
                          {"rays", result.direct.rays},
                          {"direct_seconds", result.direct.seconds},
                          {"build_seconds", result.buildSeconds},
+                         {"patches", result.radiosity.patches},
+                         {"nodes", result.radiosity.nodes},
+                         {"links", result.radiosity.links},
+                         {"link_rays", result.radiosity.visibilityRays},
+                         {"gather_rays", result.gatherRays},
+                         {"mesh_seconds", result.radiosity.meshSeconds},
+                         {"link_seconds", result.radiosity.linkSeconds},
+                         {"solve_seconds", result.solveSeconds},
+                         {"gather_seconds", result.gatherSeconds},
+                         {"radiosity_memory_bytes", result.radiosity.memoryBytes},
                          {"total_seconds", result.totalSeconds}};
     outputs.stage(options.json, doc.dump(2) + "\n");
   }
@@ -214,9 +243,14 @@ int run(const AnalyzeOptions& options) {
     std::cout << tableText(scene, result);
     std::size_t failing = 0;
     for (const auto& r : result.rooms) failing += r.pass ? 0 : 1;
-    std::cout << fmt::format("\n{} of {} rooms meet their target. {} visibility rays, {:.1f} ms in all.\n",
-                             result.rooms.size() - failing, result.rooms.size(), result.direct.rays,
-                             1e3 * result.totalSeconds);
+    std::cout << fmt::format("\n{} of {} rooms meet their target. {:.2f} s in all.\n",
+                             result.rooms.size() - failing, result.rooms.size(), result.totalSeconds);
+    if (!options.directOnly)
+      std::cout << fmt::format("Radiosity: {} patches, {} links, {} iterations (change {:.1e}); patch size {} m, "
+                               "epsilon {} m², {} rays per link.\n",
+                               result.radiosity.patches, result.radiosity.links, result.solveIterations,
+                               result.solveResidual, options.radiosity.patchSize, options.radiosity.epsilon,
+                               options.radiosity.visibilityRays);
     std::size_t excluded = 0;
     for (const auto& g : result.grids) excluded += g.excludedInsideFurniture;
     if (excluded > 0)
@@ -263,7 +297,17 @@ std::function<int()> addAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--grid-spacing", options->gridSpacing,
                   "Force this grid spacing in every room, m (default: the EN 12464-1 rule)")
       ->check(CLI::Range(0.01, 10.0));
-  cmd->add_flag("--direct-only", options->directOnly, "Compute direct light only (interreflections not yet available)");
+  cmd->add_flag("--direct-only", options->directOnly, "Compute direct light only (no interreflections)");
+  cmd->add_option("--patch-size", options->radiosity.patchSize, "Radiosity patch edge length, m (default 0.3)")
+      ->check(CLI::Range(0.02, 5.0));
+  cmd->add_option("--epsilon", options->radiosity.epsilon,
+                  "Radiosity refinement threshold on A_i F_ij, m² (default 0.01)")
+      ->check(CLI::Range(1e-6, 10.0));
+  cmd->add_option("--visibility-rays", options->radiosity.visibilityRays, "Rays per radiosity link (default 4)")
+      ->check(CLI::Range(1, 16));
+  cmd->add_option("--tolerance", options->radiosity.tolerance,
+                  "Radiosity stop: relative change of total radiosity (default 1e-4)")
+      ->check(CLI::Range(1e-9, 0.1));
   cmd->add_flag("--grid-points", options->gridPoints,
                 "Include every grid point [x, y, z, E_lx] in the --json output");
   cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");

@@ -53,7 +53,7 @@ TEST(Cli, AnalyzeApartmentWritesJsonAndCsv) {
   const CliRun run = luxplan("analyze " + kApartment + " --json " + (dir / "out.json").string() + " --csv " +
                           (dir / "out.csv").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("direct only"));
+  EXPECT_THAT(run.output, HasSubstr("direct + indirect"));
   EXPECT_THAT(run.output, HasSubstr("Em lx"));
   const nlohmann::json doc = readJson(dir / "out.json");
   ASSERT_EQ(doc["rooms"].size(), 9u);
@@ -65,9 +65,20 @@ TEST(Cli, AnalyzeApartmentWritesJsonAndCsv) {
     EXPECT_LE(room["Emin_lx"].get<double>(), room["Em_lx"].get<double>());
     EXPECT_GE(room["Emax_lx"].get<double>(), room["Em_lx"].get<double>());
   }
-  EXPECT_EQ(doc["settings"]["transport"], "direct only");
+  EXPECT_EQ(doc["settings"]["transport"], "direct + indirect (hierarchical radiosity)");
   EXPECT_DOUBLE_EQ(doc["settings"]["maintenance_factor"].get<double>(), 0.8);
+  EXPECT_DOUBLE_EQ(doc["settings"]["radiosity"]["patch_size_m"].get<double>(), 0.3);
+  EXPECT_TRUE(doc["settings"]["radiosity"]["converged"].get<bool>());
   EXPECT_TRUE(fs::exists(dir / "out.csv"));
+
+  // --direct-only: every room darker, never brighter, than with interreflections.
+  const CliRun direct = luxplan("analyze " + kApartment + " --direct-only --json " + (dir / "direct.json").string());
+  ASSERT_EQ(direct.exitCode, 0) << direct.output;
+  EXPECT_THAT(direct.output, HasSubstr("direct only"));
+  const nlohmann::json d = readJson(dir / "direct.json");
+  EXPECT_TRUE(d["settings"]["radiosity"].is_null());
+  for (std::size_t i = 0; i < d["rooms"].size(); ++i)
+    EXPECT_LT(d["rooms"][i]["Em_lx"].get<double>(), doc["rooms"][i]["Em_lx"].get<double>()) << doc["rooms"][i]["name"];
 }
 
 TEST(Cli, ProbesMatchTheInverseSquareLaw) {
@@ -76,7 +87,7 @@ TEST(Cli, ProbesMatchTheInverseSquareLaw) {
       "photometry": "isotropic", "flux_lm": 12566.370614359172}]})";  // I = 1000 cd
   std::ofstream(dir / "probes.csv") << "x,y,z,nx,ny,nz\n2,2,0.5,0,0,1\n4,2,0.5,0,0,1\n";
   std::ofstream(dir / "room.obj") << "v 0 0 0\nv 6 0 0\nv 6 6 0\nv 0 6 0\nf 1 2 3 4\n";
-  const CliRun run = luxplan("analyze " + (dir / "room.obj").string() + " --up z --maintenance-factor 1 -l " +
+  const CliRun run = luxplan("analyze " + (dir / "room.obj").string() + " --up z --direct-only --maintenance-factor 1 -l " +
                           (dir / "lum.json").string() + " --probes " + (dir / "probes.csv").string() +
                           " --json " + (dir / "out.json").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;

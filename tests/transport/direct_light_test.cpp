@@ -8,43 +8,15 @@
 
 #include "luxplan/photometry/photometry.h"
 #include "luxplan/transport/solids.h"
+#include "scene_builders.h"
 
 namespace luxplan::transport {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-Luminaire makeLuminaire(photometry::Photometry p, const Vec3& position, const Vec3& aim = Vec3(0, 0, -1),
-                        double spinDeg = 0) {
-  Luminaire l;
-  l.id = "L";
-  l.position = position;
-  l.aim = aim.normalized();
-  l.spinDeg = spinDeg;
-  l.photometry = std::make_shared<const photometry::Photometry>(std::move(p));
-  return l;
-}
-
-// Adds the quad a-b-c-d (counter-clockwise seen from the side its normal points to).
-void addQuad(Scene& scene, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, SurfaceRole role) {
-  const std::uint32_t m = scene.materialIndex("black", 0.0);
-  const std::uint32_t e = scene.addElement({"quad", "test"});
-  const auto ia = scene.addVertex(a), ib = scene.addVertex(b), ic = scene.addVertex(c), id = scene.addVertex(d);
-  scene.addTriangle({ia, ib, ic}, m, role, -1, e);
-  scene.addTriangle({ia, ic, id}, m, role, -1, e);
-}
-
-// An axis-aligned box room [0,X]×[0,Y]×[0,Z] with faces pointing inwards.
-Scene boxRoom(double x, double y, double z) {
-  Scene s;
-  addQuad(s, {0, 0, 0}, {x, 0, 0}, {x, y, 0}, {0, y, 0}, SurfaceRole::Floor);
-  addQuad(s, {0, 0, z}, {0, y, z}, {x, y, z}, {x, 0, z}, SurfaceRole::Ceiling);
-  addQuad(s, {0, 0, 0}, {0, y, 0}, {0, y, z}, {0, 0, z}, SurfaceRole::Wall);
-  addQuad(s, {x, 0, 0}, {x, 0, z}, {x, y, z}, {x, y, 0}, SurfaceRole::Wall);
-  addQuad(s, {0, 0, 0}, {0, 0, z}, {x, 0, z}, {x, 0, 0}, SurfaceRole::Wall);
-  addQuad(s, {0, y, 0}, {x, y, 0}, {x, y, z}, {0, y, z}, SurfaceRole::Wall);
-  return s;
-}
+using luxplan::testing::addQuad;
+using luxplan::testing::boxRoom;
+using luxplan::testing::makeLuminaire;
 
 TEST(DirectLight, IsotropicFollowsInverseSquareAndCosineLaw) {
   const Scene empty;

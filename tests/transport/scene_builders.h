@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+// Small hand-built scenes for transport tests.
+#pragma once
+
+#include <memory>
+
+#include "luxplan/core/scene.h"
+#include "luxplan/photometry/photometry.h"
+
+namespace luxplan::testing {
+
+/// Adds the quad a-b-c-d (counter-clockwise seen from the side its normal points to) as one
+/// element with its own material of reflectance `rho`.
+inline void addQuad(Scene& scene, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, SurfaceRole role,
+                    double rho = 0.0, std::int32_t room = -1) {
+  const std::uint32_t m = scene.materialIndex("rho=" + std::to_string(rho), rho);
+  const std::uint32_t e = scene.addElement({"quad" + std::to_string(scene.elements().size()), "test"});
+  const auto ia = scene.addVertex(a), ib = scene.addVertex(b), ic = scene.addVertex(c), id = scene.addVertex(d);
+  scene.addTriangle({ia, ib, ic}, m, role, room, e);
+  scene.addTriangle({ia, ic, id}, m, role, room, e);
+}
+
+/// An axis-aligned box room [0,X]×[0,Y]×[0,Z], faces pointing inwards, reflectance `rho`.
+inline Scene boxRoom(double x, double y, double z, double rho = 0.0) {
+  Scene s;
+  addQuad(s, {0, 0, 0}, {x, 0, 0}, {x, y, 0}, {0, y, 0}, SurfaceRole::Floor, rho);
+  addQuad(s, {0, 0, z}, {0, y, z}, {x, y, z}, {x, 0, z}, SurfaceRole::Ceiling, rho);
+  addQuad(s, {0, 0, 0}, {0, y, 0}, {0, y, z}, {0, 0, z}, SurfaceRole::Wall, rho);
+  addQuad(s, {x, 0, 0}, {x, 0, z}, {x, y, z}, {x, y, 0}, SurfaceRole::Wall, rho);
+  addQuad(s, {0, 0, 0}, {0, 0, z}, {x, 0, z}, {x, 0, 0}, SurfaceRole::Wall, rho);
+  addQuad(s, {0, y, 0}, {x, y, 0}, {x, y, z}, {0, y, z}, SurfaceRole::Wall, rho);
+  return s;
+}
+
+inline Luminaire makeLuminaire(photometry::Photometry p, const Vec3& position, const Vec3& aim = Vec3(0, 0, -1),
+                               double spinDeg = 0) {
+  Luminaire l;
+  l.id = "L";
+  l.position = position;
+  l.aim = aim.normalized();
+  l.spinDeg = spinDeg;
+  l.photometry = std::make_shared<const photometry::Photometry>(std::move(p));
+  return l;
+}
+
+}  // namespace luxplan::testing

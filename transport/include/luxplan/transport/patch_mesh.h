@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+// The scene's surfaces cut into small triangles (patches), the elements of radiosity.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "luxplan/core/progress.h"
+#include "luxplan/core/scene.h"
+
+namespace luxplan::transport {
+
+struct PatchMeshSettings {
+  double targetEdgeLength = 0.3;  ///< CGAL isotropic remeshing target, m (> 0)
+};
+
+/// A planar region: connected-or-not faces of one source element that share a plane and all
+/// surface attributes. Every patch belongs to exactly one region.
+struct PatchRegion {
+  Vec3 normal = Vec3::UnitZ();  ///< unit normal, the side that receives light
+  double offset = 0;            ///< plane: normal · x = offset, m
+  std::uint32_t material = 0;   ///< index into Scene::materials()
+  double reflectance = 0;       ///< ρ of the material
+  SurfaceRole role = SurfaceRole::Other;
+  std::int32_t room = -1;
+  std::uint32_t element = 0;    ///< index into Scene::elements()
+  std::vector<std::uint32_t> patches;  ///< indices of its patches
+};
+
+/// Triangular patches with their region. Patches of different regions do not share vertices.
+struct PatchMesh {
+  std::vector<Vec3> vertices;                          ///< m
+  std::vector<std::array<std::uint32_t, 3>> triangles;  ///< patches, wound like the source faces
+  std::vector<std::uint32_t> patchRegion;              ///< region of each patch
+  std::vector<PatchRegion> regions;
+
+  std::size_t patchCount() const { return triangles.size(); }
+  Vec3 centroid(std::size_t patch) const;
+  double area(std::size_t patch) const;           ///< m²
+  const Vec3& normal(std::size_t patch) const { return regions[patchRegion[patch]].normal; }
+  double reflectance(std::size_t patch) const { return regions[patchRegion[patch]].reflectance; }
+};
+
+/// A planar region before remeshing: its attributes (patches empty) and its source faces.
+struct SourceRegion {
+  PatchRegion region;
+  std::vector<std::uint32_t> faces;  ///< indices of the scene's triangles, ascending
+};
+
+/// Groups the scene's non-degenerate faces by (element, material, role, room, plane). Faces
+/// share a plane when their unit normals differ by less than about 1e-4 rad and their offsets
+/// by less than 1e-6 m × the scene's size (bounding-box diagonal, at least 1 m). The region
+/// normal is the area-weighted mean face normal (unit); its offset is the normal · the
+/// area-weighted centroid. Regions are ordered by their first face; buildPatchMesh() returns
+/// its regions in this order.
+std::vector<SourceRegion> planarRegions(const Scene& scene);
+
+/// Groups the scene's faces into planar regions (planarRegions()) and remeshes each with CGAL
+/// isotropic remeshing on OpenMesh to about `targetEdgeLength`, with the region borders and sharp
+/// edges kept (border edges split to at most 4/3 of the target first, then protected), and no slivers: the
+/// isotropic mesh is seeded by a CGAL 2D Delaunay refinement of the region and kept where no
+/// angle is below 20° and no edge above 1.4 × the target; elsewhere (features narrower than the
+/// target) the Delaunay mesh is kept, which has angles of at least about 20.7° unless the input
+/// has smaller ones, and is finer only where the region is narrow. Patches keep the winding of
+/// the source faces (right-hand normal = region normal). Degenerate input faces are skipped.
+/// Reports stage "patch mesh" once per region. Throws Cancelled, and std::invalid_argument when
+/// the target edge length is not a positive finite length.
+PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings, Progress& progress);
+
+}  // namespace luxplan::transport

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: MIT
+// Hierarchical radiosity (Hanrahan, Salzman & Aupperle 1991): light-independent links between
+// hierarchy nodes with visibility from Embree rays, a gather / push-pull solver, and irradiance
+// gathered at arbitrary points. Radiosity B and irradiance E in lm/m² (lx).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "luxplan/core/progress.h"
+#include "luxplan/core/scene.h"
+#include "luxplan/transport/hierarchy.h"
+#include "luxplan/transport/patch_mesh.h"
+#include "luxplan/transport/ray_caster.h"
+
+namespace luxplan::transport {
+
+struct RadiositySettings {
+  double patchSize = 0.3;       ///< target patch edge length, m
+  double epsilon = 0.01;        ///< refine a link while A_i F_ij (m²) exceeds this
+  double minArea = 0.005;       ///< nodes smaller than this (m²) are not split
+  int visibilityRays = 4;       ///< stratified rays per link (and per point-to-node link)
+  double tolerance = 1e-4;      ///< stop when total radiosity power changes less than this, relative
+  int maxIterations = 1000;
+  bool gaussSeidel = true;      ///< Gauss–Seidel over regions (else Jacobi)
+  int directSamples = 4;        ///< points per patch for its direct irradiance
+};
+
+/// A link from node `a` to node `b`, both directions: `transfer` = A_a F_ab = A_b F_ba (m²),
+/// visibility folded in.
+struct Link {
+  std::uint32_t a = 0;
+  std::uint32_t b = 0;
+  double transfer = 0;
+};
+
+/// Work and size figures of a model.
+struct RadiosityStats {
+  std::size_t patches = 0, nodes = 0, regions = 0, links = 0;
+  std::uint64_t visibilityRays = 0;  ///< rays cast while linking
+  std::uint64_t candidatePairs = 0;  ///< node pairs the oracle looked at
+  double meshSeconds = 0, linkSeconds = 0;
+  std::size_t memoryBytes = 0;       ///< patches, nodes and links
+};
+
+/// The light-independent part: patches, hierarchy and links. Built once per scene and
+/// settings; every luminaire layout reuses it.
+class RadiosityModel {
+ public:
+  RadiosityModel(const Scene& scene, const RayCaster& caster, const RadiositySettings& settings,
+                 Progress& progress);
+
+  const PatchMesh& mesh() const { return m_mesh; }
+  const Hierarchy& hierarchy() const { return *m_hierarchy; }
+  const std::vector<Link>& links() const { return m_links; }
+  const RadiositySettings& settings() const { return m_settings; }
+  const RadiosityStats& stats() const { return m_stats; }
+  const RayCaster& caster() const { return *m_caster; }
+
+  /// Per node: the links touching it, as (other node, form factor from this node to it).
+  const std::vector<std::uint32_t>& adjacencyStart() const { return m_adjStart; }
+  const std::vector<std::pair<std::uint32_t, double>>& adjacency() const { return m_adj; }
+
+  /// True when light may pass between the two rooms (same room, or neighbours on one storey);
+  /// a room of −1 (none) may interact with all.
+  bool roomsMayInteract(std::int32_t a, std::int32_t b) const {
+    return a < 0 || b < 0 || m_roomsMayInteract[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
+  }
+
+  /// Sample points and the normal of every patch for its direct irradiance
+  /// (settings().directSamples per patch, offset a little off the surface), m.
+  std::vector<std::pair<Vec3, Vec3>> directSamplePoints() const;
+
+ private:
+  void link(Progress& progress);
+
+  RadiositySettings m_settings;
+  const RayCaster* m_caster;
+  PatchMesh m_mesh;
+  std::unique_ptr<Hierarchy> m_hierarchy;
+  std::vector<Link> m_links;
+  std::vector<std::uint32_t> m_adjStart;
+  std::vector<std::pair<std::uint32_t, double>> m_adj;
+  std::vector<std::vector<char>> m_roomsMayInteract;
+  RadiosityStats m_stats;
+};
+
+/// Radiosity of every node, lm/m².
+struct RadiositySolution {
+  std::vector<double> radiosity;   ///< per node
+  std::vector<double> leafDirect;  ///< direct irradiance per patch, lx
+  int iterations = 0;
+  double residual = 0;             ///< last relative change of total radiosity power
+  bool converged = false;
+  double seconds = 0;
+};
+
+/// Direct irradiance per patch in lx (average over its sample points) from the luminaires.
+std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,
+                                          Progress& progress);
+
+/// Solves B = ρ (E_direct + Σ F B) by gather and push-pull.
+RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect, Progress& progress);
+
+/// A point where the indirect irradiance is wanted.
+struct GatherPoint {
+  Vec3 position;
+  Vec3 normal = Vec3(0, 0, 1);
+  /// A_s of the oracle A_s F_sq > ε that refines the point's links, m². Points have no area
+  /// of their own; 1 m² makes the point oracle refine every node that subtends F > ε / 1 m²,
+  /// which keeps the gather within 1–2 % of the reference (see radiosity tests).
+  double oracleArea = 1.0;
+  std::int32_t room = -1;      ///< room of the point for culling (−1: no culling)
+};
+
+/// Indirect irradiance in lx at each point from the solution, with point-to-node links refined by
+/// the same oracle and visibility rays. Points are transparent. `rays` counts the rays cast.
+std::vector<double> gatherIrradiance(const RadiosityModel& model, const RadiositySolution& solution,
+                                     std::span<const GatherPoint> points, Progress& progress,
+                                     std::uint64_t* rays = nullptr);
+
+/// Unoccluded form factor estimate between two node-like areas: centroids, normals, areas.
+/// G = A_a A_b cos_a cos_b / (π r² + max(A_a, A_b)), the disk-regularised kernel (m²).
+double transferEstimate(const Vec3& ca, const Vec3& na, double areaA, const Vec3& cb, const Vec3& nb,
+                        double areaB);
+
+}  // namespace luxplan::transport

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+#include "luxplan/transport/hierarchy.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "luxplan/core/error.h"
+
+namespace luxplan::transport {
+
+Hierarchy::Hierarchy(const PatchMesh& mesh) : m_mesh(&mesh) {
+  const std::size_t patches = mesh.patchCount();
+  m_patchArea.resize(patches);
+  m_patchCentroid.resize(patches);
+  for (std::size_t p = 0; p < patches; ++p) {
+    m_patchArea[p] = mesh.area(p);
+    m_patchCentroid[p] = mesh.centroid(p);
+  }
+  m_leafOfPatch.assign(patches, 0);
+  m_nodes.reserve(2 * patches);
+  for (std::uint32_t r = 0; r < mesh.regions.size(); ++r) {
+    const auto& regionPatches = mesh.regions[r].patches;
+    const auto first = static_cast<std::uint32_t>(m_order.size());
+    m_order.insert(m_order.end(), regionPatches.begin(), regionPatches.end());
+    m_roots.push_back(regionPatches.empty() ? 0 : build(r, first, static_cast<std::uint32_t>(regionPatches.size()), -1));
+  }
+}
+
+std::uint32_t Hierarchy::build(std::uint32_t region, std::uint32_t first, std::uint32_t count, std::int32_t parent) {
+  const auto index = static_cast<std::uint32_t>(m_nodes.size());
+  m_nodes.emplace_back();
+  {
+    HierarchyNode& n = m_nodes.back();
+    n.region = region;
+    n.parent = parent;
+    n.firstPatch = first;
+    n.patchCount = count;
+    double rho = 0;
+    Eigen::AlignedBox3d centroids;
+    for (std::uint32_t k = first; k < first + count; ++k) {
+      const std::uint32_t p = m_order[k];
+      n.area += m_patchArea[p];
+      n.centroid += m_patchArea[p] * m_patchCentroid[p];
+      rho += m_patchArea[p] * m_mesh->reflectance(p);
+      for (auto v : m_mesh->triangles[p]) n.bounds.extend(m_mesh->vertices[v]);
+    }
+    LUXPLAN_CHECK(n.area > 0);
+    n.centroid /= n.area;
+    n.reflectance = rho / n.area;
+  }
+  if (count == 1) {
+    m_leafOfPatch[m_order[first]] = index;
+    return index;
+  }
+  // Median split along the longest extent of the patch centroids.
+  Eigen::AlignedBox3d centroids;
+  for (std::uint32_t k = first; k < first + count; ++k) centroids.extend(m_patchCentroid[m_order[k]]);
+  Eigen::Index axis = 0;
+  centroids.sizes().maxCoeff(&axis);
+  const std::uint32_t half = count / 2;
+  std::nth_element(m_order.begin() + first, m_order.begin() + first + half, m_order.begin() + first + count,
+                   [&](std::uint32_t a, std::uint32_t b) { return m_patchCentroid[a][axis] < m_patchCentroid[b][axis]; });
+  const std::uint32_t left = build(region, first, half, static_cast<std::int32_t>(index));
+  const std::uint32_t right = build(region, first + half, count - half, static_cast<std::int32_t>(index));
+  m_nodes[index].children[0] = static_cast<std::int32_t>(left);
+  m_nodes[index].children[1] = static_cast<std::int32_t>(right);
+  return index;
+}
+
+void Hierarchy::samplePoints(std::size_t node, int count, std::vector<Vec3>& points) const {
+  points.clear();
+  const HierarchyNode& n = m_nodes[node];
+  // Stratify the node's area: sample k picks the patch covering cumulative area (k + 0.5)/count,
+  // and a point inside it from the R2 low-discrepancy sequence (folded into the triangle).
+  constexpr double kPlastic = 1.32471795724474602596;
+  const double a1 = 1.0 / kPlastic, a2 = 1.0 / (kPlastic * kPlastic);
+  double cumulative = 0;
+  std::uint32_t k = n.firstPatch;
+  const std::uint32_t end = n.firstPatch + n.patchCount;
+  for (int s = 0; s < count; ++s) {
+    const double target = (s + 0.5) / count * n.area;
+    while (k + 1 < end && cumulative + m_patchArea[m_order[k]] < target) cumulative += m_patchArea[m_order[k++]];
+    const auto& tri = m_mesh->triangles[m_order[k]];
+    double u = std::fmod(0.5 + a1 * (s + 1), 1.0), v = std::fmod(0.5 + a2 * (s + 1), 1.0);
+    if (count == 1) u = v = 1.0 / 3.0;
+    if (u + v > 1) {
+      u = 1 - u;
+      v = 1 - v;
+    }
+    const Vec3& p0 = m_mesh->vertices[tri[0]];
+    points.push_back(p0 + u * (m_mesh->vertices[tri[1]] - p0) + v * (m_mesh->vertices[tri[2]] - p0));
+  }
+}
+
+}  // namespace luxplan::transport

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: MIT
+// Building the light-independent part of hierarchical radiosity: patches, hierarchy, links.
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "luxplan/transport/radiosity.h"
+#include "node_form_factor.h"
+
+namespace luxplan::transport {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kPi = std::numbers::pi;
+
+// True when some corner of `box` lies strictly in front of the plane through `point` with `normal`.
+bool inFront(const Eigen::AlignedBox3d& box, const Vec3& normal, const Vec3& point) {
+  for (int c = 0; c < 8; ++c)
+    if (normal.dot(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)) - point) > 1e-9) return true;
+  return false;
+}
+
+struct PairWork {
+  std::vector<Link> links;
+  std::uint64_t rays = 0;
+  std::uint64_t pairs = 0;
+  std::vector<Vec3> pointsA, pointsB, scratch;
+};
+
+}  // namespace
+
+double transferEstimate(const Vec3& ca, const Vec3& na, double areaA, const Vec3& cb, const Vec3& nb,
+                        double areaB) {
+  const Vec3 d = cb - ca;
+  const double r2 = d.squaredNorm();
+  if (r2 <= 0) return 0;
+  const double r = std::sqrt(r2);
+  const double cosA = na.dot(d) / r, cosB = -nb.dot(d) / r;
+  if (cosA <= 0 || cosB <= 0) return 0;
+  return areaA * areaB * cosA * cosB / (kPi * r2 + std::max(areaA, areaB));
+}
+
+RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster, const RadiositySettings& settings,
+                               Progress& progress)
+    : m_settings(settings), m_caster(&caster) {
+  const auto start = Clock::now();
+  m_mesh = buildPatchMesh(scene, PatchMeshSettings{settings.patchSize}, progress);
+  m_hierarchy = std::make_unique<Hierarchy>(m_mesh);
+  m_stats.meshSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+
+  // Rooms that may exchange light: the same room, or rooms of one storey whose outlines lie
+  // within a wall's thickness of each other (neighbours through a door or an opening).
+  const std::size_t rooms = scene.rooms.size();
+  m_roomsMayInteract.assign(rooms, std::vector<char>(rooms, 0));
+  constexpr double kMaxWall = 0.7;      // m
+  constexpr double kStoreyGap = 0.5;    // m
+  for (std::size_t a = 0; a < rooms; ++a) {
+    m_roomsMayInteract[a][a] = 1;
+    for (std::size_t b = a + 1; b < rooms; ++b) {
+      const Room& ra = scene.rooms[a];
+      const Room& rb = scene.rooms[b];
+      if (std::abs(ra.floorZ - rb.floorZ) > kStoreyGap) continue;
+      double gap = std::numeric_limits<double>::infinity();
+      for (const Vec2& p : ra.footprint) gap = std::min(gap, contains(rb.footprint, p) ? 0.0 : distanceToBoundary(rb.footprint, p));
+      for (const Vec2& p : rb.footprint) gap = std::min(gap, contains(ra.footprint, p) ? 0.0 : distanceToBoundary(ra.footprint, p));
+      if (gap <= kMaxWall) m_roomsMayInteract[a][b] = m_roomsMayInteract[b][a] = 1;
+    }
+  }
+  link(progress);
+}
+
+void RadiosityModel::link(Progress& progress) {
+  const auto start = Clock::now();
+  const Hierarchy& h = *m_hierarchy;
+  const auto& regions = m_mesh.regions;
+  const double eps = m_settings.epsilon;
+  const double minArea = m_settings.minArea;
+  const int rays = std::max(1, m_settings.visibilityRays);
+
+  // Region root pairs that can exchange light: facing each other and in rooms that may interact.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> rootPairs;
+  for (std::uint32_t ra = 0; ra < regions.size(); ++ra) {
+    if (regions[ra].patches.empty()) continue;
+    for (std::uint32_t rb = ra + 1; rb < regions.size(); ++rb) {
+      if (regions[rb].patches.empty()) continue;
+      if (!roomsMayInteract(regions[ra].room, regions[rb].room)) continue;
+      const HierarchyNode& a = h.node(h.roots()[ra]);
+      const HierarchyNode& b = h.node(h.roots()[rb]);
+      if (!inFront(b.bounds, regions[ra].normal, a.centroid) || !inFront(a.bounds, regions[rb].normal, b.centroid))
+        continue;
+      rootPairs.emplace_back(h.roots()[ra], h.roots()[rb]);
+    }
+  }
+
+  tbb::combinable<PairWork> work;
+  std::atomic<std::size_t> done{0};
+  tbb::parallel_for(std::size_t{0}, rootPairs.size(), [&](std::size_t pairIndex) {
+    progress.check();
+    PairWork& w = work.local();
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{rootPairs[pairIndex]};
+    while (!stack.empty()) {
+      const auto [i, j] = stack.back();
+      stack.pop_back();
+      ++w.pairs;
+      const HierarchyNode& ni = h.node(i);
+      const HierarchyNode& nj = h.node(j);
+      const Vec3& normalI = h.normal(i);
+      const Vec3& normalJ = h.normal(j);
+      // Planar nodes: no light passes unless each has a part in front of the other.
+      if (!inFront(nj.bounds, normalI, ni.centroid) || !inFront(ni.bounds, normalJ, nj.centroid)) continue;
+      const bool splitI = !ni.isLeaf() && ni.area > minArea;
+      const bool splitJ = !nj.isLeaf() && nj.area > minArea;
+      const double estimate = transferEstimate(ni.centroid, normalI, ni.area, nj.centroid, normalJ, nj.area);
+      // Nodes that straddle each other's planes have a misleading centroid estimate, and nodes
+      // close for their size are beyond what the fixed quadrature integrates: refine both kinds.
+      const bool straddle = estimate == 0;
+      const bool nearField = 0.5 * (ni.bounds.diagonal().norm() + nj.bounds.diagonal().norm()) >
+                             detail::kNearField * (ni.centroid - nj.centroid).norm();
+      auto split = [&]() {
+        const bool takeI = splitI && (!splitJ || ni.area >= nj.area);
+        const HierarchyNode& parent = takeI ? ni : nj;
+        for (std::int32_t child : parent.children)
+          stack.emplace_back(takeI ? static_cast<std::uint32_t>(child) : i, takeI ? j : static_cast<std::uint32_t>(child));
+      };
+      if ((estimate > eps || straddle || nearField) && (splitI || splitJ)) {
+        split();
+        continue;
+      }
+      // A link: the transfer A_big F(big → small), integrating the point-to-node form factor
+      // over points on the node with more patches (exact per patch for small nodes);
+      // visibility from `rays` rays between points on both.
+      const bool iBig = ni.patchCount >= nj.patchCount;
+      const std::uint32_t big = iBig ? i : j, small = iBig ? j : i;
+      const HierarchyNode& nb = h.node(big);
+      const Vec3& normalBig = h.normal(big);
+      const Vec3& normalSmall = h.normal(small);
+      h.samplePoints(big, detail::kKernelPoints, w.pointsA);
+      double formFactor = 0;
+      for (const Vec3& x : w.pointsA) formFactor += detail::pointToNode(h, small, x, normalBig, w.scratch);
+      formFactor /= detail::kKernelPoints;
+      if (formFactor <= 0) continue;
+      h.samplePoints(small, rays, w.pointsB);
+      int visibleRays = 0, castRays = 0;
+      for (int k = 0; k < rays; ++k) {
+        const Vec3& x = w.pointsA[static_cast<std::size_t>((k * 7 + 3) % detail::kKernelPoints)];
+        const Vec3& y = w.pointsB[static_cast<std::size_t>(k)];
+        const Vec3 d = y - x;
+        if (normalBig.dot(d) <= 0 || normalSmall.dot(d) >= 0) continue;
+        ++castRays;
+        visibleRays += m_caster->occluded(x + detail::kSurfaceLift * normalBig, y + detail::kSurfaceLift * normalSmall) ? 0 : 1;
+      }
+      w.rays += static_cast<std::uint64_t>(castRays);
+      // No facing ray pair (grazing geometry): the form factor is tiny, keep it unoccluded.
+      const double visibility = castRays == 0 ? 1.0 : static_cast<double>(visibleRays) / castRays;
+      if (visibility == 0) continue;
+      const double transfer = nb.area * formFactor * visibility;
+      // Partly hidden pairs that still carry light are refined, so shadows follow the mesh.
+      if (visibility < 1 && transfer > 0.25 * eps && (splitI || splitJ)) {
+        split();
+        continue;
+      }
+      w.links.push_back({i, j, transfer});
+    }
+    const std::size_t finished = ++done;
+    if (finished % 64 == 0) progress.report("radiosity links", static_cast<double>(finished) / rootPairs.size());
+  });
+  progress.check();
+
+  m_links.clear();
+  work.combine_each([&](PairWork& w) {
+    m_links.insert(m_links.end(), w.links.begin(), w.links.end());
+    m_stats.visibilityRays += w.rays;
+    m_stats.candidatePairs += w.pairs;
+  });
+  // A deterministic order whatever the thread schedule was.
+  std::sort(m_links.begin(), m_links.end(), [](const Link& x, const Link& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+
+  const std::size_t nodes = h.nodes().size();
+  m_adjStart.assign(nodes + 1, 0);
+  for (const Link& l : m_links) {
+    ++m_adjStart[l.a + 1];
+    ++m_adjStart[l.b + 1];
+  }
+  for (std::size_t n = 0; n < nodes; ++n) m_adjStart[n + 1] += m_adjStart[n];
+  m_adj.assign(m_adjStart.back(), {0, 0.0});
+  std::vector<std::uint32_t> fill(m_adjStart.begin(), m_adjStart.end() - 1);
+  for (const Link& l : m_links) {
+    m_adj[fill[l.a]++] = {l.b, l.transfer / h.node(l.a).area};
+    m_adj[fill[l.b]++] = {l.a, l.transfer / h.node(l.b).area};
+  }
+
+  m_stats.patches = m_mesh.patchCount();
+  m_stats.nodes = nodes;
+  m_stats.regions = regions.size();
+  m_stats.links = m_links.size();
+  m_stats.linkSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+  m_stats.memoryBytes = m_mesh.vertices.size() * sizeof(Vec3) + m_mesh.triangles.size() * (12 + 4) +
+                        nodes * sizeof(HierarchyNode) + m_links.size() * sizeof(Link) +
+                        m_adj.size() * sizeof(m_adj[0]) + m_adjStart.size() * 4;
+}
+
+std::vector<std::pair<Vec3, Vec3>> RadiosityModel::directSamplePoints() const {
+  const int samples = std::max(1, m_settings.directSamples);
+  std::vector<std::pair<Vec3, Vec3>> points;
+  points.reserve(m_mesh.patchCount() * static_cast<std::size_t>(samples));
+  for (std::size_t p = 0; p < m_mesh.patchCount(); ++p) {
+    const auto& t = m_mesh.triangles[p];
+    const Vec3& a = m_mesh.vertices[t[0]];
+    const Vec3& b = m_mesh.vertices[t[1]];
+    const Vec3& c = m_mesh.vertices[t[2]];
+    const Vec3& n = m_mesh.normal(p);
+    if (samples < 4) {
+      points.emplace_back((a + b + c) / 3 + detail::kSurfaceLift * n, n);
+      continue;
+    }
+    // Centroids of the four midpoint sub-triangles: equal areas, so the plain mean is the integral.
+    const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
+    const Vec3 quarters[] = {(a + ab + ca) / 3, (ab + b + bc) / 3, (ca + bc + c) / 3, (ab + bc + ca) / 3};
+    for (const Vec3& q : quarters)
+      points.emplace_back(q + detail::kSurfaceLift * n, n);
+  }
+  return points;
+}
+
+}  // namespace luxplan::transport

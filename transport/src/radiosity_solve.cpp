@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: MIT
+// Solving hierarchical radiosity for a luminaire layout and gathering irradiance at points.
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "luxplan/core/error.h"
+#include "luxplan/transport/direct_light.h"
+#include "luxplan/transport/radiosity.h"
+#include "node_form_factor.h"
+
+namespace luxplan::transport {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kPi = std::numbers::pi;
+
+// Push the gathered irradiance down the tree of one region, pull radiosity up; returns B(node).
+double pushPull(const Hierarchy& h, std::uint32_t node, double irradianceAbove, const std::vector<double>& gathered,
+                const std::vector<double>& leafDirect, std::vector<double>& radiosity) {
+  const HierarchyNode& n = h.node(node);
+  const double irradiance = irradianceAbove + gathered[node];
+  double b = 0;
+  if (n.isLeaf()) {
+    const std::uint32_t patch = h.patchOrder()[n.firstPatch];
+    b = n.reflectance * (leafDirect[patch] + irradiance);
+  } else {
+    for (std::int32_t c : n.children) {
+      const auto child = static_cast<std::uint32_t>(c);
+      b += h.node(child).area * pushPull(h, child, irradiance, gathered, leafDirect, radiosity);
+    }
+    b /= n.area;
+  }
+  radiosity[node] = b;
+  return b;
+}
+
+// Irradiance gathered at `node` over its links from the current radiosities.
+double gatherAt(const RadiosityModel& model, std::size_t node, const std::vector<double>& radiosity) {
+  double e = 0;
+  const auto& start = model.adjacencyStart();
+  const auto& adj = model.adjacency();
+  for (std::uint32_t k = start[node]; k < start[node + 1]; ++k) e += adj[k].second * radiosity[adj[k].first];
+  return e;
+}
+
+double totalPower(const Hierarchy& h, const std::vector<double>& radiosity) {
+  double p = 0;
+  for (std::uint32_t r : h.roots())
+    if (h.mesh().regions[h.node(r).region].patches.size() > 0) p += h.node(r).area * radiosity[r];
+  return p;
+}
+
+}  // namespace
+
+std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,
+                                          Progress& progress) {
+  const auto samples = model.directSamplePoints();
+  std::vector<SamplePoint> points;
+  points.reserve(samples.size());
+  for (const auto& [p, n] : samples) points.push_back({p, n});
+  const std::vector<double> e = directIlluminance(luminaires, points, model.caster(), progress);
+  const std::size_t perPatch = samples.size() / std::max<std::size_t>(1, model.mesh().patchCount());
+  std::vector<double> patchDirect(model.mesh().patchCount(), 0.0);
+  for (std::size_t p = 0; p < patchDirect.size(); ++p) {
+    double sum = 0;
+    for (std::size_t k = 0; k < perPatch; ++k) sum += e[p * perPatch + k];
+    patchDirect[p] = sum / static_cast<double>(perPatch);
+  }
+  return patchDirect;
+}
+
+RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect, Progress& progress) {
+  const auto start = Clock::now();
+  const Hierarchy& h = model.hierarchy();
+  LUXPLAN_CHECK(patchDirect.size() == model.mesh().patchCount());
+  const std::size_t nodes = h.nodes().size();
+  RadiositySolution solution;
+  solution.leafDirect = std::move(patchDirect);
+  solution.radiosity.assign(nodes, 0.0);
+  std::vector<double> gathered(nodes, 0.0);
+  const auto& roots = h.roots();
+  const auto& regions = h.mesh().regions;
+
+  // Nodes of each region, for the Gauss–Seidel sweep.
+  std::vector<std::vector<std::uint32_t>> regionNodes(regions.size());
+  for (std::uint32_t n = 0; n < nodes; ++n) regionNodes[h.node(n).region].push_back(n);
+
+  // Start from the direct light alone.
+  for (std::uint32_t r = 0; r < regions.size(); ++r)
+    if (!regions[r].patches.empty()) pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
+  double power = totalPower(h, solution.radiosity);
+
+  const RadiositySettings& s = model.settings();
+  for (int it = 1; it <= s.maxIterations; ++it) {
+    progress.check();
+    if (s.gaussSeidel) {
+      for (std::uint32_t r = 0; r < regions.size(); ++r) {
+        if (regions[r].patches.empty()) continue;
+        for (std::uint32_t n : regionNodes[r]) gathered[n] = gatherAt(model, n, solution.radiosity);
+        pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
+      }
+    } else {
+      tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t n) { gathered[n] = gatherAt(model, n, solution.radiosity); });
+      for (std::uint32_t r = 0; r < regions.size(); ++r)
+        if (!regions[r].patches.empty()) pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
+    }
+    const double next = totalPower(h, solution.radiosity);
+    solution.residual = next > 0 ? std::abs(next - power) / next : 0.0;
+    solution.iterations = it;
+    power = next;
+    progress.report("radiosity solve", std::min(1.0, std::log10(std::max(solution.residual, 1e-300)) / std::log10(s.tolerance)));
+    if (solution.residual < s.tolerance) {
+      solution.converged = true;
+      break;
+    }
+  }
+  solution.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return solution;
+}
+
+std::vector<double> gatherIrradiance(const RadiosityModel& model, const RadiositySolution& solution,
+                                     std::span<const GatherPoint> points, Progress& progress, std::uint64_t* rays) {
+  const Hierarchy& h = model.hierarchy();
+  const auto& regions = h.mesh().regions;
+  const RadiositySettings& s = model.settings();
+  const int visibilityRays = std::max(1, s.visibilityRays);
+  std::vector<double> irradiance(points.size(), 0.0);
+  tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
+    progress.check();
+    std::vector<Vec3> samples;
+    std::vector<std::uint32_t> stack;
+    std::uint64_t& localRays = rayCount.local();
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      const GatherPoint& pt = points[i];
+      double e = 0;
+      for (std::uint32_t r = 0; r < regions.size(); ++r) {
+        const PatchRegion& region = regions[r];
+        if (region.patches.empty() || !model.roomsMayInteract(pt.room, region.room)) continue;
+        // The point must lie in front of the region's plane.
+        if (region.normal.dot(pt.position) - region.offset <= 1e-9) continue;
+        stack.assign(1, h.roots()[r]);
+        while (!stack.empty()) {
+          const std::uint32_t q = stack.back();
+          stack.pop_back();
+          const HierarchyNode& node = h.node(q);
+          if (solution.radiosity[q] <= 0) continue;
+          const Vec3& nq = region.normal;
+          const Vec3 d = node.centroid - pt.position;
+          const double r2 = d.squaredNorm();
+          const double dist = std::sqrt(r2);
+          const double cosP = pt.normal.dot(d) / dist, cosQ = -nq.dot(d) / dist;
+          const double estimate = cosP > 0 && cosQ > 0 ? cosP * cosQ * node.area / (kPi * r2 + node.area) : 0.0;
+          const bool straddle = estimate == 0;
+          const bool nearField = 0.5 * node.bounds.diagonal().norm() > detail::kNearField * dist;
+          const bool splittable = !node.isLeaf() && node.area > s.minArea;
+          if (splittable && (straddle || nearField || pt.oracleArea * estimate > s.epsilon)) {
+            stack.push_back(static_cast<std::uint32_t>(node.children[0]));
+            stack.push_back(static_cast<std::uint32_t>(node.children[1]));
+            continue;
+          }
+          const double formFactor = detail::pointToNode(h, q, pt.position, pt.normal, samples);
+          if (formFactor <= 0) continue;
+          h.samplePoints(q, visibilityRays, samples);
+          int cast = 0, visible = 0;
+          for (const Vec3& y : samples) {
+            const Vec3 dy = y - pt.position;
+            if (pt.normal.dot(dy) <= 0 || nq.dot(dy) >= 0) continue;
+            ++cast;
+            visible += model.caster().occluded(pt.position, y + detail::kSurfaceLift * nq) ? 0 : 1;
+          }
+          localRays += static_cast<std::uint64_t>(cast);
+          const double visibility = cast == 0 ? 1.0 : static_cast<double>(visible) / cast;
+          e += formFactor * visibility * solution.radiosity[q];
+        }
+      }
+      irradiance[i] = e;
+    }
+  });
+  progress.check();
+  if (rays) *rays = rayCount.combine(std::plus<>());
+  return irradiance;
+}
+
+}  // namespace luxplan::transport
