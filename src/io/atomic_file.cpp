@@ -22,9 +22,12 @@ void AtomicOutputs::stage(const std::filesystem::path& target, const std::string
       target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
   if (!std::filesystem::is_directory(directory))
     throw Error(target.string(), "cannot write: directory " + directory.string() + " does not exist");
-  const std::filesystem::path temporary =
-      directory / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-                   std::to_string(m_staged.size()));
+  // A hidden name beside the target, unique per process and per staged file (built with
+  // append(): GCC 12 warns falsely, -Wrestrict, on chained operator+ at -O3).
+  std::string name = ".";
+  name.append(target.filename().string()).append(".tmp").append(std::to_string(::getpid()));
+  name.append("-").append(std::to_string(m_staged.size()));
+  const std::filesystem::path temporary = directory / name;
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(target.string(), "cannot write file");
