@@ -2,6 +2,7 @@
 #include "luxplan/transport/hierarchy.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "luxplan/core/error.h"
@@ -24,6 +25,9 @@ Hierarchy::Hierarchy(const PatchMesh& mesh) : m_mesh(&mesh) {
     m_order.insert(m_order.end(), regionPatches.begin(), regionPatches.end());
     m_roots.push_back(regionPatches.empty() ? 0 : build(r, first, static_cast<std::uint32_t>(regionPatches.size()), -1));
   }
+  // Prefix sums of patch area in tree order, for stratified sampling.
+  m_cumulativeArea.assign(m_order.size() + 1, 0.0);
+  for (std::size_t k = 0; k < m_order.size(); ++k) m_cumulativeArea[k + 1] = m_cumulativeArea[k] + m_patchArea[m_order[k]];
 }
 
 std::uint32_t Hierarchy::build(std::uint32_t region, std::uint32_t first, std::uint32_t count, std::int32_t parent) {
@@ -70,22 +74,35 @@ std::uint32_t Hierarchy::build(std::uint32_t region, std::uint32_t first, std::u
 void Hierarchy::samplePoints(std::size_t node, int count, std::vector<Vec3>& points) const {
   points.clear();
   const HierarchyNode& n = m_nodes[node];
-  // Stratify the node's area: sample k picks the patch covering cumulative area (k + 0.5)/count,
-  // and a point inside it from the R2 low-discrepancy sequence (folded into the triangle).
-  constexpr double kPlastic = 1.32471795724474602596;
-  const double a1 = 1.0 / kPlastic, a2 = 1.0 / (kPlastic * kPlastic);
-  double cumulative = 0;
-  std::uint32_t k = n.firstPatch;
-  const std::uint32_t end = n.firstPatch + n.patchCount;
+  // Stratify the node's area: sample s takes the patch covering cumulative area (s + 0.5)/count
+  // (binary search in the prefix sums) and a point inside it from the R2 low-discrepancy
+  // sequence, folded into the triangle.
+  static const auto kPattern = [] {
+    constexpr double kPlastic = 1.32471795724474602596;
+    std::array<std::array<double, 2>, 256> pattern{};
+    for (std::size_t s = 0; s < pattern.size(); ++s) {
+      double u = std::fmod(0.5 + (s + 1) / kPlastic, 1.0), v = std::fmod(0.5 + (s + 1) / (kPlastic * kPlastic), 1.0);
+      if (u + v > 1) {
+        u = 1 - u;
+        v = 1 - v;
+      }
+      pattern[s] = {u, v};
+    }
+    return pattern;
+  }();
+  const double base = m_cumulativeArea[n.firstPatch];
+  const auto first = m_cumulativeArea.begin() + n.firstPatch + 1;
+  const auto last = m_cumulativeArea.begin() + n.firstPatch + n.patchCount + 1;
   for (int s = 0; s < count; ++s) {
-    const double target = (s + 0.5) / count * n.area;
-    while (k + 1 < end && cumulative + m_patchArea[m_order[k]] < target) cumulative += m_patchArea[m_order[k++]];
+    const double target = base + (s + 0.5) / count * n.area;
+    const auto k = static_cast<std::size_t>(std::min<std::ptrdiff_t>(
+        std::upper_bound(first, last, target) - m_cumulativeArea.begin() - 1, n.firstPatch + n.patchCount - 1));
     const auto& tri = m_mesh->triangles[m_order[k]];
-    double u = std::fmod(0.5 + a1 * (s + 1), 1.0), v = std::fmod(0.5 + a2 * (s + 1), 1.0);
-    if (count == 1) u = v = 1.0 / 3.0;
-    if (u + v > 1) {
-      u = 1 - u;
-      v = 1 - v;
+    double u = 1.0 / 3.0, v = 1.0 / 3.0;
+    if (count > 1) {
+      const auto& uv = kPattern[static_cast<std::size_t>(s) % kPattern.size()];
+      u = uv[0];
+      v = uv[1];
     }
     const Vec3& p0 = m_mesh->vertices[tri[0]];
     points.push_back(p0 + u * (m_mesh->vertices[tri[1]] - p0) + v * (m_mesh->vertices[tri[2]] - p0));

@@ -139,15 +139,20 @@ void RadiosityModel::link(Progress& progress) {
       const HierarchyNode& nb = h.node(big);
       const Vec3& normalBig = h.normal(big);
       const Vec3& normalSmall = h.normal(small);
-      h.samplePoints(big, detail::kKernelPoints, w.pointsA);
+      // Far pairs (radii under a quarter of the distance) vary little over the big node: a
+      // quarter of the points integrates them as well.
+      const bool far = 0.5 * (ni.bounds.diagonal().norm() + nj.bounds.diagonal().norm()) <
+                       0.25 * (ni.centroid - nj.centroid).norm();
+      const int points = far ? detail::kKernelPoints / 4 : detail::kKernelPoints;
+      h.samplePoints(big, points, w.pointsA);
       double formFactor = 0;
       for (const Vec3& x : w.pointsA) formFactor += detail::pointToNode(h, small, x, normalBig, w.scratch);
-      formFactor /= detail::kKernelPoints;
+      formFactor /= points;
       if (formFactor <= 0) continue;
       h.samplePoints(small, rays, w.pointsB);
       int visibleRays = 0, castRays = 0;
       for (int k = 0; k < rays; ++k) {
-        const Vec3& x = w.pointsA[static_cast<std::size_t>((k * 7 + 3) % detail::kKernelPoints)];
+        const Vec3& x = w.pointsA[static_cast<std::size_t>((k * 7 + 3) % points)];
         const Vec3& y = w.pointsB[static_cast<std::size_t>(k)];
         const Vec3 d = y - x;
         if (normalBig.dot(d) <= 0 || normalSmall.dot(d) >= 0) continue;

@@ -58,6 +58,7 @@ class Hierarchy {
   std::vector<std::uint32_t> m_order;
   std::vector<double> m_patchArea;
   std::vector<Vec3> m_patchCentroid;
+  std::vector<double> m_cumulativeArea;  // over m_order, one longer
 };
 
 }  // namespace luxplan::transport
