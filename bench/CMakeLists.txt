@@ -6,3 +6,8 @@ target_link_libraries(direct_light_bench PRIVATE luxplan::core luxplan::transpor
                                                   fmt::fmt luxplan::warnings)
 target_compile_definitions(direct_light_bench PRIVATE
   LUXPLAN_BENCH_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/data/office_floor/office_floor.luxplan.json")
+
+add_executable(radiosity_bench radiosity_bench.cpp)
+target_link_libraries(radiosity_bench PRIVATE luxplan::core luxplan::transport fmt::fmt luxplan::warnings)
+target_compile_definitions(radiosity_bench PRIVATE
+  LUXPLAN_BENCH_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/data/apartment/apartment.luxplan.json")

@@ -34,6 +34,7 @@ luxplan_add_test_binary(transport_tests
     transport/direct_light_test.cpp
     transport/patch_mesh_test.cpp
     transport/radiosity_test.cpp
+    transport/reference_radiosity_test.cpp
   LIBS luxplan::transport)
 
 luxplan_add_test_binary(cli_tests

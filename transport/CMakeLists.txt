@@ -10,6 +10,7 @@ add_library(luxplan_transport
   src/radiosity_links.cpp
   src/radiosity_solve.cpp
   src/form_factor.cpp
+  src/reference_radiosity.cpp
 )
 add_library(luxplan::transport ALIAS luxplan_transport)
 target_include_directories(luxplan_transport PUBLIC

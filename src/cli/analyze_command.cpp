@@ -303,7 +303,7 @@ std::function<int()> addAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--epsilon", options->radiosity.epsilon,
                   "Radiosity refinement threshold on A_i F_ij, m² (default 0.01)")
       ->check(CLI::Range(1e-6, 10.0));
-  cmd->add_option("--visibility-rays", options->radiosity.visibilityRays, "Rays per radiosity link (default 4)")
+  cmd->add_option("--visibility-rays", options->radiosity.visibilityRays, "Rays per radiosity link (default 8)")
       ->check(CLI::Range(1, 16));
   cmd->add_option("--tolerance", options->radiosity.tolerance,
                   "Radiosity stop: relative change of total radiosity (default 1e-4)")

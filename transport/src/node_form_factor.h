@@ -19,6 +19,11 @@ constexpr int kKernelPoints = 16;
 constexpr double kSurfaceLift = 1e-4;
 /// Nodes closer than this many times their radius are refined whatever the oracle says.
 constexpr double kNearField = 1.0;
+/// Partly visible links and point-to-node links are refined while their A·F exceeds this share
+/// of ε: light through doors and past furniture comes from such links.
+constexpr double kPartialShare = 0.25;
+/// Rays for an accepted, partly visible link: this many times RadiositySettings::visibilityRays.
+constexpr int kPartialRayFactor = 4;
 
 /// Unoccluded form factor from the differential area (x, n) to node q: Lambert's closed form
 /// per patch for small nodes; for large (far) nodes a quadrature over kKernelPoints points with

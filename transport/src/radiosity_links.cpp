@@ -149,27 +149,39 @@ void RadiosityModel::link(Progress& progress) {
       for (const Vec3& x : w.pointsA) formFactor += detail::pointToNode(h, small, x, normalBig, w.scratch);
       formFactor /= points;
       if (formFactor <= 0) continue;
-      h.samplePoints(small, rays, w.pointsB);
-      int visibleRays = 0, castRays = 0;
-      for (int k = 0; k < rays; ++k) {
-        const Vec3& x = w.pointsA[static_cast<std::size_t>((k * 7 + 3) % points)];
-        const Vec3& y = w.pointsB[static_cast<std::size_t>(k)];
-        const Vec3 d = y - x;
-        if (normalBig.dot(d) <= 0 || normalSmall.dot(d) >= 0) continue;
-        ++castRays;
-        visibleRays += m_caster->occluded(x + detail::kSurfaceLift * normalBig, y + detail::kSurfaceLift * normalSmall) ? 0 : 1;
-      }
-      w.rays += static_cast<std::uint64_t>(castRays);
-      // No facing ray pair (grazing geometry): the form factor is tiny, keep it unoccluded.
-      const double visibility = castRays == 0 ? 1.0 : static_cast<double>(visibleRays) / castRays;
-      if (visibility == 0) continue;
-      const double transfer = nb.area * formFactor * visibility;
-      // Partly hidden pairs that still carry light are refined, so shadows follow the mesh.
-      if (visibility < 1 && transfer > 0.25 * eps && (splitI || splitJ)) {
+      // Visibility from `count` rays between stratified points on both nodes.
+      auto visibilityFrom = [&](int count, int& cast) {
+        h.samplePoints(small, count, w.pointsB);
+        if (count > points) h.samplePoints(big, count, w.pointsA);
+        const int available = std::max(count, points);
+        int visible = 0;
+        cast = 0;
+        for (int k = 0; k < count; ++k) {
+          const Vec3& x = w.pointsA[static_cast<std::size_t>((k * 7 + 3) % available)];
+          const Vec3& y = w.pointsB[static_cast<std::size_t>(k)];
+          const Vec3 d = y - x;
+          if (normalBig.dot(d) <= 0 || normalSmall.dot(d) >= 0) continue;
+          ++cast;
+          visible += m_caster->occluded(x + detail::kSurfaceLift * normalBig, y + detail::kSurfaceLift * normalSmall) ? 0 : 1;
+        }
+        w.rays += static_cast<std::uint64_t>(cast);
+        // No facing ray pair (grazing geometry): the form factor is tiny, keep it unoccluded.
+        return cast == 0 ? 1.0 : static_cast<double>(visible) / cast;
+      };
+      int castRays = 0;
+      double visibility = visibilityFrom(rays, castRays);
+      // Pairs not fully visible are refined while they could carry light: a few rays between
+      // coarse nodes cannot tell "hidden" from "seen through a door", so 0 of n is partial too.
+      const double unoccluded = nb.area * formFactor;
+      if (visibility < 1 && unoccluded > detail::kPartialShare * eps && (splitI || splitJ)) {
         split();
         continue;
       }
-      w.links.push_back({i, j, transfer});
+      // An accepted pair seen in part gets four times the rays, so light through a door does
+      // not come in steps of a quarter.
+      if (visibility < 1 && castRays > 0) visibility = visibilityFrom(detail::kPartialRayFactor * rays, castRays);
+      if (visibility == 0) continue;
+      w.links.push_back({i, j, unoccluded * visibility});
     }
     const std::size_t finished = ++done;
     if (finished % 64 == 0) progress.report("radiosity links", static_cast<double>(finished) / rootPairs.size());

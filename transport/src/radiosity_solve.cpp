@@ -175,6 +175,26 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
             visible += model.caster().occluded(pt.position, y + detail::kSurfaceLift * nq) ? 0 : 1;
           }
           localRays += static_cast<std::uint64_t>(cast);
+          // Nodes not fully visible (seen through a door, past furniture) are refined, as links
+          // are; 0 of n rays is no proof of invisibility for a coarse node.
+          if (splittable && visible < cast && pt.oracleArea * formFactor > detail::kPartialShare * s.epsilon) {
+            stack.push_back(static_cast<std::uint32_t>(node.children[0]));
+            stack.push_back(static_cast<std::uint32_t>(node.children[1]));
+            continue;
+          }
+          // An accepted node seen in part gets four times the rays: its fraction of light
+          // through a door must not jump in steps of a quarter.
+          if (visible < cast) {
+            h.samplePoints(q, detail::kPartialRayFactor * visibilityRays, samples);
+            cast = visible = 0;
+            for (const Vec3& y : samples) {
+              const Vec3 dy = y - pt.position;
+              if (pt.normal.dot(dy) <= 0 || nq.dot(dy) >= 0) continue;
+              ++cast;
+              visible += model.caster().occluded(pt.position, y + detail::kSurfaceLift * nq) ? 0 : 1;
+            }
+            localRays += static_cast<std::uint64_t>(cast);
+          }
           const double visibility = cast == 0 ? 1.0 : static_cast<double>(visible) / cast;
           e += formFactor * visibility * solution.radiosity[q];
         }

@@ -22,7 +22,7 @@ struct RadiositySettings {
   double patchSize = 0.3;       ///< target patch edge length, m
   double epsilon = 0.01;        ///< refine a link while A_i F_ij (m²) exceeds this
   double minArea = 0.005;       ///< nodes smaller than this (m²) are not split
-  int visibilityRays = 4;       ///< stratified rays per link (and per point-to-node link)
+  int visibilityRays = 8;       ///< stratified rays per link (and per point-to-node link)
   double tolerance = 1e-4;      ///< stop when total radiosity power changes less than this, relative
   int maxIterations = 1000;
   bool gaussSeidel = true;      ///< Gauss–Seidel over regions (else Jacobi)
