@@ -287,15 +287,15 @@ TEST_F(TwoRoomScene, HierarchicalMatchesTheDenseReference) {
   record("total_error_median", e.totalMedian);
   ASSERT_LE(e.patches, ReferenceRadiosity::kMaxPatches);
   // Issue 3 asks for HR within 2 % of the dense reference at every work-plane probe. At default
-  // settings the median probe is within 1 % (measured 0.96 %), but the worst, a dim probe of
-  // the second room lit through the doorway, is 9.0 % off: the point-to-node visibility of
-  // nodes seen through the door is a fraction of 8 (or 32) rays times an unoccluded form
-  // factor, biased where the form factor varies across the node. That requirement is open;
+  // settings the median probe is within 1 % (measured 1.0 %), but the worst, a dim probe of
+  // the second room lit through the doorway, is 7.0 % off: the visibility of nodes seen
+  // through the door is estimated from 8 (or 32) kernel-weighted rays and multiplies an
+  // unoccluded form factor, which stays biased on coarse nodes. That requirement is open;
   // these bounds hold what is measured so that a regression shows. The reference's own error
   // is below 0.1 % on average and 0.7 % at the worst probe (16 → 256 outer samples, 64 → 256
   // gather samples).
   EXPECT_LT(e.totalMedian, 0.02);
-  EXPECT_LT(e.totalMax, 0.10);
+  EXPECT_LT(e.totalMax, 0.08);
 }
 
 TEST_F(TwoRoomScene, ErrorShrinksWithEpsilon) {

@@ -154,19 +154,26 @@ void RadiosityModel::link(Progress& progress) {
         h.samplePoints(small, count, w.pointsB);
         if (count > points) h.samplePoints(big, count, w.pointsA);
         const int available = std::max(count, points);
-        int visible = 0;
+        // Each ray weighted by the kernel cos cos / r² of its pair, so the visible part counts
+        // by its form factor.
+        double weight = 0, seen = 0;
         cast = 0;
         for (int k = 0; k < count; ++k) {
           const Vec3& x = w.pointsA[static_cast<std::size_t>((k * 7 + 3) % available)];
           const Vec3& y = w.pointsB[static_cast<std::size_t>(k)];
           const Vec3 d = y - x;
-          if (normalBig.dot(d) <= 0 || normalSmall.dot(d) >= 0) continue;
+          const double cb = normalBig.dot(d), cs = -normalSmall.dot(d);
+          if (cb <= 0 || cs <= 0) continue;
           ++cast;
-          visible += m_caster->occluded(x + detail::kSurfaceLift * normalBig, y + detail::kSurfaceLift * normalSmall) ? 0 : 1;
+          const double r2 = d.squaredNorm();
+          const double kernel = cb * cs / (r2 * r2);
+          weight += kernel;
+          if (!m_caster->occluded(x + detail::kSurfaceLift * normalBig, y + detail::kSurfaceLift * normalSmall))
+            seen += kernel;
         }
         w.rays += static_cast<std::uint64_t>(cast);
         // No facing ray pair (grazing geometry): the form factor is tiny, keep it unoccluded.
-        return cast == 0 ? 1.0 : static_cast<double>(visible) / cast;
+        return weight > 0 ? seen / weight : 1.0;
       };
       int castRays = 0;
       double visibility = visibilityFrom(rays, castRays);

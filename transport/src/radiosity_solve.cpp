@@ -166,15 +166,30 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
           }
           const double formFactor = detail::pointToNode(h, q, pt.position, pt.normal, samples);
           if (formFactor <= 0) continue;
-          h.samplePoints(q, visibilityRays, samples);
+          // Visibility from `count` rays to stratified points on the node, each weighted by the
+          // point kernel cos cos / r² there, so the visible part counts by its form factor.
           int cast = 0, visible = 0;
-          for (const Vec3& y : samples) {
-            const Vec3 dy = y - pt.position;
-            if (pt.normal.dot(dy) <= 0 || nq.dot(dy) >= 0) continue;
-            ++cast;
-            visible += model.caster().occluded(pt.position, y + detail::kSurfaceLift * nq) ? 0 : 1;
-          }
-          localRays += static_cast<std::uint64_t>(cast);
+          auto visibilityFrom = [&](int count) {
+            h.samplePoints(q, count, samples);
+            cast = visible = 0;
+            double weight = 0, seen = 0;
+            for (const Vec3& y : samples) {
+              const Vec3 dy = y - pt.position;
+              const double dy2 = dy.squaredNorm();
+              const double cp = pt.normal.dot(dy), cq = -nq.dot(dy);
+              if (cp <= 0 || cq <= 0) continue;
+              ++cast;
+              const double k = cp * cq / (dy2 * dy2);
+              weight += k;
+              if (!model.caster().occluded(pt.position, y + detail::kSurfaceLift * nq)) {
+                ++visible;
+                seen += k;
+              }
+            }
+            localRays += static_cast<std::uint64_t>(cast);
+            return weight > 0 ? seen / weight : 1.0;
+          };
+          double visibility = visibilityFrom(visibilityRays);
           // Nodes not fully visible (seen through a door, past furniture) are refined, as links
           // are; 0 of n rays is no proof of invisibility for a coarse node.
           if (splittable && visible < cast && pt.oracleArea * formFactor > detail::kPartialShare * s.epsilon) {
@@ -183,19 +198,8 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
             continue;
           }
           // An accepted node seen in part gets four times the rays: its fraction of light
-          // through a door must not jump in steps of a quarter.
-          if (visible < cast) {
-            h.samplePoints(q, detail::kPartialRayFactor * visibilityRays, samples);
-            cast = visible = 0;
-            for (const Vec3& y : samples) {
-              const Vec3 dy = y - pt.position;
-              if (pt.normal.dot(dy) <= 0 || nq.dot(dy) >= 0) continue;
-              ++cast;
-              visible += model.caster().occluded(pt.position, y + detail::kSurfaceLift * nq) ? 0 : 1;
-            }
-            localRays += static_cast<std::uint64_t>(cast);
-          }
-          const double visibility = cast == 0 ? 1.0 : static_cast<double>(visible) / cast;
+          // through a door must not jump in steps of an eighth.
+          if (visible < cast) visibility = visibilityFrom(detail::kPartialRayFactor * visibilityRays);
           e += formFactor * visibility * solution.radiosity[q];
         }
       }
