@@ -16,6 +16,7 @@
 #include "luxplan/io/project.h"
 #include "luxplan/transport/radiosity.h"
 #include "luxplan/transport/reference_radiosity.h"
+#include "bench_support.h"
 
 using namespace luxplan;
 using Clock = std::chrono::steady_clock;
@@ -23,31 +24,6 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-// Places a regular array of downlights (one per ~4 m²) under each room's ceiling when the model
-// has no luminaires, so the benchmark runs on any model.
-void ensureLuminaires(Scene& scene) {
-  if (!scene.luminaires.empty()) return;
-  auto photometry = std::make_shared<const photometry::Photometry>(photometry::Photometry::lambertian(2000));
-  int id = 0;
-  for (const Room& room : scene.rooms) {
-    Eigen::AlignedBox2d box;
-    for (const Vec2& p : room.footprint) box.extend(p);
-    const int nx = std::max(1, static_cast<int>(std::round(box.sizes().x() / 2)));
-    const int ny = std::max(1, static_cast<int>(std::round(box.sizes().y() / 2)));
-    for (int i = 0; i < nx; ++i)
-      for (int j = 0; j < ny; ++j) {
-        const Vec2 p = box.min() + Vec2((i + 0.5) / nx * box.sizes().x(), (j + 0.5) / ny * box.sizes().y());
-        if (!contains(room.footprint, p)) continue;
-        Luminaire l;
-        l.id = "B" + std::to_string(++id);
-        l.position = Vec3(p.x(), p.y(), room.floorZ + room.height - 0.05);
-        l.photometry = photometry;
-        l.photometrySource = "lambertian";
-        scene.luminaires.push_back(l);
-      }
-  }
-}
 
 struct Row {
   double patchSize = 0;
@@ -118,7 +94,7 @@ int main(int argc, char** argv) {
     Diagnostics diagnostics;
     io::Project project = io::loadProject(model, io::LoadOptions{}, diagnostics);
     Scene& scene = project.scene;
-    ensureLuminaires(scene);
+    bench::ensureLuminaires(scene);
     std::vector<transport::GatherPoint> points;
     for (std::size_t r = 0; r < scene.rooms.size(); ++r)
       for (const Vec3& p : compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics).points) {

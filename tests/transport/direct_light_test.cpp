@@ -94,19 +94,10 @@ double fluxOnRoom(const Luminaire& lum, double x, double y, double z, int n, std
   const RayCaster caster(room);
   std::vector<SamplePoint> points;
   std::vector<double> areas;
-  auto face = [&](const Vec3& origin, const Vec3& u, const Vec3& v, const Vec3& normal) {
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        points.push_back({origin + (i + 0.5) / n * u + (j + 0.5) / n * v, normal});
-        areas.push_back(u.norm() * v.norm() / (n * n));
-      }
-  };
-  face({0, 0, 0}, {x, 0, 0}, {0, y, 0}, {0, 0, 1});
-  face({0, 0, z}, {x, 0, 0}, {0, y, 0}, {0, 0, -1});
-  face({0, 0, 0}, {0, y, 0}, {0, 0, z}, {1, 0, 0});
-  face({x, 0, 0}, {0, y, 0}, {0, 0, z}, {-1, 0, 0});
-  face({0, 0, 0}, {x, 0, 0}, {0, 0, z}, {0, 1, 0});
-  face({0, y, 0}, {x, 0, 0}, {0, 0, z}, {0, -1, 0});
+  luxplan::testing::forEachBoxFaceCell(x, y, z, n, 0.0, [&](const Vec3& p, const Vec3& normal, double a) {
+    points.push_back({p, normal});
+    areas.push_back(a);
+  });
   DirectStats stats;
   const std::vector<Luminaire> lums{lum};
   const std::vector<double> e = directIlluminance(lums, points, caster, Progress::none(), &stats);

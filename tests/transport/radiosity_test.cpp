@@ -153,20 +153,10 @@ double meanIndirectOnSurfaces(const RadiosityModel& model, const RadiositySoluti
                               double z, int n) {
   std::vector<GatherPoint> points;
   std::vector<double> areas;
-  auto face = [&](const Vec3& origin, const Vec3& u, const Vec3& v, const Vec3& normal) {
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        const double a = u.norm() * v.norm() / (n * n);
-        points.push_back({origin + (i + 0.5) / n * u + (j + 0.5) / n * v + 1e-3 * normal, normal, 1.0, -1});
-        areas.push_back(a);
-      }
-  };
-  face({0, 0, 0}, {x, 0, 0}, {0, y, 0}, {0, 0, 1});
-  face({0, 0, z}, {x, 0, 0}, {0, y, 0}, {0, 0, -1});
-  face({0, 0, 0}, {0, y, 0}, {0, 0, z}, {1, 0, 0});
-  face({x, 0, 0}, {0, y, 0}, {0, 0, z}, {-1, 0, 0});
-  face({0, 0, 0}, {x, 0, 0}, {0, 0, z}, {0, 1, 0});
-  face({0, y, 0}, {x, 0, 0}, {0, 0, z}, {0, -1, 0});
+  luxplan::testing::forEachBoxFaceCell(x, y, z, n, 1e-3, [&](const Vec3& p, const Vec3& normal, double a) {
+    points.push_back({p, normal, 1.0, -1});
+    areas.push_back(a);
+  });
   const std::vector<double> e = gatherIrradiance(model, solution, points, Progress::none());
   double sum = 0, area = 0;
   for (std::size_t i = 0; i < e.size(); ++i) {

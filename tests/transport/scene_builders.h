@@ -32,6 +32,24 @@ inline Scene boxRoom(double x, double y, double z, double rho = 0.0) {
   return s;
 }
 
+/// Calls visit(point, inward normal, cell area) for the centres of an n×n grid on each of the six
+/// inner faces of the box room [0,X]×[0,Y]×[0,Z], lifted `lift` m off the face.
+template <typename Visit>
+void forEachBoxFaceCell(double x, double y, double z, int n, double lift, Visit&& visit) {
+  auto face = [&](const Vec3& origin, const Vec3& u, const Vec3& v, const Vec3& normal) {
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        visit(Vec3(origin + (i + 0.5) / n * u + (j + 0.5) / n * v + lift * normal), normal,
+              u.norm() * v.norm() / (n * n));
+  };
+  face({0, 0, 0}, {x, 0, 0}, {0, y, 0}, {0, 0, 1});
+  face({0, 0, z}, {x, 0, 0}, {0, y, 0}, {0, 0, -1});
+  face({0, 0, 0}, {0, y, 0}, {0, 0, z}, {1, 0, 0});
+  face({x, 0, 0}, {0, y, 0}, {0, 0, z}, {-1, 0, 0});
+  face({0, 0, 0}, {x, 0, 0}, {0, 0, z}, {0, 1, 0});
+  face({0, y, 0}, {x, 0, 0}, {0, 0, z}, {0, -1, 0});
+}
+
 inline Luminaire makeLuminaire(photometry::Photometry p, const Vec3& position, const Vec3& aim = Vec3(0, 0, -1),
                                double spinDeg = 0) {
   Luminaire l;
