@@ -53,7 +53,12 @@ CalcGrid makeGrid(const Scene& scene, int room, const Settings& settings, Diagno
   const Polygon2& outline = r.footprint;
   CalcGrid grid;
   grid.room = room;
-  grid.workPlaneZ = r.floorZ + r.calculation.workPlaneHeight.value_or(settings.workPlaneHeight);
+  const double workPlane = r.calculation.workPlaneHeight.value_or(settings.workPlaneHeight);
+  grid.workPlaneZ = r.floorZ + workPlane;
+  if (r.height > 0 && workPlane >= r.height)
+    diagnostics.warn(fmt::format("room \"{}\": the work plane ({:.2f} m) is at or above the ceiling ({:.2f} m); "
+                                 "set --workplane-height or the room's workplane_height",
+                                 r.name, workPlane, r.height));
 
   // Axes along the longest edge, so rotated rectangular rooms get rectangular grids.
   std::size_t longest = 0;

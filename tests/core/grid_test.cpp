@@ -116,6 +116,15 @@ TEST(Grid, RotatedRoomGetsAlignedAxes) {
   EXPECT_EQ(grid.points.size(), 48u);  // the same 8 × 6 as the axis-aligned room
 }
 
+TEST(Grid, WorkPlaneAboveTheCeilingIsReported) {
+  Scene scene = sceneWithRoom({{0, 0}, {6, 0}, {6, 5}, {0, 5}});
+  scene.rooms[0].height = 0.55;  // a model box smaller than the 0.80 m work plane
+  Diagnostics d;
+  makeGrid(scene, 0, Settings{}, d);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_NE(d.warnings[0].find("work plane"), std::string::npos);
+}
+
 TEST(Grid, SmallRoomGetsAReducedBorderAndAWarning) {
   const Scene scene = sceneWithRoom({{0, 0}, {1.2, 0}, {1.2, 1.5}, {0, 1.5}});
   Diagnostics d;

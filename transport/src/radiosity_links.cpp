@@ -21,7 +21,8 @@ constexpr double kPi = std::numbers::pi;
 // True when some corner of `box` lies strictly in front of the plane through `point` with `normal`.
 bool inFront(const Eigen::AlignedBox3d& box, const Vec3& normal, const Vec3& point) {
   for (int c = 0; c < 8; ++c)
-    if (normal.dot(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)) - point) > 1e-9) return true;
+    if (normal.dot(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)) - point) > 1e-9)
+      return true;
   return false;
 }
 
@@ -34,8 +35,8 @@ struct PairWork {
 
 }  // namespace
 
-double transferEstimate(const Vec3& ca, const Vec3& na, double areaA, const Vec3& cb, const Vec3& nb,
-                        double areaB) {
+double transferEstimate(const Vec3& ca, const Vec3& na, double areaA, const Vec3& cb,
+                        const Vec3& nb, double areaB) {
   const Vec3 d = cb - ca;
   const double r2 = d.squaredNorm();
   if (r2 <= 0) return 0;
@@ -45,8 +46,8 @@ double transferEstimate(const Vec3& ca, const Vec3& na, double areaA, const Vec3
   return areaA * areaB * cosA * cosB / (kPi * r2 + std::max(areaA, areaB));
 }
 
-RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster, const RadiositySettings& settings,
-                               Progress& progress)
+RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
+                               const RadiositySettings& settings, Progress& progress)
     : m_settings(settings), m_caster(&caster) {
   const auto start = Clock::now();
   m_mesh = buildPatchMesh(scene, PatchMeshSettings{settings.patchSize}, progress);
@@ -57,8 +58,8 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster, cons
   // within a wall's thickness of each other (neighbours through a door or an opening).
   const std::size_t rooms = scene.rooms.size();
   m_roomsMayInteract.assign(rooms, std::vector<char>(rooms, 0));
-  constexpr double kMaxWall = 0.7;      // m
-  constexpr double kStoreyGap = 0.5;    // m
+  constexpr double kMaxWall = 0.7;    // m
+  constexpr double kStoreyGap = 0.5;  // m
   for (std::size_t a = 0; a < rooms; ++a) {
     m_roomsMayInteract[a][a] = 1;
     for (std::size_t b = a + 1; b < rooms; ++b) {
@@ -66,8 +67,10 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster, cons
       const Room& rb = scene.rooms[b];
       if (std::abs(ra.floorZ - rb.floorZ) > kStoreyGap) continue;
       double gap = std::numeric_limits<double>::infinity();
-      for (const Vec2& p : ra.footprint) gap = std::min(gap, contains(rb.footprint, p) ? 0.0 : distanceToBoundary(rb.footprint, p));
-      for (const Vec2& p : rb.footprint) gap = std::min(gap, contains(ra.footprint, p) ? 0.0 : distanceToBoundary(ra.footprint, p));
+      for (const Vec2& p : ra.footprint)
+        gap = std::min(gap, contains(rb.footprint, p) ? 0.0 : distanceToBoundary(rb.footprint, p));
+      for (const Vec2& p : rb.footprint)
+        gap = std::min(gap, contains(ra.footprint, p) ? 0.0 : distanceToBoundary(ra.footprint, p));
       if (gap <= kMaxWall) m_roomsMayInteract[a][b] = m_roomsMayInteract[b][a] = 1;
     }
   }
@@ -91,109 +94,135 @@ void RadiosityModel::link(Progress& progress) {
       if (!roomsMayInteract(regions[ra].room, regions[rb].room)) continue;
       const HierarchyNode& a = h.node(h.roots()[ra]);
       const HierarchyNode& b = h.node(h.roots()[rb]);
-      if (!inFront(b.bounds, regions[ra].normal, a.centroid) || !inFront(a.bounds, regions[rb].normal, b.centroid))
+      if (!inFront(b.bounds, regions[ra].normal, a.centroid) ||
+          !inFront(a.bounds, regions[rb].normal, b.centroid))
         continue;
       rootPairs.emplace_back(h.roots()[ra], h.roots()[rb]);
     }
   }
 
+  // Refinement in rounds: every task walks its pairs depth first for a bounded number of steps
+  // and hands what is left to the next round, so a few large region pairs (floor and ceiling
+  // of a big room) do not keep one core busy while the other idles.
+  using NodePair = std::pair<std::uint32_t, std::uint32_t>;
+  constexpr int kStepsPerTask = 2048;
   tbb::combinable<PairWork> work;
-  std::atomic<std::size_t> done{0};
-  tbb::parallel_for(std::size_t{0}, rootPairs.size(), [&](std::size_t pairIndex) {
-    progress.check();
-    PairWork& w = work.local();
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{rootPairs[pairIndex]};
-    while (!stack.empty()) {
-      const auto [i, j] = stack.back();
-      stack.pop_back();
-      ++w.pairs;
-      const HierarchyNode& ni = h.node(i);
-      const HierarchyNode& nj = h.node(j);
-      const Vec3& normalI = h.normal(i);
-      const Vec3& normalJ = h.normal(j);
-      // Planar nodes: no light passes unless each has a part in front of the other.
-      if (!inFront(nj.bounds, normalI, ni.centroid) || !inFront(ni.bounds, normalJ, nj.centroid)) continue;
-      const bool splitI = !ni.isLeaf() && ni.area > minArea;
-      const bool splitJ = !nj.isLeaf() && nj.area > minArea;
-      const double estimate = transferEstimate(ni.centroid, normalI, ni.area, nj.centroid, normalJ, nj.area);
-      // Nodes that straddle each other's planes have a misleading centroid estimate, and nodes
-      // close for their size are beyond what the fixed quadrature integrates: refine both kinds.
-      const bool straddle = estimate == 0;
-      const bool nearField = 0.5 * (ni.bounds.diagonal().norm() + nj.bounds.diagonal().norm()) >
-                             detail::kNearField * (ni.centroid - nj.centroid).norm();
-      auto split = [&]() {
-        const bool takeI = splitI && (!splitJ || ni.area >= nj.area);
-        const HierarchyNode& parent = takeI ? ni : nj;
-        for (std::int32_t child : parent.children)
-          stack.emplace_back(takeI ? static_cast<std::uint32_t>(child) : i, takeI ? j : static_cast<std::uint32_t>(child));
-      };
-      if ((estimate > eps || straddle || nearField) && (splitI || splitJ)) {
-        split();
-        continue;
-      }
-      // A link: the transfer A_big F(big → small), integrating the point-to-node form factor
-      // over points on the node with more patches (exact per patch for small nodes);
-      // visibility from `rays` rays between points on both.
-      const bool iBig = ni.patchCount >= nj.patchCount;
-      const std::uint32_t big = iBig ? i : j, small = iBig ? j : i;
-      const HierarchyNode& nb = h.node(big);
-      const Vec3& normalBig = h.normal(big);
-      const Vec3& normalSmall = h.normal(small);
-      // Far pairs (radii under a quarter of the distance) vary little over the big node: a
-      // quarter of the points integrates them as well.
-      const bool far = 0.5 * (ni.bounds.diagonal().norm() + nj.bounds.diagonal().norm()) <
-                       0.25 * (ni.centroid - nj.centroid).norm();
-      const int points = far ? detail::kKernelPoints / 4 : detail::kKernelPoints;
-      h.samplePoints(big, points, w.pointsA);
-      double formFactor = 0;
-      for (const Vec3& x : w.pointsA) formFactor += detail::pointToNode(h, small, x, normalBig, w.scratch);
-      formFactor /= points;
-      if (formFactor <= 0) continue;
-      // Visibility from `count` rays between stratified points on both nodes.
-      auto visibilityFrom = [&](int count, int& cast) {
-        h.samplePoints(small, count, w.pointsB);
-        if (count > points) h.samplePoints(big, count, w.pointsA);
-        const int available = std::max(count, points);
-        // Each ray weighted by the kernel cos cos / r² of its pair, so the visible part counts
-        // by its form factor.
-        double weight = 0, seen = 0;
-        cast = 0;
-        for (int k = 0; k < count; ++k) {
-          const Vec3& x = w.pointsA[static_cast<std::size_t>((k * 7 + 3) % available)];
-          const Vec3& y = w.pointsB[static_cast<std::size_t>(k)];
-          const Vec3 d = y - x;
-          const double cb = normalBig.dot(d), cs = -normalSmall.dot(d);
-          if (cb <= 0 || cs <= 0) continue;
-          ++cast;
-          const double r2 = d.squaredNorm();
-          const double kernel = cb * cs / (r2 * r2);
-          weight += kernel;
-          if (!m_caster->occluded(x + detail::kSurfaceLift * normalBig, y + detail::kSurfaceLift * normalSmall))
-            seen += kernel;
+  std::vector<NodePair> current = std::move(rootPairs);
+  std::size_t round = 0;
+  while (!current.empty()) {
+    tbb::combinable<std::vector<NodePair>> next;
+    tbb::parallel_for(std::size_t{0}, current.size(), [&](std::size_t pairIndex) {
+      progress.check();
+      PairWork& w = work.local();
+      std::vector<NodePair> stack{current[pairIndex]};
+      int steps = 0;
+      while (!stack.empty()) {
+        if (++steps > kStepsPerTask) {
+          auto& left = next.local();
+          left.insert(left.end(), stack.begin(), stack.end());
+          break;
         }
-        w.rays += static_cast<std::uint64_t>(cast);
-        // No facing ray pair (grazing geometry): the form factor is tiny, keep it unoccluded.
-        return weight > 0 ? seen / weight : 1.0;
-      };
-      int castRays = 0;
-      double visibility = visibilityFrom(rays, castRays);
-      // Pairs not fully visible are refined while they could carry light: a few rays between
-      // coarse nodes cannot tell "hidden" from "seen through a door", so 0 of n is partial too.
-      const double unoccluded = nb.area * formFactor;
-      if (visibility < 1 && unoccluded > detail::kPartialShare * eps && (splitI || splitJ)) {
-        split();
-        continue;
+        const auto [i, j] = stack.back();
+        stack.pop_back();
+        ++w.pairs;
+        const HierarchyNode& ni = h.node(i);
+        const HierarchyNode& nj = h.node(j);
+        const Vec3& normalI = h.normal(i);
+        const Vec3& normalJ = h.normal(j);
+        // Planar nodes: no light passes unless each has a part in front of the other.
+        if (!inFront(nj.bounds, normalI, ni.centroid) || !inFront(ni.bounds, normalJ, nj.centroid))
+          continue;
+        const bool splitI = !ni.isLeaf() && ni.area > minArea;
+        const bool splitJ = !nj.isLeaf() && nj.area > minArea;
+        const double estimate =
+            transferEstimate(ni.centroid, normalI, ni.area, nj.centroid, normalJ, nj.area);
+        // Nodes that straddle each other's planes have a misleading centroid estimate, and nodes
+        // close for their size are beyond what the fixed quadrature integrates: refine both kinds.
+        const bool straddle = estimate == 0;
+        const bool nearField = 0.5 * (ni.bounds.diagonal().norm() + nj.bounds.diagonal().norm()) >
+                               detail::kNearField * (ni.centroid - nj.centroid).norm();
+        auto split = [&]() {
+          const bool takeI = splitI && (!splitJ || ni.area >= nj.area);
+          const HierarchyNode& parent = takeI ? ni : nj;
+          for (std::int32_t child : parent.children)
+            stack.emplace_back(takeI ? static_cast<std::uint32_t>(child) : i,
+                               takeI ? j : static_cast<std::uint32_t>(child));
+        };
+        if ((estimate > eps || straddle || nearField) && (splitI || splitJ)) {
+          split();
+          continue;
+        }
+        // A link: the transfer A_big F(big → small), integrating the point-to-node form factor
+        // over points on the node with more patches (exact per patch for small nodes);
+        // visibility from `rays` rays between points on both.
+        const bool iBig = ni.patchCount >= nj.patchCount;
+        const std::uint32_t big = iBig ? i : j, small = iBig ? j : i;
+        const HierarchyNode& nb = h.node(big);
+        const Vec3& normalBig = h.normal(big);
+        const Vec3& normalSmall = h.normal(small);
+        // Far pairs (radii under a quarter of the distance) vary little over the big node: a
+        // quarter of the points integrates them as well.
+        const bool far = 0.5 * (ni.bounds.diagonal().norm() + nj.bounds.diagonal().norm()) <
+                         0.25 * (ni.centroid - nj.centroid).norm();
+        const int points = far ? detail::kKernelPoints / 4 : detail::kKernelPoints;
+        h.samplePoints(big, points, w.pointsA);
+        double formFactor = 0;
+        for (const Vec3& x : w.pointsA)
+          formFactor += detail::pointToNode(h, small, x, normalBig, w.scratch);
+        formFactor /= points;
+        if (formFactor <= 0) continue;
+        // Visibility from `count` rays between stratified points on both nodes.
+        auto visibilityFrom = [&](int count, int& cast) {
+          h.samplePoints(small, count, w.pointsB);
+          if (count > points) h.samplePoints(big, count, w.pointsA);
+          const int available = std::max(count, points);
+          // Each ray weighted by the kernel cos cos / r² of its pair, so the visible part counts
+          // by its form factor.
+          double weight = 0, seen = 0;
+          cast = 0;
+          for (int k = 0; k < count; ++k) {
+            const Vec3& x = w.pointsA[static_cast<std::size_t>((k * 7 + 3) % available)];
+            const Vec3& y = w.pointsB[static_cast<std::size_t>(k)];
+            const Vec3 d = y - x;
+            const double cb = normalBig.dot(d), cs = -normalSmall.dot(d);
+            if (cb <= 0 || cs <= 0) continue;
+            ++cast;
+            const double r2 = d.squaredNorm();
+            const double kernel = cb * cs / (r2 * r2);
+            weight += kernel;
+            if (!m_caster->occluded(x + detail::kSurfaceLift * normalBig,
+                                    y + detail::kSurfaceLift * normalSmall))
+              seen += kernel;
+          }
+          w.rays += static_cast<std::uint64_t>(cast);
+          // No facing ray pair (grazing geometry): the form factor is tiny, keep it unoccluded.
+          return weight > 0 ? seen / weight : 1.0;
+        };
+        int castRays = 0;
+        double visibility = visibilityFrom(rays, castRays);
+        // Pairs not fully visible are refined while they could carry light: a few rays between
+        // coarse nodes cannot tell "hidden" from "seen through a door", so 0 of n is partial too.
+        const double unoccluded = nb.area * formFactor;
+        if (visibility < 1 && unoccluded > detail::kPartialShare * eps && (splitI || splitJ)) {
+          split();
+          continue;
+        }
+        // An accepted pair seen in part gets four times the rays, so light through a door does
+        // not come in steps of a quarter.
+        if (visibility < 1 && castRays > 0)
+          visibility = visibilityFrom(detail::kPartialRayFactor * rays, castRays);
+        if (visibility == 0) continue;
+        w.links.push_back({i, j, unoccluded * visibility});
       }
-      // An accepted pair seen in part gets four times the rays, so light through a door does
-      // not come in steps of a quarter.
-      if (visibility < 1 && castRays > 0) visibility = visibilityFrom(detail::kPartialRayFactor * rays, castRays);
-      if (visibility == 0) continue;
-      w.links.push_back({i, j, unoccluded * visibility});
-    }
-    const std::size_t finished = ++done;
-    if (finished % 64 == 0) progress.report("radiosity links", static_cast<double>(finished) / rootPairs.size());
-  });
-  progress.check();
+    });
+    progress.check();
+    current.clear();
+    next.combine_each([&](std::vector<NodePair>& left) {
+      current.insert(current.end(), left.begin(), left.end());
+    });
+    // The number of rounds is not known beforehand; report a fraction that approaches 1.
+    progress.report("radiosity links", 1.0 - 1.0 / static_cast<double>(++round + 1));
+  }
 
   m_links.clear();
   work.combine_each([&](PairWork& w) {
@@ -202,7 +231,8 @@ void RadiosityModel::link(Progress& progress) {
     m_stats.candidatePairs += w.pairs;
   });
   // A deterministic order whatever the thread schedule was.
-  std::sort(m_links.begin(), m_links.end(), [](const Link& x, const Link& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  std::sort(m_links.begin(), m_links.end(),
+            [](const Link& x, const Link& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
 
   const std::size_t nodes = h.nodes().size();
   m_adjStart.assign(nodes + 1, 0);
@@ -244,9 +274,9 @@ std::vector<std::pair<Vec3, Vec3>> RadiosityModel::directSamplePoints() const {
     }
     // Centroids of the four midpoint sub-triangles: equal areas, so the plain mean is the integral.
     const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
-    const Vec3 quarters[] = {(a + ab + ca) / 3, (ab + b + bc) / 3, (ca + bc + c) / 3, (ab + bc + ca) / 3};
-    for (const Vec3& q : quarters)
-      points.emplace_back(q + detail::kSurfaceLift * n, n);
+    const Vec3 quarters[] = {(a + ab + ca) / 3, (ab + b + bc) / 3, (ca + bc + c) / 3,
+                             (ab + bc + ca) / 3};
+    for (const Vec3& q : quarters) points.emplace_back(q + detail::kSurfaceLift * n, n);
   }
   return points;
 }
