@@ -45,13 +45,7 @@ std::string sample05With(int line, const std::string& value) {
 }
 
 Error ldtError(const std::string& name, const std::string& text) {
-  try {
-    readEulumdat(writeTemp(name, text));
-  } catch (const Error& error) {
-    return error;
-  }
-  ADD_FAILURE() << name << ": no error";
-  return Error("", "");
+  return luxplan::testing::errorOf([](const std::filesystem::path& f) { readEulumdat(f); }, name, text);
 }
 
 struct LampSet {

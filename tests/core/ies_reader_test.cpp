@@ -27,13 +27,7 @@ const std::string kIesDir = LUXPLAN_SHARED_DATA_DIR "/ies";
 
 // The error readIes throws for `text`, written to a temporary file.
 Error iesError(const std::string& name, const std::string& text) {
-  try {
-    readIes(writeTemp(name, text));
-  } catch (const Error& error) {
-    return error;
-  }
-  ADD_FAILURE() << name << ": no error";
-  return Error("", "");
+  return luxplan::testing::errorOf([](const std::filesystem::path& f) { readIes(f); }, name, text);
 }
 
 // The zonal-lumen sum of a table (each node's intensity times the solid angle of the cell

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "luxplan/core/error.h"
+
 namespace luxplan::testing {
 
 /// The running test's own directory under the test temp dir, so tests run in parallel
@@ -45,6 +47,19 @@ inline std::string readText(const std::filesystem::path& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+/// The luxplan::Error that `read` throws for `text` written to `name` in the test's directory;
+/// a test failure (and an empty error) when it throws none.
+template <typename Read>
+luxplan::Error errorOf(Read&& read, const std::string& name, const std::string& text) {
+  try {
+    read(writeTemp(name, text));
+  } catch (const luxplan::Error& error) {
+    return error;
+  }
+  ADD_FAILURE() << name << ": no error";
+  return luxplan::Error("", "");
 }
 
 /// `text` with the first occurrence of `from` replaced; fails the test when it is missing.
