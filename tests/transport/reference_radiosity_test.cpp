@@ -4,6 +4,7 @@
 #include "luxplan/transport/reference_radiosity.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 
@@ -152,7 +153,10 @@ struct HrErrors {
 class TwoRoomScene : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "luxplan" / "TwoRoomScene";
+    // One directory per process: ctest -j runs this suite's tests in parallel processes, and a
+    // shared file could be read while another process rewrites it.
+    const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "luxplan" /
+                                      ("TwoRoomScene-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "two_rooms.plan.json", std::ios::binary) << kTwoRoomPlan;
     Diagnostics diagnostics;
