@@ -133,6 +133,7 @@ const char* const kTwoRoomPlan = R"({
 
 constexpr double kProbeSpacing = 0.3;  // m
 constexpr double kWorkPlane = 0.8;     // m
+constexpr double kBorder = 0.5;        // m: EN 12464-1's border band, outside the evaluated area
 constexpr int kReferencePairs = 16;  // outer samples (and rays) per patch pair
 constexpr int kReferenceGatherSamples = 64;
 
@@ -146,6 +147,8 @@ struct ReferenceRun {
 
 struct HrErrors {
   double indirectMax = 0, indirectMedian = 0, totalMax = 0, totalMedian = 0;
+  double totalMaxInner = 0;  ///< over probes at least 0.5 m from the walls
+  Vec3 worst = Vec3::Zero();  ///< the probe of totalMax
   double indirectMedianSecondRoom = 0;
   std::size_t links = 0, patches = 0;
 };
@@ -226,19 +229,26 @@ class TwoRoomScene : public ::testing::Test {
     const std::vector<double> indirect = gatherIrradiance(model, solution, s_probes, Progress::none());
     const double hrSeconds = seconds(start);
     const ReferenceRun& ref = referenceFor(model);
-    std::vector<double> indirectError, totalError, secondRoom;
+    std::vector<double> indirectError, totalError, innerError, secondRoom;
+    std::size_t worst = 0;
     for (std::size_t k = 0; k < s_probes.size(); ++k) {
       const double difference = std::abs(indirect[k] - ref.indirect[k]);
       indirectError.push_back(difference / ref.indirect[k]);
       totalError.push_back(difference / (s_probeDirect[k] + ref.indirect[k]));
+      if (totalError[k] > totalError[worst]) worst = k;
       if (s_probes[k].room == 1) secondRoom.push_back(indirectError.back());
+      const Room& room = s_scene->rooms[static_cast<std::size_t>(s_probes[k].room)];
+      if (distanceToBoundary(room.footprint, s_probes[k].position.head<2>()) >= kBorder)
+        innerError.push_back(totalError[k]);
     }
     HrErrors e{maximum(indirectError), median(indirectError), maximum(totalError), median(totalError),
-               median(secondRoom), model.links().size(), model.mesh().patchCount()};
+               maximum(innerError), s_probes[worst].position, median(secondRoom), model.links().size(),
+               model.mesh().patchCount()};
     std::cout << "  HR patch " << settings.patchSize << " m, eps " << settings.epsilon << ": " << e.patches
               << " patches, " << e.links << " links, " << hrSeconds << " s; indirect error max " << e.indirectMax
               << " median " << e.indirectMedian << " (second room median " << e.indirectMedianSecondRoom
-              << "), total error max " << e.totalMax << " median " << e.totalMedian << "\n";
+              << "), total error max " << e.totalMax << " (at " << e.worst.transpose() << ") median " << e.totalMedian
+              << ", max at least " << kBorder << " m from the walls " << e.totalMaxInner << "\n";
     return e;
   }
 
@@ -289,17 +299,20 @@ TEST_F(TwoRoomScene, HierarchicalMatchesTheDenseReference) {
   record("indirect_error_median_second_room", e.indirectMedianSecondRoom);
   record("total_error_max", e.totalMax);
   record("total_error_median", e.totalMedian);
+  record("total_error_max_beyond_border", e.totalMaxInner);
   ASSERT_LE(e.patches, ReferenceRadiosity::kMaxPatches);
-  // Issue 3 asks for HR within 2 % of the dense reference at every work-plane probe. At default
-  // settings the median probe is within 1 % (measured 1.0 %), but the worst, a dim probe of
-  // the second room lit through the doorway, is 7.0 % off: the visibility of nodes seen
-  // through the door is estimated from 8 (or 32) kernel-weighted rays and multiplies an
-  // unoccluded form factor, which stays biased on coarse nodes. That requirement is open;
-  // these bounds hold what is measured so that a regression shows. The reference's own error
-  // is below 0.1 % on average and 0.7 % at the worst probe (16 → 256 outer samples, 64 → 256
-  // gather samples).
-  EXPECT_LT(e.totalMedian, 0.02);
-  EXPECT_LT(e.totalMax, 0.08);
+  // Issue 3 asks for HR within 2 % of the dense reference at every work-plane probe. Measured
+  // at default settings: median 0.97 %; 2.1 % at worst over the probes at least 0.5 m from the
+  // walls (the area EN 12464-1 evaluates); 3.6 % at worst over all, at a probe 0.15 m from
+  // two walls in the corner beside the doorway of the room lit through it, where the
+  // light-independent oracle leaves coarse links whose source (the patch of floor lit through
+  // the door) is far from uniform. --epsilon 0.005 brings that probe to 2.4 %. These bounds
+  // hold what is measured, so that a regression shows. The reference's own error is below
+  // 0.1 % on average and 0.7 % at the worst probe (16 → 256 outer samples, 64 → 256 gather
+  // samples).
+  EXPECT_LT(e.totalMedian, 0.012);
+  EXPECT_LT(e.totalMaxInner, 0.022);
+  EXPECT_LT(e.totalMax, 0.04);
 }
 
 TEST_F(TwoRoomScene, ErrorShrinksWithEpsilon) {
@@ -334,3 +347,4 @@ TEST_F(TwoRoomScene, ErrorAgainstPatchSize) {
 
 }  // namespace
 }  // namespace luxplan::transport
+

@@ -26,11 +26,15 @@ bool inFront(const Eigen::AlignedBox3d& box, const Vec3& normal, const Vec3& poi
   return false;
 }
 
+// Rays per facing region pair when looking for an opening between neighbouring rooms.
+constexpr int kNeighbourRays = 128;
+
 struct PairWork {
   std::vector<Link> links;
   std::uint64_t rays = 0;
   std::uint64_t pairs = 0;
-  std::vector<Vec3> pointsA, pointsB, scratch;
+  std::vector<Vec3> pointsA, pointsB;
+  detail::NodeKernel kernel;
 };
 
 }  // namespace
@@ -74,7 +78,52 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
       if (gap <= kMaxWall) m_roomsMayInteract[a][b] = m_roomsMayInteract[b][a] = 1;
     }
   }
+  cullHiddenNeighbours();
   link(progress);
+}
+
+void RadiosityModel::cullHiddenNeighbours() {
+  // Neighbours by outline share a wall; light passes only where it has an opening. Rays
+  // between stratified points of every facing region pair of the two rooms find one (an early
+  // exit on the first ray that passes); rooms no ray connects are not linked, so the refinement
+  // of partly visible pairs is spent on rooms that really exchange light.
+  const Hierarchy& h = *m_hierarchy;
+  const auto& regions = m_mesh.regions;
+  const std::size_t rooms = m_roomsMayInteract.size();
+  std::vector<std::vector<std::uint32_t>> regionsOf(rooms);
+  for (std::uint32_t r = 0; r < regions.size(); ++r)
+    if (regions[r].room >= 0 && !regions[r].patches.empty())
+      regionsOf[static_cast<std::size_t>(regions[r].room)].push_back(r);
+  std::vector<std::pair<std::size_t, std::size_t>> candidates;
+  for (std::size_t a = 0; a < rooms; ++a)
+    for (std::size_t b = a + 1; b < rooms; ++b)
+      if (m_roomsMayInteract[a][b]) candidates.emplace_back(a, b);
+  tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t c) {
+    const auto [a, b] = candidates[c];
+    std::vector<Vec3> xs, ys;
+    bool seen = false;
+    for (std::uint32_t ra : regionsOf[a]) {
+      for (std::uint32_t rb : regionsOf[b]) {
+        const std::uint32_t na = h.roots()[ra], nb = h.roots()[rb];
+        if (!inFront(h.node(nb).bounds, regions[ra].normal, h.node(na).centroid) ||
+            !inFront(h.node(na).bounds, regions[rb].normal, h.node(nb).centroid))
+          continue;
+        h.samplePoints(na, kNeighbourRays, xs);
+        h.samplePoints(nb, kNeighbourRays, ys);
+        for (int k = 0; k < kNeighbourRays && !seen; ++k) {
+          const Vec3& x = xs[static_cast<std::size_t>(k)];
+          const Vec3& y = ys[static_cast<std::size_t>((k * 37 + 11) % kNeighbourRays)];
+          const Vec3 d = y - x;
+          if (regions[ra].normal.dot(d) <= 0 || regions[rb].normal.dot(d) >= 0) continue;
+          seen = !m_caster->occluded(x + detail::kSurfaceLift * regions[ra].normal,
+                                     y + detail::kSurfaceLift * regions[rb].normal);
+        }
+        if (seen) break;
+      }
+      if (seen) break;
+    }
+    if (!seen) m_roomsMayInteract[a][b] = m_roomsMayInteract[b][a] = 0;
+  });
 }
 
 void RadiosityModel::link(Progress& progress) {
@@ -166,9 +215,9 @@ void RadiosityModel::link(Progress& progress) {
                          0.25 * (ni.centroid - nj.centroid).norm();
         const int points = far ? detail::kKernelPoints / 4 : detail::kKernelPoints;
         h.samplePoints(big, points, w.pointsA);
+        w.kernel.reset(h, small);
         double formFactor = 0;
-        for (const Vec3& x : w.pointsA)
-          formFactor += detail::pointToNode(h, small, x, normalBig, w.scratch);
+        for (const Vec3& x : w.pointsA) formFactor += w.kernel(x, normalBig);
         formFactor /= points;
         if (formFactor <= 0) continue;
         // Visibility from `count` rays between stratified points on both nodes.
@@ -199,18 +248,25 @@ void RadiosityModel::link(Progress& progress) {
           return weight > 0 ? seen / weight : 1.0;
         };
         int castRays = 0;
-        double visibility = visibilityFrom(rays, castRays);
-        // Pairs not fully visible are refined while they could carry light: a few rays between
-        // coarse nodes cannot tell "hidden" from "seen through a door", so 0 of n is partial too.
         const double unoccluded = nb.area * formFactor;
-        if (visibility < 1 && unoccluded > detail::kPartialShare * eps && (splitI || splitJ)) {
+        // Between rooms: refined to the opening's share of ε, then 4× the rays.
+        const bool crossRoom = regions[ni.region].room != regions[nj.region].room;
+        if (crossRoom && unoccluded > detail::kOpeningShare * eps && (splitI || splitJ)) {
           split();
           continue;
         }
-        // An accepted pair seen in part gets four times the rays, so light through a door does
-        // not come in steps of a quarter.
-        if (visibility < 1 && castRays > 0)
-          visibility = visibilityFrom(detail::kPartialRayFactor * rays, castRays);
+        double visibility = visibilityFrom((crossRoom ? detail::kPartialRayFactor : 1) * rays, castRays);
+        // Pairs of one room not fully visible are refined while they could carry light: a few
+        // rays between coarse nodes cannot tell "hidden" from "seen past the table", so 0 of n
+        // is partial too.
+        const bool partial = visibility < 1 && !crossRoom;
+        if (partial && unoccluded > detail::kPartialShare * eps && (splitI || splitJ)) {
+          split();
+          continue;
+        }
+        // An accepted pair seen in part gets four times the rays, so light past furniture does
+        // not come in steps of an eighth.
+        if (partial && castRays > 0) visibility = visibilityFrom(detail::kPartialRayFactor * rays, castRays);
         if (visibility == 0) continue;
         w.links.push_back({i, j, unoccluded * visibility});
       }

@@ -134,6 +134,7 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
     progress.check();
     std::vector<Vec3> samples;
+    detail::NodeKernel kernel;
     std::vector<std::uint32_t> stack;
     std::uint64_t& localRays = rayCount.local();
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
@@ -164,7 +165,8 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
             stack.push_back(static_cast<std::uint32_t>(node.children[1]));
             continue;
           }
-          const double formFactor = detail::pointToNode(h, q, pt.position, pt.normal, samples);
+          kernel.reset(h, q);
+          const double formFactor = kernel(pt.position, pt.normal);
           if (formFactor <= 0) continue;
           // Visibility from `count` rays to stratified points on the node, each weighted by the
           // point kernel cos cos / r² there, so the visible part counts by its form factor.
@@ -190,16 +192,20 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
             return weight > 0 ? seen / weight : 1.0;
           };
           double visibility = visibilityFrom(visibilityRays);
-          // Nodes not fully visible (seen through a door, past furniture) are refined, as links
-          // are; 0 of n rays is no proof of invisibility for a coarse node.
-          if (splittable && visible < cast && pt.oracleArea * formFactor > detail::kPartialShare * s.epsilon) {
+          // Nodes not fully visible (past furniture) and nodes of another room (seen through its
+          // door) are refined, as links are; 0 of n rays is no proof of invisibility for a
+          // coarse node.
+          const bool otherRoom = pt.room >= 0 && region.room != pt.room;
+          const bool partial = visible < cast || (otherRoom && cast > 0);
+          const double share = otherRoom ? detail::kOpeningShare : detail::kPartialShare;
+          if (splittable && partial && pt.oracleArea * formFactor > share * s.epsilon) {
             stack.push_back(static_cast<std::uint32_t>(node.children[0]));
             stack.push_back(static_cast<std::uint32_t>(node.children[1]));
             continue;
           }
           // An accepted node seen in part gets four times the rays: its fraction of light
           // through a door must not jump in steps of an eighth.
-          if (visible < cast) visibility = visibilityFrom(detail::kPartialRayFactor * visibilityRays);
+          if (partial) visibility = visibilityFrom(detail::kPartialRayFactor * visibilityRays);
           e += formFactor * visibility * solution.radiosity[q];
         }
       }

@@ -75,6 +75,8 @@ class RadiosityModel {
   std::vector<std::pair<Vec3, Vec3>> directSamplePoints() const;
 
  private:
+  /// Drops room pairs that are neighbours by outline but that no ray between them connects.
+  void cullHiddenNeighbours();
   void link(Progress& progress);
 
   RadiositySettings m_settings;
