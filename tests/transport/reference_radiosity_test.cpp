@@ -269,6 +269,31 @@ std::vector<ReferenceRun> TwoRoomScene::s_runs;
 
 constexpr double kKeyPatchSize = 0.4;  // m: about 1,800 patches
 
+TEST_F(TwoRoomScene, RoomsExchangeLightOnlyThroughAnOpening) {
+  const RadiositySettings settings{.patchSize = 0.8};
+  const RadiosityModel withDoor(*s_scene, *s_caster, settings, Progress::none());
+  EXPECT_TRUE(withDoor.roomsMayInteract(0, 1));
+  // The same plan without the doorway: neighbours by outline, but no ray passes the wall.
+  std::string plan = kTwoRoomPlan;
+  const std::size_t from = plan.find("\"openings\"");
+  const std::size_t to = plan.find("\"furniture\"");
+  ASSERT_NE(from, std::string::npos);
+  plan.erase(from, to - from);
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "luxplan" /
+                                     ("closed-wall-" + std::to_string(::getpid()) + ".plan.json");
+  std::ofstream(file, std::ios::binary) << plan;
+  Diagnostics diagnostics;
+  const Scene closed = io::readPlan(file, diagnostics);
+  const RayCaster caster(closed);
+  const RadiosityModel model(closed, caster, settings, Progress::none());
+  EXPECT_FALSE(model.roomsMayInteract(0, 1));
+  for (const Link& link : model.links()) {
+    const auto& regions = model.mesh().regions;
+    EXPECT_EQ(regions[model.hierarchy().node(link.a).region].room, regions[model.hierarchy().node(link.b).region].room);
+  }
+  std::filesystem::remove(file);
+}
+
 TEST_F(TwoRoomScene, SecondRoomIsLitThroughTheDoorwayOnly) {
   ASSERT_EQ(s_scene->rooms.size(), 2u);
   double directFirst = 0, directSecond = 0;
