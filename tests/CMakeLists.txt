@@ -35,6 +35,8 @@ luxplan_add_test_binary(transport_tests
     transport/patch_mesh_test.cpp
     transport/radiosity_test.cpp
     transport/reference_radiosity_test.cpp
+    transport/candidates_test.cpp
+    transport/operator_file_test.cpp
   LIBS luxplan::transport)
 
 luxplan_add_test_binary(cli_tests

@@ -11,6 +11,8 @@ add_library(luxplan_transport
   src/radiosity_solve.cpp
   src/form_factor.cpp
   src/reference_radiosity.cpp
+  src/candidates.cpp
+  src/operator_file.cpp
 )
 add_library(luxplan::transport ALIAS luxplan_transport)
 target_include_directories(luxplan_transport PUBLIC

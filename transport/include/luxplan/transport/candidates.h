@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: MIT
+// Candidate luminaire positions for inverse design: a fine grid over the building, kept where a
+// luminaire can hang (free interior space with a clearance from every surface), restricted by
+// a mounting mode.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "luxplan/core/progress.h"
+#include "luxplan/core/scene.h"
+#include "luxplan/transport/ray_caster.h"
+
+namespace luxplan::transport {
+
+enum class MountMode : std::uint8_t {
+  Free,     ///< anywhere in the room's free volume (3D grid, as Gkaravelis et al. 2015)
+  Ceiling,  ///< one layer at `ceilingOffset` below each room's ceiling (the architectural default)
+  Pendant,  ///< one layer at `pendantHeight` above each room's floor
+};
+
+struct CandidateSettings {
+  MountMode mode = MountMode::Ceiling;
+  int resolution = 64;         ///< cells along the longest side of the building's bounding box
+  double spacing = 0;          ///< cell size in m; > 0 overrides `resolution`
+  double clearance = 0.1;      ///< least distance from any surface, m
+  double ceilingOffset = 0.1;  ///< Ceiling mode: distance below the ceiling, m
+  double pendantHeight = 2.2;  ///< Pendant mode: height above the room's floor, m
+};
+
+/// Parses "free", "ceiling" or "pendant:<height in m>" into the mode fields of `settings`;
+/// throws luxplan::Error naming `text` otherwise.
+void parseMountMode(const std::string& text, CandidateSettings& settings);
+std::string toString(const CandidateSettings& settings);  ///< "free", "ceiling", "pendant:2.2"
+
+/// Candidate cells, sorted by room (rooms in scene order), then by z, y, x.
+struct CandidateSet {
+  std::vector<Vec3> positions;        ///< cell centres, m
+  std::vector<std::int32_t> room;     ///< room of each candidate (index into Scene::rooms)
+  std::vector<std::size_t> roomStart; ///< candidates of room r are [roomStart[r], roomStart[r+1])
+  double spacing = 0;                 ///< cell size used, m
+  std::size_t cellsVisited = 0;       ///< grid cells examined
+  std::size_t size() const { return positions.size(); }
+};
+
+/// The grid has cubic cells of `spacing` (or longest bounding-box side / resolution) aligned with
+/// the scene's bounding box; a cell centre is kept when it lies inside a room's footprint, between
+/// that room's floor and ceiling, outside furniture, and no surface lies within `clearance` of it.
+/// Ceiling and Pendant modes put one layer per room at the stated height instead of the grid's
+/// z layers (x, y still on the grid). Throws luxplan::Error for a non-positive spacing or
+/// resolution, or when more than 10 million cells would be examined; Cancelled.
+CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster, const CandidateSettings& settings,
+                            Progress& progress);
+
+}  // namespace luxplan::transport
