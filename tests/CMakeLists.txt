@@ -37,6 +37,7 @@ luxplan_add_test_binary(transport_tests
     transport/reference_radiosity_test.cpp
     transport/candidates_test.cpp
     transport/operator_file_test.cpp
+    transport/operator_test.cpp
   LIBS luxplan::transport)
 
 luxplan_add_test_binary(cli_tests

@@ -13,6 +13,7 @@ add_library(luxplan_transport
   src/reference_radiosity.cpp
   src/candidates.cpp
   src/operator_file.cpp
+  src/operator.cpp
 )
 add_library(luxplan::transport ALIAS luxplan_transport)
 target_include_directories(luxplan_transport PUBLIC

@@ -61,4 +61,27 @@ inline Luminaire makeLuminaire(photometry::Photometry p, const Vec3& position, c
   return l;
 }
 
+// Two rooms, 4 × 3 m and 3 × 3 m, 2.6 m high, behind a 0.12 m wall with a 0.9 × 2.1 m doorway; a
+// table in the first room and a cupboard in the second; EN 12464-1 default reflectances
+// (ceiling 0.7, walls 0.5, floor 0.2, furniture 0.4). Both luminaires hang in the first room,
+// so the second is lit through the doorway only.
+inline constexpr const char* kTwoRoomPlan = R"({
+  "format": "luxplan-plan", "version": 1, "name": "Two rooms and a doorway", "unit": "m",
+  "defaults": {"wall_thickness": 0.12, "room_height": 2.6},
+  "storeys": [{
+    "name": "Ground floor",
+    "rooms": [
+      {"name": "Office", "type": "office", "polygon": [[0, 0], [4, 0], [4, 3], [0, 3]]},
+      {"name": "Archive", "type": "archive", "polygon": [[4.12, 0], [7.12, 0], [7.12, 3], [4.12, 3]]}
+    ],
+    "openings": [
+      {"type": "doorway", "rooms": ["Office", "Archive"], "at": [4.06, 2.0], "width": 0.9, "height": 2.1}
+    ],
+    "furniture": [
+      {"type": "box", "name": "Table", "center": [2.0, 1.4], "size": [1.6, 0.8, 0.75]},
+      {"type": "box", "name": "Cupboard", "center": [6.5, 2.72], "size": [1.0, 0.5, 2.0]}
+    ]
+  }]
+})";
+
 }  // namespace luxplan::testing

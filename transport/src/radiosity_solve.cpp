@@ -17,6 +17,7 @@ namespace luxplan::transport {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 constexpr double kPi = std::numbers::pi;
 
 // Push the gathered irradiance down the tree of one region, pull radiosity up; returns B(node).
@@ -53,6 +54,97 @@ double totalPower(const Hierarchy& h, const std::vector<double>& radiosity) {
   for (std::uint32_t r : h.roots())
     if (h.mesh().regions[h.node(r).region].patches.size() > 0) p += h.node(r).area * radiosity[r];
   return p;
+}
+
+// Per-thread scratch of the point gather.
+struct GatherScratch {
+  std::vector<Vec3> samples;
+  detail::NodeKernel kernel;
+  std::vector<std::uint32_t> stack;
+};
+
+// The point-to-node links of one gather point, refined by the oracle with visibility: calls
+// visit(node, F·V) for each accepted node, so that E = Σ F·V·B(node). Subtrees for which
+// prune(node) holds are skipped (nodes of zero radiosity, whose children are zero too).
+template <class Prune, class Visit>
+void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherScratch& scratch, std::uint64_t& rays,
+                     Prune prune, Visit visit) {
+  const Hierarchy& h = model.hierarchy();
+  const auto& regions = h.mesh().regions;
+  const RadiositySettings& s = model.settings();
+  const int visibilityRays = std::max(1, s.visibilityRays);
+  std::vector<Vec3>& samples = scratch.samples;
+  detail::NodeKernel& kernel = scratch.kernel;
+  std::vector<std::uint32_t>& stack = scratch.stack;
+  for (std::uint32_t r = 0; r < regions.size(); ++r) {
+    const PatchRegion& region = regions[r];
+    if (region.patches.empty() || !model.roomsMayInteract(pt.room, region.room)) continue;
+    // The point must lie in front of the region's plane.
+    if (region.normal.dot(pt.position) - region.offset <= 1e-9) continue;
+    stack.assign(1, h.roots()[r]);
+    while (!stack.empty()) {
+      const std::uint32_t q = stack.back();
+      stack.pop_back();
+      const HierarchyNode& node = h.node(q);
+      if (prune(q)) continue;
+      const Vec3& nq = region.normal;
+      const Vec3 d = node.centroid - pt.position;
+      const double r2 = d.squaredNorm();
+      const double dist = std::sqrt(r2);
+      const double cosP = pt.normal.dot(d) / dist, cosQ = -nq.dot(d) / dist;
+      const double estimate = cosP > 0 && cosQ > 0 ? cosP * cosQ * node.area / (kPi * r2 + node.area) : 0.0;
+      const bool straddle = estimate == 0;
+      const bool nearField = 0.5 * node.bounds.diagonal().norm() > detail::kNearField * dist;
+      const bool splittable = !node.isLeaf() && node.area > s.minArea;
+      if (splittable && (straddle || nearField || pt.oracleArea * estimate > s.epsilon)) {
+        stack.push_back(static_cast<std::uint32_t>(node.children[0]));
+        stack.push_back(static_cast<std::uint32_t>(node.children[1]));
+        continue;
+      }
+      kernel.reset(h, q);
+      const double formFactor = kernel(pt.position, pt.normal);
+      if (formFactor <= 0) continue;
+      // Visibility from `count` rays to stratified points on the node, each weighted by the
+      // point kernel cos cos / r² there, so the visible part counts by its form factor.
+      int cast = 0, visible = 0;
+      auto visibilityFrom = [&](int count) {
+        h.samplePoints(q, count, samples);
+        cast = visible = 0;
+        double weight = 0, seen = 0;
+        for (const Vec3& y : samples) {
+          const Vec3 dy = y - pt.position;
+          const double dy2 = dy.squaredNorm();
+          const double cp = pt.normal.dot(dy), cq = -nq.dot(dy);
+          if (cp <= 0 || cq <= 0) continue;
+          ++cast;
+          const double k = cp * cq / (dy2 * dy2);
+          weight += k;
+          if (!model.caster().occluded(pt.position, y + detail::kSurfaceLift * nq)) {
+            ++visible;
+            seen += k;
+          }
+        }
+        rays += static_cast<std::uint64_t>(cast);
+        return weight > 0 ? seen / weight : 1.0;
+      };
+      double visibility = visibilityFrom(visibilityRays);
+      // Nodes not fully visible (past furniture) and nodes of another room (seen through its
+      // door) are refined, as links are; 0 of n rays is no proof of invisibility for a
+      // coarse node.
+      const bool otherRoom = pt.room >= 0 && region.room != pt.room;
+      const bool partial = visible < cast || (otherRoom && cast > 0);
+      const double share = otherRoom ? detail::kOpeningShare : detail::kPartialShare;
+      if (splittable && partial && pt.oracleArea * formFactor > share * s.epsilon) {
+        stack.push_back(static_cast<std::uint32_t>(node.children[0]));
+        stack.push_back(static_cast<std::uint32_t>(node.children[1]));
+        continue;
+      }
+      // An accepted node seen in part gets four times the rays: its fraction of light
+      // through a door must not jump in steps of an eighth.
+      if (partial) visibility = visibilityFrom(detail::kPartialRayFactor * visibilityRays);
+      visit(q, formFactor * visibility);
+    }
+  }
 }
 
 }  // namespace
@@ -123,98 +215,132 @@ RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double
   return solution;
 }
 
+BatchSolution solveRadiosityBatch(const RadiosityModel& model, const RowMatrix& patchDirect, Progress& progress) {
+  const Hierarchy& h = model.hierarchy();
+  LUXPLAN_CHECK(static_cast<std::size_t>(patchDirect.rows()) == model.mesh().patchCount());
+  const Eigen::Index m = patchDirect.cols();
+  const std::size_t nodes = h.nodes().size();
+  const auto& regions = h.mesh().regions;
+  const auto& start = model.adjacencyStart();
+  const auto& adj = model.adjacency();
+
+  // Nodes of each region in pre-order (parents before children): the push walks it forward,
+  // the pull backward.
+  std::vector<std::vector<std::uint32_t>> preorder(regions.size());
+  for (std::uint32_t r = 0; r < regions.size(); ++r) {
+    if (regions[r].patches.empty()) continue;
+    std::vector<std::uint32_t> stack{h.roots()[r]};
+    while (!stack.empty()) {
+      const std::uint32_t n = stack.back();
+      stack.pop_back();
+      preorder[r].push_back(n);
+      if (!h.node(n).isLeaf())
+        for (std::int32_t c : h.node(n).children) stack.push_back(static_cast<std::uint32_t>(c));
+    }
+  }
+  BatchSolution solution;
+  solution.radiosity = RowMatrix::Zero(static_cast<Eigen::Index>(nodes), m);
+  RowMatrix& B = solution.radiosity;
+  RowMatrix irradiance = RowMatrix::Zero(static_cast<Eigen::Index>(nodes), m);  // gathered, then pushed
+  auto pushPullRegion = [&](std::uint32_t r) {
+    for (std::uint32_t n : preorder[r]) {
+      const HierarchyNode& node = h.node(n);
+      if (node.parent >= 0) irradiance.row(n) += irradiance.row(node.parent);
+    }
+    for (auto it = preorder[r].rbegin(); it != preorder[r].rend(); ++it) {
+      const HierarchyNode& node = h.node(*it);
+      if (node.isLeaf()) {
+        const std::uint32_t patch = h.patchOrder()[node.firstPatch];
+        B.row(*it) = node.reflectance * (patchDirect.row(patch) + irradiance.row(*it));
+      } else {
+        B.row(*it) = (h.node(static_cast<std::uint32_t>(node.children[0])).area * B.row(node.children[0]) +
+                      h.node(static_cast<std::uint32_t>(node.children[1])).area * B.row(node.children[1])) /
+                     node.area;
+      }
+    }
+  };
+  auto power = [&]() {
+    Eigen::VectorXd p = Eigen::VectorXd::Zero(m);
+    for (std::uint32_t r = 0; r < regions.size(); ++r)
+      if (!regions[r].patches.empty()) p += h.node(h.roots()[r]).area * B.row(h.roots()[r]).transpose();
+    return p;
+  };
+  for (std::uint32_t r = 0; r < regions.size(); ++r)
+    if (!regions[r].patches.empty()) pushPullRegion(r);
+  Eigen::VectorXd previous = power();
+  const RadiositySettings& s = model.settings();
+  for (int it = 1; it <= s.maxIterations; ++it) {
+    progress.check();
+    // Gauss–Seidel over regions, as solveRadiosity().
+    for (std::uint32_t r = 0; r < regions.size(); ++r) {
+      if (regions[r].patches.empty()) continue;
+      for (std::uint32_t n : preorder[r]) {
+        irradiance.row(n).setZero();
+        for (std::uint32_t k = start[n]; k < start[n + 1]; ++k) irradiance.row(n) += adj[k].second * B.row(adj[k].first);
+      }
+      pushPullRegion(r);
+    }
+    const Eigen::VectorXd next = power();
+    solution.residual = 0;
+    for (Eigen::Index j = 0; j < m; ++j)
+      if (next[j] > 0) solution.residual = std::max(solution.residual, std::abs(next[j] - previous[j]) / next[j]);
+    solution.iterations = it;
+    previous = next;
+    if (solution.residual < s.tolerance) {
+      solution.converged = true;
+      break;
+    }
+  }
+  return solution;
+}
+
 std::vector<double> gatherIrradiance(const RadiosityModel& model, const RadiositySolution& solution,
                                      std::span<const GatherPoint> points, Progress& progress, std::uint64_t* rays) {
-  const Hierarchy& h = model.hierarchy();
-  const auto& regions = h.mesh().regions;
-  const RadiositySettings& s = model.settings();
-  const int visibilityRays = std::max(1, s.visibilityRays);
   std::vector<double> irradiance(points.size(), 0.0);
   tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
     progress.check();
-    std::vector<Vec3> samples;
-    detail::NodeKernel kernel;
-    std::vector<std::uint32_t> stack;
+    GatherScratch scratch;
     std::uint64_t& localRays = rayCount.local();
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      const GatherPoint& pt = points[i];
       double e = 0;
-      for (std::uint32_t r = 0; r < regions.size(); ++r) {
-        const PatchRegion& region = regions[r];
-        if (region.patches.empty() || !model.roomsMayInteract(pt.room, region.room)) continue;
-        // The point must lie in front of the region's plane.
-        if (region.normal.dot(pt.position) - region.offset <= 1e-9) continue;
-        stack.assign(1, h.roots()[r]);
-        while (!stack.empty()) {
-          const std::uint32_t q = stack.back();
-          stack.pop_back();
-          const HierarchyNode& node = h.node(q);
-          if (solution.radiosity[q] <= 0) continue;
-          const Vec3& nq = region.normal;
-          const Vec3 d = node.centroid - pt.position;
-          const double r2 = d.squaredNorm();
-          const double dist = std::sqrt(r2);
-          const double cosP = pt.normal.dot(d) / dist, cosQ = -nq.dot(d) / dist;
-          const double estimate = cosP > 0 && cosQ > 0 ? cosP * cosQ * node.area / (kPi * r2 + node.area) : 0.0;
-          const bool straddle = estimate == 0;
-          const bool nearField = 0.5 * node.bounds.diagonal().norm() > detail::kNearField * dist;
-          const bool splittable = !node.isLeaf() && node.area > s.minArea;
-          if (splittable && (straddle || nearField || pt.oracleArea * estimate > s.epsilon)) {
-            stack.push_back(static_cast<std::uint32_t>(node.children[0]));
-            stack.push_back(static_cast<std::uint32_t>(node.children[1]));
-            continue;
-          }
-          kernel.reset(h, q);
-          const double formFactor = kernel(pt.position, pt.normal);
-          if (formFactor <= 0) continue;
-          // Visibility from `count` rays to stratified points on the node, each weighted by the
-          // point kernel cos cos / r² there, so the visible part counts by its form factor.
-          int cast = 0, visible = 0;
-          auto visibilityFrom = [&](int count) {
-            h.samplePoints(q, count, samples);
-            cast = visible = 0;
-            double weight = 0, seen = 0;
-            for (const Vec3& y : samples) {
-              const Vec3 dy = y - pt.position;
-              const double dy2 = dy.squaredNorm();
-              const double cp = pt.normal.dot(dy), cq = -nq.dot(dy);
-              if (cp <= 0 || cq <= 0) continue;
-              ++cast;
-              const double k = cp * cq / (dy2 * dy2);
-              weight += k;
-              if (!model.caster().occluded(pt.position, y + detail::kSurfaceLift * nq)) {
-                ++visible;
-                seen += k;
-              }
-            }
-            localRays += static_cast<std::uint64_t>(cast);
-            return weight > 0 ? seen / weight : 1.0;
-          };
-          double visibility = visibilityFrom(visibilityRays);
-          // Nodes not fully visible (past furniture) and nodes of another room (seen through its
-          // door) are refined, as links are; 0 of n rays is no proof of invisibility for a
-          // coarse node.
-          const bool otherRoom = pt.room >= 0 && region.room != pt.room;
-          const bool partial = visible < cast || (otherRoom && cast > 0);
-          const double share = otherRoom ? detail::kOpeningShare : detail::kPartialShare;
-          if (splittable && partial && pt.oracleArea * formFactor > share * s.epsilon) {
-            stack.push_back(static_cast<std::uint32_t>(node.children[0]));
-            stack.push_back(static_cast<std::uint32_t>(node.children[1]));
-            continue;
-          }
-          // An accepted node seen in part gets four times the rays: its fraction of light
-          // through a door must not jump in steps of an eighth.
-          if (partial) visibility = visibilityFrom(detail::kPartialRayFactor * visibilityRays);
-          e += formFactor * visibility * solution.radiosity[q];
-        }
-      }
+      walkGatherPoint(
+          model, points[i], scratch, localRays, [&](std::uint32_t q) { return solution.radiosity[q] <= 0; },
+          [&](std::uint32_t q, double weight) { e += weight * solution.radiosity[q]; });
       irradiance[i] = e;
     }
   });
   progress.check();
   if (rays) *rays = rayCount.combine(std::plus<>());
   return irradiance;
+}
+
+GatherWeights gatherWeights(const RadiosityModel& model, std::span<const GatherPoint> points, Progress& progress,
+                            std::uint64_t* rays) {
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> perPoint(points.size());
+  tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
+    progress.check();
+    GatherScratch scratch;
+    std::uint64_t& localRays = rayCount.local();
+    for (std::size_t i = range.begin(); i != range.end(); ++i)
+      walkGatherPoint(
+          model, points[i], scratch, localRays, [](std::uint32_t) { return false; },
+          [&](std::uint32_t q, double weight) { perPoint[i].emplace_back(q, weight); });
+  });
+  progress.check();
+  GatherWeights w;
+  w.start.reserve(points.size() + 1);
+  w.start.push_back(0);
+  for (const auto& list : perPoint) {
+    for (const auto& [q, weight] : list) {
+      w.node.push_back(q);
+      w.weight.push_back(weight);
+    }
+    w.start.push_back(w.node.size());
+  }
+  if (rays) *rays = rayCount.combine(std::plus<>());
+  return w;
 }
 
 }  // namespace luxplan::transport

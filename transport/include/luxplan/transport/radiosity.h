@@ -4,6 +4,7 @@
 // gathered at arbitrary points. Radiosity B and irradiance E in lm/m² (lx).
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -100,6 +101,20 @@ struct RadiositySolution {
   double seconds = 0;
 };
 
+/// Radiosities of many right-hand sides at once (nodes × m, row-major).
+struct BatchSolution {
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> radiosity;
+  int iterations = 0;
+  double residual = 0;  ///< largest last relative change of a column's power
+  bool converged = false;
+};
+
+/// solveRadiosity() for the m columns of `patchDirect` (patches × m, row-major) at once, with
+/// the same sweeps; converged when every column's power changes by less than the tolerance.
+BatchSolution solveRadiosityBatch(const RadiosityModel& model,
+                                  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& patchDirect,
+                                  Progress& progress);
+
 /// Direct irradiance per patch in lx (average over its sample points) from the luminaires.
 std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,
                                           Progress& progress);
@@ -123,6 +138,19 @@ struct GatherPoint {
 std::vector<double> gatherIrradiance(const RadiosityModel& model, const RadiositySolution& solution,
                                      std::span<const GatherPoint> points, Progress& progress,
                                      std::uint64_t* rays = nullptr);
+
+/// The gather as a linear map: for point i, E_i = Σ_k weight[k] · B(node[k]) over
+/// k in [start[i], start[i+1]). Independent of the light, so the adjoint solve can use it.
+struct GatherWeights {
+  std::vector<std::size_t> start;
+  std::vector<std::uint32_t> node;
+  std::vector<double> weight;  ///< form factor × visibility
+};
+
+/// The point-to-node links that gatherIrradiance() uses, as weights (without its pruning of
+/// dark nodes, which changes no result).
+GatherWeights gatherWeights(const RadiosityModel& model, std::span<const GatherPoint> points, Progress& progress,
+                            std::uint64_t* rays = nullptr);
 
 /// Unoccluded form factor estimate between two node-like areas: centroids, normals, areas.
 /// G = A_a A_b cos_a cos_b / (π r² + max(A_a, A_b)), the disk-regularised kernel (m²).

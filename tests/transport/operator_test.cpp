@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: MIT
+// The transport operator against forward solves: the adjoint identity, columns against a forward
+// analysis of one luminaire, the blocked storage, evaluation at arbitrary positions.
+#include "luxplan/transport/operator.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <random>
+
+#include "luxplan/io/plan_reader.h"
+#include "luxplan/transport/direct_light.h"
+#include "scene_builders.h"
+
+namespace luxplan::transport {
+namespace {
+
+using luxplan::testing::kTwoRoomPlan;
+using luxplan::testing::makeLuminaire;
+
+// The furnished two-room plan (the second room lit through a doorway), work-plane samples on a
+// 0.5 m grid in both rooms, candidates on a ceiling layer and a few free ones in each room.
+class OperatorScene : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "luxplan" /
+                                      ("OperatorScene-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "two_rooms.plan.json", std::ios::binary) << kTwoRoomPlan;
+    Diagnostics diagnostics;
+    s_scene = std::make_unique<Scene>(io::readPlan(dir / "two_rooms.plan.json", diagnostics));
+    s_caster = std::make_unique<RayCaster>(*s_scene);
+    RadiositySettings settings;
+    settings.patchSize = 0.5;
+    settings.tolerance = 1e-9;  // so that the solver's own error is below what is compared
+    s_model = std::make_unique<RadiosityModel>(*s_scene, *s_caster, settings, Progress::none());
+    for (std::int32_t r = 0; r < 2; ++r) {
+      const double x0 = r == 0 ? 0.25 : 4.37;
+      for (double x = x0; x < x0 + (r == 0 ? 4.0 : 3.0); x += 0.5)
+        for (double y = 0.25; y < 3; y += 0.5) {
+          if (r == 1 && x > 5.95 && y > 2.42) continue;  // the cupboard
+          s_samples.push_back({Vec3(x, y, 0.8), Vec3(0, 0, 1), 1.0, r});
+        }
+    }
+    for (std::int32_t r = 0; r < 2; ++r) {
+      s_candidates.roomStart.push_back(s_candidates.size());
+      const double x0 = r == 0 ? 0.3 : 4.42;
+      for (double x = x0; x < x0 + (r == 0 ? 3.8 : 2.8); x += 0.6)
+        for (double y = 0.3; y < 2.8; y += 0.6) {
+          s_candidates.positions.emplace_back(x, y, 2.5);
+          s_candidates.room.push_back(r);
+        }
+      s_candidates.positions.emplace_back(x0 + 0.5, 1.0, 1.6);  // free, below the ceiling
+      s_candidates.room.push_back(r);
+    }
+    s_candidates.roomStart.push_back(s_candidates.size());
+    s_candidates.spacing = 0.6;
+    const auto ldt = std::filesystem::path(LUXPLAN_SHARED_DATA_DIR) / "ldt" / "sample_05.ldt";
+    s_luminaire.photometry = std::make_shared<const photometry::Photometry>(photometry::readFile(ldt));
+    s_luminaire.source = ldt.string();
+  }
+  static void TearDownTestSuite() {
+    s_model.reset();
+    s_caster.reset();
+    s_scene.reset();
+  }
+
+  static TransportOperator build(double solidAngle) {
+    OperatorSettings settings;
+    settings.solidAngle = solidAngle;
+    return TransportOperator(*s_model, s_samples, s_candidates, s_luminaire, settings, Progress::none());
+  }
+
+  // A forward analysis of one luminaire: direct at the samples, patch direct, solve, gather.
+  static Eigen::VectorXd forward(const Luminaire& luminaire, Eigen::VectorXd* direct = nullptr) {
+    std::vector<SamplePoint> points;
+    for (const GatherPoint& s : s_samples) points.push_back({s.position, s.normal});
+    const std::vector<Luminaire> one{luminaire};
+    const std::vector<double> d = directIlluminance(one, points, *s_caster, Progress::none());
+    const RadiositySolution solution =
+        solveRadiosity(*s_model, patchDirectIrradiance(*s_model, one, Progress::none()), Progress::none());
+    const std::vector<double> indirect = gatherIrradiance(*s_model, solution, s_samples, Progress::none());
+    Eigen::VectorXd total(static_cast<Eigen::Index>(points.size()));
+    if (direct) direct->resize(total.size());
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      total[static_cast<Eigen::Index>(k)] = d[k] + indirect[k];
+      if (direct) (*direct)[static_cast<Eigen::Index>(k)] = d[k];
+    }
+    return total;
+  }
+
+  static std::unique_ptr<Scene> s_scene;
+  static std::unique_ptr<RayCaster> s_caster;
+  static std::unique_ptr<RadiosityModel> s_model;
+  static std::vector<GatherPoint> s_samples;
+  static CandidateSet s_candidates;
+  static CandidateLuminaire s_luminaire;
+};
+
+std::unique_ptr<Scene> OperatorScene::s_scene;
+std::unique_ptr<RayCaster> OperatorScene::s_caster;
+std::unique_ptr<RadiosityModel> OperatorScene::s_model;
+std::vector<GatherPoint> OperatorScene::s_samples;
+CandidateSet OperatorScene::s_candidates;
+CandidateLuminaire OperatorScene::s_luminaire;
+
+TEST_F(OperatorScene, AdjointEqualsTheForwardSolve) {
+  // W(q, s) summed against any direct light on the patches is the forward solve's indirect
+  // light at s: for random non-negative patch irradiances.
+  const TransportOperator op = build(0.02);
+  const Hierarchy& h = s_model->hierarchy();
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double worst = 0;
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<double> e(s_model->mesh().patchCount());
+    for (double& v : e) v = 100 * unit(random) * unit(random);
+    const RadiositySolution solution = solveRadiosity(*s_model, e, Progress::none());
+    const std::vector<double> reference = gatherIrradiance(*s_model, solution, s_samples, Progress::none());
+    for (std::size_t s = 0; s < s_samples.size(); ++s) {
+      const Eigen::VectorXd w = op.importance(s);
+      double adjoint = 0;
+      for (std::size_t p = 0; p < e.size(); ++p) adjoint += w[h.leafOfPatch()[p]] / h.node(h.leafOfPatch()[p]).area * h.mesh().area(p) * e[p];
+      worst = std::max(worst, std::abs(adjoint - reference[s]) / reference[s]);
+    }
+  }
+  std::cout << "  adjoint against forward, worst relative difference " << worst << " over "
+            << s_samples.size() << " samples\n";
+  // Float storage of W (2^-24) and the solver tolerance (1e-9) bound what may differ.
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST_F(OperatorScene, ColumnsEqualAForwardAnalysisOfOneLuminaire) {
+  const TransportOperator exact = build(0.0);  // every patch's own four points, as the forward
+  const TransportOperator fast = build(0.02);
+  double worstDirect = 0, worstExact = 0, worstFast = 0, sumFast = 0;
+  std::size_t compared = 0;
+  for (std::size_t c = 0; c < s_candidates.size(); c += 3) {
+    Eigen::VectorXd direct;
+    const Eigen::VectorXd reference = forward(s_luminaire.at(s_candidates.positions[c]), &direct);
+    const Eigen::VectorXd columnExact = exact.matrix().denseColumn(c);
+    const Eigen::VectorXd columnFast = fast.matrix().denseColumn(c);
+    const Eigen::MatrixXd d = exact.evaluateDirect(std::span(&s_candidates.positions[c], 1));
+    for (Eigen::Index s = 0; s < reference.size(); ++s) {
+      const double scale = std::max(reference[s], 1e-3 * reference.maxCoeff());
+      worstDirect = std::max(worstDirect, std::abs(d(s, 0) - direct[s]));
+      worstExact = std::max(worstExact, std::abs(columnExact[s] - reference[s]) / scale);
+      worstFast = std::max(worstFast, std::abs(columnFast[s] - reference[s]) / scale);
+      sumFast += std::abs(columnFast[s] - reference[s]) / scale;
+      ++compared;
+    }
+  }
+  std::cout << "  " << compared << " (sample, candidate) pairs: direct worst |ΔE| " << worstDirect
+            << " lx; column at solid angle 0 worst " << worstExact << "; at 0.02 sr worst " << worstFast
+            << ", mean " << sumFast / static_cast<double>(compared) << " (relative)\n";
+  EXPECT_EQ(worstDirect, 0.0);     // the same function, the same rays
+  EXPECT_LT(worstExact, 1e-6);     // float storage and the solver tolerance
+  EXPECT_LT(worstFast, 0.035);     // light-to-node links coarser than patches: 2.8 % measured
+}
+
+TEST_F(OperatorScene, EvaluateAtCandidatesReproducesTheirColumns) {
+  const TransportOperator op = build(0.02);
+  const std::vector<Vec3> positions{s_candidates.positions[1], s_candidates.positions.back()};
+  const Eigen::MatrixXd columns = op.evaluate(positions);
+  for (std::size_t j = 0; j < positions.size(); ++j) {
+    const std::size_t c = j == 0 ? 1 : s_candidates.size() - 1;
+    const Eigen::VectorXd stored = op.matrix().denseColumn(c);
+    EXPECT_LT((columns.col(static_cast<Eigen::Index>(j)) - stored).cwiseAbs().maxCoeff(), 1e-4 * stored.maxCoeff());
+  }
+}
+
+TEST_F(OperatorScene, BlockedProductsEqualDenseProducts) {
+  const TransportOperator op = build(0.02);
+  const Eigen::MatrixXd dense = op.matrix().dense();
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Eigen::VectorXd x(static_cast<Eigen::Index>(s_candidates.size()));
+  for (Eigen::Index k = 0; k < x.size(); ++k) x[k] = unit(random);
+  const Eigen::VectorXd blocked = op.apply(x);
+  EXPECT_LT((blocked - dense * x).cwiseAbs().maxCoeff(), 1e-5 * blocked.cwiseAbs().maxCoeff());
+  EXPECT_EQ(op.stats().storedEntries, s_samples.size() * s_candidates.size());  // both rooms interact
+}
+
+}  // namespace
+}  // namespace luxplan::transport

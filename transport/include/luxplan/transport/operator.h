@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: MIT
+// The transport operator of inverse design: for every candidate luminaire position its
+// illuminance at every goal sample, T = D + Wᵀ L (Gkaravelis et al. 2015's light-transport
+// vectors, here by hierarchical radiosity and visibility rays):
+//   D  (samples × candidates) the direct light, one visibility ray per pair, exactly as
+//      directIlluminance() computes it for a luminaire at the candidate;
+//   L  (nodes × candidates) each candidate's direct irradiance on hierarchy nodes, from
+//      light-to-node links refined by solid angle, with visibility;
+//   W  (nodes × samples) each sample's importance: E_indirect(s) = Σ_q W(q, s) L(q), solved
+//      for all samples by the adjoint of the radiosity solve over the same links. By
+//      reciprocity (A_p F_pq = A_q F_qp) the adjoint is the forward solve itself with the
+//      sample's gather weights, divided by node area and pushed to the patches, as its direct
+//      light: W(q, s) = A_q B'_q(s) (docs/radiosity.md derives it).
+// Light stays within a room and its neighbours (RadiosityModel::roomsMayInteract), so T and W
+// are stored in dense blocks for the pairs of rooms that interact: memory follows the rooms,
+// not samples × candidates.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "luxplan/core/progress.h"
+#include "luxplan/core/scene.h"
+#include "luxplan/transport/candidates.h"
+#include "luxplan/transport/radiosity.h"
+
+namespace luxplan::transport {
+
+/// A matrix whose rows and columns are grouped (by room, group 0 holding what has no room) and
+/// of which only the blocks of interacting groups are stored, each dense and column-major.
+class BlockMatrix {
+ public:
+  BlockMatrix() = default;
+  /// `rowStart`/`colStart`: group g owns rows [rowStart[g], rowStart[g+1]); both have
+  /// groups + 1 entries. `stored(gr, gc)` says which blocks exist (zero elsewhere).
+  BlockMatrix(std::vector<std::size_t> rowStart, std::vector<std::size_t> colStart,
+              const std::vector<std::vector<char>>& stored);
+
+  std::size_t rows() const { return m_rowStart.back(); }
+  std::size_t cols() const { return m_colStart.back(); }
+  std::size_t groups() const { return m_rowStart.size() - 1; }
+  std::size_t storedEntries() const { return m_data.size(); }
+  std::size_t rowGroupOf(std::size_t row) const;
+  std::size_t colGroupOf(std::size_t col) const;
+  const std::vector<std::size_t>& rowStart() const { return m_rowStart; }
+  const std::vector<std::size_t>& colStart() const { return m_colStart; }
+
+  /// Calls f(first row, values, count) for each stored block of column `col` (its values are
+  /// contiguous: blocks are column-major).
+  template <class F>
+  void forEachSegment(std::size_t col, F&& f) const {
+    const std::size_t gc = colGroupOf(col);
+    const std::size_t local = col - m_colStart[gc];
+    for (std::size_t gr = 0; gr < groups(); ++gr) {
+      const std::int64_t b = m_blockOf[gr][gc];
+      if (b < 0) continue;
+      const std::size_t rows = m_rowStart[gr + 1] - m_rowStart[gr];
+      f(m_rowStart[gr], static_cast<const float*>(m_data.data() + m_blocks[static_cast<std::size_t>(b)].offset + local * rows), rows);
+    }
+  }
+  template <class F>
+  void forEachSegment(std::size_t col, F&& f) {
+    const std::size_t gc = colGroupOf(col);
+    const std::size_t local = col - m_colStart[gc];
+    for (std::size_t gr = 0; gr < groups(); ++gr) {
+      const std::int64_t b = m_blockOf[gr][gc];
+      if (b < 0) continue;
+      const std::size_t rows = m_rowStart[gr + 1] - m_rowStart[gr];
+      f(m_rowStart[gr], m_data.data() + m_blocks[static_cast<std::size_t>(b)].offset + local * rows, rows);
+    }
+  }
+  /// The stored block (row group, column group), column-major, or nullptr.
+  float* block(std::size_t rowGroup, std::size_t colGroup);
+  /// The whole column as a dense vector (zero outside stored blocks).
+  Eigen::VectorXd denseColumn(std::size_t col) const;
+  /// y = M x.
+  Eigen::VectorXd multiply(const Eigen::VectorXd& x) const;
+  /// Dense copy, for tests and small problems.
+  Eigen::MatrixXd dense() const;
+
+  /// Raw storage for the cache file.
+  const std::vector<float>& data() const { return m_data; }
+  std::vector<float>& data() { return m_data; }
+  /// Blocks as (row group, col group, offset into data()), in storage order.
+  struct Block {
+    std::uint32_t rowGroup = 0, colGroup = 0;
+    std::uint64_t offset = 0;
+  };
+  const std::vector<Block>& blocks() const { return m_blocks; }
+  /// Rebuilds from raw storage (as written by the cache); throws luxplan::Error when the parts
+  /// do not fit together.
+  static BlockMatrix fromParts(std::vector<std::size_t> rowStart, std::vector<std::size_t> colStart,
+                               std::vector<Block> blocks, std::vector<float> data);
+
+ private:
+  std::vector<std::size_t> m_rowStart, m_colStart;
+  std::vector<Block> m_blocks;                  // sorted by (colGroup, rowGroup)
+  std::vector<std::vector<std::int64_t>> m_blockOf;  // [rowGroup][colGroup] → index into m_blocks or −1
+  std::vector<float> m_data;
+};
+
+struct OperatorSettings {
+  /// A light-to-node link is accepted when the node subtends at most this solid angle (sr)
+  /// from the candidate; 0 takes every patch separately, with the four points per patch that
+  /// patchDirectIrradiance() uses (then an operator column equals a forward solve).
+  double solidAngle = 0.02;
+  int nodePoints = 16;      ///< irradiance points (one ray each) on an accepted node above a patch
+  int batchSamples = 32;    ///< right-hand sides per importance solve
+};
+
+/// Sizes, work and time of an operator build.
+struct OperatorStats {
+  std::size_t samples = 0, candidates = 0, nodes = 0;
+  std::size_t storedEntries = 0;     ///< of T
+  std::size_t importanceEntries = 0; ///< of W
+  std::size_t memoryBytes = 0;       ///< T and W
+  std::uint64_t directRays = 0, lightLinkRays = 0, gatherRays = 0;
+  std::uint64_t lightLinks = 0;      ///< accepted light-to-node links, all candidates
+  double droppedImportance = 0;      ///< share of Σ|W| outside the stored blocks
+  int importanceIterations = 0;      ///< most sweeps of any batch
+  double gatherSeconds = 0, importanceSeconds = 0, directSeconds = 0, lightLinkSeconds = 0, productSeconds = 0;
+  double totalSeconds = 0;
+};
+
+/// The luminaire placed at every candidate: its photometry, aim and spin (its position is
+/// ignored).
+struct CandidateLuminaire {
+  std::shared_ptr<const photometry::Photometry> photometry;
+  Vec3 aim = Vec3(0, 0, -1);
+  double spinDeg = 0;
+  std::string source;  ///< where the photometry came from, for reports
+  Luminaire at(const Vec3& position) const;
+};
+
+class TransportOperator {
+ public:
+  /// Builds T for `samples` (sorted by room; room −1 last or first, any order within) and
+  /// `candidates`. `model` (with its caster) must outlive the operator for evaluate().
+  /// Parallel (TBB); throws Cancelled.
+  TransportOperator(const RadiosityModel& model, std::vector<GatherPoint> samples, CandidateSet candidates,
+                    CandidateLuminaire luminaire, const OperatorSettings& settings, Progress& progress);
+
+  const BlockMatrix& matrix() const { return m_T; }
+  const std::vector<GatherPoint>& samples() const { return m_samples; }
+  const CandidateSet& candidates() const { return m_candidates; }
+  const OperatorStats& stats() const { return m_stats; }
+  const OperatorSettings& settings() const { return m_settings; }
+
+  /// Illuminance at every sample (lx) from candidate emittances `x` (1 = the candidate
+  /// luminaire's own output): T x.
+  Eigen::VectorXd apply(const Eigen::VectorXd& x) const { return m_T.multiply(x); }
+
+  /// Columns for luminaires at arbitrary `positions` (not on the grid; their room is the one
+  /// whose volume contains them, or the nearest candidate's): direct exact, indirect from
+  /// their light-to-node links and W. samples × positions.
+  Eigen::MatrixXd evaluate(std::span<const Vec3> positions) const;
+  /// The direct part alone, for tests.
+  Eigen::MatrixXd evaluateDirect(std::span<const Vec3> positions) const;
+
+  /// Importance W(q, s) of every node q for sample `s` (dense, zero outside stored blocks).
+  Eigen::VectorXd importance(std::size_t s) const;
+
+  /// Writes T, W and the inputs' key to `path` (atomically); loads them back. load() returns
+  /// nullopt with `reason` when the file is absent, corrupt or for other inputs.
+  void save(const std::filesystem::path& path) const;
+  static std::optional<TransportOperator> load(const std::filesystem::path& path, const RadiosityModel& model,
+                                               std::vector<GatherPoint> samples, CandidateSet candidates,
+                                               CandidateLuminaire luminaire, const OperatorSettings& settings,
+                                               std::string& reason);
+  /// Hash of everything T depends on: geometry, materials, rooms, radiosity and operator
+  /// settings, samples, candidates, photometry, aim.
+  static std::uint64_t key(const RadiosityModel& model, std::span<const GatherPoint> samples,
+                           const CandidateSet& candidates, const CandidateLuminaire& luminaire,
+                           const OperatorSettings& settings);
+
+ private:
+  TransportOperator() = default;
+  /// Room group of a node, sample or candidate: room + 1, 0 for none.
+  std::size_t nodeGroup(std::uint32_t node) const;
+  /// Light-to-node links of a luminaire: (node, mean direct irradiance on it in lx).
+  void lightLinks(const Luminaire& luminaire, std::int32_t room, std::vector<std::pair<std::uint32_t, double>>& links,
+                  std::uint64_t& rays) const;
+  /// Adds Σ_q W(q, ·) L(q) over `links` into `column` (dense over samples).
+  void addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links, Eigen::Ref<Eigen::VectorXd> column) const;
+  std::int32_t roomOf(const Vec3& position) const;
+  void buildImportance(Progress& progress);
+
+  const RadiosityModel* m_model = nullptr;
+  std::vector<GatherPoint> m_samples;
+  CandidateSet m_candidates;
+  CandidateLuminaire m_luminaire;
+  OperatorSettings m_settings;
+  std::vector<std::uint32_t> m_nodeOrder;   // nodes sorted by group
+  std::vector<std::uint32_t> m_nodeRow;     // node → row of W
+  std::vector<std::vector<char>> m_interact;  // [group][group]
+  BlockMatrix m_WT;  // Wᵀ: samples × nodes (in m_nodeOrder), so a node's importance is a column
+  BlockMatrix m_T;  // samples × candidates, lx per candidate at its own output
+  OperatorStats m_stats;
+};
+
+}  // namespace luxplan::transport

@@ -1,0 +1,499 @@
+// SPDX-License-Identifier: MIT
+// The transport operator T = D + Wᵀ L of inverse design (see operator.h).
+#include "luxplan/transport/operator.h"
+
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "luxplan/core/error.h"
+#include "luxplan/transport/direct_light.h"
+#include "luxplan/transport/operator_file.h"
+#include "node_form_factor.h"
+
+namespace luxplan::transport {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Group of a room index: room + 1, 0 for none.
+std::size_t groupOf(std::int32_t room) { return room < 0 ? 0 : static_cast<std::size_t>(room) + 1; }
+
+// Start offsets of groups over items sorted by group; throws when they are not sorted.
+std::vector<std::size_t> groupStarts(const std::vector<std::size_t>& groups, std::size_t groupCount, const char* what) {
+  std::vector<std::size_t> start(groupCount + 1, 0);
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    if (k > 0 && groups[k] < groups[k - 1])
+      throw Error("transport operator", std::string(what) + " are not sorted by room");
+    ++start[groups[k] + 1];
+  }
+  for (std::size_t g = 0; g < groupCount; ++g) start[g + 1] += start[g];
+  return start;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// BlockMatrix
+
+BlockMatrix::BlockMatrix(std::vector<std::size_t> rowStart, std::vector<std::size_t> colStart,
+                         const std::vector<std::vector<char>>& stored)
+    : m_rowStart(std::move(rowStart)), m_colStart(std::move(colStart)) {
+  LUXPLAN_CHECK(m_rowStart.size() == m_colStart.size() && !m_rowStart.empty());
+  const std::size_t g = groups();
+  m_blockOf.assign(g, std::vector<std::int64_t>(g, -1));
+  std::uint64_t offset = 0;
+  for (std::uint32_t gc = 0; gc < g; ++gc)
+    for (std::uint32_t gr = 0; gr < g; ++gr) {
+      if (!stored[gr][gc]) continue;
+      const std::size_t r = m_rowStart[gr + 1] - m_rowStart[gr], c = m_colStart[gc + 1] - m_colStart[gc];
+      if (r == 0 || c == 0) continue;
+      m_blockOf[gr][gc] = static_cast<std::int64_t>(m_blocks.size());
+      m_blocks.push_back({gr, gc, offset});
+      offset += r * c;
+    }
+  m_data.assign(offset, 0.0f);
+}
+
+BlockMatrix BlockMatrix::fromParts(std::vector<std::size_t> rowStart, std::vector<std::size_t> colStart,
+                                   std::vector<Block> blocks, std::vector<float> data) {
+  if (rowStart.size() != colStart.size() || rowStart.empty())
+    throw Error("transport operator", "block matrix: row and column groups differ");
+  const std::size_t g = rowStart.size() - 1;
+  std::vector<std::vector<char>> stored(g, std::vector<char>(g, 0));
+  for (const Block& b : blocks) {
+    if (b.rowGroup >= g || b.colGroup >= g) throw Error("transport operator", "block matrix: block outside the groups");
+    stored[b.rowGroup][b.colGroup] = 1;
+  }
+  BlockMatrix m(std::move(rowStart), std::move(colStart), stored);
+  if (m.m_blocks.size() != blocks.size() || m.m_data.size() != data.size())
+    throw Error("transport operator", "block matrix: stored blocks do not match their sizes");
+  for (std::size_t k = 0; k < blocks.size(); ++k)
+    if (m.m_blocks[k].rowGroup != blocks[k].rowGroup || m.m_blocks[k].colGroup != blocks[k].colGroup ||
+        m.m_blocks[k].offset != blocks[k].offset)
+      throw Error("transport operator", "block matrix: block table out of order");
+  m.m_data = std::move(data);
+  return m;
+}
+
+std::size_t BlockMatrix::rowGroupOf(std::size_t row) const {
+  return static_cast<std::size_t>(std::upper_bound(m_rowStart.begin(), m_rowStart.end(), row) - m_rowStart.begin()) - 1;
+}
+
+std::size_t BlockMatrix::colGroupOf(std::size_t col) const {
+  return static_cast<std::size_t>(std::upper_bound(m_colStart.begin(), m_colStart.end(), col) - m_colStart.begin()) - 1;
+}
+
+float* BlockMatrix::block(std::size_t rowGroup, std::size_t colGroup) {
+  const std::int64_t b = m_blockOf[rowGroup][colGroup];
+  return b < 0 ? nullptr : m_data.data() + m_blocks[static_cast<std::size_t>(b)].offset;
+}
+
+Eigen::VectorXd BlockMatrix::denseColumn(std::size_t col) const {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rows()));
+  forEachSegment(col, [&](std::size_t first, const float* values, std::size_t count) {
+    for (std::size_t k = 0; k < count; ++k) v[static_cast<Eigen::Index>(first + k)] = values[k];
+  });
+  return v;
+}
+
+Eigen::VectorXd BlockMatrix::multiply(const Eigen::VectorXd& x) const {
+  LUXPLAN_CHECK(static_cast<std::size_t>(x.size()) == cols());
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rows()));
+  for (const Block& b : m_blocks) {
+    const std::size_t r0 = m_rowStart[b.rowGroup], rows = m_rowStart[b.rowGroup + 1] - r0;
+    const std::size_t c0 = m_colStart[b.colGroup], cols = m_colStart[b.colGroup + 1] - c0;
+    const Eigen::Map<const Eigen::MatrixXf> block(m_data.data() + b.offset, static_cast<Eigen::Index>(rows),
+                                                 static_cast<Eigen::Index>(cols));
+    y.segment(static_cast<Eigen::Index>(r0), static_cast<Eigen::Index>(rows)) +=
+        (block * x.segment(static_cast<Eigen::Index>(c0), static_cast<Eigen::Index>(cols)).cast<float>()).cast<double>();
+  }
+  return y;
+}
+
+Eigen::MatrixXd BlockMatrix::dense() const {
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows()), static_cast<Eigen::Index>(cols()));
+  for (std::size_t c = 0; c < cols(); ++c) m.col(static_cast<Eigen::Index>(c)) = denseColumn(c);
+  return m;
+}
+
+// ---------------------------------------------------------------------------------------------
+// TransportOperator
+
+Luminaire CandidateLuminaire::at(const Vec3& position) const {
+  Luminaire l;
+  l.id = "candidate";
+  l.position = position;
+  l.aim = aim;
+  l.spinDeg = spinDeg;
+  l.photometry = photometry;
+  l.photometrySource = source;
+  return l;
+}
+
+std::size_t TransportOperator::nodeGroup(std::uint32_t node) const {
+  const Hierarchy& h = m_model->hierarchy();
+  return groupOf(h.mesh().regions[h.node(node).region].room);
+}
+
+TransportOperator::TransportOperator(const RadiosityModel& model, std::vector<GatherPoint> samples,
+                                     CandidateSet candidates, CandidateLuminaire luminaire,
+                                     const OperatorSettings& settings, Progress& progress)
+    : m_model(&model),
+      m_samples(std::move(samples)),
+      m_candidates(std::move(candidates)),
+      m_luminaire(std::move(luminaire)),
+      m_settings(settings) {
+  const auto start = Clock::now();
+  LUXPLAN_CHECK(m_luminaire.photometry != nullptr);
+  buildImportance(progress);
+
+  // T, candidate by candidate: the direct light with one ray per (candidate, sample) pair of
+  // the stored blocks, the indirect light from its light-to-node links and W.
+  const std::size_t groups = m_interact.size();
+  std::vector<std::size_t> sampleGroups, candidateGroups;
+  for (const GatherPoint& s : m_samples) sampleGroups.push_back(groupOf(s.room));
+  for (std::int32_t r : m_candidates.room) candidateGroups.push_back(groupOf(r));
+  m_T = BlockMatrix(m_WT.rowStart(), groupStarts(candidateGroups, groups, "candidates"), m_interact);
+
+  struct Work {
+    std::uint64_t directRays = 0, lightRays = 0, links = 0;
+    double directSeconds = 0, lightSeconds = 0, productSeconds = 0;
+    std::vector<std::pair<std::uint32_t, double>> lightLinks;
+    Eigen::VectorXd column;
+  };
+  tbb::combinable<Work> work;
+  std::atomic<std::size_t> done{0};
+  const std::size_t n = m_candidates.size();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8), [&](const tbb::blocked_range<std::size_t>& range) {
+    progress.check();
+    Work& w = work.local();
+    if (w.column.size() == 0) w.column = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m_samples.size()));
+    for (std::size_t c = range.begin(); c != range.end(); ++c) {
+      const Luminaire lum = m_luminaire.at(m_candidates.positions[c]);
+      auto t0 = Clock::now();
+      w.lightLinks.clear();
+      lightLinks(lum, m_candidates.room[c], w.lightLinks, w.lightRays);
+      w.links += w.lightLinks.size();
+      auto t1 = Clock::now();
+      w.lightSeconds += std::chrono::duration<double>(t1 - t0).count();
+      w.column.setZero();
+      addIndirect(w.lightLinks, w.column);
+      auto t2 = Clock::now();
+      w.productSeconds += std::chrono::duration<double>(t2 - t1).count();
+      m_T.forEachSegment(c, [&](std::size_t first, float* values, std::size_t count) {
+        for (std::size_t k = 0; k < count; ++k) {
+          const GatherPoint& s = m_samples[first + k];
+          // The same function a forward analysis calls, so D matches it to the last bit.
+          ++w.directRays;
+          values[k] = static_cast<float>(directIlluminance(lum, SamplePoint{s.position, s.normal}, model.caster()) +
+                                         w.column[static_cast<Eigen::Index>(first + k)]);
+        }
+      });
+      w.directSeconds += secondsSince(t2);
+    }
+    const std::size_t finished = done += range.size();
+    progress.report("transport operator", static_cast<double>(finished) / static_cast<double>(std::max<std::size_t>(1, n)));
+  });
+  progress.check();
+  double directSeconds = 0, lightSeconds = 0, productSeconds = 0;
+  int workers = 0;
+  work.combine_each([&](const Work& w) {
+    m_stats.directRays += w.directRays;  // an upper bound: pairs behind or outside the beam cast none
+    m_stats.lightLinkRays += w.lightRays;
+    m_stats.lightLinks += w.links;
+    directSeconds += w.directSeconds;
+    lightSeconds += w.lightSeconds;
+    productSeconds += w.productSeconds;
+    ++workers;
+  });
+  // Thread seconds shared out as wall time over the workers.
+  const double share = 1.0 / std::max(1, workers);
+  m_stats.directSeconds = directSeconds * share;
+  m_stats.lightLinkSeconds = lightSeconds * share;
+  m_stats.productSeconds = productSeconds * share;
+  m_stats.samples = m_samples.size();
+  m_stats.candidates = m_candidates.size();
+  m_stats.nodes = model.hierarchy().nodes().size();
+  m_stats.storedEntries = m_T.storedEntries();
+  m_stats.importanceEntries = m_WT.storedEntries();
+  m_stats.memoryBytes = (m_T.storedEntries() + m_WT.storedEntries()) * sizeof(float);
+  m_stats.totalSeconds = secondsSince(start);
+}
+
+void TransportOperator::buildImportance(Progress& progress) {
+  const RadiosityModel& model = *m_model;
+  const Hierarchy& h = model.hierarchy();
+  const std::size_t rooms = h.mesh().regions.empty() ? 0 : [&] {
+    std::int32_t most = -1;
+    for (const PatchRegion& r : h.mesh().regions) most = std::max(most, r.room);
+    for (const GatherPoint& s : m_samples) most = std::max(most, s.room);
+    for (std::int32_t r : m_candidates.room) most = std::max(most, r);
+    return static_cast<std::size_t>(most + 1);
+  }();
+  const std::size_t groups = rooms + 1;
+  m_interact.assign(groups, std::vector<char>(groups, 0));
+  for (std::size_t a = 0; a < groups; ++a)
+    for (std::size_t b = 0; b < groups; ++b)
+      m_interact[a][b] = a == 0 || b == 0 ||
+                         model.roomsMayInteract(static_cast<std::int32_t>(a) - 1, static_cast<std::int32_t>(b) - 1);
+
+  // Nodes ordered by group: the columns of Wᵀ.
+  const std::size_t nodes = h.nodes().size();
+  std::vector<std::size_t> nodeGroups(nodes);
+  m_nodeOrder.resize(nodes);
+  for (std::uint32_t q = 0; q < nodes; ++q) m_nodeOrder[q] = q;
+  std::stable_sort(m_nodeOrder.begin(), m_nodeOrder.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return nodeGroup(a) < nodeGroup(b); });
+  m_nodeRow.assign(nodes, 0);
+  for (std::uint32_t k = 0; k < nodes; ++k) {
+    m_nodeRow[m_nodeOrder[k]] = k;
+    nodeGroups[k] = nodeGroup(m_nodeOrder[k]);
+  }
+  std::vector<std::size_t> sampleGroups;
+  for (const GatherPoint& s : m_samples) sampleGroups.push_back(groupOf(s.room));
+  m_WT = BlockMatrix(groupStarts(sampleGroups, groups, "samples"), groupStarts(nodeGroups, groups, "nodes"), m_interact);
+
+  // The gather of every sample as weights over nodes (light-independent).
+  auto t0 = Clock::now();
+  const GatherWeights g = gatherWeights(model, m_samples, progress, &m_stats.gatherRays);
+  m_stats.gatherSeconds = secondsSince(t0);
+  t0 = Clock::now();
+
+  // Batches of samples of one group; each is one multi-right-hand-side solve whose "direct
+  // light" on patch l is Σ over the sample's gather nodes q containing l of g_q / A_q.
+  std::vector<std::pair<std::size_t, std::size_t>> batches;
+  const std::size_t batch = static_cast<std::size_t>(std::max(1, m_settings.batchSamples));
+  for (std::size_t grp = 0; grp < groups; ++grp)
+    for (std::size_t s = m_WT.rowStart()[grp]; s < m_WT.rowStart()[grp + 1]; s += batch)
+      batches.emplace_back(s, std::min(s + batch, m_WT.rowStart()[grp + 1]));
+  // Pre-order of every region, for pushing node values down to the patches.
+  std::vector<std::uint32_t> preorder;
+  for (std::uint32_t r : h.roots()) {
+    std::vector<std::uint32_t> stack{r};
+    while (!stack.empty()) {
+      const std::uint32_t q = stack.back();
+      stack.pop_back();
+      preorder.push_back(q);
+      if (!h.node(q).isLeaf())
+        for (std::int32_t c : h.node(q).children) stack.push_back(static_cast<std::uint32_t>(c));
+    }
+  }
+  tbb::combinable<double> dropped([] { return 0.0; }), total([] { return 0.0; });
+  std::atomic<int> mostIterations{0};
+  std::atomic<std::size_t> batchesDone{0};
+  tbb::parallel_for(std::size_t{0}, batches.size(), [&](std::size_t b) {
+    progress.check();
+    const auto [first, last] = batches[b];
+    const auto m = static_cast<Eigen::Index>(last - first);
+    RowMatrix nodeValue = RowMatrix::Zero(static_cast<Eigen::Index>(nodes), m);
+    for (std::size_t s = first; s < last; ++s)
+      for (std::size_t k = g.start[s]; k < g.start[s + 1]; ++k)
+        nodeValue(g.node[k], static_cast<Eigen::Index>(s - first)) += g.weight[k] / h.node(g.node[k]).area;
+    for (std::uint32_t q : preorder)
+      if (h.node(q).parent >= 0) nodeValue.row(q) += nodeValue.row(h.node(q).parent);
+    RowMatrix patchValue(static_cast<Eigen::Index>(model.mesh().patchCount()), m);
+    for (std::size_t p = 0; p < model.mesh().patchCount(); ++p)
+      patchValue.row(static_cast<Eigen::Index>(p)) = nodeValue.row(h.leafOfPatch()[p]);
+    nodeValue.resize(0, 0);
+    const BatchSolution solution = solveRadiosityBatch(model, patchValue, progress);
+    int seen = mostIterations.load();
+    while (solution.iterations > seen && !mostIterations.compare_exchange_weak(seen, solution.iterations)) {
+    }
+    // W(q, s) = A_q B'_q(s) into the stored blocks; the share outside them is measured over
+    // the patches (each counted once).
+    const std::size_t sampleGroup = m_WT.rowGroupOf(first);
+    double& localDropped = dropped.local();
+    double& localTotal = total.local();
+    for (std::size_t p = 0; p < model.mesh().patchCount(); ++p) {
+      const std::uint32_t leaf = h.leafOfPatch()[p];
+      const double w = h.node(leaf).area * solution.radiosity.row(leaf).cwiseAbs().sum();
+      localTotal += w;
+      if (!m_interact[sampleGroup][nodeGroup(leaf)]) localDropped += w;
+    }
+    // Rows [first, last) of Wᵀ, one stored block (sample group, node group) at a time.
+    for (std::size_t nodeGroup = 0; nodeGroup < groups; ++nodeGroup) {
+      float* block = m_WT.block(sampleGroup, nodeGroup);
+      if (!block) continue;
+      const std::size_t rows = m_WT.rowStart()[sampleGroup + 1] - m_WT.rowStart()[sampleGroup];
+      for (std::size_t col = m_WT.colStart()[nodeGroup]; col < m_WT.colStart()[nodeGroup + 1]; ++col) {
+        const std::uint32_t q = m_nodeOrder[col];
+        float* values = block + (col - m_WT.colStart()[nodeGroup]) * rows + (first - m_WT.rowStart()[sampleGroup]);
+        for (std::size_t s = first; s < last; ++s)
+          values[s - first] = static_cast<float>(h.node(q).area * solution.radiosity(q, static_cast<Eigen::Index>(s - first)));
+      }
+    }
+    progress.report("importance", static_cast<double>(++batchesDone) / static_cast<double>(batches.size()));
+  });
+  progress.check();
+  const double all = total.combine(std::plus<>());
+  m_stats.droppedImportance = all > 0 ? dropped.combine(std::plus<>()) / all : 0.0;
+  m_stats.importanceIterations = mostIterations.load();
+  m_stats.importanceSeconds = secondsSince(t0);
+}
+
+void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room,
+                                   std::vector<std::pair<std::uint32_t, double>>& links, std::uint64_t& rays) const {
+  const RadiosityModel& model = *m_model;
+  const Hierarchy& h = model.hierarchy();
+  const auto& regions = h.mesh().regions;
+  const Vec3& p = luminaire.position;
+  const double cutoff = luminaire.photometry->cutoffGamma() * std::numbers::pi / 180;
+  const Vec3 aim = luminaire.aim.normalized();
+  const Mat3 worldToLocal = luminaire.localToWorld().transpose();
+  const double omegaMax = m_settings.solidAngle;
+  thread_local std::vector<Vec3> points;
+  thread_local std::vector<std::uint32_t> stack;
+  const auto directSamples = std::max(1, model.settings().directSamples);
+
+  // Direct irradiance at surface point y (normal n) lifted off its surface, with visibility.
+  auto irradianceAt = [&](const Vec3& y, const Vec3& n, bool& lit) {
+    const Vec3 d = y - p;
+    const double r2 = d.squaredNorm();
+    lit = false;
+    if (r2 <= 0) return 0.0;
+    const double r = std::sqrt(r2);
+    const Vec3 omega = d / r;
+    const double cosine = -n.dot(omega);
+    if (cosine <= 0 || std::acos(std::clamp(aim.dot(omega), -1.0, 1.0)) > cutoff + 1e-9) return 0.0;
+    ++rays;
+    if (model.caster().occluded(p, omega, r)) return 0.0;
+    lit = true;
+    return luminaire.photometry->intensity(worldToLocal * omega) * cosine / r2;
+  };
+
+  for (std::uint32_t r = 0; r < regions.size(); ++r) {
+    const PatchRegion& region = regions[r];
+    if (region.patches.empty() || !model.roomsMayInteract(room, region.room)) continue;
+    if (region.normal.dot(p) - region.offset <= 1e-9) continue;  // behind the region's plane
+    stack.assign(1, h.roots()[r]);
+    while (!stack.empty()) {
+      const std::uint32_t q = stack.back();
+      stack.pop_back();
+      const HierarchyNode& node = h.node(q);
+      const Vec3 d = node.centroid - p;
+      const double dist = d.norm();
+      const double radius = 0.5 * node.bounds.diagonal().norm();
+      // Outside the beam altogether: the whole bounding sphere lies beyond the cut-off cone.
+      if (dist > radius && std::acos(std::clamp(aim.dot(d / dist), -1.0, 1.0)) - std::asin(radius / dist) > cutoff)
+        continue;
+      const bool splittable = !node.isLeaf();
+      const double cosQ = std::max(0.0, -region.normal.dot(d) / dist);
+      const double solidAngle = node.area * cosQ / (dist * dist);
+      const bool near = radius > 0.5 * dist;
+      if (splittable && (near || solidAngle > omegaMax)) {
+        stack.push_back(static_cast<std::uint32_t>(node.children[0]));
+        stack.push_back(static_cast<std::uint32_t>(node.children[1]));
+        continue;
+      }
+      double sum = 0;
+      int count = 0, litCount = 0;
+      if (node.isLeaf()) {
+        // The points patchDirectIrradiance() uses, so that a column at solid angle 0 is a
+        // forward solve.
+        const std::uint32_t patch = h.patchOrder()[node.firstPatch];
+        const Vec3& a = h.mesh().vertices[h.mesh().triangles[patch][0]];
+        const Vec3& b = h.mesh().vertices[h.mesh().triangles[patch][1]];
+        const Vec3& c = h.mesh().vertices[h.mesh().triangles[patch][2]];
+        points.clear();
+        if (directSamples < 4) {
+          points.push_back((a + b + c) / 3);
+        } else {
+          const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
+          points.insert(points.end(), {(a + ab + ca) / 3, (ab + b + bc) / 3, (ca + bc + c) / 3, (ab + bc + ca) / 3});
+        }
+      } else {
+        h.samplePoints(q, m_settings.nodePoints, points);
+      }
+      for (const Vec3& y : points) {
+        bool lit = false;
+        sum += irradianceAt(y + detail::kSurfaceLift * region.normal, region.normal, lit);
+        ++count;
+        litCount += lit ? 1 : 0;
+      }
+      // A shadow or beam edge across the node: refine while it is large enough to matter.
+      if (splittable && litCount > 0 && litCount < count && solidAngle > omegaMax / 16) {
+        stack.push_back(static_cast<std::uint32_t>(node.children[0]));
+        stack.push_back(static_cast<std::uint32_t>(node.children[1]));
+        continue;
+      }
+      if (sum > 0) links.emplace_back(q, sum / count);
+    }
+  }
+}
+
+void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links,
+                                    Eigen::Ref<Eigen::VectorXd> column) const {
+  for (const auto& [q, e] : links)
+    m_WT.forEachSegment(m_nodeRow[q], [&, e = e](std::size_t first, const float* values, std::size_t count) {
+      column.segment(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count)) +=
+          e * Eigen::Map<const Eigen::VectorXf>(values, static_cast<Eigen::Index>(count)).cast<double>();
+    });
+}
+
+std::int32_t TransportOperator::roomOf(const Vec3& position) const {
+  // The nearest candidate's room: candidates cover every room's free volume.
+  std::int32_t room = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t c = 0; c < m_candidates.size(); ++c) {
+    const double d = (m_candidates.positions[c] - position).squaredNorm();
+    if (d < best) {
+      best = d;
+      room = m_candidates.room[c];
+    }
+  }
+  return room;
+}
+
+Eigen::MatrixXd TransportOperator::evaluateDirect(std::span<const Vec3> positions) const {
+  Eigen::MatrixXd result = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m_samples.size()),
+                                                 static_cast<Eigen::Index>(positions.size()));
+  for (std::size_t j = 0; j < positions.size(); ++j) {
+    const Luminaire lum = m_luminaire.at(positions[j]);
+    const std::size_t group = groupOf(roomOf(positions[j]));
+    for (std::size_t s = 0; s < m_samples.size(); ++s) {
+      if (!m_interact[groupOf(m_samples[s].room)][group]) continue;
+      result(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(j)) =
+          directIlluminance(lum, SamplePoint{m_samples[s].position, m_samples[s].normal}, m_model->caster());
+    }
+  }
+  return result;
+}
+
+Eigen::MatrixXd TransportOperator::evaluate(std::span<const Vec3> positions) const {
+  Eigen::MatrixXd result = evaluateDirect(positions);
+  std::vector<std::pair<std::uint32_t, double>> links;
+  Eigen::VectorXd column(static_cast<Eigen::Index>(m_samples.size()));
+  for (std::size_t j = 0; j < positions.size(); ++j) {
+    const std::int32_t room = roomOf(positions[j]);
+    std::uint64_t rays = 0;
+    links.clear();
+    lightLinks(m_luminaire.at(positions[j]), room, links, rays);
+    column.setZero();
+    addIndirect(links, column);
+    const std::size_t group = groupOf(room);
+    for (std::size_t s = 0; s < m_samples.size(); ++s)
+      if (m_interact[groupOf(m_samples[s].room)][group])
+        result(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(j)) += column[static_cast<Eigen::Index>(s)];
+  }
+  return result;
+}
+
+Eigen::VectorXd TransportOperator::importance(std::size_t s) const {
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m_nodeOrder.size()));
+  for (std::uint32_t q = 0; q < m_nodeOrder.size(); ++q)
+    m_WT.forEachSegment(m_nodeRow[q], [&](std::size_t first, const float* values, std::size_t count) {
+      if (s >= first && s < first + count) w[q] = values[s - first];
+    });
+  return w;
+}
+
+}  // namespace luxplan::transport
