@@ -31,7 +31,7 @@ class KeyHasher {
 
 enum class ArrayType : std::uint32_t { Float32 = 1, Float64 = 2, UInt32 = 3, Int32 = 4, UInt64 = 5 };
 
-/// One named array to write; `data` must stay valid until write() returns.
+/// One named array to write; `data` must stay valid until writeOperatorFile() returns.
 struct ArrayView {
   std::string name;  ///< at most 31 bytes
   ArrayType type = ArrayType::Float32;
@@ -41,15 +41,17 @@ struct ArrayView {
 
 /// Writes the arrays under `key` to `path` atomically (temporary file in the same directory,
 /// fsync, rename); creates the parent directory. Throws luxplan::Error naming the file on I/O
-/// failure (the temporary file is removed).
+/// failure (the temporary file is removed), std::invalid_argument for a name that is empty,
+/// longer than 31 bytes or given twice, before anything is written.
 void writeOperatorFile(const std::filesystem::path& path, std::uint64_t key, std::span<const ArrayView> arrays);
 
 /// A read-only memory-mapped operator file whose header, key, sizes and checksum were verified.
 class OperatorFile {
  public:
   /// Opens and verifies `path` against `key`. Returns nullopt and sets `reason` (e.g. "no such
-  /// file", "truncated: 1024 of 4096 bytes", "key mismatch", "version 1, expected 2",
-  /// "checksum mismatch") when it cannot be used.
+  /// file", "truncated: 1024 of 4096 bytes", "not a luxplan operator file", "format version 2,
+  /// expected 1", "key mismatch (computed for another model or settings)", "checksum mismatch
+  /// (file corrupt)") when it cannot be used. Reads the whole payload once, for its checksum.
   static std::optional<OperatorFile> open(const std::filesystem::path& path, std::uint64_t key,
                                           std::string& reason);
   ~OperatorFile();
@@ -63,6 +65,7 @@ class OperatorFile {
   /// naming the file when it is absent or of another type.
   template <class T>
   std::span<const T> array(const std::string& name) const;
+  /// Size of the file in bytes.
   std::uint64_t fileBytes() const;
   const std::filesystem::path& path() const;
 
