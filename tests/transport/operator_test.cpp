@@ -187,3 +187,86 @@ TEST_F(OperatorScene, BlockedProductsEqualDenseProducts) {
 
 }  // namespace
 }  // namespace luxplan::transport
+
+namespace luxplan::transport {
+namespace {
+
+TEST_F(OperatorScene, CacheHitInvalidationAndCorruption) {
+  const TransportOperator op = build(0.02);
+  const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "luxplan" /
+                                     ("operator-cache-" + std::to_string(::getpid())) / "T.luxop";
+  op.save(file);
+  OperatorSettings settings;
+  settings.solidAngle = 0.02;
+  std::string reason;
+  // Hit: the same inputs load the same operator.
+  const auto hit = TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, settings, reason);
+  ASSERT_TRUE(hit.has_value()) << reason;
+  EXPECT_EQ(hit->matrix().data(), op.matrix().data());
+  const Eigen::MatrixXd again = hit->evaluate(std::span(&s_candidates.positions[2], 1));
+  EXPECT_LT((again.col(0) - op.matrix().denseColumn(2)).cwiseAbs().maxCoeff(), 1e-4 * again.maxCoeff());
+
+  // Any change of what T depends on misses.
+  auto misses = [&](const RadiosityModel& model, std::vector<GatherPoint> samples, CandidateSet candidates,
+                    CandidateLuminaire luminaire, const OperatorSettings& s) {
+    std::string why;
+    const bool loaded = TransportOperator::load(file, model, std::move(samples), std::move(candidates),
+                                                std::move(luminaire), s, why)
+                            .has_value();
+    return !loaded && why.find("key mismatch") != std::string::npos;
+  };
+  std::vector<GatherPoint> movedSample = s_samples;
+  movedSample[5].position.x() += 0.01;
+  EXPECT_TRUE(misses(*s_model, movedSample, s_candidates, s_luminaire, settings)) << "samples";
+  CandidateSet movedCandidate = s_candidates;
+  movedCandidate.positions[3].y() += 0.01;
+  EXPECT_TRUE(misses(*s_model, s_samples, movedCandidate, s_luminaire, settings)) << "candidates";
+  CandidateLuminaire brighter = s_luminaire;
+  brighter.photometry = std::make_shared<const photometry::Photometry>(s_luminaire.photometry->scaled(1.01));
+  EXPECT_TRUE(misses(*s_model, s_samples, s_candidates, brighter, settings)) << "photometry";
+  CandidateLuminaire tilted = s_luminaire;
+  tilted.aim = Vec3(0.1, 0, -1).normalized();
+  EXPECT_TRUE(misses(*s_model, s_samples, s_candidates, tilted, settings)) << "aim";
+  OperatorSettings coarser = settings;
+  coarser.solidAngle = 0.05;
+  EXPECT_TRUE(misses(*s_model, s_samples, s_candidates, s_luminaire, coarser)) << "operator settings";
+  {
+    // Materials: the same plan with a darker floor.
+    Scene darker = *s_scene;
+    for (std::size_t t = 0; t < darker.triangleCount(); ++t)
+      if (darker.faceRoles()[t] == SurfaceRole::Floor) darker.materials()[darker.faceMaterials()[t]].reflectance = 0.1;
+    const RayCaster caster(darker);
+    const RadiosityModel model(darker, caster, s_model->settings(), Progress::none());
+    EXPECT_TRUE(misses(model, s_samples, s_candidates, s_luminaire, settings)) << "materials";
+  }
+  {
+    // Geometry: the table moved by 5 cm.
+    std::string plan = kTwoRoomPlan;
+    const std::string table = "\"center\": [2.0, 1.4]";
+    ASSERT_NE(plan.find(table), std::string::npos);
+    plan.replace(plan.find(table), table.size(), "\"center\": [2.05, 1.4]");
+    const auto planFile = file.parent_path() / "moved.plan.json";
+    std::ofstream(planFile, std::ios::binary) << plan;
+    Diagnostics diagnostics;
+    const Scene moved = io::readPlan(planFile, diagnostics);
+    const RayCaster caster(moved);
+    const RadiosityModel model(moved, caster, s_model->settings(), Progress::none());
+    EXPECT_TRUE(misses(model, s_samples, s_candidates, s_luminaire, settings)) << "geometry";
+  }
+
+  // A corrupt or truncated file is reported, never trusted.
+  {
+    std::fstream f(file, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(std::filesystem::file_size(file) / 2));
+    f.put('\x5a');
+  }
+  EXPECT_FALSE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, settings, reason));
+  EXPECT_NE(reason.find("checksum"), std::string::npos) << reason;
+  std::filesystem::resize_file(file, std::filesystem::file_size(file) / 3);
+  EXPECT_FALSE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, settings, reason));
+  EXPECT_NE(reason.find("truncated"), std::string::npos) << reason;
+  std::filesystem::remove_all(file.parent_path());
+}
+
+}  // namespace
+}  // namespace luxplan::transport

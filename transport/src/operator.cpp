@@ -496,4 +496,165 @@ Eigen::VectorXd TransportOperator::importance(std::size_t s) const {
   return w;
 }
 
+
+
+// ---------------------------------------------------------------------------------------------
+// Cache
+
+namespace {
+
+// Bump when the operator's computation changes, so old caches are recomputed.
+constexpr std::uint64_t kOperatorAlgorithm = 1;
+
+void hashVec(KeyHasher& k, const Vec3& v) { k.value(v.x()).value(v.y()).value(v.z()); }
+
+// The parts of a BlockMatrix as arrays named prefix + "...".
+struct BlockParts {
+  std::vector<std::uint64_t> rowStart, colStart, offsets;
+  std::vector<std::uint32_t> groups;  // (row group, col group) pairs
+};
+
+BlockParts partsOf(const BlockMatrix& m) {
+  BlockParts p;
+  p.rowStart.assign(m.rowStart().begin(), m.rowStart().end());
+  p.colStart.assign(m.colStart().begin(), m.colStart().end());
+  for (const BlockMatrix::Block& b : m.blocks()) {
+    p.groups.push_back(b.rowGroup);
+    p.groups.push_back(b.colGroup);
+    p.offsets.push_back(b.offset);
+  }
+  return p;
+}
+
+void addParts(std::vector<ArrayView>& arrays, const std::string& prefix, const BlockParts& p, const BlockMatrix& m) {
+  arrays.push_back({prefix + "row_start", ArrayType::UInt64, p.rowStart.data(), p.rowStart.size()});
+  arrays.push_back({prefix + "col_start", ArrayType::UInt64, p.colStart.data(), p.colStart.size()});
+  arrays.push_back({prefix + "block_groups", ArrayType::UInt32, p.groups.data(), p.groups.size()});
+  arrays.push_back({prefix + "block_offsets", ArrayType::UInt64, p.offsets.data(), p.offsets.size()});
+  arrays.push_back({prefix + "data", ArrayType::Float32, m.data().data(), m.data().size()});
+}
+
+BlockMatrix readParts(const OperatorFile& file, const std::string& prefix) {
+  auto sizes = [&](const std::string& name) {
+    const auto a = file.array<std::uint64_t>(prefix + name);
+    return std::vector<std::size_t>(a.begin(), a.end());
+  };
+  const auto groups = file.array<std::uint32_t>(prefix + "block_groups");
+  const auto offsets = file.array<std::uint64_t>(prefix + "block_offsets");
+  if (groups.size() != 2 * offsets.size()) throw Error(file.path().string(), prefix + "block table sizes differ");
+  std::vector<BlockMatrix::Block> blocks;
+  for (std::size_t k = 0; k < offsets.size(); ++k) blocks.push_back({groups[2 * k], groups[2 * k + 1], offsets[k]});
+  const auto data = file.array<float>(prefix + "data");
+  return BlockMatrix::fromParts(sizes("row_start"), sizes("col_start"), std::move(blocks),
+                                std::vector<float>(data.begin(), data.end()));
+}
+
+}  // namespace
+
+std::uint64_t TransportOperator::key(const RadiosityModel& model, std::span<const GatherPoint> samples,
+                                     const CandidateSet& candidates, const CandidateLuminaire& luminaire,
+                                     const OperatorSettings& settings) {
+  KeyHasher k;
+  k.value(kOperatorAlgorithm);
+  // Geometry, materials and rooms, as the patch mesh carries them.
+  const PatchMesh& mesh = model.mesh();
+  k.value(mesh.vertices.size()).value(mesh.triangles.size()).value(mesh.regions.size());
+  k.bytes(mesh.vertices.data(), mesh.vertices.size() * sizeof(Vec3));
+  k.bytes(mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]));
+  k.bytes(mesh.patchRegion.data(), mesh.patchRegion.size() * sizeof(std::uint32_t));
+  for (const PatchRegion& r : mesh.regions) {
+    hashVec(k, r.normal);
+    k.value(r.offset).value(r.reflectance).value(r.room).value(static_cast<int>(r.role));
+  }
+  const RadiositySettings& rs = model.settings();
+  k.value(rs.patchSize).value(rs.epsilon).value(rs.minArea).value(rs.visibilityRays).value(rs.tolerance);
+  k.value(rs.maxIterations).value(rs.gaussSeidel).value(rs.directSamples);
+  k.value(settings.solidAngle).value(settings.nodePoints);
+  k.value(samples.size());
+  for (const GatherPoint& s : samples) {
+    hashVec(k, s.position);
+    hashVec(k, s.normal);
+    k.value(s.oracleArea).value(s.room);
+  }
+  k.value(candidates.size());
+  k.bytes(candidates.positions.data(), candidates.positions.size() * sizeof(Vec3));
+  k.bytes(candidates.room.data(), candidates.room.size() * sizeof(std::int32_t));
+  // The photometry by its intensity on a fixed net of directions (and its flux), the aim, the spin.
+  const photometry::Photometry& p = *luminaire.photometry;
+  k.value(p.flux());
+  for (int c = 0; c < 360; c += 5)
+    for (int g = 0; g <= 180; g += 1) k.value(p.intensity(static_cast<double>(c), static_cast<double>(g)));
+  hashVec(k, luminaire.aim);
+  k.value(luminaire.spinDeg);
+  return k.digest();
+}
+
+void TransportOperator::save(const std::filesystem::path& path) const {
+  const std::uint64_t k = key(*m_model, m_samples, m_candidates, m_luminaire, m_settings);
+  const BlockParts t = partsOf(m_T), w = partsOf(m_WT);
+  const std::vector<double> stats{static_cast<double>(m_stats.lightLinks), m_stats.droppedImportance,
+                                  static_cast<double>(m_stats.importanceIterations), m_stats.totalSeconds};
+  std::vector<ArrayView> arrays;
+  addParts(arrays, "T.", t, m_T);
+  addParts(arrays, "WT.", w, m_WT);
+  arrays.push_back({"node_order", ArrayType::UInt32, m_nodeOrder.data(), m_nodeOrder.size()});
+  arrays.push_back({"stats", ArrayType::Float64, stats.data(), stats.size()});
+  writeOperatorFile(path, k, arrays);
+}
+
+std::optional<TransportOperator> TransportOperator::load(const std::filesystem::path& path, const RadiosityModel& model,
+                                                         std::vector<GatherPoint> samples, CandidateSet candidates,
+                                                         CandidateLuminaire luminaire, const OperatorSettings& settings,
+                                                         std::string& reason) {
+  const std::uint64_t k = key(model, samples, candidates, luminaire, settings);
+  const std::optional<OperatorFile> file = OperatorFile::open(path, k, reason);
+  if (!file) return std::nullopt;
+  TransportOperator op;
+  op.m_model = &model;
+  op.m_samples = std::move(samples);
+  op.m_candidates = std::move(candidates);
+  op.m_luminaire = std::move(luminaire);
+  op.m_settings = settings;
+  try {
+    op.m_T = readParts(*file, "T.");
+    op.m_WT = readParts(*file, "WT.");
+    const auto order = file->array<std::uint32_t>("node_order");
+    const auto stats = file->array<double>("stats");
+    const std::size_t nodes = model.hierarchy().nodes().size();
+    if (order.size() != nodes || stats.size() != 4 || op.m_T.rows() != op.m_samples.size() ||
+        op.m_T.cols() != op.m_candidates.size() || op.m_WT.cols() != nodes || op.m_WT.rows() != op.m_samples.size()) {
+      reason = "sizes do not match the model";
+      return std::nullopt;
+    }
+    op.m_nodeOrder.assign(order.begin(), order.end());
+    op.m_nodeRow.assign(nodes, 0);
+    for (std::uint32_t r = 0; r < nodes; ++r) {
+      if (op.m_nodeOrder[r] >= nodes) {
+        reason = "node order out of range";
+        return std::nullopt;
+      }
+      op.m_nodeRow[op.m_nodeOrder[r]] = r;
+    }
+    const std::size_t groups = op.m_T.groups();
+    op.m_interact.assign(groups, std::vector<char>(groups, 0));
+    for (std::size_t a = 0; a < groups; ++a)
+      for (std::size_t b = 0; b < groups; ++b)
+        op.m_interact[a][b] = a == 0 || b == 0 ||
+                              model.roomsMayInteract(static_cast<std::int32_t>(a) - 1, static_cast<std::int32_t>(b) - 1);
+    op.m_stats.lightLinks = static_cast<std::uint64_t>(stats[0]);
+    op.m_stats.droppedImportance = stats[1];
+    op.m_stats.importanceIterations = static_cast<int>(stats[2]);
+  } catch (const Error& e) {
+    reason = e.what();
+    return std::nullopt;
+  }
+  op.m_stats.samples = op.m_samples.size();
+  op.m_stats.candidates = op.m_candidates.size();
+  op.m_stats.nodes = model.hierarchy().nodes().size();
+  op.m_stats.storedEntries = op.m_T.storedEntries();
+  op.m_stats.importanceEntries = op.m_WT.storedEntries();
+  op.m_stats.memoryBytes = (op.m_T.storedEntries() + op.m_WT.storedEntries()) * sizeof(float);
+  return op;
+}
+
 }  // namespace luxplan::transport
