@@ -13,6 +13,25 @@
 
 namespace luxplan::cli {
 
+std::vector<compliance::CalcGrid> roomGrids(const io::Project& project, const transport::RayCaster& caster,
+                                            Diagnostics& diagnostics) {
+  std::vector<compliance::CalcGrid> grids;
+  for (std::size_t r = 0; r < project.scene.rooms.size(); ++r) {
+    compliance::CalcGrid grid = compliance::makeGrid(project.scene, static_cast<int>(r), project.settings, diagnostics);
+    // Grid points inside cupboards, counters or beds measure nothing a person sees: drop them.
+    grid.excludeInsideFurniture(transport::insideFurniture(project.scene, caster, grid.points));
+    grids.push_back(std::move(grid));
+  }
+  return grids;
+}
+
+std::vector<transport::GatherPoint> gridSamples(const std::vector<compliance::CalcGrid>& grids) {
+  std::vector<transport::GatherPoint> samples;
+  for (const compliance::CalcGrid& grid : grids)
+    for (const Vec3& p : grid.points) samples.push_back({p, Vec3(0, 0, 1), 1.0, grid.room});
+  return samples;
+}
+
 AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
                        const AnalysisOptions& options, Progress& progress, Diagnostics& diagnostics) {
   const auto start = std::chrono::steady_clock::now();
@@ -24,16 +43,12 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   const transport::RayCaster caster(scene);
   result.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildStart).count();
 
-  // Grid points inside cupboards, counters or beds measure nothing a person sees: drop them.
-  // All remaining grid points and the probes go through one parallel direct-light pass.
+  // All grid points and the probes go through one parallel direct-light pass.
+  result.grids = roomGrids(project, caster, diagnostics);
   std::vector<transport::SamplePoint> samples;
-  for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
-    compliance::CalcGrid grid = compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics);
-    grid.excludeInsideFurniture(transport::insideFurniture(scene, caster, grid.points));
+  for (const compliance::CalcGrid& grid : result.grids)
     for (const Vec3& p : grid.points) samples.push_back({p, Vec3(0, 0, 1)});
-    result.grids.push_back(std::move(grid));
-  }
-  const std::size_t gridSamples = samples.size();
+  const std::size_t gridSampleCount = samples.size();
   samples.insert(samples.end(), probes.begin(), probes.end());
 
   const std::vector<double> direct =
@@ -54,10 +69,7 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     if (!solution.converged)
       diagnostics.warn(fmt::format("radiosity did not converge in {} iterations (last relative change {:.2e})",
                                    solution.iterations, solution.residual));
-    std::vector<transport::GatherPoint> gather;
-    gather.reserve(samples.size());
-    for (const compliance::CalcGrid& grid : result.grids)
-      for (const Vec3& p : grid.points) gather.push_back({p, Vec3(0, 0, 1), 1.0, grid.room});
+    std::vector<transport::GatherPoint> gather = gridSamples(result.grids);
     for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
     const auto gatherStart = std::chrono::steady_clock::now();
     indirect = transport::gatherIrradiance(model, solution, gather, progress, &result.gatherRays);
@@ -78,8 +90,8 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   for (std::size_t i = 0; i < probes.size(); ++i) {
     ProbeResult probe;
     probe.point = probes[i];
-    probe.direct = mf * direct[gridSamples + i];
-    probe.indirect = mf * indirect[gridSamples + i];
+    probe.direct = mf * direct[gridSampleCount + i];
+    probe.indirect = mf * indirect[gridSampleCount + i];
     probe.total = probe.direct + probe.indirect;
     result.probes.push_back(probe);
   }

@@ -44,6 +44,12 @@ struct AnalysisOptions {
   transport::RadiositySettings radiosity;
 };
 
+/// The EN 12464-1 calculation grid of every room (in room order), points inside furniture left out.
+std::vector<compliance::CalcGrid> roomGrids(const io::Project& project, const transport::RayCaster& caster,
+                                            Diagnostics& diagnostics);
+/// The grids' points as gather points (work plane, +z), sorted by room.
+std::vector<transport::GatherPoint> gridSamples(const std::vector<compliance::CalcGrid>& grids);
+
 /// Runs the analysis of `project` with its luminaires at its grids and at `probes`.
 AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
                        const AnalysisOptions& options, Progress& progress, Diagnostics& diagnostics);

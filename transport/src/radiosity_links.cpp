@@ -51,12 +51,15 @@ double transferEstimate(const Vec3& ca, const Vec3& na, double areaA, const Vec3
 }
 
 RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
-                               const RadiositySettings& settings, Progress& progress)
+                               const RadiositySettings& settings, Progress& progress, bool withLinks)
     : m_settings(settings), m_caster(&caster) {
   const auto start = Clock::now();
   m_mesh = buildPatchMesh(scene, PatchMeshSettings{settings.patchSize}, progress);
   m_hierarchy = std::make_unique<Hierarchy>(m_mesh);
   m_stats.meshSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+  m_stats.patches = m_mesh.patchCount();
+  m_stats.nodes = m_hierarchy->nodes().size();
+  m_stats.regions = m_mesh.regions.size();
 
   // Rooms that may exchange light: the same room, or rooms of one storey whose outlines lie
   // within a wall's thickness of each other (neighbours through a door or an opening).
@@ -79,7 +82,13 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
     }
   }
   cullHiddenNeighbours();
+  if (withLinks) buildLinks(progress);
+}
+
+void RadiosityModel::buildLinks(Progress& progress) {
+  if (m_linked) return;
   link(progress);
+  m_linked = true;
 }
 
 void RadiosityModel::cullHiddenNeighbours() {

@@ -170,6 +170,7 @@ RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double
   const auto start = Clock::now();
   const Hierarchy& h = model.hierarchy();
   LUXPLAN_CHECK(patchDirect.size() == model.mesh().patchCount());
+  LUXPLAN_CHECK(model.hasLinks());
   const std::size_t nodes = h.nodes().size();
   RadiositySolution solution;
   solution.leafDirect = std::move(patchDirect);
@@ -218,6 +219,7 @@ RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double
 BatchSolution solveRadiosityBatch(const RadiosityModel& model, const RowMatrix& patchDirect, Progress& progress) {
   const Hierarchy& h = model.hierarchy();
   LUXPLAN_CHECK(static_cast<std::size_t>(patchDirect.rows()) == model.mesh().patchCount());
+  LUXPLAN_CHECK(model.hasLinks());
   const Eigen::Index m = patchDirect.cols();
   const std::size_t nodes = h.nodes().size();
   const auto& regions = h.mesh().regions;

@@ -51,8 +51,15 @@ struct RadiosityStats {
 /// settings; every luminaire layout reuses it.
 class RadiosityModel {
  public:
+  /// Builds the patches, the hierarchy and, when `withLinks`, the links (else call
+  /// buildLinks() before solving; what needs only the hierarchy, such as a cached transport
+  /// operator, can skip them).
   RadiosityModel(const Scene& scene, const RayCaster& caster, const RadiositySettings& settings,
-                 Progress& progress);
+                 Progress& progress, bool withLinks = true);
+
+  /// Builds the links if they are not built yet.
+  void buildLinks(Progress& progress);
+  bool hasLinks() const { return m_linked; }
 
   const PatchMesh& mesh() const { return m_mesh; }
   const Hierarchy& hierarchy() const { return *m_hierarchy; }
@@ -89,6 +96,7 @@ class RadiosityModel {
   std::vector<std::pair<std::uint32_t, double>> m_adj;
   std::vector<std::vector<char>> m_roomsMayInteract;
   RadiosityStats m_stats;
+  bool m_linked = false;
 };
 
 /// Radiosity of every node, lm/m².
