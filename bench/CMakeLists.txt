@@ -11,3 +11,9 @@ add_executable(radiosity_bench radiosity_bench.cpp)
 target_link_libraries(radiosity_bench PRIVATE luxplan::core luxplan::transport fmt::fmt luxplan::warnings)
 target_compile_definitions(radiosity_bench PRIVATE
   LUXPLAN_BENCH_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/data/apartment/apartment.luxplan.json")
+
+add_executable(operator_bench operator_bench.cpp)
+target_link_libraries(operator_bench PRIVATE luxplan::core luxplan::transport embree TBB::tbb fmt::fmt
+                                             luxplan::warnings)
+target_compile_definitions(operator_bench PRIVATE
+  LUXPLAN_BENCH_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/data/apartment/apartment.luxplan.json")

@@ -4,6 +4,7 @@ add_executable(luxplan
   analysis.cpp
   analyze_command.cpp
   luminaire_command.cpp
+  operator_command.cpp
   terminal.cpp
 )
 target_link_libraries(luxplan PRIVATE luxplan::core luxplan::transport CLI11::CLI11 fmt::fmt

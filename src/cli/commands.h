@@ -14,5 +14,7 @@ enum ExitCode : int { kExitOk = 0, kExitInternal = 1, kExitBadInput = 2 };
 std::function<int()> addAnalyzeCommand(CLI::App& app);
 /// Registers `luminaire`.
 std::function<int()> addLuminaireCommand(CLI::App& app);
+/// Registers `operator`.
+std::function<int()> addOperatorCommand(CLI::App& app);
 
 }  // namespace luxplan::cli

@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
       "Exit codes: 0 success; 1 internal error; 2 bad input (the message names the file and the place;\n"
       "nothing is written).\n"
       "All illuminances are maintained values in lx (computed x maintenance factor); lengths in m.");
-  std::vector<std::function<int()>> commands = {addAnalyzeCommand(app), addLuminaireCommand(app)};
+  std::vector<std::function<int()>> commands = {addAnalyzeCommand(app), addLuminaireCommand(app),
+                                                    addOperatorCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: MIT
+// Transport-operator build: sizes, rays, time per stage and peak memory for mounting modes of a
+// model, and the operator's ray throughput against a bare Embree occlusion loop on the same
+// scene. Usage: operator_bench [MODEL] [--mount M]... [--resolution N]. Prints a table and one
+// JSON line. Each configuration builds from scratch (no cache).
+#include <embree3/rtcore.h>
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "luxplan/compliance/grid.h"
+#include "luxplan/io/project.h"
+#include "luxplan/transport/operator.h"
+#include "luxplan/transport/solids.h"
+#include "bench_support.h"
+
+using namespace luxplan;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double peakMiB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+// Rays per second of rtcOccluded1 in a TBB loop over `segments` (from, to) on the scene.
+double bareEmbreeRate(const Scene& s, const std::vector<std::pair<Vec3, Vec3>>& segments) {
+  RTCDevice device = rtcNewDevice(nullptr);
+  RTCScene scene = rtcNewScene(device);
+  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* v = static_cast<float*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), s.vertices().size()));
+  for (std::size_t i = 0; i < s.vertices().size(); ++i)
+    for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(s.vertices()[i][k]);
+  auto* t = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), s.triangleCount()));
+  for (std::size_t i = 0; i < s.triangleCount(); ++i)
+    for (int k = 0; k < 3; ++k) t[3 * i + k] = s.triangles()[i][static_cast<std::size_t>(k)];
+  rtcCommitGeometry(g);
+  rtcAttachGeometry(scene, g);
+  rtcReleaseGeometry(g);
+  rtcCommitScene(scene);
+  std::vector<RTCRay> rays(segments.size());
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const Vec3 d = segments[i].second - segments[i].first;
+    const double len = d.norm();
+    RTCRay& r = rays[i];
+    r.org_x = static_cast<float>(segments[i].first.x());
+    r.org_y = static_cast<float>(segments[i].first.y());
+    r.org_z = static_cast<float>(segments[i].first.z());
+    r.dir_x = static_cast<float>(d.x() / len);
+    r.dir_y = static_cast<float>(d.y() / len);
+    r.dir_z = static_cast<float>(d.z() / len);
+    r.tnear = 1e-5f;
+    r.tfar = static_cast<float>(len - 1e-5);
+    r.mask = 0xFFFFFFFF;
+    r.time = 0;
+    r.flags = 0;
+    r.id = 0;
+  }
+  std::vector<std::uint8_t> blocked(rays.size());
+  const auto start = Clock::now();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 256), [&](const auto& range) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+      RTCRay ray = rays[i];
+      rtcOccluded1(scene, &context, &ray);
+      blocked[i] = ray.tfar < 0;
+    }
+  });
+  const double seconds = since(start);
+  rtcReleaseScene(scene);
+  rtcReleaseDevice(device);
+  return static_cast<double>(rays.size()) / seconds;
+}
+
+struct Row {
+  std::string mount;
+  transport::OperatorStats stats;
+  double spacing = 0, candidateSeconds = 0, linkSeconds = 0, totalSeconds = 0, peak = 0, operatorRate = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string model = LUXPLAN_BENCH_DEFAULT_MODEL;
+  std::vector<std::string> mounts;
+  int resolution = 64;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--mount" && i + 1 < argc) mounts.push_back(argv[++i]);
+    else if (a == "--resolution" && i + 1 < argc) resolution = std::stoi(argv[++i]);
+    else model = a;
+  }
+  if (mounts.empty()) mounts = {"ceiling", "free"};
+  Diagnostics diagnostics;
+  io::Project project = io::loadProject(model, io::LoadOptions{}, diagnostics);
+  bench::ensureLuminaires(project.scene);
+  const Scene& scene = project.scene;
+  const transport::RayCaster caster(scene);
+  std::vector<transport::GatherPoint> samples;
+  for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
+    compliance::CalcGrid grid = compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics);
+    grid.excludeInsideFurniture(transport::insideFurniture(scene, caster, grid.points));
+    for (const Vec3& p : grid.points) samples.push_back({p, Vec3(0, 0, 1), 1.0, grid.room});
+  }
+  transport::CandidateLuminaire luminaire;
+  luminaire.photometry = scene.luminaires.front().photometry;
+  luminaire.source = scene.luminaires.front().photometrySource;
+
+  std::vector<Row> rows;
+  std::vector<std::pair<Vec3, Vec3>> segments;
+  for (const std::string& mount : mounts) {
+    Row row;
+    row.mount = mount;
+    const auto start = Clock::now();
+    transport::CandidateSettings cs;
+    transport::parseMountMode(mount, cs);
+    cs.resolution = resolution;
+    transport::CandidateSet candidates = transport::makeCandidates(scene, caster, cs, Progress::none());
+    row.candidateSeconds = since(start);
+    row.spacing = candidates.spacing;
+    auto t = Clock::now();
+    const transport::RadiosityModel radiosity(scene, caster, transport::RadiositySettings{}, Progress::none());
+    row.linkSeconds = since(t);
+    // Segments like the light links' for the bare-Embree comparison: candidates to patch points.
+    if (segments.empty()) {
+      std::mt19937 random(1);
+      std::uniform_int_distribution<std::size_t> pickCandidate(0, candidates.size() - 1);
+      std::uniform_int_distribution<std::size_t> pickPatch(0, radiosity.mesh().patchCount() - 1);
+      for (int k = 0; k < 4'000'000; ++k) {
+        const std::size_t patch = pickPatch(random);
+        segments.emplace_back(candidates.positions[pickCandidate(random)],
+                              radiosity.mesh().centroid(patch) + 1e-4 * radiosity.mesh().normal(patch));
+      }
+    }
+    const transport::TransportOperator op(radiosity, samples, std::move(candidates), luminaire,
+                                          transport::OperatorSettings{}, Progress::none());
+    row.stats = op.stats();
+    row.totalSeconds = since(start);
+    row.peak = peakMiB();
+    const double raySeconds = row.stats.directSeconds + row.stats.lightLinkSeconds;
+    row.operatorRate = raySeconds > 0 ? static_cast<double>(row.stats.directRays + row.stats.lightLinkRays) / raySeconds : 0;
+    rows.push_back(row);
+  }
+  const double bare = bareEmbreeRate(scene, segments);
+
+  fmt::print("operator benchmark: {} ({} triangles, {} rooms, {} samples), resolution {}\n", model,
+             scene.triangleCount(), scene.rooms.size(), samples.size(), resolution);
+  fmt::print("{:<12}{:>8}{:>10}{:>12}{:>9}{:>9}{:>8}{:>8}{:>8}{:>8}{:>8}{:>8}{:>9}{:>9}{:>10}\n", "mount", "cell m",
+             "cands", "entries", "T+W MiB", "Mrays", "cand s", "links s", "gath s", "imp s", "light s", "prod s",
+             "direct s", "total s", "peak MiB");
+  for (const Row& r : rows)
+    fmt::print("{:<12}{:>8.3f}{:>10}{:>12}{:>9.1f}{:>9.1f}{:>8.2f}{:>8.2f}{:>8.2f}{:>8.2f}{:>8.2f}{:>8.2f}{:>9.2f}{:>9.2f}{:>10.0f}\n",
+               r.mount, r.spacing, r.stats.candidates, r.stats.storedEntries,
+               static_cast<double>(r.stats.memoryBytes) / (1 << 20),
+               static_cast<double>(r.stats.directRays + r.stats.lightLinkRays + r.stats.gatherRays) / 1e6,
+               r.candidateSeconds, r.linkSeconds, r.stats.gatherSeconds, r.stats.importanceSeconds,
+               r.stats.lightLinkSeconds, r.stats.productSeconds, r.stats.directSeconds, r.totalSeconds, r.peak);
+  fmt::print("ray throughput: bare rtcOccluded1 + TBB {:.2f} Mrays/s on {} candidate-to-patch segments\n", bare / 1e6,
+             segments.size());
+  for (const Row& r : rows)
+    fmt::print("  {:<10} operator direct + light links {:.2f} Mrays/s ({:.0f} % of bare; includes photometry and "
+               "bookkeeping)\n",
+               r.mount, r.operatorRate / 1e6, 100 * r.operatorRate / bare);
+  std::string json = fmt::format("{{\"benchmark\":\"operator\",\"model\":\"{}\",\"samples\":{},\"resolution\":{},"
+                                 "\"bare_embree_rays_per_s\":{:.0f},\"rows\":[",
+                                 model, samples.size(), resolution, bare);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    json += fmt::format(
+        "{}{{\"mount\":\"{}\",\"spacing_m\":{:.4f},\"candidates\":{},\"stored_entries\":{},\"memory_bytes\":{},"
+        "\"direct_rays\":{},\"light_link_rays\":{},\"gather_rays\":{},\"light_links\":{},\"candidate_s\":{:.3f},"
+        "\"radiosity_model_s\":{:.3f},\"gather_s\":{:.3f},\"importance_s\":{:.3f},\"light_link_s\":{:.3f},"
+        "\"product_s\":{:.3f},\"direct_s\":{:.3f},\"total_s\":{:.3f},\"peak_rss_mib\":{:.1f},"
+        "\"operator_rays_per_s\":{:.0f},\"ratio_to_bare\":{:.4f}}}",
+        k ? "," : "", r.mount, r.spacing, r.stats.candidates, r.stats.storedEntries, r.stats.memoryBytes,
+        r.stats.directRays, r.stats.lightLinkRays, r.stats.gatherRays, r.stats.lightLinks, r.candidateSeconds,
+        r.linkSeconds, r.stats.gatherSeconds, r.stats.importanceSeconds, r.stats.lightLinkSeconds,
+        r.stats.productSeconds, r.stats.directSeconds, r.totalSeconds, r.peak, r.operatorRate, r.operatorRate / bare);
+  }
+  fmt::print("{}]}}\n", json);
+  return 0;
+}

@@ -1,0 +1,257 @@
+// SPDX-License-Identifier: MIT
+// `luxplan operator`: builds (or loads from the cache) the transport operator of a model's
+// candidate luminaire cells, and reports its size and cost.
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "analysis.h"
+#include "commands.h"
+#include "luxplan/core/error.h"
+#include "luxplan/io/atomic_file.h"
+#include "luxplan/photometry/photometry.h"
+#include "luxplan/transport/operator.h"
+#include "terminal.h"
+
+namespace luxplan::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct OperatorOptions {
+  std::string scene;
+  std::string mount = "ceiling";
+  std::optional<int> resolution;
+  std::optional<double> spacing;
+  double clearance = 0.1;
+  std::string photometry;
+  std::string cache;
+  bool noCache = false;
+  std::string json;
+  transport::RadiositySettings radiosity;
+  transport::OperatorSettings op;
+  bool quiet = false;
+};
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The cache directory: --cache, else $XDG_CACHE_HOME/luxplan, else ~/.cache/luxplan.
+std::filesystem::path cacheDirectory(const OperatorOptions& options) {
+  if (!options.cache.empty()) return options.cache;
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "luxplan";
+  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "luxplan";
+  return std::filesystem::temp_directory_path() / "luxplan-cache";
+}
+
+std::string bytesText(double bytes) {
+  if (bytes >= 1 << 30) return fmt::format("{:.2f} GiB", bytes / (1 << 30));
+  if (bytes >= 1 << 20) return fmt::format("{:.1f} MiB", bytes / (1 << 20));
+  return fmt::format("{:.1f} KiB", bytes / 1024);
+}
+
+int run(const OperatorOptions& options) {
+  const auto start = Clock::now();
+  if (!options.json.empty()) {
+    const auto parent = std::filesystem::path(options.json).parent_path();
+    if (!parent.empty() && !std::filesystem::is_directory(parent))
+      throw Error(options.json, "cannot write: directory " + parent.string() + " does not exist");
+  }
+  Diagnostics diagnostics;
+  io::Project project = io::loadProject(options.scene, io::LoadOptions{}, diagnostics);
+  const Scene& scene = project.scene;
+
+  transport::CandidateSettings candidateSettings;
+  transport::parseMountMode(options.mount, candidateSettings);
+  if (options.resolution) candidateSettings.resolution = *options.resolution;
+  if (options.spacing) candidateSettings.spacing = *options.spacing;
+  candidateSettings.clearance = options.clearance;
+
+  // The luminaire every candidate stands for: --photometry, else the project's first.
+  transport::CandidateLuminaire luminaire;
+  if (!options.photometry.empty()) {
+    luminaire.photometry = std::make_shared<const photometry::Photometry>(photometry::readFile(options.photometry));
+    luminaire.source = options.photometry;
+  } else if (!scene.luminaires.empty()) {
+    luminaire.photometry = scene.luminaires.front().photometry;
+    luminaire.source = scene.luminaires.front().photometrySource;
+    luminaire.aim = scene.luminaires.front().aim;
+    luminaire.spinDeg = scene.luminaires.front().spinDeg;
+  } else {
+    throw Error(options.scene, "no luminaire to place: give --photometry FILE (.ies or .ldt)");
+  }
+
+  ProgressBar bar(!options.quiet && stderrIsTerminal());
+  Progress& progress = bar.progress();
+  const transport::RayCaster caster(scene);
+  auto t = Clock::now();
+  std::vector<compliance::CalcGrid> grids = roomGrids(project, caster, diagnostics);
+  std::vector<transport::GatherPoint> samples = gridSamples(grids);
+  transport::CandidateSet candidates = transport::makeCandidates(scene, caster, candidateSettings, progress);
+  const double candidateSeconds = since(t);
+  if (candidates.size() == 0)
+    throw Error(options.scene, "no candidate cells: every cell is within " + fmt::format("{} m", options.clearance) +
+                                   " of a surface (try a finer --spacing or a smaller --clearance)");
+
+  t = Clock::now();
+  transport::RadiosityModel model(scene, caster, options.radiosity, progress, /*withLinks=*/false);
+  const double meshSeconds = since(t);
+  const std::uint64_t key = transport::TransportOperator::key(model, samples, candidates, luminaire, options.op);
+  const std::filesystem::path cacheFile = cacheDirectory(options) / fmt::format("operator-{:016x}.luxop", key);
+
+  std::optional<transport::TransportOperator> op;
+  std::string cacheState = "disabled";
+  double loadSeconds = 0, linkSeconds = 0;
+  if (!options.noCache) {
+    t = Clock::now();
+    std::string reason;
+    op = transport::TransportOperator::load(cacheFile, model, samples, candidates, luminaire, options.op, reason);
+    loadSeconds = since(t);
+    cacheState = op ? "hit" : "miss (" + reason + ")";
+    if (!op && reason != "no such file") diagnostics.warn(cacheFile.string() + ": not used, recomputed: " + reason);
+  }
+  if (!op) {
+    t = Clock::now();
+    model.buildLinks(progress);
+    linkSeconds = since(t);
+    op.emplace(model, samples, candidates, luminaire, options.op, progress);
+    if (!options.noCache) {
+      try {
+        op->save(cacheFile);
+      } catch (const Error& e) {
+        diagnostics.warn(std::string("operator cache not written: ") + e.what());
+      }
+    }
+  }
+  bar.finish();
+  for (const std::string& w : diagnostics.warnings) spdlog::warn("{}", w);
+  const transport::OperatorStats& st = op->stats();
+  const double totalSeconds = since(start);
+
+  // Per room: samples and candidates.
+  std::vector<std::size_t> samplesPerRoom(scene.rooms.size(), 0);
+  for (const auto& s : samples)
+    if (s.room >= 0) ++samplesPerRoom[static_cast<std::size_t>(s.room)];
+  if (!options.json.empty()) {
+    nlohmann::json rooms = nlohmann::json::array();
+    for (std::size_t r = 0; r < scene.rooms.size(); ++r)
+      rooms.push_back({{"name", scene.rooms[r].name},
+                       {"samples", samplesPerRoom[r]},
+                       {"candidates", candidates.roomStart[r + 1] - candidates.roomStart[r]}});
+    nlohmann::json doc = {
+        {"luxplan_version", LUXPLAN_VERSION},
+        {"model", project.file.string()},
+        {"candidates",
+         {{"mount", transport::toString(candidateSettings)},
+          {"spacing_m", candidates.spacing},
+          {"clearance_m", candidateSettings.clearance},
+          {"cells_visited", candidates.cellsVisited},
+          {"count", candidates.size()}}},
+        {"luminaire", {{"photometry", luminaire.source}, {"flux_lm", luminaire.photometry->flux()},
+                       {"aim", {luminaire.aim.x(), luminaire.aim.y(), luminaire.aim.z()}}}},
+        {"rooms", rooms},
+        {"operator",
+         {{"samples", st.samples},
+          {"candidates", st.candidates},
+          {"nodes", st.nodes},
+          {"stored_entries", st.storedEntries},
+          {"dense_entries", st.samples * st.candidates},
+          {"importance_entries", st.importanceEntries},
+          {"memory_bytes", st.memoryBytes},
+          {"dropped_importance_share", st.droppedImportance},
+          {"light_links", st.lightLinks},
+          {"importance_iterations", st.importanceIterations},
+          {"solid_angle_sr", options.op.solidAngle}}},
+        {"rays", {{"direct", st.directRays}, {"light_links", st.lightLinkRays}, {"gather", st.gatherRays}}},
+        {"seconds",
+         {{"candidates", candidateSeconds},
+          {"mesh", meshSeconds},
+          {"links", linkSeconds},
+          {"gather_weights", st.gatherSeconds},
+          {"importance", st.importanceSeconds},
+          {"light_links", st.lightLinkSeconds},
+          {"products", st.productSeconds},
+          {"direct", st.directSeconds},
+          {"cache_load", loadSeconds},
+          {"total", totalSeconds}}},
+        {"cache", {{"path", options.noCache ? nlohmann::json(nullptr) : nlohmann::json(cacheFile.string())},
+                   {"state", cacheState},
+                   {"hit", cacheState == "hit"}}},
+        {"warnings", diagnostics.warnings}};
+    io::AtomicOutputs outputs;
+    outputs.stage(options.json, doc.dump(2) + "\n");
+    outputs.commit();
+  }
+  if (!options.quiet) {
+    std::cout << fmt::format("{} — {} rooms; candidates: {} ({} m cells, clearance {} m); luminaire {} ({:.0f} lm)\n\n",
+                             project.name, scene.rooms.size(), transport::toString(candidateSettings),
+                             candidates.spacing, candidateSettings.clearance, luminaire.source,
+                             luminaire.photometry->flux());
+    Table table({"room", "samples", "candidates"});
+    for (std::size_t r = 0; r < scene.rooms.size(); ++r)
+      table.addRow({scene.rooms[r].name, std::to_string(samplesPerRoom[r]),
+                    std::to_string(candidates.roomStart[r + 1] - candidates.roomStart[r])});
+    std::cout << table.render();
+    std::cout << fmt::format(
+        "\nOperator: {} samples × {} candidates; {} stored entries of {} ({:.1f} %), T and W {}; "
+        "importance outside stored blocks {:.2e}.\n",
+        st.samples, st.candidates, st.storedEntries, st.samples * st.candidates,
+        100.0 * static_cast<double>(st.storedEntries) / static_cast<double>(std::max<std::size_t>(1, st.samples * st.candidates)),
+        bytesText(static_cast<double>(st.memoryBytes)), st.droppedImportance);
+    if (cacheState == "hit") {
+      std::cout << fmt::format("Loaded from the cache {} in {:.2f} s; {:.2f} s in all.\n", cacheFile.string(),
+                               loadSeconds, totalSeconds);
+    } else {
+      std::cout << fmt::format(
+          "Built in {:.2f} s: candidates {:.2f}, patches {:.2f}, links {:.2f}, gather weights {:.2f}, importance "
+          "{:.2f} ({} sweeps), light links {:.2f}, products {:.2f}, direct {:.2f} s.\n",
+          totalSeconds, candidateSeconds, meshSeconds, linkSeconds, st.gatherSeconds, st.importanceSeconds,
+          st.importanceIterations, st.lightLinkSeconds, st.productSeconds, st.directSeconds);
+      std::cout << fmt::format("Rays: {} direct, {} light links, {} gather. Cache: {}.\n", st.directRays,
+                               st.lightLinkRays, st.gatherRays,
+                               options.noCache ? std::string("disabled") : "written to " + cacheFile.string());
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+std::function<int()> addOperatorCommand(CLI::App& app) {
+  auto options = std::make_shared<OperatorOptions>();
+  CLI::App* cmd = app.add_subcommand("operator", "Build the transport operator of candidate luminaire cells");
+  cmd->add_option("scene", options->scene, "Model: .obj, .plan.json or .luxplan.json project")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--mount", options->mount, "Candidate cells: free, ceiling (default) or pendant:H (m above floor)");
+  auto* resolution = cmd->add_option("--resolution", options->resolution,
+                                     "Cells along the longest side of the model (default 64)")
+                         ->check(CLI::Range(2, 4096));
+  cmd->add_option("--spacing", options->spacing, "Cell size, m (instead of --resolution)")
+      ->check(CLI::Range(0.01, 10.0))
+      ->excludes(resolution);
+  cmd->add_option("--clearance", options->clearance, "Least distance of a cell from any surface, m (default 0.1)")
+      ->check(CLI::Range(0.0, 5.0));
+  cmd->add_option("--photometry", options->photometry,
+                  "Luminaire at every candidate: .ies or .ldt (default: the project's first luminaire)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--cache", options->cache, "Cache directory (default $XDG_CACHE_HOME/luxplan or ~/.cache/luxplan)");
+  cmd->add_flag("--no-cache", options->noCache, "Neither read nor write the cache");
+  cmd->add_option("--json", options->json, "Write sizes, rays and timings as JSON to this file");
+  cmd->add_option("--patch-size", options->radiosity.patchSize, "Radiosity patch edge length, m (default 0.3)")
+      ->check(CLI::Range(0.02, 5.0));
+  cmd->add_option("--epsilon", options->radiosity.epsilon, "Radiosity refinement threshold, m² (default 0.01)")
+      ->check(CLI::Range(1e-6, 10.0));
+  cmd->add_option("--solid-angle", options->op.solidAngle,
+                  "Light-to-node links: largest solid angle of an accepted node, sr (default 0.02)")
+      ->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");
+  return [options, cmd]() { return cmd->parsed() ? run(*options) : -1; };
+}
+
+}  // namespace luxplan::cli
