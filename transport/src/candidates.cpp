@@ -1,1 +1,292 @@
 // SPDX-License-Identifier: MIT
+#include "luxplan/transport/candidates.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <string_view>
+#include <system_error>
+
+#include "luxplan/core/error.h"
+#include "luxplan/transport/solids.h"
+
+namespace luxplan::transport {
+namespace {
+
+constexpr const char* kContext = "candidate cells";
+constexpr const char* kAcceptedForms = "free, ceiling or pendant:<height in m>";
+constexpr double kMaxCells = 1e7;
+// A surface at exactly the clearance does not reject a cell: the ceiling lies there in Ceiling
+// mode with the default offset (= clearance). The tolerance absorbs the rounding of heights
+// such as 11.3 − 0.1 m and is far below any clearance that matters for a luminaire.
+constexpr double kLengthTolerance = 1e-6;
+
+// Shortest text that reads back as the same double ("2.2", not "2.200000").
+std::string formatNumber(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+// A whole number of cells as digits ("31200000"); a spacing near 0 makes the count infinite.
+std::string formatCount(double count) {
+  if (!std::isfinite(count)) return "too many";
+  char buffer[32];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, count, std::chars_format::fixed, 0);
+  return std::string(buffer, result.ptr);
+}
+
+// Indices i of the grid cells along one axis whose centres origin + (i + ½) h lie in [lo, hi],
+// limited to the grid's n cells. Doubles, so that an absurd spacing cannot overflow before the
+// cell count has been checked.
+struct AxisRange {
+  double first = 0;
+  double end = 0;  // one past the last
+  double count() const { return std::max(0.0, end - first); }
+};
+
+AxisRange centresIn(double lo, double hi, double origin, double h, double n) {
+  return {std::max(0.0, std::ceil((lo - origin) / h - 0.5)),
+          std::min(n, std::floor((hi - origin) / h - 0.5) + 1)};
+}
+
+// A room as the cell test sees it: footprint, its bounding rectangle for a quick reject, and
+// the open interval between floor and ceiling.
+struct RoomVolume {
+  const Polygon2* footprint;
+  Eigen::AlignedBox2d rectangle;
+  double floor;
+  double ceiling;
+
+  bool holds(const Vec3& p) const {
+    const Vec2 xy = p.head<2>();
+    return p.z() > floor && p.z() < ceiling && rectangle.contains(xy) && contains(*footprint, xy);
+  }
+};
+
+// The grid cells examined for one room, numbered z-major, then y, then x, so that the kept ones
+// come out in the order CandidateSet promises.
+struct RoomBlock {
+  std::array<AxisRange, 3> axes{};  // grid indices along x, y, z (z: one layer in Ceiling, Pendant)
+  std::optional<double> layerZ;     // Ceiling and Pendant modes: the layer's height, m
+  std::size_t firstCell = 0;        // number of the block's first cell among all examined cells
+
+  double cellCount() const { return axes[0].count() * axes[1].count() * axes[2].count(); }
+
+  // Centre of the block's cell `local` on the grid of cells `h` m from `origin`.
+  Vec3 centre(std::size_t local, const Vec3& origin, double h) const {
+    const auto nx = static_cast<std::size_t>(axes[0].count()),
+               ny = static_cast<std::size_t>(axes[1].count());
+    const double i = axes[0].first + static_cast<double>(local % nx);
+    const double j = axes[1].first + static_cast<double>(local / nx % ny);
+    const double k = axes[2].first + static_cast<double>(local / (nx * ny));
+    return {origin.x() + (i + 0.5) * h, origin.y() + (j + 0.5) * h,
+            layerZ ? *layerZ : origin.z() + (k + 0.5) * h};
+  }
+};
+
+// Height of the room's single layer in Ceiling and Pendant modes; nullopt in Free mode and when
+// the layer would not keep the clearance from the room's floor or ceiling (then the room gets
+// no candidates).
+std::optional<double> layerHeight(const Room& room, const CandidateSettings& s) {
+  double z = 0;
+  switch (s.mode) {
+    case MountMode::Free:
+      return std::nullopt;
+    case MountMode::Ceiling:
+      z = room.floorZ + room.height - s.ceilingOffset;
+      break;
+    case MountMode::Pendant:
+      z = room.floorZ + s.pendantHeight;
+      break;
+  }
+  const bool clear = z - room.floorZ >= s.clearance - kLengthTolerance &&
+                     room.floorZ + room.height - z >= s.clearance - kLengthTolerance;
+  return clear ? std::optional<double>(z) : std::nullopt;
+}
+
+void validate(const CandidateSettings& s) {
+  if (!std::isfinite(s.spacing) || s.spacing < 0)
+    throw Error(kContext, "spacing " + formatNumber(s.spacing) +
+                              " m is not a positive length (0 takes it from the resolution)");
+  if (s.spacing == 0 && s.resolution <= 0)
+    throw Error(kContext, "resolution " + std::to_string(s.resolution) +
+                              " is not a positive number of cells");
+  if (!std::isfinite(s.clearance) || s.clearance <= 0)
+    throw Error(kContext, "clearance " + formatNumber(s.clearance) + " m is not a positive length");
+  // An offset or height below the clearance leaves every candidate too close to the ceiling or
+  // the floor: say so instead of returning nothing.
+  if (s.mode == MountMode::Ceiling &&
+      !(std::isfinite(s.ceilingOffset) && s.ceilingOffset >= s.clearance - kLengthTolerance))
+    throw Error(kContext, "ceiling offset " + formatNumber(s.ceilingOffset) +
+                              " m is less than the clearance " + formatNumber(s.clearance) + " m");
+  if (s.mode == MountMode::Pendant &&
+      !(std::isfinite(s.pendantHeight) && s.pendantHeight >= s.clearance - kLengthTolerance))
+    throw Error(kContext, "pendant height " + formatNumber(s.pendantHeight) +
+                              " m is less than the clearance " + formatNumber(s.clearance) + " m");
+}
+
+}  // namespace
+
+void parseMountMode(const std::string& text, CandidateSettings& settings) {
+  if (text == "free") {
+    settings.mode = MountMode::Free;
+    return;
+  }
+  if (text == "ceiling") {
+    settings.mode = MountMode::Ceiling;
+    return;
+  }
+  constexpr std::string_view kPendant = "pendant:";
+  if (text.starts_with(kPendant)) {
+    const char* first = text.data() + kPendant.size();
+    const char* last = text.data() + text.size();
+    double height = 0;
+    const auto [end, error] = std::from_chars(first, last, height);
+    if (error == std::errc() && end == last && first != last && std::isfinite(height) &&
+        height > 0) {
+      settings.mode = MountMode::Pendant;
+      settings.pendantHeight = height;
+      return;
+    }
+    throw Error("mount mode", "\"" + text +
+                                  "\": the pendant height must be a positive length in m; use " +
+                                  kAcceptedForms);
+  }
+  throw Error("mount mode", "\"" + text + "\" is not a mount mode; use " + kAcceptedForms);
+}
+
+std::string toString(const CandidateSettings& settings) {
+  switch (settings.mode) {
+    case MountMode::Free:
+      return "free";
+    case MountMode::Ceiling:
+      return "ceiling";
+    case MountMode::Pendant:
+      return "pendant:" + formatNumber(settings.pendantHeight);
+  }
+  return {};
+}
+
+CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
+                            const CandidateSettings& settings, Progress& progress) {
+  validate(settings);
+  progress.check();
+  CandidateSet set;
+  set.roomStart.assign(scene.rooms.size() + 1, 0);
+  const Eigen::AlignedBox3d bounds = scene.bounds();
+  if (bounds.isEmpty()) return set;  // no geometry, no grid
+  const Vec3 origin = bounds.min();
+  const double h =
+      settings.spacing > 0 ? settings.spacing : bounds.sizes().maxCoeff() / settings.resolution;
+  set.spacing = h;
+  // Cells per axis; the tolerance stops extent / (extent / resolution) rounding up to one more.
+  const Vec3 gridCells = (bounds.sizes() / h).array().unaryExpr([](double n) {
+    return std::max(1.0, std::ceil(n - 1e-9));
+  });
+
+  // Each room examines the cells over its footprint's bounding rectangle, between its floor and
+  // ceiling or in its one layer.
+  std::vector<RoomVolume> volumes;
+  std::vector<RoomBlock> blocks;
+  double cellCount = 0;  // in double until it is known to be within the limit
+  for (const Room& room : scene.rooms) {
+    Eigen::AlignedBox2d rectangle;
+    for (const Vec2& v : room.footprint) rectangle.extend(v);
+    volumes.push_back({&room.footprint, rectangle, room.floorZ, room.floorZ + room.height});
+    RoomBlock block;
+    block.layerZ = layerHeight(room, settings);
+    const bool skipped = settings.mode != MountMode::Free && !block.layerZ;
+    if (!rectangle.isEmpty() && !skipped) {
+      block.axes[0] =
+          centresIn(rectangle.min().x(), rectangle.max().x(), origin.x(), h, gridCells.x());
+      block.axes[1] =
+          centresIn(rectangle.min().y(), rectangle.max().y(), origin.y(), h, gridCells.y());
+      block.axes[2] = block.layerZ ? AxisRange{0, 1}
+                                   : centresIn(room.floorZ, room.floorZ + room.height, origin.z(),
+                                               h, gridCells.z());
+    }
+    cellCount += block.cellCount();
+    blocks.push_back(block);
+  }
+  if (!(cellCount <= kMaxCells)) {
+    throw Error(kContext,
+                "spacing " + formatNumber(h) + " m would examine " + formatCount(cellCount) +
+                    " cells, more than the limit of 10 million; choose a coarser spacing or a "
+                    "lower resolution");
+  }
+  std::size_t totalCells = 0;
+  for (RoomBlock& block : blocks) {
+    block.firstCell = totalCells;
+    totalCells += static_cast<std::size_t>(block.cellCount());
+  }
+  set.cellsVisited = totalCells;
+
+  // The room (= block) of a cell, and the cell's centre.
+  auto roomOfCell = [&](std::size_t cell) {
+    const auto after =
+        std::upper_bound(blocks.begin(), blocks.end(), cell,
+                         [](std::size_t c, const RoomBlock& b) { return c < b.firstCell; });
+    return static_cast<std::size_t>(after - blocks.begin()) - 1;
+  };
+  auto centreOf = [&](std::size_t room, std::size_t cell) {
+    return blocks[room].centre(cell - blocks[room].firstCell, origin, h);
+  };
+
+  // A cell is its room's when that room is the first (scene order) to hold its centre, so that
+  // overlapping rooms never share a candidate.
+  const double queryRadius = std::max(0.0, settings.clearance - kLengthTolerance);
+  std::vector<std::uint8_t> clearOfSurfaces(totalCells, 0);
+  std::atomic<std::size_t> done{0};
+  progress.report(kContext, 0);
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, totalCells, 1024),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        progress.check();
+        for (std::size_t c = range.begin(); c != range.end(); ++c) {
+          const std::size_t room = roomOfCell(c);
+          const Vec3 p = centreOf(room, c);
+          if (!volumes[room].holds(p)) continue;
+          const auto earlier = volumes.begin() + static_cast<std::ptrdiff_t>(room);
+          if (std::any_of(volumes.begin(), earlier,
+                          [&](const RoomVolume& v) { return v.holds(p); }))
+            continue;
+          clearOfSurfaces[c] = caster.surfaceWithin(p, queryRadius) ? 0 : 1;
+        }
+        const std::size_t finished = done += range.size();
+        progress.report(kContext, static_cast<double>(finished) / static_cast<double>(totalCells));
+      });
+  progress.check();
+
+  // Closed furniture has no surface near the middle of a large cupboard: test what is left,
+  // in one batch.
+  std::vector<Vec3> positions;
+  std::vector<std::int32_t> rooms;
+  for (std::size_t c = 0; c < totalCells; ++c)
+    if (clearOfSurfaces[c]) {
+      const std::size_t room = roomOfCell(c);
+      positions.push_back(centreOf(room, c));
+      rooms.push_back(static_cast<std::int32_t>(room));
+    }
+  progress.report("candidate furniture test", 0);
+  const std::vector<std::uint8_t> inside = insideFurniture(scene, caster, positions);
+  progress.check();
+  for (std::size_t n = 0; n < positions.size(); ++n)
+    if (!inside[n]) {
+      set.positions.push_back(positions[n]);
+      set.room.push_back(rooms[n]);
+      ++set.roomStart[static_cast<std::size_t>(rooms[n]) + 1];
+    }
+  for (std::size_t r = 0; r < scene.rooms.size(); ++r) set.roomStart[r + 1] += set.roomStart[r];
+  progress.report("candidate furniture test", 1);
+  return set;
+}
+
+}  // namespace luxplan::transport

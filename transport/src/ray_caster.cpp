@@ -4,19 +4,75 @@
 #include <embree3/rtcore.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "luxplan/core/error.h"
 
 namespace luxplan::transport {
+namespace {
+
+Vec3 closestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double length2 = ab.squaredNorm();
+  if (length2 == 0) return a;
+  return a + std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) * ab;
+}
+
+// The point of triangle abc nearest to p: Ericson, Real-Time Collision Detection (2005), 5.1.5,
+// which finds the Voronoi region of p (a vertex, an edge or the face) from barycentric terms.
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  // The face-region branch divides by |ab × ac|²; a sliver or collinear triangle is its edges.
+  if (ab.cross(ac).squaredNorm() <= 1e-24 * ab.squaredNorm() * ac.squaredNorm()) {
+    const Vec3 candidates[] = {closestPointOnSegment(p, a, b), closestPointOnSegment(p, b, c),
+                               closestPointOnSegment(p, c, a)};
+    const Vec3* nearest = &candidates[0];
+    for (const Vec3& q : candidates)
+      if ((q - p).squaredNorm() < (*nearest - p).squaredNorm()) nearest = &q;
+    return *nearest;
+  }
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denominator = 1 / (va + vb + vc);
+  return a + vb * denominator * ab + vc * denominator * ac;
+}
+
+}  // namespace
 
 struct RayCaster::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::size_t triangles = 0;
+  // Double-precision copies for exact distances: Embree holds the triangles in float.
+  std::vector<Vec3> vertices;
+  std::vector<std::array<std::uint32_t, 3>> indices;
+
+  // One surfaceWithin() call: its query point and radius, and whether a triangle was found.
+  struct ProximityQuery {
+    const Impl* impl;
+    Vec3 point;
+    double radius2;
+    bool found;
+  };
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -53,6 +109,38 @@ struct RayCaster::Impl {
     rtcOccluded1(scene, &context, &ray);
     return ray.tfar < 0;  // Embree sets tfar to −inf on a hit
   }
+
+  // Called by rtcPointQuery for each triangle whose bounds reach the query sphere.
+  static bool testTriangle(RTCPointQueryFunctionArguments* args) {
+    auto& query = *static_cast<ProximityQuery*>(args->userPtr);
+    if (query.found) return false;
+    const auto& t = query.impl->indices[args->primID];
+    const std::vector<Vec3>& v = query.impl->vertices;
+    const Vec3 nearest = closestPointOnTriangle(query.point, v[t[0]], v[t[1]], v[t[2]]);
+    if ((nearest - query.point).squaredNorm() > query.radius2) return false;
+    // Embree has no early exit: a zero radius prunes every node that does not hold the point.
+    query.found = true;
+    args->query->radius = 0;
+    return true;  // the radius changed
+  }
+
+  bool surfaceWithin(const Vec3& point, double radius) const {
+    ProximityQuery state{this, point, radius * radius, false};
+    // Embree culls with float bounds of float vertices: widen its sphere so that no triangle
+    // within `radius` in double precision is culled; testTriangle() applies the exact radius.
+    const double margin =
+        std::max(kEndOffset, 1e-6 * std::max(radius, point.cwiseAbs().maxCoeff()));
+    RTCPointQuery query;
+    query.x = static_cast<float>(point.x());
+    query.y = static_cast<float>(point.y());
+    query.z = static_cast<float>(point.z());
+    query.time = 0;
+    query.radius = static_cast<float>(radius + margin);
+    RTCPointQueryContext context;
+    rtcInitPointQueryContext(&context);
+    rtcPointQuery(scene, &query, &context, &testTriangle, &state);
+    return state.found;
+  }
 };
 
 RayCaster::RayCaster(const Scene& scene) : m_impl(std::make_unique<Impl>()) {
@@ -61,6 +149,8 @@ RayCaster::RayCaster(const Scene& scene) : m_impl(std::make_unique<Impl>()) {
   m_impl->scene = rtcNewScene(m_impl->device);
   rtcSetSceneBuildQuality(m_impl->scene, RTC_BUILD_QUALITY_HIGH);
   m_impl->triangles = scene.triangleCount();
+  m_impl->vertices = scene.vertices();
+  m_impl->indices = scene.triangles();
   if (m_impl->triangles > 0) {
     RTCGeometry geometry = rtcNewGeometry(m_impl->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
@@ -114,6 +204,11 @@ std::optional<Hit> RayCaster::firstHit(const Vec3& origin, const Vec3& direction
   rtcIntersect1(m_impl->scene, &context, &query);
   if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   return Hit{query.ray.tfar, query.hit.primID};
+}
+
+bool RayCaster::surfaceWithin(const Vec3& point, double radius) const {
+  LUXPLAN_CHECK(radius >= 0);
+  return m_impl->surfaceWithin(point, radius);
 }
 
 std::size_t RayCaster::triangleCount() const { return m_impl->triangles; }

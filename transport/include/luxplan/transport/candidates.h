@@ -50,6 +50,14 @@ struct CandidateSet {
 /// Ceiling and Pendant modes put one layer per room at the stated height instead of the grid's
 /// z layers (x, y still on the grid). Throws luxplan::Error for a non-positive spacing or
 /// resolution, or when more than 10 million cells would be examined; Cancelled.
+///
+/// Details: a surface at exactly `clearance` (to 1 µm) does not reject a cell, so the default
+/// Ceiling layer (offset = clearance) is kept. A cell whose centre several rooms hold belongs to
+/// the first in scene order. A room whose Ceiling or Pendant layer would come within `clearance`
+/// of its own floor or ceiling gets no candidates; a ceiling offset or pendant height below
+/// `clearance` (no room could have any) throws luxplan::Error, as does a non-positive clearance.
+/// Cells examined: those over each room's footprint rectangle. Progress stages "candidate
+/// cells" and "candidate furniture test".
 CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster, const CandidateSettings& settings,
                             Progress& progress);
 

@@ -46,6 +46,11 @@ class RayCaster {
   std::optional<Hit> firstHit(const Vec3& origin, const Vec3& direction,
                               double maxDistance = std::numeric_limits<double>::infinity()) const;
 
+  /// True when some triangle has a point within `radius` m (distance ≤ radius) of `point`; the
+  /// distance is exact (closest point on each nearby triangle, in double precision). `radius`
+  /// must be ≥ 0. Safe to call from many threads at once.
+  bool surfaceWithin(const Vec3& point, double radius) const;
+
   /// Distance offset applied at both ends of every segment, m.
   static constexpr double kEndOffset = 1e-5;
 
