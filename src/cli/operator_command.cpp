@@ -94,9 +94,17 @@ int run(const OperatorOptions& options) {
   std::vector<transport::GatherPoint> samples = gridSamples(grids);
   transport::CandidateSet candidates = transport::makeCandidates(scene, caster, candidateSettings, progress);
   const double candidateSeconds = since(t);
-  if (candidates.size() == 0)
-    throw Error(options.scene, "no candidate cells: every cell is within " + fmt::format("{} m", options.clearance) +
-                                   " of a surface (try a finer --spacing or a smaller --clearance)");
+  if (candidates.size() == 0) {
+    double highest = 0;
+    for (const Room& room : scene.rooms) highest = std::max(highest, room.height);
+    if (candidateSettings.mode == transport::MountMode::Pendant && candidateSettings.pendantHeight >= highest)
+      throw Error(options.scene, fmt::format("no candidate cells: the pendant height {} m is not below any room's "
+                                             "ceiling (the highest room is {:.2f} m)",
+                                             candidateSettings.pendantHeight, highest));
+    throw Error(options.scene, fmt::format("no candidate cells: every cell is within {} m of a surface (try a finer "
+                                           "--spacing or a smaller --clearance)",
+                                           options.clearance));
+  }
 
   t = Clock::now();
   transport::RadiosityModel model(scene, caster, options.radiosity, progress, /*withLinks=*/false);

@@ -142,6 +142,7 @@ Photometry::Photometry(std::vector<double> cAnglesDeg, std::vector<double> gamma
     for (double value : plane) LUXPLAN_CHECK(std::isfinite(value) && value >= 0.0);
   }
   m_flux = integrateFlux(m_c, m_gamma, m_candela);
+  m_cutoffGamma = computeCutoffGamma();
 }
 
 Photometry Photometry::isotropic(double fluxLm) {
@@ -297,7 +298,7 @@ double Photometry::peakIntensity() const {
   return peak;
 }
 
-double Photometry::cutoffGamma() const {
+double Photometry::computeCutoffGamma() const {
   // The interpolant is non-zero up to the next tabulated angle after the last non-zero value.
   std::size_t last = 0;
   bool any = false;
@@ -317,6 +318,7 @@ Photometry Photometry::scaled(double factor) const {
   for (auto& plane : copy.m_candela)
     for (double& value : plane) value *= factor;
   copy.m_flux *= factor;
+  copy.m_cutoffGamma = copy.computeCutoffGamma();
   copy.m_metadata.declaredFluxLm *= factor;
   copy.m_metadata.inputPowerW *= factor;
   return copy;

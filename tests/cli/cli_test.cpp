@@ -141,3 +141,45 @@ TEST(Cli, HelpDocumentsExitCodes) {
 }
 
 }  // namespace
+
+namespace {
+
+// The operator of a small plan (the studio): a first run builds and caches it, a second loads it
+// (the same sizes), a corrupted cache is reported and rebuilt.
+TEST(Cli, OperatorBuildsThenLoadsItsCache) {
+  const fs::path dir = freshDir("operator");
+  const std::string studio = std::string(LUXPLAN_SOURCE_DIR) + "/data/studio/studio.luxplan.json";
+  const std::string common = studio + " --spacing 0.5 --cache " + (dir / "cache").string() + " --json ";
+  const CliRun first = luxplan("operator " + common + (dir / "first.json").string());
+  ASSERT_EQ(first.exitCode, 0) << first.output;
+  const CliRun second = luxplan("operator " + common + (dir / "second.json").string());
+  ASSERT_EQ(second.exitCode, 0) << second.output;
+  const auto a = nlohmann::json::parse(std::ifstream(dir / "first.json"));
+  const auto b = nlohmann::json::parse(std::ifstream(dir / "second.json"));
+  EXPECT_FALSE(a["cache"]["hit"].get<bool>());
+  EXPECT_TRUE(b["cache"]["hit"].get<bool>()) << b["cache"]["state"];
+  EXPECT_EQ(a["operator"]["stored_entries"], b["operator"]["stored_entries"]);
+  EXPECT_GT(a["operator"]["candidates"].get<int>(), 0);
+  EXPECT_GT(a["operator"]["samples"].get<int>(), 0);
+  EXPECT_EQ(a["candidates"]["spacing_m"].get<double>(), 0.5);
+  // Damage the cache: the next run says so, rebuilds it and succeeds.
+  const fs::path cacheFile = b["cache"]["path"].get<std::string>();
+  fs::resize_file(cacheFile, fs::file_size(cacheFile) / 2);
+  const CliRun third = luxplan("operator " + common + (dir / "third.json").string());
+  ASSERT_EQ(third.exitCode, 0) << third.output;
+  EXPECT_NE(third.output.find("truncated"), std::string::npos) << third.output;
+  const auto c = nlohmann::json::parse(std::ifstream(dir / "third.json"));
+  EXPECT_FALSE(c["cache"]["hit"].get<bool>());
+  EXPECT_EQ(c["operator"]["stored_entries"], a["operator"]["stored_entries"]);
+}
+
+TEST(Cli, OperatorRejectsABadMountModeWithExitTwo) {
+  const fs::path dir = freshDir("operator-bad");
+  const std::string studio = std::string(LUXPLAN_SOURCE_DIR) + "/data/studio/studio.luxplan.json";
+  const CliRun run = luxplan("operator " + studio + " --mount wall --json " + (dir / "out.json").string());
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_NE(run.output.find("\"wall\""), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
+}
+
+}  // namespace

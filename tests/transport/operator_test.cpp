@@ -12,7 +12,9 @@
 #include <memory>
 #include <random>
 
+#include "luxplan/compliance/grid.h"
 #include "luxplan/io/plan_reader.h"
+#include "luxplan/io/project.h"
 #include "luxplan/transport/direct_light.h"
 #include "scene_builders.h"
 
@@ -156,10 +158,14 @@ TEST_F(OperatorScene, ColumnsEqualAForwardAnalysisOfOneLuminaire) {
   }
   std::cout << "  " << compared << " (sample, candidate) pairs: direct worst |ΔE| " << worstDirect
             << " lx; column at solid angle 0 worst " << worstExact << "; at 0.02 sr worst " << worstFast
-            << ", mean " << sumFast / static_cast<double>(compared) << " (relative)\n";
+            << ", mean " << sumFast / static_cast<double>(compared) << " (relative); light-link rays "
+            << fast.stats().lightLinkRays << "\n";
   EXPECT_EQ(worstDirect, 0.0);     // the same function, the same rays
   EXPECT_LT(worstExact, 1e-6);     // float storage and the solver tolerance
-  EXPECT_LT(worstFast, 0.035);     // light-to-node links coarser than patches: 2.8 % measured
+  // Light-to-node links coarser than patches, 4 points each: measured worst 3.9 %, mean 0.30 %
+  // (8 points: 2.9 %, 0.16 % at 60 % more rays).
+  EXPECT_LT(worstFast, 0.045);
+  EXPECT_LT(sumFast / static_cast<double>(compared), 0.004);
 }
 
 TEST_F(OperatorScene, EvaluateAtCandidatesReproducesTheirColumns) {
@@ -266,6 +272,86 @@ TEST_F(OperatorScene, CacheHitInvalidationAndCorruption) {
   EXPECT_FALSE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, settings, reason));
   EXPECT_NE(reason.find("truncated"), std::string::npos) << reason;
   std::filesystem::remove_all(file.parent_path());
+}
+
+}  // namespace
+}  // namespace luxplan::transport
+
+namespace luxplan::transport {
+namespace {
+
+// On the apartment sample (nine rooms): random ceiling candidates against forward solves of one
+// luminaire each. The operator keeps the samples of the candidate's room and its neighbours and
+// the importance of nodes within neighbouring rooms, so what it drops is light that crosses two
+// rooms: measured here.
+TEST(OperatorApartment, RandomCandidatesMatchForwardSolves) {
+  Diagnostics diagnostics;
+  const io::Project project =
+      io::loadProject(std::string(LUXPLAN_SOURCE_DIR) + "/data/apartment/apartment.luxplan.json", {}, diagnostics);
+  const Scene& scene = project.scene;
+  const RayCaster caster(scene);
+  RadiositySettings rs;
+  rs.tolerance = 1e-7;
+  const RadiosityModel model(scene, caster, rs, Progress::none());
+  std::vector<GatherPoint> samples;
+  for (std::size_t r = 0; r < scene.rooms.size(); ++r)
+    for (const Vec3& p : compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics).points)
+      samples.push_back({p, Vec3(0, 0, 1), 1.0, static_cast<std::int32_t>(r)});
+  const CandidateSet all = makeCandidates(scene, caster, CandidateSettings{}, Progress::none());
+  // Eight random candidates, kept sorted by room.
+  std::mt19937 random(11);
+  std::vector<std::size_t> picks;
+  std::uniform_int_distribution<std::size_t> pick(0, all.size() - 1);
+  while (picks.size() < 8) picks.push_back(pick(random));
+  std::sort(picks.begin(), picks.end());
+  CandidateSet chosen;
+  for (std::size_t r = 0; r <= scene.rooms.size(); ++r) {
+    chosen.roomStart.push_back(chosen.size());
+    if (r == scene.rooms.size()) break;
+    for (std::size_t c : picks)
+      if (all.room[c] == static_cast<std::int32_t>(r)) {
+        chosen.positions.push_back(all.positions[c]);
+        chosen.room.push_back(all.room[c]);
+      }
+  }
+  CandidateLuminaire luminaire;
+  luminaire.photometry = scene.luminaires.front().photometry;
+  OperatorSettings exactLinks;
+  exactLinks.solidAngle = 0;  // patch by patch, as the forward solve
+  const TransportOperator op(model, samples, chosen, luminaire, exactLinks, Progress::none());
+
+  std::vector<SamplePoint> points;
+  for (const GatherPoint& s : samples) points.push_back({s.position, s.normal});
+  double worstDirect = 0, worstTotal = 0, lostOutside = 0, total = 0;
+  for (std::size_t c = 0; c < chosen.size(); ++c) {
+    const std::vector<Luminaire> one{luminaire.at(chosen.positions[c])};
+    const std::vector<double> direct = directIlluminance(one, points, caster, Progress::none());
+    const RadiositySolution solution =
+        solveRadiosity(model, patchDirectIrradiance(model, one, Progress::none()), Progress::none());
+    const std::vector<double> indirect = gatherIrradiance(model, solution, samples, Progress::none());
+    const Eigen::VectorXd column = op.matrix().denseColumn(c);
+    const Eigen::MatrixXd d = op.evaluateDirect(std::span(&chosen.positions[c], 1));
+    double peak = 0;
+    for (std::size_t s = 0; s < samples.size(); ++s) peak = std::max(peak, direct[s] + indirect[s]);
+    for (std::size_t s = 0; s < samples.size(); ++s) {
+      const double forward = direct[s] + indirect[s];
+      total += forward;
+      if (column[static_cast<Eigen::Index>(s)] == 0 && d(static_cast<Eigen::Index>(s), 0) == 0) {
+        lostOutside += forward;  // a sample outside the stored blocks
+        continue;
+      }
+      worstDirect = std::max(worstDirect, std::abs(d(static_cast<Eigen::Index>(s), 0) - direct[s]));
+      worstTotal = std::max(worstTotal, std::abs(column[static_cast<Eigen::Index>(s)] - forward) / std::max(forward, 1e-3 * peak));
+    }
+  }
+  std::cout << "  apartment, " << chosen.size() << " candidates × " << samples.size()
+            << " samples: direct worst |ΔE| " << worstDirect << " lx; stored columns worst relative " << worstTotal
+            << "; light at samples outside the stored blocks " << lostOutside / total << " of all\n";
+  // Measured: 0.33 % at worst on the stored samples (light that crossed a second room), and
+  // 0.41 % of the light lands on samples outside the stored blocks.
+  EXPECT_EQ(worstDirect, 0.0);
+  EXPECT_LT(worstTotal, 0.005);
+  EXPECT_LT(lostOutside / total, 0.006);
 }
 
 }  // namespace

@@ -346,7 +346,9 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
   const Hierarchy& h = model.hierarchy();
   const auto& regions = h.mesh().regions;
   const Vec3& p = luminaire.position;
-  const double cutoff = luminaire.photometry->cutoffGamma() * std::numbers::pi / 180;
+  // The beam: directions within `cutoff` of the aim (slightly generous, as directIlluminance).
+  const double cutoff = std::min(std::numbers::pi, luminaire.photometry->cutoffGamma() * std::numbers::pi / 180 + 1e-6);
+  const double cosCutoff = std::cos(cutoff) - 1e-12, sinCutoff = std::sin(cutoff);
   const Vec3 aim = luminaire.aim.normalized();
   const Mat3 worldToLocal = luminaire.localToWorld().transpose();
   const double omegaMax = m_settings.solidAngle;
@@ -363,7 +365,7 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
     const double r = std::sqrt(r2);
     const Vec3 omega = d / r;
     const double cosine = -n.dot(omega);
-    if (cosine <= 0 || std::acos(std::clamp(aim.dot(omega), -1.0, 1.0)) > cutoff + 1e-9) return 0.0;
+    if (cosine <= 0 || aim.dot(omega) < cosCutoff) return 0.0;
     ++rays;
     if (model.caster().occluded(p, omega, r)) return 0.0;
     lit = true;
@@ -382,9 +384,13 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
       const Vec3 d = node.centroid - p;
       const double dist = d.norm();
       const double radius = 0.5 * node.bounds.diagonal().norm();
-      // Outside the beam altogether: the whole bounding sphere lies beyond the cut-off cone.
-      if (dist > radius && std::acos(std::clamp(aim.dot(d / dist), -1.0, 1.0)) - std::asin(radius / dist) > cutoff)
-        continue;
+      // Outside the beam altogether: the whole bounding sphere, seen under the half-angle α,
+      // lies beyond the cut-off cone: angle(aim, d) > cutoff + α, compared by cosines.
+      if (dist > radius) {
+        const double sinAlpha = radius / dist, cosAlpha = std::sqrt(1 - sinAlpha * sinAlpha);
+        const bool coneCoversAll = cutoff + std::asin(sinAlpha) >= std::numbers::pi;
+        if (!coneCoversAll && aim.dot(d) / dist < cosCutoff * cosAlpha - sinCutoff * sinAlpha) continue;
+      }
       const bool splittable = !node.isLeaf();
       const double cosQ = std::max(0.0, -region.normal.dot(d) / dist);
       const double solidAngle = node.area * cosQ / (dist * dist);
@@ -419,8 +425,10 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
         ++count;
         litCount += lit ? 1 : 0;
       }
-      // A shadow or beam edge across the node: refine while it is large enough to matter.
-      if (splittable && litCount > 0 && litCount < count && solidAngle > omegaMax / 16) {
+      // A shadow or beam edge across the node: refine while it subtends more than a quarter of
+      // the accepted solid angle (an eighth or a sixteenth changed no column by more than
+      // 0.01 % on average in the two-room test, at 13 % more rays).
+      if (splittable && litCount > 0 && litCount < count && solidAngle > omegaMax / 4) {
         stack.push_back(static_cast<std::uint32_t>(node.children[0]));
         stack.push_back(static_cast<std::uint32_t>(node.children[1]));
         continue;

@@ -71,7 +71,7 @@ class Photometry {
   double peakIntensity() const;
   /// Largest γ in degrees at which any C-plane has a non-zero intensity (0 for a dark table):
   /// no light leaves the luminaire beyond it, so callers can skip those directions.
-  double cutoffGamma() const;
+  double cutoffGamma() const { return m_cutoffGamma; }
 
   /// A copy whose intensities are multiplied by `factor` (also the declared flux and power).
   Photometry scaled(double factor) const;
@@ -84,12 +84,15 @@ class Photometry {
   const std::vector<std::vector<double>>& candela() const { return m_candela; }
 
  private:
+  double computeCutoffGamma() const;
+
   std::vector<double> m_c;
   std::vector<double> m_gamma;
   std::vector<std::vector<double>> m_candela;
   Symmetry m_symmetry = Symmetry::Axial;
   Metadata m_metadata;
   double m_flux = 0;
+  double m_cutoffGamma = 0;  ///< cached: directIlluminance() asks for it per call
 };
 
 /// Reads an IES LM-63 file (1986, IESNA91, LM-63-1995, -2002, -2019). Throws luxplan::Error with

@@ -110,7 +110,7 @@ struct OperatorSettings {
   /// from the candidate; 0 takes every patch separately, with the four points per patch that
   /// patchDirectIrradiance() uses (then an operator column equals a forward solve).
   double solidAngle = 0.02;
-  int nodePoints = 16;      ///< irradiance points (one ray each) on an accepted node above a patch
+  int nodePoints = 4;       ///< irradiance points (one ray each) on an accepted node above a patch
   int batchSamples = 32;    ///< right-hand sides per importance solve
 };
 
