@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
   luminaire.source = scene.luminaires.front().photometrySource;
 
   std::vector<Row> rows;
-  std::vector<std::pair<Vec3, Vec3>> segments;
+  std::vector<Vec3> someCandidates, patchPoints;
   for (const std::string& mount : mounts) {
     Row row;
     row.mount = mount;
@@ -135,17 +135,14 @@ int main(int argc, char** argv) {
     auto t = Clock::now();
     const transport::RadiosityModel radiosity(scene, caster, transport::RadiositySettings{}, Progress::none());
     row.linkSeconds = since(t);
-    // Segments like the light links' for the bare-Embree comparison: candidates to patch points.
-    if (segments.empty()) {
-      std::mt19937 random(1);
-      std::uniform_int_distribution<std::size_t> pickCandidate(0, candidates.size() - 1);
-      std::uniform_int_distribution<std::size_t> pickPatch(0, radiosity.mesh().patchCount() - 1);
-      for (int k = 0; k < 4'000'000; ++k) {
-        const std::size_t patch = pickPatch(random);
-        segments.emplace_back(candidates.positions[pickCandidate(random)],
-                              radiosity.mesh().centroid(patch) + 1e-4 * radiosity.mesh().normal(patch));
-      }
-    }
+    // Candidates for the bare-Embree comparison, made after all rows so that its rays do not
+    // count in their peak memory.
+    if (someCandidates.empty())
+      for (std::size_t k = 0; k < candidates.size(); k += std::max<std::size_t>(1, candidates.size() / 10000))
+        someCandidates.push_back(candidates.positions[k]);
+    if (patchPoints.empty())
+      for (std::size_t p = 0; p < radiosity.mesh().patchCount(); ++p)
+        patchPoints.push_back(radiosity.mesh().centroid(p) + 1e-4 * radiosity.mesh().normal(p));
     const transport::TransportOperator op(radiosity, samples, std::move(candidates), luminaire,
                                           transport::OperatorSettings{}, Progress::none());
     row.stats = op.stats();
@@ -155,6 +152,12 @@ int main(int argc, char** argv) {
     row.operatorRate = raySeconds > 0 ? static_cast<double>(row.stats.directRays + row.stats.lightLinkRays) / raySeconds : 0;
     rows.push_back(row);
   }
+  // Segments like the light links': candidates to points on patches.
+  std::vector<std::pair<Vec3, Vec3>> segments;
+  std::mt19937 random(1);
+  std::uniform_int_distribution<std::size_t> pickCandidate(0, someCandidates.size() - 1);
+  std::uniform_int_distribution<std::size_t> pickPatch(0, patchPoints.size() - 1);
+  for (int k = 0; k < 4'000'000; ++k) segments.emplace_back(someCandidates[pickCandidate(random)], patchPoints[pickPatch(random)]);
   const double bare = bareEmbreeRate(scene, segments);
 
   fmt::print("operator benchmark: {} ({} triangles, {} rooms, {} samples), resolution {}\n", model,
