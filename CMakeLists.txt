@@ -36,9 +36,18 @@ find_package(TBB REQUIRED)
 find_package(embree 3.13 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMesh REQUIRED CONFIG)  # CGAL ships a FindOpenMesh module that fails here
+find_package(NLopt REQUIRED CONFIG)
+# FLANN: its C++ API is header-only templates; its LZ4 serialisation needs liblz4, which its
+# pkg-config file would pull in with HDF5 and MPI. Headers and lz4 are all luxplan uses.
+find_path(FLANN_INCLUDE_DIR flann/flann.hpp REQUIRED)
+find_library(LZ4_LIBRARY lz4 REQUIRED)
+add_library(luxplan_flann INTERFACE)
+target_include_directories(luxplan_flann SYSTEM INTERFACE ${FLANN_INCLUDE_DIR})
+target_link_libraries(luxplan_flann INTERFACE ${LZ4_LIBRARY})
 
 add_subdirectory(src)
 add_subdirectory(transport)
+add_subdirectory(optimize)
 add_subdirectory(src/cli)
 
 if(LUXPLAN_BUILD_TESTS)
@@ -52,11 +61,11 @@ endif()
 
 # Install and export so another CMake project can find_package(luxplan).
 include(CMakePackageConfigHelpers)
-install(TARGETS luxplan_warnings luxplan_core luxplan_transport EXPORT luxplanTargets
+install(TARGETS luxplan_warnings luxplan_core luxplan_transport luxplan_optimize luxplan_flann EXPORT luxplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY src/include/luxplan transport/include/luxplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY src/include/luxplan transport/include/luxplan optimize/include/luxplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT luxplanTargets NAMESPACE luxplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/luxplan)
 configure_package_config_file(cmake/luxplanConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/luxplanConfig.cmake"

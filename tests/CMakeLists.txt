@@ -45,3 +45,9 @@ luxplan_add_test_binary(cli_tests
     cli/cli_test.cpp
   LIBS luxplan::core nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests luxplan)
+
+luxplan_add_test_binary(optimize_tests
+  SOURCES
+    optimize/nnls_test.cpp
+    optimize/coverage_index_test.cpp
+  LIBS luxplan::optimize)

@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: MIT
+add_library(luxplan_optimize
+  src/nnls.cpp
+  src/coverage_index.cpp
+)
+add_library(luxplan::optimize ALIAS luxplan_optimize)
+target_include_directories(luxplan_optimize PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(luxplan_optimize
+  PUBLIC luxplan::transport Eigen3::Eigen
+  PRIVATE TBB::tbb NLopt::nlopt luxplan_flann luxplan::warnings)
+set_target_properties(luxplan_optimize PROPERTIES EXPORT_NAME optimize POSITION_INDEPENDENT_CODE ON)
