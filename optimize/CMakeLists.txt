@@ -2,6 +2,7 @@
 add_library(luxplan_optimize
   src/nnls.cpp
   src/coverage_index.cpp
+  src/design.cpp
 )
 add_library(luxplan::optimize ALIAS luxplan_optimize)
 target_include_directories(luxplan_optimize PUBLIC

@@ -5,6 +5,7 @@ add_executable(luxplan
   analyze_command.cpp
   luminaire_command.cpp
   operator_command.cpp
+  operator_study.cpp
   terminal.cpp
 )
 target_link_libraries(luxplan PRIVATE luxplan::core luxplan::transport CLI11::CLI11 fmt::fmt

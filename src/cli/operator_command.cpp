@@ -5,7 +5,6 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -15,8 +14,8 @@
 #include "commands.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
-#include "luxplan/photometry/photometry.h"
 #include "luxplan/transport/operator.h"
+#include "operator_study.h"
 #include "terminal.h"
 
 namespace luxplan::cli {
@@ -26,28 +25,12 @@ using Clock = std::chrono::steady_clock;
 
 struct OperatorOptions {
   std::string scene;
-  std::string mount = "ceiling";
-  std::optional<int> resolution;
-  std::optional<double> spacing;
-  double clearance = 0.1;
-  std::string photometry;
-  std::string cache;
-  bool noCache = false;
+  OperatorRequest request;
   std::string json;
-  transport::RadiositySettings radiosity;
-  transport::OperatorSettings op;
   bool quiet = false;
 };
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// The cache directory: --cache, else $XDG_CACHE_HOME/luxplan, else ~/.cache/luxplan.
-std::filesystem::path cacheDirectory(const OperatorOptions& options) {
-  if (!options.cache.empty()) return options.cache;
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "luxplan";
-  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "luxplan";
-  return std::filesystem::temp_directory_path() / "luxplan-cache";
-}
 
 std::string bytesText(double bytes) {
   if (bytes >= 1 << 30) return fmt::format("{:.2f} GiB", bytes / (1 << 30));
@@ -63,82 +46,21 @@ int run(const OperatorOptions& options) {
       throw Error(options.json, "cannot write: directory " + parent.string() + " does not exist");
   }
   Diagnostics diagnostics;
-  io::Project project = io::loadProject(options.scene, io::LoadOptions{}, diagnostics);
+  const io::Project project = io::loadProject(options.scene, io::LoadOptions{}, diagnostics);
   const Scene& scene = project.scene;
-
-  transport::CandidateSettings candidateSettings;
-  transport::parseMountMode(options.mount, candidateSettings);
-  if (options.resolution) candidateSettings.resolution = *options.resolution;
-  if (options.spacing) candidateSettings.spacing = *options.spacing;
-  candidateSettings.clearance = options.clearance;
-
-  // The luminaire every candidate stands for: --photometry, else the project's first.
-  transport::CandidateLuminaire luminaire;
-  if (!options.photometry.empty()) {
-    luminaire.photometry = std::make_shared<const photometry::Photometry>(photometry::readFile(options.photometry));
-    luminaire.source = options.photometry;
-  } else if (!scene.luminaires.empty()) {
-    luminaire.photometry = scene.luminaires.front().photometry;
-    luminaire.source = scene.luminaires.front().photometrySource;
-    luminaire.aim = scene.luminaires.front().aim;
-    luminaire.spinDeg = scene.luminaires.front().spinDeg;
-  } else {
-    throw Error(options.scene, "no luminaire to place: give --photometry FILE (.ies or .ldt)");
-  }
-
   ProgressBar bar(!options.quiet && stderrIsTerminal());
-  Progress& progress = bar.progress();
-  const transport::RayCaster caster(scene);
-  auto t = Clock::now();
-  std::vector<compliance::CalcGrid> grids = roomGrids(project, caster, diagnostics);
-  std::vector<transport::GatherPoint> samples = gridSamples(grids);
-  transport::CandidateSet candidates = transport::makeCandidates(scene, caster, candidateSettings, progress);
-  const double candidateSeconds = since(t);
-  if (candidates.size() == 0) {
-    double highest = 0;
-    for (const Room& room : scene.rooms) highest = std::max(highest, room.height);
-    if (candidateSettings.mode == transport::MountMode::Pendant && candidateSettings.pendantHeight >= highest)
-      throw Error(options.scene, fmt::format("no candidate cells: the pendant height {} m is not below any room's "
-                                             "ceiling (the highest room is {:.2f} m)",
-                                             candidateSettings.pendantHeight, highest));
-    throw Error(options.scene, fmt::format("no candidate cells: every cell is within {} m of a surface (try a finer "
-                                           "--spacing or a smaller --clearance)",
-                                           options.clearance));
-  }
-
-  t = Clock::now();
-  transport::RadiosityModel model(scene, caster, options.radiosity, progress, /*withLinks=*/false);
-  const double meshSeconds = since(t);
-  const std::uint64_t key = transport::TransportOperator::key(model, samples, candidates, luminaire, options.op);
-  const std::filesystem::path cacheFile = cacheDirectory(options) / fmt::format("operator-{:016x}.luxop", key);
-
-  std::optional<transport::TransportOperator> op;
-  std::string cacheState = "disabled";
-  double loadSeconds = 0, linkSeconds = 0;
-  if (!options.noCache) {
-    t = Clock::now();
-    std::string reason;
-    op = transport::TransportOperator::load(cacheFile, model, samples, candidates, luminaire, options.op, reason);
-    loadSeconds = since(t);
-    cacheState = op ? "hit" : "miss (" + reason + ")";
-    if (!op && reason != "no such file") diagnostics.warn(cacheFile.string() + ": not used, recomputed: " + reason);
-  }
-  if (!op) {
-    t = Clock::now();
-    model.buildLinks(progress);
-    linkSeconds = since(t);
-    op.emplace(model, samples, candidates, luminaire, options.op, progress);
-    if (!options.noCache) {
-      try {
-        op->save(cacheFile);
-      } catch (const Error& e) {
-        diagnostics.warn(std::string("operator cache not written: ") + e.what());
-      }
-    }
-  }
+  const OperatorStudy study = buildOperatorStudy(project, options.scene, options.request, bar.progress(), diagnostics);
+  const transport::CandidateSet& candidates = study.op->candidates();
+  const transport::CandidateSettings& candidateSettings = study.candidateSettings;
+  const transport::CandidateLuminaire& luminaire = study.luminaire;
+  const std::vector<transport::GatherPoint>& samples = study.samples;
+  const std::string& cacheState = study.cacheState;
+  const std::filesystem::path& cacheFile = study.cacheFile;
+  const double candidateSeconds = study.candidateSeconds, meshSeconds = study.meshSeconds,
+               linkSeconds = study.linkSeconds, loadSeconds = study.loadSeconds;
   bar.finish();
   for (const std::string& w : diagnostics.warnings) spdlog::warn("{}", w);
-  const transport::OperatorStats& st = op->stats();
+  const transport::OperatorStats& st = study.op->stats();
   const double totalSeconds = since(start);
 
   // Per room: samples and candidates.
@@ -174,7 +96,7 @@ int run(const OperatorOptions& options) {
           {"dropped_importance_share", st.droppedImportance},
           {"light_links", st.lightLinks},
           {"importance_iterations", st.importanceIterations},
-          {"solid_angle_sr", options.op.solidAngle}}},
+          {"solid_angle_sr", options.request.op.solidAngle}}},
         {"rays", {{"direct", st.directRays}, {"light_links", st.lightLinkRays}, {"gather", st.gatherRays}}},
         {"seconds",
          {{"candidates", candidateSeconds},
@@ -187,7 +109,7 @@ int run(const OperatorOptions& options) {
           {"direct", st.directSeconds},
           {"cache_load", loadSeconds},
           {"total", totalSeconds}}},
-        {"cache", {{"path", options.noCache ? nlohmann::json(nullptr) : nlohmann::json(cacheFile.string())},
+        {"cache", {{"path", options.request.noCache ? nlohmann::json(nullptr) : nlohmann::json(cacheFile.string())},
                    {"state", cacheState},
                    {"hit", cacheState == "hit"}}},
         {"warnings", diagnostics.warnings}};
@@ -222,7 +144,7 @@ int run(const OperatorOptions& options) {
           st.importanceIterations, st.lightLinkSeconds, st.productSeconds, st.directSeconds);
       std::cout << fmt::format("Rays: {} direct, {} light links, {} gather. Cache: {}.\n", st.directRays,
                                st.lightLinkRays, st.gatherRays,
-                               options.noCache ? std::string("disabled") : "written to " + cacheFile.string());
+                               options.request.noCache ? std::string("disabled") : "written to " + cacheFile.string());
     }
   }
   return kExitOk;
@@ -236,26 +158,27 @@ std::function<int()> addOperatorCommand(CLI::App& app) {
   cmd->add_option("scene", options->scene, "Model: .obj, .plan.json or .luxplan.json project")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--mount", options->mount, "Candidate cells: free, ceiling (default) or pendant:H (m above floor)");
-  auto* resolution = cmd->add_option("--resolution", options->resolution,
+  OperatorRequest& r = options->request;
+  cmd->add_option("--mount", r.mount, "Candidate cells: free, ceiling (default) or pendant:H (m above floor)");
+  auto* resolution = cmd->add_option("--resolution", r.resolution,
                                      "Cells along the longest side of the model (default 64)")
                          ->check(CLI::Range(2, 4096));
-  cmd->add_option("--spacing", options->spacing, "Cell size, m (instead of --resolution)")
+  cmd->add_option("--spacing", r.spacing, "Cell size, m (instead of --resolution)")
       ->check(CLI::Range(0.01, 10.0))
       ->excludes(resolution);
-  cmd->add_option("--clearance", options->clearance, "Least distance of a cell from any surface, m (default 0.1)")
+  cmd->add_option("--clearance", r.clearance, "Least distance of a cell from any surface, m (default 0.1)")
       ->check(CLI::Range(0.0, 5.0));
-  cmd->add_option("--photometry", options->photometry,
+  cmd->add_option("--photometry", r.photometry,
                   "Luminaire at every candidate: .ies or .ldt (default: the project's first luminaire)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--cache", options->cache, "Cache directory (default $XDG_CACHE_HOME/luxplan or ~/.cache/luxplan)");
-  cmd->add_flag("--no-cache", options->noCache, "Neither read nor write the cache");
+  cmd->add_option("--cache", r.cache, "Cache directory (default $XDG_CACHE_HOME/luxplan or ~/.cache/luxplan)");
+  cmd->add_flag("--no-cache", r.noCache, "Neither read nor write the cache");
   cmd->add_option("--json", options->json, "Write sizes, rays and timings as JSON to this file");
-  cmd->add_option("--patch-size", options->radiosity.patchSize, "Radiosity patch edge length, m (default 0.3)")
+  cmd->add_option("--patch-size", r.radiosity.patchSize, "Radiosity patch edge length, m (default 0.3)")
       ->check(CLI::Range(0.02, 5.0));
-  cmd->add_option("--epsilon", options->radiosity.epsilon, "Radiosity refinement threshold, m² (default 0.01)")
+  cmd->add_option("--epsilon", r.radiosity.epsilon, "Radiosity refinement threshold, m² (default 0.01)")
       ->check(CLI::Range(1e-6, 10.0));
-  cmd->add_option("--solid-angle", options->op.solidAngle,
+  cmd->add_option("--solid-angle", r.op.solidAngle,
                   "Light-to-node links: largest solid angle of an accepted node, sr (default 0.02)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+// Inverse lighting design (Gkaravelis, Papaioannou & Kalampokis 2015): choose k luminaire
+// positions among the candidate cells of a transport operator and their outputs so that the
+// illuminance at the samples matches a goal. Coarse stage: simulated annealing over k cell
+// indices with emittances by NNLS inside, mutations guided by the coverage index. Refinement:
+// Nelder–Mead (NLopt) over the k positions within ±1 cell, transport recomputed for those k,
+// NNLS inside. Baselines on the same operator: random-mutation annealing, a uniform array per
+// room.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "luxplan/core/progress.h"
+#include "luxplan/optimize/coverage_index.h"
+#include "luxplan/transport/operator.h"
+
+namespace luxplan::optimize {
+
+enum class Method : std::uint8_t {
+  CoverageSA,  ///< the paper's: coverage-guided mutation, random after an accepted uphill move
+  RandomSA,    ///< baseline (paper Fig. 7): every mutation replaces a light by a random cell
+  Uniform,     ///< baseline: a regular array of equal luminaires per room
+};
+const char* toString(Method method);  ///< "coverage-sa", "random-sa", "uniform"
+/// Parses toString()'s names; throws luxplan::Error naming `text` otherwise.
+Method parseMethod(const std::string& text);
+
+/// What the illuminance should be at every sample of the operator.
+struct Goal {
+  Eigen::VectorXd target;  ///< computed (not maintained) illuminance, lx, per sample
+  Eigen::VectorXd weight;  ///< area each sample stands for, m² (the cost weighs samples by it)
+};
+
+/// Per-room requirement, for compliance checks of a design and for the uniform baseline.
+struct RoomTarget {
+  double em = 0;          ///< maintained illuminance to reach, lx
+  double u0 = 0;          ///< uniformity Emin / Em to reach
+};
+
+struct DesignSettings {
+  int lights = 10;
+  Method method = Method::CoverageSA;
+  int iterations = 1000;       ///< annealing iterations per chain
+  std::uint64_t seed = 1;
+  int chains = 2;              ///< independent annealing chains (in parallel); the best is kept
+  int nearest = 8;             ///< coverage index: neighbours per query, one picked at random
+  IndexSettings index;
+  bool refine = true;
+  int refineEvaluations = 150; ///< Nelder–Mead evaluations
+  double maxEmittance = std::numeric_limits<double>::infinity();  ///< per light, × its rated output
+  /// Whether a refined position is allowed (in the light's room, clear of surfaces); refinement
+  /// treats a disallowed position as much worse than any allowed one. Empty: all allowed.
+  std::function<bool(const Vec3& position, std::int32_t room)> allowed;
+  /// Uniform baseline and compliance: the requirement of each room and the maintenance factor.
+  std::vector<RoomTarget> rooms;
+  double maintenanceFactor = 0.8;
+};
+
+/// Normalised illumination difference ‖√w (E − g)‖₂ / ‖√w g‖₂.
+double normalizedError(const Eigen::VectorXd& illuminance, const Goal& goal);
+
+struct DesignResult {
+  std::vector<std::uint32_t> cells;   ///< coarse choice: candidate indices
+  std::vector<Vec3> positions;        ///< final positions (refined when asked), m
+  std::vector<std::int32_t> rooms;    ///< room of each light
+  Eigen::VectorXd emittance;          ///< output of each light, × the candidate luminaire's rated output
+  Eigen::VectorXd illuminance;        ///< at the samples from the operator, computed lx
+  double coarseError = 0;             ///< normalised error after the coarse stage
+  double error = 0;                   ///< after refinement
+  std::vector<double> curve;          ///< best normalised error after each annealing iteration (best chain)
+  std::vector<double> refineCurve;    ///< best normalised error after each refinement evaluation
+  double indexSeconds = 0, coarseSeconds = 0, refineSeconds = 0;
+  int refineEvaluations = 0;
+  int acceptedMoves = 0, uphillMoves = 0;
+};
+
+/// Designs a layout for `goal` on the operator. Throws luxplan::Error when there are fewer
+/// candidates than lights; Cancelled.
+DesignResult design(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& settings,
+                    Progress& progress);
+
+/// The same refinement alone, from given positions (for the convergence experiment): hybrid
+/// (NNLS inside, positions by Nelder–Mead) or, with `hybrid` false, Nelder–Mead over positions
+/// and emittances together.
+DesignResult refineLayout(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& settings,
+                          const std::vector<Vec3>& positions, const std::vector<std::int32_t>& rooms, bool hybrid);
+
+/// Per-room maintained Em and U0 of operator illuminance `illuminance` (computed lx) and whether
+/// each room meets `settings.rooms`.
+struct RoomCompliance {
+  std::vector<double> em, u0;
+  std::vector<bool> pass;
+  bool all = true;
+};
+RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eigen::VectorXd& illuminance,
+                              const DesignSettings& settings);
+
+/// Scales the emittances so that every room that has light reaches its Em (one factor for all,
+/// within maxEmittance); returns the factor.
+double scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings);
+
+}  // namespace luxplan::optimize

@@ -1,0 +1,479 @@
+// SPDX-License-Identifier: MIT
+// Inverse lighting design: simulated annealing over candidate cells with NNLS emittances and
+// the coverage-index mutation, Nelder–Mead refinement, and the uniform-array baseline.
+#include "luxplan/optimize/design.h"
+
+#include <nlopt.hpp>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "luxplan/core/error.h"
+#include "luxplan/optimize/nnls.h"
+
+namespace luxplan::optimize {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The problem in weighted form: A = √w ⊙ T (samples × candidates, float) and b = √w ⊙ g.
+struct Weighted {
+  Eigen::MatrixXf a;
+  Eigen::VectorXd sqrtW;
+  Eigen::VectorXd b;
+  double bNorm = 0;
+};
+
+Weighted weighted(const transport::TransportOperator& op, const Goal& goal) {
+  const std::size_t samples = op.samples().size();
+  if (static_cast<std::size_t>(goal.target.size()) != samples || static_cast<std::size_t>(goal.weight.size()) != samples)
+    throw Error("inverse design", "the goal has " + std::to_string(goal.target.size()) + " values for " +
+                                      std::to_string(samples) + " samples");
+  Weighted w;
+  w.sqrtW = goal.weight.cwiseMax(0.0).cwiseSqrt();
+  w.b = w.sqrtW.cwiseProduct(goal.target);
+  w.bNorm = w.b.norm();
+  if (!(w.bNorm > 0)) throw Error("inverse design", "the goal is zero everywhere");
+  const auto& T = op.matrix();
+  w.a = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(samples), static_cast<Eigen::Index>(T.cols()));
+  const Eigen::VectorXf sqrtWf = w.sqrtW.cast<float>();
+  for (std::size_t c = 0; c < T.cols(); ++c)
+    T.forEachSegment(c, [&](std::size_t first, const float* values, std::size_t count) {
+      for (std::size_t k = 0; k < count; ++k)
+        w.a(static_cast<Eigen::Index>(first + k), static_cast<Eigen::Index>(c)) = values[k] * sqrtWf[static_cast<Eigen::Index>(first + k)];
+    });
+  return w;
+}
+
+std::optional<Eigen::VectorXd> upperBounds(int k, double maxEmittance) {
+  if (!std::isfinite(maxEmittance)) return std::nullopt;
+  return Eigen::VectorXd::Constant(k, maxEmittance);
+}
+
+// Columns `cells` of A as a double matrix.
+Eigen::MatrixXd columns(const Weighted& w, const std::vector<std::uint32_t>& cells) {
+  Eigen::MatrixXd m(w.a.rows(), static_cast<Eigen::Index>(cells.size()));
+  for (std::size_t j = 0; j < cells.size(); ++j) m.col(static_cast<Eigen::Index>(j)) = w.a.col(cells[j]).cast<double>();
+  return m;
+}
+
+struct Evaluated {
+  double error = 0;
+  Eigen::VectorXd emittance;
+};
+
+Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cells, double maxEmittance) {
+  const NnlsResult r = nnls(columns(w, cells), w.b, upperBounds(static_cast<int>(cells.size()), maxEmittance));
+  return {r.residual / w.bNorm, r.x};
+}
+
+// One annealing chain.
+struct Chain {
+  std::vector<std::uint32_t> best;
+  double bestError = std::numeric_limits<double>::infinity();
+  std::vector<double> curve;
+  int accepted = 0, uphill = 0;
+};
+
+Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings& s, std::uint64_t seed,
+             Progress& progress) {
+  const auto n = static_cast<std::uint32_t>(w.a.cols());
+  const auto k = static_cast<std::size_t>(s.lights);
+  std::mt19937_64 random(seed);
+  std::uniform_int_distribution<std::uint32_t> anyCell(0, n - 1);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto contains = [](const std::vector<std::uint32_t>& state, std::uint32_t c) {
+    return std::find(state.begin(), state.end(), c) != state.end();
+  };
+  // Cells that light no sample can never help: draw among the others.
+  std::vector<std::uint32_t> useful;
+  for (std::uint32_t c = 0; c < n; ++c)
+    if (w.a.col(c).squaredNorm() > 0) useful.push_back(c);
+  if (useful.size() < k) useful.resize(0);
+  auto randomCell = [&]() {
+    if (useful.empty()) return anyCell(random);
+    return useful[std::uniform_int_distribution<std::size_t>(0, useful.size() - 1)(random)];
+  };
+  std::vector<std::uint32_t> state;
+  while (state.size() < k) {
+    const std::uint32_t c = randomCell();
+    if (!contains(state, c)) state.push_back(c);
+  }
+  double error = evaluateCells(w, state, s.maxEmittance).error;
+  Chain chain;
+  chain.best = state;
+  chain.bestError = error;
+  // Temperature from the cost scale: a tenth of the starting error, cooled geometrically to a
+  // thousandth of that over the run.
+  const double t0 = 0.1 * error, t1 = 1e-3 * t0;
+  bool randomNext = s.method == Method::RandomSA;
+  for (int it = 0; it < s.iterations; ++it) {
+    if (it % 64 == 0) progress.check();
+    const double temperature = t0 * std::pow(t1 / t0, static_cast<double>(it) / std::max(1, s.iterations - 1));
+    std::vector<std::uint32_t> next = state;
+    const std::size_t out = std::uniform_int_distribution<std::size_t>(0, k - 1)(random);
+    std::uint32_t replacement = n;
+    if (!randomNext && index && k > 1) {
+      // The paper's mutation: drop one light, fit the rest, and look up cells whose coverage
+      // matches what is still missing.
+      std::vector<std::uint32_t> rest = state;
+      rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(out));
+      const NnlsResult fit = nnls(columns(w, rest), w.b, upperBounds(static_cast<int>(rest.size()), s.maxEmittance));
+      const Eigen::VectorXd residual = (w.b - columns(w, rest) * fit.x).cwiseMax(0.0);
+      if (residual.squaredNorm() > 0) {
+        std::vector<std::uint32_t> near = index->nearest(residual.cast<float>(), s.nearest + static_cast<int>(k));
+        near.erase(std::remove_if(near.begin(), near.end(), [&](std::uint32_t c) { return contains(rest, c); }),
+                   near.end());
+        if (near.size() > static_cast<std::size_t>(s.nearest)) near.resize(static_cast<std::size_t>(s.nearest));
+        if (!near.empty()) replacement = near[std::uniform_int_distribution<std::size_t>(0, near.size() - 1)(random)];
+      }
+    } else if (!randomNext && index && k == 1) {
+      const std::vector<std::uint32_t> near = index->nearest(w.b.cast<float>(), s.nearest);
+      if (!near.empty()) replacement = near[std::uniform_int_distribution<std::size_t>(0, near.size() - 1)(random)];
+    }
+    if (replacement == n || contains(next, replacement)) {
+      do replacement = randomCell();
+      while (contains(next, replacement));
+    }
+    next[out] = replacement;
+    const double nextError = evaluateCells(w, next, s.maxEmittance).error;
+    const double delta = nextError - error;
+    const bool accept = delta <= 0 || unit(random) < std::exp(-delta / temperature);
+    if (accept) {
+      ++chain.accepted;
+      state = std::move(next);
+      error = nextError;
+      // After an accepted uphill move the next mutation is a plain random one (paper §4.2).
+      randomNext = s.method == Method::RandomSA || delta > 0;
+      if (delta > 0) ++chain.uphill;
+    } else {
+      randomNext = s.method == Method::RandomSA;
+    }
+    if (error < chain.bestError) {
+      chain.bestError = error;
+      chain.best = state;
+    }
+    chain.curve.push_back(chain.bestError);
+  }
+  return chain;
+}
+
+// Room of each sample, and the samples of each room.
+std::vector<std::vector<std::size_t>> samplesByRoom(const transport::TransportOperator& op, std::size_t rooms) {
+  std::vector<std::vector<std::size_t>> byRoom(rooms);
+  for (std::size_t s = 0; s < op.samples().size(); ++s) {
+    const std::int32_t r = op.samples()[s].room;
+    if (r >= 0 && static_cast<std::size_t>(r) < rooms) byRoom[static_cast<std::size_t>(r)].push_back(s);
+  }
+  return byRoom;
+}
+
+std::size_t roomCount(const transport::TransportOperator& op, const DesignSettings& s) {
+  std::size_t rooms = s.rooms.size();
+  for (std::int32_t r : op.candidates().room) rooms = std::max(rooms, static_cast<std::size_t>(r + 1));
+  return rooms;
+}
+
+// The uniform-array baseline: per room an nx × ny array of cells (snapped to the room's
+// nearest candidates), `perRoom[r]` lights, one common output per room by NNLS.
+DesignResult uniformArray(const transport::TransportOperator& op, const Weighted& w, const DesignSettings& s,
+                          const std::vector<int>& perRoom) {
+  const transport::CandidateSet& cs = op.candidates();
+  DesignResult result;
+  std::vector<std::vector<std::uint32_t>> groups;
+  for (std::size_t r = 0; r + 1 < cs.roomStart.size() && r < perRoom.size(); ++r) {
+    const std::size_t first = cs.roomStart[r], last = cs.roomStart[r + 1];
+    const int n = perRoom[r];
+    if (n <= 0 || first == last) continue;
+    Eigen::AlignedBox2d box;
+    for (std::size_t c = first; c < last; ++c) box.extend(cs.positions[c].head<2>());
+    // The array's shape follows the room's: nx / ny close to the aspect ratio, nx · ny ≥ n.
+    const double aspect = std::max(1e-6, box.sizes().x()) / std::max(1e-6, box.sizes().y());
+    int nx = std::max(1, static_cast<int>(std::round(std::sqrt(n * aspect))));
+    int ny = std::max(1, (n + nx - 1) / nx);
+    while (nx * ny < n) ++nx;
+    std::vector<std::uint32_t> cells;
+    for (int i = 0; i < nx && static_cast<int>(cells.size()) < n; ++i)
+      for (int j = 0; j < ny && static_cast<int>(cells.size()) < n; ++j) {
+        const Vec2 target = box.min() + Vec2((i + 0.5) / nx * box.sizes().x(), (j + 0.5) / ny * box.sizes().y());
+        std::uint32_t bestCell = static_cast<std::uint32_t>(first);
+        double bestDistance = std::numeric_limits<double>::infinity();
+        for (std::size_t c = first; c < last; ++c) {
+          const double d = (cs.positions[c].head<2>() - target).squaredNorm();
+          if (d < bestDistance && std::find(cells.begin(), cells.end(), c) == cells.end()) {
+            bestDistance = d;
+            bestCell = static_cast<std::uint32_t>(c);
+          }
+        }
+        cells.push_back(bestCell);
+      }
+    groups.push_back(cells);
+  }
+  // One column per room: the sum of its array's columns.
+  Eigen::MatrixXd a(w.a.rows(), static_cast<Eigen::Index>(groups.size()));
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    a.col(static_cast<Eigen::Index>(g)).setZero();
+    for (std::uint32_t c : groups[g]) a.col(static_cast<Eigen::Index>(g)) += w.a.col(c).cast<double>();
+  }
+  const NnlsResult fit = nnls(a, w.b, upperBounds(static_cast<int>(groups.size()), s.maxEmittance));
+  std::vector<double> emittance;
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (std::uint32_t c : groups[g]) {
+      result.cells.push_back(c);
+      result.positions.push_back(cs.positions[c]);
+      result.rooms.push_back(cs.room[c]);
+      emittance.push_back(fit.x[static_cast<Eigen::Index>(g)]);
+    }
+  result.emittance = Eigen::Map<const Eigen::VectorXd>(emittance.data(), static_cast<Eigen::Index>(emittance.size()));
+  result.coarseError = result.error = fit.residual / w.bNorm;
+  return result;
+}
+
+}  // namespace
+
+const char* toString(Method method) {
+  switch (method) {
+    case Method::CoverageSA: return "coverage-sa";
+    case Method::RandomSA: return "random-sa";
+    case Method::Uniform: return "uniform";
+  }
+  return "?";
+}
+
+Method parseMethod(const std::string& text) {
+  for (Method m : {Method::CoverageSA, Method::RandomSA, Method::Uniform})
+    if (text == toString(m)) return m;
+  throw Error("--method", "\"" + text + "\" is not a method: use coverage-sa, random-sa or uniform");
+}
+
+double normalizedError(const Eigen::VectorXd& illuminance, const Goal& goal) {
+  const Eigen::VectorXd sqrtW = goal.weight.cwiseMax(0.0).cwiseSqrt();
+  const double norm = sqrtW.cwiseProduct(goal.target).norm();
+  return norm > 0 ? sqrtW.cwiseProduct(illuminance - goal.target).norm() / norm : 0.0;
+}
+
+RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eigen::VectorXd& illuminance,
+                              const DesignSettings& settings) {
+  const auto byRoom = samplesByRoom(op, roomCount(op, settings));
+  RoomCompliance c;
+  for (std::size_t r = 0; r < byRoom.size(); ++r) {
+    double sum = 0, minimum = std::numeric_limits<double>::infinity();
+    for (std::size_t s : byRoom[r]) {
+      const double e = settings.maintenanceFactor * illuminance[static_cast<Eigen::Index>(s)];
+      sum += e;
+      minimum = std::min(minimum, e);
+    }
+    const double em = byRoom[r].empty() ? 0.0 : sum / static_cast<double>(byRoom[r].size());
+    const double u0 = em > 0 ? minimum / em : 0.0;
+    c.em.push_back(em);
+    c.u0.push_back(u0);
+    const RoomTarget target = r < settings.rooms.size() ? settings.rooms[r] : RoomTarget{};
+    const bool pass = byRoom[r].empty() || (em >= target.em * (1 - 1e-9) && u0 >= target.u0 - 1e-9);
+    c.pass.push_back(pass);
+    c.all = c.all && pass;
+  }
+  return c;
+}
+
+double scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings) {
+  const RoomCompliance c = roomCompliance(op, result.illuminance, settings);
+  double factor = 0;
+  for (std::size_t r = 0; r < c.em.size() && r < settings.rooms.size(); ++r)
+    if (c.em[r] > 0 && settings.rooms[r].em > 0) factor = std::max(factor, settings.rooms[r].em / c.em[r]);
+  if (!(factor > 0)) return 1.0;
+  const double highest = result.emittance.size() > 0 ? result.emittance.maxCoeff() : 0.0;
+  if (highest > 0 && std::isfinite(settings.maxEmittance)) factor = std::min(factor, settings.maxEmittance / highest);
+  result.emittance *= factor;
+  result.illuminance *= factor;
+  return factor;
+}
+
+DesignResult refineLayout(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
+                          const std::vector<Vec3>& start, const std::vector<std::int32_t>& rooms, bool hybrid) {
+  const auto t0 = Clock::now();
+  const Eigen::VectorXd sqrtW = goal.weight.cwiseMax(0.0).cwiseSqrt();
+  const Eigen::VectorXd b = sqrtW.cwiseProduct(goal.target);
+  const double bNorm = b.norm();
+  const std::size_t k = start.size();
+  const double cell = op.candidates().spacing;
+  // Heights move only when the candidates fill a volume (free mounting).
+  bool volume = false;
+  for (std::size_t c = 1; c < op.candidates().size() && !volume; ++c)
+    volume = std::abs(op.candidates().positions[c].z() - op.candidates().positions[0].z()) > 1e-9 &&
+             op.candidates().room[c] == op.candidates().room[0];
+  const std::size_t perLight = volume ? 3 : 2;
+  DesignResult result;
+  result.rooms = rooms;
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<Vec3> bestPositions = start;
+  Eigen::VectorXd bestEmittance;
+
+  auto positionsOf = [&](const std::vector<double>& x) {
+    std::vector<Vec3> p = start;
+    for (std::size_t j = 0; j < k; ++j)
+      for (std::size_t d = 0; d < perLight; ++d) p[j][static_cast<Eigen::Index>(d)] += x[j * perLight + d];
+    return p;
+  };
+  // The emittances from the coarse fit start the non-hybrid variant.
+  Eigen::VectorXd startEmittance;
+  {
+    const Eigen::MatrixXd m = op.evaluate(start);
+    const Eigen::MatrixXd a = sqrtW.asDiagonal() * m;
+    startEmittance = nnls(a, b, upperBounds(static_cast<int>(k), s.maxEmittance)).x;
+  }
+  auto objective = [&](const std::vector<double>& x) {
+    const std::vector<Vec3> p = positionsOf(x);
+    if (s.allowed)
+      for (std::size_t j = 0; j < k; ++j)
+        if (!s.allowed(p[j], rooms[j])) return 10.0 + best;  // outside free space: much worse
+    const Eigen::MatrixXd a = sqrtW.asDiagonal() * op.evaluate(p);
+    Eigen::VectorXd emittance;
+    double error = 0;
+    if (hybrid) {
+      const NnlsResult fit = nnls(a, b, upperBounds(static_cast<int>(k), s.maxEmittance));
+      emittance = fit.x;
+      error = fit.residual / bNorm;
+    } else {
+      emittance.resize(static_cast<Eigen::Index>(k));
+      for (std::size_t j = 0; j < k; ++j) emittance[static_cast<Eigen::Index>(j)] = x[k * perLight + j];
+      error = (a * emittance - b).norm() / bNorm;
+    }
+    ++result.refineEvaluations;
+    if (error < best) {
+      best = error;
+      bestPositions = p;
+      bestEmittance = emittance;
+    }
+    result.refineCurve.push_back(best);
+    return error;
+  };
+  const std::size_t dims = k * perLight + (hybrid ? 0 : k);
+  std::vector<double> x(dims, 0.0), lower(dims, -cell), upper(dims, cell), step(dims, 0.5 * cell);
+  if (!hybrid)
+    for (std::size_t j = 0; j < k; ++j) {
+      const double e = startEmittance[static_cast<Eigen::Index>(j)];
+      x[k * perLight + j] = e;
+      lower[k * perLight + j] = 0;
+      upper[k * perLight + j] = std::isfinite(s.maxEmittance) ? s.maxEmittance : std::max(1.0, 10 * e);
+      step[k * perLight + j] = std::max(0.05, 0.25 * e);
+    }
+  nlopt::opt opt(nlopt::LN_NELDERMEAD, static_cast<unsigned>(dims));
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_initial_step(step);
+  opt.set_maxeval(std::max(1, s.refineEvaluations));
+  opt.set_xtol_abs(1e-4 * cell);
+  opt.set_min_objective(
+      [](const std::vector<double>& v, std::vector<double>&, void* data) {
+        return (*static_cast<decltype(objective)*>(data))(v);
+      },
+      &objective);
+  double value = 0;
+  try {
+    opt.optimize(x, value);
+  } catch (const nlopt::roundoff_limited&) {
+    // The simplex collapsed: the best point seen stands.
+  }
+  result.positions = bestPositions;
+  result.emittance = bestEmittance;
+  result.error = best;
+  result.illuminance = op.evaluate(bestPositions) * bestEmittance;
+  result.refineSeconds = since(t0);
+  return result;
+}
+
+DesignResult design(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
+                    Progress& progress) {
+  const Weighted w = weighted(op, goal);
+  const transport::CandidateSet& cs = op.candidates();
+  if (s.lights < 1) throw Error("inverse design", "the number of lights must be at least 1");
+  if (cs.size() < static_cast<std::size_t>(s.lights))
+    throw Error("inverse design", std::to_string(cs.size()) + " candidate cells cannot hold " +
+                                      std::to_string(s.lights) + " lights");
+  DesignResult result;
+  if (s.method == Method::Uniform) {
+    // Lights per room in proportion to the room's samples' area, at least one in each room
+    // with candidates while there are lights to give.
+    const std::size_t rooms = roomCount(op, s);
+    const auto byRoom = samplesByRoom(op, rooms);
+    std::vector<double> area(rooms, 0.0);
+    for (std::size_t r = 0; r < rooms; ++r)
+      for (std::size_t smp : byRoom[r]) area[r] += goal.weight[static_cast<Eigen::Index>(smp)];
+    std::vector<int> perRoom(rooms, 0);
+    int left = s.lights;
+    std::vector<std::size_t> order(rooms);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });
+    for (std::size_t r : order)
+      if (left > 0 && r + 1 < cs.roomStart.size() && cs.roomStart[r + 1] > cs.roomStart[r] && area[r] > 0) {
+        perRoom[r] = 1;
+        --left;
+      }
+    const double total = std::accumulate(area.begin(), area.end(), 0.0);
+    while (left > 0 && total > 0) {
+      // The room with the most area per light gets the next one.
+      std::size_t pick = order.front();
+      double most = -1;
+      for (std::size_t r : order)
+        if (perRoom[r] > 0 && area[r] / perRoom[r] > most) {
+          most = area[r] / perRoom[r];
+          pick = r;
+        }
+      ++perRoom[pick];
+      --left;
+    }
+    const auto t = Clock::now();
+    result = uniformArray(op, w, s, perRoom);
+    result.coarseSeconds = since(t);
+  } else {
+    auto t = Clock::now();
+    std::unique_ptr<CoverageIndex> index;
+    if (s.method == Method::CoverageSA) index = std::make_unique<CoverageIndex>(w.a, s.index);
+    result.indexSeconds = since(t);
+    t = Clock::now();
+    const int chains = std::max(1, s.chains);
+    std::vector<Chain> runs(static_cast<std::size_t>(chains));
+    tbb::parallel_for(0, chains, [&](int c) {
+      runs[static_cast<std::size_t>(c)] = anneal(w, index.get(), s, s.seed * 7919 + static_cast<std::uint64_t>(c), progress);
+    });
+    progress.check();
+    const auto bestChain = std::min_element(runs.begin(), runs.end(),
+                                            [](const Chain& a, const Chain& b) { return a.bestError < b.bestError; });
+    result.cells = bestChain->best;
+    result.curve = bestChain->curve;
+    result.coarseError = bestChain->bestError;
+    for (const Chain& c : runs) {
+      result.acceptedMoves += c.accepted;
+      result.uphillMoves += c.uphill;
+    }
+    result.coarseSeconds = since(t);
+    const Evaluated fit = evaluateCells(w, result.cells, s.maxEmittance);
+    result.emittance = fit.emittance;
+    for (std::uint32_t c : result.cells) {
+      result.positions.push_back(cs.positions[c]);
+      result.rooms.push_back(cs.room[c]);
+    }
+  }
+  progress.report("refinement", 0);
+  if (s.refine && s.method != Method::Uniform) {  // a uniform array stays on its grid
+    DesignResult refined = refineLayout(op, goal, s, result.positions, result.rooms, /*hybrid=*/true);
+    if (refined.error <= result.coarseError) {
+      result.positions = refined.positions;
+      result.emittance = refined.emittance;
+    }
+    result.refineCurve = std::move(refined.refineCurve);
+    result.refineEvaluations = refined.refineEvaluations;
+    result.refineSeconds = refined.refineSeconds;
+  }
+  result.illuminance = op.evaluate(result.positions) * result.emittance;
+  result.error = normalizedError(result.illuminance, goal);
+  return result;
+}
+
+}  // namespace luxplan::optimize
