@@ -6,8 +6,9 @@ add_executable(luxplan
   luminaire_command.cpp
   operator_command.cpp
   operator_study.cpp
+  design_command.cpp
   terminal.cpp
 )
-target_link_libraries(luxplan PRIVATE luxplan::core luxplan::transport CLI11::CLI11 fmt::fmt
+target_link_libraries(luxplan PRIVATE luxplan::core luxplan::transport luxplan::optimize CLI11::CLI11 fmt::fmt
                                       spdlog::spdlog luxplan::warnings)
 install(TARGETS luxplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "analysis.h"
 
+#include "terminal.h"
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -97,6 +99,18 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   }
   result.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+std::string roomTableText(const Scene& scene, const AnalysisResult& result) {
+  Table table({"room", "area m²", "Em lx", "Emin lx", "Emax lx", "U0", "target Em", "target U0", "verdict"});
+  for (const auto& r : result.rooms) {
+    const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
+    table.addRow({room.name, fmt::format("{:.1f}", r.areaM2), fmt::format("{:.0f}", r.average),
+                  fmt::format("{:.0f}", r.minimum), fmt::format("{:.0f}", r.maximum),
+                  fmt::format("{:.2f}", r.uniformity), fmt::format("{:.0f}", r.targetIlluminance),
+                  fmt::format("{:.2f}", r.targetUniformity), r.pass ? "pass" : "FAIL"});
+  }
+  return table.render();
 }
 
 std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file) {

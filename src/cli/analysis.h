@@ -54,6 +54,9 @@ std::vector<transport::GatherPoint> gridSamples(const std::vector<compliance::Ca
 AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
                        const AnalysisOptions& options, Progress& progress, Diagnostics& diagnostics);
 
+/// The per-room table `analyze` prints: area, Em, Emin, Emax, U0, targets, verdict.
+std::string roomTableText(const Scene& scene, const AnalysisResult& result);
+
 /// Reads probes from a CSV file with the header x,y,z,nx,ny,nz (m; the normal is normalised).
 std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file);
 

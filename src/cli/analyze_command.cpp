@@ -127,18 +127,6 @@ std::string csvText(const Scene& scene, const AnalysisResult& result, double mai
   return out;
 }
 
-std::string tableText(const Scene& scene, const AnalysisResult& result) {
-  Table table({"room", "area m²", "Em lx", "Emin lx", "Emax lx", "U0", "target Em", "target U0", "verdict"});
-  for (const auto& r : result.rooms) {
-    const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
-    table.addRow({room.name, fmt::format("{:.1f}", r.areaM2), fmt::format("{:.0f}", r.average),
-                  fmt::format("{:.0f}", r.minimum), fmt::format("{:.0f}", r.maximum),
-                  fmt::format("{:.2f}", r.uniformity), fmt::format("{:.0f}", r.targetIlluminance),
-                  fmt::format("{:.2f}", r.targetUniformity), r.pass ? "pass" : "FAIL"});
-  }
-  return table.render();
-}
-
 // Fails before any work when an output could not be written at the end.
 void checkWritable(const std::string& target) {
   if (target.empty()) return;
@@ -240,7 +228,7 @@ int run(const AnalyzeOptions& options) {
                              "work plane, {} grid.\n\n",
                              result.transport, project.settings.maintenanceFactor,
                              compliance::toString(project.settings.gridRule));
-    std::cout << tableText(scene, result);
+    std::cout << roomTableText(scene, result);
     std::size_t failing = 0;
     for (const auto& r : result.rooms) failing += r.pass ? 0 : 1;
     std::cout << fmt::format("\n{} of {} rooms meet their target. {:.2f} s in all.\n",

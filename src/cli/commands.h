@@ -16,5 +16,7 @@ std::function<int()> addAnalyzeCommand(CLI::App& app);
 std::function<int()> addLuminaireCommand(CLI::App& app);
 /// Registers `operator`.
 std::function<int()> addOperatorCommand(CLI::App& app);
+/// Registers `design`.
+std::function<int()> addDesignCommand(CLI::App& app);
 
 }  // namespace luxplan::cli
