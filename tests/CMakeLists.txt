@@ -50,4 +50,5 @@ luxplan_add_test_binary(optimize_tests
   SOURCES
     optimize/nnls_test.cpp
     optimize/coverage_index_test.cpp
+    optimize/design_test.cpp
   LIBS luxplan::optimize)

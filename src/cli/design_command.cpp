@@ -16,6 +16,7 @@
 #include "luxplan/compliance/statistics.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
+#include "luxplan/io/json_file.h"
 #include "luxplan/io/luminaire_file.h"
 #include "luxplan/optimize/design.h"
 #include "luxplan/transport/direct_light.h"
@@ -33,6 +34,7 @@ struct DesignOptions {
   std::string scene;
   std::string lights = "auto";
   std::string goalFrom;
+  std::string goalPaint;
   std::string targets;
   std::string method = "coverage-sa";
   int iterations = 1000;
@@ -60,6 +62,42 @@ Eigen::VectorXd forwardIlluminance(OperatorStudy& study, const std::vector<Lumin
   Eigen::VectorXd e(static_cast<Eigen::Index>(points.size()));
   for (std::size_t k = 0; k < points.size(); ++k) e[static_cast<Eigen::Index>(k)] = direct[k] + indirect[k];
   return e;
+}
+
+// A painted goal: {"regions": [{"polygon": [[x, y], ...], "E_lx": maintained lx}], "outside":
+// "ignore" | "dark"}. Samples inside a region take its value (the last region listed wins);
+// outside them they are left out of the cost ("ignore", the default) or asked to be dark.
+void paintGoal(const std::filesystem::path& file, const OperatorStudy& study, double mf, optimize::Goal& goal,
+               Diagnostics& diagnostics) {
+  const nlohmann::json root = io::readJsonFile(file);
+  const io::JsonObject doc(root, file.string(), "");
+  const std::string outside = doc.optionalString("outside").value_or("ignore");
+  if (outside != "ignore" && outside != "dark")
+    throw Error(file.string(), doc.pointer("outside") + ": \"" + outside + "\" is not ignore or dark");
+  std::vector<std::pair<Polygon2, double>> regions;
+  doc.forEachObject("regions", [&](const io::JsonObject& region) {
+    const Polygon2 polygon = region.polygon("polygon");
+    const double e = region.numberIn("E_lx", 0.0, 1e6);
+    regions.emplace_back(polygon, e);
+    region.finish(diagnostics);
+  });
+  doc.finish(diagnostics);
+  if (regions.empty()) throw Error(file.string(), "/regions: no region to paint");
+  std::size_t painted = 0;
+  for (std::size_t s = 0; s < study.samples.size(); ++s) {
+    const auto k = static_cast<Eigen::Index>(s);
+    std::optional<double> value;
+    for (const auto& [polygon, e] : regions)
+      if (contains(polygon, study.samples[s].position.head<2>())) value = e;
+    if (value) {
+      goal.target[k] = *value / mf;
+      ++painted;
+    } else {
+      goal.target[k] = 0;
+      if (outside == "ignore") goal.weight[k] = 0;
+    }
+  }
+  if (painted == 0) throw Error(file.string(), "/regions: no grid point lies inside any region");
 }
 
 // The layout: the candidate luminaire at every designed position, at its designed output.
@@ -103,8 +141,9 @@ int run(const DesignOptions& options) {
     if (!target->empty() && !parent.empty() && !std::filesystem::is_directory(parent))
       throw Error(*target, "cannot write: directory " + parent.string() + " does not exist");
   }
-  if (!options.goalFrom.empty() && !options.targets.empty())
-    throw Error("--goal-from", "give either --goal-from or --targets, not both");
+  if (static_cast<int>(!options.goalFrom.empty()) + static_cast<int>(!options.goalPaint.empty()) +
+          static_cast<int>(!options.targets.empty()) > 1)
+    throw Error("--goal-from", "give one of --goal-from, --goal-paint and --targets");
   if (!options.targets.empty() && options.targets != "rooms")
     throw Error("--targets", "\"" + options.targets + "\" is not a target kind: use rooms");
   const bool autoCount = options.lights == "auto";
@@ -150,9 +189,10 @@ int run(const DesignOptions& options) {
       }
     }
   }
-  const bool roomTargets = goalLayout.empty();
+  const bool roomTargets = goalLayout.empty() && options.goalPaint.empty();
   auto t = Clock::now();
-  if (!roomTargets) goal.target = forwardIlluminance(study, goalLayout, progress);
+  if (!goalLayout.empty()) goal.target = forwardIlluminance(study, goalLayout, progress);
+  if (!options.goalPaint.empty()) paintGoal(options.goalPaint, study, mf, goal, diagnostics);
   const double goalSeconds = since(t);
 
   settings.method = method;
@@ -242,7 +282,9 @@ int run(const DesignOptions& options) {
         {"luxplan_version", LUXPLAN_VERSION},
         {"model", project.file.string()},
         {"method", optimize::toString(method)},
-        {"goal", roomTargets ? "room targets (EN 12464-1 Em per room)" : "illuminance of " + options.goalFrom},
+        {"goal", roomTargets ? std::string("room targets (EN 12464-1 Em per room)")
+                             : !options.goalPaint.empty() ? "painted: " + options.goalPaint
+                                                          : "illuminance of " + options.goalFrom},
         {"lights", layout.size()},
         {"lights_requested", options.lights},
         {"tried", tried},
@@ -284,7 +326,10 @@ int run(const DesignOptions& options) {
                              op.candidates().spacing, study.luminaire.source);
     std::cout << fmt::format("Goal: {}. Maintained illuminance (maintenance factor {:.2f}), checked by a forward "
                              "analysis of the layout ({}).\n\n",
-                             roomTargets ? "every room's target Em" : "the illuminance of " + options.goalFrom, mf,
+                             roomTargets                   ? std::string("every room's target Em")
+                             : !options.goalPaint.empty() ? "the painted regions of " + options.goalPaint
+                                                          : "the illuminance of " + options.goalFrom,
+                             mf,
                              analysis.transport);
     std::cout << roomTableText(scene, analysis);
     std::cout << fmt::format("\n{} of {} rooms meet their target. Normalised illumination difference {:.2f} % "
@@ -313,6 +358,9 @@ std::function<int()> addDesignCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--lights,-k", options->lights, "Number of luminaires, or auto (the fewest that meet every room)");
   cmd->add_option("--goal-from", options->goalFrom, "Goal: the illuminance of this luminaire layout (JSON)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--goal-paint", options->goalPaint,
+                  "Goal: regions painted with maintained lx (JSON {\"regions\": [{\"polygon\", \"E_lx\"}]})")
       ->check(CLI::ExistingFile);
   cmd->add_option("--targets", options->targets, "Goal: rooms (each room's EN 12464-1 Em; the default)");
   cmd->add_option("--method", options->method, "coverage-sa (default), random-sa or uniform");
