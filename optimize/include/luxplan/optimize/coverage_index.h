@@ -19,26 +19,36 @@ enum class IndexKind : std::uint8_t {
 
 struct IndexSettings {
   IndexKind kind = IndexKind::Flann;
-  int trees = 4;     ///< FLANN: randomised k-d trees
-  int checks = 128;  ///< FLANN: leaves visited per query (accuracy against speed)
+  int trees = 4;     ///< FLANN: randomised k-d trees (≥ 1)
+  int checks = 128;  ///< FLANN: leaves visited per query (≥ 1; accuracy against speed)
 };
 
 /// Normalised columns of a (samples × candidates) matrix and nearest-neighbour queries.
+/// Coverage vectors are unit vectors, so the units of the operator (lx per unit emittance) drop
+/// out. The index keeps its own float copy of the normalised non-zero columns (memory about
+/// samples × non-zero candidates × 4 bytes). A moved-from index may only be destroyed or assigned.
 class CoverageIndex {
  public:
-  /// `columns` is samples × candidates (float); zero columns are never returned.
+  /// `columns` is samples × candidates (float, the operator T); zero columns are never returned.
+  /// Flann builds its trees with FLANN's own random numbers (std::random_device), so two indices
+  /// over the same columns may answer an approximate query differently; Exact is deterministic.
+  /// Throws std::invalid_argument on a non-finite entry, trees < 1 or checks < 1.
   CoverageIndex(const Eigen::MatrixXf& columns, const IndexSettings& settings);
   ~CoverageIndex();
   CoverageIndex(CoverageIndex&&) noexcept;
   CoverageIndex& operator=(CoverageIndex&&) noexcept;
 
-  /// Indices of the `k` candidates whose coverage vectors are nearest (Euclidean) to
-  /// `residual` / ‖residual‖, nearest first. Thread-safe. Empty when the residual is zero.
+  /// Indices (columns of T) of the `k` candidates whose coverage vectors are nearest (Euclidean)
+  /// to `residual` / ‖residual‖, nearest first; fewer when fewer columns are non-zero. Exact
+  /// breaks ties by the lower index. Thread-safe: concurrent calls on one index are allowed.
+  /// Empty when the residual is zero or k is 0. Throws std::invalid_argument when the residual
+  /// does not have dimension() entries, has a non-finite entry, or k is negative.
   std::vector<std::uint32_t> nearest(const Eigen::VectorXf& residual, int k) const;
 
-  std::size_t size() const;          ///< candidates
-  std::size_t dimension() const;     ///< samples
+  std::size_t size() const;       ///< candidates (columns of T, zero ones included)
+  std::size_t dimension() const;  ///< samples (rows of T)
   IndexKind kind() const;
+  /// Wall-clock time of the constructor in s: normalisation, plus the k-d trees for Flann.
   double buildSeconds() const;
 
  private:
@@ -47,7 +57,9 @@ class CoverageIndex {
 };
 
 /// Recall of `approximate` against `exact`: the mean over queries of |A ∩ E| / |E| for the k
-/// nearest.
+/// nearest, in [0, 1]. Queries for which `exact` returns nothing (zero residual) are left out;
+/// 1 when no query is left. A tie at the k-th distance counts a tied alternative as a miss.
+/// Throws std::invalid_argument when the two indices differ in size() or dimension().
 double recallAt(const CoverageIndex& approximate, const CoverageIndex& exact,
                 const std::vector<Eigen::VectorXf>& queries, int k);
 
