@@ -17,3 +17,6 @@ target_link_libraries(operator_bench PRIVATE luxplan::core luxplan::transport em
                                              luxplan::warnings)
 target_compile_definitions(operator_bench PRIVATE
   LUXPLAN_BENCH_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/data/apartment/apartment.luxplan.json")
+
+add_executable(coverage_index_bench coverage_index_bench.cpp)
+target_link_libraries(coverage_index_bench PRIVATE luxplan::optimize fmt::fmt luxplan::warnings)

@@ -149,11 +149,17 @@ int main(int argc, char** argv) {
   for (const Size& size : sizes) {
     const Operator op = operatorLike(size, 1);
     const std::vector<Eigen::VectorXf> queries = residuals(op, size.rooms, 200, 2);
-    const CoverageIndex exact(op.columns, {IndexKind::Exact, 4, 128});
+    IndexSettings exactSettings;
+    exactSettings.kind = IndexKind::Exact;
+    const CoverageIndex exact(op.columns, exactSettings);
     rows.push_back({size, "exact", 0, exact.buildSeconds(), queryMs(exact, queries), 1.0});
+    for (bool kmeans : {false, true})
     for (int checks : {32, 128, 512}) {
-      const CoverageIndex flann(op.columns, {IndexKind::Flann, 4, checks});
-      rows.push_back({size, "flann", checks, flann.buildSeconds(), queryMs(flann, queries),
+      IndexSettings flannSettings;
+      flannSettings.kmeans = kmeans;
+      flannSettings.checks = checks;
+      const CoverageIndex flann(op.columns, flannSettings);
+      rows.push_back({size, kmeans ? "kmeans" : "kdtree", checks, flann.buildSeconds(), queryMs(flann, queries),
                       recallAt(flann, exact, queries, 10),
                       distanceRatio(flann, exact, op.columns, queries)});
     }
@@ -164,7 +170,7 @@ int main(int argc, char** argv) {
   for (const Row& r : rows)
     fmt::print("{:>8} {:>10} {:>6} {:>7} {:>10.4f} {:>10.4f} {:>9.3f} {:>10.4f}\n", r.size.samples,
                r.size.candidates, r.size.rooms,
-               r.method == "exact" ? std::string("exact") : fmt::format("c{}", r.checks),
+               r.method == "exact" ? std::string("exact") : fmt::format("{} c{}", r.method, r.checks),
                r.buildSeconds, r.queryMs, r.recall, r.distanceRatio);
   std::string json = "{\"bench\":\"coverage_index\",\"k\":10,\"trees\":4,\"rows\":[";
   for (std::size_t i = 0; i < rows.size(); ++i) {

@@ -51,6 +51,7 @@ CoverageIndex::CoverageIndex(const Eigen::MatrixXf& columns, const IndexSettings
   const auto start = std::chrono::steady_clock::now();
   if (settings.trees < 1) throw std::invalid_argument("CoverageIndex: trees must be at least 1");
   if (settings.checks < 1) throw std::invalid_argument("CoverageIndex: checks must be at least 1");
+  if (settings.kmeans && settings.branching < 2) throw std::invalid_argument("CoverageIndex: branching must be at least 2");
   if (columns.cols() > std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("CoverageIndex: more candidates than 32-bit indices hold");
   if (!columns.allFinite())
@@ -77,8 +78,17 @@ CoverageIndex::CoverageIndex(const Eigen::MatrixXf& columns, const IndexSettings
   // FLANN needs at least one point and one dimension; with none, every query is empty anyway.
   if (settings.kind == IndexKind::Flann && impl.coverage.size() > 0) {
     const flann::Matrix<float> dataset(impl.coverage.data(), impl.candidateOf.size(), impl.samples);
-    impl.flannIndex = std::make_unique<flann::Index<flann::L2<float>>>(
-        dataset, flann::KDTreeIndexParams(settings.trees));
+    if (settings.kmeans) {
+      // FLANN's hierarchical k-means tree with k-means++ centres draws from std::rand only, so a
+      // fixed seed makes it reproducible (its randomised k-d trees shuffle with
+      // std::random_device and cannot be seeded).
+      flann::seed_random(settings.seed);
+      impl.flannIndex = std::make_unique<flann::Index<flann::L2<float>>>(
+          dataset, flann::KMeansIndexParams(settings.branching, 11, flann::FLANN_CENTERS_KMEANSPP));
+    } else {
+      impl.flannIndex = std::make_unique<flann::Index<flann::L2<float>>>(
+          dataset, flann::KDTreeIndexParams(settings.trees));
+    }
     impl.flannIndex->buildIndex();
   }
   impl.buildSeconds =

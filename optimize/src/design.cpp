@@ -434,7 +434,9 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
   } else {
     auto t = Clock::now();
     std::unique_ptr<CoverageIndex> index;
-    if (s.method == Method::CoverageSA) index = std::make_unique<CoverageIndex>(w.a, s.index);
+    IndexSettings indexSettings = s.index;
+    indexSettings.seed = static_cast<unsigned>(s.seed);  // reproducible for the design's seed
+    if (s.method == Method::CoverageSA) index = std::make_unique<CoverageIndex>(w.a, indexSettings);
     result.indexSeconds = since(t);
     t = Clock::now();
     const int chains = std::max(1, s.chains);

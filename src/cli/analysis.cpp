@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "luxplan/core/error.h"
@@ -42,7 +43,9 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
 
   progress.report("building ray-casting structure", 0);
   const auto buildStart = std::chrono::steady_clock::now();
-  const transport::RayCaster caster(scene);
+  std::unique_ptr<transport::RayCaster> ownCaster;
+  if (!options.caster) ownCaster = std::make_unique<transport::RayCaster>(scene);
+  const transport::RayCaster& caster = options.caster ? *options.caster : *ownCaster;
   result.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildStart).count();
 
   // All grid points and the probes go through one parallel direct-light pass.
@@ -60,7 +63,9 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   std::vector<double> indirect(samples.size(), 0.0);
   if (options.interreflections) {
     result.transport = "direct + indirect (hierarchical radiosity)";
-    const transport::RadiosityModel model(scene, caster, options.radiosity, progress);
+    std::unique_ptr<transport::RadiosityModel> ownModel;
+    if (!options.model) ownModel = std::make_unique<transport::RadiosityModel>(scene, caster, options.radiosity, progress);
+    const transport::RadiosityModel& model = options.model ? *options.model : *ownModel;
     result.radiosity = model.stats();
     const transport::RadiositySolution solution =
         transport::solveRadiosity(model, transport::patchDirectIrradiance(model, scene.luminaires, progress), progress);

@@ -42,6 +42,10 @@ struct AnalysisResult {
 struct AnalysisOptions {
   bool interreflections = true;  ///< false: direct light only
   transport::RadiositySettings radiosity;
+  /// A ray caster and a linked radiosity model of the same scene and settings to reuse (both or
+  /// neither); null: built here.
+  const transport::RayCaster* caster = nullptr;
+  const transport::RadiosityModel* model = nullptr;
 };
 
 /// The EN 12464-1 calculation grid of every room (in room order), points inside furniture left out.

@@ -39,7 +39,7 @@ struct DesignOptions {
   std::string method = "coverage-sa";
   int iterations = 1000;
   std::uint64_t seed = 1;
-  int chains = 2;
+  int chains = 4;
   std::optional<double> maxOutput;
   bool noRefine = false;
   std::string out;
@@ -200,7 +200,10 @@ int run(const DesignOptions& options) {
   settings.seed = options.seed;
   settings.chains = options.chains;
   settings.refine = !options.noRefine;
+  // Room targets are met with real luminaires: none above its rated output unless asked. A goal
+  // from another layout may need other fluxes than the photometry's: unbounded by default.
   if (options.maxOutput) settings.maxEmittance = *options.maxOutput;
+  else if (roomTargets) settings.maxEmittance = 1.0;
   const double clearance = options.request.clearance;
   settings.allowed = [&](const Vec3& p, std::int32_t room) {
     if (room < 0) return false;
@@ -232,13 +235,33 @@ int run(const DesignOptions& options) {
     diagnostics.warn(fmt::format("no design with up to {} lights meets every room; the last one is kept", last));
 
   // The independent re-check: a forward analysis of the layout.
-  const std::vector<Luminaire> layout = layoutOf(study, result);
+  std::vector<Luminaire> layout = layoutOf(study, result);
   t = Clock::now();
   io::Project check = project;
   check.scene.luminaires = layout;
   AnalysisOptions analysisOptions;
   analysisOptions.radiosity = options.request.radiosity;
-  const AnalysisResult analysis = analyze(check, {}, analysisOptions, progress, diagnostics);
+  // The study's caster and model are those of this scene and settings: reuse them (the
+  // luminaires differ, and analyze() reads them from `check`).
+  study.model->buildLinks(progress);
+  analysisOptions.caster = study.caster.get();
+  analysisOptions.model = study.model.get();
+  AnalysisResult analysis = analyze(check, {}, analysisOptions, progress, diagnostics);
+  if (roomTargets) {
+    // The operator's estimate of a room can fall short of the forward analysis by a little; a
+    // room short of its Em by at most 5 % is brought up by scaling all outputs once more, within
+    // the rated output, and checked again.
+    double factor = 1;
+    for (const auto& r : analysis.rooms)
+      if (r.average > 0 && r.average < r.targetIlluminance) factor = std::max(factor, r.targetIlluminance / r.average);
+    const double highest = result.emittance.size() > 0 ? result.emittance.maxCoeff() : 0.0;
+    if (factor > 1 && factor <= 1.05 && highest * factor <= settings.maxEmittance * (1 + 1e-12)) {
+      result.emittance *= factor * (1 + 1e-6);
+      layout = layoutOf(study, result);
+      check.scene.luminaires = layout;
+      analysis = analyze(check, {}, analysisOptions, progress, diagnostics);
+    }
+  }
   const double checkSeconds = since(t);
   bar.finish();
   for (const std::string& w : diagnostics.warnings) spdlog::warn("{}", w);
@@ -367,10 +390,10 @@ std::function<int()> addDesignCommand(CLI::App& app) {
   cmd->add_option("--iterations", options->iterations, "Annealing iterations per chain (default 1000)")
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--seed", options->seed, "Random seed (default 1)");
-  cmd->add_option("--chains", options->chains, "Independent annealing chains, in parallel (default 2)")
+  cmd->add_option("--chains", options->chains, "Independent annealing chains, in parallel (default 4)")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--max-output", options->maxOutput,
-                  "Highest output of a luminaire, as a multiple of its photometry's flux (default unbounded)")
+                  "Highest output of a luminaire, × its photometry's flux (default 1 for room targets, else unbounded)")
       ->check(CLI::Range(0.0, 1000.0));
   cmd->add_flag("--no-refine", options->noRefine, "Skip the Nelder-Mead refinement of positions");
   cmd->add_option("--out", options->out, "Write the layout (luminaire file, as --luminaires reads)");

@@ -117,8 +117,20 @@ std::vector<std::uint32_t> naiveNearest(const Eigen::MatrixXf& columns,
   return result;
 }
 
-const IndexSettings kExact{IndexKind::Exact, 4, 128};
-const IndexSettings kFlann{IndexKind::Flann, 4, 128};
+IndexSettings flannSettings(bool kmeans, int checks) {
+  IndexSettings s;
+  s.kind = IndexKind::Flann;
+  s.kmeans = kmeans;
+  s.checks = checks;
+  return s;
+}
+
+const IndexSettings kExact = [] {
+  IndexSettings s;
+  s.kind = IndexKind::Exact;
+  return s;
+}();
+const IndexSettings kFlann = flannSettings(false, 128);
 
 TEST(CoverageIndexExact, MatchesNaiveReference) {
   // Small (one matrix–vector product) and large (split over threads, above 4 M entries).
@@ -208,7 +220,7 @@ TEST(CoverageIndex, ZeroResidualGivesNothing) {
   Eigen::MatrixXf bad = op.columns;
   bad(0, 0) = INFINITY;
   EXPECT_THROW(CoverageIndex(bad, kExact), std::invalid_argument);
-  EXPECT_THROW(CoverageIndex(op.columns, IndexSettings{IndexKind::Flann, 0, 128}),
+  EXPECT_THROW(CoverageIndex(op.columns, [] { IndexSettings noTrees = flannSettings(false, 128); noTrees.trees = 0; return noTrees; }()),
                std::invalid_argument);
 }
 
@@ -221,8 +233,8 @@ TEST(CoverageIndexFlann, RecallOnOperatorLikeData) {
   const OperatorLike op = operatorLike(300, 5000, 12, 31);
   const std::vector<Eigen::VectorXf> queries = residualQueries(op, 200, 37);
   const CoverageIndex exact(op.columns, kExact);
-  const CoverageIndex flann128(op.columns, IndexSettings{IndexKind::Flann, 4, 128});
-  const CoverageIndex flann512(op.columns, IndexSettings{IndexKind::Flann, 4, 512});
+  const CoverageIndex flann128(op.columns, flannSettings(false, 128));
+  const CoverageIndex flann512(op.columns, flannSettings(false, 512));
   EXPECT_EQ(flann128.kind(), IndexKind::Flann);
   EXPECT_GT(flann128.buildSeconds(), 0.0);
   const double recall128 = recallAt(flann128, exact, queries, 10);
@@ -266,6 +278,23 @@ TEST(CoverageIndex, ParallelQueriesMatchSequential) {
     for (std::thread& thread : threads) thread.join();
     for (int t = 0; t < kThreads; ++t) EXPECT_EQ(parallel[t], sequential) << "thread " << t;
   }
+}
+
+
+// The hierarchical k-means tree (the default FLANN index): reproducible for a seed, and its
+// recall on operator-like data measured against exact search.
+TEST(CoverageKMeans, IsReproducibleAndRecallsTheNearest) {
+  const auto op = operatorLike(300, 5000, 12, 5);
+  const std::vector<Eigen::VectorXf> queries = residualQueries(op, 200, 37);
+  const CoverageIndex exact(op.columns, kExact);
+  const CoverageIndex a(op.columns, flannSettings(true, 128));
+  const CoverageIndex b(op.columns, flannSettings(true, 128));
+  for (const Eigen::VectorXf& q : queries) EXPECT_EQ(a.nearest(q, 10), b.nearest(q, 10));
+  const double recall128 = recallAt(a, exact, queries, 10);
+  const double recall512 = recallAt(CoverageIndex(op.columns, flannSettings(true, 512)), exact, queries, 10);
+  std::cout << "  k-means tree recall@10: " << recall128 << " at 128 checks, " << recall512 << " at 512\n";
+  EXPECT_GT(recall512, recall128);
+  EXPECT_GT(recall128, 0.95);  // measured 0.989 (the k-d trees: 0.28)
 }
 
 }  // namespace
