@@ -21,6 +21,9 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 APARTMENT = os.path.join(ROOT, "data/apartment/apartment.luxplan.json")
 APARTMENT_LAYOUT = os.path.join(ROOT, "data/apartment/apartment.luminaires.json")
+APARTMENT_SAME_TYPE = os.path.join(ROOT, "data/apartment/apartment.same-type.luminaires.json")
+STUDIO = os.path.join(ROOT, "data/studio/studio.luxplan.json")
+STUDIO_PAINT = os.path.join(ROOT, "data/studio/studio.paint.json")
 OFFICE = os.path.join(ROOT, "data/office_floor/office_floor.luxplan.json")
 
 # name: (arguments, what the paper reports)
@@ -28,6 +31,12 @@ EXPERIMENTS = {
     "1-correctness-10": (
         [APARTMENT, "--goal-from", APARTMENT_LAYOUT, "--lights", "10", "--mount", "free"],
         "paper: 4.3 % in 40 s"),
+    "1-correctness-10-same-type": (
+        [APARTMENT, "--goal-from", APARTMENT_SAME_TYPE, "--lights", "10", "--mount", "free"],
+        "paper: 4.3 % in 40 s (goal and design with one luminaire type)"),
+    "1-correctness-10-same-type-random-sa": (
+        [APARTMENT, "--goal-from", APARTMENT_SAME_TYPE, "--lights", "10", "--mount", "free", "--method", "random-sa"],
+        "baseline: random mutation"),
     "1-correctness-10-random-sa": (
         [APARTMENT, "--goal-from", APARTMENT_LAYOUT, "--lights", "10", "--mount", "free", "--method", "random-sa"],
         "baseline: random mutation"),
@@ -36,6 +45,18 @@ EXPERIMENTS = {
         "paper: 12 % (Lin et al. 2013: 36.7 %)"),
     "2-robustness-8-uniform": (
         [APARTMENT, "--goal-from", APARTMENT_LAYOUT, "--lights", "8", "--mount", "free", "--method", "uniform"],
+        "baseline: uniform array per room"),
+    "2-robustness-8-same-type": (
+        [APARTMENT, "--goal-from", APARTMENT_SAME_TYPE, "--lights", "8", "--mount", "free"],
+        "paper: 12 % (Lin et al. 2013: 36.7 %)"),
+    "2-robustness-8-same-type-uniform": (
+        [APARTMENT, "--goal-from", APARTMENT_SAME_TYPE, "--lights", "8", "--mount", "free", "--method", "uniform"],
+        "baseline: uniform array per room"),
+    "3-studio-2-painted": (
+        [STUDIO, "--goal-paint", STUDIO_PAINT, "--lights", "2", "--mount", "free"],
+        "paper: 24.8 % (Lin et al. 2013: 44.5 %)"),
+    "3-studio-2-painted-uniform": (
+        [STUDIO, "--goal-paint", STUDIO_PAINT, "--lights", "2", "--mount", "free", "--method", "uniform"],
         "baseline: uniform array per room"),
     "5-targets-apartment-auto": (
         [APARTMENT, "--targets", "rooms", "--lights", "auto"],

@@ -72,10 +72,14 @@ void paintGoal(const std::filesystem::path& file, const OperatorStudy& study, do
   const nlohmann::json root = io::readJsonFile(file);
   const io::JsonObject doc(root, file.string(), "");
   const std::string outside = doc.optionalString("outside").value_or("ignore");
+  doc.optionalString("format");  // "luxplan-goal-paint", informative
+  if (const auto unit = doc.optionalString("unit"); unit && *unit != "m")
+    throw Error(file.string(), doc.pointer("unit") + ": \"" + *unit + "\": painted regions are in m");
   if (outside != "ignore" && outside != "dark")
     throw Error(file.string(), doc.pointer("outside") + ": \"" + outside + "\" is not ignore or dark");
   std::vector<std::pair<Polygon2, double>> regions;
   doc.forEachObject("regions", [&](const io::JsonObject& region) {
+    region.optionalString("name");
     const Polygon2 polygon = region.polygon("polygon");
     const double e = region.numberIn("E_lx", 0.0, 1e6);
     regions.emplace_back(polygon, e);
