@@ -464,7 +464,7 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
   }
   progress.report("refinement", 0);
   if (s.refine && s.method != Method::Uniform) {  // a uniform array stays on its grid
-    DesignResult refined = refineLayout(op, goal, s, result.positions, result.rooms, /*hybrid=*/true);
+    DesignResult refined = refineLayout(op, goal, s, result.positions, result.rooms, s.hybridRefinement);
     if (refined.error <= result.coarseError) {
       result.positions = refined.positions;
       result.emittance = refined.emittance;

@@ -42,6 +42,7 @@ struct DesignOptions {
   int chains = 4;
   std::optional<double> maxOutput;
   bool noRefine = false;
+  std::string refinement = "hybrid";
   std::string out;
   std::string json;
   std::string curve;
@@ -204,6 +205,9 @@ int run(const DesignOptions& options) {
   settings.seed = options.seed;
   settings.chains = options.chains;
   settings.refine = !options.noRefine;
+  if (options.refinement != "hybrid" && options.refinement != "joint")
+    throw Error("--refinement", "\"" + options.refinement + "\" is not hybrid or joint");
+  settings.hybridRefinement = options.refinement == "hybrid";
   // Room targets are met with real luminaires: none above its rated output unless asked. A goal
   // from another layout may need other fluxes than the photometry's: unbounded by default.
   if (options.maxOutput) settings.maxEmittance = *options.maxOutput;
@@ -341,6 +345,7 @@ int run(const DesignOptions& options) {
           {"check", checkSeconds},
           {"total", totalSeconds}}},
         {"refine_evaluations", result.refineEvaluations},
+        {"refinement", settings.refine ? options.refinement : "none"},
         {"warnings", diagnostics.warnings}};
     outputs.stage(options.json, doc.dump(2) + "\n");
   }
@@ -400,6 +405,8 @@ std::function<int()> addDesignCommand(CLI::App& app) {
                   "Highest output of a luminaire, × its photometry's flux (default 1 for room targets, else unbounded)")
       ->check(CLI::Range(0.0, 1000.0));
   cmd->add_flag("--no-refine", options->noRefine, "Skip the Nelder-Mead refinement of positions");
+  cmd->add_option("--refinement", options->refinement,
+                  "hybrid (positions by Nelder-Mead, outputs by NNLS; default) or joint (both by Nelder-Mead)");
   cmd->add_option("--out", options->out, "Write the layout (luminaire file, as --luminaires reads)");
   cmd->add_option("--json", options->json, "Write the result as JSON");
   cmd->add_option("--curve", options->curve, "Write the convergence curve as CSV");

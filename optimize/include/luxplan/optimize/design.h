@@ -52,6 +52,9 @@ struct DesignSettings {
   IndexSettings index;
   bool refine = true;
   int refineEvaluations = 150; ///< Nelder–Mead evaluations
+  /// Refinement: Nelder–Mead over positions with NNLS emittances inside (the paper's hybrid);
+  /// false: Nelder–Mead over positions and emittances together (the paper's Fig. 5 baseline).
+  bool hybridRefinement = true;
   double maxEmittance = std::numeric_limits<double>::infinity();  ///< per light, × its rated output
   /// Whether a refined position is allowed (in the light's room, clear of surfaces); refinement
   /// treats a disallowed position as much worse than any allowed one. Empty: all allowed.
