@@ -183,3 +183,45 @@ TEST(Cli, OperatorRejectsABadMountModeWithExitTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+// A design written as a layout: `analyze --luminaires layout.json` prints the very table the
+// design printed, and the JSON's numbers agree.
+TEST(Cli, DesignLayoutReanalysesToTheSameNumbers) {
+  const fs::path dir = freshDir("design");
+  const std::string studio = std::string(LUXPLAN_SOURCE_DIR) + "/data/studio/studio.luxplan.json";
+  const CliRun design = luxplan("design " + studio + " --lights 3 --spacing 0.5 --iterations 200 --chains 2 --cache " +
+                                (dir / "cache").string() + " --out " + (dir / "layout.json").string() + " --json " +
+                                (dir / "design.json").string());
+  ASSERT_EQ(design.exitCode, 0) << design.output;
+  const CliRun check = luxplan("analyze " + studio + " --luminaires " + (dir / "layout.json").string() + " --json " +
+                               (dir / "analyze.json").string());
+  ASSERT_EQ(check.exitCode, 0) << check.output;
+  // The per-room tables (from the header line to the blank line after it) are identical.
+  auto table = [](const std::string& out) {
+    const std::size_t from = out.find("room ");
+    return out.substr(from, out.find("\n\n", from) - from);
+  };
+  EXPECT_EQ(table(design.output), table(check.output));
+  const auto d = readJson(dir / "design.json");
+  const auto a = readJson(dir / "analyze.json");
+  ASSERT_EQ(d["rooms"].size(), a["rooms"].size());
+  for (std::size_t r = 0; r < a["rooms"].size(); ++r)
+    EXPECT_DOUBLE_EQ(d["rooms"][r]["Em_lx"].get<double>(), a["rooms"][r]["Em_lx"].get<double>());
+  EXPECT_EQ(d["lights"].get<int>(), 3);
+  EXPECT_GE(d["normalized_error"].get<double>(), 0.0);
+  EXPECT_TRUE(d["seconds"].contains("refinement"));
+}
+
+TEST(Cli, DesignRejectsBadCountsAndMethodsWithExitTwo) {
+  const std::string studio = std::string(LUXPLAN_SOURCE_DIR) + "/data/studio/studio.luxplan.json";
+  const CliRun count = luxplan("design " + studio + " --lights many");
+  EXPECT_EQ(count.exitCode, 2);
+  EXPECT_NE(count.output.find("\"many\""), std::string::npos) << count.output;
+  const CliRun method = luxplan("design " + studio + " --method lin2013");
+  EXPECT_EQ(method.exitCode, 2);
+  EXPECT_NE(method.output.find("lin2013"), std::string::npos) << method.output;
+}
+
+}  // namespace
