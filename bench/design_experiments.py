@@ -49,6 +49,15 @@ EXPERIMENTS = {
     "2-robustness-8-same-type": (
         [APARTMENT, "--goal-from", APARTMENT_SAME_TYPE, "--lights", "8", "--mount", "free"],
         "paper: 12 % (Lin et al. 2013: 36.7 %)"),
+    "1-correctness-10-same-type-lin2013": (
+        [APARTMENT, "--goal-from", APARTMENT_SAME_TYPE, "--lights", "10", "--mount", "free", "--method", "lin2013"],
+        "baseline: Lin et al. 2013"),
+    "2-robustness-8-same-type-lin2013": (
+        [APARTMENT, "--goal-from", APARTMENT_SAME_TYPE, "--lights", "8", "--mount", "free", "--method", "lin2013"],
+        "baseline: Lin et al. 2013 (paper: 36.7 %)"),
+    "3-studio-2-painted-lin2013": (
+        [STUDIO, "--goal-paint", STUDIO_PAINT, "--lights", "2", "--mount", "free", "--method", "lin2013"],
+        "baseline: Lin et al. 2013 (paper: 44.5 %)"),
     "2-robustness-8-same-type-uniform": (
         [APARTMENT, "--goal-from", APARTMENT_SAME_TYPE, "--lights", "8", "--mount", "free", "--method", "uniform"],
         "baseline: uniform array per room"),

@@ -7,7 +7,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -235,6 +237,109 @@ DesignResult uniformArray(const transport::TransportOperator& op, const Weighted
   return result;
 }
 
+// The Lin et al. 2013 baseline. Cells are grouped into a hierarchy of cubes (2^l cells a side);
+// from the coarsest level with at most 256 cubes down to single cells, NNLS over the active
+// cubes (each stands for the mean of its cells' columns) switches cubes off (clamping) and the
+// lit ones are subdivided. The lit cells of the finest level are then clustered to k by
+// emittance-weighted k-means, each cluster becoming the lit cell nearest its centroid.
+std::vector<std::uint32_t> lin2013Cells(const transport::TransportOperator& op, const Weighted& w,
+                                        const DesignSettings& s) {
+  const transport::CandidateSet& cs = op.candidates();
+  const double h = cs.spacing > 0 ? cs.spacing : 1.0;
+  Eigen::AlignedBox3d box;
+  for (const Vec3& p : cs.positions) box.extend(p);
+  auto key = [&](std::size_t c, int level) {
+    const double size = h * static_cast<double>(1 << level);
+    const Eigen::Array3d q = ((cs.positions[c] - box.min()) / size).array().floor();
+    return std::array<long, 4>{static_cast<long>(q.x()), static_cast<long>(q.y()), static_cast<long>(q.z()),
+                               static_cast<long>(cs.room[c])};  // cubes do not span rooms
+  };
+  auto groupBy = [&](const std::vector<std::uint32_t>& cells, int level) {
+    std::map<std::array<long, 4>, std::vector<std::uint32_t>> groups;
+    for (std::uint32_t c : cells) groups[key(c, level)].push_back(c);
+    std::vector<std::vector<std::uint32_t>> out;
+    for (auto& [k, g] : groups) out.push_back(std::move(g));
+    return out;
+  };
+  std::vector<std::uint32_t> all;
+  for (std::uint32_t c = 0; c < cs.size(); ++c)
+    if (w.a.col(c).squaredNorm() > 0) all.push_back(c);
+  int level = 0;
+  while (groupBy(all, level).size() > 256 && level < 20) ++level;
+  std::vector<std::vector<std::uint32_t>> active = groupBy(all, level);
+  std::vector<std::uint32_t> lit;
+  Eigen::VectorXd litEmittance;
+  for (;; --level) {
+    Eigen::MatrixXd a(w.a.rows(), static_cast<Eigen::Index>(active.size()));
+    for (std::size_t g = 0; g < active.size(); ++g) {
+      a.col(static_cast<Eigen::Index>(g)).setZero();
+      for (std::uint32_t c : active[g]) a.col(static_cast<Eigen::Index>(g)) += w.a.col(c).cast<double>();
+      a.col(static_cast<Eigen::Index>(g)) /= static_cast<double>(active[g].size());
+    }
+    const NnlsResult fit = nnls(a, w.b);
+    const double top = fit.x.size() > 0 ? fit.x.maxCoeff() : 0.0;
+    std::vector<std::vector<std::uint32_t>> kept;
+    std::vector<double> keptX;
+    for (std::size_t g = 0; g < active.size(); ++g)
+      if (fit.x[static_cast<Eigen::Index>(g)] > 1e-9 * top) {
+        kept.push_back(active[g]);
+        keptX.push_back(fit.x[static_cast<Eigen::Index>(g)]);
+      }
+    if (level == 0 || kept.empty()) {
+      for (std::size_t g = 0; g < kept.size(); ++g) lit.push_back(kept[g].front());
+      litEmittance = Eigen::Map<Eigen::VectorXd>(keptX.data(), static_cast<Eigen::Index>(keptX.size()));
+      break;
+    }
+    active.clear();
+    for (const auto& cube : kept)
+      for (auto& child : groupBy(cube, level - 1)) active.push_back(std::move(child));
+  }
+  const auto k = static_cast<std::size_t>(s.lights);
+  if (lit.size() <= k) return lit;
+  // Emittance-weighted k-means of the lit cells, seeded with the k brightest.
+  std::vector<std::size_t> order(lit.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return litEmittance[a] > litEmittance[b]; });
+  std::vector<Vec3> centre;
+  for (std::size_t j = 0; j < k; ++j) centre.push_back(cs.positions[lit[order[j]]]);
+  std::vector<std::size_t> cluster(lit.size(), 0);
+  for (int it = 0; it < 30; ++it) {
+    for (std::size_t i = 0; i < lit.size(); ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t j = 0; j < k; ++j) {
+        const double d = (cs.positions[lit[i]] - centre[j]).squaredNorm();
+        if (d < best) {
+          best = d;
+          cluster[i] = j;
+        }
+      }
+    }
+    std::vector<Vec3> sum(k, Vec3::Zero());
+    std::vector<double> weight(k, 0.0);
+    for (std::size_t i = 0; i < lit.size(); ++i) {
+      sum[cluster[i]] += litEmittance[static_cast<Eigen::Index>(i)] * cs.positions[lit[i]];
+      weight[cluster[i]] += litEmittance[static_cast<Eigen::Index>(i)];
+    }
+    for (std::size_t j = 0; j < k; ++j)
+      if (weight[j] > 0) centre[j] = sum[j] / weight[j];
+  }
+  // Each cluster's light: its lit cell nearest the weighted centroid (a cell in free space).
+  std::vector<std::uint32_t> cells;
+  for (std::size_t j = 0; j < k; ++j) {
+    double best = std::numeric_limits<double>::infinity();
+    std::uint32_t pick = cs.size() > 0 ? lit[order[j]] : 0;
+    for (std::size_t i = 0; i < lit.size(); ++i) {
+      const double d = (cs.positions[lit[i]] - centre[j]).squaredNorm();
+      if (cluster[i] == j && d < best && std::find(cells.begin(), cells.end(), lit[i]) == cells.end()) {
+        best = d;
+        pick = lit[i];
+      }
+    }
+    if (std::find(cells.begin(), cells.end(), pick) == cells.end()) cells.push_back(pick);
+  }
+  return cells;
+}
+
 }  // namespace
 
 const char* toString(Method method) {
@@ -242,14 +347,15 @@ const char* toString(Method method) {
     case Method::CoverageSA: return "coverage-sa";
     case Method::RandomSA: return "random-sa";
     case Method::Uniform: return "uniform";
+    case Method::Lin2013: return "lin2013";
   }
   return "?";
 }
 
 Method parseMethod(const std::string& text) {
-  for (Method m : {Method::CoverageSA, Method::RandomSA, Method::Uniform})
+  for (Method m : {Method::CoverageSA, Method::RandomSA, Method::Uniform, Method::Lin2013})
     if (text == toString(m)) return m;
-  throw Error("--method", "\"" + text + "\" is not a method: use coverage-sa, random-sa or uniform");
+  throw Error("--method", "\"" + text + "\" is not a method: use coverage-sa, random-sa, uniform or lin2013");
 }
 
 double normalizedError(const Eigen::VectorXd& illuminance, const Goal& goal) {
@@ -430,6 +536,17 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
     }
     const auto t = Clock::now();
     result = uniformArray(op, w, s, perRoom);
+    result.coarseSeconds = since(t);
+  } else if (s.method == Method::Lin2013) {
+    const auto t = Clock::now();
+    result.cells = lin2013Cells(op, w, s);
+    const Evaluated fit = evaluateCells(w, result.cells, s.maxEmittance);
+    result.emittance = fit.emittance;
+    result.coarseError = fit.error;
+    for (std::uint32_t c : result.cells) {
+      result.positions.push_back(cs.positions[c]);
+      result.rooms.push_back(cs.room[c]);
+    }
     result.coarseSeconds = since(t);
   } else {
     auto t = Clock::now();

@@ -395,7 +395,7 @@ std::function<int()> addDesignCommand(CLI::App& app) {
                   "Goal: regions painted with maintained lx (JSON {\"regions\": [{\"polygon\", \"E_lx\"}]})")
       ->check(CLI::ExistingFile);
   cmd->add_option("--targets", options->targets, "Goal: rooms (each room's EN 12464-1 Em; the default)");
-  cmd->add_option("--method", options->method, "coverage-sa (default), random-sa or uniform");
+  cmd->add_option("--method", options->method, "coverage-sa (default), random-sa, uniform or lin2013");
   cmd->add_option("--iterations", options->iterations, "Annealing iterations per chain (default 1000)")
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--seed", options->seed, "Random seed (default 1)");

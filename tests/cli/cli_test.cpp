@@ -221,7 +221,7 @@ TEST(Cli, DesignRejectsBadCountsAndMethodsWithExitTwo) {
   EXPECT_NE(count.output.find("\"many\""), std::string::npos) << count.output;
   const CliRun method = luxplan("design " + studio + " --method lin2013");
   EXPECT_EQ(method.exitCode, 2);
-  EXPECT_NE(method.output.find("lin2013"), std::string::npos) << method.output;
+  EXPECT_NE(method.output.find("lin2014"), std::string::npos) << method.output;
 }
 
 }  // namespace

@@ -108,6 +108,7 @@ TEST_F(DesignScene, RefinementNeverMakesADesignWorse) {
   DesignSettings settings;
   settings.lights = 2;
   settings.iterations = 30;  // a rough coarse design leaves room for refinement
+  settings.chains = 1;
   settings.refineEvaluations = 60;
   settings.allowed = [&](const Vec3& p, std::int32_t room) {
     const Room& r = s_scene->rooms[static_cast<std::size_t>(room)];
@@ -144,6 +145,12 @@ TEST_F(DesignScene, BaselinesRunOnTheSameOperator) {
   std::cout << "  uniform array error " << uniform.error << ", random-mutation annealing " << random.coarseError << "\n";
   EXPECT_GT(uniform.error, 0.01);  // three fixed array positions cannot match three free ones
   EXPECT_TRUE(std::isfinite(random.coarseError));
+  settings.method = Method::Lin2013;
+  const DesignResult lin = design(*s_op, goal, settings, Progress::none());
+  std::cout << "  Lin et al. 2013 coarse-to-fine NNLS, clustered to 3: error " << lin.coarseError << "\n";
+  EXPECT_LE(lin.positions.size(), 3u);
+  EXPECT_GE(lin.positions.size(), 1u);
+  EXPECT_LT(lin.coarseError, 1.0);  // better than no light at all
   EXPECT_THROW(parseMethod("lin"), Error);
 }
 

@@ -25,8 +25,9 @@ enum class Method : std::uint8_t {
   CoverageSA,  ///< the paper's: coverage-guided mutation, random after an accepted uphill move
   RandomSA,    ///< baseline (paper Fig. 7): every mutation replaces a light by a random cell
   Uniform,     ///< baseline: a regular array of equal luminaires per room
+  Lin2013,     ///< baseline (Lin et al. 2013): coarse-to-fine NNLS over a cell hierarchy, clustered to k
 };
-const char* toString(Method method);  ///< "coverage-sa", "random-sa", "uniform"
+const char* toString(Method method);  ///< "coverage-sa", "random-sa", "uniform", "lin2013"
 /// Parses toString()'s names; throws luxplan::Error naming `text` otherwise.
 Method parseMethod(const std::string& text);
 
