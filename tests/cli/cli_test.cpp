@@ -219,7 +219,7 @@ TEST(Cli, DesignRejectsBadCountsAndMethodsWithExitTwo) {
   const CliRun count = luxplan("design " + studio + " --lights many");
   EXPECT_EQ(count.exitCode, 2);
   EXPECT_NE(count.output.find("\"many\""), std::string::npos) << count.output;
-  const CliRun method = luxplan("design " + studio + " --method lin2013");
+  const CliRun method = luxplan("design " + studio + " --method lin2014");
   EXPECT_EQ(method.exitCode, 2);
   EXPECT_NE(method.output.find("lin2014"), std::string::npos) << method.output;
 }
