@@ -39,7 +39,7 @@ struct DesignOptions {
   std::string method = "coverage-sa";
   int iterations = 1000;
   std::uint64_t seed = 1;
-  int chains = 4;
+  int chains = 8;
   std::optional<double> maxOutput;
   bool noRefine = false;
   std::string refinement = "hybrid";
@@ -399,7 +399,7 @@ std::function<int()> addDesignCommand(CLI::App& app) {
   cmd->add_option("--iterations", options->iterations, "Annealing iterations per chain (default 1000)")
       ->check(CLI::Range(1, 1000000));
   cmd->add_option("--seed", options->seed, "Random seed (default 1)");
-  cmd->add_option("--chains", options->chains, "Independent annealing chains, in parallel (default 4)")
+  cmd->add_option("--chains", options->chains, "Independent annealing chains, in parallel (default 8)")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--max-output", options->maxOutput,
                   "Highest output of a luminaire, × its photometry's flux (default 1 for room targets, else unbounded)")

@@ -48,7 +48,7 @@ struct DesignSettings {
   Method method = Method::CoverageSA;
   int iterations = 1000;       ///< annealing iterations per chain
   std::uint64_t seed = 1;
-  int chains = 4;              ///< independent annealing chains (in parallel); the best is kept
+  int chains = 8;              ///< independent annealing chains (in parallel); the best is kept
   int nearest = 8;             ///< coverage index: neighbours per query, one picked at random
   IndexSettings index;
   bool refine = true;
