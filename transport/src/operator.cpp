@@ -39,6 +39,16 @@ std::vector<std::size_t> groupStarts(const std::vector<std::size_t>& groups, std
   return start;
 }
 
+// Which room groups exchange light: group 0 (no room) with all, rooms as the radiosity model says.
+std::vector<std::vector<char>> interactingGroups(const RadiosityModel& model, std::size_t groups) {
+  std::vector<std::vector<char>> interact(groups, std::vector<char>(groups, 0));
+  for (std::size_t a = 0; a < groups; ++a)
+    for (std::size_t b = 0; b < groups; ++b)
+      interact[a][b] = a == 0 || b == 0 ||
+                       model.roomsMayInteract(static_cast<std::int32_t>(a) - 1, static_cast<std::int32_t>(b) - 1);
+  return interact;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -240,11 +250,7 @@ void TransportOperator::buildImportance(Progress& progress) {
     return static_cast<std::size_t>(most + 1);
   }();
   const std::size_t groups = rooms + 1;
-  m_interact.assign(groups, std::vector<char>(groups, 0));
-  for (std::size_t a = 0; a < groups; ++a)
-    for (std::size_t b = 0; b < groups; ++b)
-      m_interact[a][b] = a == 0 || b == 0 ||
-                         model.roomsMayInteract(static_cast<std::int32_t>(a) - 1, static_cast<std::int32_t>(b) - 1);
+  m_interact = interactingGroups(model, groups);
 
   // Nodes ordered by group: the columns of Wᵀ.
   const std::size_t nodes = h.nodes().size();
@@ -644,11 +650,7 @@ std::optional<TransportOperator> TransportOperator::load(const std::filesystem::
       op.m_nodeRow[op.m_nodeOrder[r]] = r;
     }
     const std::size_t groups = op.m_T.groups();
-    op.m_interact.assign(groups, std::vector<char>(groups, 0));
-    for (std::size_t a = 0; a < groups; ++a)
-      for (std::size_t b = 0; b < groups; ++b)
-        op.m_interact[a][b] = a == 0 || b == 0 ||
-                              model.roomsMayInteract(static_cast<std::int32_t>(a) - 1, static_cast<std::int32_t>(b) - 1);
+    op.m_interact = interactingGroups(model, groups);
     op.m_stats.lightLinks = static_cast<std::uint64_t>(stats[0]);
     op.m_stats.droppedImportance = stats[1];
     op.m_stats.importanceIterations = static_cast<int>(stats[2]);
