@@ -15,6 +15,7 @@
 #include "luxplan/compliance/grid.h"
 #include "luxplan/io/project.h"
 #include "luxplan/transport/direct_light.h"
+#include "bare_embree.h"
 #include "bench_support.h"
 
 using namespace luxplan;
@@ -26,45 +27,6 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
-
-struct BareEmbree {
-  RTCDevice device = rtcNewDevice(nullptr);
-  RTCScene scene = rtcNewScene(device);
-  explicit BareEmbree(const Scene& s) {
-    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-    RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), s.vertices().size()));
-    for (std::size_t i = 0; i < s.vertices().size(); ++i)
-      for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(s.vertices()[i][k]);
-    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned), s.triangleCount()));
-    for (std::size_t i = 0; i < s.triangleCount(); ++i)
-      for (int k = 0; k < 3; ++k) t[3 * i + k] = s.triangles()[i][static_cast<std::size_t>(k)];
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(scene, g);
-    rtcReleaseGeometry(g);
-    rtcCommitScene(scene);
-  }
-  ~BareEmbree() {
-    rtcReleaseScene(scene);
-    rtcReleaseDevice(device);
-  }
-  // Occlusion of precomputed rays; returns the number blocked.
-  std::size_t run(const std::vector<RTCRay>& rays) const {
-    std::vector<std::uint8_t> blocked(rays.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 256), [&](const auto& range) {
-      RTCIntersectContext context;
-      rtcInitIntersectContext(&context);
-      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-        RTCRay ray = rays[i];
-        rtcOccluded1(scene, &context, &ray);
-        blocked[i] = ray.tfar < 0;
-      }
-    });
-    return static_cast<std::size_t>(std::count(blocked.begin(), blocked.end(), 1));
-  }
-};
 
 }  // namespace
 
@@ -101,22 +63,9 @@ int main(int argc, char** argv) {
 
   // The same segments, as the analysis casts them, for the bare loop.
   std::vector<RTCRay> bareRays;
-  for (const transport::Segment& segment : transport::directLightSegments(scene.luminaires, points)) {
-    const Vec3 d = segment.to - segment.from;
-    const double r = d.norm();
-    RTCRay ray{};
-    ray.org_x = static_cast<float>(segment.from.x());
-    ray.org_y = static_cast<float>(segment.from.y());
-    ray.org_z = static_cast<float>(segment.from.z());
-    ray.dir_x = static_cast<float>(d.x() / r);
-    ray.dir_y = static_cast<float>(d.y() / r);
-    ray.dir_z = static_cast<float>(d.z() / r);
-    ray.tnear = static_cast<float>(transport::RayCaster::kEndOffset);
-    ray.tfar = static_cast<float>(r - transport::RayCaster::kEndOffset);
-    ray.mask = ~0u;
-    bareRays.push_back(ray);
-  }
-  const BareEmbree bare(scene);
+  for (const transport::Segment& segment : transport::directLightSegments(scene.luminaires, points))
+    bareRays.push_back(bench::segmentRay(segment.from, segment.to));
+  const bench::BareEmbree bare(scene);
   std::size_t blocked = 0;
   for (int run = 0; run < repeat; ++run) {
     const auto start = Clock::now();

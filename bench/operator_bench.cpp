@@ -18,6 +18,7 @@
 #include "luxplan/io/project.h"
 #include "luxplan/transport/operator.h"
 #include "luxplan/transport/solids.h"
+#include "bare_embree.h"
 #include "bench_support.h"
 
 using namespace luxplan;
@@ -33,57 +34,15 @@ double peakMiB() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
-// Rays per second of rtcOccluded1 in a TBB loop over `segments` (from, to) on the scene.
+// Rays per second of the bare Embree loop over `segments` (from, to) on the scene.
 double bareEmbreeRate(const Scene& s, const std::vector<std::pair<Vec3, Vec3>>& segments) {
-  RTCDevice device = rtcNewDevice(nullptr);
-  RTCScene scene = rtcNewScene(device);
-  rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(
-      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), s.vertices().size()));
-  for (std::size_t i = 0; i < s.vertices().size(); ++i)
-    for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(s.vertices()[i][k]);
-  auto* t = static_cast<unsigned*>(
-      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), s.triangleCount()));
-  for (std::size_t i = 0; i < s.triangleCount(); ++i)
-    for (int k = 0; k < 3; ++k) t[3 * i + k] = s.triangles()[i][static_cast<std::size_t>(k)];
-  rtcCommitGeometry(g);
-  rtcAttachGeometry(scene, g);
-  rtcReleaseGeometry(g);
-  rtcCommitScene(scene);
-  std::vector<RTCRay> rays(segments.size());
-  for (std::size_t i = 0; i < segments.size(); ++i) {
-    const Vec3 d = segments[i].second - segments[i].first;
-    const double len = d.norm();
-    RTCRay& r = rays[i];
-    r.org_x = static_cast<float>(segments[i].first.x());
-    r.org_y = static_cast<float>(segments[i].first.y());
-    r.org_z = static_cast<float>(segments[i].first.z());
-    r.dir_x = static_cast<float>(d.x() / len);
-    r.dir_y = static_cast<float>(d.y() / len);
-    r.dir_z = static_cast<float>(d.z() / len);
-    r.tnear = 1e-5f;
-    r.tfar = static_cast<float>(len - 1e-5);
-    r.mask = 0xFFFFFFFF;
-    r.time = 0;
-    r.flags = 0;
-    r.id = 0;
-  }
-  std::vector<std::uint8_t> blocked(rays.size());
+  const bench::BareEmbree bare(s);
+  std::vector<RTCRay> rays;
+  rays.reserve(segments.size());
+  for (const auto& [from, to] : segments) rays.push_back(bench::segmentRay(from, to));
   const auto start = Clock::now();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), 256), [&](const auto& range) {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      RTCRay ray = rays[i];
-      rtcOccluded1(scene, &context, &ray);
-      blocked[i] = ray.tfar < 0;
-    }
-  });
-  const double seconds = since(start);
-  rtcReleaseScene(scene);
-  rtcReleaseDevice(device);
-  return static_cast<double>(rays.size()) / seconds;
+  bare.run(rays);
+  return static_cast<double>(rays.size()) / since(start);
 }
 
 struct Row {
