@@ -67,8 +67,12 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     if (!options.model) ownModel = std::make_unique<transport::RadiosityModel>(scene, caster, options.radiosity, progress);
     const transport::RadiosityModel& model = options.model ? *options.model : *ownModel;
     result.radiosity = model.stats();
-    const transport::RadiositySolution solution =
-        transport::solveRadiosity(model, transport::patchDirectIrradiance(model, scene.luminaires, progress), progress);
+    std::vector<transport::GatherPoint> gather = gridSamples(result.grids);
+    for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
+    transport::LightAdaptiveResult adaptive = transport::solveAndGatherForLight(
+        model, transport::patchDirectIrradiance(model, scene.luminaires, progress), gather, direct, progress);
+    const transport::RadiositySolution& solution = adaptive.solution;
+    result.lightRefinement = adaptive.refinement;
     result.solveIterations = solution.iterations;
     result.solveResidual = solution.residual;
     result.solveConverged = solution.converged;
@@ -76,11 +80,9 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     if (!solution.converged)
       diagnostics.warn(fmt::format("radiosity did not converge in {} iterations (last relative change {:.2e})",
                                    solution.iterations, solution.residual));
-    std::vector<transport::GatherPoint> gather = gridSamples(result.grids);
-    for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
-    const auto gatherStart = std::chrono::steady_clock::now();
-    indirect = transport::gatherIrradiance(model, solution, gather, progress, &result.gatherRays);
-    result.gatherSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - gatherStart).count();
+    indirect = std::move(adaptive.irradiance);
+    result.gatherRays = adaptive.gatherRays;
+    result.gatherSeconds = adaptive.gatherSeconds;
   }
 
   const double mf = project.settings.maintenanceFactor;

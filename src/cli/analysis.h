@@ -29,6 +29,7 @@ struct AnalysisResult {
   std::string transport = "direct only";  ///< what light transport was computed
   transport::DirectStats direct;
   transport::RadiosityStats radiosity;     ///< zero when interreflections were not computed
+  transport::LightRefinementStats lightRefinement;  ///< links refined for this layout
   int solveIterations = 0;
   double solveResidual = 0;
   bool solveConverged = false;

@@ -49,6 +49,9 @@ nlohmann::json settingsJson(const io::Project& project, const AnalysisResult& re
                  {"min_area_m2", rs.minArea},
                  {"visibility_rays", rs.visibilityRays},
                  {"tolerance", rs.tolerance},
+                 {"light_refinement_passes", rs.lightPasses},
+                 {"light_epsilon_m2", rs.lightEpsilon},
+                 {"links_after_light_refinement", result.lightRefinement.links},
                  {"solver", rs.gaussSeidel ? "Gauss-Seidel" : "Jacobi"},
                  {"direct_samples_per_patch", rs.directSamples},
                  {"iterations", result.solveIterations},
@@ -212,6 +215,9 @@ int run(const AnalyzeOptions& options) {
                          {"gather_rays", result.gatherRays},
                          {"mesh_seconds", result.radiosity.meshSeconds},
                          {"link_seconds", result.radiosity.linkSeconds},
+                         {"light_links", result.lightRefinement.links},
+                         {"light_link_rays", result.lightRefinement.visibilityRays},
+                         {"light_refinement_seconds", result.lightRefinement.seconds},
                          {"solve_seconds", result.solveSeconds},
                          {"gather_seconds", result.gatherSeconds},
                          {"radiosity_memory_bytes", result.radiosity.memoryBytes},
@@ -234,10 +240,11 @@ int run(const AnalyzeOptions& options) {
     std::cout << fmt::format("\n{} of {} rooms meet their target. {:.2f} s in all.\n",
                              result.rooms.size() - failing, result.rooms.size(), result.totalSeconds);
     if (!options.directOnly)
-      std::cout << fmt::format("Radiosity: {} patches, {} links, {} iterations (change {:.1e}); patch size {} m, "
-                               "epsilon {} m², {} rays per link.\n",
-                               result.radiosity.patches, result.radiosity.links, result.solveIterations,
-                               result.solveResidual, options.radiosity.patchSize, options.radiosity.epsilon,
+      std::cout << fmt::format("Radiosity: {} patches, {} links ({} after refinement for this light), {} iterations "
+                               "(change {:.1e}); patch size {} m, epsilon {} m² (for this light {} m²), {} rays per link.\n",
+                               result.radiosity.patches, result.radiosity.links, result.lightRefinement.links,
+                               result.solveIterations, result.solveResidual, options.radiosity.patchSize,
+                               options.radiosity.epsilon, options.radiosity.lightEpsilon,
                                options.radiosity.visibilityRays);
     std::size_t excluded = 0;
     for (const auto& g : result.grids) excluded += g.excludedInsideFurniture;
@@ -291,6 +298,13 @@ std::function<int()> addAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--epsilon", options->radiosity.epsilon,
                   "Radiosity refinement threshold on A_i F_ij, m² (default 0.01)")
       ->check(CLI::Range(1e-6, 10.0));
+  cmd->add_option("--light-epsilon", options->radiosity.lightEpsilon,
+                  "Refinement of links and gather for this layout's light: A_i F_ij bound, m², scaled by the "
+                  "share of interreflected light (default 0.0015)")
+      ->check(CLI::Range(1e-6, 10.0));
+  cmd->add_option("--light-passes", options->radiosity.lightPasses,
+                  "Passes of refinement for this layout's light; 0: light-independent links only (default 1)")
+      ->check(CLI::Range(0, 4));
   cmd->add_option("--visibility-rays", options->radiosity.visibilityRays, "Rays per radiosity link (default 8)")
       ->check(CLI::Range(1, 16));
   cmd->add_option("--tolerance", options->radiosity.tolerance,

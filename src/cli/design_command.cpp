@@ -57,9 +57,10 @@ Eigen::VectorXd forwardIlluminance(OperatorStudy& study, const std::vector<Lumin
   for (const auto& s : study.samples) points.push_back({s.position, s.normal});
   const std::vector<double> direct = transport::directIlluminance(luminaires, points, *study.caster, progress);
   study.model->buildLinks(progress);
-  const transport::RadiositySolution solution =
-      transport::solveRadiosity(*study.model, transport::patchDirectIrradiance(*study.model, luminaires, progress), progress);
-  const std::vector<double> indirect = transport::gatherIrradiance(*study.model, solution, study.samples, progress);
+  const std::vector<double> indirect =
+      transport::solveAndGatherForLight(*study.model, transport::patchDirectIrradiance(*study.model, luminaires, progress),
+                                        study.samples, direct, progress)
+          .irradiance;
   Eigen::VectorXd e(static_cast<Eigen::Index>(points.size()));
   for (std::size_t k = 0; k < points.size(); ++k) e[static_cast<Eigen::Index>(k)] = direct[k] + indirect[k];
   return e;

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -201,10 +202,11 @@ class TwoRoomScene : public ::testing::Test {
   static HrErrors compare(const RadiositySettings& settings) {
     const auto start = Clock::now();
     const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
-    const RadiositySolution solution =
-        solveRadiosity(model, patchDirectIrradiance(model, s_luminaires, Progress::none()), Progress::none());
-    EXPECT_TRUE(solution.converged);
-    const std::vector<double> indirect = gatherIrradiance(model, solution, s_probes, Progress::none());
+    const LightAdaptiveResult adaptive = solveAndGatherForLight(
+        model, patchDirectIrradiance(model, s_luminaires, Progress::none()), s_probes, s_probeDirect, Progress::none());
+    EXPECT_TRUE(adaptive.solution.converged);
+    const LightRefinementStats& refined = adaptive.refinement;
+    const std::vector<double>& indirect = adaptive.irradiance;
     const double hrSeconds = seconds(start);
     const ReferenceRun& ref = referenceFor(model);
     std::vector<double> indirectError, totalError, innerError, secondRoom;
@@ -220,10 +222,11 @@ class TwoRoomScene : public ::testing::Test {
         innerError.push_back(totalError[k]);
     }
     HrErrors e{maximum(indirectError), median(indirectError), maximum(totalError), median(totalError),
-               maximum(innerError), s_probes[worst].position, median(secondRoom), model.links().size(),
-               model.mesh().patchCount()};
-    std::cout << "  HR patch " << settings.patchSize << " m, eps " << settings.epsilon << ": " << e.patches
-              << " patches, " << e.links << " links, " << hrSeconds << " s; indirect error max " << e.indirectMax
+               maximum(innerError), s_probes[worst].position, median(secondRoom),
+               refined.links, model.mesh().patchCount()};
+    std::cout << "  HR patch " << settings.patchSize << " m, eps "  << settings.epsilon << ": " << e.patches
+              << " patches, " << model.links().size() << " links, " << e.links << " after " << refined.passes
+              << " light passes (" << refined.splitLinks << " split), " << hrSeconds << " s; indirect error max " << e.indirectMax
               << " median " << e.indirectMedian << " (second room median " << e.indirectMedianSecondRoom
               << "), total error max " << e.totalMax << " (at " << e.worst.transpose() << ") median " << e.totalMedian
               << ", max at least " << kBorder << " m from the walls " << e.totalMaxInner << "\n";
@@ -305,17 +308,74 @@ TEST_F(TwoRoomScene, HierarchicalMatchesTheDenseReference) {
   record("total_error_max_beyond_border", e.totalMaxInner);
   ASSERT_LE(e.patches, ReferenceRadiosity::kMaxPatches);
   // Issue 3 asks for HR within 2 % of the dense reference at every work-plane probe. Measured
-  // at default settings: median 0.97 %; 2.1 % at worst over the probes at least 0.5 m from the
-  // walls (the area EN 12464-1 evaluates); 3.6 % at worst over all, at a probe 0.15 m from
-  // two walls in the corner beside the doorway of the room lit through it, where the
-  // light-independent oracle leaves coarse links whose source (the patch of floor lit through
-  // the door) is far from uniform. --epsilon 0.005 brings that probe to 2.4 %. These bounds
-  // hold what is measured, so that a regression shows. The reference's own error is below
-  // 0.1 % on average and 0.7 % at the worst probe (16 → 256 outer samples, 64 → 256 gather
-  // samples).
-  EXPECT_LT(e.totalMedian, 0.012);
-  EXPECT_LT(e.totalMaxInner, 0.022);
-  EXPECT_LT(e.totalMax, 0.04);
+  // at default settings (links and gather refined for this lighting, ε_light 0.0015 m²):
+  // median 0.40 %, worst 1.73 % at a probe 0.15 m from two walls of the room lit only through
+  // its door; 1.31 % at worst beyond EN 12464-1's 0.5 m border band. The reference's own error
+  // is below 0.1 % on average and 0.7 % at the worst probe (16 → 256 outer samples, 64 → 256
+  // gather samples).
+  EXPECT_LT(e.totalMedian, 0.006);
+  EXPECT_LT(e.totalMaxInner, 0.016);
+  EXPECT_LT(e.totalMax, 0.02);
+}
+
+TEST_F(TwoRoomScene, RefinementForTheLightReducesTheWorstError) {
+  // Light-independent links alone (what the transport operator keeps for every candidate):
+  // 3.6 % at worst, in the room lit through its door, whose light is all interreflected.
+  RadiositySettings settings;
+  settings.patchSize = kKeyPatchSize;
+  settings.lightPasses = 0;
+  const HrErrors independent = compare(settings);
+  settings.lightPasses = 1;
+  const HrErrors refined = compare(settings);
+  record("light_independent_total_error_max", independent.totalMax);
+  record("light_independent_links", static_cast<double>(independent.links));
+  record("refined_links", static_cast<double>(refined.links));
+  EXPECT_GT(independent.totalMax, 0.03);
+  EXPECT_LT(refined.totalMax, 0.6 * independent.totalMax);
+  EXPECT_GT(refined.links, independent.links);
+}
+
+TEST_F(TwoRoomScene, ErrorSplitsIntoSolveAndGather) {
+  // Where the error of the worst probes comes from: the solve (the reference's gather over HR's
+  // patch radiosities) or the gather (HR's gather over the reference's radiosities, averaged up
+  // the hierarchy). Each stays within the 2 % the issue asks of the whole.
+  RadiositySettings settings;
+  settings.patchSize = kKeyPatchSize;
+  const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
+  const std::vector<double> direct = patchDirectIrradiance(model, s_luminaires, Progress::none());
+  const LightAdaptiveResult adaptive = solveAndGatherForLight(model, direct, s_probes, s_probeDirect, Progress::none());
+  const ReferenceRun& ref = referenceFor(model);
+  const ReferenceSolution rs = ref.reference->solve(direct);
+  const Hierarchy& h = model.hierarchy();
+  RadiositySolution exact = adaptive.solution;
+  std::function<double(std::uint32_t)> pull = [&](std::uint32_t n) {
+    const HierarchyNode& node = h.node(n);
+    double b = 0;
+    if (node.isLeaf()) {
+      b = rs.radiosity[h.patchOrder()[node.firstPatch]];
+    } else {
+      for (std::int32_t c : node.children) b += h.node(static_cast<std::uint32_t>(c)).area * pull(static_cast<std::uint32_t>(c));
+      b /= node.area;
+    }
+    exact.radiosity[n] = b;
+    return b;
+  };
+  for (std::uint32_t r : h.roots())
+    if (!model.mesh().regions[h.node(r).region].patches.empty()) pull(r);
+  const std::vector<double> gatherOnly = gatherIrradiance(model, exact, adaptive.points, Progress::none());
+  std::vector<double> leaf(model.mesh().patchCount());
+  for (std::size_t p = 0; p < leaf.size(); ++p) leaf[p] = adaptive.solution.radiosity[h.leafOfPatch()[p]];
+  const std::vector<double> solveOnly = ref.reference->gather(leaf, s_probes, kReferenceGatherSamples, Progress::none());
+  double worstGather = 0, worstSolve = 0;
+  for (std::size_t k = 0; k < s_probes.size(); ++k) {
+    const double total = s_probeDirect[k] + ref.indirect[k];
+    worstGather = std::max(worstGather, std::abs(gatherOnly[k] - ref.indirect[k]) / total);
+    worstSolve = std::max(worstSolve, std::abs(solveOnly[k] - ref.indirect[k]) / total);
+  }
+  record("gather_only_error_max", worstGather);
+  record("solve_only_error_max", worstSolve);
+  EXPECT_LT(worstGather, 0.01);
+  EXPECT_LT(worstSolve, 0.02);
 }
 
 TEST_F(TwoRoomScene, ErrorShrinksWithEpsilon) {
@@ -324,6 +384,7 @@ TEST_F(TwoRoomScene, ErrorShrinksWithEpsilon) {
     RadiositySettings settings;
     settings.patchSize = kKeyPatchSize;
     settings.epsilon = epsilon;
+    settings.lightPasses = 0;  // the light-independent oracle's own convergence
     const HrErrors e = compare(settings);
     record("eps_" + std::to_string(epsilon) + "_indirect_median", e.indirectMedian);
     record("eps_" + std::to_string(epsilon) + "_indirect_max", e.indirectMax);

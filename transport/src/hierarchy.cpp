@@ -90,20 +90,33 @@ void Hierarchy::samplePoints(std::size_t node, int count, std::vector<Vec3>& poi
     }
     return pattern;
   }();
-  const double base = m_cumulativeArea[n.firstPatch];
-  const auto first = m_cumulativeArea.begin() + n.firstPatch + 1;
-  const auto last = m_cumulativeArea.begin() + n.firstPatch + n.patchCount + 1;
-  for (int s = 0; s < count; ++s) {
-    const double target = base + (s + 0.5) / count * n.area;
-    const auto k = static_cast<std::size_t>(std::min<std::ptrdiff_t>(
-        std::upper_bound(first, last, target) - m_cumulativeArea.begin() - 1, n.firstPatch + n.patchCount - 1));
-    const auto& tri = m_mesh->triangles[m_order[k]];
-    double u = 1.0 / 3.0, v = 1.0 / 3.0;
-    if (count > 1) {
-      const auto& uv = kPattern[static_cast<std::size_t>(s) % kPattern.size()];
-      u = uv[0];
-      v = uv[1];
+  auto uvOf = [&](int s) -> std::array<double, 2> {
+    if (count <= 1) return {1.0 / 3.0, 1.0 / 3.0};
+    return kPattern[static_cast<std::size_t>(s) % kPattern.size()];
+  };
+  points.reserve(static_cast<std::size_t>(count));
+  if (n.patchCount == 1) {  // a leaf: every sample on its one triangle
+    const auto& tri = m_mesh->triangles[m_order[n.firstPatch]];
+    const Vec3& p0 = m_mesh->vertices[tri[0]];
+    const Vec3 e1 = m_mesh->vertices[tri[1]] - p0, e2 = m_mesh->vertices[tri[2]] - p0;
+    for (int s = 0; s < count; ++s) {
+      const auto [u, v] = uvOf(s);
+      points.push_back(p0 + u * e1 + v * e2);
     }
+    return;
+  }
+  const double base = m_cumulativeArea[n.firstPatch];
+  auto first = m_cumulativeArea.begin() + n.firstPatch + 1;
+  const auto last = m_cumulativeArea.begin() + n.firstPatch + n.patchCount + 1;
+  const double step = n.area / count;
+  for (int s = 0; s < count; ++s) {
+    const double target = base + (s + 0.5) * step;
+    // Targets increase, so each search starts where the last one ended.
+    first = std::upper_bound(first, last, target);
+    const auto k = static_cast<std::size_t>(std::min<std::ptrdiff_t>(
+        first - m_cumulativeArea.begin() - 1, n.firstPatch + n.patchCount - 1));
+    const auto& tri = m_mesh->triangles[m_order[k]];
+    const auto [u, v] = uvOf(s);
     const Vec3& p0 = m_mesh->vertices[tri[0]];
     points.push_back(p0 + u * (m_mesh->vertices[tri[1]] - p0) + v * (m_mesh->vertices[tri[2]] - p0));
   }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "luxplan/core/error.h"
 #include "luxplan/transport/radiosity.h"
 #include "node_form_factor.h"
 
@@ -34,6 +35,9 @@ struct PairWork {
   std::uint64_t rays = 0;
   std::uint64_t pairs = 0;
   std::vector<Vec3> pointsA, pointsB;
+  std::vector<Segment> segments;
+  std::vector<double> kernels;
+  std::vector<std::uint8_t> blocked;
   detail::NodeKernel kernel;
 };
 
@@ -139,12 +143,9 @@ void RadiosityModel::link(Progress& progress) {
   const auto start = Clock::now();
   const Hierarchy& h = *m_hierarchy;
   const auto& regions = m_mesh.regions;
-  const double eps = m_settings.epsilon;
-  const double minArea = m_settings.minArea;
-  const int rays = std::max(1, m_settings.visibilityRays);
 
   // Region root pairs that can exchange light: facing each other and in rooms that may interact.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> rootPairs;
+  std::vector<NodePair> rootPairs;
   for (std::uint32_t ra = 0; ra < regions.size(); ++ra) {
     if (regions[ra].patches.empty()) continue;
     for (std::uint32_t rb = ra + 1; rb < regions.size(); ++rb) {
@@ -155,17 +156,39 @@ void RadiosityModel::link(Progress& progress) {
       if (!inFront(b.bounds, regions[ra].normal, a.centroid) ||
           !inFront(a.bounds, regions[rb].normal, b.centroid))
         continue;
-      rootPairs.emplace_back(h.roots()[ra], h.roots()[rb]);
+      rootPairs.push_back({h.roots()[ra], h.roots()[rb], m_settings.epsilon});
     }
   }
+
+  std::uint64_t rays = 0, pairs = 0;
+  std::vector<Link> links = walkPairs(std::move(rootPairs), progress, rays, pairs);
+  m_stats.visibilityRays += rays;
+  m_stats.candidatePairs += pairs;
+  m_graph = LinkGraph::build(std::move(links), h);
+
+  const std::size_t nodes = h.nodes().size();
+  m_stats.patches = m_mesh.patchCount();
+  m_stats.nodes = nodes;
+  m_stats.regions = regions.size();
+  m_stats.links = m_graph.links.size();
+  m_stats.linkSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+  m_stats.memoryBytes = m_mesh.vertices.size() * sizeof(Vec3) + m_mesh.triangles.size() * (12 + 4) +
+                        nodes * sizeof(HierarchyNode) + m_graph.memoryBytes();
+}
+
+std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, Progress& progress, std::uint64_t& rayCount,
+                                            std::uint64_t& pairCount) const {
+  const Hierarchy& h = *m_hierarchy;
+  const auto& regions = m_mesh.regions;
+  const double minArea = m_settings.minArea;
+  const int rays = std::max(1, m_settings.visibilityRays);
 
   // Refinement in rounds: every task walks its pairs depth first for a bounded number of steps
   // and hands what is left to the next round, so a few large region pairs (floor and ceiling
   // of a big room) do not keep one core busy while the other idles.
-  using NodePair = std::pair<std::uint32_t, std::uint32_t>;
   constexpr int kStepsPerTask = 2048;
   tbb::combinable<PairWork> work;
-  std::vector<NodePair> current = std::move(rootPairs);
+  std::vector<NodePair> current = std::move(pairs);
   std::size_t round = 0;
   while (!current.empty()) {
     tbb::combinable<std::vector<NodePair>> next;
@@ -180,7 +203,7 @@ void RadiosityModel::link(Progress& progress) {
           left.insert(left.end(), stack.begin(), stack.end());
           break;
         }
-        const auto [i, j] = stack.back();
+        const auto [i, j, eps] = stack.back();
         stack.pop_back();
         ++w.pairs;
         const HierarchyNode& ni = h.node(i);
@@ -203,8 +226,8 @@ void RadiosityModel::link(Progress& progress) {
           const bool takeI = splitI && (!splitJ || ni.area >= nj.area);
           const HierarchyNode& parent = takeI ? ni : nj;
           for (std::int32_t child : parent.children)
-            stack.emplace_back(takeI ? static_cast<std::uint32_t>(child) : i,
-                               takeI ? j : static_cast<std::uint32_t>(child));
+            stack.push_back({takeI ? static_cast<std::uint32_t>(child) : i,
+                             takeI ? j : static_cast<std::uint32_t>(child), eps});
         };
         if ((estimate > eps || straddle || nearField) && (splitI || splitJ)) {
           split();
@@ -224,7 +247,9 @@ void RadiosityModel::link(Progress& progress) {
                          0.25 * (ni.centroid - nj.centroid).norm();
         const int points = far ? detail::kKernelPoints / 4 : detail::kKernelPoints;
         h.samplePoints(big, points, w.pointsA);
-        w.kernel.reset(h, small);
+        // Lambert's closed form per patch only where the small node is near; far away the
+        // quadrature over its points is as good and needs no trigonometry.
+        w.kernel.reset(h, small, !far);
         double formFactor = 0;
         for (const Vec3& x : w.pointsA) formFactor += w.kernel(x, normalBig);
         formFactor /= points;
@@ -237,20 +262,24 @@ void RadiosityModel::link(Progress& progress) {
           // Each ray weighted by the kernel cos cos / r² of its pair, so the visible part counts
           // by its form factor.
           double weight = 0, seen = 0;
-          cast = 0;
+          w.segments.clear();
+          w.kernels.clear();
           for (int k = 0; k < count; ++k) {
             const Vec3& x = w.pointsA[static_cast<std::size_t>((k * 7 + 3) % available)];
             const Vec3& y = w.pointsB[static_cast<std::size_t>(k)];
             const Vec3 d = y - x;
             const double cb = normalBig.dot(d), cs = -normalSmall.dot(d);
             if (cb <= 0 || cs <= 0) continue;
-            ++cast;
             const double r2 = d.squaredNorm();
-            const double kernel = cb * cs / (r2 * r2);
-            weight += kernel;
-            if (!m_caster->occluded(x + detail::kSurfaceLift * normalBig,
-                                    y + detail::kSurfaceLift * normalSmall))
-              seen += kernel;
+            w.kernels.push_back(cb * cs / (r2 * r2));
+            w.segments.push_back({x + detail::kSurfaceLift * normalBig, y + detail::kSurfaceLift * normalSmall});
+          }
+          cast = static_cast<int>(w.segments.size());
+          w.blocked.resize(w.segments.size());
+          m_caster->occludedBatch(w.segments, w.blocked);
+          for (std::size_t k = 0; k < w.segments.size(); ++k) {
+            weight += w.kernels[k];
+            if (!w.blocked[k]) seen += w.kernels[k];
           }
           w.rays += static_cast<std::uint64_t>(cast);
           // No facing ray pair (grazing geometry): the form factor is tiny, keep it unoccluded.
@@ -289,38 +318,85 @@ void RadiosityModel::link(Progress& progress) {
     progress.report("radiosity links", 1.0 - 1.0 / static_cast<double>(++round + 1));
   }
 
-  m_links.clear();
+  std::vector<Link> links;
   work.combine_each([&](PairWork& w) {
-    m_links.insert(m_links.end(), w.links.begin(), w.links.end());
-    m_stats.visibilityRays += w.rays;
-    m_stats.candidatePairs += w.pairs;
+    links.insert(links.end(), w.links.begin(), w.links.end());
+    rayCount += w.rays;
+    pairCount += w.pairs;
   });
+  return links;
+}
+
+LinkGraph LinkGraph::build(std::vector<Link> links, const Hierarchy& h) {
+  LinkGraph g;
+  g.links = std::move(links);
   // A deterministic order whatever the thread schedule was.
-  std::sort(m_links.begin(), m_links.end(),
+  std::sort(g.links.begin(), g.links.end(),
             [](const Link& x, const Link& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
-
   const std::size_t nodes = h.nodes().size();
-  m_adjStart.assign(nodes + 1, 0);
-  for (const Link& l : m_links) {
-    ++m_adjStart[l.a + 1];
-    ++m_adjStart[l.b + 1];
+  g.start.assign(nodes + 1, 0);
+  for (const Link& l : g.links) {
+    ++g.start[l.a + 1];
+    ++g.start[l.b + 1];
   }
-  for (std::size_t n = 0; n < nodes; ++n) m_adjStart[n + 1] += m_adjStart[n];
-  m_adj.assign(m_adjStart.back(), {0, 0.0});
-  std::vector<std::uint32_t> fill(m_adjStart.begin(), m_adjStart.end() - 1);
-  for (const Link& l : m_links) {
-    m_adj[fill[l.a]++] = {l.b, l.transfer / h.node(l.a).area};
-    m_adj[fill[l.b]++] = {l.a, l.transfer / h.node(l.b).area};
+  for (std::size_t n = 0; n < nodes; ++n) g.start[n + 1] += g.start[n];
+  g.adjacency.assign(g.start.back(), {0, 0.0});
+  std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
+  for (const Link& l : g.links) {
+    g.adjacency[fill[l.a]++] = {l.b, l.transfer / h.node(l.a).area};
+    g.adjacency[fill[l.b]++] = {l.a, l.transfer / h.node(l.b).area};
   }
+  return g;
+}
 
-  m_stats.patches = m_mesh.patchCount();
-  m_stats.nodes = nodes;
-  m_stats.regions = regions.size();
-  m_stats.links = m_links.size();
-  m_stats.linkSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-  m_stats.memoryBytes = m_mesh.vertices.size() * sizeof(Vec3) + m_mesh.triangles.size() * (12 + 4) +
-                        nodes * sizeof(HierarchyNode) + m_links.size() * sizeof(Link) +
-                        m_adj.size() * sizeof(m_adj[0]) + m_adjStart.size() * 4;
+std::size_t LinkGraph::memoryBytes() const {
+  return links.size() * sizeof(Link) + adjacency.size() * sizeof(adjacency[0]) + start.size() * sizeof(start[0]);
+}
+
+LinkGraph RadiosityModel::refineForLight(const LinkGraph& graph, std::span<const double> indirectShare,
+                                         Progress& progress, LightRefinementStats& stats) const {
+  // The light-independent oracle bounds every link's A·F by ε, which keeps the error of a
+  // node's irradiance a small share of its interreflected light. Where that light is all a
+  // room gets (a room lit only through its door), it is a share of all its light; where direct
+  // light dominates, of little of it. So each link is refined again with ε_light / s, s the
+  // share of interreflected light where its nodes are seen (the larger of its two ends).
+  const Hierarchy& h = *m_hierarchy;
+  const double lightEpsilon = m_settings.lightEpsilon;
+  LUXPLAN_CHECK(indirectShare.size() == h.nodes().size());
+  std::vector<Link> kept;
+  std::vector<NodePair> split;
+  kept.reserve(graph.links.size());
+  for (const Link& l : graph.links) {
+    const double s = std::max(indirectShare[l.a], indirectShare[l.b]);
+    if (s <= 0) {
+      kept.push_back(l);
+      continue;
+    }
+    // The walk's own tests at the new ε, with the oracle's estimate for the unoccluded A·F: a
+    // link is walked again only when the walk would split it.
+    const double eps = lightEpsilon / s;
+    const HierarchyNode& na = h.node(l.a);
+    const HierarchyNode& nb = h.node(l.b);
+    if ((na.isLeaf() || na.area <= m_settings.minArea) && (nb.isLeaf() || nb.area <= m_settings.minArea)) {
+      kept.push_back(l);
+      continue;
+    }
+    const double estimate = transferEstimate(na.centroid, h.normal(l.a), na.area, nb.centroid, h.normal(l.b), nb.area);
+    const bool crossRoom = m_mesh.regions[na.region].room != m_mesh.regions[nb.region].room;
+    const bool partial = l.transfer < 0.98 * estimate;
+    const bool refine = estimate > eps || (crossRoom && estimate > detail::kOpeningShare * eps) ||
+                        (partial && !crossRoom && estimate > detail::kPartialShare * eps);
+    if (!refine) {
+      kept.push_back(l);
+      continue;
+    }
+    split.push_back({l.a, l.b, eps});
+    ++stats.splitLinks;
+  }
+  if (split.empty()) return graph;
+  std::vector<Link> added = walkPairs(std::move(split), progress, stats.visibilityRays, stats.candidatePairs);
+  kept.insert(kept.end(), added.begin(), added.end());
+  return LinkGraph::build(std::move(kept), h);
 }
 
 std::vector<std::pair<Vec3, Vec3>> RadiosityModel::directSamplePoints() const {

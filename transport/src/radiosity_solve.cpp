@@ -41,10 +41,10 @@ double pushPull(const Hierarchy& h, std::uint32_t node, double irradianceAbove, 
 }
 
 // Irradiance gathered at `node` over its links from the current radiosities.
-double gatherAt(const RadiosityModel& model, std::size_t node, const std::vector<double>& radiosity) {
+double gatherAt(const LinkGraph& graph, std::size_t node, const std::vector<double>& radiosity) {
   double e = 0;
-  const auto& start = model.adjacencyStart();
-  const auto& adj = model.adjacency();
+  const auto& start = graph.start;
+  const auto& adj = graph.adjacency;
   for (std::uint32_t k = start[node]; k < start[node + 1]; ++k) e += adj[k].second * radiosity[adj[k].first];
   return e;
 }
@@ -59,6 +59,9 @@ double totalPower(const Hierarchy& h, const std::vector<double>& radiosity) {
 // Per-thread scratch of the point gather.
 struct GatherScratch {
   std::vector<Vec3> samples;
+  std::vector<Segment> segments;
+  std::vector<double> kernels;
+  std::vector<std::uint8_t> blocked;
   detail::NodeKernel kernel;
   std::vector<std::uint32_t> stack;
 };
@@ -111,17 +114,24 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
         h.samplePoints(q, count, samples);
         cast = visible = 0;
         double weight = 0, seen = 0;
+        scratch.segments.clear();
+        scratch.kernels.clear();
         for (const Vec3& y : samples) {
           const Vec3 dy = y - pt.position;
           const double dy2 = dy.squaredNorm();
           const double cp = pt.normal.dot(dy), cq = -nq.dot(dy);
           if (cp <= 0 || cq <= 0) continue;
-          ++cast;
-          const double k = cp * cq / (dy2 * dy2);
-          weight += k;
-          if (!model.caster().occluded(pt.position, y + detail::kSurfaceLift * nq)) {
+          scratch.kernels.push_back(cp * cq / (dy2 * dy2));
+          scratch.segments.push_back({pt.position, y + detail::kSurfaceLift * nq});
+        }
+        cast = static_cast<int>(scratch.segments.size());
+        scratch.blocked.resize(scratch.segments.size());
+        model.caster().occludedBatch(scratch.segments, scratch.blocked);
+        for (std::size_t k = 0; k < scratch.segments.size(); ++k) {
+          weight += scratch.kernels[k];
+          if (!scratch.blocked[k]) {
             ++visible;
-            seen += k;
+            seen += scratch.kernels[k];
           }
         }
         rays += static_cast<std::uint64_t>(cast);
@@ -166,11 +176,13 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
   return patchDirect;
 }
 
-RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect, Progress& progress) {
+RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect, Progress& progress,
+                                 const LinkGraph* links) {
   const auto start = Clock::now();
   const Hierarchy& h = model.hierarchy();
   LUXPLAN_CHECK(patchDirect.size() == model.mesh().patchCount());
-  LUXPLAN_CHECK(model.hasLinks());
+  LUXPLAN_CHECK(links || model.hasLinks());
+  const LinkGraph& graph = links ? *links : model.linkGraph();
   const std::size_t nodes = h.nodes().size();
   RadiositySolution solution;
   solution.leafDirect = std::move(patchDirect);
@@ -194,11 +206,11 @@ RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double
     if (s.gaussSeidel) {
       for (std::uint32_t r = 0; r < regions.size(); ++r) {
         if (regions[r].patches.empty()) continue;
-        for (std::uint32_t n : regionNodes[r]) gathered[n] = gatherAt(model, n, solution.radiosity);
+        for (std::uint32_t n : regionNodes[r]) gathered[n] = gatherAt(graph, n, solution.radiosity);
         pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
       }
     } else {
-      tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t n) { gathered[n] = gatherAt(model, n, solution.radiosity); });
+      tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t n) { gathered[n] = gatherAt(graph, n, solution.radiosity); });
       for (std::uint32_t r = 0; r < regions.size(); ++r)
         if (!regions[r].patches.empty()) pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
     }
@@ -315,6 +327,94 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
   progress.check();
   if (rays) *rays = rayCount.combine(std::plus<>());
   return irradiance;
+}
+
+LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vector<double> patchDirect,
+                                           std::span<const GatherPoint> points, std::span<const double> pointDirect,
+                                           Progress& progress) {
+  LUXPLAN_CHECK(pointDirect.size() == points.size());
+  LightAdaptiveResult result;
+  const RadiositySettings& s = model.settings();
+  const std::vector<double> direct = patchDirect;
+  result.solution = solveRadiosity(model, std::move(patchDirect), progress);
+  result.refinement.links = model.links().size();
+  auto gather = [&](std::span<const GatherPoint> at) {
+    const auto start = Clock::now();
+    std::uint64_t rays = 0;
+    std::vector<double> e = gatherIrradiance(model, result.solution, at, progress, &rays);
+    result.gatherRays += rays;
+    result.gatherSeconds += std::chrono::duration<double>(Clock::now() - start).count();
+    return e;
+  };
+  if (s.lightPasses <= 0 || s.lightEpsilon <= 0 || s.lightEpsilon >= s.epsilon) {
+    result.irradiance = gather(points);
+    result.points.assign(points.begin(), points.end());
+    return result;
+  }
+
+  // The share of interreflected light per room where it is seen, from a first gather at up to
+  // kSharePoints of the room's points: their 90th percentile (a dark corner counts, one outlier
+  // does not). Nodes of rooms without points, and points of no room, take the largest.
+  constexpr std::size_t kSharePoints = 64;
+  const auto start = Clock::now();
+  const Hierarchy& h = model.hierarchy();
+  const auto& regions = h.mesh().regions;
+  std::int32_t rooms = 0;
+  for (const PatchRegion& r : regions) rooms = std::max(rooms, r.room + 1);
+  for (const GatherPoint& p : points) rooms = std::max(rooms, p.room + 1);
+  std::vector<std::vector<std::size_t>> pointsOf(static_cast<std::size_t>(rooms) + 1);  // last: no room
+  for (std::size_t i = 0; i < points.size(); ++i)
+    pointsOf[points[i].room >= 0 ? static_cast<std::size_t>(points[i].room) : static_cast<std::size_t>(rooms)].push_back(i);
+  std::vector<GatherPoint> probe;
+  std::vector<std::size_t> probeRoom, probeIndex;
+  for (std::size_t r = 0; r < pointsOf.size(); ++r) {
+    const std::size_t n = pointsOf[r].size();
+    const std::size_t stride = std::max<std::size_t>(1, n / kSharePoints);
+    for (std::size_t k = 0; k < n; k += stride) {
+      probe.push_back(points[pointsOf[r][k]]);
+      probeRoom.push_back(r);
+      probeIndex.push_back(pointsOf[r][k]);
+    }
+  }
+  const std::vector<double> first = gather(probe);
+  std::vector<std::vector<double>> shares(pointsOf.size());
+  for (std::size_t k = 0; k < probe.size(); ++k) {
+    const double total = pointDirect[probeIndex[k]] + first[k];
+    shares[probeRoom[k]].push_back(total > 0 ? first[k] / total : 0.0);
+  }
+  std::vector<double> roomShare(pointsOf.size(), -1.0);
+  double largest = 0;
+  for (std::size_t r = 0; r < shares.size(); ++r) {
+    if (shares[r].empty()) continue;
+    auto q = shares[r].begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(shares[r].size() - 1));
+    std::nth_element(shares[r].begin(), q, shares[r].end());
+    roomShare[r] = *q;
+    largest = std::max(largest, *q);
+  }
+  if (roomShare.back() < 0) roomShare.back() = largest;
+  std::vector<double> nodeShare(h.nodes().size(), largest);
+  for (std::uint32_t n = 0; n < nodeShare.size(); ++n) {
+    const std::int32_t room = regions[h.node(n).region].room;
+    if (room >= 0 && roomShare[static_cast<std::size_t>(room)] >= 0) nodeShare[n] = roomShare[static_cast<std::size_t>(room)];
+  }
+
+  LinkGraph graph = model.linkGraph();
+  for (int pass = 0; pass < s.lightPasses; ++pass) {
+    const std::size_t before = result.refinement.splitLinks;
+    graph = model.refineForLight(graph, nodeShare, progress, result.refinement);
+    if (result.refinement.splitLinks == before) break;
+    ++result.refinement.passes;
+    result.solution = solveRadiosity(model, direct, progress, &graph);
+  }
+  result.refinement.links = graph.links.size();
+  result.refinement.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  // The gather's oracle refined the same way: A_s scaled by s ε / ε_light.
+  std::vector<GatherPoint> refined(points.begin(), points.end());
+  for (std::size_t r = 0; r < pointsOf.size(); ++r)
+    for (std::size_t i : pointsOf[r]) refined[i].oracleArea *= std::max(1.0, roomShare[r] * s.epsilon / s.lightEpsilon);
+  result.irradiance = gather(refined);
+  result.points = std::move(refined);
+  return result;
 }
 
 GatherWeights gatherWeights(const RadiosityModel& model, std::span<const GatherPoint> points, Progress& progress,

@@ -110,6 +110,45 @@ struct RayCaster::Impl {
     return ray.tfar < 0;  // Embree sets tfar to −inf on a hit
   }
 
+  // Segments traced eight at a time (rtcOccluded8): a link's rays run between two nodes, and
+  // coherent rays share the traversal.
+  void occludedBatch(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (std::size_t base = 0; base < segments.size(); base += 8) {
+      RTCRay8 ray;
+      alignas(32) int valid[8];
+      const std::size_t n = std::min<std::size_t>(8, segments.size() - base);
+      for (std::size_t k = 0; k < 8; ++k) {
+        valid[k] = 0;
+        if (k >= n) continue;
+        const Segment& seg = segments[base + k];
+        const Vec3 d = seg.to - seg.from;
+        const double length = d.norm();
+        const double offset = std::max(kEndOffset, 1e-6 * seg.from.cwiseAbs().maxCoeff());
+        const float tnear = static_cast<float>(offset), tfar = static_cast<float>(length - offset);
+        if (length <= 2 * kEndOffset || tfar <= tnear) continue;
+        const Vec3 dir = d / length;
+        ray.org_x[k] = static_cast<float>(seg.from.x());
+        ray.org_y[k] = static_cast<float>(seg.from.y());
+        ray.org_z[k] = static_cast<float>(seg.from.z());
+        ray.dir_x[k] = static_cast<float>(dir.x());
+        ray.dir_y[k] = static_cast<float>(dir.y());
+        ray.dir_z[k] = static_cast<float>(dir.z());
+        ray.tnear[k] = tnear;
+        ray.tfar[k] = tfar;
+        ray.time[k] = 0;
+        ray.mask[k] = std::numeric_limits<unsigned>::max();
+        ray.id[k] = 0;
+        ray.flags[k] = 0;
+        valid[k] = -1;
+      }
+      rtcOccluded8(valid, scene, &context, &ray);
+      for (std::size_t k = 0; k < n; ++k) blocked[base + k] = valid[k] != 0 && ray.tfar[k] < 0 ? 1 : 0;
+    }
+  }
+
   // Called by rtcPointQuery for each triangle whose bounds reach the query sphere.
   static bool testTriangle(RTCPointQueryFunctionArguments* args) {
     auto& query = *static_cast<ProximityQuery*>(args->userPtr);
@@ -185,6 +224,11 @@ void RayCaster::occluded(std::span<const Segment> segments, std::span<std::uint8
                       for (std::size_t i = range.begin(); i != range.end(); ++i)
                         blocked[i] = m_impl->occluded(segments[i].from, segments[i].to) ? 1 : 0;
                     });
+}
+
+void RayCaster::occludedBatch(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const {
+  LUXPLAN_CHECK(segments.size() == blocked.size());
+  m_impl->occludedBatch(segments, blocked);
 }
 
 std::optional<Hit> RayCaster::firstHit(const Vec3& origin, const Vec3& direction, double maxDistance) const {

@@ -28,6 +28,12 @@ struct RadiositySettings {
   int maxIterations = 1000;
   bool gaussSeidel = true;      ///< Gauss–Seidel over regions (else Jacobi)
   int directSamples = 4;        ///< points per patch for its direct irradiance
+  /// Refinement for one lighting (solveAndGatherForLight): passes in which links are refined
+  /// again down to A_i F_ij ≤ lightEpsilon / s and points gathered with their oracle scaled
+  /// the same way, s the share of interreflected light in the irradiance where they are seen.
+  /// 0 passes: the light-independent links and gather alone.
+  int lightPasses = 1;
+  double lightEpsilon = 0.0015;
 };
 
 /// A link from node `a` to node `b`, both directions: `transfer` = A_a F_ab = A_b F_ba (m²),
@@ -36,6 +42,29 @@ struct Link {
   std::uint32_t a = 0;
   std::uint32_t b = 0;
   double transfer = 0;
+};
+
+struct RadiositySolution;
+
+/// Links with the per-node adjacency the solver gathers over.
+struct LinkGraph {
+  std::vector<Link> links;
+  std::vector<std::uint32_t> start;                             ///< per node, into adjacency
+  std::vector<std::pair<std::uint32_t, double>> adjacency;     ///< (other node, F from this node to it)
+
+  /// Sorts the links (a deterministic order) and builds the adjacency.
+  static LinkGraph build(std::vector<Link> links, const Hierarchy& hierarchy);
+  std::size_t memoryBytes() const;
+};
+
+/// What a light-dependent refinement added.
+struct LightRefinementStats {
+  int passes = 0;                    ///< passes that split links
+  std::size_t splitLinks = 0;        ///< links replaced by their children's links
+  std::size_t links = 0;             ///< links of the final graph
+  std::uint64_t visibilityRays = 0;  ///< rays cast for the new links
+  std::uint64_t candidatePairs = 0;
+  double seconds = 0;                ///< refinement and re-solves
 };
 
 /// Work and size figures of a model.
@@ -63,14 +92,21 @@ class RadiosityModel {
 
   const PatchMesh& mesh() const { return m_mesh; }
   const Hierarchy& hierarchy() const { return *m_hierarchy; }
-  const std::vector<Link>& links() const { return m_links; }
+  const std::vector<Link>& links() const { return m_graph.links; }
+  const LinkGraph& linkGraph() const { return m_graph; }
   const RadiositySettings& settings() const { return m_settings; }
   const RadiosityStats& stats() const { return m_stats; }
   const RayCaster& caster() const { return *m_caster; }
 
   /// Per node: the links touching it, as (other node, form factor from this node to it).
-  const std::vector<std::uint32_t>& adjacencyStart() const { return m_adjStart; }
-  const std::vector<std::pair<std::uint32_t, double>>& adjacency() const { return m_adj; }
+  const std::vector<std::uint32_t>& adjacencyStart() const { return m_graph.start; }
+  const std::vector<std::pair<std::uint32_t, double>>& adjacency() const { return m_graph.adjacency; }
+
+  /// `graph` with its links refined for one lighting: down to A_i F_ij ≤ lightEpsilon / s, s
+  /// the larger `indirectShare` (per node: the share of interreflected light in the irradiance
+  /// where the node is seen) of its two ends. The model itself stays light-independent.
+  LinkGraph refineForLight(const LinkGraph& graph, std::span<const double> indirectShare, Progress& progress,
+                           LightRefinementStats& stats) const;
 
   /// True when light may pass between the two rooms (same room, or neighbours on one storey);
   /// a room of −1 (none) may interact with all.
@@ -85,15 +121,21 @@ class RadiosityModel {
  private:
   /// Drops room pairs that are neighbours by outline but that no ray between them connects.
   void cullHiddenNeighbours();
+  /// Two nodes to link, refined while the oracle's A·F exceeds `epsilon`.
+  struct NodePair {
+    std::uint32_t a, b;
+    double epsilon;
+  };
   void link(Progress& progress);
+  /// Refines the node pairs by the light-independent oracle into links.
+  std::vector<Link> walkPairs(std::vector<NodePair> pairs, Progress& progress, std::uint64_t& rays,
+                              std::uint64_t& candidatePairs) const;
 
   RadiositySettings m_settings;
   const RayCaster* m_caster;
   PatchMesh m_mesh;
   std::unique_ptr<Hierarchy> m_hierarchy;
-  std::vector<Link> m_links;
-  std::vector<std::uint32_t> m_adjStart;
-  std::vector<std::pair<std::uint32_t, double>> m_adj;
+  LinkGraph m_graph;
   std::vector<std::vector<char>> m_roomsMayInteract;
   RadiosityStats m_stats;
   bool m_linked = false;
@@ -127,8 +169,10 @@ BatchSolution solveRadiosityBatch(const RadiosityModel& model,
 std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,
                                           Progress& progress);
 
-/// Solves B = ρ (E_direct + Σ F B) by gather and push-pull.
-RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect, Progress& progress);
+/// Solves B = ρ (E_direct + Σ F B) by gather and push-pull over the model's links, or over
+/// `links` when given (a light-dependent refinement of them).
+RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect, Progress& progress,
+                                 const LinkGraph* links = nullptr);
 
 /// A point where the indirect irradiance is wanted.
 struct GatherPoint {
@@ -146,6 +190,25 @@ struct GatherPoint {
 std::vector<double> gatherIrradiance(const RadiosityModel& model, const RadiositySolution& solution,
                                      std::span<const GatherPoint> points, Progress& progress,
                                      std::uint64_t* rays = nullptr);
+
+/// Interreflected light at points for one lighting, with the links and the gather refined for
+/// it (RadiositySettings::lightEpsilon).
+struct LightAdaptiveResult {
+  RadiositySolution solution;      ///< on the refined links
+  std::vector<double> irradiance;  ///< indirect, lx, per point
+  std::vector<GatherPoint> points; ///< the points with the oracle areas they were gathered with
+  LightRefinementStats refinement;
+  std::uint64_t gatherRays = 0;
+  double gatherSeconds = 0;
+};
+
+/// Solves on the model's links; from a first gather at up to 64 points per room, the share s of
+/// interreflected light in each room (90th percentile; `pointDirect` is each point's direct
+/// irradiance, lx); refines the links (RadiosityModel::refineForLight), solves again and
+/// gathers at all points with their oracle area scaled by s ε / ε_light. What `analyze` reports.
+LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vector<double> patchDirect,
+                                           std::span<const GatherPoint> points, std::span<const double> pointDirect,
+                                           Progress& progress);
 
 /// The gather as a linear map: for point i, E_i = Σ_k weight[k] · B(node[k]) over
 /// k in [start[i], start[i+1]). Independent of the light, so the adjoint solve can use it.

@@ -41,6 +41,10 @@ class RayCaster {
   /// occluded() for many segments at once, in parallel; `blocked[i]` = 1 when segment i is blocked.
   void occluded(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const;
 
+  /// occluded() for a few coherent segments (the rays of one link) on the calling thread,
+  /// traced as packets; `blocked[i]` = 1 when segment i is blocked.
+  void occludedBatch(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const;
+
   /// The nearest triangle hit by the ray from `origin` along the unit `direction`, up to
   /// `maxDistance` m; nullopt when nothing is hit.
   std::optional<Hit> firstHit(const Vec3& origin, const Vec3& direction,
