@@ -230,14 +230,42 @@ int run(const DesignOptions& options) {
   const int first = autoCount ? std::max<int>(1, static_cast<int>(roomsWithSamples)) : lights;
   const int last = autoCount ? std::min<int>(static_cast<int>(op.candidates().size()), 4 * first + 8) : lights;
   bool met = false;
-  for (int k = first; k <= last; ++k) {
+  // One design at k lights: whether every room passes (by the operator), and the design.
+  auto attempt = [&](int k, bool refine) {
     settings.lights = k;
-    result = optimize::design(op, goal, settings, progress);
-    if (roomTargets) optimize::scaleToTargets(op, result, settings);
-    const optimize::RoomCompliance c = optimize::roomCompliance(op, result.illuminance, settings);
-    met = c.all;
-    tried.push_back({{"lights", k}, {"normalized_error", result.error}, {"all_rooms_pass", c.all}});
-    if (!autoCount || met) break;
+    settings.refine = refine;
+    optimize::DesignResult r = optimize::design(op, goal, settings, progress);
+    if (roomTargets) optimize::scaleToTargets(op, r, settings);
+    const optimize::RoomCompliance c = optimize::roomCompliance(op, r.illuminance, settings);
+    tried.push_back({{"lights", k}, {"refined", refine}, {"normalized_error", r.error}, {"all_rooms_pass", c.all}});
+    return std::pair{c.all, std::move(r)};
+  };
+  if (!autoCount) {
+    std::tie(met, result) = attempt(lights, !options.noRefine);
+  } else {
+    // The smallest count that passes, searched with annealing alone (refinement only improves
+    // a design): counts first + 1, 2, 4, ... until one passes, then bisection below it. Only the
+    // count found is refined.
+    int failing = first - 1, passing = -1;
+    for (int step = 0;; step = step == 0 ? 1 : 2 * step) {
+      const int k = std::min(last, first + step);
+      if (attempt(k, false).first) {
+        passing = k;
+        break;
+      }
+      failing = k;
+      if (k == last) break;
+    }
+    while (passing > 0 && passing - failing > 1) {
+      const int k = failing + (passing - failing) / 2;
+      if (attempt(k, false).first) passing = k;
+      else failing = k;
+    }
+    const int k = passing > 0 ? passing : last;
+    std::tie(met, result) = attempt(k, !options.noRefine);
+    // Refinement moves lights within a cell, so a count that passed before refinement passes
+    // after it in all but rare cases; one more light if not.
+    if (!met && k < last) std::tie(met, result) = attempt(k + 1, !options.noRefine);
   }
   const double designSeconds = since(t);
   if (autoCount && !met)
