@@ -46,6 +46,7 @@ target_include_directories(luxplan_flann SYSTEM INTERFACE ${FLANN_INCLUDE_DIR})
 target_link_libraries(luxplan_flann INTERFACE ${LZ4_LIBRARY})
 
 add_subdirectory(src)
+add_subdirectory(src/report)
 add_subdirectory(transport)
 add_subdirectory(optimize)
 add_subdirectory(src/cli)
@@ -61,11 +62,11 @@ endif()
 
 # Install and export so another CMake project can find_package(luxplan).
 include(CMakePackageConfigHelpers)
-install(TARGETS luxplan_warnings luxplan_core luxplan_transport luxplan_optimize luxplan_flann EXPORT luxplanTargets
+install(TARGETS luxplan_warnings luxplan_core luxplan_report luxplan_transport luxplan_optimize luxplan_flann EXPORT luxplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY src/include/luxplan transport/include/luxplan optimize/include/luxplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY src/include/luxplan src/report/include/luxplan transport/include/luxplan optimize/include/luxplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT luxplanTargets NAMESPACE luxplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/luxplan)
 configure_package_config_file(cmake/luxplanConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/luxplanConfig.cmake"

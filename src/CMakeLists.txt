@@ -29,6 +29,7 @@ add_library(luxplan_core
   compliance/grid.cpp
   compliance/requirements.cpp
   compliance/statistics.cpp
+  compliance/surfaces.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp"
 )
 add_library(luxplan::core ALIAS luxplan_core)

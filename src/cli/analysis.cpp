@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -28,12 +29,95 @@ std::vector<compliance::CalcGrid> roomGrids(const io::Project& project, const tr
   return grids;
 }
 
+double surfaceSpacing(const compliance::CalcGrid& grid) { return std::clamp(grid.maxSpacing, 0.25, 1.0); }
+
 std::vector<transport::GatherPoint> gridSamples(const std::vector<compliance::CalcGrid>& grids) {
   std::vector<transport::GatherPoint> samples;
   for (const compliance::CalcGrid& grid : grids)
     for (const Vec3& p : grid.points) samples.push_back({p, Vec3(0, 0, 1), 1.0, grid.room});
   return samples;
 }
+
+namespace {
+
+// Wall and ceiling points lying inside furniture (a wardrobe against a wall) are left out.
+void dropCovered(const Scene& scene, const transport::RayCaster& caster, std::vector<compliance::SurfaceSample>& samples,
+                 std::vector<double>* values) {
+  std::vector<Vec3> positions;
+  for (const auto& p : samples) positions.push_back(p.position);
+  const std::vector<std::uint8_t> covered = transport::insideFurniture(scene, caster, positions);
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (covered[k]) continue;
+    samples[kept] = samples[k];
+    if (values) (*values)[kept] = (*values)[k];
+    ++kept;
+  }
+  samples.resize(kept);
+  if (values) values->resize(kept);
+}
+
+// With interreflections the radiosity solution already holds the irradiance of every patch:
+// B = ρ (E_direct + E_gathered), so E = B / ρ at each leaf (its direct part alone where ρ = 0).
+// Casting gather rays from thousands of wall points would cost far more and add nothing.
+std::vector<RoomSurfaces> surfacesFromRadiosity(const Scene& scene, const std::vector<compliance::CalcGrid>& grids,
+                                                const transport::RadiosityModel& model,
+                                                const transport::RadiositySolution& solution,
+                                                const transport::RayCaster& caster) {
+  const transport::PatchMesh& mesh = model.mesh();
+  const auto& leafOf = model.hierarchy().leafOfPatch();
+  std::vector<RoomSurfaces> surfaces(grids.size());
+  std::vector<int> roomSlot(scene.rooms.size(), -1);
+  for (std::size_t r = 0; r < grids.size(); ++r) {
+    roomSlot[static_cast<std::size_t>(grids[r].room)] = static_cast<int>(r);
+    surfaces[r].spacing = model.settings().patchSize;
+  }
+  for (std::size_t p = 0; p < mesh.patchCount(); ++p) {
+    const transport::PatchRegion& region = mesh.regions[mesh.patchRegion[p]];
+    if (region.room < 0 || (region.role != SurfaceRole::Wall && region.role != SurfaceRole::Ceiling)) continue;
+    const int slot = roomSlot[static_cast<std::size_t>(region.room)];
+    if (slot < 0) continue;
+    RoomSurfaces& s = surfaces[static_cast<std::size_t>(slot)];
+    const double rho = region.reflectance;
+    const double e = rho > 0 ? solution.radiosity[leafOf[p]] / rho : solution.leafDirect[p];
+    const compliance::SurfaceSample sample{mesh.centroid(p) + 1e-4 * region.normal, region.normal, mesh.area(p)};
+    if (region.role == SurfaceRole::Wall) {
+      s.walls.push_back(sample);
+      s.wallIlluminance.push_back(e);
+    } else {
+      s.ceiling.push_back(sample);
+      s.ceilingIlluminance.push_back(e);
+    }
+  }
+  for (RoomSurfaces& s : surfaces) {
+    dropCovered(scene, caster, s.walls, &s.wallIlluminance);
+    dropCovered(scene, caster, s.ceiling, &s.ceilingIlluminance);
+  }
+  return surfaces;
+}
+
+// Direct light only: points on the walls and ceiling, computed like the work-plane points.
+std::vector<RoomSurfaces> surfacesFromPoints(const Scene& scene, const std::vector<compliance::CalcGrid>& grids,
+                                             const transport::RayCaster& caster, Progress& progress) {
+  std::vector<RoomSurfaces> surfaces;
+  for (const compliance::CalcGrid& grid : grids) {
+    RoomSurfaces s;
+    s.spacing = surfaceSpacing(grid);
+    s.walls = compliance::surfaceSamples(scene, grid.room, SurfaceRole::Wall, s.spacing);
+    s.ceiling = compliance::surfaceSamples(scene, grid.room, SurfaceRole::Ceiling, s.spacing);
+    dropCovered(scene, caster, s.walls, nullptr);
+    dropCovered(scene, caster, s.ceiling, nullptr);
+    for (auto [samples, values] : {std::pair{&s.walls, &s.wallIlluminance}, std::pair{&s.ceiling, &s.ceilingIlluminance}}) {
+      std::vector<transport::SamplePoint> points;
+      for (const auto& p : *samples) points.push_back({p.position, p.normal});
+      *values = transport::directIlluminance(scene.luminaires, points, caster, progress);
+    }
+    surfaces.push_back(std::move(s));
+  }
+  return surfaces;
+}
+
+}  // namespace
 
 AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
                        const AnalysisOptions& options, Progress& progress, Diagnostics& diagnostics) {
@@ -81,14 +165,28 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     const auto gatherStart = std::chrono::steady_clock::now();
     indirect = transport::gatherIrradiance(model, solution, gather, progress, &result.gatherRays);
     result.gatherSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - gatherStart).count();
+    if (options.surfaces) result.surfaces = surfacesFromRadiosity(scene, result.grids, model, solution, caster);
+  } else if (options.surfaces) {
+    result.surfaces = surfacesFromPoints(scene, result.grids, caster, progress);
   }
 
   const double mf = project.settings.maintenanceFactor;
   std::size_t offset = 0;
-  for (const compliance::CalcGrid& grid : result.grids) {
+  for (std::size_t r = 0; r < result.grids.size(); ++r) {
+    const compliance::CalcGrid& grid = result.grids[r];
     std::vector<double> values(grid.points.size());
     for (std::size_t k = 0; k < values.size(); ++k) values[k] = direct[offset + k] + indirect[offset + k];
-    result.rooms.push_back(compliance::evaluateRoom(scene, grid, values, project.settings));
+    compliance::RoomResult room = compliance::evaluateRoom(scene, grid, values, project.settings);
+    if (options.surfaces) {
+      RoomSurfaces& s = result.surfaces[r];
+      std::vector<double>& wall = s.wallIlluminance;
+      std::vector<double>& ceiling = s.ceilingIlluminance;
+      compliance::applySurfaceResults(room, compliance::surfaceStatistics(s.walls, wall, mf),
+                                      compliance::surfaceStatistics(s.ceiling, ceiling, mf), project.settings);
+      for (double& e : wall) e *= mf;
+      for (double& e : ceiling) e *= mf;
+    }
+    result.rooms.push_back(std::move(room));
     std::vector<double> maintained = values;
     for (double& e : maintained) e *= mf;
     result.gridIlluminance.push_back(std::move(maintained));
@@ -107,13 +205,23 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
 }
 
 std::string roomTableText(const Scene& scene, const AnalysisResult& result) {
-  Table table({"room", "area m²", "Em lx", "Emin lx", "Emax lx", "U0", "target Em", "target U0", "verdict"});
+  // Mean wall / ceiling lx where the room has a requirement for them, with the target.
+  auto surfaces = [](const compliance::RoomResult& r) -> std::string {
+    if (r.targetWallIlluminance <= 0 && r.targetCeilingIlluminance <= 0) return "-";
+    auto one = [](const compliance::SurfaceResult& s, bool checked, bool pass) {
+      if (!s.computed) return std::string("-");
+      return fmt::format("{:.0f}{}", s.average, checked && !pass ? "!" : "");
+    };
+    return one(r.walls, r.wallsChecked, r.passWalls) + "/" + one(r.ceiling, r.ceilingChecked, r.passCeiling);
+  };
+  Table table({"room", "area m²", "Em lx", "Emin lx", "Emax lx", "U0", "target Em", "target U0", "walls/ceiling lx",
+               "verdict"});
   for (const auto& r : result.rooms) {
     const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
     table.addRow({room.name, fmt::format("{:.1f}", r.areaM2), fmt::format("{:.0f}", r.average),
                   fmt::format("{:.0f}", r.minimum), fmt::format("{:.0f}", r.maximum),
                   fmt::format("{:.2f}", r.uniformity), fmt::format("{:.0f}", r.targetIlluminance),
-                  fmt::format("{:.2f}", r.targetUniformity), r.pass ? "pass" : "FAIL"});
+                  fmt::format("{:.2f}", r.targetUniformity), surfaces(r), r.pass ? "pass" : "FAIL"});
   }
   return table.render();
 }

@@ -7,6 +7,7 @@
 
 #include "luxplan/compliance/grid.h"
 #include "luxplan/compliance/statistics.h"
+#include "luxplan/compliance/surfaces.h"
 #include "luxplan/io/project.h"
 #include "luxplan/transport/direct_light.h"
 #include "luxplan/transport/radiosity.h"
@@ -21,10 +22,21 @@ struct ProbeResult {
   double indirect = 0;
 };
 
+/// A room's wall and ceiling points (furniture-covered ones left out) and their maintained lx:
+/// the radiosity patches with interreflections, points on the faces with direct light only.
+struct RoomSurfaces {
+  std::vector<compliance::SurfaceSample> walls;
+  std::vector<compliance::SurfaceSample> ceiling;
+  std::vector<double> wallIlluminance;     ///< maintained lx at each wall point
+  std::vector<double> ceilingIlluminance;  ///< maintained lx at each ceiling point
+  double spacing = 0;  ///< sampling length (the patch size with interreflections), m
+};
+
 struct AnalysisResult {
   std::vector<compliance::CalcGrid> grids;          ///< one per room
   std::vector<std::vector<double>> gridIlluminance; ///< maintained lx at each grid point
   std::vector<compliance::RoomResult> rooms;
+  std::vector<RoomSurfaces> surfaces;               ///< one per room (empty when not computed)
   std::vector<ProbeResult> probes;
   std::string transport = "direct only";  ///< what light transport was computed
   transport::DirectStats direct;
@@ -41,6 +53,7 @@ struct AnalysisResult {
 
 struct AnalysisOptions {
   bool interreflections = true;  ///< false: direct light only
+  bool surfaces = true;          ///< also compute the illuminance on every room's walls and ceiling
   transport::RadiositySettings radiosity;
   /// A ray caster and a linked radiosity model of the same scene and settings to reuse (both or
   /// neither); null: built here.
@@ -51,6 +64,10 @@ struct AnalysisOptions {
 /// The EN 12464-1 calculation grid of every room (in room order), points inside furniture left out.
 std::vector<compliance::CalcGrid> roomGrids(const io::Project& project, const transport::RayCaster& caster,
                                             Diagnostics& diagnostics);
+/// Sampling length on walls and ceilings for a room's grid, m: its work-plane spacing p, within
+/// [0.25, 1] m.
+double surfaceSpacing(const compliance::CalcGrid& grid);
+
 /// The grids' points as gather points (work plane, +z), sorted by room.
 std::vector<transport::GatherPoint> gridSamples(const std::vector<compliance::CalcGrid>& grids);
 

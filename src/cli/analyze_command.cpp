@@ -13,6 +13,9 @@
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/io/luminaire_file.h"
+#include "luxplan/report/exports.h"
+#include "report_builder.h"
+#include "report_outputs.h"
 #include "terminal.h"
 
 namespace luxplan::cli {
@@ -35,6 +38,7 @@ struct AnalyzeOptions {
   transport::RadiositySettings radiosity;
   bool gridPoints = false;
   bool quiet = false;
+  ReportRequest report;
 };
 
 nlohmann::json settingsJson(const io::Project& project, const AnalysisResult& result,
@@ -64,39 +68,6 @@ nlohmann::json settingsJson(const io::Project& project, const AnalysisResult& re
           {"values", "maintained illuminance = computed x maintenance factor"},
           {"visibility", "one Embree occlusion ray per luminaire and point"},
           {"furniture", "grid points inside closed furniture are excluded"}};
-}
-
-nlohmann::json roomJson(const Scene& scene, const compliance::CalcGrid& grid,
-                        const compliance::RoomResult& r) {
-  const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
-  return {{"name", room.name},
-          {"storey", room.storey},
-          {"type", room.type},
-          {"area_m2", r.areaM2},
-          {"points", r.pointCount},
-          {"Em_lx", r.average},
-          {"Emin_lx", r.minimum},
-          {"Emax_lx", r.maximum},
-          {"U0", r.uniformity},
-          {"target_Em_lx", r.targetIlluminance},
-          {"target_U0", r.targetUniformity},
-          {"pass", r.pass},
-          {"requirement",
-           {{"type", r.requirement.type},
-            {"task", r.requirement.task},
-            {"Em_lx", r.requirement.maintainedIlluminance},
-            {"U0", r.requirement.uniformity},
-            {"within_standard", r.requirement.withinStandard},
-            {"fallback", r.requirementFromFallback},
-            {"source", r.requirement.reference}}},
-          {"grid",
-           {{"workplane_z_m", grid.workPlaneZ},
-            {"border_m", grid.borderZone},
-            {"dimension_m", grid.dimension},
-            {"max_spacing_m", grid.maxSpacing},
-            {"spacing_m", {grid.spacingU, grid.spacingV}},
-            {"count", {grid.countU, grid.countV}},
-            {"excluded_inside_furniture", grid.excludedInsideFurniture}}}};
 }
 
 std::string csvText(const Scene& scene, const AnalysisResult& result, double maintenanceFactor) {
@@ -138,6 +109,7 @@ void checkWritable(const std::string& target) {
 int run(const AnalyzeOptions& options) {
   checkWritable(options.json);
   checkWritable(options.csv);
+  checkReportTargets(options.report);
   Diagnostics diagnostics;
   io::LoadOptions load;
   if (!options.unit.empty()) load.unit = io::parseLengthUnit(options.unit, "--unit");
@@ -163,6 +135,8 @@ int run(const AnalyzeOptions& options) {
   for (const std::string& w : diagnostics.warnings) spdlog::warn("{}", w);
 
   const Scene& scene = project.scene;
+  const report::Report report =
+      buildReport(project, result, {"analyze", !options.directOnly, options.radiosity}, diagnostics);
   // Every output is staged before any is committed: an error leaves nothing half-written.
   io::AtomicOutputs outputs;
   if (!options.json.empty()) {
@@ -172,18 +146,8 @@ int run(const AnalyzeOptions& options) {
     doc["transport"] = result.transport;
     doc["settings"] = settingsJson(project, result, options);
     doc["rooms"] = nlohmann::json::array();
-    for (std::size_t i = 0; i < result.rooms.size(); ++i) {
-      nlohmann::json room = roomJson(scene, result.grids[i], result.rooms[i]);
-      if (options.gridPoints) {
-        nlohmann::json points = nlohmann::json::array();
-        for (std::size_t k = 0; k < result.grids[i].points.size(); ++k) {
-          const Vec3& p = result.grids[i].points[k];
-          points.push_back({p.x(), p.y(), p.z(), result.gridIlluminance[i][k]});
-        }
-        room["grid"]["points_xyz_E"] = std::move(points);
-      }
-      doc["rooms"].push_back(std::move(room));
-    }
+    // The rooms as the compliance report writes them, so both carry the same keys and numbers.
+    for (const report::RoomResult& room : report.rooms) doc["rooms"].push_back(report::roomJson(room, options.gridPoints));
     doc["luminaires"] = nlohmann::json::array();
     for (const Luminaire& l : scene.luminaires)
       doc["luminaires"].push_back({{"id", l.id},
@@ -219,6 +183,7 @@ int run(const AnalyzeOptions& options) {
     outputs.stage(options.json, doc.dump(2) + "\n");
   }
   if (!options.csv.empty()) outputs.stage(options.csv, csvText(scene, result, project.settings.maintenanceFactor));
+  const double pdfSeconds = stageReports(outputs, options.report, report);
   outputs.commit();
 
   if (!options.quiet) {
@@ -243,6 +208,8 @@ int run(const AnalyzeOptions& options) {
     for (const auto& g : result.grids) excluded += g.excludedInsideFurniture;
     if (excluded > 0)
       std::cout << fmt::format("{} grid points inside furniture were left out (listed per room in --json).\n", excluded);
+    if (!options.report.pdf.empty())
+      std::cout << fmt::format("Report written to {} ({:.2f} s).\n", options.report.pdf, pdfSeconds);
     if (!result.probes.empty()) {
       Table probeTable({"probe", "x", "y", "z", "E lx", "E direct lx", "E indirect lx"});
       for (std::size_t i = 0; i < result.probes.size(); ++i) {
@@ -255,7 +222,7 @@ int run(const AnalyzeOptions& options) {
       std::cout << "\n" << probeTable.render();
     }
   }
-  return kExitOk;
+  return report.allPass ? kExitOk : kExitNonCompliant;
 }
 
 }  // namespace
@@ -263,6 +230,8 @@ int run(const AnalyzeOptions& options) {
 std::function<int()> addAnalyzeCommand(CLI::App& app) {
   auto options = std::make_shared<AnalyzeOptions>();
   CLI::App* cmd = app.add_subcommand("analyze", "Illuminance per room and compliance of a luminaire layout");
+  cmd->footer("Exit code 0 when every room meets its requirements, 3 when any room fails (all outputs are "
+              "still written), 2 on bad input.");
   cmd->add_option("scene", options->scene, "Model: .obj, .plan.json or .luxplan.json project")
       ->required()
       ->check(CLI::ExistingFile);
@@ -298,6 +267,7 @@ std::function<int()> addAnalyzeCommand(CLI::App& app) {
       ->check(CLI::Range(1e-9, 0.1));
   cmd->add_flag("--grid-points", options->gridPoints,
                 "Include every grid point [x, y, z, E_lx] in the --json output");
+  addReportOptions(cmd, options->report);
   cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");
   return [options, cmd]() { return cmd->parsed() ? run(*options) : -1; };
 }

@@ -8,7 +8,12 @@
 namespace luxplan::cli {
 
 /// Exit codes, documented in --help.
-enum ExitCode : int { kExitOk = 0, kExitInternal = 1, kExitBadInput = 2 };
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitInternal = 1,
+  kExitBadInput = 2,
+  kExitNonCompliant = 3,  ///< analyze/design finished, but at least one room fails its requirements
+};
 
 /// Registers `analyze`; the returned function runs it and returns the exit code.
 std::function<int()> addAnalyzeCommand(CLI::App& app);

@@ -21,6 +21,8 @@
 #include "luxplan/optimize/design.h"
 #include "luxplan/transport/direct_light.h"
 #include "operator_study.h"
+#include "report_builder.h"
+#include "report_outputs.h"
 #include "terminal.h"
 
 namespace luxplan::cli {
@@ -48,6 +50,7 @@ struct DesignOptions {
   std::string curve;
   OperatorRequest request;
   bool quiet = false;
+  ReportRequest report;
 };
 
 // Computed illuminance (no maintenance factor) of `luminaires` at the samples: direct plus
@@ -146,6 +149,7 @@ int run(const DesignOptions& options) {
     if (!target->empty() && !parent.empty() && !std::filesystem::is_directory(parent))
       throw Error(*target, "cannot write: directory " + parent.string() + " does not exist");
   }
+  checkReportTargets(options.report);
   if (static_cast<int>(!options.goalFrom.empty()) + static_cast<int>(!options.goalPaint.empty()) +
           static_cast<int>(!options.targets.empty()) > 1)
     throw Error("--goal-from", "give one of --goal-from, --goal-paint and --targets");
@@ -349,6 +353,10 @@ int run(const DesignOptions& options) {
         {"warnings", diagnostics.warnings}};
     outputs.stage(options.json, doc.dump(2) + "\n");
   }
+  // The report of the layout as the forward analysis checked it.
+  const report::Report report =
+      buildReport(check, analysis, {"design", true, options.request.radiosity}, diagnostics);
+  stageReports(outputs, options.report, report);
   outputs.commit();
 
   if (!options.quiet) {
@@ -377,7 +385,7 @@ int run(const DesignOptions& options) {
       std::cout << fmt::format("Layout written to {}; re-check with: luxplan analyze {} --luminaires {}\n", options.out,
                                options.scene, options.out);
   }
-  return kExitOk;
+  return report.allPass ? kExitOk : kExitNonCompliant;
 }
 
 }  // namespace
@@ -385,6 +393,8 @@ int run(const DesignOptions& options) {
 std::function<int()> addDesignCommand(CLI::App& app) {
   auto options = std::make_shared<DesignOptions>();
   CLI::App* cmd = app.add_subcommand("design", "Place luminaires and set their output to meet a lighting goal");
+  cmd->footer("Exit code 0 when every room of the designed layout meets its requirements, 3 when any room fails "
+              "(all outputs are still written), 2 on bad input.");
   cmd->add_option("scene", options->scene, "Model: .obj, .plan.json or .luxplan.json project")
       ->required()
       ->check(CLI::ExistingFile);
@@ -423,6 +433,7 @@ std::function<int()> addDesignCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", r.cache, "Operator cache directory");
   cmd->add_flag("--no-cache", r.noCache, "Neither read nor write the operator cache");
+  addReportOptions(cmd, options->report);
   cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");
   return [options, cmd]() { return cmd->parsed() ? run(*options) : -1; };
 }

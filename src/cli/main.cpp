@@ -19,8 +19,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("luxplan ") + LUXPLAN_VERSION);
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 success; 1 internal error; 2 bad input (the message names the file and the place;\n"
-      "nothing is written).\n"
+      "Exit codes: 0 success (analyze, design: every room meets its requirements); 1 internal error;\n"
+      "2 bad input (the message names the file and the place; nothing is written); 3 analyze or design\n"
+      "finished and wrote its outputs, but at least one room fails its requirements (for CI).\n"
       "All illuminances are maintained values in lx (computed x maintenance factor); lengths in m.");
   std::vector<std::function<int()>> commands = {addAnalyzeCommand(app), addLuminaireCommand(app),
                                                     addOperatorCommand(app), addDesignCommand(app)};

@@ -19,6 +19,11 @@ RoomResult requirementFor(const Room& room) {
   result.targetIlluminance =
       room.calculation.targetIlluminance.value_or(result.requirement.maintainedIlluminance);
   result.targetUniformity = room.calculation.targetUniformity.value_or(result.requirement.uniformity);
+  result.targetWallIlluminance =
+      room.calculation.targetWallIlluminance.value_or(result.requirement.wallIlluminance.value_or(0));
+  result.targetCeilingIlluminance =
+      room.calculation.targetCeilingIlluminance.value_or(result.requirement.ceilingIlluminance.value_or(0));
+  result.targetWallCeilingUniformity = result.requirement.wallCeilingUniformity.value_or(0);
   return result;
 }
 
@@ -40,9 +45,24 @@ RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<cons
     result.maximum = mf * *std::max_element(illuminance.begin(), illuminance.end());
     result.uniformity = result.average > 0 ? result.minimum / result.average : 0;
   }
-  result.pass = !illuminance.empty() && result.average >= result.targetIlluminance &&
-                result.uniformity >= result.targetUniformity;
+  result.passWorkPlane = !illuminance.empty() && result.average >= result.targetIlluminance &&
+                         result.uniformity >= result.targetUniformity;
+  result.pass = result.passWorkPlane;
   return result;
+}
+
+void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const SurfaceResult& ceiling,
+                         const Settings& settings) {
+  result.walls = walls;
+  result.ceiling = ceiling;
+  const bool edition2021 = settings.gridRule == GridRule::En12464_2021;
+  result.wallsChecked = edition2021 && result.targetWallIlluminance > 0 && walls.computed;
+  result.ceilingChecked = edition2021 && result.targetCeilingIlluminance > 0 && ceiling.computed;
+  result.passWalls = !result.wallsChecked || (walls.average >= result.targetWallIlluminance &&
+                                              walls.uniformity >= result.targetWallCeilingUniformity);
+  result.passCeiling = !result.ceilingChecked || (ceiling.average >= result.targetCeilingIlluminance &&
+                                                  ceiling.uniformity >= result.targetWallCeilingUniformity);
+  result.pass = result.passWorkPlane && result.passWalls && result.passCeiling;
 }
 
 }  // namespace luxplan::compliance

@@ -18,6 +18,10 @@ struct Requirement {
   std::optional<double> colourRendering;  ///< minimum Ra (informative here)
   bool withinStandard = true;  ///< false for guidance values outside EN 12464-1's scope
   std::string reference;       ///< where the row comes from (standard, edition, table/ref. no.)
+  std::optional<double> wallIlluminance;     ///< required mean maintained illuminance on the walls, lx
+  std::optional<double> ceilingIlluminance;  ///< required mean maintained illuminance on the ceiling, lx
+  std::optional<double> wallCeilingUniformity;  ///< required U0 on walls and ceiling
+  std::string wallCeilingReference;  ///< where the wall and ceiling values come from
 };
 
 /// The compiled-in table.

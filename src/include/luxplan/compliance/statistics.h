@@ -7,6 +7,7 @@
 
 #include "luxplan/compliance/grid.h"
 #include "luxplan/compliance/requirements.h"
+#include "luxplan/compliance/surfaces.h"
 
 namespace luxplan::compliance {
 
@@ -23,7 +24,17 @@ struct RoomResult {
   double targetUniformity = 0;   ///< required U0
   Requirement requirement;       ///< the table row used (targets may be overridden by the room)
   bool requirementFromFallback = false;  ///< the room's type was unknown
-  bool pass = false;             ///< Em ≥ target Em and U0 ≥ target U0
+  double targetWallIlluminance = 0;     ///< required mean on the walls, lx (0: none)
+  double targetCeilingIlluminance = 0;  ///< required mean on the ceiling, lx (0: none)
+  double targetWallCeilingUniformity = 0;  ///< required U0 on walls and ceiling (0: none)
+  SurfaceResult walls;    ///< the room's walls (computed only when asked for)
+  SurfaceResult ceiling;  ///< the room's ceiling
+  bool wallsChecked = false;    ///< the wall requirement is part of the verdict
+  bool ceilingChecked = false;  ///< the ceiling requirement is part of the verdict
+  bool passWorkPlane = false;   ///< Em ≥ target Em and U0 ≥ target U0 on the work plane
+  bool passWalls = true;        ///< walls meet their requirement (true when not checked)
+  bool passCeiling = true;      ///< ceiling meets its requirement (true when not checked)
+  bool pass = false;             ///< passWorkPlane and passWalls and passCeiling
 };
 
 /// The requirement of a room: its type's row (or the fallback), with the room's overrides.
@@ -32,5 +43,11 @@ RoomResult requirementFor(const Room& room);
 /// Statistics of a room's grid from computed (initial) illuminances at its points, in lx.
 RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<const double> illuminance,
                         const Settings& settings);
+
+/// Adds the wall and ceiling results to `result` and updates the verdict. A surface is checked
+/// when the EN 12464-1:2021 edition is selected (settings.gridRule), the room has a requirement
+/// for it (> 0 lx) and the surface was computed.
+void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const SurfaceResult& ceiling,
+                         const Settings& settings);
 
 }  // namespace luxplan::compliance

@@ -42,6 +42,8 @@ struct RoomCalculation {
   std::optional<double> gridSpacing;        ///< forced grid spacing, m
   std::optional<double> targetIlluminance;  ///< required maintained illuminance Em, lx
   std::optional<double> targetUniformity;   ///< required U0 = Emin / Eavg
+  std::optional<double> targetWallIlluminance;     ///< required mean on the walls, lx (0: not checked)
+  std::optional<double> targetCeilingIlluminance;  ///< required mean on the ceiling, lx (0: not checked)
 };
 
 /// A room: the space the standard's requirements apply to.

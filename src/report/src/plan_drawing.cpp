@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: MIT
+#include "plan_drawing.h"
+
+#include <QPainterPath>
+#include <QPolygonF>
+#include <algorithm>
+#include <cmath>
+
+#include "contours.h"
+
+namespace luxplan::report::detail {
+namespace {
+
+// A perceptually ordered ramp from dark blue through green and yellow to dark red, the usual
+// false-colour reading of lighting software (low = cold, high = warm).
+constexpr double kRamp[][3] = {{0.19, 0.07, 0.43}, {0.15, 0.38, 0.88}, {0.10, 0.70, 0.80}, {0.30, 0.82, 0.40},
+                               {0.85, 0.88, 0.25}, {0.98, 0.62, 0.15}, {0.85, 0.22, 0.10}, {0.55, 0.05, 0.05}};
+constexpr int kRampSize = sizeof(kRamp) / sizeof(kRamp[0]);
+
+}  // namespace
+
+QColor falseColour(double e, double top) {
+  const double t = std::clamp(top > 0 ? e / top : 0.0, 0.0, 1.0) * (kRampSize - 1);
+  const int i = std::min(static_cast<int>(t), kRampSize - 2);
+  const double f = t - i;
+  auto mix = [&](int c) { return (1 - f) * kRamp[i][c] + f * kRamp[i + 1][c]; };
+  return QColor::fromRgbF(mix(0), mix(1), mix(2));
+}
+
+double drawRoomPlan(PageWriter& page, const RoomResult& room, const std::vector<Luminaire>& luminaires, double x,
+                    double y, double w, double h) {
+  QPainter& p = page.painter();
+  const double scaleWidth = 24;  // colour scale and its labels, mm
+  const double planW = w - scaleWidth - 4;
+  const double barHeight = 9;    // scale bar below the plan, mm
+
+  // Plan extent: the outline and every grid point, with a small margin.
+  Eigen::AlignedBox2d box;
+  for (const Vec2& v : room.outline) box.extend(v);
+  for (const GridPoint& g : room.grid.points) box.extend(g.position.head<2>());
+  if (box.isEmpty()) return 0;
+  const Vec2 size = box.sizes().cwiseMax(Vec2(0.5, 0.5));
+  const double metre = std::min(planW / size.x(), (h - barHeight) / size.y());  // mm per m
+  const double usedW = size.x() * metre, usedH = size.y() * metre;
+  const double ox = x + (planW - usedW) / 2, oy = y;
+  // Plan y grows to the north, page y downwards.
+  auto toPage = [&](const Vec2& v) {
+    return page.at(ox + (v.x() - box.min().x()) * metre, oy + (box.max().y() - v.y()) * metre);
+  };
+
+  const double top = roundUp(std::max(room.maximum, 1.0));
+  // Cells: each point colours the rectangle it stands for.
+  p.save();
+  const Vec2 du = room.grid.axisU * room.grid.spacingU / 2, dv = room.grid.axisV * room.grid.spacingV / 2;
+  for (const GridPoint& g : room.grid.points) {
+    const Vec2 c = g.position.head<2>();
+    const QPolygonF cell({toPage(c - du - dv), toPage(c + du - dv), toPage(c + du + dv), toPage(c - du + dv)});
+    const QColor colour = falseColour(g.illuminance, top);
+    p.setPen(QPen(colour, page.u(0.05)));  // closes hairline gaps between neighbouring cells
+    p.setBrush(colour);
+    p.drawPolygon(cell);
+  }
+
+  // Furniture: upward faces, grey, over the grid (points inside furniture are not computed).
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(150, 150, 150, 150));
+  for (const auto& t : room.furniture) p.drawPolygon(QPolygonF({toPage(t[0]), toPage(t[1]), toPage(t[2])}));
+
+  // Isolux lines, each level labelled once, at its longest piece.
+  const std::vector<double> levels = contourLevels(room.minimum, room.maximum, 6);
+  p.setBrush(Qt::NoBrush);
+  for (double level : levels) {
+    const auto segments = isoline(room.grid, level);
+    if (segments.empty()) continue;
+    QPainterPath path;
+    const ContourSegment* longest = &segments.front();
+    for (const ContourSegment& s : segments) {
+      path.moveTo(toPage(s.a));
+      path.lineTo(toPage(s.b));
+      if ((s.b - s.a).squaredNorm() > (longest->b - longest->a).squaredNorm()) longest = &s;
+    }
+    p.setPen(QPen(QColor(20, 20, 20), page.u(0.25)));
+    p.drawPath(path);
+    const QPointF mid = (toPage(longest->a) + toPage(longest->b)) / 2;
+    const QString label = QString::number(level, 'f', 0);
+    p.setFont(page.font(5.5));
+    const QRectF labelBox(mid.x() - page.u(4), mid.y() - page.u(1.4), page.u(8), page.u(2.8));
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 255, 255, 215));
+    p.drawRoundedRect(labelBox.adjusted(page.u(1.2), 0, -page.u(1.2), 0), page.u(0.5), page.u(0.5));
+    p.setPen(QColor(20, 20, 20));
+    p.drawText(labelBox, Qt::AlignCenter, label);
+    p.setBrush(Qt::NoBrush);
+  }
+
+  // The room outline.
+  QPolygonF outline;
+  for (const Vec2& v : room.outline) outline << toPage(v);
+  p.setPen(QPen(Qt::black, page.u(0.5)));
+  p.setBrush(Qt::NoBrush);
+  p.drawPolygon(outline);
+
+  // Luminaires: a white disc with a cross, and the id.
+  for (const Luminaire& l : luminaires) {
+    if (std::find(room.luminaireIds.begin(), room.luminaireIds.end(), l.id) == room.luminaireIds.end()) continue;
+    const QPointF c = toPage(l.position.head<2>());
+    const double r = page.u(1.6);
+    p.setPen(QPen(Qt::black, page.u(0.3)));
+    p.setBrush(Qt::white);
+    p.drawEllipse(c, r, r);
+    p.drawLine(c - QPointF(r, 0), c + QPointF(r, 0));
+    p.drawLine(c - QPointF(0, r), c + QPointF(0, r));
+    p.setFont(page.font(5.5));
+    p.drawText(QRectF(c.x() + r * 1.2, c.y() - page.u(3.6), page.u(30), page.u(2.6)),
+               Qt::AlignLeft | Qt::AlignVCenter, QString::fromStdString(l.id));
+  }
+
+  // Scale bar: a round length near a fifth of the plan width.
+  const double barMetres = roundUp(std::max(0.5, size.x() / 5)) ;
+  const double barY = oy + usedH + 3;
+  p.setPen(QPen(Qt::black, page.u(0.3)));
+  p.setBrush(Qt::black);
+  p.drawRect(QRectF(page.at(ox, barY), page.at(ox + barMetres * metre, barY + 1.2)));
+  page.text(ox, barY + 1.4, 40, 3.5, QString("0"), 6.5, Qt::AlignLeft | Qt::AlignVCenter);
+  page.text(ox + barMetres * metre - 20, barY + 1.4, 40, 3.5, QString("%1 m").arg(barMetres), 6.5,
+            Qt::AlignHCenter | Qt::AlignVCenter);
+
+  // Colour scale with ticks in lx.
+  const double sx = x + w - scaleWidth + 2, sw = 5, sh = std::min(usedH, 70.0), sy = oy;
+  const int steps = 64;
+  p.setPen(Qt::NoPen);
+  for (int i = 0; i < steps; ++i) {
+    const double e = top * (i + 0.5) / steps;
+    p.setBrush(falseColour(e, top));
+    const double y0 = sy + sh * (1 - static_cast<double>(i + 1) / steps);
+    p.drawRect(QRectF(page.at(sx, y0), page.at(sx + sw, y0 + sh / steps + 0.05)));
+  }
+  p.setPen(QPen(Qt::black, page.u(0.2)));
+  p.setBrush(Qt::NoBrush);
+  p.drawRect(QRectF(page.at(sx, sy), page.at(sx + sw, sy + sh)));
+  const std::vector<double> ticks = [&] {
+    std::vector<double> t = contourLevels(0, top, 4);
+    t.insert(t.begin(), 0.0);
+    t.push_back(top);
+    return t;
+  }();
+  for (double t : ticks) {
+    const double ty = sy + sh * (1 - t / top);
+    p.setPen(QPen(Qt::black, page.u(0.2)));
+    p.drawLine(page.at(sx + sw, ty), page.at(sx + sw + 1.2, ty));
+    page.text(sx + sw + 1.6, ty - 1.6, 14, 3.2, QString::number(t, 'f', 0), 6.5, Qt::AlignLeft | Qt::AlignVCenter);
+  }
+  page.text(sx - 1, sy + sh + 1, 20, 3.5, QStringLiteral("E in lx"), 6.5, Qt::AlignLeft | Qt::AlignVCenter, true);
+  p.restore();
+  return usedH + barHeight;
+}
+
+}  // namespace luxplan::report::detail
