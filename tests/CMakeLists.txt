@@ -27,7 +27,21 @@ luxplan_add_test_binary(core_tests
     core/eulumdat_reader_test.cpp
     core/grid_test.cpp
     core/statistics_test.cpp
+    core/requirements_test.cpp
+    core/surfaces_test.cpp
   LIBS luxplan::core)
+
+# The report library: exports, drawing helpers, and the PDF's text layer (read with pdftotext).
+find_program(LUXPLAN_PDFTOTEXT pdftotext)
+luxplan_add_test_binary(report_tests
+  SOURCES
+    report/exports_test.cpp
+    report/contours_test.cpp
+    report/pdf_report_test.cpp
+    report/report_fixture.cpp
+  LIBS luxplan::report nlohmann_json::nlohmann_json)
+target_include_directories(report_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/report/src")
+target_compile_definitions(report_tests PRIVATE LUXPLAN_PDFTOTEXT="${LUXPLAN_PDFTOTEXT}")
 
 luxplan_add_test_binary(transport_tests
   SOURCES
@@ -43,8 +57,10 @@ luxplan_add_test_binary(transport_tests
 luxplan_add_test_binary(cli_tests
   SOURCES
     cli/cli_test.cpp
+    cli/report_cli_test.cpp
   LIBS luxplan::core nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests luxplan)
+target_compile_definitions(cli_tests PRIVATE LUXPLAN_PDFTOTEXT="${LUXPLAN_PDFTOTEXT}")
 
 luxplan_add_test_binary(optimize_tests
   SOURCES

@@ -29,7 +29,7 @@ std::string mounting(const Scene& scene, const Luminaire& l, int room) {
   if (room < 0) return "outside every room";
   const Room& r = scene.rooms[static_cast<std::size_t>(room)];
   const double below = r.floorZ + r.height - l.position.z();
-  std::string text = below <= 0.05 ? "ceiling" : fmt::format("pendant, {:.2f} m below ceiling", below);
+  std::string text = below <= 0.05 ? "ceiling" : fmt::format("pendant, {:.2f} m below", below);
   if (l.aim.z() > -0.999) text += fmt::format(", aimed ({:.2f}, {:.2f}, {:.2f})", l.aim.x(), l.aim.y(), l.aim.z());
   return text;
 }

@@ -46,16 +46,26 @@ nlohmann::json readJson(const fs::path& file) {
   return nlohmann::json::parse(in);
 }
 
+// 0 when every room of an analyze/design JSON passes, 3 when any fails.
+int verdictCode(const nlohmann::json& doc) {
+  for (const auto& room : doc["rooms"])
+    if (!room["pass"].get<bool>()) return 3;
+  return 0;
+}
+
+bool finished(int exitCode) { return exitCode == 0 || exitCode == 3; }
+
 const std::string kApartment = std::string(LUXPLAN_SOURCE_DIR) + "/data/apartment/apartment.luxplan.json";
 
 TEST(Cli, AnalyzeApartmentWritesJsonAndCsv) {
   const fs::path dir = freshDir("apartment");
   const CliRun run = luxplan("analyze " + kApartment + " --json " + (dir / "out.json").string() + " --csv " +
                           (dir / "out.csv").string());
-  ASSERT_EQ(run.exitCode, 0) << run.output;
+  ASSERT_TRUE(finished(run.exitCode)) << run.output;
   EXPECT_THAT(run.output, HasSubstr("direct + indirect"));
   EXPECT_THAT(run.output, HasSubstr("Em lx"));
   const nlohmann::json doc = readJson(dir / "out.json");
+  EXPECT_EQ(run.exitCode, verdictCode(doc));
   ASSERT_EQ(doc["rooms"].size(), 9u);
   for (const auto& room : doc["rooms"]) {
     for (const char* key : {"name", "storey", "area_m2", "Em_lx", "Emin_lx", "Emax_lx", "U0", "target_Em_lx",
@@ -73,9 +83,10 @@ TEST(Cli, AnalyzeApartmentWritesJsonAndCsv) {
 
   // --direct-only: every room darker, never brighter, than with interreflections.
   const CliRun direct = luxplan("analyze " + kApartment + " --direct-only --json " + (dir / "direct.json").string());
-  ASSERT_EQ(direct.exitCode, 0) << direct.output;
+  ASSERT_TRUE(finished(direct.exitCode)) << direct.output;
   EXPECT_THAT(direct.output, HasSubstr("direct only"));
   const nlohmann::json d = readJson(dir / "direct.json");
+  EXPECT_EQ(direct.exitCode, verdictCode(d));
   EXPECT_TRUE(d["settings"]["radiosity"].is_null());
   for (std::size_t i = 0; i < d["rooms"].size(); ++i)
     EXPECT_LT(d["rooms"][i]["Em_lx"].get<double>(), doc["rooms"][i]["Em_lx"].get<double>()) << doc["rooms"][i]["name"];
@@ -90,8 +101,9 @@ TEST(Cli, ProbesMatchTheInverseSquareLaw) {
   const CliRun run = luxplan("analyze " + (dir / "room.obj").string() + " --up z --direct-only --maintenance-factor 1 -l " +
                           (dir / "lum.json").string() + " --probes " + (dir / "probes.csv").string() +
                           " --json " + (dir / "out.json").string());
-  ASSERT_EQ(run.exitCode, 0) << run.output;
+  ASSERT_TRUE(finished(run.exitCode)) << run.output;
   const nlohmann::json doc = readJson(dir / "out.json");
+  EXPECT_EQ(run.exitCode, verdictCode(doc));
   ASSERT_EQ(doc["probes"].size(), 2u);
   EXPECT_NEAR(doc["probes"][0]["E_lx"].get<double>(), 1000.0 / 4.0, 1e-9);  // r = 2 m, cos 1
   const double r = std::sqrt(8.0);
@@ -194,10 +206,10 @@ TEST(Cli, DesignLayoutReanalysesToTheSameNumbers) {
   const CliRun design = luxplan("design " + studio + " --lights 3 --spacing 0.5 --iterations 200 --chains 2 --cache " +
                                 (dir / "cache").string() + " --out " + (dir / "layout.json").string() + " --json " +
                                 (dir / "design.json").string());
-  ASSERT_EQ(design.exitCode, 0) << design.output;
+  ASSERT_TRUE(finished(design.exitCode)) << design.output;
   const CliRun check = luxplan("analyze " + studio + " --luminaires " + (dir / "layout.json").string() + " --json " +
                                (dir / "analyze.json").string());
-  ASSERT_EQ(check.exitCode, 0) << check.output;
+  ASSERT_TRUE(finished(check.exitCode)) << check.output;
   // The per-room tables (from the header line to the blank line after it) are identical.
   auto table = [](const std::string& out) {
     const std::size_t from = out.find("room ");
@@ -206,6 +218,8 @@ TEST(Cli, DesignLayoutReanalysesToTheSameNumbers) {
   EXPECT_EQ(table(design.output), table(check.output));
   const auto d = readJson(dir / "design.json");
   const auto a = readJson(dir / "analyze.json");
+  EXPECT_EQ(design.exitCode, verdictCode(d));
+  EXPECT_EQ(check.exitCode, design.exitCode);
   ASSERT_EQ(d["rooms"].size(), a["rooms"].size());
   for (std::size_t r = 0; r < a["rooms"].size(); ++r)
     EXPECT_DOUBLE_EQ(d["rooms"][r]["Em_lx"].get<double>(), a["rooms"][r]["Em_lx"].get<double>());

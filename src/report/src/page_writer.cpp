@@ -3,6 +3,7 @@
 
 #include <QFontMetricsF>
 #include <QTextLayout>
+#include <algorithm>
 
 namespace luxplan::report::detail {
 
@@ -20,6 +21,9 @@ QFont PageWriter::font(double sizePt, bool bold) const {
   QFont f(QStringLiteral("DejaVu Sans"));
   f.setPointSizeF(sizePt);
   f.setBold(bold);
+  // No ligatures: "ffi" as one glyph would read back from the PDF as "ﬃ", and room names,
+  // numbers and units must survive copy, search and pdftotext unchanged.
+  f.setStyleStrategy(QFont::PreferNoShaping);
   return f;
 }
 
@@ -113,13 +117,18 @@ void PageWriter::keyValues(const std::vector<std::pair<QString, QString>>& rows,
 void PageWriter::tableHeader(const std::vector<Column>& columns, double sizePt, double rowHeight) {
   double x = kLeft;
   double total = 0;
-  for (const Column& c : columns) total += c.width;
-  m_painter.fillRect(rect(kLeft, y, total, rowHeight), QColor(225, 230, 238));
+  int lines = 1;  // headings may break with '\n' (name above unit)
   for (const Column& c : columns) {
-    text(x + 0.8, y, c.width - 1.6, rowHeight, c.heading, sizePt, c.align | Qt::AlignVCenter, true);
+    total += c.width;
+    lines = std::max(lines, static_cast<int>(c.heading.count('\n')) + 1);
+  }
+  const double height = rowHeight + (lines - 1) * sizePt * 0.42;
+  m_painter.fillRect(rect(kLeft, y, total, height), QColor(225, 230, 238));
+  for (const Column& c : columns) {
+    text(x + 0.8, y, c.width - 1.6, height, c.heading, sizePt, c.align | Qt::AlignVCenter, true);
     x += c.width;
   }
-  y += rowHeight;
+  y += height;
 }
 
 void PageWriter::table(const std::vector<Column>& columns, const std::vector<std::vector<Cell>>& rows, double sizePt,

@@ -85,11 +85,11 @@ void summary(PageWriter& page, const Report& report) {
                                 "value is below its requirement."),
                  8.5, 174, kGrey);
   const std::vector<Column> columns = {
-      {"Room", 32},          {"Storey", 19},
-      {"Type", 29},          {"Area", 11, Qt::AlignRight},
-      {"Req. Em", 13, Qt::AlignRight}, {"Req. U0", 12, Qt::AlignRight},
-      {"Em", 10, Qt::AlignRight},      {"Emin", 10, Qt::AlignRight},
-      {"U0", 10, Qt::AlignRight},      {"Walls/ceil.", 17, Qt::AlignRight},
+      {"Room", 29},          {"Storey", 20},
+      {"Type", 35},          {"Area\nm²", 11, Qt::AlignRight},
+      {"Req. Em\nlx", 12, Qt::AlignRight}, {"Req.\nU0", 10, Qt::AlignRight},
+      {"Em\nlx", 10, Qt::AlignRight},      {"Emin\nlx", 10, Qt::AlignRight},
+      {"U0", 10, Qt::AlignRight},          {"Walls / ceil.\nlx", 16, Qt::AlignRight},
       {"Verdict", 11, Qt::AlignRight}};
   std::vector<std::vector<Cell>> rows;
   for (const RoomResult& r : report.rooms) {
@@ -97,16 +97,18 @@ void summary(PageWriter& page, const Report& report) {
     auto surface = [](const SurfaceResult& s, double target) {
       return target > 0 && s.computed ? lx(s.average) : QStringLiteral("–");
     };
+    const bool anySurface = r.requirement.wallIlluminance > 0 || r.requirement.ceilingIlluminance > 0;
     const QColor surfaces = r.walls.pass && r.ceiling.pass ? Qt::black : kFail;
     rows.push_back({q(r.name), q(r.storey), q(r.type), metres(r.areaM2, 1), lx(r.requirement.illuminance),
                     ratio(r.requirement.uniformity), Cell(lx(r.average), em, !r.passIlluminance), lx(r.minimum),
                     Cell(ratio(r.uniformity), u0, !r.passUniformity),
-                    Cell(surface(r.walls, r.requirement.wallIlluminance) + " / " +
-                             surface(r.ceiling, r.requirement.ceilingIlluminance),
+                    Cell(anySurface ? surface(r.walls, r.requirement.wallIlluminance) + " / " +
+                                          surface(r.ceiling, r.requirement.ceilingIlluminance)
+                                    : QStringLiteral("–"),
                          surfaces, !(r.walls.pass && r.ceiling.pass)),
                     verdict(r.pass)});
   }
-  page.table(columns, rows, 7.5, 5.4);
+  page.table(columns, rows, 7, 5.2);
 }
 
 QString surfaceLine(const SurfaceResult& s, double target, double targetU0) {
@@ -135,12 +137,12 @@ void roomSection(PageWriter& page, const Report& report, const RoomResult& r) {
   page.y += 5;
   const double used = detail::drawRoomPlan(page, r, report.luminaires, PageWriter::kLeft, page.y, 174, 120);
   page.y += used + 4;
-  page.text(PageWriter::kLeft, page.y, 174, 4,
-            QStringLiteral("Work plane at %1 m above the floor; grid points coloured by maintained illuminance; "
-                           "black lines: isolux (lx); grey: furniture; circles: luminaires.")
-                .arg(metres(r.grid.workPlaneHeight)),
-            7, Qt::AlignLeft | Qt::AlignVCenter, false, kGrey);
-  page.y += 7;
+  page.paragraph(QStringLiteral("Work plane at %1 m above the floor, border zone %2 m left out; each grid point "
+                                "colours its cell by maintained illuminance; black lines: isolux (lx); grey: "
+                                "furniture seen from above; circles: luminaires.")
+                     .arg(metres(r.grid.workPlaneHeight), metres(r.grid.borderZone)),
+                 7, 174, kGrey);
+  page.y += 2;
   const Requirement& req = r.requirement;
   QString row = q(req.type) + QStringLiteral(" — ") + q(req.task);
   if (req.fallback) row += QStringLiteral(" (room type unknown: fallback row)");
@@ -202,8 +204,8 @@ void luminaireSchedule(PageWriter& page, const Report& report) {
                     QStringLiteral("%1, %2, %3").arg(metres(l.position.x()), metres(l.position.y()),
                                                      metres(l.position.z())),
                     q(l.mounting), QString::number(l.fluxLm, 'f', 0), power(l.powerW)});
-  page.table({{"Id", 38}, {"Type", 11}, {"Room", 27}, {"Position x, y, z (m)", 31}, {"Mounting", 33},
-              {"Flux lm", 17, Qt::AlignRight}, {"Power W", 17, Qt::AlignRight}},
+  page.table({{"Id", 36}, {"Type", 10}, {"Room", 25}, {"Position x, y, z\nm", 31}, {"Mounting", 42},
+              {"Flux\nlm", 15, Qt::AlignRight}, {"Power\nW", 15, Qt::AlignRight}},
              rows, 7);
   page.heading(QStringLiteral("Installed power per room"), 11);
   std::vector<std::vector<Cell>> perRoom;
@@ -259,10 +261,10 @@ void settings(PageWriter& page, const Report& report) {
                     QStringLiteral("%1 × %2").arg(metres(r.grid.spacingU, 3), metres(r.grid.spacingV, 3)),
                     QStringLiteral("%1 × %2").arg(r.grid.countU).arg(r.grid.countV), QString::number(r.pointCount),
                     QString::number(r.grid.excludedInsideFurniture), metres(r.surfaceSpacing)});
-  page.table({{"Room", 34}, {"WP h m", 13, Qt::AlignRight}, {"Border m", 14, Qt::AlignRight},
-              {"d m", 12, Qt::AlignRight}, {"p m", 13, Qt::AlignRight}, {"Spacing m", 25, Qt::AlignRight},
-              {"Cells", 15, Qt::AlignRight}, {"Points", 13, Qt::AlignRight}, {"In furn.", 15, Qt::AlignRight},
-              {"Wall pts m", 20, Qt::AlignRight}},
+  page.table({{"Room", 34}, {"Work plane\nm", 15, Qt::AlignRight}, {"Border\nm", 12, Qt::AlignRight},
+              {"d\nm", 11, Qt::AlignRight}, {"p\nm", 12, Qt::AlignRight}, {"Spacing\nm", 24, Qt::AlignRight},
+              {"Cells", 14, Qt::AlignRight}, {"Points", 13, Qt::AlignRight}, {"Inside\nfurniture", 18, Qt::AlignRight},
+              {"Walls, ceil.\nsampling m", 21, Qt::AlignRight}},
              grid, 7);
 
   page.heading(QStringLiteral("Reflectances"), 11);
