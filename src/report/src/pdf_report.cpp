@@ -65,8 +65,9 @@ void cover(PageWriter& page, const Report& report) {
                      "Em: maintained mean illuminance on the work-plane grid; Emin: lowest grid value; U0 = Emin / Em. "
                      "Requirements per room type from the luxplan EN 12464-1 table (data/requirements/en12464-1.json), "
                      "with the project's overrides. Rows outside the standard's scope (dwellings) are guidance values "
-                     "and are marked as such. Walls and ceilings are checked where the room's requirement has values "
-                     "for them and the 2021 edition is selected."),
+                     "and are marked as such. The mean illuminance on walls and ceilings is checked where the room's "
+                     "requirement has values for them and the 2021 edition is selected; their uniformity is shown, "
+                     "not checked (its minimum depends on how finely the surfaces are sampled)."),
                  8.5, 174, kGrey);
   if (!report.warnings.empty()) {
     page.y += 2;
@@ -85,12 +86,12 @@ void summary(PageWriter& page, const Report& report) {
                                 "value is below its requirement."),
                  8.5, 174, kGrey);
   const std::vector<Column> columns = {
-      {"Room", 29},          {"Storey", 20},
-      {"Type", 35},          {"Area\nm²", 11, Qt::AlignRight},
-      {"Req. Em\nlx", 12, Qt::AlignRight}, {"Req.\nU0", 10, Qt::AlignRight},
-      {"Em\nlx", 10, Qt::AlignRight},      {"Emin\nlx", 10, Qt::AlignRight},
-      {"U0", 10, Qt::AlignRight},          {"Walls / ceil.\nlx", 16, Qt::AlignRight},
-      {"Verdict", 11, Qt::AlignRight}};
+      {"Room", 28},          {"Storey", 19},
+      {"Type", 33},          {"Area\nm²", 11, Qt::AlignRight},
+      {"Req.\nEm lx", 12, Qt::AlignRight}, {"Req.\nU0", 10, Qt::AlignRight},
+      {"Em\nlx", 10, Qt::AlignRight},      {"Emin\nlx", 11, Qt::AlignRight},
+      {"U0", 10, Qt::AlignRight},          {"Walls /\nceiling lx", 18, Qt::AlignRight},
+      {"Verdict", 12, Qt::AlignRight}};
   std::vector<std::vector<Cell>> rows;
   for (const RoomResult& r : report.rooms) {
     const QColor em = r.passIlluminance ? Qt::black : kFail, u0 = r.passUniformity ? Qt::black : kFail;
@@ -117,12 +118,12 @@ QString surfaceLine(const SurfaceResult& s, double target, double targetU0) {
                      .arg(lx(s.average), lx(s.minimum), lx(s.maximum), ratio(s.uniformity), metres(s.areaM2, 1))
                      .arg(s.pointCount);
   if (target > 0 && s.checked)
-    text += QStringLiteral("; required E ≥ %1 lx, U0 ≥ %2: %3").arg(lx(target), ratio(targetU0),
-                                                                    s.pass ? QStringLiteral("pass") : QStringLiteral("FAIL"));
+    text += QStringLiteral("; required E ≥ %1 lx: %2").arg(lx(target), s.pass ? QStringLiteral("pass") : QStringLiteral("FAIL"));
   else if (target > 0)
     text += QStringLiteral("; required E ≥ %1 lx, not checked with this edition").arg(lx(target));
   else
     text += QStringLiteral("; no requirement");
+  if (target > 0 && targetU0 > 0) text += QStringLiteral(" (U0 ≥ %1 of the row shown, not checked)").arg(ratio(targetU0));
   return text;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "plan_drawing.h"
 
+#include <QFontMetricsF>
 #include <QPainterPath>
 #include <QPolygonF>
 #include <algorithm>
@@ -66,22 +67,43 @@ double drawRoomPlan(PageWriter& page, const RoomResult& room, const std::vector<
   p.setBrush(QColor(150, 150, 150, 150));
   for (const auto& t : room.furniture) p.drawPolygon(QPolygonF({toPage(t[0]), toPage(t[1]), toPage(t[2])}));
 
-  // Isolux lines, each level labelled once, at its longest piece.
+  // Luminaires of the room, on the page.
+  std::vector<QPointF> lamps;
+  for (const Luminaire& l : luminaires)
+    if (std::find(room.luminaireIds.begin(), room.luminaireIds.end(), l.id) != room.luminaireIds.end())
+      lamps.push_back(toPage(l.position.head<2>()));
+
+  // Isolux lines, each level labelled once: on one of its longer pieces, the one farthest from
+  // the luminaires and the labels already placed (so that no label hides a luminaire or another).
+  std::vector<QPointF> taken = lamps;
+  for (const QPointF& l : lamps) taken.push_back(l + QPointF(page.u(6), -page.u(2.5)));  // its id
   const std::vector<double> levels = contourLevels(room.minimum, room.maximum, 6);
   p.setBrush(Qt::NoBrush);
   for (double level : levels) {
     const auto segments = isoline(room.grid, level);
     if (segments.empty()) continue;
     QPainterPath path;
-    const ContourSegment* longest = &segments.front();
+    double longest = 0;
     for (const ContourSegment& s : segments) {
       path.moveTo(toPage(s.a));
       path.lineTo(toPage(s.b));
-      if ((s.b - s.a).squaredNorm() > (longest->b - longest->a).squaredNorm()) longest = &s;
+      longest = std::max(longest, (s.b - s.a).norm());
     }
     p.setPen(QPen(QColor(20, 20, 20), page.u(0.25)));
     p.drawPath(path);
-    const QPointF mid = (toPage(longest->a) + toPage(longest->b)) / 2;
+    QPointF mid;
+    double best = -1;
+    for (const ContourSegment& s : segments) {
+      if ((s.b - s.a).norm() < 0.5 * longest) continue;
+      const QPointF m = (toPage(s.a) + toPage(s.b)) / 2;
+      double clearance = page.u(12);
+      for (const QPointF& t : taken) clearance = std::min(clearance, std::hypot(m.x() - t.x(), m.y() - t.y()));
+      if (clearance > best) best = clearance, mid = m;
+    }
+    // A small loop around a luminaire has no free place for its label: it stays unlabelled (its
+    // neighbours' labels tell its level).
+    if (best < page.u(4)) continue;
+    taken.push_back(mid);
     const QString label = QString::number(level, 'f', 0);
     p.setFont(page.font(5.5));
     const QRectF labelBox(mid.x() - page.u(4), mid.y() - page.u(1.4), page.u(8), page.u(2.8));
@@ -111,8 +133,16 @@ double drawRoomPlan(PageWriter& page, const RoomResult& room, const std::vector<
     p.drawLine(c - QPointF(r, 0), c + QPointF(r, 0));
     p.drawLine(c - QPointF(0, r), c + QPointF(0, r));
     p.setFont(page.font(5.5));
-    p.drawText(QRectF(c.x() + r * 1.2, c.y() - page.u(3.6), page.u(30), page.u(2.6)),
-               Qt::AlignLeft | Qt::AlignVCenter, QString::fromStdString(l.id));
+    const QString id = QString::fromStdString(l.id);
+    const double idWidth = QFontMetricsF(p.font(), p.device()).horizontalAdvance(id) + page.u(1);
+    // Right of the luminaire, or left of it where the plan would end first.
+    const bool left = c.x() + r * 1.2 + idWidth > page.u(x + planW);
+    const QRectF idBox(left ? c.x() - r * 1.2 - idWidth : c.x() + r * 1.2, c.y() - page.u(3.8), idWidth, page.u(2.6));
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 255, 255, 200));
+    p.drawRect(idBox);
+    p.setPen(Qt::black);
+    p.drawText(idBox, Qt::AlignCenter, id);
   }
 
   // Scale bar: a round length near a fifth of the plan width.

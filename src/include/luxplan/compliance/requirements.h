@@ -20,7 +20,7 @@ struct Requirement {
   std::string reference;       ///< where the row comes from (standard, edition, table/ref. no.)
   std::optional<double> wallIlluminance;     ///< required mean maintained illuminance on the walls, lx
   std::optional<double> ceilingIlluminance;  ///< required mean maintained illuminance on the ceiling, lx
-  std::optional<double> wallCeilingUniformity;  ///< required U0 on walls and ceiling
+  std::optional<double> wallCeilingUniformity;  ///< U0 on walls and ceiling (informative here)
   std::string wallCeilingReference;  ///< where the wall and ceiling values come from
 };
 

@@ -26,7 +26,7 @@ struct RoomResult {
   bool requirementFromFallback = false;  ///< the room's type was unknown
   double targetWallIlluminance = 0;     ///< required mean on the walls, lx (0: none)
   double targetCeilingIlluminance = 0;  ///< required mean on the ceiling, lx (0: none)
-  double targetWallCeilingUniformity = 0;  ///< required U0 on walls and ceiling (0: none)
+  double targetWallCeilingUniformity = 0;  ///< the row's U0 on walls and ceiling (informative, not checked)
   SurfaceResult walls;    ///< the room's walls (computed only when asked for)
   SurfaceResult ceiling;  ///< the room's ceiling
   bool wallsChecked = false;    ///< the wall requirement is part of the verdict
@@ -45,8 +45,9 @@ RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<cons
                         const Settings& settings);
 
 /// Adds the wall and ceiling results to `result` and updates the verdict. A surface is checked
-/// when the EN 12464-1:2021 edition is selected (settings.gridRule), the room has a requirement
-/// for it (> 0 lx) and the surface was computed.
+/// (its mean illuminance against the requirement) when the EN 12464-1:2021 edition is selected
+/// (settings.gridRule), the room has a requirement for it (> 0 lx) and the surface was computed.
+/// Its uniformity is reported, not checked.
 void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const SurfaceResult& ceiling,
                          const Settings& settings);
 

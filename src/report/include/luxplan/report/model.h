@@ -44,7 +44,7 @@ struct Requirement {
   double uniformity = 0;          ///< required U0 after overrides
   double wallIlluminance = 0;     ///< required wall Em after overrides, lx (0: none)
   double ceilingIlluminance = 0;  ///< required ceiling Em after overrides, lx (0: none)
-  double wallCeilingUniformity = 0;  ///< required U0 on walls and ceiling (0: none)
+  double wallCeilingUniformity = 0;  ///< the row's U0 on walls and ceiling (informative, not checked)
 };
 
 /// Illuminance statistics of a room's walls or ceiling, maintained lx.
