@@ -19,7 +19,8 @@ namespace {
 int roomOf(const Scene& scene, const Vec3& p) {
   for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
     const Room& room = scene.rooms[r];
-    if (p.z() >= room.floorZ && p.z() <= room.floorZ + room.height + 0.05 && contains(room.footprint, p.head<2>()))
+    if (p.z() >= room.floorZ && p.z() <= room.floorZ + room.height + 0.05 &&
+        contains(room.footprint, p.head<2>()))
       return static_cast<int>(r);
   }
   return -1;
@@ -30,20 +31,23 @@ std::string mounting(const Scene& scene, const Luminaire& l, int room) {
   const Room& r = scene.rooms[static_cast<std::size_t>(room)];
   const double below = r.floorZ + r.height - l.position.z();
   std::string text = below <= 0.05 ? "ceiling" : fmt::format("pendant, {:.2f} m below", below);
-  if (l.aim.z() > -0.999) text += fmt::format(", aimed ({:.2f}, {:.2f}, {:.2f})", l.aim.x(), l.aim.y(), l.aim.z());
+  if (l.aim.z() > -0.999)
+    text += fmt::format(", aimed ({:.2f}, {:.2f}, {:.2f})", l.aim.x(), l.aim.y(), l.aim.z());
   return text;
 }
 
 std::string luminaireName(const Luminaire& l) {
   const std::string& name = l.photometry->metadata().name;
   if (!name.empty()) return name;
-  if (l.photometrySource == "isotropic" || l.photometrySource == "lambertian") return l.photometrySource;
+  if (l.photometrySource == "isotropic" || l.photometrySource == "lambertian")
+    return l.photometrySource;
   return std::filesystem::path(l.photometrySource).stem().string();
 }
 
 std::string typeLabel(std::size_t index) {
   std::string label;
-  for (std::size_t k = index + 1; k > 0; k = (k - 1) / 26) label.insert(label.begin(), static_cast<char>('A' + (k - 1) % 26));
+  for (std::size_t k = index + 1; k > 0; k = (k - 1) / 26)
+    label.insert(label.begin(), static_cast<char>('A' + (k - 1) % 26));
   return label;
 }
 
@@ -79,8 +83,8 @@ std::string reportDate() {
   return fmt::format("{:04}-{:02}-{:02}", utc.tm_year + 1900, utc.tm_mon + 1, utc.tm_mday);
 }
 
-report::Report buildReport(const io::Project& project, const AnalysisResult& result, const ReportContext& context,
-                           const Diagnostics& diagnostics) {
+report::Report buildReport(const io::Project& project, const AnalysisResult& result,
+                           const ReportContext& context, const Diagnostics& diagnostics) {
   const Scene& scene = project.scene;
   const compliance::Settings& settings = project.settings;
   report::Report out;
@@ -100,7 +104,8 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
   for (const Luminaire& l : scene.luminaires) {
     const int room = roomOf(scene, l.position);
     luminaireRoom.push_back(room);
-    const auto key = std::make_tuple(luminaireName(l), l.photometrySource, std::llround(l.photometry->flux()));
+    const auto key =
+        std::make_tuple(luminaireName(l), l.photometrySource, std::llround(l.photometry->flux()));
     auto [it, added] = typeIndex.try_emplace(key, out.luminaireTypes.size());
     if (added) {
       report::LuminaireType t;
@@ -186,7 +191,8 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
     grid.maxSpacing = g.maxSpacing;
     grid.excludedInsideFurniture = g.excludedInsideFurniture;
     for (std::size_t k = 0; k < g.points.size(); ++k)
-      grid.points.push_back({g.cells[k][0], g.cells[k][1], g.points[k], result.gridIlluminance[i][k]});
+      grid.points.push_back(
+          {g.cells[k][0], g.cells[k][1], g.points[k], result.gridIlluminance[i][k]});
 
     rr.outline = room.footprint;
     for (std::size_t j = 0; j < scene.luminaires.size(); ++j)
@@ -202,18 +208,21 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
     if (scene.faceRoles()[t] != SurfaceRole::Furniture || scene.faceNormal(t).z() < 0.5) continue;
     const auto& tri = scene.triangles()[t];
-    const Vec3 a = scene.vertices()[tri[0]], b = scene.vertices()[tri[1]], c = scene.vertices()[tri[2]];
+    const Vec3 a = scene.vertices()[tri[0]], b = scene.vertices()[tri[1]],
+               c = scene.vertices()[tri[2]];
     const int room = roomOf(scene, (a + b + c) / 3);
     if (room < 0) continue;
     for (std::size_t i = 0; i < result.rooms.size(); ++i)
-      if (result.rooms[i].room == room) out.rooms[i].furniture.push_back({a.head<2>(), b.head<2>(), c.head<2>()});
+      if (result.rooms[i].room == room)
+        out.rooms[i].furniture.push_back({a.head<2>(), b.head<2>(), c.head<2>()});
   }
 
   report::CalculationSettings& s = out.settings;
   s.gridRule = compliance::toString(settings.gridRule);
-  s.gridPoints = "cell centres of the calculation area (room less the border zone); points per side = d/p "
-                 "rounded to the nearest whole number (2021) or up (2011), p = 0.2 × 5^log10(d) ≤ 10 m, d the "
-                 "longer side (the shorter when the longer is at least twice as long)";
+  s.gridPoints =
+      "cell centres of the calculation area (room less the border zone); points per side = d/p "
+      "rounded to the nearest whole number (2021) or up (2011), p = 0.2 × 5^log10(d) ≤ 10 m, d the "
+      "longer side (the shorter when the longer is at least twice as long)";
   s.borderZone = settings.borderZone;
   s.workPlaneHeight = settings.workPlaneHeight;
   s.gridSpacing = settings.gridSpacing;
@@ -225,19 +234,24 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
   s.minArea = context.radiosity.minArea;
   s.visibilityRays = context.radiosity.visibilityRays;
   s.tolerance = context.radiosity.tolerance;
-  s.solver = context.radiosity.gaussSeidel ? "Gauss-Seidel with push-pull" : "Jacobi with push-pull";
+  s.solver =
+      context.radiosity.gaussSeidel ? "Gauss-Seidel with push-pull" : "Jacobi with push-pull";
   s.directSamplesPerPatch = context.radiosity.directSamples;
   s.iterations = result.solveIterations;
   s.residual = result.solveResidual;
   s.converged = result.solveConverged;
   s.visibility = "one Embree occlusion ray per luminaire and point";
   s.furniture = "grid points (and wall points) inside closed furniture are left out";
-  s.surfaces = context.interreflections
-                   ? "area-weighted mean irradiance of the room's wall and ceiling patches of the radiosity "
-                     "solution (E = B / ρ per patch: direct + interreflected), patches inside furniture left out"
-                   : "area-weighted mean direct illuminance on the room's wall and ceiling faces, each face cut into "
-                     "equal triangles of side at most the room's grid spacing p (within 0.25-1 m), one point at "
-                     "each centroid, points inside furniture left out";
+  s.surfaces =
+      context.interreflections
+          ? "area-weighted mean irradiance of the room's wall and ceiling patches of the radiosity "
+            "solution (E = B / ρ per patch: direct + interreflected), patches inside furniture "
+            "left out"
+          : "area-weighted mean direct illuminance on the room's wall and ceiling faces, each face "
+            "cut into "
+            "equal triangles of side at most the room's grid spacing p (within 0.25-1 m), one "
+            "point at "
+            "each centroid, points inside furniture left out";
   s.values = "maintained illuminance = computed × maintenance factor";
   std::map<std::uint32_t, std::set<std::string>> roles;
   for (std::size_t t = 0; t < scene.triangleCount(); ++t)

@@ -19,8 +19,8 @@ struct ReportContext {
 };
 
 /// The report of `result` for `project` (whose scene holds the luminaires analysed).
-report::Report buildReport(const io::Project& project, const AnalysisResult& result, const ReportContext& context,
-                           const Diagnostics& diagnostics);
+report::Report buildReport(const io::Project& project, const AnalysisResult& result,
+                           const ReportContext& context, const Diagnostics& diagnostics);
 
 /// The date of the calculation, YYYY-MM-DD in UTC; SOURCE_DATE_EPOCH (seconds) when set, so
 /// that a report can be reproduced byte for byte.

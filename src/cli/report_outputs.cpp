@@ -11,12 +11,15 @@
 namespace luxplan::cli {
 
 void addReportOptions(CLI::App* command, ReportRequest& request) {
-  command->add_option("--report", request.pdf,
-                      "Write the compliance report as PDF (cover, summary, a plan per room, luminaires, settings)");
-  command->add_option("--report-csv", request.csv, "Write the compliance report as CSV, one row per room");
-  command->add_option("--report-json", request.json,
-                      "Write the compliance report as JSON (rooms with the keys of --json, the requirement used, "
-                      "grid points)");
+  command->add_option(
+      "--report", request.pdf,
+      "Write the compliance report as PDF (cover, summary, a plan per room, luminaires, settings)");
+  command->add_option("--report-csv", request.csv,
+                      "Write the compliance report as CSV, one row per room");
+  command->add_option(
+      "--report-json", request.json,
+      "Write the compliance report as JSON (rooms with the keys of --json, the requirement used, "
+      "grid points)");
   command->add_option("--report-points", request.points,
                       "Write every work-plane grid point as CSV: room, iu, iv, x, y, z, E_lx");
 }
@@ -30,7 +33,8 @@ void checkReportTargets(const ReportRequest& request) {
   }
 }
 
-double stageReports(io::AtomicOutputs& outputs, const ReportRequest& request, const report::Report& report) {
+double stageReports(io::AtomicOutputs& outputs, const ReportRequest& request,
+                    const report::Report& report) {
   double pdfSeconds = 0;
   if (!request.pdf.empty()) {
     const auto start = std::chrono::steady_clock::now();

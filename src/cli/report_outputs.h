@@ -26,6 +26,7 @@ void addReportOptions(CLI::App* command, ReportRequest& request);
 void checkReportTargets(const ReportRequest& request);
 
 /// Stages the requested reports; returns the seconds spent on the PDF (0 when none).
-double stageReports(io::AtomicOutputs& outputs, const ReportRequest& request, const report::Report& report);
+double stageReports(io::AtomicOutputs& outputs, const ReportRequest& request,
+                    const report::Report& report);
 
 }  // namespace luxplan::cli

@@ -8,8 +8,8 @@
 
 namespace luxplan::compliance {
 
-std::vector<SurfaceSample> surfaceSamples(const Scene& scene, int room, SurfaceRole role, double spacing,
-                                          double lift) {
+std::vector<SurfaceSample> surfaceSamples(const Scene& scene, int room, SurfaceRole role,
+                                          double spacing, double lift) {
   LUXPLAN_CHECK(spacing > 0);
   std::vector<SurfaceSample> samples;
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
@@ -31,14 +31,15 @@ std::vector<SurfaceSample> surfaceSamples(const Scene& scene, int room, SurfaceR
     for (int i = 0; i < cuts; ++i)
       for (int j = 0; i + j < cuts; ++j) {
         samples.push_back({a + (i + 1.0 / 3) * u + (j + 1.0 / 3) * v + lift * n, n, piece});
-        if (i + j + 1 < cuts) samples.push_back({a + (i + 2.0 / 3) * u + (j + 2.0 / 3) * v + lift * n, n, piece});
+        if (i + j + 1 < cuts)
+          samples.push_back({a + (i + 2.0 / 3) * u + (j + 2.0 / 3) * v + lift * n, n, piece});
       }
   }
   return samples;
 }
 
-SurfaceResult surfaceStatistics(std::span<const SurfaceSample> samples, std::span<const double> illuminance,
-                                double maintenanceFactor) {
+SurfaceResult surfaceStatistics(std::span<const SurfaceSample> samples,
+                                std::span<const double> illuminance, double maintenanceFactor) {
   LUXPLAN_CHECK(samples.size() == illuminance.size());
   SurfaceResult result;
   if (samples.empty()) return result;

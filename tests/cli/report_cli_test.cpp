@@ -29,13 +29,16 @@ Outcome shell(const std::string& command) {
   if (!pipe) return run;
   std::array<char, 4096> buffer{};
   std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    run.output.append(buffer.data(), n);
   const int status = ::pclose(pipe);
   run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
 }
 
-Outcome luxplan(const std::string& arguments) { return shell(std::string(LUXPLAN_CLI_PATH) + " " + arguments); }
+Outcome luxplan(const std::string& arguments) {
+  return shell(std::string(LUXPLAN_CLI_PATH) + " " + arguments);
+}
 
 fs::path freshDir(const std::string& name) {
   const fs::path dir = fs::path(::testing::TempDir()) / "luxplan-report-cli" / name;
@@ -69,9 +72,12 @@ std::vector<std::string> csvFields(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') quoted = false;
-      else field += c;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        field += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        field += c;
     } else if (c == '"') {
       quoted = true;
     } else if (c == ',') {
@@ -85,15 +91,17 @@ std::vector<std::string> csvFields(const std::string& line) {
 }
 
 const std::string kData = std::string(LUXPLAN_SOURCE_DIR) + "/data/apartment/";
-const char* const kApartmentRooms[] = {"Living room", "Kitchen",  "Main bedroom", "Hallway",     "Children's room",
-                                       "Study",       "Bathroom", "WC",           "Utility room"};
+const char* const kApartmentRooms[] = {"Living room",     "Kitchen", "Main bedroom", "Hallway",
+                                       "Children's room", "Study",   "Bathroom",     "WC",
+                                       "Utility room"};
 
 // The shipped apartment with every room's targets overridden: `failing` (if any) asks for far
 // more light than it gets, the others for almost none.
 fs::path apartmentProject(const fs::path& dir, const std::string& failing) {
   nlohmann::json rooms = nlohmann::json::array();
   for (const char* name : kApartmentRooms)
-    rooms.push_back({{"name", name}, {"target_Em", name == failing ? 50000.0 : 1.0}, {"target_U0", 0.0}});
+    rooms.push_back(
+        {{"name", name}, {"target_Em", name == failing ? 50000.0 : 1.0}, {"target_U0", 0.0}});
   const nlohmann::json project = {{"format", "luxplan-project"},
                                   {"version", 1},
                                   {"name", "Apartment (overrides)"},
@@ -107,7 +115,8 @@ fs::path apartmentProject(const fs::path& dir, const std::string& failing) {
 }
 
 // The summary table of the PDF's text layer: for each room, the words after its type column.
-std::map<std::string, std::vector<std::string>> summaryRows(const std::string& text, const nlohmann::json& rooms) {
+std::map<std::string, std::vector<std::string>> summaryRows(const std::string& text,
+                                                            const nlohmann::json& rooms) {
   const std::size_t from = text.find("Summary");
   const std::size_t to = text.find('\f', from);
   std::istringstream in(text.substr(from, to - from));
@@ -122,13 +131,14 @@ std::map<std::string, std::vector<std::string>> summaryRows(const std::string& t
 }
 
 TEST(ReportCli, PdfCsvAndJsonAgreeAndAPassingProjectExitsZero) {
-  if (std::string(LUXPLAN_PDFTOTEXT).empty()) GTEST_SKIP() << "pdftotext (poppler-utils) is not installed";
+  if (std::string(LUXPLAN_PDFTOTEXT).empty())
+    GTEST_SKIP() << "pdftotext (poppler-utils) is not installed";
   const fs::path dir = freshDir("pass");
   const fs::path project = apartmentProject(dir, "");
-  const Outcome run = luxplan("analyze " + project.string() + " --json " + (dir / "analyze.json").string() +
-                          " --report " + (dir / "r.pdf").string() + " --report-json " + (dir / "r.json").string() +
-                          " --report-csv " + (dir / "r.csv").string() + " --report-points " +
-                          (dir / "points.csv").string());
+  const Outcome run = luxplan(
+      "analyze " + project.string() + " --json " + (dir / "analyze.json").string() + " --report " +
+      (dir / "r.pdf").string() + " --report-json " + (dir / "r.json").string() + " --report-csv " +
+      (dir / "r.csv").string() + " --report-points " + (dir / "points.csv").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const nlohmann::json doc = readJson(dir / "r.json");
   const nlohmann::json& rooms = doc["rooms"];
@@ -152,7 +162,8 @@ TEST(ReportCli, PdfCsvAndJsonAgreeAndAPassingProjectExitsZero) {
   }
 
   // The PDF's summary prints each room's numbers rounded: area 0.1 m², lx to 1, U0 to 0.01.
-  const Outcome text = shell(std::string(LUXPLAN_PDFTOTEXT) + " -layout " + (dir / "r.pdf").string() + " -");
+  const Outcome text =
+      shell(std::string(LUXPLAN_PDFTOTEXT) + " -layout " + (dir / "r.pdf").string() + " -");
   ASSERT_EQ(text.exitCode, 0) << text.output;
   const auto rows = summaryRows(text.output, rooms);
   ASSERT_EQ(rows.size(), rooms.size()) << text.output.substr(0, 3000);
@@ -169,8 +180,9 @@ TEST(ReportCli, PdfCsvAndJsonAgreeAndAPassingProjectExitsZero) {
   }
   // Each room's own page gives its Em and Emax too.
   for (const auto& room : rooms)
-    EXPECT_NE(text.output.find("Em " + fixed(room["Em_lx"], 0) + " lx (pass), Emin " + fixed(room["Emin_lx"], 0) +
-                               " lx, Emax " + fixed(room["Emax_lx"], 0) + " lx"),
+    EXPECT_NE(text.output.find("Em " + fixed(room["Em_lx"], 0) + " lx (pass), Emin " +
+                               fixed(room["Emin_lx"], 0) + " lx, Emax " +
+                               fixed(room["Emax_lx"], 0) + " lx"),
               std::string::npos)
         << room["name"];
 
@@ -186,7 +198,8 @@ TEST(ReportCli, PdfCsvAndJsonAgreeAndAPassingProjectExitsZero) {
     std::map<std::string, std::string> field;
     for (std::size_t k = 0; k < f.size(); ++k) field[header[k]] = f[k];
     EXPECT_EQ(field["room"], room["name"].get<std::string>());
-    for (const char* key : {"area_m2", "Em_lx", "Emin_lx", "Emax_lx", "U0", "target_Em_lx", "target_U0"})
+    for (const char* key :
+         {"area_m2", "Em_lx", "Emin_lx", "Emax_lx", "U0", "target_Em_lx", "target_U0"})
       EXPECT_EQ(std::stod(field[key]), room[key].get<double>()) << key << " of " << room["name"];
     EXPECT_EQ(field["pass"], "true");
   }
@@ -200,30 +213,37 @@ TEST(ReportCli, PdfCsvAndJsonAgreeAndAPassingProjectExitsZero) {
 }
 
 TEST(ReportCli, AFailingRoomExitsThreeAndIsMarkedFail) {
-  if (std::string(LUXPLAN_PDFTOTEXT).empty()) GTEST_SKIP() << "pdftotext (poppler-utils) is not installed";
+  if (std::string(LUXPLAN_PDFTOTEXT).empty())
+    GTEST_SKIP() << "pdftotext (poppler-utils) is not installed";
   const fs::path dir = freshDir("fail");
   const fs::path project = apartmentProject(dir, "Kitchen");
-  const Outcome run = luxplan("analyze " + project.string() + " --direct-only --report " + (dir / "r.pdf").string() +
-                          " --report-json " + (dir / "r.json").string());
+  const Outcome run =
+      luxplan("analyze " + project.string() + " --direct-only --report " +
+              (dir / "r.pdf").string() + " --report-json " + (dir / "r.json").string());
   ASSERT_EQ(run.exitCode, 3) << run.output;
   const nlohmann::json doc = readJson(dir / "r.json");
   EXPECT_FALSE(doc["all_pass"].get<bool>());
-  for (const auto& room : doc["rooms"]) EXPECT_EQ(room["pass"].get<bool>(), room["name"] != "Kitchen") << room["name"];
-  const Outcome text = shell(std::string(LUXPLAN_PDFTOTEXT) + " -layout " + (dir / "r.pdf").string() + " -");
+  for (const auto& room : doc["rooms"])
+    EXPECT_EQ(room["pass"].get<bool>(), room["name"] != "Kitchen") << room["name"];
+  const Outcome text =
+      shell(std::string(LUXPLAN_PDFTOTEXT) + " -layout " + (dir / "r.pdf").string() + " -");
   const auto rows = summaryRows(text.output, doc["rooms"]);
   ASSERT_EQ(rows.size(), 9u);
-  for (const auto& [name, w] : rows) EXPECT_EQ(w.back(), name == "Kitchen" ? "FAIL" : "pass") << name;
+  for (const auto& [name, w] : rows)
+    EXPECT_EQ(w.back(), name == "Kitchen" ? "FAIL" : "pass") << name;
   EXPECT_NE(text.output.find("Verdict: FAIL"), std::string::npos);
 }
 
 TEST(ReportCli, BadInputWritesNoReport) {
   const fs::path dir = freshDir("bad");
   std::ofstream(dir / "lum.json") << "{\"luminaires\": [{\"id\": \"L\", \"position\": [1, 2]}]}";
-  const Outcome run = luxplan("analyze " + kData + "apartment.luxplan.json -l " + (dir / "lum.json").string() +
-                          " --report " + (dir / "r.pdf").string() + " --report-json " + (dir / "r.json").string());
+  const Outcome run = luxplan(
+      "analyze " + kData + "apartment.luxplan.json -l " + (dir / "lum.json").string() +
+      " --report " + (dir / "r.pdf").string() + " --report-json " + (dir / "r.json").string());
   EXPECT_EQ(run.exitCode, 2) << run.output;
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
-  const Outcome missing = luxplan("analyze " + kData + "apartment.luxplan.json --report " + (dir / "no/r.pdf").string());
+  const Outcome missing = luxplan("analyze " + kData + "apartment.luxplan.json --report " +
+                                  (dir / "no/r.pdf").string());
   EXPECT_EQ(missing.exitCode, 2);
 }
 
@@ -245,18 +265,22 @@ struct Box {
     return 4 * std::asin(kA * kB / std::sqrt((kA * kA + kD * kD) * (kB * kB + kD * kD)));
   }
   static double wallDirect() {
-    return kFlux * (4 * std::numbers::pi - 2 * ceilingSolidAngle()) / (4 * std::numbers::pi) / (2 * (4 + 3) * 2.5);
+    return kFlux * (4 * std::numbers::pi - 2 * ceilingSolidAngle()) / (4 * std::numbers::pi) /
+           (2 * (4 + 3) * 2.5);
   }
-  static double ceilingDirect() { return kFlux * ceilingSolidAngle() / (4 * std::numbers::pi) / 12.0; }
+  static double ceilingDirect() {
+    return kFlux * ceilingSolidAngle() / (4 * std::numbers::pi) / 12.0;
+  }
 };
 
 void writeBox(const fs::path& dir, double reflectance, const std::string& extraRoomKeys) {
   std::ofstream(dir / "box.plan.json") << R"({"format": "luxplan-plan", "version": 1, "unit": "m",
-    "materials": {"paint": {"reflectance": )" << reflectance << R"(}},
+    "materials": {"paint": {"reflectance": )"
+                                       << reflectance << R"(}},
     "defaults": {"room_height": 2.5, "materials": {"floor": "paint", "walls": "paint", "ceiling": "paint"}},
     "storeys": [{"name": "Ground", "elevation": 0, "rooms": [
       {"name": "Box", "type": "office", "polygon": [[0, 0], [4, 0], [4, 3], [0, 3]])"
-                                   << extraRoomKeys << R"(}]}]})";
+                                       << extraRoomKeys << R"(}]}]})";
   std::ofstream(dir / "lum.json") << R"({"luminaires": [{"id": "P", "position": [2, 1.5, 1.25],
       "photometry": "isotropic", "flux_lm": 10000}]})";
 }
@@ -264,15 +288,16 @@ void writeBox(const fs::path& dir, double reflectance, const std::string& extraR
 TEST(ReportCli, WallAndCeilingIlluminanceMatchTheFluxFractionOfAPointSource) {
   const fs::path dir = freshDir("box");
   writeBox(dir, 0.02, "");
-  const std::string common = "analyze " + (dir / "box.plan.json").string() + " -l " + (dir / "lum.json").string() +
-                             " --maintenance-factor 1 --report-json ";
+  const std::string common = "analyze " + (dir / "box.plan.json").string() + " -l " +
+                             (dir / "lum.json").string() + " --maintenance-factor 1 --report-json ";
   // Direct light only: points on the faces; the midpoint rule over pieces of ≤ 0.53 m is within
   // 0.2 % for this smooth field, so 0.5 % is the tolerance.
   const Outcome direct = luxplan(common + (dir / "direct.json").string() + " --direct-only");
   ASSERT_TRUE(direct.exitCode == 0 || direct.exitCode == 3) << direct.output;
   const nlohmann::json d = readJson(dir / "direct.json")["rooms"][0];
   EXPECT_NEAR(d["walls"]["E_lx"].get<double>(), Box::wallDirect(), 5e-3 * Box::wallDirect());
-  EXPECT_NEAR(d["ceiling"]["E_lx"].get<double>(), Box::ceilingDirect(), 5e-3 * Box::ceilingDirect());
+  EXPECT_NEAR(d["ceiling"]["E_lx"].get<double>(), Box::ceilingDirect(),
+              5e-3 * Box::ceilingDirect());
   EXPECT_NEAR(d["walls"]["area_m2"].get<double>(), 35.0, 1e-9);
   EXPECT_NEAR(d["ceiling"]["area_m2"].get<double>(), 12.0, 1e-9);
   EXPECT_TRUE(d["walls"]["checked"].get<bool>());
@@ -284,8 +309,10 @@ TEST(ReportCli, WallAndCeilingIlluminanceMatchTheFluxFractionOfAPointSource) {
   ASSERT_TRUE(full.exitCode == 0 || full.exitCode == 3) << full.output;
   const nlohmann::json f = readJson(dir / "full.json")["rooms"][0];
   const double indirect = 0.02 * Box::kFlux / (59.0 * 0.98);
-  EXPECT_NEAR(f["walls"]["E_lx"].get<double>(), Box::wallDirect() + indirect, 0.015 * Box::wallDirect());
-  EXPECT_NEAR(f["ceiling"]["E_lx"].get<double>(), Box::ceilingDirect() + indirect, 0.015 * Box::ceilingDirect());
+  EXPECT_NEAR(f["walls"]["E_lx"].get<double>(), Box::wallDirect() + indirect,
+              0.015 * Box::wallDirect());
+  EXPECT_NEAR(f["ceiling"]["E_lx"].get<double>(), Box::ceilingDirect() + indirect,
+              0.015 * Box::ceilingDirect());
   EXPECT_NEAR(f["walls"]["area_m2"].get<double>(), 35.0, 1e-6);
 }
 
@@ -293,8 +320,8 @@ TEST(ReportCli, TooDarkWallsFailTheRoomWithThe2021EditionOnly) {
   const fs::path dir = freshDir("box-walls");
   // Work-plane targets met by any light; the walls asked for far more than they get.
   writeBox(dir, 0.5, R"(, "target_Em": 1, "target_U0": 0.01, "target_E_wall": 5000)");
-  const std::string common = "analyze " + (dir / "box.plan.json").string() + " -l " + (dir / "lum.json").string() +
-                             " --direct-only --report-json ";
+  const std::string common = "analyze " + (dir / "box.plan.json").string() + " -l " +
+                             (dir / "lum.json").string() + " --direct-only --report-json ";
   const Outcome y2021 = luxplan(common + (dir / "2021.json").string());
   EXPECT_EQ(y2021.exitCode, 3) << y2021.output;
   const nlohmann::json a = readJson(dir / "2021.json")["rooms"][0];
@@ -302,7 +329,8 @@ TEST(ReportCli, TooDarkWallsFailTheRoomWithThe2021EditionOnly) {
   EXPECT_FALSE(a["walls"]["pass"].get<bool>());
   EXPECT_TRUE(a["ceiling"]["pass"].get<bool>());
   EXPECT_FALSE(a["pass"].get<bool>());
-  const Outcome y2011 = luxplan(common + (dir / "2011.json").string() + " --grid-rule EN12464-1:2011");
+  const Outcome y2011 =
+      luxplan(common + (dir / "2011.json").string() + " --grid-rule EN12464-1:2011");
   EXPECT_EQ(y2011.exitCode, 0) << y2011.output;
   EXPECT_FALSE(readJson(dir / "2011.json")["rooms"][0]["walls"]["checked"].get<bool>());
 }

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The compiled-in EN 12464-1 table: every row sourced, the rows issue 7 lists at their values.
+#include "luxplan/compliance/requirements.h"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "luxplan/compliance/requirements.h"
 #include "luxplan/compliance/statistics.h"
 
 namespace luxplan::compliance {
@@ -21,7 +22,8 @@ TEST(Requirements, EveryRowHasASourceAndPlausibleValues) {
     EXPECT_LT(r.uniformity, 1) << r.type;
     if (r.withinStandard) {
       EXPECT_NE(r.reference.find("EN 12464-1"), std::string::npos) << r.type;
-      EXPECT_TRUE(r.ugrLimit && r.colourRendering) << r.type << ": rows of the standard give UGR_L and Ra";
+      EXPECT_TRUE(r.ugrLimit && r.colourRendering)
+          << r.type << ": rows of the standard give UGR_L and Ra";
     } else {
       EXPECT_FALSE(r.ugrLimit) << r.type;
     }
@@ -39,12 +41,13 @@ struct Expected {
 
 TEST(Requirements, OfficeAndTrafficRowsHaveTheStandardsValues) {
   // EN 12464-1:2011 Tables 5.1 and 5.26 (unchanged in 2021 for these tasks).
-  const Expected rows[] = {{"office", 500, 0.60, 19, 80},          {"office.technical_drawing", 750, 0.70, 16, 80},
-                           {"conference", 500, 0.60, 19, 80},      {"reception", 300, 0.60, 22, 80},
-                           {"archive", 200, 0.40, 25, 80},         {"corridor", 100, 0.40, 28, 40},
-                           {"stairs", 100, 0.40, 25, 40},          {"canteen", 200, 0.40, 22, 80},
-                           {"rest_room", 100, 0.40, 22, 80},       {"sanitary", 200, 0.40, 25, 80},
-                           {"classroom", 300, 0.60, 19, 80}};
+  const Expected rows[] = {
+      {"office", 500, 0.60, 19, 80},     {"office.technical_drawing", 750, 0.70, 16, 80},
+      {"conference", 500, 0.60, 19, 80}, {"reception", 300, 0.60, 22, 80},
+      {"archive", 200, 0.40, 25, 80},    {"corridor", 100, 0.40, 28, 40},
+      {"stairs", 100, 0.40, 25, 40},     {"canteen", 200, 0.40, 22, 80},
+      {"rest_room", 100, 0.40, 22, 80},  {"sanitary", 200, 0.40, 25, 80},
+      {"classroom", 300, 0.60, 19, 80}};
   for (const Expected& e : rows) {
     const auto r = findRequirement(e.type);
     ASSERT_TRUE(r) << e.type;
@@ -57,14 +60,16 @@ TEST(Requirements, OfficeAndTrafficRowsHaveTheStandardsValues) {
 }
 
 TEST(Requirements, OfficesAndSchoolsAskForLitWallsAndCeilings) {
-  for (const char* type : {"office", "office.technical_drawing", "conference", "reception", "archive", "classroom"}) {
+  for (const char* type :
+       {"office", "office.technical_drawing", "conference", "reception", "archive", "classroom"}) {
     const auto r = findRequirement(type);
     ASSERT_TRUE(r) << type;
     EXPECT_DOUBLE_EQ(r->wallIlluminance.value_or(-1), 75) << type;
     EXPECT_DOUBLE_EQ(r->ceilingIlluminance.value_or(-1), 50) << type;
     EXPECT_DOUBLE_EQ(r->wallCeilingUniformity.value_or(-1), 0.10) << type;
   }
-  for (const char* type : {"corridor", "residential.living"}) EXPECT_FALSE(findRequirement(type)->wallIlluminance);
+  for (const char* type : {"corridor", "residential.living"})
+    EXPECT_FALSE(findRequirement(type)->wallIlluminance);
 }
 
 TEST(Requirements, DwellingsAreGuidanceOutsideTheStandard) {

@@ -13,11 +13,12 @@ Scene wallScene() {
   Scene scene;
   const auto m = scene.addMaterial({"paint", 0.5});
   const auto e = scene.addElement({"w", "test"});
-  const auto a = scene.addVertex({0, 0, 0}), b = scene.addVertex({3, 0, 0}), c = scene.addVertex({3, 0, 2}),
-             d = scene.addVertex({0, 0, 2});
+  const auto a = scene.addVertex({0, 0, 0}), b = scene.addVertex({3, 0, 0}),
+             c = scene.addVertex({3, 0, 2}), d = scene.addVertex({0, 0, 2});
   scene.addTriangle({a, c, b}, m, SurfaceRole::Wall, 0, e);
   scene.addTriangle({a, d, c}, m, SurfaceRole::Wall, 0, e);
-  const auto p = scene.addVertex({0, 1, 2}), q = scene.addVertex({1, 1, 2}), r = scene.addVertex({1, 2, 2});
+  const auto p = scene.addVertex({0, 1, 2}), q = scene.addVertex({1, 1, 2}),
+             r = scene.addVertex({1, 2, 2});
   scene.addTriangle({p, r, q}, m, SurfaceRole::Ceiling, 1, e);
   return scene;
 }
@@ -43,11 +44,13 @@ TEST(SurfaceSamples, CoverTheFacesOfTheRoomWithEqualPieces) {
   for (const auto& s : samples) meanZ += s.position.z() * s.area / 6.0;
   EXPECT_NEAR(meanZ, 1.0, 1e-12);
   EXPECT_TRUE(surfaceSamples(scene, 0, SurfaceRole::Ceiling, 0.5).empty());
-  EXPECT_EQ(surfaceSamples(scene, 1, SurfaceRole::Ceiling, 0.5).size(), 9u);  // edge 1.41 m -> 3 cuts
+  EXPECT_EQ(surfaceSamples(scene, 1, SurfaceRole::Ceiling, 0.5).size(),
+            9u);  // edge 1.41 m -> 3 cuts
 }
 
 TEST(SurfaceStatistics, AreaWeightedWithTheMaintenanceFactor) {
-  const std::vector<SurfaceSample> samples = {{Vec3::Zero(), Vec3::UnitZ(), 1.0}, {Vec3::Zero(), Vec3::UnitZ(), 3.0}};
+  const std::vector<SurfaceSample> samples = {{Vec3::Zero(), Vec3::UnitZ(), 1.0},
+                                              {Vec3::Zero(), Vec3::UnitZ(), 3.0}};
   const std::vector<double> e = {100, 200};
   const SurfaceResult r = surfaceStatistics(samples, e, 0.8);
   EXPECT_TRUE(r.computed);
@@ -67,7 +70,7 @@ TEST(SurfaceStatistics, WallsAndCeilingJoinTheVerdictWithThe2021Edition) {
   room.targetWallCeilingUniformity = 0.1;
   SurfaceResult walls, ceiling;
   walls.computed = ceiling.computed = true;
-  walls.average = 60, walls.uniformity = 0.5;    // too dark
+  walls.average = 60, walls.uniformity = 0.5;  // too dark
   ceiling.average = 80, ceiling.uniformity = 0.5;
   Settings settings;
   applySurfaceResults(room, walls, ceiling, settings);

@@ -10,7 +10,7 @@ namespace {
 
 TEST(Isoline, OfALinearFieldIsAStraightLineAtTheLevel) {
   const Report report = testing::sampleReport();
-  const Grid& grid = report.rooms[0].grid;  // E = 400 + 50 x
+  const Grid& grid = report.rooms[0].grid;   // E = 400 + 50 x
   const auto segments = isoline(grid, 550);  // x = 3 m
   // One piece per square between the first and last rows of points: 5 squares across v.
   ASSERT_EQ(segments.size(), 5u);
@@ -32,7 +32,10 @@ TEST(Isoline, LeavesHolesWhereAPointIsMissing) {
 TEST(Isoline, SaddleGivesTwoPieces) {
   Grid grid;
   grid.countU = grid.countV = 2;
-  grid.points = {{0, 0, Vec3(0, 0, 0), 1}, {1, 0, Vec3(1, 0, 0), 0}, {1, 1, Vec3(1, 1, 0), 1}, {0, 1, Vec3(0, 1, 0), 0}};
+  grid.points = {{0, 0, Vec3(0, 0, 0), 1},
+                 {1, 0, Vec3(1, 0, 0), 0},
+                 {1, 1, Vec3(1, 1, 0), 1},
+                 {0, 1, Vec3(0, 1, 0), 0}};
   EXPECT_EQ(isoline(grid, 0.5).size(), 2u);
 }
 

@@ -17,9 +17,12 @@ std::vector<std::string> csvFields(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') quoted = false;
-      else field += c;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        field += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        field += c;
     } else if (c == '"') {
       quoted = true;
     } else if (c == ',') {
@@ -52,7 +55,8 @@ TEST(Exports, CsvRowsCarryTheJsonNumbersExactly) {
       return fields[static_cast<std::size_t>(it - header.begin())];
     };
     EXPECT_EQ(column("room"), room["name"].get<std::string>());
-    for (const char* key : {"area_m2", "Em_lx", "Emin_lx", "Emax_lx", "U0", "target_Em_lx", "target_U0"})
+    for (const char* key :
+         {"area_m2", "Em_lx", "Emin_lx", "Emax_lx", "U0", "target_Em_lx", "target_U0"})
       EXPECT_EQ(std::stod(column(key)), room[key].get<double>()) << key;
     EXPECT_EQ(std::stod(column("E_wall_lx")), room["walls"]["E_lx"].get<double>());
     EXPECT_EQ(std::stod(column("U0_ceiling")), room["ceiling"]["U0"].get<double>());
@@ -66,13 +70,15 @@ TEST(Exports, CsvRowsCarryTheJsonNumbersExactly) {
 TEST(Exports, JsonRoomsHaveTheKeysOfAnalyzeAndThePoints) {
   const Report report = testing::sampleReport();
   const nlohmann::json room = roomJson(report.rooms[0], false);
-  for (const char* key : {"name", "storey", "type", "area_m2", "points", "Em_lx", "Emin_lx", "Emax_lx", "U0",
-                          "target_Em_lx", "target_U0", "pass", "requirement", "grid"})
+  for (const char* key :
+       {"name", "storey", "type", "area_m2", "points", "Em_lx", "Emin_lx", "Emax_lx", "U0",
+        "target_Em_lx", "target_U0", "pass", "requirement", "grid"})
     EXPECT_TRUE(room.contains(key)) << key;
   EXPECT_FALSE(room["grid"].contains("points_xyz_E"));
   const nlohmann::json full = reportJson(report)["rooms"][0];
   ASSERT_EQ(full["grid"]["points_xyz_E"].size(), 60u);
-  EXPECT_DOUBLE_EQ(full["grid"]["points_xyz_E"][0][3].get<double>(), report.rooms[0].grid.points[0].illuminance);
+  EXPECT_DOUBLE_EQ(full["grid"]["points_xyz_E"][0][3].get<double>(),
+                   report.rooms[0].grid.points[0].illuminance);
 }
 
 TEST(Exports, PointsCsvHasOneRowPerGridPoint) {

@@ -20,15 +20,16 @@ std::string pdfText(const std::string& pdf, const std::string& name) {
 }
 
 TEST(PdfReport, IsAnA4PdfWithTheNumbersInItsTextLayer) {
-  if (std::string(LUXPLAN_PDFTOTEXT).empty()) GTEST_SKIP() << "pdftotext (poppler-utils) is not installed";
+  if (std::string(LUXPLAN_PDFTOTEXT).empty())
+    GTEST_SKIP() << "pdftotext (poppler-utils) is not installed";
   const Report report = testing::sampleReport();
   const std::string pdf = renderPdf(report);
   ASSERT_GT(pdf.size(), 1000u);
   EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
   const std::string text = pdfText(pdf, "sample-report.pdf");
-  for (const char* expected : {"Lighting compliance report", "Test building", "EN 12464-1:2021", "Summary",
-                               "Luminaire schedule", "Calculation settings", "Office A", "Store B", "FAIL", "pass",
-                               "E in lx", "0.80"})
+  for (const char* expected : {"Lighting compliance report", "Test building", "EN 12464-1:2021",
+                               "Summary", "Luminaire schedule", "Calculation settings", "Office A",
+                               "Store B", "FAIL", "pass", "E in lx", "0.80"})
     EXPECT_NE(text.find(expected), std::string::npos) << expected;
   // Em of Office A: 400 + 50 × mean x (3 m) = 550 lx, printed to 1 lx.
   EXPECT_NE(text.find("550"), std::string::npos);

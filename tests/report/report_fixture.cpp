@@ -19,11 +19,13 @@ RoomResult room(const std::string& name, double x0, double base, double slope, d
   g.countU = 10, g.countV = 6;
   g.spacingU = 0.5, g.spacingV = 0.5;
   g.lengthU = 5, g.lengthV = 3;
-  g.workPlaneZ = 0.8, g.workPlaneHeight = 0.8, g.borderZone = 0.5, g.dimension = 5, g.maxSpacing = 0.5;
+  g.workPlaneZ = 0.8, g.workPlaneHeight = 0.8, g.borderZone = 0.5, g.dimension = 5,
+  g.maxSpacing = 0.5;
   double sum = 0, lo = 1e300, hi = 0;
   for (int v = 0; v < g.countV; ++v)
     for (int u = 0; u < g.countU; ++u) {
-      const Vec3 p(g.origin.x() + (u + 0.5) * g.spacingU, g.origin.y() + (v + 0.5) * g.spacingV, 0.8);
+      const Vec3 p(g.origin.x() + (u + 0.5) * g.spacingU, g.origin.y() + (v + 0.5) * g.spacingV,
+                   0.8);
       const double e = base + slope * (p.x() - x0);
       g.points.push_back({u, v, p, e});
       sum += e, lo = std::min(lo, e), hi = std::max(hi, e);
@@ -59,8 +61,10 @@ RoomResult room(const std::string& name, double x0, double base, double slope, d
 
 Report sampleReport() {
   Report report;
-  report.project = {"Test building", "test.luxplan.json", "2026-01-02", "EN 12464-1", "EN 12464-1:2021", 0.8,
-                    "0.1.0", "analyze"};
+  report.project = {"Test building",   "test.luxplan.json",
+                    "2026-01-02",      "EN 12464-1",
+                    "EN 12464-1:2021", 0.8,
+                    "0.1.0",           "analyze"};
   report.rooms.push_back(room("Office A", 0, 400, 50, 500));
   report.rooms.push_back(room("Store B", 7, 150, 10, 500));
   for (const RoomResult& r : report.rooms) {

@@ -6,13 +6,15 @@
 namespace luxplan::report {
 namespace {
 
-nlohmann::json optionalNumber(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
+nlohmann::json optionalNumber(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json();
+}
 
 nlohmann::json surfaceJson(const SurfaceResult& s, double target) {
   if (!s.computed) return {{"computed", false}, {"target_E_lx", target}};
-  return {{"computed", true},    {"checked", s.checked},   {"pass", s.pass},
-          {"area_m2", s.areaM2}, {"points", s.pointCount}, {"E_lx", s.average},
-          {"Emin_lx", s.minimum}, {"Emax_lx", s.maximum},  {"U0", s.uniformity},
+  return {{"computed", true},     {"checked", s.checked},   {"pass", s.pass},
+          {"area_m2", s.areaM2},  {"points", s.pointCount}, {"E_lx", s.average},
+          {"Emin_lx", s.minimum}, {"Emax_lx", s.maximum},   {"U0", s.uniformity},
           {"target_E_lx", target}};
 }
 
@@ -29,51 +31,50 @@ std::string number(double v) { return fmt::format("{}", v); }
 
 nlohmann::json roomJson(const RoomResult& r, bool withPoints) {
   const Requirement& q = r.requirement;
-  nlohmann::json room = {
-      {"name", r.name},
-      {"storey", r.storey},
-      {"type", r.type},
-      {"area_m2", r.areaM2},
-      {"points", r.pointCount},
-      {"Em_lx", r.average},
-      {"Emin_lx", r.minimum},
-      {"Emax_lx", r.maximum},
-      {"U0", r.uniformity},
-      {"target_Em_lx", q.illuminance},
-      {"target_U0", q.uniformity},
-      {"target_E_wall_lx", q.wallIlluminance},
-      {"target_E_ceiling_lx", q.ceilingIlluminance},
-      {"pass", r.pass},
-      {"pass_Em", r.passIlluminance},
-      {"pass_U0", r.passUniformity},
-      {"walls", surfaceJson(r.walls, q.wallIlluminance)},
-      {"ceiling", surfaceJson(r.ceiling, q.ceilingIlluminance)},
-      {"surface_spacing_m", r.surfaceSpacing},
-      {"installed_power_w", r.installedPowerW},
-      {"power_density_w_m2", r.powerDensityWm2},
-      {"luminaires", r.luminaireIds},
-      {"requirement",
-       {{"type", q.type},
-        {"task", q.task},
-        {"Em_lx", q.tableIlluminance},
-        {"U0", q.tableUniformity},
-        {"UGR_L", optionalNumber(q.ugrLimit)},
-        {"Ra", optionalNumber(q.colourRendering)},
-        {"E_wall_lx", optionalNumber(q.tableWallIlluminance)},
-        {"E_ceiling_lx", optionalNumber(q.tableCeilingIlluminance)},
-        {"U0_wall_ceiling", optionalNumber(q.tableWallCeilingUniformity)},
-        {"within_standard", q.withinStandard},
-        {"fallback", q.fallback},
-        {"source", q.source},
-        {"source_wall_ceiling", q.wallCeilingSource}}},
-      {"grid",
-       {{"workplane_z_m", r.grid.workPlaneZ},
-        {"border_m", r.grid.borderZone},
-        {"dimension_m", r.grid.dimension},
-        {"max_spacing_m", r.grid.maxSpacing},
-        {"spacing_m", {r.grid.spacingU, r.grid.spacingV}},
-        {"count", {r.grid.countU, r.grid.countV}},
-        {"excluded_inside_furniture", r.grid.excludedInsideFurniture}}}};
+  nlohmann::json room = {{"name", r.name},
+                         {"storey", r.storey},
+                         {"type", r.type},
+                         {"area_m2", r.areaM2},
+                         {"points", r.pointCount},
+                         {"Em_lx", r.average},
+                         {"Emin_lx", r.minimum},
+                         {"Emax_lx", r.maximum},
+                         {"U0", r.uniformity},
+                         {"target_Em_lx", q.illuminance},
+                         {"target_U0", q.uniformity},
+                         {"target_E_wall_lx", q.wallIlluminance},
+                         {"target_E_ceiling_lx", q.ceilingIlluminance},
+                         {"pass", r.pass},
+                         {"pass_Em", r.passIlluminance},
+                         {"pass_U0", r.passUniformity},
+                         {"walls", surfaceJson(r.walls, q.wallIlluminance)},
+                         {"ceiling", surfaceJson(r.ceiling, q.ceilingIlluminance)},
+                         {"surface_spacing_m", r.surfaceSpacing},
+                         {"installed_power_w", r.installedPowerW},
+                         {"power_density_w_m2", r.powerDensityWm2},
+                         {"luminaires", r.luminaireIds},
+                         {"requirement",
+                          {{"type", q.type},
+                           {"task", q.task},
+                           {"Em_lx", q.tableIlluminance},
+                           {"U0", q.tableUniformity},
+                           {"UGR_L", optionalNumber(q.ugrLimit)},
+                           {"Ra", optionalNumber(q.colourRendering)},
+                           {"E_wall_lx", optionalNumber(q.tableWallIlluminance)},
+                           {"E_ceiling_lx", optionalNumber(q.tableCeilingIlluminance)},
+                           {"U0_wall_ceiling", optionalNumber(q.tableWallCeilingUniformity)},
+                           {"within_standard", q.withinStandard},
+                           {"fallback", q.fallback},
+                           {"source", q.source},
+                           {"source_wall_ceiling", q.wallCeilingSource}}},
+                         {"grid",
+                          {{"workplane_z_m", r.grid.workPlaneZ},
+                           {"border_m", r.grid.borderZone},
+                           {"dimension_m", r.grid.dimension},
+                           {"max_spacing_m", r.grid.maxSpacing},
+                           {"spacing_m", {r.grid.spacingU, r.grid.spacingV}},
+                           {"count", {r.grid.countU, r.grid.countV}},
+                           {"excluded_inside_furniture", r.grid.excludedInsideFurniture}}}};
   if (withPoints) {
     nlohmann::json points = nlohmann::json::array();
     for (const GridPoint& p : r.grid.points)
@@ -89,37 +90,40 @@ nlohmann::json reportJson(const Report& report) {
   nlohmann::json doc;
   doc["format"] = "luxplan-compliance-report";
   doc["luxplan_version"] = p.softwareVersion;
-  doc["project"] = {{"name", p.name},         {"model", p.modelFile},
-                    {"date", p.date},         {"standard", p.standard},
-                    {"edition", p.edition},   {"maintenance_factor", p.maintenanceFactor},
+  doc["project"] = {{"name", p.name},       {"model", p.modelFile},
+                    {"date", p.date},       {"standard", p.standard},
+                    {"edition", p.edition}, {"maintenance_factor", p.maintenanceFactor},
                     {"command", p.command}};
   doc["all_pass"] = report.allPass;
   nlohmann::json materials = nlohmann::json::array();
   for (const Material& m : s.materials)
     materials.push_back({{"name", m.name}, {"reflectance", m.reflectance}, {"surfaces", m.roles}});
-  doc["settings"] = {{"grid_rule", s.gridRule},
-                     {"grid_points", s.gridPoints},
-                     {"border_m", s.borderZone},
-                     {"workplane_height_m", s.workPlaneHeight},
-                     {"grid_spacing_m", s.gridSpacing ? nlohmann::json(*s.gridSpacing) : nlohmann::json("EN 12464-1 rule")},
-                     {"maintenance_factor", s.maintenanceFactor},
-                     {"transport", s.transport},
-                     {"visibility", s.visibility},
-                     {"furniture", s.furniture},
-                     {"surfaces", s.surfaces},
-                     {"values", s.values},
-                     {"materials", materials},
-                     {"radiosity", s.interreflections ? nlohmann::json{{"patch_size_m", s.patchSize},
-                                                                       {"epsilon_m2", s.epsilon},
-                                                                       {"min_area_m2", s.minArea},
-                                                                       {"visibility_rays", s.visibilityRays},
-                                                                       {"tolerance", s.tolerance},
-                                                                       {"solver", s.solver},
-                                                                       {"direct_samples_per_patch", s.directSamplesPerPatch},
-                                                                       {"iterations", s.iterations},
-                                                                       {"residual", s.residual},
-                                                                       {"converged", s.converged}}
-                                                    : nlohmann::json()}};
+  doc["settings"] = {
+      {"grid_rule", s.gridRule},
+      {"grid_points", s.gridPoints},
+      {"border_m", s.borderZone},
+      {"workplane_height_m", s.workPlaneHeight},
+      {"grid_spacing_m",
+       s.gridSpacing ? nlohmann::json(*s.gridSpacing) : nlohmann::json("EN 12464-1 rule")},
+      {"maintenance_factor", s.maintenanceFactor},
+      {"transport", s.transport},
+      {"visibility", s.visibility},
+      {"furniture", s.furniture},
+      {"surfaces", s.surfaces},
+      {"values", s.values},
+      {"materials", materials},
+      {"radiosity", s.interreflections
+                        ? nlohmann::json{{"patch_size_m", s.patchSize},
+                                         {"epsilon_m2", s.epsilon},
+                                         {"min_area_m2", s.minArea},
+                                         {"visibility_rays", s.visibilityRays},
+                                         {"tolerance", s.tolerance},
+                                         {"solver", s.solver},
+                                         {"direct_samples_per_patch", s.directSamplesPerPatch},
+                                         {"iterations", s.iterations},
+                                         {"residual", s.residual},
+                                         {"converged", s.converged}}
+                        : nlohmann::json()}};
   doc["rooms"] = nlohmann::json::array();
   for (const RoomResult& r : report.rooms) doc["rooms"].push_back(roomJson(r, true));
   doc["luminaires"] = nlohmann::json::array();
@@ -149,20 +153,25 @@ nlohmann::json reportJson(const Report& report) {
 
 std::string roomsCsv(const Report& report) {
   std::string out =
-      "room,storey,type,area_m2,points,target_Em_lx,target_U0,Em_lx,Emin_lx,Emax_lx,U0,target_E_wall_lx,"
-      "E_wall_lx,U0_wall,target_E_ceiling_lx,E_ceiling_lx,U0_ceiling,installed_power_w,power_density_w_m2,pass,"
+      "room,storey,type,area_m2,points,target_Em_lx,target_U0,Em_lx,Emin_lx,Emax_lx,U0,target_E_"
+      "wall_lx,"
+      "E_wall_lx,U0_wall,target_E_ceiling_lx,E_ceiling_lx,U0_ceiling,installed_power_w,power_"
+      "density_w_m2,pass,"
       "requirement,requirement_source\n";
-  auto surface = [](const SurfaceResult& s, double v) { return s.computed ? number(v) : std::string(); };
+  auto surface = [](const SurfaceResult& s, double v) {
+    return s.computed ? number(v) : std::string();
+  };
   for (const RoomResult& r : report.rooms) {
     const Requirement& q = r.requirement;
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quote(r.name),
-                       quote(r.storey), quote(r.type), number(r.areaM2), r.pointCount, number(q.illuminance),
-                       number(q.uniformity), number(r.average), number(r.minimum), number(r.maximum),
-                       number(r.uniformity), number(q.wallIlluminance), surface(r.walls, r.walls.average),
-                       surface(r.walls, r.walls.uniformity), number(q.ceilingIlluminance),
-                       surface(r.ceiling, r.ceiling.average), surface(r.ceiling, r.ceiling.uniformity),
-                       number(r.installedPowerW), number(r.powerDensityWm2), r.pass ? "true" : "false",
-                       quote(q.type), quote(q.source));
+    out += fmt::format(
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quote(r.name),
+        quote(r.storey), quote(r.type), number(r.areaM2), r.pointCount, number(q.illuminance),
+        number(q.uniformity), number(r.average), number(r.minimum), number(r.maximum),
+        number(r.uniformity), number(q.wallIlluminance), surface(r.walls, r.walls.average),
+        surface(r.walls, r.walls.uniformity), number(q.ceilingIlluminance),
+        surface(r.ceiling, r.ceiling.average), surface(r.ceiling, r.ceiling.uniformity),
+        number(r.installedPowerW), number(r.powerDensityWm2), r.pass ? "true" : "false",
+        quote(q.type), quote(q.source));
   }
   return out;
 }
@@ -171,8 +180,9 @@ std::string pointsCsv(const Report& report) {
   std::string out = "room,iu,iv,x_m,y_m,z_m,E_lx\n";
   for (const RoomResult& r : report.rooms)
     for (const GridPoint& p : r.grid.points)
-      out += fmt::format("{},{},{},{},{},{},{}\n", quote(r.name), p.iu, p.iv, number(p.position.x()),
-                         number(p.position.y()), number(p.position.z()), number(p.illuminance));
+      out +=
+          fmt::format("{},{},{},{},{},{},{}\n", quote(r.name), p.iu, p.iv, number(p.position.x()),
+                      number(p.position.y()), number(p.position.z()), number(p.illuminance));
   return out;
 }
 

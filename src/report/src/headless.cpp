@@ -15,8 +15,10 @@ QtMessageHandler g_previous = nullptr;
 // always is for a CI job; the offscreen platform does not use it. Everything else passes on.
 void quietHandler(QtMsgType type, const QMessageLogContext& context, const QString& message) {
   if (message.startsWith(QStringLiteral("QStandardPaths: XDG_RUNTIME_DIR not set"))) return;
-  if (g_previous) g_previous(type, context, message);
-  else std::fprintf(stderr, "%s\n", qPrintable(message));
+  if (g_previous)
+    g_previous(type, context, message);
+  else
+    std::fprintf(stderr, "%s\n", qPrintable(message));
 }
 
 }  // namespace

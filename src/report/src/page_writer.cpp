@@ -7,7 +7,8 @@
 
 namespace luxplan::report::detail {
 
-PageWriter::PageWriter(QPdfWriter& writer, QString footer) : m_writer(writer), m_footer(std::move(footer)) {
+PageWriter::PageWriter(QPdfWriter& writer, QString footer)
+    : m_writer(writer), m_footer(std::move(footer)) {
   m_painter.begin(&m_writer);
   m_unit = m_writer.resolution() / 25.4;
   m_painter.setRenderHint(QPainter::Antialiasing);
@@ -31,9 +32,10 @@ void PageWriter::drawFooter() {
   m_painter.save();
   m_painter.setPen(QPen(QColor(120, 120, 120), u(0.2)));
   m_painter.drawLine(at(kLeft, 285), at(kRight, 285));
-  text(kLeft, 286, 140, 5, m_footer, 7, Qt::AlignLeft | Qt::AlignVCenter, false, QColor(90, 90, 90));
-  text(kRight - 30, 286, 30, 5, QStringLiteral("page %1").arg(m_page), 7, Qt::AlignRight | Qt::AlignVCenter, false,
+  text(kLeft, 286, 140, 5, m_footer, 7, Qt::AlignLeft | Qt::AlignVCenter, false,
        QColor(90, 90, 90));
+  text(kRight - 30, 286, 30, 5, QStringLiteral("page %1").arg(m_page), 7,
+       Qt::AlignRight | Qt::AlignVCenter, false, QColor(90, 90, 90));
   m_painter.restore();
 }
 
@@ -48,8 +50,8 @@ void PageWriter::ensureSpace(double mm) {
   if (y + mm > kBottom) newPage();
 }
 
-void PageWriter::text(double x, double yTop, double width, double height, const QString& s, double sizePt,
-                      Qt::Alignment align, bool bold, QColor colour) {
+void PageWriter::text(double x, double yTop, double width, double height, const QString& s,
+                      double sizePt, Qt::Alignment align, bool bold, QColor colour) {
   m_painter.setFont(font(sizePt, bold));
   m_painter.setPen(colour);
   m_painter.drawText(rect(x, yTop, width, height), static_cast<int>(align), s);
@@ -79,13 +81,15 @@ void PageWriter::paragraph(const QString& s, double sizePt, double width, QColor
   const double lineHeight = metrics.lineSpacing() / m_unit;
   for (const QString& line : lines) {
     ensureSpace(lineHeight);
-    text(kLeft, y, width, lineHeight, line, sizePt, Qt::AlignLeft | Qt::AlignVCenter, false, colour);
+    text(kLeft, y, width, lineHeight, line, sizePt, Qt::AlignLeft | Qt::AlignVCenter, false,
+         colour);
     y += lineHeight;
   }
   y += 1.5;
 }
 
-void PageWriter::keyValues(const std::vector<std::pair<QString, QString>>& rows, double labelWidth, double sizePt) {
+void PageWriter::keyValues(const std::vector<std::pair<QString, QString>>& rows, double labelWidth,
+                           double sizePt) {
   const QFont f = font(sizePt);
   const QFontMetricsF metrics(f, &m_writer);
   const double lineHeight = metrics.lineSpacing() / m_unit;
@@ -103,8 +107,8 @@ void PageWriter::keyValues(const std::vector<std::pair<QString, QString>>& rows,
     layout.endLayout();
     if (lines.empty()) lines.emplace_back();
     ensureSpace(lineHeight * static_cast<double>(lines.size()));
-    text(kLeft, y, labelWidth - 2, lineHeight, label, sizePt, Qt::AlignLeft | Qt::AlignVCenter, true,
-         QColor(60, 60, 60));
+    text(kLeft, y, labelWidth - 2, lineHeight, label, sizePt, Qt::AlignLeft | Qt::AlignVCenter,
+         true, QColor(60, 60, 60));
     for (const QString& line : lines) {
       text(kLeft + labelWidth, y, valueWidth, lineHeight, line, sizePt);
       y += lineHeight;
@@ -131,7 +135,8 @@ void PageWriter::tableHeader(const std::vector<Column>& columns, double sizePt, 
   y += height;
 }
 
-void PageWriter::table(const std::vector<Column>& columns, const std::vector<std::vector<Cell>>& rows, double sizePt,
+void PageWriter::table(const std::vector<Column>& columns,
+                       const std::vector<std::vector<Cell>>& rows, double sizePt,
                        double rowHeight) {
   double total = 0;
   for (const Column& c : columns) total += c.width;
@@ -148,9 +153,10 @@ void PageWriter::table(const std::vector<Column>& columns, const std::vector<std
       const Cell& cell = rows[r][c];
       // A cell never runs into the next one: too long a text ends in an ellipsis.
       const QFontMetricsF metrics(font(sizePt, cell.bold), &m_writer);
-      const QString shown = metrics.elidedText(cell.text, Qt::ElideRight, u(columns[c].width - 1.6));
-      text(x + 0.8, y, columns[c].width - 1.6, rowHeight, shown, sizePt, columns[c].align | Qt::AlignVCenter,
-           cell.bold, cell.colour);
+      const QString shown =
+          metrics.elidedText(cell.text, Qt::ElideRight, u(columns[c].width - 1.6));
+      text(x + 0.8, y, columns[c].width - 1.6, rowHeight, shown, sizePt,
+           columns[c].align | Qt::AlignVCenter, cell.bold, cell.colour);
       x += columns[c].width;
     }
     y += rowHeight;

@@ -25,14 +25,14 @@ struct Cell {
   QString text;
   QColor colour = Qt::black;
   bool bold = false;
-  Cell(const QString& t) : text(t) {}  // NOLINT: cells are written as plain strings
+  Cell(const QString& t) : text(t) {}                  // NOLINT: cells are written as plain strings
   Cell(const char* t) : text(QString::fromUtf8(t)) {}  // NOLINT
   Cell(const QString& t, QColor c, bool b) : text(t), colour(c), bold(b) {}
 };
 
 class PageWriter {
  public:
-  static constexpr double kPageWidth = 210, kPageHeight = 297;  ///< A4, mm
+  static constexpr double kPageWidth = 210, kPageHeight = 297;                 ///< A4, mm
   static constexpr double kLeft = 18, kRight = 192, kTop = 18, kBottom = 280;  ///< mm
 
   /// Starts painting the first page; `footer` is printed at the bottom of every page.
@@ -58,15 +58,18 @@ class PageWriter {
   void ensureSpace(double mm);
   /// Text in one line at (x, cursor) without moving the cursor.
   void text(double x, double yTop, double width, double height, const QString& s, double sizePt,
-            Qt::Alignment align = Qt::AlignLeft | Qt::AlignVCenter, bool bold = false, QColor colour = Qt::black);
+            Qt::Alignment align = Qt::AlignLeft | Qt::AlignVCenter, bool bold = false,
+            QColor colour = Qt::black);
   void heading(const QString& s, double sizePt = 15);
   /// Word-wrapped text over `width` mm (the text width by default); moves the cursor below it.
-  void paragraph(const QString& s, double sizePt = 9, double width = kRight - kLeft, QColor colour = Qt::black);
+  void paragraph(const QString& s, double sizePt = 9, double width = kRight - kLeft,
+                 QColor colour = Qt::black);
   /// Two columns: labels and values, wrapped; moves the cursor.
-  void keyValues(const std::vector<std::pair<QString, QString>>& rows, double labelWidth = 48, double sizePt = 9);
+  void keyValues(const std::vector<std::pair<QString, QString>>& rows, double labelWidth = 48,
+                 double sizePt = 9);
   /// A table with a heading row repeated on every page it spans; `rowHeight` in mm.
-  void table(const std::vector<Column>& columns, const std::vector<std::vector<Cell>>& rows, double sizePt = 8,
-             double rowHeight = 5.2);
+  void table(const std::vector<Column>& columns, const std::vector<std::vector<Cell>>& rows,
+             double sizePt = 8, double rowHeight = 5.2);
   /// Finishes the document.
   void finish();
 

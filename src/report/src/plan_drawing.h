@@ -17,7 +17,8 @@ QColor falseColour(double e, double top);
 /// Draws the plan of `room` into the box (x, y, w, h) in mm of the current page; `luminaires` is
 /// the report's whole layout (those listed in room.luminaireIds are drawn). Returns the height
 /// in mm actually used.
-double drawRoomPlan(PageWriter& page, const RoomResult& room, const std::vector<Luminaire>& luminaires, double x,
-                    double y, double w, double h);
+double drawRoomPlan(PageWriter& page, const RoomResult& room,
+                    const std::vector<Luminaire>& luminaires, double x, double y, double w,
+                    double h);
 
 }  // namespace luxplan::report::detail

@@ -11,16 +11,16 @@ namespace luxplan::compliance {
 
 /// A point on a wall or ceiling face of a room: the centroid of a piece of the face.
 struct SurfaceSample {
-  Vec3 position;   ///< lifted a little off the face into the room, m
-  Vec3 normal;     ///< unit normal of the face (the side facing the room)
-  double area = 0; ///< area of the piece the point stands for, m²
+  Vec3 position;    ///< lifted a little off the face into the room, m
+  Vec3 normal;      ///< unit normal of the face (the side facing the room)
+  double area = 0;  ///< area of the piece the point stands for, m²
 };
 
 /// Points on the faces of `role` (Wall or Ceiling) that belong to room `room`: each face cut
 /// into n² equal sub-triangles, n = ceil(longest edge / spacing), one point at the centroid of
 /// each, lifted `lift` m along the face normal. Spacing and lift in m.
-std::vector<SurfaceSample> surfaceSamples(const Scene& scene, int room, SurfaceRole role, double spacing,
-                                          double lift = 1e-4);
+std::vector<SurfaceSample> surfaceSamples(const Scene& scene, int room, SurfaceRole role,
+                                          double spacing, double lift = 1e-4);
 
 /// Statistics of a room surface; illuminances are maintained values, lx.
 struct SurfaceResult {
@@ -35,7 +35,7 @@ struct SurfaceResult {
 
 /// Area-weighted statistics from computed (initial) illuminances in lx at `samples`, multiplied
 /// by the maintenance factor.
-SurfaceResult surfaceStatistics(std::span<const SurfaceSample> samples, std::span<const double> illuminance,
-                                double maintenanceFactor);
+SurfaceResult surfaceStatistics(std::span<const SurfaceSample> samples,
+                                std::span<const double> illuminance, double maintenanceFactor);
 
 }  // namespace luxplan::compliance

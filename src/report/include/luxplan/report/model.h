@@ -16,26 +16,26 @@ namespace luxplan::report {
 /// Who, what and when.
 struct ProjectInfo {
   std::string name;
-  std::string modelFile;        ///< the model or project file analysed
-  std::string date;             ///< date of the calculation, ISO 8601 (YYYY-MM-DD)
+  std::string modelFile;  ///< the model or project file analysed
+  std::string date;       ///< date of the calculation, ISO 8601 (YYYY-MM-DD)
   std::string standard = "EN 12464-1";
-  std::string edition;          ///< "EN 12464-1:2021" or "EN 12464-1:2011"
-  double maintenanceFactor = 0; ///< maintained / initial illuminance
-  std::string softwareVersion;  ///< LUXPLAN_VERSION
-  std::string command;          ///< "analyze" or "design"
+  std::string edition;           ///< "EN 12464-1:2021" or "EN 12464-1:2011"
+  double maintenanceFactor = 0;  ///< maintained / initial illuminance
+  std::string softwareVersion;   ///< LUXPLAN_VERSION
+  std::string command;           ///< "analyze" or "design"
 };
 
 /// The requirement a room was checked against: the table row and the room's overrides.
 struct Requirement {
-  std::string type;       ///< requirements-table key of the row
-  std::string task;       ///< the row's task or activity
-  std::string source;     ///< where the row comes from
-  bool withinStandard = true;   ///< false: guidance outside EN 12464-1's scope
-  bool fallback = false;        ///< the room's type was unknown; the fallback row was used
-  double tableIlluminance = 0;  ///< the row's Em, lx
-  double tableUniformity = 0;   ///< the row's U0
-  std::optional<double> ugrLimit;         ///< the row's UGR_L (informative)
-  std::optional<double> colourRendering;  ///< the row's minimum Ra (informative)
+  std::string type;                ///< requirements-table key of the row
+  std::string task;                ///< the row's task or activity
+  std::string source;              ///< where the row comes from
+  bool withinStandard = true;      ///< false: guidance outside EN 12464-1's scope
+  bool fallback = false;           ///< the room's type was unknown; the fallback row was used
+  double tableIlluminance = 0;     ///< the row's Em, lx
+  double tableUniformity = 0;      ///< the row's U0
+  std::optional<double> ugrLimit;  ///< the row's UGR_L (informative)
+  std::optional<double> colourRendering;          ///< the row's minimum Ra (informative)
   std::optional<double> tableWallIlluminance;     ///< the row's wall Em, lx
   std::optional<double> tableCeilingIlluminance;  ///< the row's ceiling Em, lx
   std::optional<double> tableWallCeilingUniformity;
@@ -44,7 +44,8 @@ struct Requirement {
   double uniformity = 0;          ///< required U0 after overrides
   double wallIlluminance = 0;     ///< required wall Em after overrides, lx (0: none)
   double ceilingIlluminance = 0;  ///< required ceiling Em after overrides, lx (0: none)
-  double wallCeilingUniformity = 0;  ///< the row's U0 on walls and ceiling (informative, not checked)
+  double wallCeilingUniformity =
+      0;  ///< the row's U0 on walls and ceiling (informative, not checked)
 };
 
 /// Illuminance statistics of a room's walls or ceiling, maintained lx.
@@ -60,7 +61,7 @@ struct SurfaceResult {
 
 /// One calculation point of the work-plane grid.
 struct GridPoint {
-  int iu = 0, iv = 0;  ///< cell indices along the grid axes
+  int iu = 0, iv = 0;            ///< cell indices along the grid axes
   Vec3 position = Vec3::Zero();  ///< m
   double illuminance = 0;        ///< maintained lx
 };
@@ -68,16 +69,16 @@ struct GridPoint {
 /// A room's work-plane grid: a rectangle of countU × countV cells along axisU/axisV from
 /// origin; points at cell centres (some missing: outside the room or inside furniture).
 struct Grid {
-  Vec2 origin{0, 0};              ///< corner of the calculation area, m
-  Vec2 axisU{1, 0}, axisV{0, 1};  ///< unit vectors in plan
+  Vec2 origin{0, 0};                ///< corner of the calculation area, m
+  Vec2 axisU{1, 0}, axisV{0, 1};    ///< unit vectors in plan
   double lengthU = 0, lengthV = 0;  ///< m
   int countU = 0, countV = 0;
   double spacingU = 0, spacingV = 0;  ///< m
-  double workPlaneZ = 0;   ///< absolute height, m
-  double workPlaneHeight = 0;  ///< above the room floor, m
-  double borderZone = 0;   ///< m
-  double dimension = 0;    ///< d of the grid rule, m
-  double maxSpacing = 0;   ///< p of the grid rule, m
+  double workPlaneZ = 0;              ///< absolute height, m
+  double workPlaneHeight = 0;         ///< above the room floor, m
+  double borderZone = 0;              ///< m
+  double dimension = 0;               ///< d of the grid rule, m
+  double maxSpacing = 0;              ///< p of the grid rule, m
   std::size_t excludedInsideFurniture = 0;
   std::vector<GridPoint> points;
 };
@@ -90,10 +91,10 @@ struct RoomResult {
   double areaM2 = 0;  ///< footprint area, m²
   Requirement requirement;
   std::size_t pointCount = 0;
-  double average = 0;     ///< Em, maintained lx
-  double minimum = 0;     ///< Emin, lx
-  double maximum = 0;     ///< Emax, lx
-  double uniformity = 0;  ///< U0 = Emin / Em
+  double average = 0;            ///< Em, maintained lx
+  double minimum = 0;            ///< Emin, lx
+  double maximum = 0;            ///< Emax, lx
+  double uniformity = 0;         ///< U0 = Emin / Em
   bool passIlluminance = false;  ///< Em ≥ required Em
   bool passUniformity = false;   ///< U0 ≥ required U0
   SurfaceResult walls;
@@ -101,31 +102,31 @@ struct RoomResult {
   double surfaceSpacing = 0;  ///< sampling length on walls and ceiling, m
   bool pass = false;          ///< every checked requirement met
   Grid grid;
-  Polygon2 outline;                          ///< footprint, m
+  Polygon2 outline;                            ///< footprint, m
   std::vector<std::array<Vec2, 3>> furniture;  ///< upward furniture faces in plan, m
-  std::vector<std::string> luminaireIds;     ///< luminaires inside the room
-  double installedPowerW = 0;     ///< W (0 when unknown)
-  double powerDensityWm2 = 0;     ///< installed power / area, W/m²
+  std::vector<std::string> luminaireIds;       ///< luminaires inside the room
+  double installedPowerW = 0;                  ///< W (0 when unknown)
+  double powerDensityWm2 = 0;                  ///< installed power / area, W/m²
 };
 
 /// One luminaire of the layout.
 struct Luminaire {
   std::string id;
-  std::string type;            ///< type label (see LuminaireType)
-  std::string photometryFile;  ///< "isotropic", "lambertian" or the file
+  std::string type;              ///< type label (see LuminaireType)
+  std::string photometryFile;    ///< "isotropic", "lambertian" or the file
   Vec3 position = Vec3::Zero();  ///< photometric centre, m
   Vec3 aim = Vec3(0, 0, -1);
   double spinDeg = 0;
-  std::string mounting;        ///< "ceiling", "pendant 0.32 m below ceiling", ...
-  std::string room;            ///< room it hangs in ("" when none)
-  double fluxLm = 0;           ///< lm
-  double powerW = 0;           ///< W (0: unknown)
+  std::string mounting;  ///< "ceiling", "pendant 0.32 m below ceiling", ...
+  std::string room;      ///< room it hangs in ("" when none)
+  double fluxLm = 0;     ///< lm
+  double powerW = 0;     ///< W (0: unknown)
 };
 
 /// Luminaires of one photometry and flux.
 struct LuminaireType {
-  std::string type;            ///< "A", "B", ...
-  std::string name;            ///< the photometry's luminaire name
+  std::string type;  ///< "A", "B", ...
+  std::string name;  ///< the photometry's luminaire name
   std::string photometryFile;
   double fluxLm = 0;
   double powerW = 0;
@@ -141,17 +142,17 @@ struct Material {
 
 /// Everything that determined the numbers.
 struct CalculationSettings {
-  std::string gridRule;        ///< "EN12464-1:2021"
-  std::string gridPoints;      ///< how points are placed
-  double borderZone = 0;       ///< project default, m
-  double workPlaneHeight = 0;  ///< project default, m
+  std::string gridRule;               ///< "EN12464-1:2021"
+  std::string gridPoints;             ///< how points are placed
+  double borderZone = 0;              ///< project default, m
+  double workPlaneHeight = 0;         ///< project default, m
   std::optional<double> gridSpacing;  ///< forced spacing, m
   double maintenanceFactor = 0;
-  std::string transport;       ///< "direct only" / "direct + indirect (hierarchical radiosity)"
+  std::string transport;  ///< "direct only" / "direct + indirect (hierarchical radiosity)"
   bool interreflections = false;
-  double patchSize = 0;        ///< m
-  double epsilon = 0;          ///< m²
-  double minArea = 0;          ///< m²
+  double patchSize = 0;  ///< m
+  double epsilon = 0;    ///< m²
+  double minArea = 0;    ///< m²
   int visibilityRays = 0;
   double tolerance = 0;
   std::string solver;
@@ -161,8 +162,8 @@ struct CalculationSettings {
   bool converged = false;
   std::string visibility;
   std::string furniture;
-  std::string surfaces;        ///< how wall and ceiling illuminance is computed
-  std::string values;          ///< "maintained = computed × maintenance factor"
+  std::string surfaces;  ///< how wall and ceiling illuminance is computed
+  std::string values;    ///< "maintained = computed × maintenance factor"
   std::vector<Material> materials;
 };
 
@@ -175,7 +176,7 @@ struct Report {
   double installedPowerW = 0;  ///< W
   CalculationSettings settings;
   std::vector<std::string> warnings;
-  bool allPass = false;        ///< every room meets its requirements
+  bool allPass = false;  ///< every room meets its requirements
 };
 
 }  // namespace luxplan::report
