@@ -205,7 +205,7 @@ TEST(Cli, DesignLayoutReanalysesToTheSameNumbers) {
   const std::string studio = std::string(LUXPLAN_SOURCE_DIR) + "/data/studio/studio.luxplan.json";
   const CliRun design = luxplan("design " + studio + " --lights 3 --spacing 0.5 --iterations 200 --chains 2 --cache " +
                                 (dir / "cache").string() + " --out " + (dir / "layout.json").string() + " --json " +
-                                (dir / "design.json").string());
+                                (dir / "design.json").string() + " --report-json " + (dir / "report.json").string());
   ASSERT_TRUE(finished(design.exitCode)) << design.output;
   const CliRun check = luxplan("analyze " + studio + " --luminaires " + (dir / "layout.json").string() + " --json " +
                                (dir / "analyze.json").string());
@@ -220,6 +220,14 @@ TEST(Cli, DesignLayoutReanalysesToTheSameNumbers) {
   const auto a = readJson(dir / "analyze.json");
   EXPECT_EQ(design.exitCode, verdictCode(d));
   EXPECT_EQ(check.exitCode, design.exitCode);
+  // The design's report describes the designed layout as the re-check analysed it.
+  const auto report = readJson(dir / "report.json");
+  EXPECT_EQ(report["project"]["command"], "design");
+  EXPECT_EQ(report["all_pass"].get<bool>(), design.exitCode == 0);
+  ASSERT_EQ(report["rooms"].size(), d["rooms"].size());
+  for (std::size_t r = 0; r < d["rooms"].size(); ++r)
+    EXPECT_DOUBLE_EQ(report["rooms"][r]["Em_lx"].get<double>(), d["rooms"][r]["Em_lx"].get<double>());
+  EXPECT_EQ(report["luminaires"].size(), 3u);
   ASSERT_EQ(d["rooms"].size(), a["rooms"].size());
   for (std::size_t r = 0; r < a["rooms"].size(); ++r)
     EXPECT_DOUBLE_EQ(d["rooms"][r]["Em_lx"].get<double>(), a["rooms"][r]["Em_lx"].get<double>());
