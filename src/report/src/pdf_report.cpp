@@ -233,12 +233,12 @@ void luminaireSchedule(PageWriter& page, const Report& report) {
   for (const LuminaireType& t : report.luminaireTypes)
     types.push_back({q(t.type), q(t.name), q(t.photometryFile), QString::number(t.fluxLm, 'f', 0),
                      power(t.powerW), QString::number(t.count)});
-  page.table({{"Type", 12},
-              {"Luminaire", 44},
-              {"Photometry file", 66},
-              {"Flux lm", 18, Qt::AlignRight},
+  page.table({{"Type", 10},
+              {"Luminaire", 32},
+              {"Photometry file", 84},
+              {"Flux lm", 17, Qt::AlignRight},
               {"Power W", 17, Qt::AlignRight},
-              {"Count", 17, Qt::AlignRight}},
+              {"Count", 14, Qt::AlignRight}},
              types);
   std::vector<std::vector<Cell>> rows;
   for (const Luminaire& l : report.luminaires)
@@ -322,7 +322,7 @@ void settings(PageWriter& page, const Report& report) {
          QString::number(r.pointCount), QString::number(r.grid.excludedInsideFurniture),
          metres(r.surfaceSpacing)});
   page.table({{"Room", 34},
-              {"Work plane\nm", 15, Qt::AlignRight},
+              {"Work\nplane m", 15, Qt::AlignRight},
               {"Border\nm", 12, Qt::AlignRight},
               {"d\nm", 11, Qt::AlignRight},
               {"p\nm", 12, Qt::AlignRight},

@@ -64,6 +64,15 @@ double drawRoomPlan(PageWriter& page, const RoomResult& room,
                    oy + band * (bandH + gap) + (box.max().y() - v.y()) * metre);
   };
 
+  // Whether plan point v (m) lies in the current band's stretch, widened by `pad` m: what lies
+  // outside is clipped away, so it is not drawn at all (a smaller file).
+  auto inBand = [&](const Vec2& v, double pad) {
+    if (bands == 1) return true;
+    const double from = box.min().x() + band * bandLength;
+    return v.x() >= from - pad && v.x() <= from + bandLength + pad;
+  };
+  const double cellPad = room.grid.spacingU + room.grid.spacingV;
+
   const double top = roundUp(std::max(room.maximum, 1.0));
   p.save();
   for (band = 0; band < bands; ++band) {
@@ -79,6 +88,7 @@ double drawRoomPlan(PageWriter& page, const RoomResult& room,
                dv = room.grid.axisV * room.grid.spacingV / 2;
     for (const GridPoint& g : room.grid.points) {
       const Vec2 c = g.position.head<2>();
+      if (!inBand(c, cellPad)) continue;
       const QPolygonF cell(
           {toPage(c - du - dv), toPage(c + du - dv), toPage(c + du + dv), toPage(c - du + dv)});
       const QColor colour = falseColour(g.illuminance, top);
@@ -91,7 +101,8 @@ double drawRoomPlan(PageWriter& page, const RoomResult& room,
     p.setPen(Qt::NoPen);
     p.setBrush(QColor(150, 150, 150, 150));
     for (const auto& t : room.furniture)
-      p.drawPolygon(QPolygonF({toPage(t[0]), toPage(t[1]), toPage(t[2])}));
+      if (inBand(t[0], 5) || inBand(t[1], 5) || inBand(t[2], 5))
+        p.drawPolygon(QPolygonF({toPage(t[0]), toPage(t[1]), toPage(t[2])}));
 
     // Luminaires of the room, on the page.
     std::vector<QPointF> lamps;
@@ -112,6 +123,7 @@ double drawRoomPlan(PageWriter& page, const RoomResult& room,
       QPainterPath path;
       double longest = 0;
       for (const ContourSegment& s : segments) {
+        if (!inBand(s.a, cellPad)) continue;
         path.moveTo(toPage(s.a));
         path.lineTo(toPage(s.b));
         longest = std::max(longest, (s.b - s.a).norm());
@@ -121,7 +133,7 @@ double drawRoomPlan(PageWriter& page, const RoomResult& room,
       QPointF mid;
       double best = -1;
       for (const ContourSegment& s : segments) {
-        if ((s.b - s.a).norm() < 0.5 * longest) continue;
+        if ((s.b - s.a).norm() < 0.5 * longest || !inBand((s.a + s.b) / 2, 0)) continue;
         const QPointF m = (toPage(s.a) + toPage(s.b)) / 2;
         double clearance = page.u(12);
         for (const QPointF& t : taken)
