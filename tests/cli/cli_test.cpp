@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -34,8 +35,28 @@ CliRun luxplan(const std::string& arguments) {
   return run;
 }
 
+// A directory of this process's own under the temporary directory: several checkouts on one
+// machine run these tests at the same time, and a shared path let one run delete another's files.
+// Removed when the test program ends.
+fs::path testRoot() {
+  static const fs::path root = [] {
+    const fs::path dir = fs::path(::testing::TempDir()) / ("luxplan-cli-" + std::to_string(::getpid()));
+    struct Cleanup : ::testing::Environment {
+      explicit Cleanup(fs::path d) : path(std::move(d)) {}
+      void TearDown() override {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+      }
+      fs::path path;
+    };
+    ::testing::AddGlobalTestEnvironment(new Cleanup(dir));
+    return dir;
+  }();
+  return root;
+}
+
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "luxplan-cli" / name;
+  const fs::path dir = testRoot() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -3,6 +3,7 @@
 // and the wall and ceiling illuminance against closed form.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -40,8 +41,29 @@ Outcome luxplan(const std::string& arguments) {
   return shell(std::string(LUXPLAN_CLI_PATH) + " " + arguments);
 }
 
+// A directory of this process's own under the temporary directory: several checkouts on one
+// machine run these tests at the same time, and a shared path let one run delete another's files.
+// Removed when the test program ends.
+fs::path testRoot() {
+  static const fs::path root = [] {
+    const fs::path dir =
+        fs::path(::testing::TempDir()) / ("luxplan-report-cli-" + std::to_string(::getpid()));
+    struct Cleanup : ::testing::Environment {
+      explicit Cleanup(fs::path d) : path(std::move(d)) {}
+      void TearDown() override {
+        std::error_code ignored;
+        fs::remove_all(path, ignored);
+      }
+      fs::path path;
+    };
+    ::testing::AddGlobalTestEnvironment(new Cleanup(dir));
+    return dir;
+  }();
+  return root;
+}
+
 fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "luxplan-report-cli" / name;
+  const fs::path dir = testRoot() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

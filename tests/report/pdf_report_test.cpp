@@ -2,6 +2,7 @@
 #include "luxplan/report/pdf_report.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,9 +15,12 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string pdfText(const std::string& pdf, const std::string& name) {
-  const fs::path file = fs::path(::testing::TempDir()) / name;
+  const fs::path file = fs::path(::testing::TempDir()) / (std::to_string(::getpid()) + "-" + name);
   std::ofstream(file, std::ios::binary) << pdf;
-  return testing::runCommand(std::string(LUXPLAN_PDFTOTEXT) + " -layout " + file.string() + " -");
+  std::string text =
+      testing::runCommand(std::string(LUXPLAN_PDFTOTEXT) + " -layout " + file.string() + " -");
+  fs::remove(file);
+  return text;
 }
 
 TEST(PdfReport, IsAnA4PdfWithTheNumbersInItsTextLayer) {
