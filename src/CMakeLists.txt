@@ -20,6 +20,7 @@ add_library(luxplan_core
   io/obj_reader.cpp
   io/plan_reader.cpp
   io/plan_geometry.cpp
+  io/ifc/step.cpp
   io/luminaire_file.cpp
   io/project.cpp
   photometry/photometry.cpp
