@@ -21,6 +21,11 @@ add_library(luxplan_core
   io/plan_reader.cpp
   io/plan_geometry.cpp
   io/ifc/step.cpp
+  io/ifc/ifc_model.cpp
+  io/ifc/ifc_geometry.cpp
+  io/ifc/mesh_boolean.cpp
+  io/ifc/room_type.cpp
+  io/ifc/ifc_reader.cpp
   io/luminaire_file.cpp
   io/project.cpp
   photometry/photometry.cpp

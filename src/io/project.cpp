@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "luxplan/core/error.h"
+#include "luxplan/io/ifc_reader.h"
 #include "luxplan/io/json_file.h"
 #include "luxplan/io/luminaire_file.h"
 #include "luxplan/io/plan_reader.h"
@@ -92,6 +93,10 @@ Project readProjectFile(const std::filesystem::path& file, const LoadOptions& op
   if (kind == InputKind::Project) geometry.fail("a project cannot use another project as geometry", "file");
   if (kind == InputKind::Plan) {
     project.scene = readPlan(project.geometry, diagnostics);
+  } else if (kind == InputKind::Ifc) {
+    IfcOptions ifc;
+    ifc.openDoors = options.openDoors;
+    project.scene = readIfc(project.geometry, ifc, diagnostics);
   } else {
     ObjOptions obj;
     if (geometryOptions.unit) obj.unit = *geometryOptions.unit;
@@ -158,7 +163,8 @@ InputKind inputKind(const std::filesystem::path& file) {
   if (endsWith(name, ".luxplan.json")) return InputKind::Project;
   if (endsWith(name, ".plan.json")) return InputKind::Plan;
   if (endsWith(name, ".obj")) return InputKind::Obj;
-  throw Error(file.string(), "unknown model format (expected .obj, .plan.json or .luxplan.json)");
+  if (endsWith(name, ".ifc")) return InputKind::Ifc;
+  throw Error(file.string(), "unknown model format (expected .obj, .ifc, .plan.json or .luxplan.json)");
 }
 
 void addDefaultRoom(Scene& scene, const std::string& name) {
@@ -207,6 +213,20 @@ Project loadProject(const std::filesystem::path& file, const LoadOptions& option
                        "\" over the floor faces was made. To declare rooms, write a project file "
                        "(*.luxplan.json) with \"geometry\": {\"file\": \"" + file.filename().string() +
                        "\"} and a \"rooms\" list (see docs/project-format.md)");
+      return project;
+    }
+    case InputKind::Ifc: {
+      Project project;
+      project.file = project.geometry = file;
+      project.name = file.stem().string();
+      IfcOptions ifc;
+      ifc.openDoors = options.openDoors;
+      project.scene = readIfc(file, ifc, diagnostics);
+      if (project.scene.rooms.empty()) {
+        addDefaultRoom(project.scene, project.name);
+        diagnostics.warn(file.string() + ": one room \"" + project.name +
+                         "\" over the floor faces was made for the calculation, since the model has no rooms");
+      }
       return project;
     }
   }

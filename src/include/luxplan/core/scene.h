@@ -47,6 +47,8 @@ struct RoomCalculation {
 /// A room: the space the standard's requirements apply to.
 struct Room {
   std::string name;
+  std::string longName;  ///< descriptive name (IfcSpace LongName, "Schlafzimmer"); may be empty
+  std::string guid;      ///< IFC GlobalId of the space; empty for rooms from other sources
   std::string storey;
   std::string type;    ///< room type key of the requirements table ("office", "corridor", ...)
   Polygon2 footprint;  ///< clear floor outline, counter-clockwise, m

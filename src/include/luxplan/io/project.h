@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// A study's input: the model (from OBJ, floor plan or a *.luxplan.json project), its rooms,
+// A study's input: the model (from OBJ, IFC, floor plan or a *.luxplan.json project), its rooms,
 // luminaires and calculation settings.
 #pragma once
 
@@ -14,7 +14,7 @@
 namespace luxplan::io {
 
 /// Which kind of file a path is, by its name.
-enum class InputKind { Obj, Plan, Project };
+enum class InputKind { Obj, Plan, Project, Ifc };
 /// Throws luxplan::Error when the name matches no supported format.
 InputKind inputKind(const std::filesystem::path& file);
 
@@ -22,6 +22,7 @@ InputKind inputKind(const std::filesystem::path& file);
 struct LoadOptions {
   std::optional<LengthUnit> unit;  ///< OBJ length unit (default m, or the project's)
   std::optional<bool> yUp;         ///< OBJ up axis (default y up, or the project's)
+  bool openDoors = false;          ///< IFC: leave door leaves out (open doorways)
 };
 
 /// Everything a calculation needs.
@@ -33,8 +34,9 @@ struct Project {
   compliance::Settings settings;
 };
 
-/// Opens an OBJ, a floor plan (*.plan.json) or a project (*.luxplan.json). An OBJ without a
-/// project gets one room over its floor faces and a warning that says how to declare rooms.
+/// Opens an OBJ, an IFC, a floor plan (*.plan.json) or a project (*.luxplan.json). An OBJ (or
+/// an IFC without IfcSpace) without a project gets one room over its floor faces and a warning
+/// that says how to declare rooms.
 Project loadProject(const std::filesystem::path& file, const LoadOptions& options,
                     Diagnostics& diagnostics);
 

@@ -1,0 +1,581 @@
+// SPDX-License-Identifier: MIT
+// IFC semantics to a Scene: element classes to surface roles, openings cut from their hosts,
+// storeys, and rooms from IfcSpace with their footprints.
+#include "luxplan/io/ifc_reader.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+#include "ifc_geometry.h"
+#include "ifc_model.h"
+#include "luxplan/core/error.h"
+#include "step.h"
+
+namespace luxplan::io {
+namespace {
+
+using ifc::Mesh;
+using ifc::Transform;
+using step::Instance;
+
+/// How the surfaces of an element class take part in the lighting calculation.
+enum class Category { Wall, Slab, Roof, Covering, Furniture, Window, Door, Other, Space, Skip };
+
+struct ElementClass {
+  const char* type;  // upper case, as in the file
+  const char* name;  // as the schema spells it
+  Category category;
+};
+
+constexpr ElementClass kClasses[] = {
+    {"IFCWALL", "IfcWall", Category::Wall},
+    {"IFCWALLSTANDARDCASE", "IfcWallStandardCase", Category::Wall},
+    {"IFCWALLELEMENTEDCASE", "IfcWallElementedCase", Category::Wall},
+    {"IFCCOLUMN", "IfcColumn", Category::Wall},
+    {"IFCCOLUMNSTANDARDCASE", "IfcColumnStandardCase", Category::Wall},
+    {"IFCBEAM", "IfcBeam", Category::Wall},
+    {"IFCBEAMSTANDARDCASE", "IfcBeamStandardCase", Category::Wall},
+    {"IFCMEMBER", "IfcMember", Category::Wall},
+    {"IFCMEMBERSTANDARDCASE", "IfcMemberStandardCase", Category::Wall},
+    {"IFCPLATE", "IfcPlate", Category::Wall},
+    {"IFCPLATESTANDARDCASE", "IfcPlateStandardCase", Category::Wall},
+    {"IFCCURTAINWALL", "IfcCurtainWall", Category::Window},
+    {"IFCSLAB", "IfcSlab", Category::Slab},
+    {"IFCSLABSTANDARDCASE", "IfcSlabStandardCase", Category::Slab},
+    {"IFCSLABELEMENTEDCASE", "IfcSlabElementedCase", Category::Slab},
+    {"IFCROOF", "IfcRoof", Category::Roof},
+    {"IFCCOVERING", "IfcCovering", Category::Covering},
+    {"IFCFURNISHINGELEMENT", "IfcFurnishingElement", Category::Furniture},
+    {"IFCFURNITURE", "IfcFurniture", Category::Furniture},
+    {"IFCSYSTEMFURNITUREELEMENT", "IfcSystemFurnitureElement", Category::Furniture},
+    {"IFCWINDOW", "IfcWindow", Category::Window},
+    {"IFCWINDOWSTANDARDCASE", "IfcWindowStandardCase", Category::Window},
+    {"IFCDOOR", "IfcDoor", Category::Door},
+    {"IFCDOORSTANDARDCASE", "IfcDoorStandardCase", Category::Door},
+    {"IFCSTAIR", "IfcStair", Category::Other},
+    {"IFCSTAIRFLIGHT", "IfcStairFlight", Category::Other},
+    {"IFCRAMP", "IfcRamp", Category::Other},
+    {"IFCRAMPFLIGHT", "IfcRampFlight", Category::Other},
+    {"IFCRAILING", "IfcRailing", Category::Other},
+    {"IFCFOOTING", "IfcFooting", Category::Other},
+    {"IFCBUILDINGELEMENTPROXY", "IfcBuildingElementProxy", Category::Other},
+    {"IFCSPACE", "IfcSpace", Category::Space},
+    {"IFCOPENINGELEMENT", "IfcOpeningElement", Category::Skip},
+    {"IFCOPENINGSTANDARDCASE", "IfcOpeningStandardCase", Category::Skip},
+    {"IFCSITE", "IfcSite", Category::Skip},
+    {"IFCBUILDING", "IfcBuilding", Category::Skip},
+    {"IFCBUILDINGSTOREY", "IfcBuildingStorey", Category::Skip},
+    {"IFCANNOTATION", "IfcAnnotation", Category::Skip},
+    {"IFCVIRTUALELEMENT", "IfcVirtualElement", Category::Skip},
+    {"IFCGRID", "IfcGrid", Category::Skip},
+};
+
+const ElementClass* classOf(const std::string& type) {
+  for (const ElementClass& c : kClasses)
+    if (type == c.type) return &c;
+  return nullptr;
+}
+
+/// A face centroid is moved this far along its normal (m) before the room containing it is
+/// looked up, so that a wall's face lands in the room it faces.
+constexpr double kRoomNudge = 0.05;
+/// Faces whose nudged centroid is this far (m) outside a room's floor-to-ceiling range still
+/// belong to it.
+constexpr double kRoomZTolerance = 0.05;
+
+struct SpaceRoom {
+  std::uint32_t id = 0;
+  Room room;
+  std::optional<double> declaredArea;
+  std::string declaredAreaName;
+  double footprintArea = 0;
+};
+
+// Quantities of an IfcElementQuantity that give a floor area, in order of preference: the
+// gross floor area is what the space's own outline encloses.
+constexpr const char* kAreaQuantities[] = {"GrossFloorArea", "NetFloorArea", "GSA BIM Area",
+                                           "FloorArea", "Area"};
+
+class IfcReader {
+ public:
+  IfcReader(const std::filesystem::path& path, const IfcOptions& options, Diagnostics& diagnostics)
+      : m_path(path), m_name(path.string()), m_options(options), m_diagnostics(diagnostics) {}
+
+  Scene read(IfcReport* report) {
+    const auto start = std::chrono::steady_clock::now();
+    m_file = step::File::read(m_path);
+    m_units = ifc::readUnits(*m_file);
+    m_scale = m_units.metresPerLength;
+    m_placements = std::make_unique<ifc::Placements>(*m_file);
+    m_geometry = std::make_unique<ifc::Geometry>(*m_file, *m_placements, m_units);
+
+    readRelations();
+    readStoreys();
+    readProducts();
+    readSpaces();
+    assignFacesToRooms();
+    warnUnsupported();
+
+    if (report) {
+      report->schema = m_file->schemaName();
+      report->lengthUnit = m_units.lengthName;
+      report->metresPerUnit = m_scale;
+      report->entityCount = m_file->size();
+      report->elementCounts = m_counts;
+      for (const auto& u : m_geometry->unsupported())
+        report->unsupported.push_back("#" + std::to_string(u.id) + " " + u.type);
+      for (const SpaceRoom& s : m_rooms) {
+        report->declaredFloorArea.push_back(s.declaredArea);
+        report->declaredFloorAreaName.push_back(s.declaredAreaName);
+        report->footprintArea.push_back(s.footprintArea);
+      }
+      report->loadSeconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    return std::move(m_scene);
+  }
+
+ private:
+  std::filesystem::path m_path;
+  std::string m_name;
+  IfcOptions m_options;
+  Diagnostics& m_diagnostics;
+  std::unique_ptr<step::File> m_file;
+  ifc::Units m_units;
+  double m_scale = 1.0;
+  std::unique_ptr<ifc::Placements> m_placements;
+  std::unique_ptr<ifc::Geometry> m_geometry;
+  Scene m_scene;
+  std::map<std::string, int> m_counts;
+  std::vector<SpaceRoom> m_rooms;
+
+  std::unordered_map<std::uint32_t, std::uint32_t> m_parent;  // spatial parent (aggregation, containment)
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_openings;  // element -> openings
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_quantities;  // object -> IfcElementQuantity
+  std::unordered_map<std::uint32_t, std::string> m_storeyNames;  // storey id -> Scene name
+
+  void warn(const std::string& message) { m_diagnostics.warn(m_name + ": " + message); }
+
+  static std::string describe(const Instance& product) {
+    std::string text = "#" + std::to_string(product.id()) + " " + product.type();
+    const std::string name = product.string(2);
+    if (!name.empty()) text += " \"" + name + "\"";
+    return text;
+  }
+
+  // ---- relations ----------------------------------------------------------------------------
+
+  void readRelations() {
+    const step::File& f = *m_file;
+    for (auto id : f.ofType("IFCRELAGGREGATES")) {
+      const Instance rel(f, id);
+      rel.expectAtLeast(6);
+      const auto parent = rel.ref(4).id();
+      for (const Instance& child : rel.refs(5)) m_parent.emplace(child.id(), parent);
+    }
+    for (auto id : f.ofType("IFCRELCONTAINEDINSPATIALSTRUCTURE")) {
+      const Instance rel(f, id);
+      rel.expectAtLeast(6);
+      const auto structure = rel.ref(5).id();
+      for (const Instance& element : rel.refs(4)) m_parent.emplace(element.id(), structure);
+    }
+    for (auto id : f.ofType("IFCRELVOIDSELEMENT")) {
+      const Instance rel(f, id);
+      rel.expectAtLeast(6);
+      m_openings[rel.ref(4).id()].push_back(rel.ref(5).id());
+    }
+    for (auto id : f.ofType("IFCRELDEFINESBYPROPERTIES")) {
+      const Instance rel(f, id);
+      rel.expectAtLeast(6);
+      const step::Value& definition = rel.at(5);
+      std::vector<std::uint32_t> sets;
+      if (definition.kind == step::Value::Kind::Reference) sets.push_back(definition.reference);
+      for (const step::Value& v : definition.items)
+        if (v.kind == step::Value::Kind::Reference) sets.push_back(v.reference);
+      for (auto set : sets) {
+        if (f.type(set) != "IFCELEMENTQUANTITY") continue;
+        for (const Instance& object : rel.refs(4)) m_quantities[object.id()].push_back(set);
+      }
+    }
+  }
+
+  std::optional<std::uint32_t> storeyOf(std::uint32_t id) const {
+    for (int depth = 0; depth < 16; ++depth) {
+      const auto it = m_parent.find(id);
+      if (it == m_parent.end()) return std::nullopt;
+      id = it->second;
+      if (m_file->type(id) == "IFCBUILDINGSTOREY") return id;
+    }
+    return std::nullopt;
+  }
+
+  // ---- storeys ------------------------------------------------------------------------------
+
+  void readStoreys() {
+    struct Found {
+      std::uint32_t id;
+      Storey storey;
+    };
+    std::vector<Found> found;
+    std::set<std::string> names;
+    for (auto id : m_file->ofType("IFCBUILDINGSTOREY")) {
+      const Instance s(*m_file, id);
+      s.expectAtLeast(10);
+      Storey storey;
+      storey.name = s.string(2);
+      if (storey.name.empty()) storey.name = s.string(7);
+      if (storey.name.empty() || names.count(storey.name)) storey.name += "#" + std::to_string(id);
+      names.insert(storey.name);
+      if (auto elevation = s.optionalNumber(9)) {
+        storey.elevation = *elevation * m_scale;
+      } else if (auto placement = s.optionalRef(5)) {
+        storey.elevation = m_placements->world(*placement).translation().z() * m_scale;
+      }
+      found.push_back({id, storey});
+    }
+    std::stable_sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
+      return a.storey.elevation < b.storey.elevation;
+    });
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      if (i + 1 < found.size()) found[i].storey.height = found[i + 1].storey.elevation - found[i].storey.elevation;
+      m_storeyNames[found[i].id] = found[i].storey.name;
+      m_scene.storeys.push_back(found[i].storey);
+    }
+  }
+
+  // ---- products -------------------------------------------------------------------------------
+
+  // World mesh (file units) of a product's body, one part per representation item; empty
+  // when it has none.
+  std::vector<Mesh> worldParts(const Instance& product) {
+    std::vector<Mesh> parts;
+    const auto shape = product.optionalRef(6);
+    if (!shape || !shape->is("IFCPRODUCTDEFINITIONSHAPE")) return parts;
+    const Transform placement = product.isUnset(5) ? Transform::Identity()
+                                                   : m_placements->world(product.ref(5));
+    for (const Mesh& local : m_geometry->bodyParts(*shape)) {
+      parts.emplace_back();
+      parts.back().append(local, placement);
+    }
+    return parts;
+  }
+
+  static Mesh merged(const std::vector<Mesh>& parts) {
+    Mesh mesh;
+    for (const Mesh& part : parts) mesh.append(part);
+    return mesh;
+  }
+
+  // Each opening's solids are subtracted from each solid of the element: an opening or a wall
+  // is often several touching extrusions, which together are not one manifold solid.
+  void cutOpenings(const Instance& element, std::vector<Mesh>& parts) {
+    const auto it = m_openings.find(element.id());
+    if (it == m_openings.end() || parts.empty()) return;
+    for (auto openingId : it->second) {
+      const Instance opening(*m_file, openingId);
+      opening.expectAtLeast(7);
+      ifc::BooleanOutcome worst = ifc::BooleanOutcome::Done;
+      for (const Mesh& cutter : worldParts(opening))
+        for (Mesh& part : parts) {
+          const ifc::BooleanOutcome outcome = ifc::subtract(part, cutter);
+          if (outcome != ifc::BooleanOutcome::Done) worst = outcome;
+        }
+      if (worst != ifc::BooleanOutcome::Done)
+        warn(describe(element) + " (" + element.string(0) + "): opening #" +
+             std::to_string(openingId) + " could not be cut (" +
+             (worst == ifc::BooleanOutcome::NotClosed
+                  ? "the element or the opening is not a closed, manifold solid"
+                  : "the boolean difference failed") +
+             "); the element is kept without it");
+    }
+  }
+
+  void readProducts() {
+    // Every product with a shape: the referrers of each IfcProductDefinitionShape whose
+    // Representation attribute is that shape.
+    std::vector<std::uint32_t> products;
+    for (auto shapeId : m_file->ofType("IFCPRODUCTDEFINITIONSHAPE"))
+      for (auto referrer : m_file->referrers(shapeId)) {
+        const auto& args = m_file->arguments(referrer);
+        if (args.size() >= 7 && args[6].kind == step::Value::Kind::Reference &&
+            args[6].reference == shapeId)
+          products.push_back(referrer);
+      }
+    std::sort(products.begin(), products.end());
+    products.erase(std::unique(products.begin(), products.end()), products.end());
+    for (auto id : m_file->ofType("IFCSPACE"))
+      if (!std::binary_search(products.begin(), products.end(), id)) ++m_counts["IfcSpace"];
+
+    for (auto id : products) {
+      const Instance product(*m_file, id);
+      const ElementClass* c = classOf(product.type());
+      ++m_counts[c ? c->name : product.type()];
+      const Category category = c ? c->category : Category::Other;
+      if (category == Category::Skip || category == Category::Space) continue;
+      if (category == Category::Door && m_options.openDoors) continue;
+      product.expectAtLeast(7);
+      std::vector<Mesh> parts = worldParts(product);
+      cutOpenings(product, parts);
+      addElement(product, category, merged(parts));
+    }
+  }
+
+  SurfaceRole roleOf(Category category, const std::string& predefined, const Vec3& normal) const {
+    auto byFacing = [&]() {
+      if (normal.z() > 0.5) return SurfaceRole::Floor;
+      if (normal.z() < -0.5) return SurfaceRole::Ceiling;
+      return SurfaceRole::Wall;
+    };
+    switch (category) {
+      case Category::Wall: return SurfaceRole::Wall;
+      case Category::Slab: return predefined == "ROOF" ? SurfaceRole::Ceiling : byFacing();
+      case Category::Roof: return SurfaceRole::Ceiling;
+      case Category::Covering:
+        if (predefined == "FLOORING") return SurfaceRole::Floor;
+        if (predefined == "CEILING" || predefined == "ROOFING") return SurfaceRole::Ceiling;
+        if (predefined == "CLADDING" || predefined == "SKIRTINGBOARD") return SurfaceRole::Wall;
+        return byFacing();
+      case Category::Furniture: return SurfaceRole::Furniture;
+      case Category::Window: return SurfaceRole::Glazing;
+      case Category::Door: return SurfaceRole::Door;
+      default: return SurfaceRole::Other;
+    }
+  }
+
+  std::uint32_t material(SurfaceRole role) {
+    if (role == SurfaceRole::Glazing) return m_scene.materialIndex("glazing", 0.0);
+    return m_scene.materialIndex(std::string("default_") + toString(role), defaultReflectance(role));
+  }
+
+  void addElement(const Instance& product, Category category, const Mesh& mesh) {
+    if (mesh.empty()) return;
+    std::string predefined;
+    if ((category == Category::Slab || category == Category::Covering) && !product.isUnset(8) &&
+        product.at(8).kind == step::Value::Kind::Enum)
+      predefined = product.enumeration(8);
+    const ElementClass* c = classOf(product.type());
+    const std::uint32_t element = m_scene.addElement({product.string(0), c ? c->name : product.type()});
+    const auto first = static_cast<std::uint32_t>(m_scene.vertices().size());
+    for (const Vec3& v : mesh.vertices) m_scene.addVertex(v * m_scale);
+    for (const auto& t : mesh.triangles) {
+      const Vec3& a = m_scene.vertices()[first + t[0]];
+      const Vec3 n = (m_scene.vertices()[first + t[1]] - a).cross(m_scene.vertices()[first + t[2]] - a);
+      if (n.norm() < 1e-10) continue;  // degenerate: below 0.05 mm²
+      const SurfaceRole role = roleOf(category, predefined, n.normalized());
+      m_scene.addTriangle({first + t[0], first + t[1], first + t[2]}, material(role), role, -1, element);
+    }
+  }
+
+  // ---- rooms ----------------------------------------------------------------------------------
+
+  std::optional<double> declaredArea(std::uint32_t space, std::string& quantityName) const {
+    const auto it = m_quantities.find(space);
+    if (it == m_quantities.end()) return std::nullopt;
+    std::map<std::string, double> areas;
+    for (auto setId : it->second) {
+      const Instance set(*m_file, setId);
+      set.expectAtLeast(6);
+      for (const Instance& q : set.refs(5)) {
+        if (!q.is("IFCQUANTITYAREA")) continue;
+        q.expectAtLeast(4);
+        double factor = m_units.squareMetresPerArea;
+        if (auto unit = q.optionalRef(2); unit && unit->is("IFCSIUNIT"))
+          factor = std::pow(unit->enumeration(2) == "MILLI" ? 1e-3 : unit->enumeration(2) == "CENTI" ? 1e-2 : 1.0, 2);
+        areas.emplace(q.string(0), q.number(3) * factor);
+      }
+    }
+    for (const char* name : kAreaQuantities)
+      if (auto a = areas.find(name); a != areas.end() && a->second > 0) {
+        quantityName = name;
+        return a->second;
+      }
+    return std::nullopt;
+  }
+
+  // The outline of the space's lowest horizontal faces (m), counter-clockwise.
+  static std::optional<Polygon2> footprintOf(const Mesh& mesh, double scale) {
+    double zMin = INFINITY;
+    for (const Vec3& v : mesh.vertices) zMin = std::min(zMin, v.z() * scale);
+    const double zTolerance = 1e-3;  // m
+    std::map<std::pair<long long, long long>, std::uint32_t> weld;
+    Polygon2 points;
+    auto index = [&](const Vec3& v) {
+      const Vec2 p(v.x() * scale, v.y() * scale);
+      const std::pair<long long, long long> key{std::llround(p.x() * 1e6), std::llround(p.y() * 1e6)};
+      auto [it, added] = weld.emplace(key, static_cast<std::uint32_t>(points.size()));
+      if (added) points.push_back(p);
+      return it->second;
+    };
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;  // directed, counted
+    for (const auto& t : mesh.triangles) {
+      const Vec3 a = mesh.vertices[t[0]] * scale, b = mesh.vertices[t[1]] * scale,
+                 c = mesh.vertices[t[2]] * scale;
+      const Vec3 n = (b - a).cross(c - a);
+      if (n.norm() < 1e-12 || std::abs(n.normalized().z()) < 0.999) continue;
+      if (std::max({a.z(), b.z(), c.z()}) > zMin + zTolerance) continue;
+      std::array<std::uint32_t, 3> v{index(mesh.vertices[t[0]]), index(mesh.vertices[t[1]]),
+                                     index(mesh.vertices[t[2]])};
+      if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;
+      if (n.z() < 0) std::swap(v[1], v[2]);  // counter-clockwise seen from above
+      for (int k = 0; k < 3; ++k) ++edges[{v[k], v[(k + 1) % 3]}];
+    }
+    // Boundary edges are those without their reverse; they chain into loops.
+    std::multimap<std::uint32_t, std::uint32_t> next;
+    for (const auto& [e, count] : edges) {
+      const auto reverse = edges.find({e.second, e.first});
+      const int net = count - (reverse == edges.end() ? 0 : reverse->second);
+      for (int k = 0; k < net; ++k) next.emplace(e.first, e.second);
+    }
+    std::optional<Polygon2> best;
+    double bestArea = 0;
+    while (!next.empty()) {
+      Polygon2 loop;
+      auto it = next.begin();
+      const std::uint32_t startVertex = it->first;
+      std::uint32_t at = startVertex;
+      while (true) {
+        const auto step = next.find(at);
+        if (step == next.end()) break;
+        loop.push_back(points[at]);
+        at = step->second;
+        next.erase(step);
+        if (at == startVertex) break;
+      }
+      if (loop.size() < 3) continue;
+      // Points on straight edges (left by neighbouring faces) are dropped.
+      Polygon2 simplified;
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const Vec2& p = loop[(i + loop.size() - 1) % loop.size()];
+        const Vec2& q = loop[i];
+        const Vec2& r = loop[(i + 1) % loop.size()];
+        const Vec2 a = q - p, b = r - q;
+        if (std::abs(a.x() * b.y() - a.y() * b.x()) > 1e-9 * a.norm() * b.norm() || a.dot(b) < 0)
+          simplified.push_back(q);
+      }
+      const double area = signedArea(simplified);
+      if (simplified.size() >= 3 && area > bestArea) {
+        bestArea = area;
+        best = std::move(simplified);
+      }
+    }
+    return best;
+  }
+
+  void readSpaces() {
+    const auto& spaces = m_file->ofType("IFCSPACE");
+    if (spaces.empty()) {
+      warn("the model has no IfcSpace, so it defines no rooms; declare the rooms in a project file "
+           "(*.luxplan.json with \"geometry\": {\"file\": \"" + m_path.filename().string() +
+           "\"} and a \"rooms\" list of name, polygon, floor_z and height; see docs/project-format.md)");
+      return;
+    }
+    std::set<std::string> names;
+    std::vector<std::string> untyped;
+    for (auto id : spaces) {
+      const Instance space(*m_file, id);
+      space.expect(11);  // IfcSpace has 11 attributes in IFC2X3 and IFC4
+      SpaceRoom s;
+      s.id = id;
+      Room& room = s.room;
+      room.guid = space.string(0);
+      room.longName = space.string(7);
+      room.name = space.string(2);
+      if (room.name.empty()) room.name = room.longName;
+      if (room.name.empty() || names.count(room.name)) room.name += "#" + std::to_string(id);
+      names.insert(room.name);
+      if (auto storey = storeyOf(id)) room.storey = m_storeyNames[*storey];
+
+      const Mesh mesh = merged(worldParts(space));
+      if (mesh.empty()) {
+        warn(describe(space) + ": the space has no body geometry; it is left out of the rooms");
+        continue;
+      }
+      const auto footprint = footprintOf(mesh, m_scale);
+      if (!footprint) {
+        warn(describe(space) + ": no horizontal floor face found for its footprint; it is left out "
+             "of the rooms");
+        continue;
+      }
+      room.footprint = *footprint;
+      const Eigen::AlignedBox3d box = mesh.bounds();
+      room.floorZ = box.min().z() * m_scale;
+      room.height = (box.max().z() - box.min().z()) * m_scale;
+      s.footprintArea = signedArea(room.footprint);
+      s.declaredArea = declaredArea(id, s.declaredAreaName);
+
+      for (const std::string& text : {room.longName, space.string(2), space.string(4)}) {
+        room.type = roomTypeFromName(text);
+        if (!room.type.empty()) break;
+      }
+      if (room.type.empty()) {
+        room.type = "unspecified";
+        untyped.push_back("\"" + room.name + (room.longName.empty() ? "" : " " + room.longName) + "\" (#" +
+                          std::to_string(id) + ")");
+      }
+      m_rooms.push_back(s);
+      m_scene.rooms.push_back(room);
+    }
+    if (!untyped.empty()) {
+      std::string list;
+      for (const auto& u : untyped) list += (list.empty() ? "" : ", ") + u;
+      warn(std::to_string(untyped.size()) + " room(s) have a name that matches no room type of the "
+           "requirements table and get the type \"unspecified\": " + list +
+           "; set \"type\" for them in a project file's \"rooms\"");
+    }
+  }
+
+  void assignFacesToRooms() {
+    const std::size_t roomCount = m_scene.rooms.size();
+    if (roomCount == 0) return;
+    std::vector<Eigen::AlignedBox2d> boxes(roomCount);
+    for (std::size_t r = 0; r < roomCount; ++r)
+      for (const Vec2& p : m_scene.rooms[r].footprint) boxes[r].extend(p);
+    for (std::size_t t = 0; t < m_scene.triangleCount(); ++t) {
+      const auto& tri = m_scene.triangles()[t];
+      const Vec3 centroid = (m_scene.vertices()[tri[0]] + m_scene.vertices()[tri[1]] +
+                             m_scene.vertices()[tri[2]]) / 3;
+      const Vec3 p = centroid + kRoomNudge * m_scene.faceNormal(t);
+      const Vec2 q(p.x(), p.y());
+      for (std::size_t r = 0; r < roomCount; ++r) {
+        const Room& room = m_scene.rooms[r];
+        if (p.z() < room.floorZ - kRoomZTolerance || p.z() > room.floorZ + room.height + kRoomZTolerance)
+          continue;
+        if (!boxes[r].contains(q) || !contains(room.footprint, q)) continue;
+        m_scene.faceRooms()[t] = static_cast<std::int32_t>(r);
+        break;
+      }
+    }
+  }
+
+  void warnUnsupported() {
+    const auto& items = m_geometry->unsupported();
+    if (!items.empty()) {
+      std::map<std::string, int> byType;
+      for (const auto& u : items) ++byType[u.type];
+      std::string summary, list;
+      for (const auto& [type, count] : byType)
+        summary += (summary.empty() ? "" : ", ") + std::to_string(count) + " " + type;
+      constexpr std::size_t kListed = 50;
+      for (std::size_t i = 0; i < items.size() && i < kListed; ++i)
+        list += (i ? ", " : "") + ("#" + std::to_string(items[i].id)) + " " + items[i].type + " (" +
+                items[i].reason + ")";
+      if (items.size() > kListed) list += ", and " + std::to_string(items.size() - kListed) + " more";
+      warn(std::to_string(items.size()) + " representation item(s) are not supported and were left "
+           "out (" + summary + "): " + list);
+    }
+    for (const auto& problem : m_geometry->booleanProblems()) warn(problem);
+  }
+};
+
+}  // namespace
+
+Scene readIfc(const std::filesystem::path& file, const IfcOptions& options, Diagnostics& diagnostics,
+              IfcReport* report) {
+  return IfcReader(file, options, diagnostics).read(report);
+}
+
+}  // namespace luxplan::io

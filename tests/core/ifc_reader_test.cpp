@@ -1,0 +1,361 @@
+// SPDX-License-Identifier: MIT
+#include "luxplan/io/ifc_reader.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "ifc/step.h"
+#include "luxplan/core/error.h"
+#include "luxplan/io/project.h"
+#include "test_files.h"
+
+namespace luxplan::io {
+namespace {
+
+using ::testing::HasSubstr;
+using luxplan::testing::writeTemp;
+
+// ---- a small synthetic model -----------------------------------------------------------------
+
+// A 4 m x 0.2 m x 2.5 m wall with a 1 m x 1 m opening (sill 0.5 m), a 4 m x 3 m space beside it
+// and whatever `extra` adds, written in a length unit of `metresPerUnit` m.
+std::string syntheticIfc(double metresPerUnit, const std::string& unitEntities,
+                         const std::string& extra = "") {
+  auto L = [&](double metres) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.9f", metres / metresPerUnit);
+    return std::string(buffer);
+  };
+  std::string s =
+      "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('','',(''),(''),'','','');\n"
+      "FILE_SCHEMA(('IFC4'));\nENDSEC;\nDATA;\n"
+      "#1=IFCPROJECT('p',$,'P',$,$,$,$,$,#2);\n#2=IFCUNITASSIGNMENT((#3));\n" + unitEntities +
+      "#10=IFCCARTESIANPOINT((0.,0.,0.));\n#11=IFCAXIS2PLACEMENT3D(#10,$,$);\n"
+      "#12=IFCLOCALPLACEMENT($,#11);\n"
+      "#20=IFCBUILDINGSTOREY('s',$,'Ground',$,$,#12,$,$,.ELEMENT.,0.);\n"
+      "#21=IFCRELAGGREGATES('r',$,$,$,#1,(#20));\n"
+      "#30=IFCRECTANGLEPROFILEDEF(.AREA.,$,#31," + L(4) + "," + L(0.2) + ");\n"
+      "#31=IFCAXIS2PLACEMENT2D(#32,$);\n#32=IFCCARTESIANPOINT((" + L(2) + "," + L(0.1) + "));\n"
+      "#33=IFCDIRECTION((0.,0.,1.));\n#34=IFCEXTRUDEDAREASOLID(#30,#11,#33," + L(2.5) + ");\n"
+      "#35=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#34));\n"
+      "#36=IFCPRODUCTDEFINITIONSHAPE($,$,(#35));\n"
+      "#37=IFCWALL('wall-guid',$,'W1',$,$,#12,#36,$,$);\n"
+      "#38=IFCRELCONTAINEDINSPATIALSTRUCTURE('c',$,$,$,(#37),#20);\n"
+      // The opening's profile lies in the wall's plane: local z = world y, local y = world -z.
+      "#40=IFCRECTANGLEPROFILEDEF(.AREA.,$,#41," + L(1) + "," + L(1) + ");\n"
+      "#41=IFCAXIS2PLACEMENT2D(#42,$);\n#42=IFCCARTESIANPOINT((" + L(2) + "," + L(-1) + "));\n"
+      "#43=IFCAXIS2PLACEMENT3D(#44,#45,#46);\n#44=IFCCARTESIANPOINT((0.," + L(-0.1) + ",0.));\n"
+      "#45=IFCDIRECTION((0.,1.,0.));\n#46=IFCDIRECTION((1.,0.,0.));\n"
+      "#47=IFCEXTRUDEDAREASOLID(#40,#43,#33," + L(0.4) + ");\n"
+      "#48=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#47));\n"
+      "#49=IFCPRODUCTDEFINITIONSHAPE($,$,(#48));\n"
+      "#50=IFCOPENINGELEMENT('opening-guid',$,'O1',$,$,#12,#49,$,.OPENING.);\n"
+      "#51=IFCRELVOIDSELEMENT('v',$,$,$,#37,#50);\n"
+      "#60=IFCRECTANGLEPROFILEDEF(.AREA.,$,#61," + L(4) + "," + L(3) + ");\n"
+      "#61=IFCAXIS2PLACEMENT2D(#62,$);\n#62=IFCCARTESIANPOINT((" + L(2) + "," + L(1.7) + "));\n"
+      "#63=IFCEXTRUDEDAREASOLID(#60,#11,#33," + L(2.5) + ");\n"
+      "#64=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#63));\n"
+      "#65=IFCPRODUCTDEFINITIONSHAPE($,$,(#64));\n"
+      "#66=IFCSPACE('space-guid',$,'R1',$,$,#12,#65,'K\\X2\\00FC\\X0\\che',.ELEMENT.,.INTERNAL.,$);\n"
+      "#67=IFCRELAGGREGATES('a',$,$,$,#20,(#66));\n"
+      "#68=IFCQUANTITYAREA('NetFloorArea',$,$,12.,$);\n"
+      "#69=IFCELEMENTQUANTITY('q',$,'Qto_SpaceBaseQuantities',$,$,(#68));\n"
+      "#70=IFCRELDEFINESBYPROPERTIES('d',$,$,$,(#66),#69);\n" +
+      extra + "ENDSEC;\nEND-ISO-10303-21;\n";
+  return s;
+}
+
+const std::string kMetre = "#3=IFCSIUNIT(*,.LENGTHUNIT.,$,.METRE.);\n";
+const std::string kMillimetre = "#3=IFCSIUNIT(*,.LENGTHUNIT.,.MILLI.,.METRE.);\n";
+const std::string kFoot =
+    "#3=IFCCONVERSIONBASEDUNIT(#4,.LENGTHUNIT.,'FOOT',#5);\n"
+    "#4=IFCDIMENSIONALEXPONENTS(1,0,0,0,0,0,0);\n"
+    "#5=IFCMEASUREWITHUNIT(IFCLENGTHMEASURE(0.3048),#6);\n#6=IFCSIUNIT(*,.LENGTHUNIT.,$,.METRE.);\n";
+
+// Total area (m²) of the faces that came from the element with this source id.
+double elementArea(const Scene& scene, const std::string& id) {
+  double area = 0;
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t)
+    if (scene.elements()[scene.faceElements()[t]].id == id) area += scene.faceArea(t);
+  return area;
+}
+
+// Wall without the opening: 2 x (4 x 2.5) faces + 2 x (4 x 0.2) top and bottom + 2 x (0.2 x 2.5)
+// ends = 22.6 m²; the opening removes 2 x 1 m² and adds its four 0.2 m deep reveals (0.8 m²).
+constexpr double kWallAreaWithOpening = 22.6 - 2.0 + 0.8;
+
+TEST(IfcReader, CutsTheOpeningAndReadsTheRoomInEveryLengthUnit) {
+  for (const auto& [unit, metres] : {std::pair{kMetre, 1.0}, std::pair{kMillimetre, 0.001},
+                                     std::pair{kFoot, 0.3048}}) {
+    SCOPED_TRACE(metres);
+    const auto file = writeTemp("wall.ifc", syntheticIfc(metres, unit));
+    Diagnostics d;
+    IfcReport report;
+    const Scene scene = readIfc(file, IfcOptions{}, d, &report);
+    EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
+    EXPECT_DOUBLE_EQ(report.metresPerUnit, metres);
+    // Rounding of the coordinates written with 9 decimals in file units bounds the error.
+    EXPECT_NEAR(elementArea(scene, "wall-guid"), kWallAreaWithOpening, 1e-6);
+    ASSERT_EQ(scene.rooms.size(), 1u);
+    const Room& room = scene.rooms[0];
+    EXPECT_EQ(room.name, "R1");
+    EXPECT_EQ(room.longName, "K\xC3\xBC" "che");
+    EXPECT_EQ(room.guid, "space-guid");
+    EXPECT_EQ(room.storey, "Ground");
+    EXPECT_EQ(room.type, "residential.kitchen");
+    EXPECT_NEAR(signedArea(room.footprint), 12.0, 1e-6);
+    EXPECT_NEAR(room.height, 2.5, 1e-6);
+    EXPECT_NEAR(room.floorZ, 0.0, 1e-6);
+    ASSERT_TRUE(report.declaredFloorArea[0]);
+    EXPECT_DOUBLE_EQ(*report.declaredFloorArea[0], 12.0);
+    EXPECT_EQ(report.elementCounts["IfcWall"], 1);
+    EXPECT_EQ(report.elementCounts["IfcSpace"], 1);
+    ASSERT_EQ(scene.storeys.size(), 1u);
+    // The wall face towards the room (y = 0.2, 9 m² after the opening) belongs to the room;
+    // the outside face (y = 0) to none.
+    double inRoom = 0, outside = 0;
+    for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
+      if (scene.faceRoles()[t] != SurfaceRole::Wall) continue;
+      const Vec3 n = scene.faceNormal(t);
+      if (n.y() > 0.99) {
+        (scene.faceRooms()[t] == 0 ? inRoom : outside) += scene.faceArea(t);
+      }
+      if (n.y() < -0.99) EXPECT_EQ(scene.faceRooms()[t], -1);
+    }
+    EXPECT_NEAR(inRoom, 9.0, 1e-6);
+    EXPECT_NEAR(outside, 0.0, 1e-9);
+  }
+}
+
+TEST(IfcReader, MappedItemScalesAndHalfSpacesClip) {
+  // A 1 m block mapped with scale 2 (24 m²), and a 2 m block cut by the plane z = 1: with
+  // AgreementFlag .F. the half space lies on the normal's side (above), with .T. below.
+  const std::string extra =
+      "#100=IFCBLOCK(#11,1.,1.,1.);\n#101=IFCSHAPEREPRESENTATION($,'Body','CSG',(#100));\n"
+      "#102=IFCREPRESENTATIONMAP(#11,#101);\n"
+      "#103=IFCCARTESIANTRANSFORMATIONOPERATOR3D($,$,#104,2.,$);\n"
+      "#104=IFCCARTESIANPOINT((10.,0.,0.));\n#105=IFCMAPPEDITEM(#102,#103);\n"
+      "#106=IFCSHAPEREPRESENTATION($,'Body','MappedRepresentation',(#105));\n"
+      "#107=IFCPRODUCTDEFINITIONSHAPE($,$,(#106));\n"
+      "#108=IFCFURNITURE('mapped',$,$,$,$,#12,#107,$,$);\n"
+      "#110=IFCBLOCK(#111,2.,2.,2.);\n#111=IFCAXIS2PLACEMENT3D(#112,$,$);\n"
+      "#112=IFCCARTESIANPOINT((20.,0.,0.));\n"
+      "#113=IFCPLANE(#114);\n#114=IFCAXIS2PLACEMENT3D(#115,$,$);\n"
+      "#115=IFCCARTESIANPOINT((20.,0.,1.));\n"
+      "#116=IFCHALFSPACESOLID(#113,.F.);\n#117=IFCHALFSPACESOLID(#113,.T.);\n"
+      "#118=IFCBOOLEANCLIPPINGRESULT(.DIFFERENCE.,#110,#116);\n"
+      "#119=IFCBOOLEANCLIPPINGRESULT(.DIFFERENCE.,#110,#117);\n"
+      "#120=IFCSHAPEREPRESENTATION($,'Body','Clipping',(#118));\n"
+      "#121=IFCPRODUCTDEFINITIONSHAPE($,$,(#120));\n"
+      "#122=IFCCOLUMN('below',$,$,$,$,#12,#121,$,$);\n"
+      "#123=IFCSHAPEREPRESENTATION($,'Body','Clipping',(#119));\n"
+      "#124=IFCPRODUCTDEFINITIONSHAPE($,$,(#123));\n"
+      "#125=IFCCOLUMN('above',$,$,$,$,#12,#124,$,$);\n";
+  const auto file = writeTemp("mapped.ifc", syntheticIfc(1.0, kMetre, extra));
+  Diagnostics d;
+  const Scene scene = readIfc(file, IfcOptions{}, d);
+  EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
+  EXPECT_NEAR(elementArea(scene, "mapped"), 24.0, 1e-9);
+  EXPECT_NEAR(elementArea(scene, "below"), 16.0, 1e-9);
+  EXPECT_NEAR(elementArea(scene, "above"), 16.0, 1e-9);
+  double belowTop = -1e9, aboveBottom = 1e9;
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
+    const std::string& id = scene.elements()[scene.faceElements()[t]].id;
+    for (auto v : scene.triangles()[t]) {
+      if (id == "below") belowTop = std::max(belowTop, scene.vertices()[v].z());
+      if (id == "above") aboveBottom = std::min(aboveBottom, scene.vertices()[v].z());
+    }
+  }
+  EXPECT_NEAR(belowTop, 1.0, 1e-12);
+  EXPECT_NEAR(aboveBottom, 1.0, 1e-12);
+}
+
+TEST(IfcReader, UnsupportedItemsAreListedInAWarning) {
+  const std::string extra =
+      "#100=IFCSPHERE(#11,1.);\n#101=IFCSHAPEREPRESENTATION($,'Body','CSG',(#100));\n"
+      "#102=IFCPRODUCTDEFINITIONSHAPE($,$,(#101));\n"
+      "#103=IFCBUILDINGELEMENTPROXY('ball',$,$,$,$,#12,#102,$,$);\n";
+  const auto file = writeTemp("sphere.ifc", syntheticIfc(1.0, kMetre, extra));
+  Diagnostics d;
+  IfcReport report;
+  readIfc(file, IfcOptions{}, d, &report);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_THAT(d.warnings[0], HasSubstr("#100 IFCSPHERE"));
+  ASSERT_EQ(report.unsupported.size(), 1u);
+  EXPECT_EQ(report.unsupported[0], "#100 IFCSPHERE");
+}
+
+TEST(IfcReader, BadInputNamesFileLineAndEntity) {
+  std::string text = syntheticIfc(1.0, kMetre);
+  const auto at = text.find("#66=IFCSPACE(");
+  text.replace(text.find(",$);", at), 4, ");");  // IfcSpace with 10 attributes
+  const auto file = writeTemp("bad.ifc", text);
+  Diagnostics d;
+  try {
+    readIfc(file, IfcOptions{}, d);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("bad.ifc:"));
+    EXPECT_THAT(e.what(), HasSubstr("#66 IFCSPACE: expected 11 arguments, found 10"));
+  }
+}
+
+TEST(IfcReader, RoomTypesFromEnglishAndGermanNames) {
+  EXPECT_EQ(roomTypeFromName("Schlafzimmer"), "residential.bedroom");
+  EXPECT_EQ(roomTypeFromName("Bad"), "residential.bathroom");
+  EXPECT_EQ(roomTypeFromName("Buero"), "residential.study");
+  EXPECT_EQ(roomTypeFromName("B\xC3\xBCro"), "residential.study");
+  EXPECT_EQ(roomTypeFromName("Flur"), "residential.hallway");
+  EXPECT_EQ(roomTypeFromName("K\xC3\xBC" "che"), "residential.kitchen");
+  EXPECT_EQ(roomTypeFromName("Kueche"), "residential.kitchen");
+  EXPECT_EQ(roomTypeFromName("Wohnen"), "residential.living");
+  EXPECT_EQ(roomTypeFromName("Bedroom 2"), "residential.bedroom");
+  EXPECT_EQ(roomTypeFromName("Living Room"), "residential.living");
+  EXPECT_EQ(roomTypeFromName("Bathroom 1"), "residential.bathroom");
+  EXPECT_EQ(roomTypeFromName("Stair"), "stairs");
+  EXPECT_EQ(roomTypeFromName("Open-plan office"), "office");
+  EXPECT_EQ(roomTypeFromName("Galerie"), "");
+}
+
+// ---- the real files ------------------------------------------------------------------------------
+
+std::filesystem::path sharedIfc(const char* name) {
+  return std::filesystem::path(LUXPLAN_SHARED_DATA_DIR) / "ifc" / name;
+}
+
+struct Loaded {
+  Scene scene;
+  IfcReport report;
+  Diagnostics diagnostics;
+  std::size_t spaces = 0;
+};
+
+Loaded load(const char* name) {
+  Loaded l;
+  const auto file = sharedIfc(name);
+  l.scene = readIfc(file, IfcOptions{}, l.diagnostics, &l.report);
+  l.spaces = step::File::read(file)->ofType("IFCSPACE").size();
+  std::printf("[ %s ] %zu entities, %zu triangles, %zu rooms, read in %.3f s\n", name,
+              l.report.entityCount, l.scene.triangleCount(), l.scene.rooms.size(),
+              l.report.loadSeconds);
+  for (const auto& w : l.diagnostics.warnings) std::printf("  warning: %s\n", w.c_str());
+  return l;
+}
+
+// Relative errors of each room's footprint area against the floor area the file states (one
+// row printed per room); fails when a room states none.
+std::vector<double> areaErrors(const Loaded& l) {
+  std::vector<double> errors;
+  for (std::size_t r = 0; r < l.scene.rooms.size(); ++r) {
+    const Room& room = l.scene.rooms[r];
+    EXPECT_TRUE(l.report.declaredFloorArea[r]) << room.name << " states no floor area";
+    if (!l.report.declaredFloorArea[r]) continue;
+    const double declared = *l.report.declaredFloorArea[r];
+    const double geometric = signedArea(room.footprint);
+    errors.push_back(std::abs(geometric - declared) / declared);
+    std::printf("  %-8s %-22s %-14s %-22s %8.3f m² (file %8.3f m², %s) %6.3f %%\n", room.name.c_str(),
+                room.longName.c_str(), room.storey.c_str(), room.type.c_str(), geometric, declared,
+                l.report.declaredFloorAreaName[r].c_str(), 100 * errors.back());
+  }
+  std::vector<double> sorted = errors;
+  std::sort(sorted.begin(), sorted.end());
+  if (!sorted.empty())
+    std::printf("  area error: max %.3f %%, median %.3f %%\n", 100 * sorted.back(),
+                100 * sorted[sorted.size() / 2]);
+  return errors;
+}
+
+double perimeter(const Polygon2& polygon) {
+  double length = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+    length += (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
+  return length;
+}
+
+std::map<SurfaceRole, double> areaByRole(const Scene& scene) {
+  std::map<SurfaceRole, double> out;
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t) out[scene.faceRoles()[t]] += scene.faceArea(t);
+  return out;
+}
+
+TEST(IfcFiles, FzkHausHasItsSevenRoomsWithTheirAreas) {
+  if (!std::filesystem::exists(sharedIfc("AC20-FZK-Haus.ifc"))) GTEST_SKIP() << "no shared data";
+  const Loaded l = load("AC20-FZK-Haus.ifc");
+  EXPECT_EQ(l.report.schema, "IFC4");
+  EXPECT_EQ(l.spaces, 7u);
+  ASSERT_EQ(l.scene.rooms.size(), l.spaces);
+  // GrossFloorArea (BaseQuantities) is the area inside the space's outline, so the footprint
+  // must agree with it up to the file's rounding.
+  const auto errors = areaErrors(l);
+  ASSERT_EQ(errors.size(), l.spaces);
+  for (std::size_t r = 0; r < errors.size(); ++r) EXPECT_LE(errors[r], 0.03) << l.scene.rooms[r].name;
+  EXPECT_EQ(l.scene.storeys.size(), 2u);
+  EXPECT_EQ(l.report.elementCounts.at("IfcWallStandardCase"), 13);
+  EXPECT_EQ(l.report.elementCounts.at("IfcDoor"), 5);
+  EXPECT_EQ(l.report.elementCounts.at("IfcWindow"), 11);
+  const auto roles = areaByRole(l.scene);
+  for (SurfaceRole role : {SurfaceRole::Wall, SurfaceRole::Floor, SurfaceRole::Ceiling,
+                           SurfaceRole::Door, SurfaceRole::Glazing})
+    EXPECT_GT(roles.count(role) ? roles.at(role) : 0.0, 1.0) << toString(role);
+  std::map<std::string, std::string> types;
+  for (const Room& room : l.scene.rooms) types[room.longName] = room.type;
+  EXPECT_EQ(types["Schlafzimmer"], "residential.bedroom");
+  EXPECT_EQ(types["Bad"], "residential.bathroom");
+  EXPECT_EQ(types["Wohnen"], "residential.living");
+  EXPECT_EQ(types["K\xC3\xBC" "che"], "residential.kitchen");
+  // Most faces of the walls and slabs belong to a room.
+  std::size_t inRooms = 0;
+  for (auto r : l.scene.faceRooms()) inRooms += r >= 0;
+  EXPECT_GT(inRooms, 0u);
+  EXPECT_LT(l.report.loadSeconds, 5.0);
+}
+
+TEST(IfcFiles, DuplexHasItsTwentyOneRoomsWithTheirAreas) {
+  if (!std::filesystem::exists(sharedIfc("duplex.ifc"))) GTEST_SKIP() << "no shared data";
+  const Loaded l = load("duplex.ifc");
+  EXPECT_EQ(l.report.schema, "IFC2X3");
+  EXPECT_EQ(l.spaces, 21u);
+  ASSERT_EQ(l.scene.rooms.size(), l.spaces);
+  // Duplex states each room's 'GSA BIM Area' (the same value as its Revit 'Area' property),
+  // which is 7-23 % larger than the IfcSpace bodies: the bodies stop at the wall finish, the
+  // stated area is measured further out (the extrusion profiles' own shoelace areas equal the
+  // footprints). So the 3 % agreement holds for no room; what is checked is that the
+  // difference is a strip along the room's perimeter, wider than 0.05 m and narrower than half
+  // of the thickest wall (duplex's wall layer sets are 0.124 m to about 0.55 m thick).
+  const auto errors = areaErrors(l);
+  ASSERT_EQ(errors.size(), l.spaces);
+  for (std::size_t r = 0; r < l.scene.rooms.size(); ++r) {
+    const Room& room = l.scene.rooms[r];
+    const double strip = (*l.report.declaredFloorArea[r] - signedArea(room.footprint)) / perimeter(room.footprint);
+    EXPECT_GT(strip, 0.05) << room.name;
+    EXPECT_LT(strip, 0.28) << room.name;
+  }
+  EXPECT_EQ(l.report.elementCounts.at("IfcFurnishingElement"), 61);
+  EXPECT_LT(l.report.loadSeconds, 5.0);
+}
+
+TEST(IfcFiles, OpenHouseHasNoRoomsAndSaysSo) {
+  if (!std::filesystem::exists(sharedIfc("IfcOpenHouse_IFC4.ifc"))) GTEST_SKIP() << "no shared data";
+  const Loaded l = load("IfcOpenHouse_IFC4.ifc");
+  EXPECT_EQ(l.scene.rooms.size(), 0u);
+  EXPECT_DOUBLE_EQ(l.report.metresPerUnit, 0.001);
+  bool told = false;
+  for (const auto& w : l.diagnostics.warnings) told = told || w.find("no IfcSpace") != std::string::npos;
+  EXPECT_TRUE(told);
+  // Millimetres became metres: the house is a few metres across, not thousands.
+  const auto size = l.scene.bounds().sizes();
+  EXPECT_GT(size.maxCoeff(), 5.0);
+  EXPECT_LT(size.maxCoeff(), 50.0);
+  // Through loadProject the model gets one default room to calculate in.
+  Diagnostics d;
+  const Project p = loadProject(sharedIfc("IfcOpenHouse_IFC4.ifc"), LoadOptions{}, d);
+  EXPECT_EQ(p.scene.rooms.size(), 1u);
+}
+
+}  // namespace
+}  // namespace luxplan::io
