@@ -47,6 +47,7 @@ luxplan_add_test_binary(transport_tests
 luxplan_add_test_binary(cli_tests
   SOURCES
     cli/cli_test.cpp
+    cli/ifc_cli_test.cpp
   LIBS luxplan::core nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests luxplan)
 

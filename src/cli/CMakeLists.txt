@@ -7,6 +7,7 @@ add_executable(luxplan
   operator_command.cpp
   operator_study.cpp
   design_command.cpp
+  info_command.cpp
   terminal.cpp
 )
 target_link_libraries(luxplan PRIVATE luxplan::core luxplan::transport luxplan::optimize CLI11::CLI11 fmt::fmt

@@ -26,6 +26,7 @@ struct AnalyzeOptions {
   std::string csv;
   std::string unit;
   std::string up;
+  std::string doors;
   std::optional<double> maintenanceFactor;
   std::string gridRule;
   std::optional<double> border;
@@ -142,6 +143,7 @@ int run(const AnalyzeOptions& options) {
   io::LoadOptions load;
   if (!options.unit.empty()) load.unit = io::parseLengthUnit(options.unit, "--unit");
   if (!options.up.empty()) load.yUp = options.up == "y";
+  load.openDoors = options.doors == "open";
   io::Project project = io::loadProject(options.scene, load, diagnostics);
   if (!options.luminaires.empty()) project.scene.luminaires = io::readLuminaireFile(options.luminaires, diagnostics);
   if (options.maintenanceFactor) project.settings.maintenanceFactor = *options.maintenanceFactor;
@@ -263,7 +265,7 @@ int run(const AnalyzeOptions& options) {
 std::function<int()> addAnalyzeCommand(CLI::App& app) {
   auto options = std::make_shared<AnalyzeOptions>();
   CLI::App* cmd = app.add_subcommand("analyze", "Illuminance per room and compliance of a luminaire layout");
-  cmd->add_option("scene", options->scene, "Model: .obj, .plan.json or .luxplan.json project")
+  cmd->add_option("scene", options->scene, "Model: .obj, .ifc, .plan.json or .luxplan.json project")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--luminaires,-l", options->luminaires, "Luminaire layout JSON (replaces the project's)")
@@ -274,6 +276,8 @@ std::function<int()> addAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--csv", options->csv, "Write per-room results (and probes) as CSV to this file");
   cmd->add_option("--unit", options->unit, "Length unit of an OBJ model")->check(CLI::IsMember({"mm", "cm", "m", "ft"}));
   cmd->add_option("--up", options->up, "Up axis of an OBJ model (default y)")->check(CLI::IsMember({"y", "z"}));
+  cmd->add_option("--doors", options->doors, "Door leaves of an IFC model: closed (default) or open (left out)")
+      ->check(CLI::IsMember({"open", "closed"}));
   cmd->add_option("--maintenance-factor", options->maintenanceFactor, "Maintenance factor (default 0.80)")
       ->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--grid-rule", options->gridRule, "Grid point rule (default EN12464-1:2021)")

@@ -18,5 +18,9 @@ std::function<int()> addLuminaireCommand(CLI::App& app);
 std::function<int()> addOperatorCommand(CLI::App& app);
 /// Registers `design`.
 std::function<int()> addDesignCommand(CLI::App& app);
+/// Registers `info` (what a model file holds).
+std::function<int()> addInfoCommand(CLI::App& app);
+/// Registers `convert` (a model to OBJ + MTL).
+std::function<int()> addConvertCommand(CLI::App& app);
 
 }  // namespace luxplan::cli

@@ -385,7 +385,7 @@ int run(const DesignOptions& options) {
 std::function<int()> addDesignCommand(CLI::App& app) {
   auto options = std::make_shared<DesignOptions>();
   CLI::App* cmd = app.add_subcommand("design", "Place luminaires and set their output to meet a lighting goal");
-  cmd->add_option("scene", options->scene, "Model: .obj, .plan.json or .luxplan.json project")
+  cmd->add_option("scene", options->scene, "Model: .obj, .ifc, .plan.json or .luxplan.json project")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--lights,-k", options->lights, "Number of luminaires, or auto (the fewest that meet every room)");

@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
       "nothing is written).\n"
       "All illuminances are maintained values in lx (computed x maintenance factor); lengths in m.");
   std::vector<std::function<int()>> commands = {addAnalyzeCommand(app), addLuminaireCommand(app),
-                                                    addOperatorCommand(app), addDesignCommand(app)};
+                                                    addOperatorCommand(app), addDesignCommand(app),
+                                                    addInfoCommand(app), addConvertCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -155,7 +155,7 @@ int run(const OperatorOptions& options) {
 std::function<int()> addOperatorCommand(CLI::App& app) {
   auto options = std::make_shared<OperatorOptions>();
   CLI::App* cmd = app.add_subcommand("operator", "Build the transport operator of candidate luminaire cells");
-  cmd->add_option("scene", options->scene, "Model: .obj, .plan.json or .luxplan.json project")
+  cmd->add_option("scene", options->scene, "Model: .obj, .ifc, .plan.json or .luxplan.json project")
       ->required()
       ->check(CLI::ExistingFile);
   OperatorRequest& r = options->request;

@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: MIT
+// End-to-end runs of `luxplan info`, `luxplan convert` and `luxplan analyze` on IFC models.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr
+};
+
+CliRun luxplan(const std::string& arguments) {
+  const std::string command = std::string(LUXPLAN_CLI_PATH) + " " + arguments + " 2>&1";
+  CliRun run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "luxplan-cli" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+nlohmann::json readJson(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const fs::path kIfcDir = fs::path(LUXPLAN_SHARED_DATA_DIR) / "ifc";
+const std::string kFzk = (kIfcDir / "AC20-FZK-Haus.ifc").string();
+
+TEST(CliIfc, InfoDescribesRoomsStoreysAndElements) {
+  if (!fs::exists(kFzk)) GTEST_SKIP() << "no shared data";
+  const fs::path dir = freshDir("ifc-info");
+  const CliRun run = luxplan("info " + kFzk + " --json " + (dir / "info.json").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("Schlafzimmer"));
+  const nlohmann::json doc = readJson(dir / "info.json");
+  EXPECT_EQ(doc["schema"], "IFC4");
+  EXPECT_EQ(doc["units"]["length"], "m");
+  EXPECT_EQ(doc["storeys"].size(), 2u);
+  ASSERT_EQ(doc["rooms"].size(), 7u);
+  for (const auto& room : doc["rooms"]) {
+    for (const char* key : {"name", "long_name", "guid", "storey", "type", "floor_area_m2", "height_m"})
+      EXPECT_TRUE(room.contains(key)) << key;
+    EXPECT_GT(room["floor_area_m2"].get<double>(), 5.0);
+    EXPECT_EQ(room["guid"].get<std::string>().size(), 22u);  // IFC GlobalId
+  }
+  EXPECT_EQ(doc["element_counts"]["IfcWallStandardCase"], 13);
+  EXPECT_TRUE(doc["unsupported"].is_array());
+
+  const CliRun house = luxplan("info " + (kIfcDir / "IfcOpenHouse_IFC4.ifc").string() + " --json -");
+  ASSERT_EQ(house.exitCode, 0) << house.output;
+  EXPECT_THAT(house.output, HasSubstr("no IfcSpace"));
+  EXPECT_THAT(house.output, HasSubstr("\"rooms\": []"));
+}
+
+TEST(CliIfc, BadIfcExitsWithTwoAndNamesLineAndEntity) {
+  const fs::path dir = freshDir("ifc-bad");
+  std::ofstream(dir / "cut.ifc") << "ISO-10303-21;\nHEADER;\nFILE_SCHEMA(('IFC4'));\nENDSEC;\nDATA;\n"
+                                    "#1=IFCCARTESIANPOINT((0.,0.,0.));\n#2=IFCDIRECTION((1.,0.";
+  const CliRun run = luxplan("info " + (dir / "cut.ifc").string());
+  EXPECT_EQ(run.exitCode, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("cut.ifc:7: #2 IFCDIRECTION"));
+  EXPECT_THAT(run.output, HasSubstr("truncated"));
+}
+
+TEST(CliIfc, ConvertWritesObjWithMaterialsAndRoomGroups) {
+  if (!fs::exists(kFzk)) GTEST_SKIP() << "no shared data";
+  const fs::path dir = freshDir("ifc-convert");
+  const CliRun run = luxplan("convert " + kFzk + " " + (dir / "fzk.obj").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const std::string obj = readText(dir / "fzk.obj");
+  const std::string mtl = readText(dir / "fzk.mtl");
+  EXPECT_THAT(obj, HasSubstr("mtllib fzk.mtl"));
+  EXPECT_THAT(obj, HasSubstr("\ng 4\n"));  // room "4" (Schlafzimmer)
+  EXPECT_THAT(obj, HasSubstr("\ng outside_rooms\n"));
+  EXPECT_THAT(mtl, HasSubstr("newmtl default_wall\nKd 0.5000"));
+  EXPECT_THAT(mtl, HasSubstr("newmtl glazing\nKd 0.0000"));
+  // The OBJ reads back with the same triangles.
+  const CliRun back = luxplan("info " + (dir / "fzk.obj").string() + " --json " + (dir / "back.json").string());
+  ASSERT_EQ(back.exitCode, 0) << back.output;
+  const CliRun original = luxplan("info " + kFzk + " --json " + (dir / "orig.json").string());
+  ASSERT_EQ(original.exitCode, 0) << original.output;
+  EXPECT_EQ(readJson(dir / "back.json")["triangles"], readJson(dir / "orig.json")["triangles"]);
+
+  const CliRun wrong = luxplan("convert " + kFzk + " " + (dir / "fzk.txt").string());
+  EXPECT_EQ(wrong.exitCode, 2) << wrong.output;
+  EXPECT_FALSE(fs::exists(dir / "fzk.txt"));
+}
+
+// A luminaire in the hallway (Flur) of the ground floor. The bedroom, the bathroom and the
+// office open off it through doors: with the leaves closed no direct light reaches them, with
+// the doors open it does. The living room and the kitchen join the hallway through an open
+// passage and are lit either way.
+TEST(CliIfc, LightPassesOpenDoorsOnly) {
+  if (!fs::exists(kFzk)) GTEST_SKIP() << "no shared data";
+  const fs::path dir = freshDir("ifc-doors");
+  ASSERT_EQ(luxplan("info " + kFzk + " --json " + (dir / "info.json").string()).exitCode, 0);
+  const nlohmann::json info = readJson(dir / "info.json");
+  double cx = 0, cy = 0, z = 0;
+  for (const auto& room : info["rooms"])
+    if (room["long_name"] == "Flur") {
+      for (const auto& p : room["footprint"]) {
+        cx += p[0].get<double>() / static_cast<double>(room["footprint"].size());
+        cy += p[1].get<double>() / static_cast<double>(room["footprint"].size());
+      }
+      z = room["floor_z_m"].get<double>() + 2.0;
+    }
+  ASSERT_GT(z, 0);
+  std::ofstream(dir / "lights.json")
+      << "{\"format\": \"luxplan-luminaires\", \"luminaires\": [{\"id\": \"hall\", \"position\": [" << cx
+      << ", " << cy << ", " << z << "], \"photometry\": \"isotropic\", \"flux_lm\": 10000}]}";
+  auto illuminance = [&](const std::string& doors) {
+    const fs::path out = dir / ("doors-" + doors + ".json");
+    const CliRun run = luxplan("analyze " + kFzk + " --luminaires " + (dir / "lights.json").string() +
+                               " --direct-only --doors " + doors + " --json " + out.string());
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    std::map<std::string, double> em;
+    const nlohmann::json doc = readJson(out);
+    for (const auto& room : doc["rooms"]) em[room["name"]] = room["Em_lx"].get<double>();
+    return em;
+  };
+  auto open = illuminance("open");
+  auto closed = illuminance("closed");
+  for (const char* room : {"2", "3", "4"}) {  // Buero, Bad, Schlafzimmer
+    EXPECT_EQ(closed[room], 0.0) << room;    // direct only: no line of sight through a leaf
+    EXPECT_GT(open[room], 0.1) << room;
+  }
+  for (const char* room : {"5", "6"}) {  // Wohnen, Kueche
+    EXPECT_GT(closed[room], 1.0) << room;
+    EXPECT_DOUBLE_EQ(closed[room], open[room]) << room;
+  }
+}
+
+}  // namespace
