@@ -11,6 +11,7 @@
 
 #include "ifc/step.h"
 #include "luxplan/core/error.h"
+#include "luxplan/core/text.h"
 #include "luxplan/io/project.h"
 #include "test_files.h"
 
@@ -184,8 +185,10 @@ TEST(IfcReader, UnsupportedItemsAreListedInAWarning) {
   Diagnostics d;
   IfcReport report;
   readIfc(file, IfcOptions{}, d, &report);
-  ASSERT_EQ(d.warnings.size(), 1u);
-  EXPECT_THAT(d.warnings[0], HasSubstr("#100 IFCSPHERE"));
+  ASSERT_EQ(d.warnings.size(), 2u);
+  EXPECT_THAT(d.warnings[0], HasSubstr("gave no surfaces"));
+  EXPECT_THAT(d.warnings[0], HasSubstr("#103 IFCBUILDINGELEMENTPROXY"));
+  EXPECT_THAT(d.warnings[1], HasSubstr("#100 IFCSPHERE (representation item type)"));
   ASSERT_EQ(report.unsupported.size(), 1u);
   EXPECT_EQ(report.unsupported[0], "#100 IFCSPHERE");
 }
@@ -315,6 +318,45 @@ TEST(IfcFiles, FzkHausHasItsSevenRoomsWithTheirAreas) {
   EXPECT_LT(l.report.loadSeconds, 5.0);
 }
 
+// The NetVolume each wall and slab of FZK-Haus states (BaseQuantities, openings deducted)
+// against the volume of its mesh: checks the extrusions, the clipping of the gable walls by
+// the roof's half spaces and the openings cut for doors and windows.
+TEST(IfcFiles, FzkHausWallAndSlabVolumesMatchTheirNetVolume) {
+  if (!std::filesystem::exists(sharedIfc("AC20-FZK-Haus.ifc"))) GTEST_SKIP() << "no shared data";
+  const auto file = step::File::read(sharedIfc("AC20-FZK-Haus.ifc"));
+  std::map<std::string, double> stated;  // GlobalId -> NetVolume, m³
+  for (auto id : file->ofType("IFCRELDEFINESBYPROPERTIES")) {
+    const step::Instance rel(*file, id);
+    const step::Instance set = rel.ref(5);
+    if (!set.is("IFCELEMENTQUANTITY") || set.string(2) != "BaseQuantities") continue;
+    for (const step::Instance& object : rel.refs(4)) {
+      if (object.type() != "IFCWALLSTANDARDCASE" && object.type() != "IFCSLAB") continue;
+      for (const step::Instance& q : set.refs(5))
+        if (q.is("IFCQUANTITYVOLUME") && q.string(0) == "NetVolume") stated[object.string(0)] = q.number(3);
+    }
+  }
+  ASSERT_EQ(stated.size(), 17u);  // 13 walls, 4 slabs
+  Diagnostics d;
+  const Scene scene = readIfc(sharedIfc("AC20-FZK-Haus.ifc"), IfcOptions{}, d);
+  std::map<std::string, double> volume;
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
+    const auto& tri = scene.triangles()[t];
+    const Vec3& a = scene.vertices()[tri[0]];
+    volume[scene.elements()[scene.faceElements()[t]].id] +=
+        a.dot(scene.vertices()[tri[1]].cross(scene.vertices()[tri[2]])) / 6;
+  }
+  double worst = 0;
+  for (const auto& [guid, net] : stated) {
+    const double error = std::abs(volume[guid] - net) / net;
+    worst = std::max(worst, error);
+    // 14 of the 17 agree to 0.01 %; three interior walls come out 0.2-0.53 % larger (by 6-11
+    // litres): ArchiCAD deducts wall junctions from the quantities, and the file's options say the
+    // bodies are exported "without junctions".
+    EXPECT_LT(error, 0.006) << guid << ": mesh " << volume[guid] << " m³, file " << net << " m³";
+  }
+  std::printf("  wall and slab volumes: largest deviation from NetVolume %.4f %%\n", 100 * worst);
+}
+
 TEST(IfcFiles, DuplexHasItsTwentyOneRoomsWithTheirAreas) {
   if (!std::filesystem::exists(sharedIfc("duplex.ifc"))) GTEST_SKIP() << "no shared data";
   const Loaded l = load("duplex.ifc");
@@ -337,6 +379,42 @@ TEST(IfcFiles, DuplexHasItsTwentyOneRoomsWithTheirAreas) {
   }
   EXPECT_EQ(l.report.elementCounts.at("IfcFurnishingElement"), 61);
   EXPECT_LT(l.report.loadSeconds, 5.0);
+}
+
+// FZK-Haus twice in one file (its DATA section repeated with every id offset): 5 MB, read
+// within the 5 s a 4 MB model may take.
+TEST(IfcFiles, FiveMegabyteModelLoadsInUnderFiveSeconds) {
+  if (!std::filesystem::exists(sharedIfc("AC20-FZK-Haus.ifc"))) GTEST_SKIP() << "no shared data";
+  const std::string text = readTextFile(sharedIfc("AC20-FZK-Haus.ifc"));
+  const auto dataStart = text.find("DATA;") + 5;
+  const auto dataEnd = text.rfind("ENDSEC;");
+  const std::string data = text.substr(dataStart, dataEnd - dataStart);
+  std::string copy;
+  copy.reserve(data.size() + data.size() / 10);
+  bool inString = false;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const char c = data[i];
+    if (c == '\'') inString = !inString;  // '' inside a string toggles twice
+    if (c != '#' || inString) {
+      copy += c;
+      continue;
+    }
+    std::size_t j = i + 1;
+    while (j < data.size() && std::isdigit(static_cast<unsigned char>(data[j]))) ++j;
+    copy += "#" + std::to_string(std::stoul(data.substr(i + 1, j - i - 1)) + 1000000);
+    i = j - 1;
+  }
+  const std::string doubled = text.substr(0, dataEnd) + copy + text.substr(dataEnd);
+  ASSERT_GT(doubled.size(), 4u << 20);
+  const auto file = writeTemp("fzk-twice.ifc", doubled);
+  Diagnostics d;
+  IfcReport report;
+  const Scene scene = readIfc(file, IfcOptions{}, d, &report);
+  std::printf("[ fzk-twice.ifc ] %.1f MB, %zu entities, %zu rooms, read in %.3f s\n",
+              static_cast<double>(doubled.size()) / (1 << 20), report.entityCount, scene.rooms.size(),
+              report.loadSeconds);
+  EXPECT_EQ(scene.rooms.size(), 14u);
+  EXPECT_LT(report.loadSeconds, 5.0);
 }
 
 TEST(IfcFiles, OpenHouseHasNoRoomsAndSaysSo) {

@@ -310,6 +310,7 @@ class IfcReader {
     for (auto id : m_file->ofType("IFCSPACE"))
       if (!std::binary_search(products.begin(), products.end(), id)) ++m_counts["IfcSpace"];
 
+    std::vector<std::string> empty;
     for (auto id : products) {
       const Instance product(*m_file, id);
       const ElementClass* c = classOf(product.type());
@@ -319,8 +320,15 @@ class IfcReader {
       if (category == Category::Door && m_options.openDoors) continue;
       product.expectAtLeast(7);
       std::vector<Mesh> parts = worldParts(product);
+      if (parts.empty() && m_geometry->hasBody(product.ref(6))) empty.push_back(describe(product));
       cutOpenings(product, parts);
       addElement(product, category, merged(parts));
+    }
+    if (!empty.empty()) {
+      std::string list;
+      for (const auto& e : empty) list += (list.empty() ? "" : ", ") + e;
+      warn(std::to_string(empty.size()) + " element(s) have a body representation that gave no "
+           "surfaces (see the unsupported items) and are left out: " + list);
     }
   }
 
