@@ -225,6 +225,13 @@ TEST(IfcReader, RoomTypesFromEnglishAndGermanNames) {
   EXPECT_EQ(roomTypeFromName("Galerie"), "");
 }
 
+double perimeter(const Polygon2& polygon) {
+  double length = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+    length += (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
+  return length;
+}
+
 // ---- the real files ------------------------------------------------------------------------------
 
 std::filesystem::path sharedIfc(const char* name) {
@@ -273,12 +280,6 @@ std::vector<double> areaErrors(const Loaded& l) {
   return errors;
 }
 
-double perimeter(const Polygon2& polygon) {
-  double length = 0;
-  for (std::size_t i = 0; i < polygon.size(); ++i)
-    length += (polygon[(i + 1) % polygon.size()] - polygon[i]).norm();
-  return length;
-}
 
 std::map<SurfaceRole, double> areaByRole(const Scene& scene) {
   std::map<SurfaceRole, double> out;
@@ -316,6 +317,30 @@ TEST(IfcFiles, FzkHausHasItsSevenRoomsWithTheirAreas) {
   for (auto r : l.scene.faceRooms()) inRooms += r >= 0;
   EXPECT_GT(inRooms, 0u);
   EXPECT_LT(l.report.loadSeconds, 5.0);
+}
+
+// The ground-floor slab lies under all six ground-floor rooms: its top faces are shared out
+// among them, each room getting the floor under its footprint. Triangles across a room's
+// outline are split down to 0.3 m edges, so the assigned floor may be off by at most a strip of
+// half that width along the outline.
+TEST(IfcFiles, FzkHausFloorFacesGoToTheRoomAbove) {
+  if (!std::filesystem::exists(sharedIfc("AC20-FZK-Haus.ifc"))) GTEST_SKIP() << "no shared data";
+  Diagnostics d;
+  const Scene scene = readIfc(sharedIfc("AC20-FZK-Haus.ifc"), IfcOptions{}, d);
+  std::vector<double> floor(scene.rooms.size(), 0.0);
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t)
+    if (scene.faceRoles()[t] == SurfaceRole::Floor && scene.faceRooms()[t] >= 0)
+      floor[static_cast<std::size_t>(scene.faceRooms()[t])] += scene.faceArea(t);
+  int checked = 0;
+  for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
+    const Room& room = scene.rooms[r];
+    if (room.storey != "Erdgeschoss") continue;
+    const double area = signedArea(room.footprint);
+    std::printf("  %-14s floor faces %7.3f m², footprint %7.3f m²\n", room.longName.c_str(), floor[r], area);
+    EXPECT_LE(std::abs(floor[r] - area), 0.15 * perimeter(room.footprint)) << room.longName;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
 }
 
 // The NetVolume each wall and slab of FZK-Haus states (BaseQuantities, openings deducted)

@@ -86,6 +86,8 @@ constexpr double kRoomNudge = 0.05;
 /// Faces whose nudged centroid is this far (m) outside a room's floor-to-ceiling range still
 /// belong to it.
 constexpr double kRoomZTolerance = 0.05;
+/// Triangles that span rooms are split until their longest edge is below this (m).
+constexpr double kRoomSplitEdge = 0.3;
 
 struct SpaceRoom {
   std::uint32_t id = 0;
@@ -115,9 +117,8 @@ class IfcReader {
 
     readRelations();
     readStoreys();
+    readSpaces();  // rooms first: element faces are split and assigned as they are added
     readProducts();
-    readSpaces();
-    assignFacesToRooms();
     warnUnsupported();
 
     if (report) {
@@ -152,6 +153,7 @@ class IfcReader {
   Scene m_scene;
   std::map<std::string, int> m_counts;
   std::vector<SpaceRoom> m_rooms;
+  std::vector<Eigen::AlignedBox2d> m_roomBoxes;  // bounds of each room's footprint
 
   std::unordered_map<std::uint32_t, std::uint32_t> m_parent;  // spatial parent (aggregation, containment)
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_openings;  // element -> openings
@@ -369,13 +371,68 @@ class IfcReader {
     const std::uint32_t element = m_scene.addElement({product.string(0), c ? c->name : product.type()});
     const auto first = static_cast<std::uint32_t>(m_scene.vertices().size());
     for (const Vec3& v : mesh.vertices) m_scene.addVertex(v * m_scale);
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
     for (const auto& t : mesh.triangles) {
       const Vec3& a = m_scene.vertices()[first + t[0]];
       const Vec3 n = (m_scene.vertices()[first + t[1]] - a).cross(m_scene.vertices()[first + t[2]] - a);
       if (n.norm() < 1e-10) continue;  // degenerate: below 0.05 mm²
-      const SurfaceRole role = roleOf(category, predefined, n.normalized());
-      m_scene.addTriangle({first + t[0], first + t[1], first + t[2]}, material(role), role, -1, element);
+      const Vec3 normal = n.normalized();
+      const SurfaceRole role = roleOf(category, predefined, normal);
+      addFace({first + t[0], first + t[1], first + t[2]}, normal, material(role), role, element,
+              midpoints);
     }
+  }
+
+  // The room whose footprint and height range contain the point (m), or -1.
+  std::int32_t roomAt(const Vec3& p) const {
+    const Vec2 q(p.x(), p.y());
+    for (std::size_t r = 0; r < m_scene.rooms.size(); ++r) {
+      const Room& room = m_scene.rooms[r];
+      if (p.z() < room.floorZ - kRoomZTolerance || p.z() > room.floorZ + room.height + kRoomZTolerance)
+        continue;
+      if (!m_roomBoxes[r].contains(q) || !contains(room.footprint, q)) continue;
+      return static_cast<std::int32_t>(r);
+    }
+    return -1;
+  }
+
+  // Adds a triangle in the room its points face (each nudged along the normal into the room it
+  // faces); a triangle whose corners, edge midpoints and centroid do not all face one room is
+  // split in four, down to kRoomSplitEdge, so a slab under several rooms is shared out among
+  // them instead of going whole to one.
+  void addFace(std::array<std::uint32_t, 3> v, const Vec3& normal, std::uint32_t materialIndex,
+               SurfaceRole role, std::uint32_t element,
+               std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t>& midpoints) {
+    const Vec3 a = m_scene.vertices()[v[0]], b = m_scene.vertices()[v[1]], c = m_scene.vertices()[v[2]];
+    const Vec3 centroid = (a + b + c) / 3;
+    const Vec3 nudge = kRoomNudge * normal;
+    const std::int32_t room = m_scene.rooms.empty() ? -1 : roomAt(centroid + nudge);
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    bool uniform = true;
+    if (!m_scene.rooms.empty() && longest > kRoomSplitEdge) {
+      // Samples pulled 1 % towards the centroid, so that corners on a room's outline count.
+      for (const Vec3& p : {a, b, c, Vec3((a + b) / 2), Vec3((b + c) / 2), Vec3((c + a) / 2)})
+        if (roomAt(p + 0.01 * (centroid - p) + nudge) != room) {
+          uniform = false;
+          break;
+        }
+    }
+    if (uniform) {
+      m_scene.addTriangle(v, materialIndex, role, room, element);
+      return;
+    }
+    auto midpoint = [&](std::uint32_t i, std::uint32_t j) {
+      const std::pair<std::uint32_t, std::uint32_t> key{std::min(i, j), std::max(i, j)};
+      if (auto it = midpoints.find(key); it != midpoints.end()) return it->second;
+      const std::uint32_t m = m_scene.addVertex((m_scene.vertices()[i] + m_scene.vertices()[j]) / 2);
+      midpoints.emplace(key, m);
+      return m;
+    };
+    const std::uint32_t ab = midpoint(v[0], v[1]), bc = midpoint(v[1], v[2]), ca = midpoint(v[2], v[0]);
+    addFace({v[0], ab, ca}, normal, materialIndex, role, element, midpoints);
+    addFace({ab, v[1], bc}, normal, materialIndex, role, element, midpoints);
+    addFace({ca, bc, v[2]}, normal, materialIndex, role, element, midpoints);
+    addFace({ab, bc, ca}, normal, materialIndex, role, element, midpoints);
   }
 
   // ---- rooms ----------------------------------------------------------------------------------
@@ -526,6 +583,8 @@ class IfcReader {
       }
       m_rooms.push_back(s);
       m_scene.rooms.push_back(room);
+      m_roomBoxes.emplace_back();
+      for (const Vec2& p : room.footprint) m_roomBoxes.back().extend(p);
     }
     if (!untyped.empty()) {
       std::string list;
@@ -533,29 +592,6 @@ class IfcReader {
       warn(std::to_string(untyped.size()) + " room(s) have a name that matches no room type of the "
            "requirements table and get the type \"unspecified\": " + list +
            "; set \"type\" for them in a project file's \"rooms\"");
-    }
-  }
-
-  void assignFacesToRooms() {
-    const std::size_t roomCount = m_scene.rooms.size();
-    if (roomCount == 0) return;
-    std::vector<Eigen::AlignedBox2d> boxes(roomCount);
-    for (std::size_t r = 0; r < roomCount; ++r)
-      for (const Vec2& p : m_scene.rooms[r].footprint) boxes[r].extend(p);
-    for (std::size_t t = 0; t < m_scene.triangleCount(); ++t) {
-      const auto& tri = m_scene.triangles()[t];
-      const Vec3 centroid = (m_scene.vertices()[tri[0]] + m_scene.vertices()[tri[1]] +
-                             m_scene.vertices()[tri[2]]) / 3;
-      const Vec3 p = centroid + kRoomNudge * m_scene.faceNormal(t);
-      const Vec2 q(p.x(), p.y());
-      for (std::size_t r = 0; r < roomCount; ++r) {
-        const Room& room = m_scene.rooms[r];
-        if (p.z() < room.floorZ - kRoomZTolerance || p.z() > room.floorZ + room.height + kRoomZTolerance)
-          continue;
-        if (!boxes[r].contains(q) || !contains(room.footprint, q)) continue;
-        m_scene.faceRooms()[t] = static_cast<std::int32_t>(r);
-        break;
-      }
     }
   }
 
