@@ -35,5 +35,7 @@ enum class BooleanOutcome {
 BooleanOutcome clipByPlane(Mesh& mesh, const Vec3& point, const Vec3& normal);
 /// Replaces `mesh` by `mesh` minus `cutter` (CGAL corefinement); unchanged unless Done.
 BooleanOutcome subtract(Mesh& mesh, const Mesh& cutter);
+/// Replaces `mesh` by its union with `other` (CGAL corefinement); unchanged unless Done.
+BooleanOutcome unite(Mesh& mesh, const Mesh& other);
 
 }  // namespace luxplan::io::ifc

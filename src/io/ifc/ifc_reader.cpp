@@ -280,8 +280,22 @@ class IfcReader {
     for (auto openingId : it->second) {
       const Instance opening(*m_file, openingId);
       opening.expectAtLeast(7);
+      // The opening's solids are united first where they touch (a door opening is often two
+      // extrusions from the wall's mid-plane), so each host is cut once and no membrane is
+      // left where the two met.
+      std::vector<Mesh> cutters;
+      for (Mesh& piece : worldParts(opening)) {
+        bool merged = false;
+        for (Mesh& cutter : cutters)
+          if (cutter.bounds().intersects(piece.bounds()) &&
+              ifc::unite(cutter, piece) == ifc::BooleanOutcome::Done) {
+            merged = true;
+            break;
+          }
+        if (!merged) cutters.push_back(std::move(piece));
+      }
       ifc::BooleanOutcome worst = ifc::BooleanOutcome::Done;
-      for (const Mesh& cutter : worldParts(opening))
+      for (const Mesh& cutter : cutters)
         for (Mesh& part : parts) {
           const ifc::BooleanOutcome outcome = ifc::subtract(part, cutter);
           if (outcome != ifc::BooleanOutcome::Done) worst = outcome;
@@ -375,7 +389,7 @@ class IfcReader {
     for (const auto& t : mesh.triangles) {
       const Vec3& a = m_scene.vertices()[first + t[0]];
       const Vec3 n = (m_scene.vertices()[first + t[1]] - a).cross(m_scene.vertices()[first + t[2]] - a);
-      if (n.norm() < 1e-10) continue;  // degenerate: below 0.05 mm²
+      if (n.norm() < 2e-8) continue;  // degenerate: below 0.01 mm² (corefinement slivers)
       const Vec3 normal = n.normalized();
       const SurfaceRole role = roleOf(category, predefined, normal);
       addFace({first + t[0], first + t[1], first + t[2]}, normal, material(role), role, element,

@@ -113,4 +113,17 @@ BooleanOutcome subtract(Mesh& mesh, const Mesh& cutter) {
   }
 }
 
+BooleanOutcome unite(Mesh& mesh, const Mesh& other) {
+  try {
+    SurfaceMesh a, b, result;
+    if (!toSurfaceMesh(mesh, a) || !toSurfaceMesh(other, b)) return BooleanOutcome::NotClosed;
+    if (!PMP::corefine_and_compute_union(a, b, result)) return BooleanOutcome::Failed;
+    result.collect_garbage();
+    mesh = fromSurfaceMesh(result);
+    return BooleanOutcome::Done;
+  } catch (const std::exception&) {
+    return BooleanOutcome::Failed;
+  }
+}
+
 }  // namespace luxplan::io::ifc
