@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 
 #include "ifc/step.h"
 #include "luxplan/core/error.h"
@@ -174,6 +175,26 @@ TEST(IfcReader, MappedItemScalesAndHalfSpacesClip) {
   }
   EXPECT_NEAR(belowTop, 1.0, 1e-12);
   EXPECT_NEAR(aboveBottom, 1.0, 1e-12);
+}
+
+TEST(IfcReader, LightFixturesBecomeLuminaires) {
+  // A 0.2 m x 0.2 m x 0.1 m fixture hanging from 2.5 m, stating no flux.
+  const std::string extra =
+      "#100=IFCBLOCK(#101,0.2,0.2,0.1);\n#101=IFCAXIS2PLACEMENT3D(#102,$,$);\n"
+      "#102=IFCCARTESIANPOINT((1.9,1.6,2.4));\n#103=IFCSHAPEREPRESENTATION($,'Body','CSG',(#100));\n"
+      "#104=IFCPRODUCTDEFINITIONSHAPE($,$,(#103));\n"
+      "#105=IFCLIGHTFIXTURE('lamp-guid',$,'Lamp',$,$,#12,#104,$,$);\n";
+  const auto file = writeTemp("lamp.ifc", syntheticIfc(1.0, kMetre, extra));
+  Diagnostics d;
+  const Scene scene = readIfc(file, IfcOptions{}, d);
+  ASSERT_EQ(scene.luminaires.size(), 1u);
+  const Luminaire& l = scene.luminaires[0];
+  EXPECT_EQ(l.id, "lamp-guid");
+  EXPECT_NEAR((l.position - Vec3(2.0, 1.7, 2.39)).norm(), 0.0, 1e-12);
+  // Isotropic 1000 lm: I = 1000 / 4π cd everywhere.
+  EXPECT_NEAR(l.intensityTowards(Vec3(0, 0, -1)), 1000 / (4 * std::numbers::pi), 1e-6);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_THAT(d.warnings[0], HasSubstr("#105 IFCLIGHTFIXTURE \"Lamp\""));
 }
 
 TEST(IfcReader, UnsupportedItemsAreListedInAWarning) {

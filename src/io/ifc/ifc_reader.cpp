@@ -63,6 +63,8 @@ constexpr ElementClass kClasses[] = {
     {"IFCRAILING", "IfcRailing", Category::Other},
     {"IFCFOOTING", "IfcFooting", Category::Other},
     {"IFCBUILDINGELEMENTPROXY", "IfcBuildingElementProxy", Category::Other},
+    {"IFCLIGHTFIXTURE", "IfcLightFixture", Category::Other},
+    {"IFCFLOWTERMINAL", "IfcFlowTerminal", Category::Other},
     {"IFCSPACE", "IfcSpace", Category::Space},
     {"IFCOPENINGELEMENT", "IfcOpeningElement", Category::Skip},
     {"IFCOPENINGSTANDARDCASE", "IfcOpeningStandardCase", Category::Skip},
@@ -119,6 +121,7 @@ class IfcReader {
     readStoreys();
     readSpaces();  // rooms first: element faces are split and assigned as they are added
     readProducts();
+    readLightFixtures();
     warnUnsupported();
 
     if (report) {
@@ -606,6 +609,62 @@ class IfcReader {
       warn(std::to_string(untyped.size()) + " room(s) have a name that matches no room type of the "
            "requirements table and get the type \"unspecified\": " + list +
            "; set \"type\" for them in a project file's \"rooms\"");
+    }
+  }
+
+  // ---- luminaires ------------------------------------------------------------------------------
+
+  // LuminousFlux of an IfcLightSourceGoniometric in the fixture's representations, lm.
+  std::optional<double> declaredFlux(const Instance& fixture) const {
+    const auto shape = fixture.optionalRef(6);
+    if (!shape || !shape->is("IFCPRODUCTDEFINITIONSHAPE")) return std::nullopt;
+    for (const Instance& rep : shape->refs(2))
+      for (const Instance& item : rep.refs(3))
+        if (item.is("IFCLIGHTSOURCEGONIOMETRIC")) {
+          item.expectAtLeast(8);
+          if (auto flux = item.optionalNumber(7); flux && *flux > 0) return flux;
+        }
+    return std::nullopt;
+  }
+
+  // IfcLightFixture (IFC4) and IfcFlowTerminal typed by an IfcLightFixtureType (IFC2X3) become
+  // isotropic point luminaires just below their body (or at their placement).
+  void readLightFixtures() {
+    std::vector<std::uint32_t> fixtures = m_file->ofType("IFCLIGHTFIXTURE");
+    for (auto id : m_file->ofType("IFCRELDEFINESBYTYPE")) {
+      const Instance rel(*m_file, id);
+      rel.expectAtLeast(6);
+      if (!rel.ref(5).is("IFCLIGHTFIXTURETYPE")) continue;
+      for (const Instance& object : rel.refs(4))
+        if (object.is("IFCFLOWTERMINAL")) fixtures.push_back(object.id());
+    }
+    constexpr double kDefaultFlux = 1000;  // lm, when the file states none
+    std::vector<std::string> guessed;
+    for (auto id : fixtures) {
+      const Instance fixture(*m_file, id);
+      fixture.expectAtLeast(7);
+      Luminaire luminaire;
+      luminaire.id = fixture.string(0).empty() ? "#" + std::to_string(id) : fixture.string(0);
+      const Mesh body = merged(worldParts(fixture));
+      if (!body.empty()) {
+        const Eigen::AlignedBox3d box = body.bounds();
+        const Vec3 centre = box.center();
+        luminaire.position = Vec3(centre.x(), centre.y(), box.min().z()) * m_scale - Vec3(0, 0, 0.01);
+      } else if (!fixture.isUnset(5)) {
+        luminaire.position = m_placements->world(fixture.ref(5)).translation() * m_scale;
+      }
+      const auto flux = declaredFlux(fixture);
+      if (!flux) guessed.push_back(describe(fixture));
+      luminaire.photometry = std::make_shared<const photometry::Photometry>(
+          photometry::Photometry::isotropic(flux.value_or(kDefaultFlux)));
+      luminaire.photometrySource = "isotropic";
+      m_scene.luminaires.push_back(std::move(luminaire));
+    }
+    if (!guessed.empty()) {
+      std::string list;
+      for (const auto& g : guessed) list += (list.empty() ? "" : ", ") + g;
+      warn(std::to_string(guessed.size()) + " light fixture(s) state no luminous flux; they are "
+           "isotropic 1000 lm sources below their bodies (give a luminaire file to replace them): " + list);
     }
   }
 
