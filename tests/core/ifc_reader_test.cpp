@@ -177,6 +177,30 @@ TEST(IfcReader, MappedItemScalesAndHalfSpacesClip) {
   EXPECT_NEAR(aboveBottom, 1.0, 1e-12);
 }
 
+TEST(IfcReader, PartsOfAWindowAreGlazing) {
+  // A window without a shape of its own, made of a plate (IfcRelAggregates), as IfcOpenHouse's.
+  const std::string extra =
+      "#100=IFCBLOCK(#11,1.,0.01,1.);\n#101=IFCSHAPEREPRESENTATION($,'Body','CSG',(#100));\n"
+      "#102=IFCPRODUCTDEFINITIONSHAPE($,$,(#101));\n"
+      "#103=IFCPLATE('pane',$,$,$,$,#12,#102,$,$);\n"
+      "#104=IFCWINDOW('window',$,$,$,$,#12,$,$,1.,1.,.WINDOW.,.SINGLE_PANEL.,$);\n"
+      "#105=IFCRELAGGREGATES('w',$,$,$,#104,(#103));\n";
+  const auto file = writeTemp("window.ifc", syntheticIfc(1.0, kMetre, extra));
+  Diagnostics d;
+  IfcReport report;
+  const Scene scene = readIfc(file, IfcOptions{}, d, &report);
+  std::size_t pane = 0;
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t)
+    if (scene.elements()[scene.faceElements()[t]].id == "pane") {
+      EXPECT_EQ(scene.faceRoles()[t], SurfaceRole::Glazing);
+      EXPECT_EQ(scene.faceReflectance(t), 0.0);
+      ++pane;
+    }
+  EXPECT_EQ(pane, 12u);  // a box, two triangles per side
+  EXPECT_EQ(report.elementCounts["IfcWindow"], 1);
+  EXPECT_EQ(report.elementCounts["IfcPlate"], 1);
+}
+
 TEST(IfcReader, LightFixturesBecomeLuminaires) {
   // A 0.2 m x 0.2 m x 0.1 m fixture hanging from 2.5 m, stating no flux.
   const std::string extra =
@@ -424,6 +448,8 @@ TEST(IfcFiles, DuplexHasItsTwentyOneRoomsWithTheirAreas) {
     EXPECT_LT(strip, 0.28) << room.name;
   }
   EXPECT_EQ(l.report.elementCounts.at("IfcFurnishingElement"), 61);
+  EXPECT_EQ(l.report.elementCounts.at("IfcWindow"), 24);
+  EXPECT_EQ(l.report.elementCounts.at("IfcDoor"), 14);
   EXPECT_LT(l.report.loadSeconds, 5.0);
 }
 
@@ -468,6 +494,12 @@ TEST(IfcFiles, OpenHouseHasNoRoomsAndSaysSo) {
   const Loaded l = load("IfcOpenHouse_IFC4.ifc");
   EXPECT_EQ(l.scene.rooms.size(), 0u);
   EXPECT_DOUBLE_EQ(l.report.metresPerUnit, 0.001);
+  // Its five windows have no shape of their own: their plates and members are glazing.
+  EXPECT_EQ(l.report.elementCounts.at("IfcWindow"), 5);
+  double glazing = 0;
+  for (std::size_t t = 0; t < l.scene.triangleCount(); ++t)
+    if (l.scene.faceRoles()[t] == SurfaceRole::Glazing) glazing += l.scene.faceArea(t);
+  EXPECT_GT(glazing, 5 * 2 * 1.0 * 1.5);  // both sides of five panes of about 1 m x 1.6 m
   bool told = false;
   for (const auto& w : l.diagnostics.warnings) told = told || w.find("no IfcSpace") != std::string::npos;
   EXPECT_TRUE(told);

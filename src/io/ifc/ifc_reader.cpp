@@ -159,6 +159,7 @@ class IfcReader {
   std::vector<Eigen::AlignedBox2d> m_roomBoxes;  // bounds of each room's footprint
 
   std::unordered_map<std::uint32_t, std::uint32_t> m_parent;  // spatial parent (aggregation, containment)
+  std::unordered_map<std::uint32_t, std::uint32_t> m_whole;   // part -> whole (IfcRelAggregates)
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_openings;  // element -> openings
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_quantities;  // object -> IfcElementQuantity
   std::unordered_map<std::uint32_t, std::string> m_storeyNames;  // storey id -> Scene name
@@ -180,7 +181,10 @@ class IfcReader {
       const Instance rel(f, id);
       rel.expectAtLeast(6);
       const auto parent = rel.ref(4).id();
-      for (const Instance& child : rel.refs(5)) m_parent.emplace(child.id(), parent);
+      for (const Instance& child : rel.refs(5)) {
+        m_parent.emplace(child.id(), parent);
+        m_whole.emplace(child.id(), parent);
+      }
     }
     for (auto id : f.ofType("IFCRELCONTAINEDINSPATIALSTRUCTURE")) {
       const Instance rel(f, id);
@@ -326,15 +330,21 @@ class IfcReader {
       }
     std::sort(products.begin(), products.end());
     products.erase(std::unique(products.begin(), products.end()), products.end());
-    for (auto id : m_file->ofType("IFCSPACE"))
-      if (!std::binary_search(products.begin(), products.end(), id)) ++m_counts["IfcSpace"];
+    // Counts by class include products without a shape of their own (a window made of members
+    // and plates, a roof made of slabs).
+    std::set<std::uint32_t> counted;
+    for (const ElementClass& c : kClasses)
+      for (auto id : m_file->ofType(c.type)) {
+        ++m_counts[c.name];
+        counted.insert(id);
+      }
+    for (auto id : products)
+      if (!counted.count(id)) ++m_counts[m_file->type(id)];
 
     std::vector<std::string> empty;
     for (auto id : products) {
       const Instance product(*m_file, id);
-      const ElementClass* c = classOf(product.type());
-      ++m_counts[c ? c->name : product.type()];
-      const Category category = c ? c->category : Category::Other;
+      const Category category = categoryOf(product);
       if (category == Category::Skip || category == Category::Space) continue;
       if (category == Category::Door && m_options.openDoors) continue;
       product.expectAtLeast(7);
@@ -349,6 +359,31 @@ class IfcReader {
       warn(std::to_string(empty.size()) + " element(s) have a body representation that gave no "
            "surfaces (see the unsupported items) and are left out: " + list);
     }
+  }
+
+  // An element's own class, or that of the window, door, roof or furniture it is a part of (the
+  // glass plates and frame members of a window are glazing, a roof's slabs are roof).
+  Category categoryOf(const Instance& product) const {
+    const ElementClass* c = classOf(product.type());
+    const Category own = c ? c->category : Category::Other;
+    std::uint32_t id = product.id();
+    for (int depth = 0; depth < 8; ++depth) {
+      const auto it = m_whole.find(id);
+      if (it == m_whole.end()) break;
+      id = it->second;
+      const ElementClass* whole = classOf(m_file->type(id));
+      if (!whole) continue;
+      switch (whole->category) {
+        case Category::Window:
+        case Category::Door:
+        case Category::Roof:
+        case Category::Furniture:
+          return whole->category;
+        default:
+          break;
+      }
+    }
+    return own;
   }
 
   SurfaceRole roleOf(Category category, const std::string& predefined, const Vec3& normal) const {
