@@ -413,6 +413,28 @@ class IfcReader {
     return m_scene.materialIndex(std::string("default_") + toString(role), defaultReflectance(role));
   }
 
+  // Vertices of an element are snapped to a 1 µm grid and identified by their grid point, so
+  // faces of one element share the vertices they meet at and near-duplicates (left by
+  // corefinement or rounding in the file) become one.
+  using GridPoint = std::array<long long, 3>;
+  static constexpr double kGrid = 1e-6;  // m
+  static GridPoint gridPoint(const Vec3& p) {
+    return {std::llround(p.x() / kGrid), std::llround(p.y() / kGrid), std::llround(p.z() / kGrid)};
+  }
+  static Vec3 position(const GridPoint& g) {
+    return Vec3(static_cast<double>(g[0]), static_cast<double>(g[1]), static_cast<double>(g[2])) * kGrid;
+  }
+  struct Face {
+    std::array<GridPoint, 3> corners;
+    std::int32_t room;
+    SurfaceRole role;
+    std::uint32_t material;
+  };
+  struct ElementFaces {
+    std::vector<Face> faces;
+    std::map<std::pair<GridPoint, GridPoint>, GridPoint> midpoints;  // of split edges
+  };
+
   void addElement(const Instance& product, Category category, const Mesh& mesh) {
     if (mesh.empty()) return;
     std::string predefined;
@@ -421,18 +443,19 @@ class IfcReader {
       predefined = product.enumeration(8);
     const ElementClass* c = classOf(product.type());
     const std::uint32_t element = m_scene.addElement({product.string(0), c ? c->name : product.type()});
-    const auto first = static_cast<std::uint32_t>(m_scene.vertices().size());
-    for (const Vec3& v : mesh.vertices) m_scene.addVertex(v * m_scale);
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
+    ElementFaces out;
     for (const auto& t : mesh.triangles) {
-      const Vec3& a = m_scene.vertices()[first + t[0]];
-      const Vec3 n = (m_scene.vertices()[first + t[1]] - a).cross(m_scene.vertices()[first + t[2]] - a);
+      const std::array<GridPoint, 3> g{gridPoint(mesh.vertices[t[0]] * m_scale),
+                                       gridPoint(mesh.vertices[t[1]] * m_scale),
+                                       gridPoint(mesh.vertices[t[2]] * m_scale)};
+      const Vec3 a = position(g[0]);
+      const Vec3 n = (position(g[1]) - a).cross(position(g[2]) - a);
       if (n.norm() < 2e-8) continue;  // degenerate: below 0.01 mm² (corefinement slivers)
       const Vec3 normal = n.normalized();
       const SurfaceRole role = roleOf(category, predefined, normal);
-      addFace({first + t[0], first + t[1], first + t[2]}, normal, material(role), role, element,
-              midpoints);
+      split(g, normal, Face{g, -1, role, material(role)}, out);
     }
+    emit(out, element);
   }
 
   // The room whose footprint and height range contain the point (m), or -1.
@@ -452,39 +475,81 @@ class IfcReader {
   // faces); a triangle whose corners, edge midpoints and centroid do not all face one room is
   // split in four, down to kRoomSplitEdge, so a slab under several rooms is shared out among
   // them instead of going whole to one.
-  void addFace(std::array<std::uint32_t, 3> v, const Vec3& normal, std::uint32_t materialIndex,
-               SurfaceRole role, std::uint32_t element,
-               std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t>& midpoints) {
-    const Vec3 a = m_scene.vertices()[v[0]], b = m_scene.vertices()[v[1]], c = m_scene.vertices()[v[2]];
+  void split(const std::array<GridPoint, 3>& g, const Vec3& normal, Face face, ElementFaces& out) {
+    const Vec3 a = position(g[0]), b = position(g[1]), c = position(g[2]);
     const Vec3 centroid = (a + b + c) / 3;
     const Vec3 nudge = kRoomNudge * normal;
-    const std::int32_t room = m_scene.rooms.empty() ? -1 : roomAt(centroid + nudge);
+    face.corners = g;
+    face.room = m_scene.rooms.empty() ? -1 : roomAt(centroid + nudge);
     const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
     bool uniform = true;
     if (!m_scene.rooms.empty() && longest > kRoomSplitEdge) {
       // Samples pulled 1 % towards the centroid, so that corners on a room's outline count.
       for (const Vec3& p : {a, b, c, Vec3((a + b) / 2), Vec3((b + c) / 2), Vec3((c + a) / 2)})
-        if (roomAt(p + 0.01 * (centroid - p) + nudge) != room) {
+        if (roomAt(p + 0.01 * (centroid - p) + nudge) != face.room) {
           uniform = false;
           break;
         }
     }
     if (uniform) {
-      m_scene.addTriangle(v, materialIndex, role, room, element);
+      out.faces.push_back(face);
       return;
     }
-    auto midpoint = [&](std::uint32_t i, std::uint32_t j) {
-      const std::pair<std::uint32_t, std::uint32_t> key{std::min(i, j), std::max(i, j)};
-      if (auto it = midpoints.find(key); it != midpoints.end()) return it->second;
-      const std::uint32_t m = m_scene.addVertex((m_scene.vertices()[i] + m_scene.vertices()[j]) / 2);
-      midpoints.emplace(key, m);
+    auto midpoint = [&](const GridPoint& p, const GridPoint& q) {
+      const auto key = std::minmax(p, q);
+      if (auto it = out.midpoints.find(key); it != out.midpoints.end()) return it->second;
+      const GridPoint m = gridPoint((position(p) + position(q)) / 2);
+      out.midpoints.emplace(key, m);
       return m;
     };
-    const std::uint32_t ab = midpoint(v[0], v[1]), bc = midpoint(v[1], v[2]), ca = midpoint(v[2], v[0]);
-    addFace({v[0], ab, ca}, normal, materialIndex, role, element, midpoints);
-    addFace({ab, v[1], bc}, normal, materialIndex, role, element, midpoints);
-    addFace({ca, bc, v[2]}, normal, materialIndex, role, element, midpoints);
-    addFace({ab, bc, ca}, normal, materialIndex, role, element, midpoints);
+    const GridPoint ab = midpoint(g[0], g[1]), bc = midpoint(g[1], g[2]), ca = midpoint(g[2], g[0]);
+    split({g[0], ab, ca}, normal, face, out);
+    split({ab, g[1], bc}, normal, face, out);
+    split({ca, bc, g[2]}, normal, face, out);
+    split({ab, bc, ca}, normal, face, out);
+  }
+
+  // The midpoints inserted along the edge p -> q, in order from p.
+  static void pointsOnEdge(const ElementFaces& out, const GridPoint& p, const GridPoint& q,
+                           std::vector<GridPoint>& points) {
+    const auto it = out.midpoints.find(std::minmax(p, q));
+    if (it == out.midpoints.end()) return;
+    pointsOnEdge(out, p, it->second, points);
+    points.push_back(it->second);
+    pointsOnEdge(out, it->second, q, points);
+  }
+
+  // Adds the element's faces to the scene. A face next to a split one has the split's midpoints
+  // on its edges; it is fanned from its centroid over them, so no vertex lies on another face's
+  // edge (T-junctions would leave cracks in the surface the patch mesher sees).
+  void emit(const ElementFaces& out, std::uint32_t element) {
+    std::map<GridPoint, std::uint32_t> index;
+    auto vertex = [&](const GridPoint& g) {
+      auto [it, added] = index.emplace(g, 0);
+      if (added) it->second = m_scene.addVertex(position(g));
+      return it->second;
+    };
+    auto add = [&](const GridPoint& a, const GridPoint& b, const GridPoint& c, const Face& face) {
+      if (a == b || b == c || c == a) return;
+      const Vec3 pa = position(a);
+      if ((position(b) - pa).cross(position(c) - pa).norm() < 2e-8) return;
+      m_scene.addTriangle({vertex(a), vertex(b), vertex(c)}, face.material, face.role, face.room, element);
+    };
+    std::vector<GridPoint> ring;
+    for (const Face& face : out.faces) {
+      ring.clear();
+      for (int k = 0; k < 3; ++k) {
+        ring.push_back(face.corners[static_cast<std::size_t>(k)]);
+        pointsOnEdge(out, face.corners[static_cast<std::size_t>(k)], face.corners[static_cast<std::size_t>((k + 1) % 3)], ring);
+      }
+      if (ring.size() == 3) {
+        add(ring[0], ring[1], ring[2], face);
+        continue;
+      }
+      const GridPoint centre = gridPoint((position(face.corners[0]) + position(face.corners[1]) +
+                                          position(face.corners[2])) / 3);
+      for (std::size_t i = 0; i < ring.size(); ++i) add(centre, ring[i], ring[(i + 1) % ring.size()], face);
+    }
   }
 
   // ---- rooms ----------------------------------------------------------------------------------
