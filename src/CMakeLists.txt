@@ -25,6 +25,7 @@ add_library(luxplan_core
   io/ifc/ifc_geometry.cpp
   io/ifc/mesh_boolean.cpp
   io/ifc/room_type.cpp
+  io/ifc/footprint.cpp
   io/ifc/ifc_reader.cpp
   io/luminaire_file.cpp
   io/project.cpp

@@ -127,7 +127,9 @@ TEST(IfcReader, CutsTheOpeningAndReadsTheRoomInEveryLengthUnit) {
       if (n.y() > 0.99) {
         (scene.faceRooms()[t] == 0 ? inRoom : outside) += scene.faceArea(t);
       }
-      if (n.y() < -0.99) EXPECT_EQ(scene.faceRooms()[t], -1);
+      if (n.y() < -0.99) {
+        EXPECT_EQ(scene.faceRooms()[t], -1);
+      }
     }
     EXPECT_NEAR(inRoom, 9.0, 1e-6);
     EXPECT_NEAR(outside, 0.0, 1e-9);
@@ -504,7 +506,9 @@ TEST(IfcFiles, OpenHouseHasNoRoomsAndSaysSo) {
   for (const auto& w : l.diagnostics.warnings) told = told || w.find("no IfcSpace") != std::string::npos;
   EXPECT_TRUE(told);
   // Millimetres became metres: the house is a few metres across, not thousands.
-  const auto size = l.scene.bounds().sizes();
+  const Eigen::AlignedBox3d box = l.scene.bounds();
+  ASSERT_FALSE(box.isEmpty());
+  const Vec3 size = box.max() - box.min();
   EXPECT_GT(size.maxCoeff(), 5.0);
   EXPECT_LT(size.maxCoeff(), 50.0);
   // Through loadProject the model gets one default room to calculate in.
