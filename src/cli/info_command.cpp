@@ -29,10 +29,14 @@ struct InfoOptions {
 
 const char* formatName(io::InputKind kind) {
   switch (kind) {
-    case io::InputKind::Obj: return "obj";
-    case io::InputKind::Plan: return "plan";
-    case io::InputKind::Project: return "project";
-    case io::InputKind::Ifc: return "ifc";
+    case io::InputKind::Obj:
+      return "obj";
+    case io::InputKind::Plan:
+      return "plan";
+    case io::InputKind::Project:
+      return "project";
+    case io::InputKind::Ifc:
+      return "ifc";
   }
   return "?";
 }
@@ -78,15 +82,12 @@ int runInfo(const InfoOptions& options) {
     const Room& room = scene.rooms[r];
     nlohmann::json footprint = nlohmann::json::array();
     for (const Vec2& p : room.footprint) footprint.push_back({p.x(), p.y()});
-    nlohmann::json entry = {{"name", room.name},
-                            {"long_name", room.longName},
-                            {"guid", room.guid},
-                            {"storey", room.storey},
-                            {"type", room.type},
-                            {"floor_area_m2", std::abs(signedArea(room.footprint))},
-                            {"floor_z_m", room.floorZ},
-                            {"height_m", room.height},
-                            {"footprint", footprint}};
+    nlohmann::json entry = {
+        {"name", room.name},        {"long_name", room.longName},
+        {"guid", room.guid},        {"storey", room.storey},
+        {"type", room.type},        {"floor_area_m2", std::abs(signedArea(room.footprint))},
+        {"floor_z_m", room.floorZ}, {"height_m", room.height},
+        {"footprint", footprint}};
     if (model->isIfc && model->ifc.declaredFloorArea[r]) {
       entry["declared_floor_area_m2"] = *model->ifc.declaredFloorArea[r];
       entry["declared_quantity"] = model->ifc.declaredFloorAreaName[r];
@@ -100,8 +101,9 @@ int runInfo(const InfoOptions& options) {
       {"file", options.file},
       {"format", formatName(kind)},
       {"schema", model->isIfc ? nlohmann::json(model->ifc.schema) : nlohmann::json(nullptr)},
-      {"units", {{"length", model->isIfc ? model->ifc.lengthUnit : std::string("m")},
-                 {"metres_per_unit", model->isIfc ? model->ifc.metresPerUnit : 1.0}}},
+      {"units",
+       {{"length", model->isIfc ? model->ifc.lengthUnit : std::string("m")},
+        {"metres_per_unit", model->isIfc ? model->ifc.metresPerUnit : 1.0}}},
       {"entities", model->isIfc ? model->ifc.entityCount : 0},
       {"triangles", scene.triangleCount()},
       {"storeys", storeys},
@@ -121,12 +123,13 @@ int runInfo(const InfoOptions& options) {
                            model->isIfc ? " (" + model->ifc.schema + ")" : std::string());
   if (model->isIfc)
     std::cout << fmt::format("  units       {} ({} m), {} entities, read in {:.2f} s\n",
-                             model->ifc.lengthUnit, model->ifc.metresPerUnit, model->ifc.entityCount,
-                             model->ifc.loadSeconds);
+                             model->ifc.lengthUnit, model->ifc.metresPerUnit,
+                             model->ifc.entityCount, model->ifc.loadSeconds);
   std::cout << fmt::format("  triangles   {}\n", scene.triangleCount());
   std::cout << fmt::format("  storeys     {}\n", scene.storeys.size());
   for (const Storey& s : scene.storeys)
-    std::cout << fmt::format("    {:<24} elevation {:.3f} m, height {:.3f} m\n", s.name, s.elevation, s.height);
+    std::cout << fmt::format("    {:<24} elevation {:.3f} m, height {:.3f} m\n", s.name,
+                             s.elevation, s.height);
   std::cout << fmt::format("  rooms       {}\n", scene.rooms.size());
   for (const auto& r : rooms)
     std::cout << fmt::format("    {:<10} {:<22} {:<14} {:<22} {:8.2f} m²  h {:.2f} m\n",
@@ -157,7 +160,8 @@ std::string objName(const std::string& text) {
 int runConvert(const ConvertOptions& options) {
   const std::filesystem::path output(options.output);
   if (output.extension() != ".obj")
-    throw Error(options.output, "the output must be an .obj file (its materials go beside it as .mtl)");
+    throw Error(options.output,
+                "the output must be an .obj file (its materials go beside it as .mtl)");
   const auto model = loadModel(options.input, options.openDoors);
   const Scene& scene = model->scene;
   for (const std::string& w : model->diagnostics.warnings) spdlog::warn("{}", w);
@@ -173,7 +177,8 @@ int runConvert(const ConvertOptions& options) {
   std::ostringstream obj;
   obj << "# luxplan convert " << options.input << "\n# metres, z up (read back with --up z)\n";
   obj << "mtllib " << mtlPath.filename().string() << "\n";
-  for (const Vec3& v : scene.vertices()) obj << fmt::format("v {:.6f} {:.6f} {:.6f}\n", v.x(), v.y(), v.z());
+  for (const Vec3& v : scene.vertices())
+    obj << fmt::format("v {:.6f} {:.6f} {:.6f}\n", v.x(), v.y(), v.z());
   // Faces grouped by room (faces outside every room last), then by material.
   std::vector<std::size_t> order(scene.triangleCount());
   for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
@@ -190,9 +195,10 @@ int runConvert(const ConvertOptions& options) {
   for (std::size_t t : order) {
     if (roomKey(t) != group) {
       group = roomKey(t);
-      obj << "g " << (group < static_cast<long>(scene.rooms.size())
-                          ? objName(scene.rooms[static_cast<std::size_t>(group)].name)
-                          : std::string("outside_rooms"))
+      obj << "g "
+          << (group < static_cast<long>(scene.rooms.size())
+                  ? objName(scene.rooms[static_cast<std::size_t>(group)].name)
+                  : std::string("outside_rooms"))
           << "\n";
       current = UINT32_MAX;
     }
@@ -221,7 +227,8 @@ std::function<int()> addInfoCommand(CLI::App& app) {
   cmd->add_option("file", options->file, "Model: .ifc, .obj, .plan.json or .luxplan.json project")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--json", options->json, "Also write the description as JSON to this file ('-': stdout only)");
+  cmd->add_option("--json", options->json,
+                  "Also write the description as JSON to this file ('-': stdout only)");
   return [options, cmd]() { return cmd->parsed() ? runInfo(*options) : -1; };
 }
 
@@ -232,7 +239,8 @@ std::function<int()> addConvertCommand(CLI::App& app) {
   cmd->add_option("input", options->input, "Model: .ifc, .obj, .plan.json or .luxplan.json project")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("output", options->output, "The .obj to write (the .mtl goes beside it)")->required();
+  cmd->add_option("output", options->output, "The .obj to write (the .mtl goes beside it)")
+      ->required();
   cmd->add_option_function<std::string>(
          "--doors", [options](const std::string& v) { options->openDoors = v == "open"; },
          "Door leaves of an IFC model: closed (default) or open (left out)")

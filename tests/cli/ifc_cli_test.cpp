@@ -29,7 +29,8 @@ CliRun luxplan(const std::string& arguments) {
   if (!pipe) return run;
   std::array<char, 4096> buffer{};
   std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    run.output.append(buffer.data(), n);
   const int status = ::pclose(pipe);
   run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
@@ -69,7 +70,8 @@ TEST(CliIfc, InfoDescribesRoomsStoreysAndElements) {
   EXPECT_EQ(doc["storeys"].size(), 2u);
   ASSERT_EQ(doc["rooms"].size(), 7u);
   for (const auto& room : doc["rooms"]) {
-    for (const char* key : {"name", "long_name", "guid", "storey", "type", "floor_area_m2", "height_m"})
+    for (const char* key :
+         {"name", "long_name", "guid", "storey", "type", "floor_area_m2", "height_m"})
       EXPECT_TRUE(room.contains(key)) << key;
     EXPECT_GT(room["floor_area_m2"].get<double>(), 5.0);
     EXPECT_EQ(room["guid"].get<std::string>().size(), 22u);  // IFC GlobalId
@@ -77,7 +79,8 @@ TEST(CliIfc, InfoDescribesRoomsStoreysAndElements) {
   EXPECT_EQ(doc["element_counts"]["IfcWallStandardCase"], 13);
   EXPECT_TRUE(doc["unsupported"].is_array());
 
-  const CliRun house = luxplan("info " + (kIfcDir / "IfcOpenHouse_IFC4.ifc").string() + " --json -");
+  const CliRun house =
+      luxplan("info " + (kIfcDir / "IfcOpenHouse_IFC4.ifc").string() + " --json -");
   ASSERT_EQ(house.exitCode, 0) << house.output;
   EXPECT_THAT(house.output, HasSubstr("no IfcSpace"));
   EXPECT_THAT(house.output, HasSubstr("\"rooms\": []"));
@@ -85,8 +88,9 @@ TEST(CliIfc, InfoDescribesRoomsStoreysAndElements) {
 
 TEST(CliIfc, BadIfcExitsWithTwoAndNamesLineAndEntity) {
   const fs::path dir = freshDir("ifc-bad");
-  std::ofstream(dir / "cut.ifc") << "ISO-10303-21;\nHEADER;\nFILE_SCHEMA(('IFC4'));\nENDSEC;\nDATA;\n"
-                                    "#1=IFCCARTESIANPOINT((0.,0.,0.));\n#2=IFCDIRECTION((1.,0.";
+  std::ofstream(dir / "cut.ifc")
+      << "ISO-10303-21;\nHEADER;\nFILE_SCHEMA(('IFC4'));\nENDSEC;\nDATA;\n"
+         "#1=IFCCARTESIANPOINT((0.,0.,0.));\n#2=IFCDIRECTION((1.,0.";
   const CliRun run = luxplan("info " + (dir / "cut.ifc").string());
   EXPECT_EQ(run.exitCode, 2) << run.output;
   EXPECT_THAT(run.output, HasSubstr("cut.ifc:7: #2 IFCDIRECTION"));
@@ -106,7 +110,8 @@ TEST(CliIfc, ConvertWritesObjWithMaterialsAndRoomGroups) {
   EXPECT_THAT(mtl, HasSubstr("newmtl default_wall\nKd 0.5000"));
   EXPECT_THAT(mtl, HasSubstr("newmtl glazing\nKd 0.0000"));
   // The OBJ reads back with the same triangles.
-  const CliRun back = luxplan("info " + (dir / "fzk.obj").string() + " --json " + (dir / "back.json").string());
+  const CliRun back =
+      luxplan("info " + (dir / "fzk.obj").string() + " --json " + (dir / "back.json").string());
   ASSERT_EQ(back.exitCode, 0) << back.output;
   const CliRun original = luxplan("info " + kFzk + " --json " + (dir / "orig.json").string());
   ASSERT_EQ(original.exitCode, 0) << original.output;
@@ -137,12 +142,13 @@ TEST(CliIfc, LightPassesOpenDoorsOnly) {
     }
   ASSERT_GT(z, 0);
   std::ofstream(dir / "lights.json")
-      << "{\"format\": \"luxplan-luminaires\", \"luminaires\": [{\"id\": \"hall\", \"position\": [" << cx
-      << ", " << cy << ", " << z << "], \"photometry\": \"isotropic\", \"flux_lm\": 10000}]}";
+      << "{\"format\": \"luxplan-luminaires\", \"luminaires\": [{\"id\": \"hall\", \"position\": ["
+      << cx << ", " << cy << ", " << z << "], \"photometry\": \"isotropic\", \"flux_lm\": 10000}]}";
   auto illuminance = [&](const std::string& doors) {
     const fs::path out = dir / ("doors-" + doors + ".json");
-    const CliRun run = luxplan("analyze " + kFzk + " --luminaires " + (dir / "lights.json").string() +
-                               " --direct-only --doors " + doors + " --json " + out.string());
+    const CliRun run =
+        luxplan("analyze " + kFzk + " --luminaires " + (dir / "lights.json").string() +
+                " --direct-only --doors " + doors + " --json " + out.string());
     EXPECT_EQ(run.exitCode, 0) << run.output;
     std::map<std::string, double> em;
     const nlohmann::json doc = readJson(out);
@@ -152,7 +158,7 @@ TEST(CliIfc, LightPassesOpenDoorsOnly) {
   auto open = illuminance("open");
   auto closed = illuminance("closed");
   for (const char* room : {"2", "3", "4"}) {  // Buero, Bad, Schlafzimmer
-    EXPECT_EQ(closed[room], 0.0) << room;    // direct only: no line of sight through a leaf
+    EXPECT_EQ(closed[room], 0.0) << room;     // direct only: no line of sight through a leaf
     EXPECT_GT(open[room], 0.1) << room;
   }
   for (const char* room : {"5", "6"}) {  // Wohnen, Kueche

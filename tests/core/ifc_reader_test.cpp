@@ -19,8 +19,8 @@
 namespace luxplan::io {
 namespace {
 
-using ::testing::HasSubstr;
 using luxplan::testing::writeTemp;
+using ::testing::HasSubstr;
 
 // ---- a small synthetic model -----------------------------------------------------------------
 
@@ -34,36 +34,59 @@ std::string syntheticIfc(double metresPerUnit, const std::string& unitEntities,
     return std::string(buffer);
   };
   std::string s =
-      "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('','',(''),(''),'','','');\n"
+      "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('','',(''),(''),'','','');"
+      "\n"
       "FILE_SCHEMA(('IFC4'));\nENDSEC;\nDATA;\n"
-      "#1=IFCPROJECT('p',$,'P',$,$,$,$,$,#2);\n#2=IFCUNITASSIGNMENT((#3));\n" + unitEntities +
+      "#1=IFCPROJECT('p',$,'P',$,$,$,$,$,#2);\n#2=IFCUNITASSIGNMENT((#3));\n" +
+      unitEntities +
       "#10=IFCCARTESIANPOINT((0.,0.,0.));\n#11=IFCAXIS2PLACEMENT3D(#10,$,$);\n"
       "#12=IFCLOCALPLACEMENT($,#11);\n"
       "#20=IFCBUILDINGSTOREY('s',$,'Ground',$,$,#12,$,$,.ELEMENT.,0.);\n"
       "#21=IFCRELAGGREGATES('r',$,$,$,#1,(#20));\n"
-      "#30=IFCRECTANGLEPROFILEDEF(.AREA.,$,#31," + L(4) + "," + L(0.2) + ");\n"
-      "#31=IFCAXIS2PLACEMENT2D(#32,$);\n#32=IFCCARTESIANPOINT((" + L(2) + "," + L(0.1) + "));\n"
-      "#33=IFCDIRECTION((0.,0.,1.));\n#34=IFCEXTRUDEDAREASOLID(#30,#11,#33," + L(2.5) + ");\n"
+      "#30=IFCRECTANGLEPROFILEDEF(.AREA.,$,#31," +
+      L(4) + "," + L(0.2) +
+      ");\n"
+      "#31=IFCAXIS2PLACEMENT2D(#32,$);\n#32=IFCCARTESIANPOINT((" +
+      L(2) + "," + L(0.1) +
+      "));\n"
+      "#33=IFCDIRECTION((0.,0.,1.));\n#34=IFCEXTRUDEDAREASOLID(#30,#11,#33," +
+      L(2.5) +
+      ");\n"
       "#35=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#34));\n"
       "#36=IFCPRODUCTDEFINITIONSHAPE($,$,(#35));\n"
       "#37=IFCWALL('wall-guid',$,'W1',$,$,#12,#36,$,$);\n"
       "#38=IFCRELCONTAINEDINSPATIALSTRUCTURE('c',$,$,$,(#37),#20);\n"
       // The opening's profile lies in the wall's plane: local z = world y, local y = world -z.
-      "#40=IFCRECTANGLEPROFILEDEF(.AREA.,$,#41," + L(1) + "," + L(1) + ");\n"
-      "#41=IFCAXIS2PLACEMENT2D(#42,$);\n#42=IFCCARTESIANPOINT((" + L(2) + "," + L(-1) + "));\n"
-      "#43=IFCAXIS2PLACEMENT3D(#44,#45,#46);\n#44=IFCCARTESIANPOINT((0.," + L(-0.1) + ",0.));\n"
+      "#40=IFCRECTANGLEPROFILEDEF(.AREA.,$,#41," +
+      L(1) + "," + L(1) +
+      ");\n"
+      "#41=IFCAXIS2PLACEMENT2D(#42,$);\n#42=IFCCARTESIANPOINT((" +
+      L(2) + "," + L(-1) +
+      "));\n"
+      "#43=IFCAXIS2PLACEMENT3D(#44,#45,#46);\n#44=IFCCARTESIANPOINT((0.," +
+      L(-0.1) +
+      ",0.));\n"
       "#45=IFCDIRECTION((0.,1.,0.));\n#46=IFCDIRECTION((1.,0.,0.));\n"
-      "#47=IFCEXTRUDEDAREASOLID(#40,#43,#33," + L(0.4) + ");\n"
+      "#47=IFCEXTRUDEDAREASOLID(#40,#43,#33," +
+      L(0.4) +
+      ");\n"
       "#48=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#47));\n"
       "#49=IFCPRODUCTDEFINITIONSHAPE($,$,(#48));\n"
       "#50=IFCOPENINGELEMENT('opening-guid',$,'O1',$,$,#12,#49,$,.OPENING.);\n"
       "#51=IFCRELVOIDSELEMENT('v',$,$,$,#37,#50);\n"
-      "#60=IFCRECTANGLEPROFILEDEF(.AREA.,$,#61," + L(4) + "," + L(3) + ");\n"
-      "#61=IFCAXIS2PLACEMENT2D(#62,$);\n#62=IFCCARTESIANPOINT((" + L(2) + "," + L(1.7) + "));\n"
-      "#63=IFCEXTRUDEDAREASOLID(#60,#11,#33," + L(2.5) + ");\n"
+      "#60=IFCRECTANGLEPROFILEDEF(.AREA.,$,#61," +
+      L(4) + "," + L(3) +
+      ");\n"
+      "#61=IFCAXIS2PLACEMENT2D(#62,$);\n#62=IFCCARTESIANPOINT((" +
+      L(2) + "," + L(1.7) +
+      "));\n"
+      "#63=IFCEXTRUDEDAREASOLID(#60,#11,#33," +
+      L(2.5) +
+      ");\n"
       "#64=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#63));\n"
       "#65=IFCPRODUCTDEFINITIONSHAPE($,$,(#64));\n"
-      "#66=IFCSPACE('space-guid',$,'R1',$,$,#12,#65,'K\\X2\\00FC\\X0\\che',.ELEMENT.,.INTERNAL.,$);\n"
+      "#66=IFCSPACE('space-guid',$,'R1',$,$,#12,#65,'K\\X2\\00FC\\X0\\che',.ELEMENT.,.INTERNAL.,$);"
+      "\n"
       "#67=IFCRELAGGREGATES('a',$,$,$,#20,(#66));\n"
       "#68=IFCQUANTITYAREA('NetFloorArea',$,$,12.,$);\n"
       "#69=IFCELEMENTQUANTITY('q',$,'Qto_SpaceBaseQuantities',$,$,(#68));\n"
@@ -77,7 +100,8 @@ const std::string kMillimetre = "#3=IFCSIUNIT(*,.LENGTHUNIT.,.MILLI.,.METRE.);\n
 const std::string kFoot =
     "#3=IFCCONVERSIONBASEDUNIT(#4,.LENGTHUNIT.,'FOOT',#5);\n"
     "#4=IFCDIMENSIONALEXPONENTS(1,0,0,0,0,0,0);\n"
-    "#5=IFCMEASUREWITHUNIT(IFCLENGTHMEASURE(0.3048),#6);\n#6=IFCSIUNIT(*,.LENGTHUNIT.,$,.METRE.);\n";
+    "#5=IFCMEASUREWITHUNIT(IFCLENGTHMEASURE(0.3048),#6);\n#6=IFCSIUNIT(*,.LENGTHUNIT.,$,.METRE.);"
+    "\n";
 
 // Total area (m²) of the faces that came from the element with this source id.
 double elementArea(const Scene& scene, const std::string& id) {
@@ -92,8 +116,8 @@ double elementArea(const Scene& scene, const std::string& id) {
 constexpr double kWallAreaWithOpening = 22.6 - 2.0 + 0.8;
 
 TEST(IfcReader, CutsTheOpeningAndReadsTheRoomInEveryLengthUnit) {
-  for (const auto& [unit, metres] : {std::pair{kMetre, 1.0}, std::pair{kMillimetre, 0.001},
-                                     std::pair{kFoot, 0.3048}}) {
+  for (const auto& [unit, metres] :
+       {std::pair{kMetre, 1.0}, std::pair{kMillimetre, 0.001}, std::pair{kFoot, 0.3048}}) {
     SCOPED_TRACE(metres);
     const auto file = writeTemp("wall.ifc", syntheticIfc(metres, unit));
     Diagnostics d;
@@ -106,7 +130,9 @@ TEST(IfcReader, CutsTheOpeningAndReadsTheRoomInEveryLengthUnit) {
     ASSERT_EQ(scene.rooms.size(), 1u);
     const Room& room = scene.rooms[0];
     EXPECT_EQ(room.name, "R1");
-    EXPECT_EQ(room.longName, "K\xC3\xBC" "che");
+    EXPECT_EQ(room.longName,
+              "K\xC3\xBC"
+              "che");
     EXPECT_EQ(room.guid, "space-guid");
     EXPECT_EQ(room.storey, "Ground");
     EXPECT_EQ(room.type, "residential.kitchen");
@@ -207,7 +233,8 @@ TEST(IfcReader, LightFixturesBecomeLuminaires) {
   // A 0.2 m x 0.2 m x 0.1 m fixture hanging from 2.5 m, stating no flux.
   const std::string extra =
       "#100=IFCBLOCK(#101,0.2,0.2,0.1);\n#101=IFCAXIS2PLACEMENT3D(#102,$,$);\n"
-      "#102=IFCCARTESIANPOINT((1.9,1.6,2.4));\n#103=IFCSHAPEREPRESENTATION($,'Body','CSG',(#100));\n"
+      "#102=IFCCARTESIANPOINT((1.9,1.6,2.4));\n#103=IFCSHAPEREPRESENTATION($,'Body','CSG',(#100));"
+      "\n"
       "#104=IFCPRODUCTDEFINITIONSHAPE($,$,(#103));\n"
       "#105=IFCLIGHTFIXTURE('lamp-guid',$,'Lamp',$,$,#12,#104,$,$);\n";
   const auto file = writeTemp("lamp.ifc", syntheticIfc(1.0, kMetre, extra));
@@ -261,7 +288,9 @@ TEST(IfcReader, RoomTypesFromEnglishAndGermanNames) {
   EXPECT_EQ(roomTypeFromName("Buero"), "residential.study");
   EXPECT_EQ(roomTypeFromName("B\xC3\xBCro"), "residential.study");
   EXPECT_EQ(roomTypeFromName("Flur"), "residential.hallway");
-  EXPECT_EQ(roomTypeFromName("K\xC3\xBC" "che"), "residential.kitchen");
+  EXPECT_EQ(roomTypeFromName("K\xC3\xBC"
+                             "che"),
+            "residential.kitchen");
   EXPECT_EQ(roomTypeFromName("Kueche"), "residential.kitchen");
   EXPECT_EQ(roomTypeFromName("Wohnen"), "residential.living");
   EXPECT_EQ(roomTypeFromName("Bedroom 2"), "residential.bedroom");
@@ -279,7 +308,8 @@ double perimeter(const Polygon2& polygon) {
   return length;
 }
 
-// ---- the real files ------------------------------------------------------------------------------
+// ---- the real files
+// ------------------------------------------------------------------------------
 
 std::filesystem::path sharedIfc(const char* name) {
   return std::filesystem::path(LUXPLAN_SHARED_DATA_DIR) / "ifc" / name;
@@ -315,9 +345,10 @@ std::vector<double> areaErrors(const Loaded& l) {
     const double declared = *l.report.declaredFloorArea[r];
     const double geometric = signedArea(room.footprint);
     errors.push_back(std::abs(geometric - declared) / declared);
-    std::printf("  %-8s %-22s %-14s %-22s %8.3f m² (file %8.3f m², %s) %6.3f %%\n", room.name.c_str(),
-                room.longName.c_str(), room.storey.c_str(), room.type.c_str(), geometric, declared,
-                l.report.declaredFloorAreaName[r].c_str(), 100 * errors.back());
+    std::printf("  %-8s %-22s %-14s %-22s %8.3f m² (file %8.3f m², %s) %6.3f %%\n",
+                room.name.c_str(), room.longName.c_str(), room.storey.c_str(), room.type.c_str(),
+                geometric, declared, l.report.declaredFloorAreaName[r].c_str(),
+                100 * errors.back());
   }
   std::vector<double> sorted = errors;
   std::sort(sorted.begin(), sorted.end());
@@ -327,10 +358,10 @@ std::vector<double> areaErrors(const Loaded& l) {
   return errors;
 }
 
-
 std::map<SurfaceRole, double> areaByRole(const Scene& scene) {
   std::map<SurfaceRole, double> out;
-  for (std::size_t t = 0; t < scene.triangleCount(); ++t) out[scene.faceRoles()[t]] += scene.faceArea(t);
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t)
+    out[scene.faceRoles()[t]] += scene.faceArea(t);
   return out;
 }
 
@@ -344,7 +375,8 @@ TEST(IfcFiles, FzkHausHasItsSevenRoomsWithTheirAreas) {
   // must agree with it up to the file's rounding.
   const auto errors = areaErrors(l);
   ASSERT_EQ(errors.size(), l.spaces);
-  for (std::size_t r = 0; r < errors.size(); ++r) EXPECT_LE(errors[r], 0.03) << l.scene.rooms[r].name;
+  for (std::size_t r = 0; r < errors.size(); ++r)
+    EXPECT_LE(errors[r], 0.03) << l.scene.rooms[r].name;
   EXPECT_EQ(l.scene.storeys.size(), 2u);
   EXPECT_EQ(l.report.elementCounts.at("IfcWallStandardCase"), 13);
   EXPECT_EQ(l.report.elementCounts.at("IfcDoor"), 5);
@@ -358,7 +390,9 @@ TEST(IfcFiles, FzkHausHasItsSevenRoomsWithTheirAreas) {
   EXPECT_EQ(types["Schlafzimmer"], "residential.bedroom");
   EXPECT_EQ(types["Bad"], "residential.bathroom");
   EXPECT_EQ(types["Wohnen"], "residential.living");
-  EXPECT_EQ(types["K\xC3\xBC" "che"], "residential.kitchen");
+  EXPECT_EQ(types["K\xC3\xBC"
+                  "che"],
+            "residential.kitchen");
   // Most faces of the walls and slabs belong to a room.
   std::size_t inRooms = 0;
   for (auto r : l.scene.faceRooms()) inRooms += r >= 0;
@@ -383,7 +417,8 @@ TEST(IfcFiles, FzkHausFloorFacesGoToTheRoomAbove) {
     const Room& room = scene.rooms[r];
     if (room.storey != "Erdgeschoss") continue;
     const double area = signedArea(room.footprint);
-    std::printf("  %-14s floor faces %7.3f m², footprint %7.3f m²\n", room.longName.c_str(), floor[r], area);
+    std::printf("  %-14s floor faces %7.3f m², footprint %7.3f m²\n", room.longName.c_str(),
+                floor[r], area);
     EXPECT_LE(std::abs(floor[r] - area), 0.15 * perimeter(room.footprint)) << room.longName;
     ++checked;
   }
@@ -404,7 +439,8 @@ TEST(IfcFiles, FzkHausWallAndSlabVolumesMatchTheirNetVolume) {
     for (const step::Instance& object : rel.refs(4)) {
       if (object.type() != "IFCWALLSTANDARDCASE" && object.type() != "IFCSLAB") continue;
       for (const step::Instance& q : set.refs(5))
-        if (q.is("IFCQUANTITYVOLUME") && q.string(0) == "NetVolume") stated[object.string(0)] = q.number(3);
+        if (q.is("IFCQUANTITYVOLUME") && q.string(0) == "NetVolume")
+          stated[object.string(0)] = q.number(3);
     }
   }
   ASSERT_EQ(stated.size(), 17u);  // 13 walls, 4 slabs
@@ -445,7 +481,8 @@ TEST(IfcFiles, DuplexHasItsTwentyOneRoomsWithTheirAreas) {
   ASSERT_EQ(errors.size(), l.spaces);
   for (std::size_t r = 0; r < l.scene.rooms.size(); ++r) {
     const Room& room = l.scene.rooms[r];
-    const double strip = (*l.report.declaredFloorArea[r] - signedArea(room.footprint)) / perimeter(room.footprint);
+    const double strip =
+        (*l.report.declaredFloorArea[r] - signedArea(room.footprint)) / perimeter(room.footprint);
     EXPECT_GT(strip, 0.05) << room.name;
     EXPECT_LT(strip, 0.28) << room.name;
   }
@@ -485,14 +522,15 @@ TEST(IfcFiles, FiveMegabyteModelLoadsInUnderFiveSeconds) {
   IfcReport report;
   const Scene scene = readIfc(file, IfcOptions{}, d, &report);
   std::printf("[ fzk-twice.ifc ] %.1f MB, %zu entities, %zu rooms, read in %.3f s\n",
-              static_cast<double>(doubled.size()) / (1 << 20), report.entityCount, scene.rooms.size(),
-              report.loadSeconds);
+              static_cast<double>(doubled.size()) / (1 << 20), report.entityCount,
+              scene.rooms.size(), report.loadSeconds);
   EXPECT_EQ(scene.rooms.size(), 14u);
   EXPECT_LT(report.loadSeconds, 5.0);
 }
 
 TEST(IfcFiles, OpenHouseHasNoRoomsAndSaysSo) {
-  if (!std::filesystem::exists(sharedIfc("IfcOpenHouse_IFC4.ifc"))) GTEST_SKIP() << "no shared data";
+  if (!std::filesystem::exists(sharedIfc("IfcOpenHouse_IFC4.ifc")))
+    GTEST_SKIP() << "no shared data";
   const Loaded l = load("IfcOpenHouse_IFC4.ifc");
   EXPECT_EQ(l.scene.rooms.size(), 0u);
   EXPECT_DOUBLE_EQ(l.report.metresPerUnit, 0.001);
@@ -503,7 +541,8 @@ TEST(IfcFiles, OpenHouseHasNoRoomsAndSaysSo) {
     if (l.scene.faceRoles()[t] == SurfaceRole::Glazing) glazing += l.scene.faceArea(t);
   EXPECT_GT(glazing, 5 * 2 * 1.0 * 1.5);  // both sides of five panes of about 1 m x 1.6 m
   bool told = false;
-  for (const auto& w : l.diagnostics.warnings) told = told || w.find("no IfcSpace") != std::string::npos;
+  for (const auto& w : l.diagnostics.warnings)
+    told = told || w.find("no IfcSpace") != std::string::npos;
   EXPECT_TRUE(told);
   // Millimetres became metres: the house is a few metres across, not thousands.
   const Eigen::AlignedBox3d box = l.scene.bounds();

@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: MIT
-#include "ifc/step.h"
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "ifc/step.h"
 #include "luxplan/core/error.h"
 
 namespace luxplan::io::step {
@@ -29,8 +28,8 @@ Error parseError(const std::string& text) {
 }
 
 TEST(Step, ReadsSchemaAndEntities) {
-  auto f = File::parse(wrap("#1=IFCCARTESIANPOINT((0.,1.5,-2.E-3));\n#2=IFCDIRECTION((1.,0.,0.));\n"),
-                       "t.ifc");
+  auto f = File::parse(
+      wrap("#1=IFCCARTESIANPOINT((0.,1.5,-2.E-3));\n#2=IFCDIRECTION((1.,0.,0.));\n"), "t.ifc");
   EXPECT_EQ(f->schema(), Schema::Ifc4);
   EXPECT_EQ(f->size(), 2u);
   EXPECT_EQ(f->type(1), "IFCCARTESIANPOINT");
@@ -46,28 +45,34 @@ TEST(Step, ReadsSchemaAndEntities) {
 TEST(Step, DecodesEveryStringEncoding) {
   EXPECT_EQ(decodeString("it''s"), "it's");
   EXPECT_EQ(decodeString("a\\\\b"), "a\\b");
-  EXPECT_EQ(decodeString("K\\X\\FCche"), "K\xC3\xBC" "che");             // ü, ISO 8859-1 byte
-  EXPECT_EQ(decodeString("K\\X2\\00FC\\X0\\che"), "K\xC3\xBC" "che");    // ü, UTF-16
+  EXPECT_EQ(decodeString("K\\X\\FCche"),
+            "K\xC3\xBC"
+            "che");  // ü, ISO 8859-1 byte
+  EXPECT_EQ(decodeString("K\\X2\\00FC\\X0\\che"),
+            "K\xC3\xBC"
+            "che");                                                         // ü, UTF-16
   EXPECT_EQ(decodeString("\\X2\\00DF20AC\\X0\\"), "\xC3\x9F\xE2\x82\xAC");  // ß€, two units
-  EXPECT_EQ(decodeString("\\X2\\D83DDE00\\X0\\"), "\xF0\x9F\x98\x80");  // surrogate pair
-  EXPECT_EQ(decodeString("\\X4\\0001F600\\X0\\"), "\xF0\x9F\x98\x80");  // the same, UCS-4
-  EXPECT_EQ(decodeString("\\S\\|"), "\xC3\xBC");                        // '|' + 128 = ü
-  EXPECT_EQ(decodeString("\\PA\\x"), "x");                              // code page switch
+  EXPECT_EQ(decodeString("\\X2\\D83DDE00\\X0\\"), "\xF0\x9F\x98\x80");      // surrogate pair
+  EXPECT_EQ(decodeString("\\X4\\0001F600\\X0\\"), "\xF0\x9F\x98\x80");      // the same, UCS-4
+  EXPECT_EQ(decodeString("\\S\\|"), "\xC3\xBC");                            // '|' + 128 = ü
+  EXPECT_EQ(decodeString("\\PA\\x"), "x");                                  // code page switch
   EXPECT_FALSE(decodeString("\\X\\G1"));
   EXPECT_FALSE(decodeString("\\X2\\00F\\X0\\"));
   EXPECT_FALSE(decodeString("\\Q"));
 
   auto f = File::parse(wrap("#1=IFCSPACE('K\\X2\\00FC\\X0\\che',$,'O''Brien');\n"), "t.ifc");
   const Instance space(*f, 1);
-  EXPECT_EQ(space.string(0), "K\xC3\xBC" "che");
+  EXPECT_EQ(space.string(0),
+            "K\xC3\xBC"
+            "che");
   EXPECT_EQ(space.string(1), "");
   EXPECT_EQ(space.string(2), "O'Brien");
 }
 
 TEST(Step, DecodesNestedListsTypedValuesEnumsAndUnset) {
-  auto f = File::parse(
-      wrap("#1=IFCX(((1,2),(3,(4.5))),IFCLABEL('x'),IFCLENGTHMEASURE(2.5),.T.,$,*,#1,\"0FF\",());\n"),
-      "t.ifc");
+  auto f = File::parse(wrap("#1=IFCX(((1,2),(3,(4.5))),IFCLABEL('x'),IFCLENGTHMEASURE(2.5),.T.,$,*,"
+                            "#1,\"0FF\",());\n"),
+                       "t.ifc");
   const Instance x(*f, 1);
   x.expect(9);
   const Value& nested = x.at(0);
@@ -90,7 +95,8 @@ TEST(Step, DecodesNestedListsTypedValuesEnumsAndUnset) {
 }
 
 TEST(Step, ReadsCrlfCommentsAndLineNumbers) {
-  std::string text = wrap("/* a comment\nover two lines */\n#5=IFCA(1.E-5,'a;b');\n#6=IFCB(\n#5);\n");
+  std::string text =
+      wrap("/* a comment\nover two lines */\n#5=IFCA(1.E-5,'a;b');\n#6=IFCB(\n#5);\n");
   std::string crlf;
   for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
   auto f = File::parse(crlf, "t.ifc");

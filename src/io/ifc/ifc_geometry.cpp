@@ -18,7 +18,8 @@ bool iequals(const std::string& a, const char* b) {
   const std::size_t n = std::char_traits<char>::length(b);
   if (a.size() != n) return false;
   for (std::size_t i = 0; i < n; ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
       return false;
   return true;
 }
@@ -66,7 +67,8 @@ std::vector<Vec2> arcPoints(const Transform& frame, double rx, double ry, double
 
 // The arc through three points, discretised from a over b to c.
 std::vector<Vec2> threePointArc(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double d = 2 * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
+  const double d =
+      2 * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
   if (std::abs(d) < 1e-12 * (1 + a.squaredNorm() + b.squaredNorm() + c.squaredNorm()))
     return {a, c};  // collinear: a straight segment
   const double a2 = a.squaredNorm(), b2 = b.squaredNorm(), c2 = c.squaredNorm();
@@ -137,7 +139,8 @@ void addPolygon(Mesh& mesh, std::vector<Vec3> outer, std::vector<std::vector<Vec
       convex = a.x() * b.y() - a.y() * b.x() > -1e-12 * scale * scale;
     }
     if (convex) {
-      for (std::uint32_t i = 1; i + 1 < n; ++i) mesh.triangles.push_back({first, first + i, first + i + 1});
+      for (std::uint32_t i = 1; i + 1 < n; ++i)
+        mesh.triangles.push_back({first, first + i, first + i + 1});
       return;
     }
   }
@@ -146,7 +149,8 @@ void addPolygon(Mesh& mesh, std::vector<Vec3> outer, std::vector<std::vector<Vec
     holes2.push_back(project(h));
     mesh.vertices.insert(mesh.vertices.end(), h.begin(), h.end());
   }
-  for (const auto& t : triangulate(outer2, holes2)) mesh.triangles.push_back({first + t[0], first + t[1], first + t[2]});
+  for (const auto& t : triangulate(outer2, holes2))
+    mesh.triangles.push_back({first + t[0], first + t[1], first + t[2]});
 }
 
 Mesh extrudeProfile(const Profile& profile, const Vec3& sweep) {
@@ -189,8 +193,9 @@ Mesh extrudeProfile(const Profile& profile, const Vec3& sweep) {
 // ---- representations ------------------------------------------------------------------------
 
 std::vector<step::Instance> Geometry::bodyRepresentations(const step::Instance& shape) const {
-  static const char* kSolidTypes[] = {"SweptSolid", "Brep", "SurfaceModel", "Tessellation",
-                                      "MappedRepresentation", "CSG", "Clipping", "AdvancedSweptSolid"};
+  static const char* kSolidTypes[] = {
+      "SweptSolid",           "Brep", "SurfaceModel", "Tessellation",
+      "MappedRepresentation", "CSG",  "Clipping",     "AdvancedSweptSolid"};
   std::vector<step::Instance> bodies, unnamed;
   shape.expectAtLeast(3);
   for (const step::Instance& rep : shape.refs(2)) {
@@ -396,7 +401,8 @@ Mesh Geometry::triangulatedFaceSet(const step::Instance& set) {
         if (i >= remap.size()) set.fail("index outside PnIndex");
         i = remap[i];
       }
-      if (i >= points.size()) set.fail("index " + std::to_string(i + 1) + " outside the point list");
+      if (i >= points.size())
+        set.fail("index " + std::to_string(i + 1) + " outside the point list");
       tri[k] = static_cast<std::uint32_t>(i);
     }
     mesh.triangles.push_back(tri);
@@ -416,7 +422,8 @@ Mesh Geometry::polygonalFaceSet(const step::Instance& set) {
         if (i >= remap.size()) face.fail("index outside PnIndex");
         i = remap[i];
       }
-      if (i >= points.size()) face.fail("index " + std::to_string(i + 1) + " outside the point list");
+      if (i >= points.size())
+        face.fail("index " + std::to_string(i + 1) + " outside the point list");
       out.push_back(points[i]);
     }
     return out;
@@ -436,9 +443,11 @@ Mesh Geometry::polygonalFaceSet(const step::Instance& set) {
 
 Mesh Geometry::block(const step::Instance& block) {
   block.expectAtLeast(4);
-  const Profile rect{{{0, 0}, {block.number(1), 0}, {block.number(1), block.number(2)}, {0, block.number(2)}}, {}};
+  const Profile rect{
+      {{0, 0}, {block.number(1), 0}, {block.number(1), block.number(2)}, {0, block.number(2)}}, {}};
   Mesh mesh;
-  mesh.append(extrudeProfile(rect, Vec3(0, 0, block.number(3))), m_placements.axisPlacement(block.ref(0)));
+  mesh.append(extrudeProfile(rect, Vec3(0, 0, block.number(3))),
+              m_placements.axisPlacement(block.ref(0)));
   return mesh;
 }
 
@@ -449,11 +458,11 @@ Mesh Geometry::boolean(const step::Instance& result) {
   const step::Instance second = result.ref(2);
   auto problem = [&](BooleanOutcome outcome) {
     if (outcome == BooleanOutcome::Done) return;
-    m_booleanProblems.push_back(
-        "#" + std::to_string(result.id()) + " " + result.type() + ": " +
-        (outcome == BooleanOutcome::NotClosed ? "an operand is not a closed solid"
-                                              : "CGAL could not compute it") +
-        "; the first operand is kept unclipped");
+    m_booleanProblems.push_back("#" + std::to_string(result.id()) + " " + result.type() + ": " +
+                                (outcome == BooleanOutcome::NotClosed
+                                     ? "an operand is not a closed solid"
+                                     : "CGAL could not compute it") +
+                                "; the first operand is kept unclipped");
   };
   if (op == "UNION") {
     first.append(item(second));
@@ -606,7 +615,8 @@ bool Geometry::curve(const step::Instance& curve, std::vector<Vec2>& out) {
   if (type == "IFCCIRCLE") {
     curve.expectAtLeast(2);
     const double r = curve.number(1);
-    auto points = arcPoints(m_placements.axisPlacement(curve.ref(0)), r, r, 0, 2 * std::numbers::pi);
+    auto points =
+        arcPoints(m_placements.axisPlacement(curve.ref(0)), r, r, 0, 2 * std::numbers::pi);
     points.pop_back();
     appendCurve(out, points);
     return true;
@@ -636,7 +646,8 @@ bool Geometry::trimmedCurve(const step::Instance& curve, std::vector<Vec2>& out)
         t.parameter = *x;
       }
     }
-    if (!t.point && !t.parameter) curve.fail("a trimming select gives neither a point nor a parameter");
+    if (!t.point && !t.parameter)
+      curve.fail("a trimming select gives neither a point nor a parameter");
     return t;
   };
   const Trim t1 = trim(1), t2 = trim(2);
@@ -659,7 +670,8 @@ bool Geometry::trimmedCurve(const step::Instance& curve, std::vector<Vec2>& out)
     const double rx = basis.number(1), ry = ellipse ? basis.number(2) : rx;
     const Transform inverse = frame.inverse();
     auto angle = [&](const Trim& t) {
-      if (t.parameter && (preferParameter || !t.point)) return *t.parameter * m_units.radiansPerAngle;
+      if (t.parameter && (preferParameter || !t.point))
+        return *t.parameter * m_units.radiansPerAngle;
       const Vec3 local = inverse * Vec3(t.point->x(), t.point->y(), 0);
       return std::atan2(local.y() / ry, local.x() / rx);
     };
@@ -684,7 +696,8 @@ bool Geometry::indexedPolyCurve(const step::Instance& curve, std::vector<Vec2>& 
   std::vector<Vec2> points;
   for (const Vec3& p : pointList(curve.ref(0))) points.emplace_back(p.x(), p.y());
   auto point = [&](std::size_t i) {
-    if (i >= points.size()) curve.fail("index " + std::to_string(i + 1) + " outside the point list");
+    if (i >= points.size())
+      curve.fail("index " + std::to_string(i + 1) + " outside the point list");
     return points[i];
   };
   if (curve.isUnset(1)) {
@@ -694,7 +707,8 @@ bool Geometry::indexedPolyCurve(const step::Instance& curve, std::vector<Vec2>& 
   const step::Value& segments = curve.at(1);
   if (segments.kind != step::Value::Kind::List) curve.fail("Segments must be a list");
   for (const step::Value& s : segments.items) {
-    if (s.kind != step::Value::Kind::Typed) curve.fail("a segment must be IFCLINEINDEX or IFCARCINDEX");
+    if (s.kind != step::Value::Kind::Typed)
+      curve.fail("a segment must be IFCLINEINDEX or IFCARCINDEX");
     const auto idx = indexList(curve, s.items[0]);
     if (s.text == "IFCLINEINDEX") {
       std::vector<Vec2> piece;

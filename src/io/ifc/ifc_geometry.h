@@ -55,8 +55,8 @@ class Geometry {
   const step::File& m_file;
   Placements& m_placements;
   Units m_units;
-  std::unordered_map<std::uint32_t, Mesh> m_items;        // item id -> local mesh
-  std::unordered_map<std::uint32_t, bool> m_reported;     // unsupported ids already listed
+  std::unordered_map<std::uint32_t, Mesh> m_items;     // item id -> local mesh
+  std::unordered_map<std::uint32_t, bool> m_reported;  // unsupported ids already listed
   std::vector<UnsupportedItem> m_unsupported;
   std::vector<std::string> m_booleanProblems;
 

@@ -10,10 +10,10 @@ namespace {
 
 double siPrefix(const std::string& prefix) {
   static const std::pair<const char*, double> kPrefixes[] = {
-      {"EXA", 1e18},  {"PETA", 1e15}, {"TERA", 1e12},  {"GIGA", 1e9},   {"MEGA", 1e6},
-      {"KILO", 1e3},  {"HECTO", 1e2}, {"DECA", 1e1},   {"DECI", 1e-1},  {"CENTI", 1e-2},
-      {"MILLI", 1e-3}, {"MICRO", 1e-6}, {"NANO", 1e-9}, {"PICO", 1e-12}, {"FEMTO", 1e-15},
-      {"ATTO", 1e-18}};
+      {"EXA", 1e18},  {"PETA", 1e15},  {"TERA", 1e12},   {"GIGA", 1e9},
+      {"MEGA", 1e6},  {"KILO", 1e3},   {"HECTO", 1e2},   {"DECA", 1e1},
+      {"DECI", 1e-1}, {"CENTI", 1e-2}, {"MILLI", 1e-3},  {"MICRO", 1e-6},
+      {"NANO", 1e-9}, {"PICO", 1e-12}, {"FEMTO", 1e-15}, {"ATTO", 1e-18}};
   for (const auto& [name, factor] : kPrefixes)
     if (prefix == name) return factor;
   return 1.0;
@@ -44,10 +44,14 @@ UnitFactor unitFactor(const step::Instance& unit, int depth = 0) {
     const int power = type == "AREAUNIT" ? 2 : type == "VOLUMEUNIT" ? 3 : 1;
     UnitFactor f;
     f.factor = std::pow(siPrefix(prefix), power);
-    if (name == "METRE") f.name = prefixSymbol(prefix) + "m";
-    else if (name == "SQUARE_METRE") f.name = prefixSymbol(prefix) + "m²";
-    else if (name == "RADIAN") f.name = "rad";
-    else f.name = toLower(prefix.empty() ? name : prefix + " " + name);
+    if (name == "METRE")
+      f.name = prefixSymbol(prefix) + "m";
+    else if (name == "SQUARE_METRE")
+      f.name = prefixSymbol(prefix) + "m²";
+    else if (name == "RADIAN")
+      f.name = "rad";
+    else
+      f.name = toLower(prefix.empty() ? name : prefix + " " + name);
     return f;
   }
   if (unit.is("IFCCONVERSIONBASEDUNIT") || unit.is("IFCCONVERSIONBASEDUNITWITHOFFSET")) {
@@ -56,7 +60,8 @@ UnitFactor unitFactor(const step::Instance& unit, int depth = 0) {
     measure.expectAtLeast(2);
     const double value = measure.number(0);
     const UnitFactor base = unitFactor(measure.ref(1), depth + 1);
-    if (!(value > 0) || !std::isfinite(value)) measure.fail("the conversion factor must be positive");
+    if (!(value > 0) || !std::isfinite(value))
+      measure.fail("the conversion factor must be positive");
     return {value * base.factor, toLower(unit.string(2))};
   }
   return {1.0, ""};

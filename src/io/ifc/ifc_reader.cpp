@@ -159,10 +159,12 @@ class IfcReader {
   std::vector<SpaceRoom> m_rooms;
   std::vector<Eigen::AlignedBox2d> m_roomBoxes;  // bounds of each room's footprint
 
-  std::unordered_map<std::uint32_t, std::uint32_t> m_parent;  // spatial parent (aggregation, containment)
-  std::unordered_map<std::uint32_t, std::uint32_t> m_whole;   // part -> whole (IfcRelAggregates)
+  std::unordered_map<std::uint32_t, std::uint32_t>
+      m_parent;  // spatial parent (aggregation, containment)
+  std::unordered_map<std::uint32_t, std::uint32_t> m_whole;  // part -> whole (IfcRelAggregates)
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_openings;  // element -> openings
-  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_quantities;  // object -> IfcElementQuantity
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>>
+      m_quantities;                                              // object -> IfcElementQuantity
   std::unordered_map<std::uint32_t, std::string> m_storeyNames;  // storey id -> Scene name
 
   void warn(const std::string& message) { m_diagnostics.warn(m_name + ": " + message); }
@@ -251,7 +253,8 @@ class IfcReader {
       return a.storey.elevation < b.storey.elevation;
     });
     for (std::size_t i = 0; i < found.size(); ++i) {
-      if (i + 1 < found.size()) found[i].storey.height = found[i + 1].storey.elevation - found[i].storey.elevation;
+      if (i + 1 < found.size())
+        found[i].storey.height = found[i + 1].storey.elevation - found[i].storey.elevation;
       m_storeyNames[found[i].id] = found[i].storey.name;
       m_scene.storeys.push_back(found[i].storey);
     }
@@ -265,8 +268,8 @@ class IfcReader {
     std::vector<Mesh> parts;
     const auto shape = product.optionalRef(6);
     if (!shape || !shape->is("IFCPRODUCTDEFINITIONSHAPE")) return parts;
-    const Transform placement = product.isUnset(5) ? Transform::Identity()
-                                                   : m_placements->world(product.ref(5));
+    const Transform placement =
+        product.isUnset(5) ? Transform::Identity() : m_placements->world(product.ref(5));
     for (const Mesh& local : m_geometry->bodyParts(*shape)) {
       parts.emplace_back();
       parts.back().append(local, placement);
@@ -357,8 +360,10 @@ class IfcReader {
     if (!empty.empty()) {
       std::string list;
       for (const auto& e : empty) list += (list.empty() ? "" : ", ") + e;
-      warn(std::to_string(empty.size()) + " element(s) have a body representation that gave no "
-           "surfaces (see the unsupported items) and are left out: " + list);
+      warn(std::to_string(empty.size()) +
+           " element(s) have a body representation that gave no "
+           "surfaces (see the unsupported items) and are left out: " +
+           list);
     }
   }
 
@@ -394,24 +399,32 @@ class IfcReader {
       return SurfaceRole::Wall;
     };
     switch (category) {
-      case Category::Wall: return SurfaceRole::Wall;
-      case Category::Slab: return predefined == "ROOF" ? SurfaceRole::Ceiling : byFacing();
-      case Category::Roof: return SurfaceRole::Ceiling;
+      case Category::Wall:
+        return SurfaceRole::Wall;
+      case Category::Slab:
+        return predefined == "ROOF" ? SurfaceRole::Ceiling : byFacing();
+      case Category::Roof:
+        return SurfaceRole::Ceiling;
       case Category::Covering:
         if (predefined == "FLOORING") return SurfaceRole::Floor;
         if (predefined == "CEILING" || predefined == "ROOFING") return SurfaceRole::Ceiling;
         if (predefined == "CLADDING" || predefined == "SKIRTINGBOARD") return SurfaceRole::Wall;
         return byFacing();
-      case Category::Furniture: return SurfaceRole::Furniture;
-      case Category::Window: return SurfaceRole::Glazing;
-      case Category::Door: return SurfaceRole::Door;
-      default: return SurfaceRole::Other;
+      case Category::Furniture:
+        return SurfaceRole::Furniture;
+      case Category::Window:
+        return SurfaceRole::Glazing;
+      case Category::Door:
+        return SurfaceRole::Door;
+      default:
+        return SurfaceRole::Other;
     }
   }
 
   std::uint32_t material(SurfaceRole role) {
     if (role == SurfaceRole::Glazing) return m_scene.materialIndex("glazing", 0.0);
-    return m_scene.materialIndex(std::string("default_") + toString(role), defaultReflectance(role));
+    return m_scene.materialIndex(std::string("default_") + toString(role),
+                                 defaultReflectance(role));
   }
 
   // Vertices of an element are snapped to a 1 µm grid and identified by their grid point, so
@@ -423,7 +436,8 @@ class IfcReader {
     return {std::llround(p.x() / kGrid), std::llround(p.y() / kGrid), std::llround(p.z() / kGrid)};
   }
   static Vec3 position(const GridPoint& g) {
-    return Vec3(static_cast<double>(g[0]), static_cast<double>(g[1]), static_cast<double>(g[2])) * kGrid;
+    return Vec3(static_cast<double>(g[0]), static_cast<double>(g[1]), static_cast<double>(g[2])) *
+           kGrid;
   }
   struct Face {
     std::array<GridPoint, 3> corners;
@@ -443,7 +457,8 @@ class IfcReader {
         product.at(8).kind == step::Value::Kind::Enum)
       predefined = product.enumeration(8);
     const ElementClass* c = classOf(product.type());
-    const std::uint32_t element = m_scene.addElement({product.string(0), c ? c->name : product.type()});
+    const std::uint32_t element =
+        m_scene.addElement({product.string(0), c ? c->name : product.type()});
     ElementFaces out;
     for (const auto& t : mesh.triangles) {
       const std::array<GridPoint, 3> g{gridPoint(mesh.vertices[t[0]] * m_scale),
@@ -464,7 +479,8 @@ class IfcReader {
     const Vec2 q(p.x(), p.y());
     for (std::size_t r = 0; r < m_scene.rooms.size(); ++r) {
       const Room& room = m_scene.rooms[r];
-      if (p.z() < room.floorZ - kRoomZTolerance || p.z() > room.floorZ + room.height + kRoomZTolerance)
+      if (p.z() < room.floorZ - kRoomZTolerance ||
+          p.z() > room.floorZ + room.height + kRoomZTolerance)
         continue;
       if (!m_roomBoxes[r].contains(q) || !contains(room.footprint, q)) continue;
       return static_cast<std::int32_t>(r);
@@ -534,22 +550,25 @@ class IfcReader {
       if (a == b || b == c || c == a) return;
       const Vec3 pa = position(a);
       if ((position(b) - pa).cross(position(c) - pa).norm() < 2e-8) return;
-      m_scene.addTriangle({vertex(a), vertex(b), vertex(c)}, face.material, face.role, face.room, element);
+      m_scene.addTriangle({vertex(a), vertex(b), vertex(c)}, face.material, face.role, face.room,
+                          element);
     };
     std::vector<GridPoint> ring;
     for (const Face& face : out.faces) {
       ring.clear();
       for (int k = 0; k < 3; ++k) {
         ring.push_back(face.corners[static_cast<std::size_t>(k)]);
-        pointsOnEdge(out, face.corners[static_cast<std::size_t>(k)], face.corners[static_cast<std::size_t>((k + 1) % 3)], ring);
+        pointsOnEdge(out, face.corners[static_cast<std::size_t>(k)],
+                     face.corners[static_cast<std::size_t>((k + 1) % 3)], ring);
       }
       if (ring.size() == 3) {
         add(ring[0], ring[1], ring[2], face);
         continue;
       }
-      const GridPoint centre = gridPoint((position(face.corners[0]) + position(face.corners[1]) +
-                                          position(face.corners[2])) / 3);
-      for (std::size_t i = 0; i < ring.size(); ++i) add(centre, ring[i], ring[(i + 1) % ring.size()], face);
+      const GridPoint centre = gridPoint(
+          (position(face.corners[0]) + position(face.corners[1]) + position(face.corners[2])) / 3);
+      for (std::size_t i = 0; i < ring.size(); ++i)
+        add(centre, ring[i], ring[(i + 1) % ring.size()], face);
     }
   }
 
@@ -567,7 +586,10 @@ class IfcReader {
         q.expectAtLeast(4);
         double factor = m_units.squareMetresPerArea;
         if (auto unit = q.optionalRef(2); unit && unit->is("IFCSIUNIT"))
-          factor = std::pow(unit->enumeration(2) == "MILLI" ? 1e-3 : unit->enumeration(2) == "CENTI" ? 1e-2 : 1.0, 2);
+          factor = std::pow(unit->enumeration(2) == "MILLI"   ? 1e-3
+                            : unit->enumeration(2) == "CENTI" ? 1e-2
+                                                              : 1.0,
+                            2);
         areas.emplace(q.string(0), q.number(3) * factor);
       }
     }
@@ -582,9 +604,12 @@ class IfcReader {
   void readSpaces() {
     const auto& spaces = m_file->ofType("IFCSPACE");
     if (spaces.empty()) {
-      warn("the model has no IfcSpace, so it defines no rooms; declare the rooms in a project file "
-           "(*.luxplan.json with \"geometry\": {\"file\": \"" + m_path.filename().string() +
-           "\"} and a \"rooms\" list of name, polygon, floor_z and height; see docs/project-format.md)");
+      warn(
+          "the model has no IfcSpace, so it defines no rooms; declare the rooms in a project file "
+          "(*.luxplan.json with \"geometry\": {\"file\": \"" +
+          m_path.filename().string() +
+          "\"} and a \"rooms\" list of name, polygon, floor_z and height; see "
+          "docs/project-format.md)");
       return;
     }
     std::set<std::string> names;
@@ -610,7 +635,8 @@ class IfcReader {
       }
       const auto footprint = ifc::lowestOutline(mesh, m_scale);
       if (!footprint) {
-        warn(describe(space) + ": no horizontal floor face found for its footprint; it is left out "
+        warn(describe(space) +
+             ": no horizontal floor face found for its footprint; it is left out "
              "of the rooms");
         continue;
       }
@@ -627,8 +653,8 @@ class IfcReader {
       }
       if (room.type.empty()) {
         room.type = "unspecified";
-        untyped.push_back("\"" + room.name + (room.longName.empty() ? "" : " " + room.longName) + "\" (#" +
-                          std::to_string(id) + ")");
+        untyped.push_back("\"" + room.name + (room.longName.empty() ? "" : " " + room.longName) +
+                          "\" (#" + std::to_string(id) + ")");
       }
       m_rooms.push_back(s);
       m_scene.rooms.push_back(room);
@@ -638,9 +664,10 @@ class IfcReader {
     if (!untyped.empty()) {
       std::string list;
       for (const auto& u : untyped) list += (list.empty() ? "" : ", ") + u;
-      warn(std::to_string(untyped.size()) + " room(s) have a name that matches no room type of the "
-           "requirements table and get the type \"unspecified\": " + list +
-           "; set \"type\" for them in a project file's \"rooms\"");
+      warn(std::to_string(untyped.size()) +
+           " room(s) have a name that matches no room type of the "
+           "requirements table and get the type \"unspecified\": " +
+           list + "; set \"type\" for them in a project file's \"rooms\"");
     }
   }
 
@@ -681,7 +708,8 @@ class IfcReader {
       if (!body.empty()) {
         const Eigen::AlignedBox3d box = body.bounds();
         const Vec3 centre = box.center();
-        luminaire.position = Vec3(centre.x(), centre.y(), box.min().z()) * m_scale - Vec3(0, 0, 0.01);
+        luminaire.position =
+            Vec3(centre.x(), centre.y(), box.min().z()) * m_scale - Vec3(0, 0, 0.01);
       } else if (!fixture.isUnset(5)) {
         luminaire.position = m_placements->world(fixture.ref(5)).translation() * m_scale;
       }
@@ -695,8 +723,11 @@ class IfcReader {
     if (!guessed.empty()) {
       std::string list;
       for (const auto& g : guessed) list += (list.empty() ? "" : ", ") + g;
-      warn(std::to_string(guessed.size()) + " light fixture(s) state no luminous flux; they are "
-           "isotropic 1000 lm sources below their bodies (give a luminaire file to replace them): " + list);
+      warn(
+          std::to_string(guessed.size()) +
+          " light fixture(s) state no luminous flux; they are "
+          "isotropic 1000 lm sources below their bodies (give a luminaire file to replace them): " +
+          list);
     }
   }
 
@@ -712,9 +743,12 @@ class IfcReader {
       for (std::size_t i = 0; i < items.size() && i < kListed; ++i)
         list += (i ? ", " : "") + ("#" + std::to_string(items[i].id)) + " " + items[i].type + " (" +
                 items[i].reason + ")";
-      if (items.size() > kListed) list += ", and " + std::to_string(items.size() - kListed) + " more";
-      warn(std::to_string(items.size()) + " representation item(s) are not supported and were left "
-           "out (" + summary + "): " + list);
+      if (items.size() > kListed)
+        list += ", and " + std::to_string(items.size() - kListed) + " more";
+      warn(std::to_string(items.size()) +
+           " representation item(s) are not supported and were left "
+           "out (" +
+           summary + "): " + list);
     }
     for (const auto& problem : m_geometry->booleanProblems()) warn(problem);
   }
@@ -722,8 +756,8 @@ class IfcReader {
 
 }  // namespace
 
-Scene readIfc(const std::filesystem::path& file, const IfcOptions& options, Diagnostics& diagnostics,
-              IfcReport* report) {
+Scene readIfc(const std::filesystem::path& file, const IfcOptions& options,
+              Diagnostics& diagnostics, IfcReport* report) {
   return IfcReader(file, options, diagnostics).read(report);
 }
 

@@ -12,8 +12,10 @@ namespace luxplan::io::step {
 
 const char* toString(Schema schema) {
   switch (schema) {
-    case Schema::Ifc2x3: return "IFC2X3";
-    case Schema::Ifc4: return "IFC4";
+    case Schema::Ifc2x3:
+      return "IFC2X3";
+    case Schema::Ifc4:
+      return "IFC4";
   }
   return "?";
 }
@@ -99,7 +101,8 @@ std::optional<std::string> decodeString(std::string_view raw) {
       if (v < 0) return std::nullopt;
       appendUtf8(out, static_cast<std::uint32_t>(v));
       i += 5;
-    } else if (rest.size() >= 4 && (rest.substr(0, 4) == "\\X2\\" || rest.substr(0, 4) == "\\X4\\")) {
+    } else if (rest.size() >= 4 &&
+               (rest.substr(0, 4) == "\\X2\\" || rest.substr(0, 4) == "\\X4\\")) {
       const int digits = rest[2] == '2' ? 4 : 8;
       i += 4;
       std::uint32_t pendingHigh = 0;
@@ -225,7 +228,10 @@ class ArgumentParser {
       }
       auto decoded = decodeString(m_text.substr(start, m_pos - start));
       ++m_pos;
-      if (!decoded) return "malformed escape in string '" + std::string(m_text.substr(start, std::min<std::size_t>(m_pos - start - 1, 60))) + "'";
+      if (!decoded)
+        return "malformed escape in string '" +
+               std::string(m_text.substr(start, std::min<std::size_t>(m_pos - start - 1, 60))) +
+               "'";
       v.kind = Value::Kind::String;
       v.text = std::move(*decoded);
       return {};
@@ -431,7 +437,8 @@ void File::parseText() {
     const std::size_t argsBegin = pos;
     const std::uint32_t entityLine = line;
     if (pos >= n || t[pos] != '(') fail("expected '(' after " + entity);
-    if (!scanArguments(0, false)) fail("file ends inside header entity " + entity + " (truncated file?)");
+    if (!scanArguments(0, false))
+      fail("file ends inside header entity " + entity + " (truncated file?)");
     if (entity == "FILE_SCHEMA") {
       std::vector<Value> args;
       ArgumentParser parser(t, argsBegin, pos);
@@ -448,8 +455,9 @@ void File::parseText() {
       else if (upper == "IFC4" || upper.rfind("IFC4ADD", 0) == 0 || upper.rfind("IFC4_", 0) == 0)
         m_schema = Schema::Ifc4;
       else
-        throw Error(m_name, static_cast<int>(entityLine),
-                    "unsupported schema \"" + m_schemaName + "\" (this reader reads IFC2X3 and IFC4)");
+        throw Error(
+            m_name, static_cast<int>(entityLine),
+            "unsupported schema \"" + m_schemaName + "\" (this reader reads IFC2X3 and IFC4)");
       haveSchema = true;
     }
     expectKeyword(";", ("';' after header entity " + entity).c_str());
@@ -496,19 +504,23 @@ void File::parseText() {
       skip();
     }
     const std::string where = place + " " + m_typeNames[record.type];
-    if (pos >= n) throw Error(m_name, static_cast<int>(entityLine), where + ": file ends inside this entity (truncated file?)");
+    if (pos >= n)
+      throw Error(m_name, static_cast<int>(entityLine),
+                  where + ": file ends inside this entity (truncated file?)");
     if (t[pos] != '(') fail(where + ": expected '(' before the arguments");
     record.argsBegin = static_cast<std::uint32_t>(pos);
     const auto recordIndex = static_cast<std::uint32_t>(m_records.size());
     if (!scanArguments(recordIndex, true)) {
       if (pos >= n)
-        throw Error(m_name, static_cast<int>(entityLine), where + ": file ends inside this entity (truncated file?)");
+        throw Error(m_name, static_cast<int>(entityLine),
+                    where + ": file ends inside this entity (truncated file?)");
       fail(where + ": ';' before the argument list is closed");
     }
     record.argsEnd = static_cast<std::uint32_t>(pos);
     skip();
     if (pos >= n || t[pos] != ';')
-      throw Error(m_name, static_cast<int>(entityLine), where + ": expected ';' after the arguments");
+      throw Error(m_name, static_cast<int>(entityLine),
+                  where + ": expected ';' after the arguments");
     ++pos;
     if (!m_index.emplace(id, recordIndex).second)
       throw Error(m_name, static_cast<int>(entityLine), place + ": the id is used twice");
@@ -526,7 +538,8 @@ void File::parseText() {
 
   m_referrerOffsets.assign(m_records.size() + 1, 0);
   for (const auto& [target, source] : references) ++m_referrerOffsets[m_index[target] + 1];
-  for (std::size_t r = 0; r < m_records.size(); ++r) m_referrerOffsets[r + 1] += m_referrerOffsets[r];
+  for (std::size_t r = 0; r < m_records.size(); ++r)
+    m_referrerOffsets[r + 1] += m_referrerOffsets[r];
   m_referrers.resize(references.size());
   std::vector<std::uint32_t> fill(m_referrerOffsets.begin(), m_referrerOffsets.end() - 1);
   for (const auto& [target, source] : references) {
@@ -567,8 +580,10 @@ const std::vector<Value>& File::arguments(std::uint32_t id) const {
     auto args = std::make_unique<std::vector<Value>>();
     ArgumentParser parser(m_text, r.argsBegin, r.argsEnd);
     if (auto e = parser.parseList(*args); !e.empty()) {
-      const auto lines = std::count(m_text.begin() + r.argsBegin,
-                                    m_text.begin() + static_cast<long>(std::min<std::size_t>(parser.position(), r.argsEnd)), '\n');
+      const auto lines = std::count(
+          m_text.begin() + r.argsBegin,
+          m_text.begin() + static_cast<long>(std::min<std::size_t>(parser.position(), r.argsEnd)),
+          '\n');
       throw Error(m_name, static_cast<int>(r.line + lines),
                   "#" + std::to_string(id) + " " + m_typeNames[r.type] + ": " + e);
     }
@@ -605,7 +620,8 @@ std::optional<double> numberOf(const Value& value) {
 const Instance& Instance::expectAtLeast(std::size_t count) const {
   const std::size_t have = arguments().size();
   if (have < count)
-    fail("expected at least " + std::to_string(count) + " arguments, found " + std::to_string(have));
+    fail("expected at least " + std::to_string(count) + " arguments, found " +
+         std::to_string(have));
   return *this;
 }
 
@@ -656,7 +672,8 @@ std::string Instance::string(std::size_t index) const {
   if (isUnset(index)) return {};
   const Value& v = at(index);
   if (v.kind == Value::Kind::String) return v.text;
-  if (v.kind == Value::Kind::Typed && v.items[0].kind == Value::Kind::String) return v.items[0].text;
+  if (v.kind == Value::Kind::Typed && v.items[0].kind == Value::Kind::String)
+    return v.items[0].text;
   fail("argument " + std::to_string(index + 1) + " must be a string");
 }
 

@@ -33,10 +33,10 @@ struct Value {
     Typed,      ///< IFCLABEL('x'): text is the type name, items[0] the value
   };
   Kind kind = Kind::Unset;
-  double number = 0;             ///< Integer and Real
-  std::uint32_t reference = 0;   ///< Reference
-  std::string text;              ///< String, Enum, Binary, Typed (type name)
-  std::vector<Value> items;      ///< List items; Typed: exactly one
+  double number = 0;            ///< Integer and Real
+  std::uint32_t reference = 0;  ///< Reference
+  std::string text;             ///< String, Enum, Binary, Typed (type name)
+  std::vector<Value> items;     ///< List items; Typed: exactly one
 
   bool isUnset() const { return kind == Kind::Unset || kind == Kind::Derived; }
   bool isNumber() const { return kind == Kind::Integer || kind == Kind::Real; }
@@ -81,7 +81,7 @@ class File {
  private:
   struct Record {
     std::uint32_t id = 0;
-    std::uint32_t type = 0;  // index into m_typeNames
+    std::uint32_t type = 0;       // index into m_typeNames
     std::uint32_t argsBegin = 0;  // offset of the '(' opening the arguments
     std::uint32_t argsEnd = 0;    // offset one past the matching ')'
     std::uint32_t line = 0;

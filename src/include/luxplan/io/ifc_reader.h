@@ -22,10 +22,10 @@ struct IfcOptions {
 
 /// What the reader found in the file besides the scene, for `luxplan info` and the tests.
 struct IfcReport {
-  std::string schema;            ///< FILE_SCHEMA ("IFC4", "IFC2X3")
-  std::string lengthUnit;        ///< the file's length unit ("m", "mm", "foot")
-  double metresPerUnit = 1.0;    ///< m per file length unit
-  std::size_t entityCount = 0;   ///< entity instances in the file
+  std::string schema;           ///< FILE_SCHEMA ("IFC4", "IFC2X3")
+  std::string lengthUnit;       ///< the file's length unit ("m", "mm", "foot")
+  double metresPerUnit = 1.0;   ///< m per file length unit
+  std::size_t entityCount = 0;  ///< entity instances in the file
   /// Products by IFC class ("IfcWallStandardCase" → 13), including spaces and openings.
   std::map<std::string, int> elementCounts;
   /// Representation items left out: "#1234 IFCADVANCEDBREP" (one per item).
