@@ -29,7 +29,11 @@ luxplan_add_test_binary(core_tests
     core/statistics_test.cpp
     core/requirements_test.cpp
     core/surfaces_test.cpp
+    core/ifc_step_test.cpp
+    core/ifc_reader_test.cpp
   LIBS luxplan::core)
+# The IFC tests reach the reader's private layers (src/io/ifc/*.h).
+target_include_directories(core_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/io")
 
 # The report library: exports, drawing helpers, and the PDF's text layer (read with pdftotext).
 find_program(LUXPLAN_PDFTOTEXT pdftotext)
@@ -58,6 +62,7 @@ luxplan_add_test_binary(cli_tests
   SOURCES
     cli/cli_test.cpp
     cli/report_cli_test.cpp
+    cli/ifc_cli_test.cpp
   LIBS luxplan::core nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests luxplan)
 target_compile_definitions(cli_tests PRIVATE LUXPLAN_PDFTOTEXT="${LUXPLAN_PDFTOTEXT}")

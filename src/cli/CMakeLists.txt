@@ -9,6 +9,7 @@ add_executable(luxplan
   design_command.cpp
   report_builder.cpp
   report_outputs.cpp
+  info_command.cpp
   terminal.cpp
 )
 target_link_libraries(luxplan PRIVATE luxplan::core luxplan::report luxplan::transport luxplan::optimize CLI11::CLI11 fmt::fmt

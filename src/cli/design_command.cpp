@@ -231,7 +231,21 @@ int run(const DesignOptions& options) {
   std::vector<nlohmann::json> tried;
   std::size_t roomsWithSamples = 0;
   for (const auto& g : study.grids) roomsWithSamples += g.points.empty() ? 0 : 1;
-  const int first = autoCount ? std::max<int>(1, static_cast<int>(roomsWithSamples)) : lights;
+  // Where the count search starts: the lumen method with a utilisation factor of 0.6 (high for
+  // small rooms, so it seldom overshoots), n = Em A / (MF UF Φ) per room, at least one per room.
+  int lumenCount = 0;
+  if (autoCount) {
+    constexpr double kUtilisation = 0.6;
+    const double flux = study.luminaire.photometry->flux();
+    for (std::size_t r = 0; r < study.grids.size(); ++r) {
+      if (study.grids[r].points.empty()) continue;
+      const double area = std::abs(signedArea(scene.rooms[static_cast<std::size_t>(study.grids[r].room)].footprint));
+      const double n = settings.rooms[r].em * area / (mf * kUtilisation * std::max(flux, 1e-9));
+      lumenCount += std::max(1, static_cast<int>(std::ceil(n)));
+    }
+  }
+  const int fewest = std::max<int>(1, static_cast<int>(roomsWithSamples));
+  const int first = autoCount ? std::max(fewest, lumenCount) : lights;
   const int last = autoCount ? std::min<int>(static_cast<int>(op.candidates().size()), 4 * first + 8) : lights;
   bool met = false;
   // One design at k lights: whether every room passes (by the operator), and the design.
@@ -248,9 +262,9 @@ int run(const DesignOptions& options) {
     std::tie(met, result) = attempt(lights, !options.noRefine);
   } else {
     // The smallest count that passes, searched with annealing alone (refinement only improves
-    // a design): counts first + 1, 2, 4, ... until one passes, then bisection below it. Only the
-    // count found is refined.
-    int failing = first - 1, passing = -1;
+    // a design): from the lumen-method count, + 1, 2, 4, ... until one passes, then bisection
+    // between the last that failed (or one per room) and it. Only the count found is refined.
+    int failing = fewest - 1, passing = -1;
     for (int step = 0;; step = step == 0 ? 1 : 2 * step) {
       const int k = std::min(last, first + step);
       if (attempt(k, false).first) {
@@ -424,7 +438,7 @@ std::function<int()> addDesignCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("design", "Place luminaires and set their output to meet a lighting goal");
   cmd->footer("Exit code 0 when every room of the designed layout meets its requirements, 3 when any room fails "
               "(all outputs are still written), 2 on bad input.");
-  cmd->add_option("scene", options->scene, "Model: .obj, .plan.json or .luxplan.json project")
+  cmd->add_option("scene", options->scene, "Model: .obj, .ifc, .plan.json or .luxplan.json project")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--lights,-k", options->lights, "Number of luminaires, or auto (the fewest that meet every room)");
