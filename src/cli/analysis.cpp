@@ -221,7 +221,7 @@ std::string roomTableText(const Scene& scene, const AnalysisResult& result) {
                "verdict"});
   for (const auto& r : result.rooms) {
     const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
-    table.addRow({room.name, fmt::format("{:.1f}", r.areaM2), fmt::format("{:.0f}", r.average),
+    table.addRow({room.label(), fmt::format("{:.1f}", r.areaM2), fmt::format("{:.0f}", r.average),
                   fmt::format("{:.0f}", r.minimum), fmt::format("{:.0f}", r.maximum),
                   fmt::format("{:.2f}", r.uniformity), fmt::format("{:.0f}", r.targetIlluminance),
                   fmt::format("{:.2f}", r.targetUniformity), surfaces(r), r.pass ? "pass" : "FAIL"});

@@ -139,6 +139,7 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
     const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
     report::RoomResult rr;
     rr.name = room.name;
+    rr.label = room.label();
     rr.storey = room.storey;
     rr.type = room.type;
     rr.areaM2 = r.areaM2;

@@ -149,7 +149,7 @@ TEST(CliIfc, LightPassesOpenDoorsOnly) {
     const CliRun run =
         luxplan("analyze " + kFzk + " --luminaires " + (dir / "lights.json").string() +
                 " --direct-only --doors " + doors + " --json " + out.string());
-    EXPECT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_EQ(run.exitCode, 3) << run.output;  // one lamp in the hall: the rooms fail their Em
     std::map<std::string, double> em;
     const nlohmann::json doc = readJson(out);
     for (const auto& room : doc["rooms"]) em[room["name"]] = room["Em_lx"].get<double>();

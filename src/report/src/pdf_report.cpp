@@ -118,7 +118,7 @@ void summary(PageWriter& page, const Report& report) {
     const bool anySurface =
         r.requirement.wallIlluminance > 0 || r.requirement.ceilingIlluminance > 0;
     const QColor surfaces = r.walls.pass && r.ceiling.pass ? Qt::black : kFail;
-    rows.push_back({q(r.name), q(r.storey), q(r.type), metres(r.areaM2, 1),
+    rows.push_back({q(r.label.empty() ? r.name : r.label), q(r.storey), q(r.type), metres(r.areaM2, 1),
                     lx(r.requirement.illuminance), ratio(r.requirement.uniformity),
                     Cell(lx(r.average), em, !r.passIlluminance), lx(r.minimum),
                     Cell(ratio(r.uniformity), u0, !r.passUniformity),
@@ -151,7 +151,7 @@ QString surfaceLine(const SurfaceResult& s, double target, double targetU0) {
 
 void roomSection(PageWriter& page, const Report& report, const RoomResult& r) {
   page.newPage();
-  page.heading(q(r.name), 14);
+  page.heading(q(r.label.empty() ? r.name : r.label), 14);
   page.text(PageWriter::kLeft, page.y - 1.5, 174, 5,
             QStringLiteral("%1 · type %2 · %3 m²").arg(q(r.storey), q(r.type), metres(r.areaM2, 1)),
             9, Qt::AlignLeft | Qt::AlignVCenter, false, kGrey);
@@ -258,7 +258,7 @@ void luminaireSchedule(PageWriter& page, const Report& report) {
   page.heading(QStringLiteral("Installed power per room"), 11);
   std::vector<std::vector<Cell>> perRoom;
   for (const RoomResult& r : report.rooms)
-    perRoom.push_back({q(r.name), metres(r.areaM2, 1), QString::number(r.luminaireIds.size()),
+    perRoom.push_back({q(r.label.empty() ? r.name : r.label), metres(r.areaM2, 1), QString::number(r.luminaireIds.size()),
                        power(r.installedPowerW), power(r.powerDensityWm2)});
   page.table({{"Room", 60},
               {"Area m²", 26, Qt::AlignRight},
@@ -315,7 +315,7 @@ void settings(PageWriter& page, const Report& report) {
   std::vector<std::vector<Cell>> grid;
   for (const RoomResult& r : report.rooms)
     grid.push_back(
-        {q(r.name), metres(r.grid.workPlaneHeight), metres(r.grid.borderZone),
+        {q(r.label.empty() ? r.name : r.label), metres(r.grid.workPlaneHeight), metres(r.grid.borderZone),
          metres(r.grid.dimension), metres(r.grid.maxSpacing, 3),
          QStringLiteral("%1 × %2").arg(metres(r.grid.spacingU, 3), metres(r.grid.spacingV, 3)),
          QStringLiteral("%1 × %2").arg(r.grid.countU).arg(r.grid.countV),

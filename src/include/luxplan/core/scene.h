@@ -57,6 +57,12 @@ struct Room {
   double floorZ = 0;   ///< finished floor level, m
   double height = 0;   ///< clear height floor to ceiling, m
   RoomCalculation calculation;
+
+  /// What tables and reports show: the name, and the long name after it when it says more
+  /// ("4 Schlafzimmer" for an IfcSpace numbered 4).
+  std::string label() const {
+    return longName.empty() || longName == name ? name : name + " " + longName;
+  }
 };
 
 /// A building storey.

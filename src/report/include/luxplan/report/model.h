@@ -85,7 +85,8 @@ struct Grid {
 
 /// A room's result.
 struct RoomResult {
-  std::string name;
+  std::string name;   ///< the room's identifier (IfcSpace Name, plan room name)
+  std::string label;  ///< what pages show: the name and the long name ("4 Schlafzimmer")
   std::string storey;
   std::string type;
   double areaM2 = 0;  ///< footprint area, m²
