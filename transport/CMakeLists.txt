@@ -6,6 +6,7 @@ add_library(luxplan_transport
   src/solids.cpp
   src/patch_region.cpp
   src/patch_mesh.cpp
+  src/region_outline.cpp
   src/hierarchy.cpp
   src/radiosity_links.cpp
   src/radiosity_solve.cpp

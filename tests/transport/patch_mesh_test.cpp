@@ -29,11 +29,12 @@ constexpr double kMaxEdgeFactor = 1.4;
 
 // Adds the quad a-b-c-d (counter-clockwise seen from the side its normal points to) as its own
 // element, with a material of reflectance `rho` and room `room`.
-void addQuad(Scene& scene, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, SurfaceRole role,
-             double rho, std::int32_t room, const std::string& id) {
+void addQuad(Scene& scene, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+             SurfaceRole role, double rho, std::int32_t room, const std::string& id) {
   const std::uint32_t m = scene.materialIndex(id + "-material", rho);
   const std::uint32_t e = scene.addElement({id, "test"});
-  const auto ia = scene.addVertex(a), ib = scene.addVertex(b), ic = scene.addVertex(c), id4 = scene.addVertex(d);
+  const auto ia = scene.addVertex(a), ib = scene.addVertex(b), ic = scene.addVertex(c),
+             id4 = scene.addVertex(d);
   scene.addTriangle({ia, ib, ic}, m, role, room, e);
   scene.addTriangle({ia, ic, id4}, m, role, room, e);
 }
@@ -62,7 +63,9 @@ double patchArea(const PatchMesh& mesh) {
   return a;
 }
 
-Vec3 corner(const PatchMesh& mesh, std::size_t p, int k) { return mesh.vertices[mesh.triangles[p][k]]; }
+Vec3 corner(const PatchMesh& mesh, std::size_t p, int k) {
+  return mesh.vertices[mesh.triangles[p][k]];
+}
 
 // Smallest interior angle of patch p, degrees.
 double minAngleDeg(const PatchMesh& mesh, std::size_t p) {
@@ -70,20 +73,23 @@ double minAngleDeg(const PatchMesh& mesh, std::size_t p) {
   for (int k = 0; k < 3; ++k) {
     const Vec3 a = (corner(mesh, p, (k + 1) % 3) - corner(mesh, p, k)).normalized();
     const Vec3 b = (corner(mesh, p, (k + 2) % 3) - corner(mesh, p, k)).normalized();
-    smallest = std::min(smallest, std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180 / std::numbers::pi);
+    smallest =
+        std::min(smallest, std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180 / std::numbers::pi);
   }
   return smallest;
 }
 
 double maxEdge(const PatchMesh& mesh, std::size_t p) {
   double longest = 0;
-  for (int k = 0; k < 3; ++k) longest = std::max(longest, (corner(mesh, p, (k + 1) % 3) - corner(mesh, p, k)).norm());
+  for (int k = 0; k < 3; ++k)
+    longest = std::max(longest, (corner(mesh, p, (k + 1) % 3) - corner(mesh, p, k)).norm());
   return longest;
 }
 
 // Checks that hold for every patch mesh: structure, area per region, normals, and (unless the
 // input is broken, `checkShape` false) the shape of every patch.
-void expectWellFormed(const Scene& scene, const PatchMesh& mesh, double target, bool checkShape = true) {
+void expectWellFormed(const Scene& scene, const PatchMesh& mesh, double target,
+                      bool checkShape = true) {
   const std::vector<SourceRegion> sources = planarRegions(scene);
   ASSERT_EQ(mesh.regions.size(), sources.size());
   ASSERT_EQ(mesh.patchRegion.size(), mesh.patchCount());
@@ -104,7 +110,8 @@ void expectWellFormed(const Scene& scene, const PatchMesh& mesh, double target, 
         EXPECT_NEAR(region.normal.dot(mesh.vertices[v]), region.offset, 1e-9);
       }
       // The right-hand normal of the patch is the region's normal: same side, same plane.
-      const Vec3 n = (corner(mesh, p, 1) - corner(mesh, p, 0)).cross(corner(mesh, p, 2) - corner(mesh, p, 0));
+      const Vec3 n =
+          (corner(mesh, p, 1) - corner(mesh, p, 0)).cross(corner(mesh, p, 2) - corner(mesh, p, 0));
       EXPECT_LT((n.normalized() - region.normal).norm(), 1e-9) << "patch " << p;
       if (!checkShape) continue;
       EXPECT_LE(maxEdge(mesh, p), kMaxEdgeFactor * target) << "patch " << p;
@@ -137,7 +144,8 @@ void expectBorderKept(const Scene& scene, const SourceRegion& source, const Patc
     const Vec3& p = scene.vertices()[v];
     double nearest = 1e300;
     for (const std::uint32_t patch : region.patches)
-      for (const std::uint32_t w : mesh.triangles[patch]) nearest = std::min(nearest, (mesh.vertices[w] - p).norm());
+      for (const std::uint32_t w : mesh.triangles[patch])
+        nearest = std::min(nearest, (mesh.vertices[w] - p).norm());
     EXPECT_LT(nearest, 1e-12) << "border vertex " << p.transpose() << " lost";
   }
 }
@@ -178,7 +186,8 @@ TEST(PatchMesh, BoxRoomIsRemeshedIntoSixRegions) {
     EXPECT_EQ(region.material, scene.faceMaterials()[face]);
     EXPECT_EQ(region.reflectance, scene.faceReflectance(face));
     EXPECT_LT((region.normal - scene.faceNormal(face)).norm(), 1e-12);
-    EXPECT_NEAR(region.offset, scene.faceNormal(face).dot(scene.vertices()[scene.triangles()[face][0]]), 1e-12);
+    EXPECT_NEAR(region.offset,
+                scene.faceNormal(face).dot(scene.vertices()[scene.triangles()[face][0]]), 1e-12);
     for (const std::uint32_t p : region.patches) EXPECT_EQ(mesh.reflectance(p), region.reflectance);
     expectBorderKept(scene, sources[r], mesh, region);
   }
@@ -233,7 +242,8 @@ TEST(PatchMesh, DegenerateFacesAreSkippedAndEmptySceneGivesEmptyMesh) {
   EXPECT_TRUE(empty.vertices.empty());
 
   Scene scene = boxRoom(2, 2, 2);
-  const auto a = scene.addVertex({0.5, 0.5, 1}), b = scene.addVertex({1, 1, 1}), c = scene.addVertex({1.5, 1.5, 1});
+  const auto a = scene.addVertex({0.5, 0.5, 1}), b = scene.addVertex({1, 1, 1}),
+             c = scene.addVertex({1.5, 1.5, 1});
   scene.addTriangle({a, b, c}, 0, SurfaceRole::Other, -1, 0);  // collinear: zero area
   scene.addTriangle({a, a, b}, 0, SurfaceRole::Other, -1, 0);
   const PatchMesh mesh = buildPatchMesh(scene, {0.3}, Progress::none());
@@ -247,11 +257,16 @@ TEST(PatchMesh, NonManifoldInputDoesNotFail) {
   Scene scene;
   const std::uint32_t m = scene.materialIndex("m", 0.5);
   const std::uint32_t e = scene.addElement({"e", "test"});
-  const auto v0 = scene.addVertex({0, 0, 0}), v1 = scene.addVertex({1, 0, 0}), v2 = scene.addVertex({1, 1, 0}),
-             v3 = scene.addVertex({0, 1, 0}), v4 = scene.addVertex({0.5, -0.5, 0}),
-             v5 = scene.addVertex({0.3, -0.2, 0}), v6 = scene.addVertex({2, 1, 0}), v7 = scene.addVertex({2, 2, 0});
-  for (const std::array<std::uint32_t, 3>& tri :
-       {std::array{v0, v1, v2}, {v0, v2, v3}, {v0, v1, v2}, {v0, v4, v1}, {v0, v5, v1}, {v2, v6, v7}})
+  const auto v0 = scene.addVertex({0, 0, 0}), v1 = scene.addVertex({1, 0, 0}),
+             v2 = scene.addVertex({1, 1, 0}), v3 = scene.addVertex({0, 1, 0}),
+             v4 = scene.addVertex({0.5, -0.5, 0}), v5 = scene.addVertex({0.3, -0.2, 0}),
+             v6 = scene.addVertex({2, 1, 0}), v7 = scene.addVertex({2, 2, 0});
+  for (const std::array<std::uint32_t, 3>& tri : {std::array{v0, v1, v2},
+                                                  {v0, v2, v3},
+                                                  {v0, v1, v2},
+                                                  {v0, v4, v1},
+                                                  {v0, v5, v1},
+                                                  {v2, v6, v7}})
     scene.addTriangle(tri, m, SurfaceRole::Floor, 0, e);
   PatchMesh mesh;
   ASSERT_NO_THROW(mesh = buildPatchMesh(scene, {0.3}, Progress::none()));
@@ -263,7 +278,8 @@ TEST(PatchMesh, NonManifoldInputDoesNotFail) {
 
 // A plan of one 4 × 3 m room, 2.6 m high, with a 1.2 × 1.3 m window in its south wall.
 std::filesystem::path writeWindowPlan() {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / "luxplan" / "PatchMesh.WallWithWindow";
+  const auto dir =
+      std::filesystem::path(::testing::TempDir()) / "luxplan" / "PatchMesh.WallWithWindow";
   std::filesystem::create_directories(dir);
   const auto file = dir / "window.plan.json";
   std::ofstream(file) << R"({
@@ -294,14 +310,16 @@ TEST(PatchMesh, WallWithWindowKeepsItsHoleAndBorders) {
     for (const std::uint32_t p : region.patches) {
       area += mesh.area(p);
       const Vec3 c = mesh.centroid(p);
-      EXPECT_FALSE(c.x() > 1.4 && c.x() < 2.6 && c.z() > 0.9 && c.z() < 2.2) << "patch in the window";
+      EXPECT_FALSE(c.x() > 1.4 && c.x() < 2.6 && c.z() > 0.9 && c.z() < 2.2)
+          << "patch in the window";
     }
     EXPECT_NEAR(area, 4 * 2.6 - 1.2 * 1.3, 1e-9);
   }
   EXPECT_EQ(holed, 1u);
   // The four reveals are 0.3 m strips around the window, one region each, plus the glazing.
   std::size_t reveals = 0;
-  for (const PatchRegion& region : mesh.regions) reveals += scene.elements()[region.element].kind == "plan-window";
+  for (const PatchRegion& region : mesh.regions)
+    reveals += scene.elements()[region.element].kind == "plan-window";
   EXPECT_EQ(reveals, 5u);
 }
 
@@ -309,15 +327,18 @@ TEST(PatchMesh, ThinStripBecomesOneRowWithoutSlivers) {
   // Strips narrower than the target: a 0.1 × 2.05 m reveal-like strip, a 0.03 m one, and an
   // L of 0.1 m legs.
   Scene scene;
-  addQuad(scene, {0, 0, 0}, {2.05, 0, 0}, {2.05, 0.1, 0}, {0, 0.1, 0}, SurfaceRole::Wall, 0.5, 0, "strip");
-  addQuad(scene, {0, 1, 0}, {1.0, 1, 0}, {1.0, 1.03, 0}, {0, 1.03, 0}, SurfaceRole::Wall, 0.5, 0, "thin");
+  addQuad(scene, {0, 0, 0}, {2.05, 0, 0}, {2.05, 0.1, 0}, {0, 0.1, 0}, SurfaceRole::Wall, 0.5, 0,
+          "strip");
+  addQuad(scene, {0, 1, 0}, {1.0, 1, 0}, {1.0, 1.03, 0}, {0, 1.03, 0}, SurfaceRole::Wall, 0.5, 0,
+          "thin");
   {
     const std::uint32_t m = scene.materialIndex("l", 0.5);
     const std::uint32_t e = scene.addElement({"L", "test"});
     const Polygon2 outline{{0, 0}, {1.5, 0}, {1.5, 0.1}, {0.1, 0.1}, {0.1, 1.2}, {0, 1.2}};
     std::vector<std::uint32_t> v;
     for (const Vec2& p : outline) v.push_back(scene.addVertex({p.x() + 3, p.y(), 0}));
-    for (const auto& t : triangulate(outline)) scene.addTriangle({v[t[0]], v[t[1]], v[t[2]]}, m, SurfaceRole::Wall, 0, e);
+    for (const auto& t : triangulate(outline))
+      scene.addTriangle({v[t[0]], v[t[1]], v[t[2]]}, m, SurfaceRole::Wall, 0, e);
   }
   for (const double target : {0.3, 0.15, 0.6}) {
     SCOPED_TRACE(target);
@@ -337,6 +358,75 @@ TEST(PatchMesh, ThinStripBecomesOneRowWithoutSlivers) {
       }
     }
   }
+}
+
+// A wall piece (plane y = 0) as real IFC geometry gives it: the lower strip meets the upper
+// one at T-junctions (0.5, 0.2) and (0.5008, 0.2) on the upper strip's edge, with a 0.8 mm edge
+// between them (duplex.ifc's stair flight has 0.9 mm edges and 30 T-junctions), a vertex
+// duplicated at one position, and a zero-area face.
+TEST(PatchMesh, SubMillimetreEdgesAndTJunctionsMeshWithoutNaN) {
+  Scene scene;
+  const std::uint32_t m = scene.materialIndex("wall", 0.5);
+  const std::uint32_t e = scene.addElement({"wall", "test"});
+  const auto at = [&](double x, double z) { return scene.addVertex({x, 0, z}); };
+  const auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    scene.addTriangle({a, b, c}, m, SurfaceRole::Wall, 0, e);
+  };
+  const auto b0 = at(0, 0), b1 = at(1, 0), m0 = at(0, 0.2), m1 = at(1, 0.2), t0 = at(0, 0.5),
+             t1 = at(1, 0.5);
+  const auto j0 = at(0.5, 0.2), j1 = at(0.5008, 0.2), j0twin = at(0.5, 0.2), b03 = at(0.3, 0);
+  // Counter-clockwise in (x, z) faces −y.
+  tri(b0, b1, j0);
+  tri(b0, j0twin, m0);
+  tri(b1, m1, j1);
+  tri(b1, j1, j0);
+  tri(m0, m1, t1);
+  tri(m0, t1, t0);
+  tri(b0, b03, b1);  // zero area
+  const double target = 0.3;
+  const PatchMesh mesh = buildPatchMesh(scene, {target}, Progress::none());
+  ASSERT_EQ(mesh.regions.size(), 1u);
+  ASSERT_GT(mesh.patchCount(), 0u);
+  for (const Vec3& v : mesh.vertices) EXPECT_TRUE(v.allFinite());
+  // The merge and T-junction tolerances (0.1 mm) move nothing here: area to rounding.
+  EXPECT_NEAR(patchArea(mesh), 0.5, 1e-6 * 0.5);
+  for (std::size_t p = 0; p < mesh.patchCount(); ++p) {
+    const Vec3 n =
+        (corner(mesh, p, 1) - corner(mesh, p, 0)).cross(corner(mesh, p, 2) - corner(mesh, p, 0));
+    EXPECT_GT(n.dot(mesh.regions[0].normal), 0) << "patch " << p;
+    EXPECT_LE(maxEdge(mesh, p), kMaxEdgeFactor * target) << "patch " << p;
+  }
+  // The patch budget: 8 (A / h² + P / h) + P / 1 cm + 16 with A = 0.5 m², P = 3 m.
+  EXPECT_LE(mesh.patchCount(),
+            static_cast<std::size_t>(8 * (0.5 / 0.09 + 3 / 0.3) + 3 / 0.01 + 16));
+}
+
+// A 3 m wedge with a 0.19° tip (a sliver CGAL's refinement must not see) and a 1.5 cm² face
+// (below the minimum patch area): the wedge falls back to its face bisected to the target, the
+// small face is kept; both keep their area, all points finite.
+TEST(PatchMesh, SliversFallBackToBisectedFacesAndTinyRegionsKeepTheirs) {
+  Scene scene;
+  const std::uint32_t m = scene.materialIndex("other", 0.3);
+  const std::uint32_t wedge = scene.addElement({"wedge", "test"}),
+                      tiny = scene.addElement({"tiny", "test"});
+  scene.addTriangle(
+      {scene.addVertex({0, 0, 0}), scene.addVertex({3, 0, 0}), scene.addVertex({3, 0.01, 0})}, m,
+      SurfaceRole::Other, 0, wedge);
+  scene.addTriangle(
+      {scene.addVertex({0, 0, 1}), scene.addVertex({0.01, 0, 1}), scene.addVertex({0, 0.03, 1})}, m,
+      SurfaceRole::Other, 0, tiny);
+  const double target = 0.3;
+  const PatchMesh mesh = buildPatchMesh(scene, {target, 0.005}, Progress::none());
+  ASSERT_EQ(mesh.regions.size(), 2u);
+  EXPECT_EQ(mesh.fallbackRegions, 1u);
+  EXPECT_EQ(mesh.keptRegions, 1u);
+  EXPECT_EQ(mesh.regions[1].patches.size(), 1u);
+  for (const Vec3& v : mesh.vertices) EXPECT_TRUE(v.allFinite());
+  EXPECT_NEAR(patchArea(mesh), sceneArea(scene), 1e-9 * sceneArea(scene));
+  for (const std::uint32_t p : mesh.regions[0].patches)
+    EXPECT_LE(maxEdge(mesh, p), 4.0 / 3.0 * target + 1e-12);
+  EXPECT_LE(mesh.regions[0].patches.size(),
+            static_cast<std::size_t>(8 * (0.015 / 0.09 + 6.01 / 0.3) + 6.01 / 0.01 + 16));
 }
 
 TEST(PatchMesh, ReportsProgressAndCancels) {
@@ -371,8 +461,9 @@ TEST(PatchMesh, ReportsProgressAndCancels) {
 
 TEST(PatchMesh, ApartmentSampleKeepsItsArea) {
   Diagnostics diagnostics;
-  const Scene scene = io::readPlan(std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/apartment/apartment.plan.json",
-                                   diagnostics);
+  const Scene scene =
+      io::readPlan(std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/apartment/apartment.plan.json",
+                   diagnostics);
   ASSERT_GT(scene.triangleCount(), 0u);
   const double target = 0.3;
   const PatchMesh mesh = buildPatchMesh(scene, {target}, Progress::none());

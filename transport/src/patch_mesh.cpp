@@ -14,8 +14,8 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -26,9 +26,14 @@
 #include <unordered_set>
 #include <utility>
 
+#include "region_outline.h"
+
 namespace luxplan::transport {
 
 namespace {
+
+using detail::RegionOutline;
+using detail::RegionTriangles;
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -78,10 +83,12 @@ class ConstraintMap {
   explicit ConstraintMap(TriMesh& mesh) : m_mesh(&mesh) { mesh.add_property(m_property); }
 
   friend bool get(const ConstraintMap& map, key_type e) {
-    return map.m_mesh->property(map.m_property, TriMesh::EdgeHandle(static_cast<int>(e.idx()))) != 0;
+    return map.m_mesh->property(map.m_property, TriMesh::EdgeHandle(static_cast<int>(e.idx()))) !=
+           0;
   }
   friend void put(const ConstraintMap& map, key_type e, bool constrained) {
-    map.m_mesh->property(map.m_property, TriMesh::EdgeHandle(static_cast<int>(e.idx()))) = constrained ? 1 : 0;
+    map.m_mesh->property(map.m_property, TriMesh::EdgeHandle(static_cast<int>(e.idx()))) =
+        constrained ? 1 : 0;
   }
   void release() { m_mesh->remove_property(m_property); }
 
@@ -109,6 +116,21 @@ constexpr double kMaxEdgeFactor = 1.4;
 // A remeshed region whose area differs from its source by more than this (relative) is
 // rejected, and the next way of meshing it is tried (see remeshRegion).
 constexpr double kAreaTolerance = 1e-9;
+
+// A region may have at most kBudgetFactor × (A / h² + P / h) + P / kMinStripWidth + kBudgetBase
+// patches (A its area, P its border's length, h the target): a mesh of edges near h needs about
+// 2.3 A / h² inside and P / h along the border, and a strip of width w one row of about
+// 1.3 P / (2 w). Slivers narrower than about a centimetre exceed the budget and keep their faces,
+// bisected to the target.
+constexpr double kBudgetFactor = 8;
+constexpr double kMinStripWidth = 0.01;  // m
+constexpr double kBudgetBase = 16;
+// Delaunay refinement is not tried on borders with an angle below this (rad): CGAL's cluster
+// splitting was seen to compute NaN points near such angles, which no exception reports.
+constexpr double kMinBorderAngle = 0.5 * std::numbers::pi / 180;
+// Border points collinear with their neighbours are dropped next to edges shorter than this ×
+// the target (see detail::regionOutline).
+constexpr double kShortBorderEdge = 0.1;
 
 Vec3 toVec3(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
 
@@ -178,7 +200,8 @@ TriMesh regionMesh(const Scene& scene, const std::vector<std::uint32_t>& faces, 
     for (int k = 0; k < 3; ++k) v[k] = welder.vertexFor(tri[k], verts[tri[k]]);
     if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0]) continue;  // collapsed by the weld
     bool conflict = false;
-    for (int k = 0; k < 3; ++k) conflict |= usedHalfedges.contains(directedKey(v[k], v[(k + 1) % 3]));
+    for (int k = 0; k < 3; ++k)
+      conflict |= usedHalfedges.contains(directedKey(v[k], v[(k + 1) % 3]));
     TriMesh::FaceHandle f;
     if (!conflict) f = mesh.add_face(v[0], v[1], v[2]);
     if (!f.is_valid()) {
@@ -196,7 +219,8 @@ TriMesh regionMesh(const Scene& scene, const std::vector<std::uint32_t>& faces, 
 
 Vec3 faceNormalOf(const TriMesh& mesh, TriMesh::FaceHandle f) {
   auto it = mesh.cfv_iter(f);
-  const Vec3 a = toVec3(mesh.point(*it)), b = toVec3(mesh.point(*++it)), c = toVec3(mesh.point(*++it));
+  const Vec3 a = toVec3(mesh.point(*it)), b = toVec3(mesh.point(*++it)),
+             c = toVec3(mesh.point(*++it));
   return (b - a).cross(c - a);
 }
 
@@ -208,7 +232,8 @@ std::vector<std::pair<VertexHandle, VertexHandle>> constrainedEdges(const TriMes
     bool constrained = mesh.is_boundary(e);
     if (!constrained) {
       const Vec3 n0 = faceNormalOf(mesh, mesh.face_handle(h)).normalized();
-      const Vec3 n1 = faceNormalOf(mesh, mesh.face_handle(mesh.opposite_halfedge_handle(h))).normalized();
+      const Vec3 n1 =
+          faceNormalOf(mesh, mesh.face_handle(mesh.opposite_halfedge_handle(h))).normalized();
       constrained = n0.dot(n1) < kSharpCosine;
     }
     if (constrained) edges.emplace_back(mesh.from_vertex_handle(h), mesh.to_vertex_handle(h));
@@ -245,19 +270,11 @@ void splitConstrainedEdges(TriMesh& mesh, double target, const ConstraintMap& is
 // The edge length a region is remeshed at: the target, but no more than about the width of a
 // narrow region (2 A / P is the width of a long strip), so that a strip thinner than the target
 // becomes one row of well-shaped triangles instead of right triangles of aspect target : width.
-double regionTarget(const TriMesh& mesh, double area, double target) {
-  double perimeter = 0;
-  for (const auto e : mesh.edges())
-    if (mesh.is_boundary(e)) perimeter += mesh.calc_edge_length(e);
+double regionTarget(double area, double perimeter, double target) {
   if (!(perimeter > 0)) return target;
   constexpr double kWidthsPerEdge = 1.5;
   return std::min(target, kWidthsPerEdge * 2 * area / perimeter);
 }
-
-struct RegionTriangles {
-  std::vector<Vec3> vertices;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-};
 
 // The mesh's faces as triangles wound along `normal`. CGAL keeps the input orientation; should
 // a whole region come back reversed it is flipped, but a region with some faces reversed (folded)
@@ -280,7 +297,8 @@ bool extractTriangles(const TriMesh& mesh, const Vec3& normal, double minArea, R
     const double a = 0.5 * n.norm();
     if (a <= minArea) continue;
     for (k = 0; k < 3; ++k) {
-      auto [it, added] = index.try_emplace(handles[k].idx(), static_cast<std::uint32_t>(out.vertices.size()));
+      auto [it, added] =
+          index.try_emplace(handles[k].idx(), static_cast<std::uint32_t>(out.vertices.size()));
       if (added) out.vertices.push_back(p[k]);
       tri[k] = it->second;
     }
@@ -294,11 +312,12 @@ bool extractTriangles(const TriMesh& mesh, const Vec3& normal, double minArea, R
   return true;
 }
 
-// The region's source faces as patches: the fallback when remeshing fails.
+// The region's non-degenerate source faces as patches, unchanged.
 RegionTriangles sourceTriangles(const Scene& scene, const SourceRegion& source) {
   RegionTriangles out;
   std::unordered_map<std::uint32_t, std::uint32_t> index;
   for (const std::uint32_t t : source.faces) {
+    if (!(scene.faceArea(t) > 0)) continue;
     std::array<std::uint32_t, 3> tri{};
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t v = scene.triangles()[t][k];
@@ -322,7 +341,8 @@ Quality qualityOf(const RegionTriangles& patches) {
   for (const auto& tri : patches.triangles)
     for (int k = 0; k < 3; ++k) {
       const Vec3& p = patches.vertices[tri[k]];
-      const Vec3 a = patches.vertices[tri[(k + 1) % 3]] - p, b = patches.vertices[tri[(k + 2) % 3]] - p;
+      const Vec3 a = patches.vertices[tri[(k + 1) % 3]] - p,
+                 b = patches.vertices[tri[(k + 2) % 3]] - p;
       const double cosine = std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0);
       q.minAngleDeg = std::min(q.minAngleDeg, std::acos(cosine) * 180 / std::numbers::pi);
       q.maxEdge = std::max(q.maxEdge, a.norm());
@@ -330,16 +350,11 @@ Quality qualityOf(const RegionTriangles& patches) {
   return q;
 }
 
-// The border of the region's welded mesh as segments, and its faces, ready for either mesher.
-struct RegionInput {
-  TriMesh mesh;
-  std::vector<std::pair<Vec3, Vec3>> border;
-};
-
 // CGAL isotropic remeshing of the region at `edgeLength` (m), borders split to it and protected.
 // Empty when the result is not a faithful cover of the region (area or orientation).
-std::optional<RegionTriangles> isotropicPatches(TriMesh mesh, const SourceRegion& source, double sourceArea,
-                                                double edgeLength) {
+std::optional<RegionTriangles> isotropicPatches(TriMesh mesh, const SourceRegion& source,
+                                                double sourceArea, double edgeLength,
+                                                std::size_t maxPatches) {
   const PointMap points(mesh);
   ConstraintMap isConstrained(mesh);
   splitConstrainedEdges(mesh, edgeLength, isConstrained);
@@ -355,8 +370,10 @@ std::optional<RegionTriangles> isotropicPatches(TriMesh mesh, const SourceRegion
   mesh.garbage_collection();
   RegionTriangles out;
   double area = 0;
-  if (extractTriangles(mesh, source.region.normal, kDegenerateArea * edgeLength * edgeLength, out, area) &&
-      std::abs(area - sourceArea) <= kAreaTolerance * sourceArea)
+  if (extractTriangles(mesh, source.region.normal, kDegenerateArea * edgeLength * edgeLength, out,
+                       area) &&
+      std::abs(area - sourceArea) <= kAreaTolerance * sourceArea &&
+      out.triangles.size() <= maxPatches)
     return out;
   return std::nullopt;
 }
@@ -366,27 +383,75 @@ std::optional<RegionTriangles> isotropicPatches(TriMesh mesh, const SourceRegion
 // that, edges at most 4/3 × `edgeLength`, and graded: finer only where the region is narrow. It
 // seeds the isotropic remeshing, and is kept itself where the uniform isotropic remeshing cannot
 // resolve a feature narrower than the target.
+//
+// The mesher's kernel checks the points it constructs. CGAL's cluster splitting (acute border
+// corners, Shewchuk's "concentric shells") was seen to make a NaN point from the border of a
+// duplex.ifc ceiling; the first exact predicate on it converts NaN to GMP, which raises SIGFPE,
+// and no exception. A non-finite point, or a zero shift (on which the shell search loops
+// forever), throws NonFinitePoint instead, and the region takes another path. Clusters form only
+// at border angles below 60°; other regions keep CGAL's own kernel (deriving from it was seen to
+// change the floor plans' links by 0.01 %, and those stay as they were).
+struct NonFinitePoint : std::runtime_error {
+  NonFinitePoint()
+      : std::runtime_error("patch mesh: CGAL's mesher constructed a non-finite point") {}
+};
+
+bool isFinite(const Kernel::Point_2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+
+struct MeshKernel : public Kernel {
+  struct Construct_translated_point_2 : public Kernel::Construct_translated_point_2 {
+    Kernel::Point_2 operator()(const Kernel::Point_2& p, const Kernel::Vector_2& shift) const {
+      if (!(shift.x() != 0 || shift.y() != 0)) throw NonFinitePoint();
+      const Kernel::Point_2 q = Kernel::Construct_translated_point_2::operator()(p, shift);
+      if (!isFinite(q)) throw NonFinitePoint();
+      return q;
+    }
+  };
+  struct Construct_circumcenter_2 : public Kernel::Construct_circumcenter_2 {
+    using Kernel::Construct_circumcenter_2::operator();
+    Kernel::Point_2 operator()(const Kernel::Point_2& p, const Kernel::Point_2& q,
+                               const Kernel::Point_2& r) const {
+      const Kernel::Point_2 c = Kernel::Construct_circumcenter_2::operator()(p, q, r);
+      if (!isFinite(c)) throw NonFinitePoint();
+      return c;
+    }
+  };
+  Construct_translated_point_2 construct_translated_point_2_object() const { return {}; }
+  Construct_circumcenter_2 construct_circumcenter_2_object() const { return {}; }
+};
+
 struct MeshVertexInfo {
   int source = -1;  // index into the region's border points, −1 for a point the mesher added
 };
-using MeshVb = CGAL::Triangulation_vertex_base_with_info_2<MeshVertexInfo, Kernel,
-                                                           CGAL::Delaunay_mesh_vertex_base_2<Kernel>>;
-using MeshFb = CGAL::Delaunay_mesh_face_base_2<Kernel>;
-using MeshTds = CGAL::Triangulation_data_structure_2<MeshVb, MeshFb>;
-using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, MeshTds, CGAL::Exact_predicates_tag>;
-using MeshCriteria = CGAL::Delaunay_mesh_size_criteria_2<Cdt>;
+template <class K>
+using MeshCdt = CGAL::Constrained_Delaunay_triangulation_2<
+    K,
+    CGAL::Triangulation_data_structure_2<
+        CGAL::Triangulation_vertex_base_with_info_2<MeshVertexInfo, K,
+                                                    CGAL::Delaunay_mesh_vertex_base_2<K>>,
+        CGAL::Delaunay_mesh_face_base_2<K>>,
+    CGAL::Exact_predicates_tag>;
+using PlainCdt = MeshCdt<Kernel>;
+using CheckedCdt = MeshCdt<MeshKernel>;
+// Border angles below this (rad) make CGAL's mesher split edges in clusters (concentric shells).
+constexpr double kClusterAngle = std::numbers::pi / 3;
 
-std::optional<RegionTriangles> delaunayPatches(const Scene& scene, const RegionInput& input,
-                                               const SourceRegion& source, double sourceArea, double edgeLength) {
+// `border`: the outline's border as segments (in the order CGAL is to see them), m.
+template <class Cdt>
+std::optional<RegionTriangles> delaunayPatches(const RegionOutline& outline,
+                                               const std::vector<std::pair<Vec3, Vec3>>& border,
+                                               const SourceRegion& source, double edgeLength,
+                                               std::size_t maxPatches) {
   const double maxEdge = 4.0 / 3.0 * edgeLength;
   const Vec3 n = source.region.normal;
-  const Vec3 u = n.unitOrthogonal(), v = n.cross(u);  // u × v = n: counter-clockwise in 2D is along n
-  auto flat = [&](const Vec3& p) { return Kernel::Point_2(u.dot(p), v.dot(p)); };
+  using Point_2 = typename Cdt::Point;
+  using Vertex_handle = typename Cdt::Vertex_handle;
+  auto flat = [&](const Vec3& p) { return Point_2(outline.u.dot(p), outline.v.dot(p)); };
 
   Cdt cdt;
   std::vector<Vec3> borderPoints;
   auto vertexAt = [&](const Vec3& p) {
-    const Cdt::Vertex_handle h = cdt.insert(flat(p));
+    const Vertex_handle h = cdt.insert(flat(p));
     if (h->info().source < 0) {
       h->info().source = static_cast<int>(borderPoints.size());
       borderPoints.push_back(p);
@@ -396,44 +461,48 @@ std::optional<RegionTriangles> delaunayPatches(const Scene& scene, const RegionI
   // The border is inserted unsplit: the mesher splits it (by halving) where the size bound or an
   // encroaching point asks for it. Splitting it into even pieces beforehand makes chains of
   // nearly collinear constraints, on which CGAL's mesher was seen to cycle without inserting.
-  for (const auto& [a, b] : input.border) {
-    const Cdt::Vertex_handle ha = vertexAt(a), hb = vertexAt(b);
+  for (const auto& [a, b] : border) {
+    const Vertex_handle ha = vertexAt(a), hb = vertexAt(b);
     if (ha != hb) cdt.insert_constraint(ha, hb);
   }
   if (cdt.dimension() < 2) return std::nullopt;
+  // Crossing or overlapping constraints (overlapping faces) make CGAL construct intersection
+  // points, inexactly: such borders are not meshed here.
+  if (cdt.number_of_vertices() != borderPoints.size()) return std::nullopt;
 
-  // Inside: the face's centroid lies in one of the source faces (robust to holes, overlaps and
-  // T-junctions, where a parity count over the border would not be).
-  std::vector<std::array<Kernel::Point_2, 3>> sourceTriangles;
-  for (const std::uint32_t t : source.faces) {
-    const auto& tri = scene.triangles()[t];
-    sourceTriangles.push_back({flat(scene.vertices()[tri[0]]), flat(scene.vertices()[tri[1]]),
-                               flat(scene.vertices()[tri[2]])});
-  }
-  auto inside = [&](const Kernel::Point_2& c) {
-    for (const auto& tri : sourceTriangles) {
-      const auto o0 = CGAL::orientation(tri[0], tri[1], c), o1 = CGAL::orientation(tri[1], tri[2], c),
-                 o2 = CGAL::orientation(tri[2], tri[0], c);
+  // Inside: the face's centroid lies in one of the cleaned faces (robust to holes and overlaps,
+  // where a parity count over the border would not be).
+  std::vector<std::array<Point_2, 3>> triangles;
+  triangles.reserve(outline.triangles.size());
+  const auto point2 = [&](std::uint32_t k) {
+    return Point_2(outline.points[k].x(), outline.points[k].y());
+  };
+  for (const auto& tri : outline.triangles)
+    triangles.push_back({point2(tri[0]), point2(tri[1]), point2(tri[2])});
+  auto inside = [&](const Point_2& c) {
+    for (const auto& tri : triangles) {
+      const Point_2 &p0 = tri[0], &p1 = tri[1], &p2 = tri[2];
+      const auto o0 = CGAL::orientation(p0, p1, c), o1 = CGAL::orientation(p1, p2, c),
+                 o2 = CGAL::orientation(p2, p0, c);
       const bool hasLeft = o0 == CGAL::LEFT_TURN || o1 == CGAL::LEFT_TURN || o2 == CGAL::LEFT_TURN;
-      const bool hasRight = o0 == CGAL::RIGHT_TURN || o1 == CGAL::RIGHT_TURN || o2 == CGAL::RIGHT_TURN;
+      const bool hasRight =
+          o0 == CGAL::RIGHT_TURN || o1 == CGAL::RIGHT_TURN || o2 == CGAL::RIGHT_TURN;
       if (!(hasLeft && hasRight)) return true;
     }
     return false;
   };
   for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
     f->set_in_domain(!cdt.is_infinite(f) &&
-                     inside(CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point())));
+                     inside(CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(),
+                                           f->vertex(2)->point())));
 
-  CGAL::Delaunay_mesher_2<Cdt, MeshCriteria> mesher(cdt, MeshCriteria(0.125, maxEdge));
+  CGAL::Delaunay_mesher_2<Cdt, CGAL::Delaunay_mesh_size_criteria_2<Cdt>> mesher(
+      cdt, CGAL::Delaunay_mesh_size_criteria_2<Cdt>(0.125, maxEdge));
   mesher.init(true);
-  // Each step inserts at most one point. A budget of many times the points a mesh of this size
-  // needs turns any cycling of the mesher into a failure of this path instead of a hang.
-  double perimeter = 0;
-  for (const auto& [a, b] : input.border) perimeter += (b - a).norm();
-  const double expectedPoints = sourceArea / (0.1 * maxEdge * maxEdge) + perimeter / (0.1 * maxEdge);
-  const double budget = 1000 + 20 * expectedPoints;
-  for (double step = 0; mesher.step_by_step_refine_mesh(); ++step)
-    if (step > budget) return std::nullopt;
+  // Each step inserts at most one point, and each point adds about two triangles: past the
+  // region's patch budget (which also ends any cycling of the mesher) this path fails.
+  for (std::size_t step = 0; mesher.step_by_step_refine_mesh(); ++step)
+    if (2 * step > maxPatches) return std::nullopt;
 
   RegionTriangles out;
   std::unordered_map<const void*, std::uint32_t> index;
@@ -442,13 +511,17 @@ std::optional<RegionTriangles> delaunayPatches(const Scene& scene, const RegionI
     if (!f->is_in_domain()) continue;
     std::array<std::uint32_t, 3> tri{};
     for (int k = 0; k < 3; ++k) {
-      const Cdt::Vertex_handle h = f->vertex(k);
+      const Vertex_handle h = f->vertex(k);
       auto [it, added] = index.try_emplace(&*h, static_cast<std::uint32_t>(out.vertices.size()));
       if (added) {
         // Border points keep their 3D position exactly; added points go onto the plane.
         const auto& p = h->point();
-        out.vertices.push_back(h->info().source >= 0 ? borderPoints[h->info().source]
-                                                     : Vec3(source.region.offset * n + p.x() * u + p.y() * v));
+        const Vec3 position =
+            h->info().source >= 0
+                ? borderPoints[static_cast<std::size_t>(h->info().source)]
+                : Vec3(source.region.offset * n + p.x() * outline.u + p.y() * outline.v);
+        if (!position.allFinite()) return std::nullopt;
+        out.vertices.push_back(position);
       }
       tri[k] = it->second;
     }
@@ -458,22 +531,18 @@ std::optional<RegionTriangles> delaunayPatches(const Scene& scene, const RegionI
     area += 0.5 * normal.norm();
     out.triangles.push_back(tri);
   }
-  if (std::abs(area - sourceArea) > kAreaTolerance * sourceArea) return std::nullopt;
+  if (out.triangles.size() > maxPatches) return std::nullopt;
+  if (!(std::abs(area - outline.area) <= kAreaTolerance * outline.area)) return std::nullopt;
   return out;
 }
 
-RegionInput regionInput(const Scene& scene, const SourceRegion& source, double weld) {
-  RegionInput input{regionMesh(scene, source.faces, weld), {}};
-  const PointMap points(input.mesh);
-  PMP::duplicate_non_manifold_vertices(input.mesh, PMP::parameters::vertex_point_map(points));
-  input.mesh.garbage_collection();
-  for (const auto e : input.mesh.edges())
-    if (input.mesh.is_boundary(e)) {
-      const auto h = input.mesh.halfedge_handle(e, 0);
-      input.border.emplace_back(toVec3(input.mesh.point(input.mesh.from_vertex_handle(h))),
-                                toVec3(input.mesh.point(input.mesh.to_vertex_handle(h))));
-    }
-  return input;
+// The region's welded 3D mesh, for isotropic remeshing from its own faces.
+TriMesh regionInputMesh(const Scene& scene, const SourceRegion& source, double weld) {
+  TriMesh mesh = regionMesh(scene, source.faces, weld);
+  const PointMap points(mesh);
+  PMP::duplicate_non_manifold_vertices(mesh, PMP::parameters::vertex_point_map(points));
+  mesh.garbage_collection();
+  return mesh;
 }
 
 // An OpenMesh mesh of triangles that form a manifold (the Delaunay mesher's output).
@@ -485,8 +554,10 @@ TriMesh meshOf(const RegionTriangles& patches) {
   mesh.request_face_status();
   std::vector<VertexHandle> handles;
   handles.reserve(patches.vertices.size());
-  for (const Vec3& p : patches.vertices) handles.push_back(mesh.add_vertex(TriMesh::Point(p.x(), p.y(), p.z())));
-  for (const auto& tri : patches.triangles) mesh.add_face(handles[tri[0]], handles[tri[1]], handles[tri[2]]);
+  for (const Vec3& p : patches.vertices)
+    handles.push_back(mesh.add_vertex(TriMesh::Point(p.x(), p.y(), p.z())));
+  for (const auto& tri : patches.triangles)
+    mesh.add_face(handles[tri[0]], handles[tri[1]], handles[tri[2]]);
   return mesh;
 }
 
@@ -494,36 +565,89 @@ bool acceptable(const Quality& q, double target) {
   return q.minAngleDeg >= kMinAngleDeg && q.maxEdge <= kMaxEdgeFactor * target;
 }
 
-// Patches of one region. The region is first meshed by Delaunay refinement (good angles, graded
-// at narrow features), which then seeds the isotropic remeshing (more uniform patch sizes); the
-// isotropic result is kept where it meets the angle and edge bounds, the Delaunay mesh
-// elsewhere. Inputs the Delaunay path cannot take (overlapping faces) are remeshed isotropically
-// from their own faces; the source faces themselves are the last resort.
-RegionTriangles remeshRegion(const Scene& scene, const SourceRegion& source, double target, double weld) {
+// How a region's patches were made.
+enum class RegionMeshing { Remeshed, Kept, Fallback };
+
+// Patches of one region. The region is cleaned in its plane (regionOutline) and meshed by
+// Delaunay refinement (good angles, graded at narrow features), which then seeds the isotropic
+// remeshing (more uniform patch sizes); the isotropic result is kept where it meets the angle
+// and edge bounds, the Delaunay mesh elsewhere. Borders the Delaunay path cannot take
+// (overlapping faces) are remeshed isotropically from their own faces. Regions below the
+// minimum patch area keep their faces; where every way fails or exceeds the patch budget, the
+// source faces are bisected to the target (the fallback).
+RegionTriangles remeshRegion(const Scene& scene, const SourceRegion& source, double target,
+                             double minArea, double weld, RegionMeshing& how) {
   double sourceArea = 0;
   for (const std::uint32_t t : source.faces) sourceArea += scene.faceArea(t);
+  how = RegionMeshing::Kept;
+  if (sourceArea < minArea) return sourceTriangles(scene, source);
+  how = RegionMeshing::Remeshed;
   std::optional<RegionTriangles> delaunay, isotropic;
+  std::size_t fallbackBudget = source.faces.size();
   try {
-    const RegionInput input = regionInput(scene, source, weld);
-    const double edgeLength = regionTarget(input.mesh, sourceArea, target);
-    delaunay = delaunayPatches(scene, input, source, sourceArea, edgeLength);
+    const RegionOutline outline = detail::regionOutline(scene, source, kShortBorderEdge * target);
+    const double perimeter = outline.perimeter;
+    const double budget = kBudgetFactor * (sourceArea / (target * target) + perimeter / target) +
+                          perimeter / kMinStripWidth + kBudgetBase;
+    const auto maxPatches = static_cast<std::size_t>(budget);
+    fallbackBudget = std::max(fallbackBudget, maxPatches);
+    const double edgeLength = regionTarget(sourceArea, perimeter, target);
+    // About 2.3 A / e² equilateral triangles of edge e cover the region.
+    const bool isotropicFits = 2.3 * sourceArea / (edgeLength * edgeLength) <= budget;
+    // A region the cleaning left as it was gets its border from its welded mesh, in that
+    // mesh's edge order, as before the cleaning existed: CGAL's refinement depends on the
+    // order, and the floor plans' patch meshes stay exactly as they were.
+    const bool cleaned =
+        outline.mergedPoints + outline.droppedFaces + outline.splitEdges + outline.collinearPoints >
+        0;
+    std::optional<TriMesh> inputMesh;
+    if (!cleaned) inputMesh = regionInputMesh(scene, source, weld);
+    std::vector<std::pair<Vec3, Vec3>> border;
+    if (inputMesh) {
+      for (const auto e : inputMesh->edges())
+        if (inputMesh->is_boundary(e)) {
+          const auto h = inputMesh->halfedge_handle(e, 0);
+          border.emplace_back(toVec3(inputMesh->point(inputMesh->from_vertex_handle(h))),
+                              toVec3(inputMesh->point(inputMesh->to_vertex_handle(h))));
+        }
+    } else {
+      for (const auto& [a, b] : outline.border)
+        border.emplace_back(outline.positions[a], outline.positions[b]);
+    }
+    if (!border.empty() && outline.area > 0 && outline.minBorderAngle >= kMinBorderAngle)
+      delaunay = outline.minBorderAngle < kClusterAngle
+                     ? delaunayPatches<CheckedCdt>(outline, border, source, edgeLength, maxPatches)
+                     : delaunayPatches<PlainCdt>(outline, border, source, edgeLength, maxPatches);
+
     if (delaunay) {
-      isotropic = isotropicPatches(meshOf(*delaunay), source, sourceArea, edgeLength);
+      if (isotropicFits)
+        isotropic =
+            isotropicPatches(meshOf(*delaunay), source, outline.area, edgeLength, maxPatches);
       if (isotropic && acceptable(qualityOf(*isotropic), target)) return std::move(*isotropic);
       return std::move(*delaunay);
     }
-    isotropic = isotropicPatches(input.mesh, source, sourceArea, edgeLength);
+    // Only for borders without acute corners: CGAL's isotropic remeshing of slivers was seen to
+    // take minutes (80 s for a 3 m wedge with a 0.19° tip).
+    if (isotropicFits && inputMesh && outline.minBorderAngle >= kClusterAngle)
+      isotropic = isotropicPatches(*inputMesh, source, sourceArea, edgeLength, maxPatches);
   } catch (const std::exception&) {
-    // A CGAL precondition on an unusual input: keep what succeeded rather than fail the model.
+    // A CGAL precondition, or a non-finite point of the mesher (NonFinitePoint), on an unusual
+    // input: keep what succeeded rather than fail the model.
   }
   if (delaunay) return std::move(*delaunay);
   if (isotropic) return std::move(*isotropic);
-  return sourceTriangles(scene, source);
+  how = RegionMeshing::Fallback;
+  // Bisected to the split threshold of the other paths; where even that exceeds the budget
+  // (long slivers), the source faces stay as they are.
+  RegionTriangles bisected = detail::bisectedSourceFaces(scene, source, 4.0 / 3.0 * target);
+  if (bisected.triangles.size() > fallbackBudget) return sourceTriangles(scene, source);
+  return bisected;
 }
 
 }  // namespace
 
-PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings, Progress& progress) {
+PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
+                         Progress& progress) {
   const double target = settings.targetEdgeLength;
   if (!(target > 0) || !std::isfinite(target))
     throw std::invalid_argument("patch mesh: the target edge length must be a positive length");
@@ -537,7 +661,11 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings, 
   progress.report("patch mesh", 0);
   for (std::size_t r = 0; r < sources.size(); ++r) {
     progress.check();
-    RegionTriangles patches = remeshRegion(scene, sources[r], target, weld);
+    RegionMeshing how = RegionMeshing::Remeshed;
+    RegionTriangles patches =
+        remeshRegion(scene, sources[r], target, settings.minPatchArea, weld, how);
+    if (how == RegionMeshing::Kept) ++mesh.keptRegions;
+    if (how == RegionMeshing::Fallback) ++mesh.fallbackRegions;
     PatchRegion& region = mesh.regions.emplace_back(std::move(sources[r].region));
     const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
     mesh.vertices.insert(mesh.vertices.end(), patches.vertices.begin(), patches.vertices.end());

@@ -54,7 +54,7 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
                                const RadiositySettings& settings, Progress& progress, bool withLinks)
     : m_settings(settings), m_caster(&caster) {
   const auto start = Clock::now();
-  m_mesh = buildPatchMesh(scene, PatchMeshSettings{settings.patchSize}, progress);
+  m_mesh = buildPatchMesh(scene, PatchMeshSettings{settings.patchSize, settings.minArea}, progress);
   m_hierarchy = std::make_unique<Hierarchy>(m_mesh);
   m_stats.meshSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   m_stats.patches = m_mesh.patchCount();

@@ -13,6 +13,7 @@ namespace luxplan::transport {
 
 struct PatchMeshSettings {
   double targetEdgeLength = 0.3;  ///< CGAL isotropic remeshing target, m (> 0)
+  double minPatchArea = 0.005;    ///< regions smaller than this keep their faces, m²
 };
 
 /// A planar region: connected-or-not faces of one source element that share a plane and all
@@ -24,20 +25,22 @@ struct PatchRegion {
   double reflectance = 0;       ///< ρ of the material
   SurfaceRole role = SurfaceRole::Other;
   std::int32_t room = -1;
-  std::uint32_t element = 0;    ///< index into Scene::elements()
+  std::uint32_t element = 0;           ///< index into Scene::elements()
   std::vector<std::uint32_t> patches;  ///< indices of its patches
 };
 
 /// Triangular patches with their region. Patches of different regions do not share vertices.
 struct PatchMesh {
-  std::vector<Vec3> vertices;                          ///< m
+  std::vector<Vec3> vertices;                           ///< m
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< patches, wound like the source faces
-  std::vector<std::uint32_t> patchRegion;              ///< region of each patch
+  std::vector<std::uint32_t> patchRegion;               ///< region of each patch
   std::vector<PatchRegion> regions;
+  std::size_t keptRegions = 0;      ///< regions below the minimum patch area, faces kept
+  std::size_t fallbackRegions = 0;  ///< regions CGAL could not mesh within budget: faces bisected
 
   std::size_t patchCount() const { return triangles.size(); }
   Vec3 centroid(std::size_t patch) const;
-  double area(std::size_t patch) const;           ///< m²
+  double area(std::size_t patch) const;  ///< m²
   const Vec3& normal(std::size_t patch) const { return regions[patchRegion[patch]].normal; }
   double reflectance(std::size_t patch) const { return regions[patchRegion[patch]].reflectance; }
 };
@@ -58,12 +61,19 @@ std::vector<SourceRegion> planarRegions(const Scene& scene);
 
 /// Groups the scene's faces into planar regions (planarRegions()) and remeshes each with CGAL
 /// isotropic remeshing on OpenMesh to about `targetEdgeLength`, with the region borders and sharp
-/// edges kept (border edges split to at most 4/3 of the target first, then protected), and no slivers: the
-/// isotropic mesh is seeded by a CGAL 2D Delaunay refinement of the region and kept where no
-/// angle is below 20° and no edge above 1.4 × the target; elsewhere (features narrower than the
-/// target) the Delaunay mesh is kept, which has angles of at least about 20.7° unless the input
-/// has smaller ones, and is finer only where the region is narrow. Patches keep the winding of
-/// the source faces (right-hand normal = region normal). Degenerate input faces are skipped.
+/// edges kept (border edges split to at most 4/3 of the target first, then protected), and no
+/// slivers: the isotropic mesh is seeded by a CGAL 2D Delaunay refinement of the region and kept
+/// where no angle is below 20° and no edge above 1.4 × the target; elsewhere (features narrower
+/// than the target) the Delaunay mesh is kept, which has angles of at least about 20.7° unless the
+/// input has smaller ones, and is finer only where the region is narrow. Patches keep the winding
+/// of the source faces (right-hand normal = region normal). Degenerate input faces are skipped.
+/// Before CGAL sees a region it is cleaned in its plane: points within 0.1 mm merged, faces
+/// thinner than that dropped, edges split at T-junctions, border points collinear with their
+/// neighbours next to short edges dropped. Regions below `minPatchArea` keep their faces. A
+/// region gets at most 8 (A / h² + P / h) + P / 1 cm + 16 patches (area A, border length P, target
+/// h); one whose meshing fails (a CGAL exception, a non-finite point, crossing borders, border
+/// angles below 0.5°) or exceeds that budget keeps its faces bisected to 4/3 h (counted in
+/// fallbackRegions; unsplit where even that exceeds the budget). No patch vertex is non-finite.
 /// Reports stage "patch mesh" once per region. Throws Cancelled, and std::invalid_argument when
 /// the target edge length is not a positive finite length.
 PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings, Progress& progress);
