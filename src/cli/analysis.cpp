@@ -152,6 +152,11 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     if (!options.model) ownModel = std::make_unique<transport::RadiosityModel>(scene, caster, options.radiosity, progress);
     const transport::RadiosityModel& model = options.model ? *options.model : *ownModel;
     result.radiosity = model.stats();
+    if (model.mesh().fallbackRegions > 0)
+      diagnostics.warn(fmt::format("patch mesh: {} of {} planar regions could not be remeshed within their patch "
+                                   "budget (slivers, sub-millimetre edges or T-junctions); their faces were "
+                                   "bisected to the patch size instead",
+                                   model.mesh().fallbackRegions, model.mesh().regions.size()));
     std::vector<transport::GatherPoint> gather = gridSamples(result.grids);
     for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
     transport::LightAdaptiveResult adaptive = transport::solveAndGatherForLight(
