@@ -388,9 +388,9 @@ std::optional<RegionTriangles> isotropicPatches(TriMesh mesh, const SourceRegion
 // corners, Shewchuk's "concentric shells") was seen to make a NaN point from the border of a
 // duplex.ifc ceiling; the first exact predicate on it converts NaN to GMP, which raises SIGFPE,
 // and no exception. A non-finite point, or a zero shift (on which the shell search loops
-// forever), throws NonFinitePoint instead, and the region takes another path. Clusters form only
-// at border angles below 60°; other regions keep CGAL's own kernel (deriving from it was seen to
-// change the floor plans' links by 0.01 %, and those stay as they were).
+// forever), throws NonFinitePoint instead, and the region takes another path. Every region is
+// meshed with it: duplex.ifc also made a NaN in a region without acute corners. (Deriving from
+// CGAL's kernel changes the apartment's links by 0.01 %, its patch count not at all.)
 struct NonFinitePoint : std::runtime_error {
   NonFinitePoint()
       : std::runtime_error("patch mesh: CGAL's mesher constructed a non-finite point") {}
@@ -431,7 +431,6 @@ using MeshCdt = CGAL::Constrained_Delaunay_triangulation_2<
                                                     CGAL::Delaunay_mesh_vertex_base_2<K>>,
         CGAL::Delaunay_mesh_face_base_2<K>>,
     CGAL::Exact_predicates_tag>;
-using PlainCdt = MeshCdt<Kernel>;
 using CheckedCdt = MeshCdt<MeshKernel>;
 // Border angles below this (rad) make CGAL's mesher split edges in clusters (concentric shells).
 constexpr double kClusterAngle = std::numbers::pi / 3;
@@ -615,9 +614,7 @@ RegionTriangles remeshRegion(const Scene& scene, const SourceRegion& source, dou
         border.emplace_back(outline.positions[a], outline.positions[b]);
     }
     if (!border.empty() && outline.area > 0 && outline.minBorderAngle >= kMinBorderAngle)
-      delaunay = outline.minBorderAngle < kClusterAngle
-                     ? delaunayPatches<CheckedCdt>(outline, border, source, edgeLength, maxPatches)
-                     : delaunayPatches<PlainCdt>(outline, border, source, edgeLength, maxPatches);
+      delaunay = delaunayPatches<CheckedCdt>(outline, border, source, edgeLength, maxPatches);
 
     if (delaunay) {
       if (isotropicFits)
