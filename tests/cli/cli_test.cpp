@@ -12,60 +12,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli_support.h"
+
 namespace {
 
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr
-};
-
-CliRun luxplan(const std::string& arguments) {
-  const std::string command = std::string(LUXPLAN_CLI_PATH) + " " + arguments + " 2>&1";
-  CliRun run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-// A directory of this process's own under the temporary directory: several checkouts on one
-// machine run these tests at the same time, and a shared path let one run delete another's files.
-// Removed when the test program ends.
-fs::path testRoot() {
-  static const fs::path root = [] {
-    const fs::path dir = fs::path(::testing::TempDir()) / ("luxplan-cli-" + std::to_string(::getpid()));
-    struct Cleanup : ::testing::Environment {
-      explicit Cleanup(fs::path d) : path(std::move(d)) {}
-      void TearDown() override {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-      }
-      fs::path path;
-    };
-    ::testing::AddGlobalTestEnvironment(new Cleanup(dir));
-    return dir;
-  }();
-  return root;
-}
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = testRoot() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-nlohmann::json readJson(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
+using namespace cli_support;
 
 // 0 when every room of an analyze/design JSON passes, 3 when any fails.
 int verdictCode(const nlohmann::json& doc) {

@@ -15,64 +15,13 @@
 #include <numbers>
 #include <sstream>
 
+#include "cli_support.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exitCode = -1;
-  std::string output;
-};
-
-Outcome shell(const std::string& command) {
-  Outcome run;
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    run.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-Outcome luxplan(const std::string& arguments) {
-  return shell(std::string(LUXPLAN_CLI_PATH) + " " + arguments);
-}
-
-// A directory of this process's own under the temporary directory: several checkouts on one
-// machine run these tests at the same time, and a shared path let one run delete another's files.
-// Removed when the test program ends.
-fs::path testRoot() {
-  static const fs::path root = [] {
-    const fs::path dir =
-        fs::path(::testing::TempDir()) / ("luxplan-report-cli-" + std::to_string(::getpid()));
-    struct Cleanup : ::testing::Environment {
-      explicit Cleanup(fs::path d) : path(std::move(d)) {}
-      void TearDown() override {
-        std::error_code ignored;
-        fs::remove_all(path, ignored);
-      }
-      fs::path path;
-    };
-    ::testing::AddGlobalTestEnvironment(new Cleanup(dir));
-    return dir;
-  }();
-  return root;
-}
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = testRoot() / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-nlohmann::json readJson(const fs::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
+using namespace cli_support;
 
 std::string fixed(double v, int decimals) {
   char text[64];
@@ -157,7 +106,7 @@ TEST(ReportCli, PdfCsvAndJsonAgreeAndAPassingProjectExitsZero) {
     GTEST_SKIP() << "pdftotext (poppler-utils) is not installed";
   const fs::path dir = freshDir("pass");
   const fs::path project = apartmentProject(dir, "");
-  const Outcome run = luxplan(
+  const CliRun run = luxplan(
       "analyze " + project.string() + " --json " + (dir / "analyze.json").string() + " --report " +
       (dir / "r.pdf").string() + " --report-json " + (dir / "r.json").string() + " --report-csv " +
       (dir / "r.csv").string() + " --report-points " + (dir / "points.csv").string());
@@ -184,7 +133,7 @@ TEST(ReportCli, PdfCsvAndJsonAgreeAndAPassingProjectExitsZero) {
   }
 
   // The PDF's summary prints each room's numbers rounded: area 0.1 m², lx to 1, U0 to 0.01.
-  const Outcome text =
+  const CliRun text =
       shell(std::string(LUXPLAN_PDFTOTEXT) + " -layout " + (dir / "r.pdf").string() + " -");
   ASSERT_EQ(text.exitCode, 0) << text.output;
   const auto rows = summaryRows(text.output, rooms);
@@ -239,7 +188,7 @@ TEST(ReportCli, AFailingRoomExitsThreeAndIsMarkedFail) {
     GTEST_SKIP() << "pdftotext (poppler-utils) is not installed";
   const fs::path dir = freshDir("fail");
   const fs::path project = apartmentProject(dir, "Kitchen");
-  const Outcome run =
+  const CliRun run =
       luxplan("analyze " + project.string() + " --direct-only --report " +
               (dir / "r.pdf").string() + " --report-json " + (dir / "r.json").string());
   ASSERT_EQ(run.exitCode, 3) << run.output;
@@ -247,7 +196,7 @@ TEST(ReportCli, AFailingRoomExitsThreeAndIsMarkedFail) {
   EXPECT_FALSE(doc["all_pass"].get<bool>());
   for (const auto& room : doc["rooms"])
     EXPECT_EQ(room["pass"].get<bool>(), room["name"] != "Kitchen") << room["name"];
-  const Outcome text =
+  const CliRun text =
       shell(std::string(LUXPLAN_PDFTOTEXT) + " -layout " + (dir / "r.pdf").string() + " -");
   const auto rows = summaryRows(text.output, doc["rooms"]);
   ASSERT_EQ(rows.size(), 9u);
@@ -259,20 +208,20 @@ TEST(ReportCli, AFailingRoomExitsThreeAndIsMarkedFail) {
 TEST(ReportCli, BadInputWritesNoReport) {
   const fs::path dir = freshDir("bad");
   std::ofstream(dir / "lum.json") << "{\"luminaires\": [{\"id\": \"L\", \"position\": [1, 2]}]}";
-  const Outcome run = luxplan(
+  const CliRun run = luxplan(
       "analyze " + kData + "apartment.luxplan.json -l " + (dir / "lum.json").string() +
       " --report " + (dir / "r.pdf").string() + " --report-json " + (dir / "r.json").string());
   EXPECT_EQ(run.exitCode, 2) << run.output;
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
-  const Outcome missing = luxplan("analyze " + kData + "apartment.luxplan.json --report " +
+  const CliRun missing = luxplan("analyze " + kData + "apartment.luxplan.json --report " +
                                   (dir / "no/r.pdf").string());
   EXPECT_EQ(missing.exitCode, 2);
 }
 
 TEST(ReportCli, HelpDocumentsExitCodeThree) {
-  const Outcome help = luxplan("--help");
+  const CliRun help = luxplan("--help");
   EXPECT_NE(help.output.find("3 analyze or design"), std::string::npos) << help.output;
-  const Outcome analyze = luxplan("analyze --help");
+  const CliRun analyze = luxplan("analyze --help");
   EXPECT_NE(analyze.output.find("--report-json"), std::string::npos);
   EXPECT_NE(analyze.output.find("3 when any room fails"), std::string::npos);
 }
@@ -314,7 +263,7 @@ TEST(ReportCli, WallAndCeilingIlluminanceMatchTheFluxFractionOfAPointSource) {
                              (dir / "lum.json").string() + " --maintenance-factor 1 --report-json ";
   // Direct light only: points on the faces; the midpoint rule over pieces of ≤ 0.53 m is within
   // 0.2 % for this smooth field, so 0.5 % is the tolerance.
-  const Outcome direct = luxplan(common + (dir / "direct.json").string() + " --direct-only");
+  const CliRun direct = luxplan(common + (dir / "direct.json").string() + " --direct-only");
   ASSERT_TRUE(direct.exitCode == 0 || direct.exitCode == 3) << direct.output;
   const nlohmann::json d = readJson(dir / "direct.json")["rooms"][0];
   EXPECT_NEAR(d["walls"]["E_lx"].get<double>(), Box::wallDirect(), 5e-3 * Box::wallDirect());
@@ -327,7 +276,7 @@ TEST(ReportCli, WallAndCeilingIlluminanceMatchTheFluxFractionOfAPointSource) {
   // With interreflections (ρ = 0.02): radiosity patches, direct part plus the integrating-sphere
   // estimate ρΦ / (A (1 − ρ)) of the reflected light, A = 59 m² (2 % of the total; the estimate
   // is itself uncertain by a few tens of % in a box, hence 1.5 %).
-  const Outcome full = luxplan(common + (dir / "full.json").string());
+  const CliRun full = luxplan(common + (dir / "full.json").string());
   ASSERT_TRUE(full.exitCode == 0 || full.exitCode == 3) << full.output;
   const nlohmann::json f = readJson(dir / "full.json")["rooms"][0];
   const double indirect = 0.02 * Box::kFlux / (59.0 * 0.98);
@@ -344,14 +293,14 @@ TEST(ReportCli, TooDarkWallsFailTheRoomWithThe2021EditionOnly) {
   writeBox(dir, 0.5, R"(, "target_Em": 1, "target_U0": 0.01, "target_E_wall": 5000)");
   const std::string common = "analyze " + (dir / "box.plan.json").string() + " -l " +
                              (dir / "lum.json").string() + " --direct-only --report-json ";
-  const Outcome y2021 = luxplan(common + (dir / "2021.json").string());
+  const CliRun y2021 = luxplan(common + (dir / "2021.json").string());
   EXPECT_EQ(y2021.exitCode, 3) << y2021.output;
   const nlohmann::json a = readJson(dir / "2021.json")["rooms"][0];
   EXPECT_TRUE(a["pass_Em"].get<bool>());
   EXPECT_FALSE(a["walls"]["pass"].get<bool>());
   EXPECT_TRUE(a["ceiling"]["pass"].get<bool>());
   EXPECT_FALSE(a["pass"].get<bool>());
-  const Outcome y2011 =
+  const CliRun y2011 =
       luxplan(common + (dir / "2011.json").string() + " --grid-rule EN12464-1:2011");
   EXPECT_EQ(y2011.exitCode, 0) << y2011.output;
   EXPECT_FALSE(readJson(dir / "2011.json")["rooms"][0]["walls"]["checked"].get<bool>());
