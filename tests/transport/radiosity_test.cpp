@@ -2,6 +2,8 @@
 // Hierarchical radiosity against closed-form physics.
 #include "luxplan/transport/radiosity.h"
 
+#include "luxplan/transport/form_factor.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -57,6 +59,35 @@ std::uint32_t regionWithRole(const RadiosityModel& model, SurfaceRole role) {
   for (std::uint32_t r = 0; r < model.mesh().regions.size(); ++r)
     if (model.mesh().regions[r].role == role) return r;
   return 0;
+}
+
+TEST(FormFactor, VectorAngleMatchesAtan2) {
+  // The series atan2 of Lambert's contour terms, over the half circle and at three scales.
+  double worst = 0;
+  for (double scale : {1e-3, 1.0, 1e3})
+    for (int k = 0; k <= 200000; ++k) {
+      const double t = kPi * k / 200000;
+      const double s = scale * std::sin(t), c = scale * std::cos(t);
+      worst = std::max(worst, std::abs(vectorAngle(std::max(0.0, s), c) - std::atan2(std::max(0.0, s), c)));
+    }
+  EXPECT_LT(worst, 2e-8);
+  EXPECT_EQ(vectorAngle(0, 0), 0);
+}
+
+TEST(FormFactor, PointUnderTheCornerOfARectangle) {
+  // A differential area facing a parallel w × l rectangle, under one corner at height h:
+  // F = (1/2π)[a/√(1+a²) atan(b/√(1+a²)) + b/√(1+b²) atan(a/√(1+b²))], a = w/h, b = l/h.
+  const double h = 0.7;
+  for (const auto& [w, l] : {std::pair{1.0, 2.0}, std::pair{0.05, 0.1}, std::pair{10.0, 3.0}}) {
+    const double a = w / h, b = l / h;
+    const double closed = (a / std::sqrt(1 + a * a) * std::atan(b / std::sqrt(1 + a * a)) +
+                           b / std::sqrt(1 + b * b) * std::atan(a / std::sqrt(1 + b * b))) /
+                          (2 * kPi);
+    const Vec3 x(0, 0, 0), n(0, 0, 1);
+    const Vec3 p0(0, 0, h), p1(w, 0, h), p2(w, l, h), p3(0, l, h);
+    const double f = pointToTriangleFormFactor(x, n, p0, p1, p2) + pointToTriangleFormFactor(x, n, p0, p2, p3);
+    EXPECT_NEAR(f, closed, 1e-7 * closed) << w << " x " << l;
+  }
 }
 
 TEST(FormFactor, OpposedParallelUnitSquares) {

@@ -26,13 +26,7 @@ double pointToTriangleFormFactor(const Vec3& x, const Vec3& n, const Vec3& a, co
   for (int k = 0; k < count; ++k) {
     const Vec3& p = poly[static_cast<std::size_t>(k)];
     const Vec3& q = poly[static_cast<std::size_t>((k + 1) % count)];
-    const Vec3 cross = p.cross(q);
-    const double cn = cross.norm();
-    if (cn <= 1e-300) continue;
-    // Single precision is ample here (relative 1e-7 against the 1e-4 the solver needs) and
-    // twice as fast; this runs for every patch near a link or a gather point.
-    const double theta = std::atan2(static_cast<float>(cn), static_cast<float>(p.dot(q)));
-    sum += theta * n.dot(cross) / cn;
+    sum += contourTerm(n, p, q);
   }
   return std::min(1.0, std::abs(sum) / (2 * std::numbers::pi));
 }

@@ -28,6 +28,21 @@ Hierarchy::Hierarchy(const PatchMesh& mesh) : m_mesh(&mesh) {
   // Prefix sums of patch area in tree order, for stratified sampling.
   m_cumulativeArea.assign(m_order.size() + 1, 0.0);
   for (std::size_t k = 0; k < m_order.size(); ++k) m_cumulativeArea[k + 1] = m_cumulativeArea[k] + m_patchArea[m_order[k]];
+  // Sample points at the cached counts: link building asks for them a few million times (the
+  // apartment: 15 % of its time went to the search and the triangle lookups).
+  m_cachedOffsets.reserve(m_nodes.size() * kCachedPerNode);
+  std::vector<Vec3> points;
+  for (std::size_t n = 0; n < m_nodes.size(); ++n)
+    for (int count : kCachedCounts) {
+      stratifiedPoints(n, count, points);
+      for (const Vec3& p : points) m_cachedOffsets.push_back((p - m_nodes[n].centroid).cast<float>());
+    }
+}
+
+std::size_t Hierarchy::memoryBytes() const {
+  return m_nodes.size() * sizeof(HierarchyNode) + (m_order.size() + m_leafOfPatch.size() + m_roots.size()) * 4 +
+         (m_patchArea.size() + m_cumulativeArea.size()) * sizeof(double) +
+         m_patchCentroid.size() * sizeof(Vec3) + m_cachedOffsets.size() * sizeof(Eigen::Vector3f);
 }
 
 std::uint32_t Hierarchy::build(std::uint32_t region, std::uint32_t first, std::uint32_t count, std::int32_t parent) {
@@ -72,6 +87,20 @@ std::uint32_t Hierarchy::build(std::uint32_t region, std::uint32_t first, std::u
 }
 
 void Hierarchy::samplePoints(std::size_t node, int count, std::vector<Vec3>& points) const {
+  std::size_t offset = node * kCachedPerNode;
+  for (int cached : kCachedCounts) {
+    if (count == cached) {
+      const Vec3& centroid = m_nodes[node].centroid;
+      points.resize(static_cast<std::size_t>(cached));
+      for (std::size_t k = 0; k < points.size(); ++k) points[k] = centroid + m_cachedOffsets[offset + k].cast<double>();
+      return;
+    }
+    offset += static_cast<std::size_t>(cached);
+  }
+  stratifiedPoints(node, count, points);
+}
+
+void Hierarchy::stratifiedPoints(std::size_t node, int count, std::vector<Vec3>& points) const {
   points.clear();
   const HierarchyNode& n = m_nodes[node];
   // Stratify the node's area: sample s takes the patch covering cumulative area (s + 0.5)/count

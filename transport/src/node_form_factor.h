@@ -2,6 +2,8 @@
 // Private to transport: unoccluded form factors from a point to a hierarchy node.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -46,12 +48,36 @@ class NodeKernel {
     m_exact = allowExact && node.patchCount <= kExactPatches;
     m_points.clear();
     if (m_exact) {
+      // The node's outline: its patches wound about its normal, their directed edges, and the
+      // edges walked both ways (inner edges, shared vertices) left out, since their terms of
+      // the contour integral cancel.
+      m_edges.clear();
+      m_corners.clear();
       for (std::uint32_t k = node.firstPatch; k < node.firstPatch + node.patchCount; ++k) {
-        const auto& t = mesh.triangles[h.patchOrder()[k]];
-        m_points.push_back(mesh.vertices[t[0]]);
-        m_points.push_back(mesh.vertices[t[1]]);
-        m_points.push_back(mesh.vertices[t[2]]);
+        auto t = mesh.triangles[h.patchOrder()[k]];
+        const Vec3& a = mesh.vertices[t[0]];
+        if ((mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).dot(m_normal) < 0) std::swap(t[1], t[2]);
+        for (int e = 0; e < 3; ++e) {
+          const std::array<std::uint32_t, 2> edge{t[e], t[(e + 1) % 3]};
+          const auto reverse = std::find_if(m_edges.begin(), m_edges.end(), [&](const auto& other) {
+            return other[0] == edge[1] && other[1] == edge[0];
+          });
+          if (reverse != m_edges.end())
+            m_edges.erase(reverse);
+          else
+            m_edges.push_back(edge);
+        }
+        for (std::uint32_t v : t) {
+          m_points.push_back(mesh.vertices[v]);
+          if (std::find(m_cornerIds.begin(), m_cornerIds.begin() + static_cast<std::ptrdiff_t>(m_corners.size()), v) ==
+              m_cornerIds.begin() + static_cast<std::ptrdiff_t>(m_corners.size())) {
+            m_cornerIds[m_corners.size()] = v;
+            m_corners.push_back(mesh.vertices[v]);
+          }
+        }
       }
+      m_outline.clear();
+      for (const auto& [from, to] : m_edges) m_outline.push_back({mesh.vertices[from], mesh.vertices[to]});
       return;
     }
     h.samplePoints(q, kKernelPoints, m_points);
@@ -61,23 +87,35 @@ class NodeKernel {
   double operator()(const Vec3& x, const Vec3& n) const {
     double f = 0;
     if (m_exact) {
+      // Wholly in front of the point's plane: the contour integral over the outline. Else each
+      // patch clipped to that plane.
+      const bool inFront = std::all_of(m_corners.begin(), m_corners.end(),
+                                       [&](const Vec3& c) { return n.dot(c - x) >= 0; });
+      if (inFront) {
+        for (const auto& [p, q] : m_outline) f += contourTerm(n, p - x, q - x);
+        return std::min(1.0, std::abs(f) / (2 * std::numbers::pi));
+      }
       for (std::size_t k = 0; k + 2 < m_points.size(); k += 3)
         f += pointToTriangleFormFactor(x, n, m_points[k], m_points[k + 1], m_points[k + 2]);
       return f;
     }
+    // cos θx cos θy = (n·d)(−m·d)/r²: no square root.
     for (const Vec3& y : m_points) {
       const Vec3 d = y - x;
       const double r2 = d.squaredNorm();
-      if (r2 <= 0) continue;
-      const double r = std::sqrt(r2);
-      const double cx = n.dot(d) / r, cy = -m_normal.dot(d) / r;
-      if (cx > 0 && cy > 0) f += cx * cy * m_share / (std::numbers::pi * r2 + m_share);
+      const double ax = n.dot(d), ay = -m_normal.dot(d);
+      if (ax > 0 && ay > 0) f += ax * ay / (r2 * (std::numbers::pi * r2 + m_share));
     }
-    return f;
+    return f * m_share;
   }
 
  private:
   std::vector<Vec3> m_points;  // triangle corners (exact) or quadrature points
+  // Exact nodes: the outline's edges (as vertex ids, then as points) and the distinct corners.
+  std::vector<std::array<std::uint32_t, 2>> m_edges;
+  std::vector<std::array<Vec3, 2>> m_outline;
+  std::vector<Vec3> m_corners;
+  std::array<std::uint32_t, 3 * kExactPatches> m_cornerIds{};
   Vec3 m_normal = Vec3::UnitZ();
   double m_share = 0;
   bool m_exact = true;

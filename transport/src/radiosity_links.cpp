@@ -173,7 +173,7 @@ void RadiosityModel::link(Progress& progress) {
   m_stats.links = m_graph.links.size();
   m_stats.linkSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   m_stats.memoryBytes = m_mesh.vertices.size() * sizeof(Vec3) + m_mesh.triangles.size() * (12 + 4) +
-                        nodes * sizeof(HierarchyNode) + m_graph.memoryBytes();
+                        h.memoryBytes() + m_graph.memoryBytes();
 }
 
 std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, Progress& progress, std::uint64_t& rayCount,

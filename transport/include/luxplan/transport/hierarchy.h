@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -45,8 +46,13 @@ class Hierarchy {
   const Vec3& normal(std::size_t node) const { return m_mesh->regions[m_nodes[node].region].normal; }
 
   /// `count` points spread over the node's patches in proportion to area (stratified, fixed
-  /// pattern, so results are reproducible), m.
+  /// pattern, so results are reproducible), m. The counts links and gathers ask for most
+  /// (kCachedCounts) are computed once per node and copied.
   void samplePoints(std::size_t node, int count, std::vector<Vec3>& points) const;
+  static constexpr std::array<int, 2> kCachedCounts{8, 16};
+
+  /// Bytes held: nodes, patch order and area sums, cached sample points.
+  std::size_t memoryBytes() const;
 
  private:
   std::uint32_t build(std::uint32_t region, std::uint32_t first, std::uint32_t count, std::int32_t parent);
@@ -59,6 +65,12 @@ class Hierarchy {
   std::vector<double> m_patchArea;
   std::vector<Vec3> m_patchCentroid;
   std::vector<double> m_cumulativeArea;  // over m_order, one longer
+  // Per node, the points of samplePoints for each of kCachedCounts, one after the other, as
+  // single-precision offsets from the node's centroid (exact to 1e-7 of the node's size).
+  std::vector<Eigen::Vector3f> m_cachedOffsets;
+  static constexpr int kCachedPerNode = kCachedCounts[0] + kCachedCounts[1];
+
+  void stratifiedPoints(std::size_t node, int count, std::vector<Vec3>& points) const;
 };
 
 }  // namespace luxplan::transport
