@@ -253,9 +253,10 @@ BatchSolution solveRadiosityBatch(const RadiosityModel& model, const RowMatrix& 
     }
   }
   BatchSolution solution;
-  solution.radiosity = RowMatrix::Zero(static_cast<Eigen::Index>(nodes), m);
-  RowMatrix& B = solution.radiosity;
-  RowMatrix irradiance = RowMatrix::Zero(static_cast<Eigen::Index>(nodes), m);  // gathered, then pushed
+  using FloatRows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  FloatRows B = FloatRows::Zero(static_cast<Eigen::Index>(nodes), m);
+  FloatRows irradiance = FloatRows::Zero(static_cast<Eigen::Index>(nodes), m);  // gathered, then pushed
+  const FloatRows direct = patchDirect.cast<float>();
   auto pushPullRegion = [&](std::uint32_t r) {
     for (std::uint32_t n : preorder[r]) {
       const HierarchyNode& node = h.node(n);
@@ -265,18 +266,17 @@ BatchSolution solveRadiosityBatch(const RadiosityModel& model, const RowMatrix& 
       const HierarchyNode& node = h.node(*it);
       if (node.isLeaf()) {
         const std::uint32_t patch = h.patchOrder()[node.firstPatch];
-        B.row(*it) = node.reflectance * (patchDirect.row(patch) + irradiance.row(*it));
+        B.row(*it) = static_cast<float>(node.reflectance) * (direct.row(patch) + irradiance.row(*it));
       } else {
-        B.row(*it) = (h.node(static_cast<std::uint32_t>(node.children[0])).area * B.row(node.children[0]) +
-                      h.node(static_cast<std::uint32_t>(node.children[1])).area * B.row(node.children[1])) /
-                     node.area;
+        B.row(*it) = (static_cast<float>(h.node(static_cast<std::uint32_t>(node.children[0])).area / node.area) * B.row(node.children[0]) +
+                      static_cast<float>(h.node(static_cast<std::uint32_t>(node.children[1])).area / node.area) * B.row(node.children[1]));
       }
     }
   };
   auto power = [&]() {
     Eigen::VectorXd p = Eigen::VectorXd::Zero(m);
     for (std::uint32_t r = 0; r < regions.size(); ++r)
-      if (!regions[r].patches.empty()) p += h.node(h.roots()[r]).area * B.row(h.roots()[r]).transpose();
+      if (!regions[r].patches.empty()) p += h.node(h.roots()[r]).area * B.row(h.roots()[r]).transpose().cast<double>();
     return p;
   };
   for (std::uint32_t r = 0; r < regions.size(); ++r)
@@ -289,8 +289,15 @@ BatchSolution solveRadiosityBatch(const RadiosityModel& model, const RowMatrix& 
     for (std::uint32_t r = 0; r < regions.size(); ++r) {
       if (regions[r].patches.empty()) continue;
       for (std::uint32_t n : preorder[r]) {
-        irradiance.row(n).setZero();
-        for (std::uint32_t k = start[n]; k < start[n + 1]; ++k) irradiance.row(n) += adj[k].second * B.row(adj[k].first);
+        // Plain loops over the m columns: the compiler vectorises them, Eigen's dynamic-size
+        // row expressions cost more than the arithmetic here.
+        float* out = irradiance.row(n).data();
+        std::fill(out, out + m, 0.0f);
+        for (std::uint32_t k = start[n]; k < start[n + 1]; ++k) {
+          const auto w = static_cast<float>(adj[k].second);
+          const float* in = B.row(adj[k].first).data();
+          for (Eigen::Index c = 0; c < m; ++c) out[c] += w * in[c];
+        }
       }
       pushPullRegion(r);
     }
@@ -305,6 +312,7 @@ BatchSolution solveRadiosityBatch(const RadiosityModel& model, const RowMatrix& 
       break;
     }
   }
+  solution.radiosity = B.cast<double>();
   return solution;
 }
 
