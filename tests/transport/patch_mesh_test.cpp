@@ -402,9 +402,9 @@ TEST(PatchMesh, SubMillimetreEdgesAndTJunctionsMeshWithoutNaN) {
 }
 
 // A 3 m wedge with a 0.19° tip (a sliver CGAL's refinement must not see) and a 1.5 cm² face
-// (below the minimum patch area): the wedge falls back to its face bisected to the target, the
-// small face is kept; both keep their area, all points finite.
-TEST(PatchMesh, SliversFallBackToBisectedFacesAndTinyRegionsKeepTheirs) {
+// (below the minimum patch area): the wedge is detail (5 mm wide on average) and keeps its face
+// bisected to 4/3 of the target, with its area; the small face is no patch; all points finite.
+TEST(PatchMesh, SliversKeepBisectedFacesAndTinyRegionsAreNoPatches) {
   Scene scene;
   const std::uint32_t m = scene.materialIndex("other", 0.3);
   const std::uint32_t wedge = scene.addElement({"wedge", "test"}),
@@ -417,12 +417,14 @@ TEST(PatchMesh, SliversFallBackToBisectedFacesAndTinyRegionsKeepTheirs) {
       SurfaceRole::Other, 0, tiny);
   const double target = 0.3;
   const PatchMesh mesh = buildPatchMesh(scene, {target, 0.005}, Progress::none());
-  ASSERT_EQ(mesh.regions.size(), 2u);
-  EXPECT_EQ(mesh.fallbackRegions, 1u);
+  ASSERT_EQ(mesh.regions.size(), 1u);
+  EXPECT_EQ(mesh.fallbackRegions, 0u);
   EXPECT_EQ(mesh.keptRegions, 1u);
-  EXPECT_EQ(mesh.regions[1].patches.size(), 1u);
+  EXPECT_EQ(mesh.smallRegions, 1u);
+  EXPECT_NEAR(mesh.smallArea, 0.5 * 0.01 * 0.03, 1e-12);
+  for (const std::uint32_t p : mesh.regions[0].patches) EXPECT_LE(maxEdge(mesh, p), 4.0 / 3.0 * target + 1e-12);
   for (const Vec3& v : mesh.vertices) EXPECT_TRUE(v.allFinite());
-  EXPECT_NEAR(patchArea(mesh), sceneArea(scene), 1e-9 * sceneArea(scene));
+  EXPECT_NEAR(patchArea(mesh) + mesh.smallArea, sceneArea(scene), 1e-9 * sceneArea(scene));
   for (const std::uint32_t p : mesh.regions[0].patches)
     EXPECT_LE(maxEdge(mesh, p), 4.0 / 3.0 * target + 1e-12);
   EXPECT_LE(mesh.regions[0].patches.size(),

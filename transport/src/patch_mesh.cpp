@@ -123,6 +123,13 @@ constexpr double kAreaTolerance = 1e-9;
 // 1.3 P / (2 w). Slivers narrower than about a centimetre exceed the budget and keep their faces,
 // bisected to the target.
 constexpr double kBudgetFactor = 8;
+// Detail: regions smaller than kDetailArea (m²) or narrower on average than kDetailWidth (m;
+// twice the area over the perimeter) keep their faces, bisected to the target. Meshing them
+// with good angles takes patches about as wide as the region: a railing's or a chair's facets
+// (FZK-Haus: 7 m² of them) became 33 k of its 72 k patches, for light that is a fraction of a
+// per cent of any room's.
+constexpr double kDetailArea = 0.02;
+constexpr double kDetailWidth = 0.02;
 constexpr double kMinStripWidth = 0.01;  // m
 constexpr double kBudgetBase = 16;
 // Delaunay refinement is not tried on borders with an angle below this (rad): CGAL's cluster
@@ -571,8 +578,8 @@ enum class RegionMeshing { Remeshed, Kept, Fallback };
 // Delaunay refinement (good angles, graded at narrow features), which then seeds the isotropic
 // remeshing (more uniform patch sizes); the isotropic result is kept where it meets the angle
 // and edge bounds, the Delaunay mesh elsewhere. Borders the Delaunay path cannot take
-// (overlapping faces) are remeshed isotropically from their own faces. Regions below the
-// minimum patch area keep their faces; where every way fails or exceeds the patch budget, the
+// (overlapping faces) are remeshed isotropically from their own faces. Detail regions (small
+// or narrow, see kDetailArea) keep their faces bisected to the target; where every way fails or exceeds the patch budget, the
 // source faces are bisected to the target (the fallback).
 RegionTriangles remeshRegion(const Scene& scene, const SourceRegion& source, double target,
                              double minArea, double weld, RegionMeshing& how) {
@@ -586,6 +593,11 @@ RegionTriangles remeshRegion(const Scene& scene, const SourceRegion& source, dou
   try {
     const RegionOutline outline = detail::regionOutline(scene, source, kShortBorderEdge * target);
     const double perimeter = outline.perimeter;
+    if (sourceArea < kDetailArea || (perimeter > 0 && 2 * sourceArea / perimeter < kDetailWidth)) {
+      how = RegionMeshing::Kept;
+      RegionTriangles bisected = detail::bisectedSourceFaces(scene, source, 4.0 / 3.0 * target);
+      return bisected;
+    }
     const double budget = kBudgetFactor * (sourceArea / (target * target) + perimeter / target) +
                           perimeter / kMinStripWidth + kBudgetBase;
     const auto maxPatches = static_cast<std::size_t>(budget);
@@ -650,6 +662,12 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
     throw std::invalid_argument("patch mesh: the target edge length must be a positive length");
   PatchMesh mesh;
   progress.check();
+  if (!scene.rooms.empty())
+    for (std::size_t t = 0; t < scene.triangleCount(); ++t)
+      if (scene.faceRooms()[t] < 0) {
+        ++mesh.outsideFaces;
+        mesh.outsideArea += scene.faceArea(t);
+      }
   std::vector<SourceRegion> sources = planarRegions(scene);
   if (sources.empty()) return mesh;
   // Coincident vertices are welded within 1e-9 of the scene's size.
@@ -658,6 +676,13 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
   progress.report("patch mesh", 0);
   for (std::size_t r = 0; r < sources.size(); ++r) {
     progress.check();
+    double sourceArea = 0;
+    for (const std::uint32_t t : sources[r].faces) sourceArea += scene.faceArea(t);
+    if (sourceArea < settings.minPatchArea) {
+      ++mesh.smallRegions;
+      mesh.smallArea += sourceArea;
+      continue;
+    }
     RegionMeshing how = RegionMeshing::Remeshed;
     RegionTriangles patches =
         remeshRegion(scene, sources[r], target, settings.minPatchArea, weld, how);
@@ -670,7 +695,7 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
     for (const auto& tri : patches.triangles) {
       region.patches.push_back(static_cast<std::uint32_t>(mesh.triangles.size()));
       mesh.triangles.push_back({base + tri[0], base + tri[1], base + tri[2]});
-      mesh.patchRegion.push_back(static_cast<std::uint32_t>(r));
+      mesh.patchRegion.push_back(static_cast<std::uint32_t>(mesh.regions.size() - 1));
     }
     progress.report("patch mesh", static_cast<double>(r + 1) / static_cast<double>(sources.size()));
   }

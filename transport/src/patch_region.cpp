@@ -73,6 +73,7 @@ std::vector<SourceRegion> planarRegions(const Scene& scene) {
     const double area = scene.faceArea(t);
     const Vec3 n = scene.faceNormal(t);
     if (!(area > 0) || n.isZero()) continue;
+    if (!scene.rooms.empty() && scene.faceRooms()[t] < 0) continue;  // faces no room: not a patch
     const Vec3 c = (verts[tris[t][0]] + verts[tris[t][1]] + verts[tris[t][2]]) / 3.0;
     const double offset = n.dot(c);
     AttributeGroup& group = groups[{scene.faceElements()[t], scene.faceMaterials()[t],

@@ -64,6 +64,8 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
   m_stats.patches = m_mesh.patchCount();
   m_stats.nodes = m_hierarchy->nodes().size();
   m_stats.regions = m_mesh.regions.size();
+  m_stats.outsideFaces = m_mesh.outsideFaces;
+  m_stats.outsideArea = m_mesh.outsideArea;
 
   // Rooms that may exchange light: the same room, or rooms of one storey whose outlines lie
   // within a wall's thickness of each other (neighbours through a door or an opening).

@@ -89,8 +89,9 @@ constexpr double kRoomNudge = 0.05;
 /// Faces whose nudged centroid is this far (m) outside a room's floor-to-ceiling range still
 /// belong to it.
 constexpr double kRoomZTolerance = 0.05;
-/// Triangles that span rooms are split until their longest edge is below this (m).
-constexpr double kRoomSplitEdge = 0.3;
+/// Points closer than this (m) to a room boundary's plane count as on it: a face is cut by
+/// the plane only where it reaches further on both sides.
+constexpr double kCutTolerance = 2e-6;
 
 struct SpaceRoom {
   std::uint32_t id = 0;
@@ -439,16 +440,23 @@ class IfcReader {
     return Vec3(static_cast<double>(g[0]), static_cast<double>(g[1]), static_cast<double>(g[2])) *
            kGrid;
   }
-  struct Face {
-    std::array<GridPoint, 3> corners;
+  // A convex piece of an element's face, wholly in one room (or in none: -1).
+  struct Piece {
+    std::vector<GridPoint> corners;
     std::int32_t room;
     SurfaceRole role;
     std::uint32_t material;
   };
   struct ElementFaces {
-    std::vector<Face> faces;
-    std::map<std::pair<GridPoint, GridPoint>, GridPoint> midpoints;  // of split edges
+    std::vector<Piece> pieces;
+    std::set<GridPoint> cutPoints;  // corners made by the cuts, which may lie on other pieces' edges
   };
+  struct CutPlane {
+    Vec3 normal;
+    double offset;
+  };
+  std::vector<CutPlane> m_planes;           // scratch of cutByRooms
+  std::vector<std::vector<Vec3>> m_pieces;  // scratch of cutByRooms
 
   void addElement(const Instance& product, Category category, const Mesh& mesh) {
     if (mesh.empty()) return;
@@ -469,7 +477,7 @@ class IfcReader {
       if (n.norm() < 2e-8) continue;  // degenerate: below 0.01 mm² (corefinement slivers)
       const Vec3 normal = n.normalized();
       const SurfaceRole role = roleOf(category, predefined, normal);
-      split(g, normal, Face{g, -1, role, material(role)}, out);
+      cutByRooms(g, normal, role, out);
     }
     emit(out, element);
   }
@@ -488,57 +496,97 @@ class IfcReader {
     return -1;
   }
 
-  // Adds a triangle in the room its points face (each nudged along the normal into the room it
-  // faces); a triangle whose corners, edge midpoints and centroid do not all face one room is
-  // split in four, down to kRoomSplitEdge, so a slab under several rooms is shared out among
-  // them instead of going whole to one.
-  void split(const std::array<GridPoint, 3>& g, const Vec3& normal, Face face, ElementFaces& out) {
+  // Cuts a triangle along the boundaries of the rooms it may span (the vertical planes of their
+  // outline edges, the horizontal planes of their floors and ceilings) into convex pieces, and
+  // gives each piece the room it faces (its centroid nudged along the normal). The pieces
+  // follow the room outlines exactly, so a slab under several rooms is shared out among them
+  // with straight borders, and a face inside one room stays whole.
+  void cutByRooms(const std::array<GridPoint, 3>& g, const Vec3& normal, SurfaceRole role,
+                  ElementFaces& out) {
     const Vec3 a = position(g[0]), b = position(g[1]), c = position(g[2]);
-    const Vec3 centroid = (a + b + c) / 3;
-    const Vec3 nudge = kRoomNudge * normal;
-    face.corners = g;
-    face.room = m_scene.rooms.empty() ? -1 : roomAt(centroid + nudge);
-    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    bool uniform = true;
-    if (!m_scene.rooms.empty() && longest > kRoomSplitEdge) {
-      // Samples pulled 1 % towards the centroid, so that corners on a room's outline count.
-      for (const Vec3& p : {a, b, c, Vec3((a + b) / 2), Vec3((b + c) / 2), Vec3((c + a) / 2)})
-        if (roomAt(p + 0.01 * (centroid - p) + nudge) != face.room) {
-          uniform = false;
-          break;
-        }
-    }
-    if (uniform) {
-      out.faces.push_back(face);
-      return;
-    }
-    auto midpoint = [&](const GridPoint& p, const GridPoint& q) {
-      const auto key = std::minmax(p, q);
-      if (auto it = out.midpoints.find(key); it != out.midpoints.end()) return it->second;
-      const GridPoint m = gridPoint((position(p) + position(q)) / 2);
-      out.midpoints.emplace(key, m);
-      return m;
+    Eigen::AlignedBox3d box;
+    for (const Vec3& p : {a, b, c}) box.extend(p);
+    // Rooms whose nudged test points could fall in: their box grown by the nudge.
+    const double reach = kRoomNudge + kRoomZTolerance;
+    const Eigen::AlignedBox2d flat(box.min().head<2>() - Vec2::Constant(reach),
+                                   box.max().head<2>() + Vec2::Constant(reach));
+    std::vector<CutPlane>& planes = m_planes;
+    planes.clear();
+    auto addPlane = [&](const Vec3& n, double offset) {
+      if (std::abs(n.dot(normal)) > 0.999) return;  // parallel to the face: along it, or clear of it
+      const double lo = std::min({n.dot(a), n.dot(b), n.dot(c)}) - offset;
+      const double hi = std::max({n.dot(a), n.dot(b), n.dot(c)}) - offset;
+      if (lo > -kCutTolerance || hi < kCutTolerance) return;  // the face is on one side
+      for (const CutPlane& q : planes)
+        if (std::abs(q.offset - offset) < kCutTolerance && q.normal.dot(n) > 1 - 1e-12) return;
+      planes.push_back({n, offset});
     };
-    const GridPoint ab = midpoint(g[0], g[1]), bc = midpoint(g[1], g[2]), ca = midpoint(g[2], g[0]);
-    split({g[0], ab, ca}, normal, face, out);
-    split({ab, g[1], bc}, normal, face, out);
-    split({ca, bc, g[2]}, normal, face, out);
-    split({ab, bc, ca}, normal, face, out);
+    for (std::size_t r = 0; r < m_scene.rooms.size(); ++r) {
+      const Room& room = m_scene.rooms[r];
+      if (box.max().z() < room.floorZ - reach || box.min().z() > room.floorZ + room.height + reach)
+        continue;
+      if (!m_roomBoxes[r].intersects(flat)) continue;
+      const auto& outline = room.footprint;
+      for (std::size_t k = 0; k < outline.size(); ++k) {
+        const Vec2& p = outline[k];
+        const Vec2& q = outline[(k + 1) % outline.size()];
+        Eigen::AlignedBox2d edge(p.cwiseMin(q), p.cwiseMax(q));
+        if (!edge.intersects(flat)) continue;
+        const Vec2 d = q - p;
+        if (d.norm() < kCutTolerance) continue;
+        const Vec3 n = Vec3(-d.y(), d.x(), 0).normalized();
+        addPlane(n, n.head<2>().dot(p));
+      }
+      addPlane(Vec3::UnitZ(), room.floorZ);
+      addPlane(Vec3::UnitZ(), room.floorZ + room.height);
+    }
+    std::vector<std::vector<Vec3>>& pieces = m_pieces;
+    pieces.assign(1, {a, b, c});
+    std::vector<Vec3> front, back;
+    for (const CutPlane& plane : planes) {
+      const std::size_t count = pieces.size();
+      for (std::size_t k = 0; k < count; ++k) {
+        std::vector<Vec3>& piece = pieces[k];
+        front.clear();
+        back.clear();
+        for (std::size_t v = 0; v < piece.size(); ++v) {
+          const Vec3& p = piece[v];
+          const Vec3& q = piece[(v + 1) % piece.size()];
+          const double dp = plane.normal.dot(p) - plane.offset, dq = plane.normal.dot(q) - plane.offset;
+          if (dp >= -kCutTolerance) front.push_back(p);
+          if (dp <= kCutTolerance) back.push_back(p);
+          if ((dp > kCutTolerance && dq < -kCutTolerance) || (dp < -kCutTolerance && dq > kCutTolerance)) {
+            const Vec3 x = p + (dp / (dp - dq)) * (q - p);
+            front.push_back(x);
+            back.push_back(x);
+          }
+        }
+        if (front.size() < 3 || back.size() < 3) continue;  // the plane only touches this piece
+        piece = front;
+        pieces.push_back(back);
+      }
+    }
+    for (const std::vector<Vec3>& piece : pieces) {
+      Vec3 centroid = Vec3::Zero();
+      for (const Vec3& p : piece) centroid += p;
+      centroid /= static_cast<double>(piece.size());
+      Piece out_piece{{}, m_scene.rooms.empty() ? -1 : roomAt(centroid + kRoomNudge * normal), role, material(role)};
+      for (const Vec3& p : piece) {
+        const GridPoint q = gridPoint(p);
+        if (!out_piece.corners.empty() && out_piece.corners.back() == q) continue;
+        out_piece.corners.push_back(q);
+        if (std::find(g.begin(), g.end(), q) == g.end()) out.cutPoints.insert(q);
+      }
+      while (out_piece.corners.size() > 1 && out_piece.corners.front() == out_piece.corners.back())
+        out_piece.corners.pop_back();
+      if (out_piece.corners.size() >= 3) out.pieces.push_back(std::move(out_piece));
+    }
   }
 
-  // The midpoints inserted along the edge p -> q, in order from p.
-  static void pointsOnEdge(const ElementFaces& out, const GridPoint& p, const GridPoint& q,
-                           std::vector<GridPoint>& points) {
-    const auto it = out.midpoints.find(std::minmax(p, q));
-    if (it == out.midpoints.end()) return;
-    pointsOnEdge(out, p, it->second, points);
-    points.push_back(it->second);
-    pointsOnEdge(out, it->second, q, points);
-  }
-
-  // Adds the element's faces to the scene. A face next to a split one has the split's midpoints
-  // on its edges; it is fanned from its centroid over them, so no vertex lies on another face's
-  // edge (T-junctions would leave cracks in the surface the patch mesher sees).
+  // Adds the element's pieces to the scene. A cut corner of one piece can lie on an edge of its
+  // neighbour (cut by fewer planes); such points are put on that edge and the piece is fanned
+  // from its centroid over them, so no vertex lies on another face's edge (T-junctions would
+  // leave cracks in the surface the patch mesher sees).
   void emit(const ElementFaces& out, std::uint32_t element) {
     std::map<GridPoint, std::uint32_t> index;
     auto vertex = [&](const GridPoint& g) {
@@ -546,29 +594,51 @@ class IfcReader {
       if (added) it->second = m_scene.addVertex(position(g));
       return it->second;
     };
-    auto add = [&](const GridPoint& a, const GridPoint& b, const GridPoint& c, const Face& face) {
+    auto add = [&](const GridPoint& a, const GridPoint& b, const GridPoint& c, const Piece& piece) {
       if (a == b || b == c || c == a) return;
       const Vec3 pa = position(a);
       if ((position(b) - pa).cross(position(c) - pa).norm() < 2e-8) return;
-      m_scene.addTriangle({vertex(a), vertex(b), vertex(c)}, face.material, face.role, face.room,
+      m_scene.addTriangle({vertex(a), vertex(b), vertex(c)}, piece.material, piece.role, piece.room,
                           element);
     };
+    const std::vector<GridPoint> cutGrid(out.cutPoints.begin(), out.cutPoints.end());
+    std::vector<Vec3> cuts;
+    for (const GridPoint& g : cutGrid) cuts.push_back(position(g));
     std::vector<GridPoint> ring;
-    for (const Face& face : out.faces) {
+    std::vector<std::pair<double, GridPoint>> onEdge;
+    for (const Piece& piece : out.pieces) {
       ring.clear();
-      for (int k = 0; k < 3; ++k) {
-        ring.push_back(face.corners[static_cast<std::size_t>(k)]);
-        pointsOnEdge(out, face.corners[static_cast<std::size_t>(k)],
-                     face.corners[static_cast<std::size_t>((k + 1) % 3)], ring);
+      const std::size_t n = piece.corners.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const GridPoint& gp = piece.corners[k];
+        const GridPoint& gq = piece.corners[(k + 1) % n];
+        ring.push_back(gp);
+        const Vec3 p = position(gp), q = position(gq);
+        const Vec3 d = q - p;
+        const double length2 = d.squaredNorm();
+        onEdge.clear();
+        for (std::size_t v = 0; v < cuts.size(); ++v) {
+          const double t = (cuts[v] - p).dot(d) / length2;
+          if (t <= 0 || t >= 1) continue;
+          if ((p + t * d - cuts[v]).squaredNorm() > 4 * kGrid * kGrid) continue;
+          const GridPoint& gv = cutGrid[v];
+          if (gv != gp && gv != gq) onEdge.emplace_back(t, gv);
+        }
+        std::sort(onEdge.begin(), onEdge.end());
+        for (const auto& [t, gv] : onEdge) ring.push_back(gv);
       }
       if (ring.size() == 3) {
-        add(ring[0], ring[1], ring[2], face);
+        add(ring[0], ring[1], ring[2], piece);
         continue;
       }
-      const GridPoint centre = gridPoint(
-          (position(face.corners[0]) + position(face.corners[1]) + position(face.corners[2])) / 3);
-      for (std::size_t i = 0; i < ring.size(); ++i)
-        add(centre, ring[i], ring[(i + 1) % ring.size()], face);
+      if (ring.size() == n) {  // a convex piece with no points on its edges: a fan from a corner
+        for (std::size_t k = 1; k + 1 < n; ++k) add(ring[0], ring[k], ring[k + 1], piece);
+        continue;
+      }
+      Vec3 centre = Vec3::Zero();
+      for (const GridPoint& g : piece.corners) centre += position(g);
+      const GridPoint middle = gridPoint(centre / static_cast<double>(n));
+      for (std::size_t i = 0; i < ring.size(); ++i) add(middle, ring[i], ring[(i + 1) % ring.size()], piece);
     }
   }
 

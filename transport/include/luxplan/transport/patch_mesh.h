@@ -13,7 +13,7 @@ namespace luxplan::transport {
 
 struct PatchMeshSettings {
   double targetEdgeLength = 0.3;  ///< CGAL isotropic remeshing target, m (> 0)
-  double minPatchArea = 0.005;    ///< regions smaller than this keep their faces, m²
+  double minPatchArea = 0.005;    ///< regions smaller than this are no patches (PatchMesh::smallRegions), m²
 };
 
 /// A planar region: connected-or-not faces of one source element that share a plane and all
@@ -35,8 +35,17 @@ struct PatchMesh {
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< patches, wound like the source faces
   std::vector<std::uint32_t> patchRegion;               ///< region of each patch
   std::vector<PatchRegion> regions;
-  std::size_t keptRegions = 0;      ///< regions below the minimum patch area, faces kept
+  std::size_t keptRegions = 0;      ///< detail regions (small or narrow): faces kept, bisected to the target
+  /// Regions below the minimum patch area (a railing's facets, a handle) are not patches: they
+  /// block light but reflect none. Their number and area, m².
+  std::size_t smallRegions = 0;
+  double smallArea = 0;
   std::size_t fallbackRegions = 0;  ///< regions CGAL could not mesh within budget: faces bisected
+  /// In a scene with rooms, faces that face none (the outside of the building, faces inside
+  /// walls or openings) are not patches: they block light (the ray caster has them) but take
+  /// no part in interreflection. Their number and area, m².
+  std::size_t outsideFaces = 0;
+  double outsideArea = 0;
 
   std::size_t patchCount() const { return triangles.size(); }
   Vec3 centroid(std::size_t patch) const;

@@ -74,6 +74,8 @@ struct RadiosityStats {
   std::uint64_t candidatePairs = 0;  ///< node pairs the oracle looked at
   double meshSeconds = 0, linkSeconds = 0;
   std::size_t memoryBytes = 0;       ///< patches, nodes and links
+  std::size_t outsideFaces = 0;      ///< scene faces facing no room, left out (PatchMesh::outsideFaces)
+  double outsideArea = 0;            ///< their area, m²
 };
 
 /// The light-independent part: patches, hierarchy and links. Built once per scene and
