@@ -138,6 +138,29 @@ TEST(CliIfc, LightPassesOpenDoorsOnly) {
     EXPECT_GT(closed[room], 1.0) << room;
     EXPECT_DOUBLE_EQ(closed[room], open[room]) << room;
   }
+
+  // With interreflections (the default): the closed leaves still let no light through, not
+  // even reflected; open, the rooms off the hall get their first light, and the hall gets
+  // light back from its walls and ceiling.
+  auto total = [&](const std::string& doors) {
+    const fs::path out = dir / ("total-doors-" + doors + ".json");
+    const CliRun run = luxplan("analyze " + kFzk + " --luminaires " + (dir / "lights.json").string() +
+                               " --doors " + doors + " --json " + out.string());
+    EXPECT_EQ(run.exitCode, 3) << run.output;
+    std::map<std::string, double> em;
+    const nlohmann::json doc = readJson(out);
+    EXPECT_GT(doc["statistics"]["links"].get<double>(), 0);
+    for (const auto& room : doc["rooms"]) em[room["name"]] = room["Em_lx"].get<double>();
+    return em;
+  };
+  auto openTotal = total("open");
+  auto closedTotal = total("closed");
+  for (const char* room : {"2", "3", "4"}) {
+    EXPECT_EQ(closedTotal[room], 0.0) << room;
+    EXPECT_GT(openTotal[room], open[room]) << room;
+  }
+  // Ceiling ρ 0.7 and walls 0.5 around a 10 klm lamp in an 11.5 m² hall: at least a tenth more.
+  EXPECT_GT(closedTotal["1"], 1.1 * closed["1"]);
 }
 
 }  // namespace
