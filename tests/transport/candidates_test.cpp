@@ -197,6 +197,26 @@ TEST(CandidateGrid, ResolutionSetsTheSpacingFromTheLongestSide) {
   EXPECT_EQ(fromResolution.positions, fromSpacing.positions);
 }
 
+TEST(CandidateGrid, CeilingModeFollowsASlopedRoofAndStaysUnderIt) {
+  // A 4 × 3 m room under a lean-to roof from 2.0 m (y = 0) to 3.0 m (y = 3); the room's prism
+  // goes to 3.0 m. Every candidate sits 0.1 m from the roof along its normal, none above it.
+  Scene scene;
+  addQuad(scene, {0, 0, 0}, {4, 0, 0}, {4, 3, 0}, {0, 3, 0}, SurfaceRole::Floor);
+  addQuad(scene, {0, 0, 2}, {0, 3, 3}, {4, 3, 3}, {4, 0, 2}, SurfaceRole::Ceiling);  // faces down
+  addQuad(scene, {0, 0, 0}, {0, 0, 2}, {4, 0, 2}, {4, 0, 0}, SurfaceRole::Wall);
+  addQuad(scene, {0, 3, 0}, {4, 3, 0}, {4, 3, 3}, {0, 3, 3}, SurfaceRole::Wall);
+  addQuad(scene, {0, 0, 0}, {0, 3, 0}, {0, 3, 3}, {0, 0, 2}, SurfaceRole::Wall);
+  addQuad(scene, {4, 0, 0}, {4, 0, 2}, {4, 3, 3}, {4, 3, 0}, SurfaceRole::Wall);
+  scene.rooms.push_back(boxRoomEntry("Attic", {0, 0, 0}, {4, 3, 3}));
+  const CandidateSet set = candidatesOf(scene, settingsFor("ceiling", 0.5, 0.1));
+  ASSERT_GT(set.size(), 20u);
+  const Vec3 up = Vec3(0, -1, 3).normalized();  // the roof plane z = 2 + y / 3, its upper side
+  for (const Vec3& p : set.positions) {
+    EXPECT_NEAR(-(p - Vec3(0, 0, 2)).dot(up), 0.1, 1e-5) << p.transpose();  // under it, along its normal
+    EXPECT_LT(p.z(), 2 + p.y() / 3) << p.transpose();
+  }
+}
+
 TEST(CandidateGrid, ResultIsDeterministic) {
   const Scene scene = officeBox();
   const CandidateSettings s = settingsFor("free", 0.1, 0.1);

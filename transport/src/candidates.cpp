@@ -244,6 +244,38 @@ CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
   // overlapping rooms never share a candidate.
   const double queryRadius = std::max(0.0, settings.clearance - kLengthTolerance);
   std::vector<std::uint8_t> clearOfSurfaces(totalCells, 0);
+  // Ceiling mode: each cell's height under the ceiling found above it (sloped roofs, lowered
+  // ceilings), which a room's prism does not know.
+  std::vector<double> cellZ(settings.mode == MountMode::Ceiling ? totalCells : 0, 0.0);
+  const Vec3 up(0, 0, 1);
+  // The first surface straight up, when it faces down towards the point (a ceiling, a roof, a
+  // table's underside): nullopt above the roof (nothing) or inside a solid (its back).
+  auto ceilingAbove = [&](const Vec3& p) -> std::optional<double> {
+    const auto hit = caster.firstHit(p, up);
+    if (!hit || scene.faceNormal(hit->triangle).dot(up) >= 0) return std::nullopt;
+    return p.z() + hit->distance;
+  };
+  // The ceiling over a cell: straight up from its work plane, through furniture (shelves,
+  // wall cabinets), the first other surface, when it faces down. A sloped roof, a lowered
+  // ceiling or a lining under the roof is lower than the room's prism says. nullopt where that
+  // surface faces up (the ray started inside a solid) or there is none.
+  // Returns its height and the vertical drop that keeps `offset` from it along its normal.
+  auto ceilingOver = [&](const Vec3& from, double offset) -> std::optional<std::pair<double, double>> {
+    Vec3 q = from;
+    for (int pass = 0; pass < 8; ++pass) {
+      const auto hit = caster.firstHit(q, up);
+      if (!hit) return std::nullopt;
+      q.z() += hit->distance;
+      if (scene.faceRoles()[hit->triangle] == SurfaceRole::Furniture) {
+        q.z() += 1e-4;
+        continue;
+      }
+      const double facing = -scene.faceNormal(hit->triangle).dot(up);
+      if (facing <= 0) return std::nullopt;
+      return std::pair{q.z(), offset / std::max(facing, 0.2)};
+    }
+    return std::nullopt;
+  };
   std::atomic<std::size_t> done{0};
   progress.report(kContext, 0);
   tbb::parallel_for(
@@ -252,12 +284,24 @@ CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
         progress.check();
         for (std::size_t c = range.begin(); c != range.end(); ++c) {
           const std::size_t room = roomOfCell(c);
-          const Vec3 p = centreOf(room, c);
+          Vec3 p = centreOf(room, c);
           if (!volumes[room].holds(p)) continue;
           const auto earlier = volumes.begin() + static_cast<std::ptrdiff_t>(room);
           if (std::any_of(volumes.begin(), earlier,
                           [&](const RoomVolume& v) { return v.holds(p); }))
             continue;
+          if (settings.mode == MountMode::Ceiling) {
+            const RoomVolume& v = volumes[room];
+            const Vec3 from(p.x(), p.y(), v.floor + std::min(0.8, 0.5 * (v.ceiling - v.floor)));
+            const auto ceiling = ceilingOver(from, settings.ceilingOffset);
+            // Under the room's own ceiling (within the ray's single precision) or above it: the
+            // exact layer; under a lower or sloped one, the offset from it along its normal.
+            if (ceiling && ceiling->first < v.ceiling - 1e-4) p.z() = ceiling->first - ceiling->second;
+            if (p.z() - v.floor < settings.clearance - kLengthTolerance || !ceilingAbove(p)) continue;
+            cellZ[c] = p.z();
+          } else if (!ceilingAbove(p)) {
+            continue;  // above the roof or in it: not in the room
+          }
           clearOfSurfaces[c] = caster.surfaceWithin(p, queryRadius) ? 0 : 1;
         }
         const std::size_t finished = done += range.size();
@@ -273,6 +317,7 @@ CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
     if (clearOfSurfaces[c]) {
       const std::size_t room = roomOfCell(c);
       positions.push_back(centreOf(room, c));
+      if (!cellZ.empty()) positions.back().z() = cellZ[c];
       rooms.push_back(static_cast<std::int32_t>(room));
     }
   progress.report("candidate furniture test", 0);
