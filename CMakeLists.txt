@@ -49,6 +49,7 @@ add_subdirectory(src)
 add_subdirectory(src/report)
 add_subdirectory(transport)
 add_subdirectory(optimize)
+add_subdirectory(src/study)
 add_subdirectory(src/cli)
 
 if(LUXPLAN_BUILD_TESTS)
@@ -62,11 +63,11 @@ endif()
 
 # Install and export so another CMake project can find_package(luxplan).
 include(CMakePackageConfigHelpers)
-install(TARGETS luxplan_warnings luxplan_core luxplan_report luxplan_transport luxplan_optimize luxplan_flann EXPORT luxplanTargets
+install(TARGETS luxplan_warnings luxplan_core luxplan_report luxplan_transport luxplan_optimize luxplan_study luxplan_flann EXPORT luxplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY src/include/luxplan src/report/include/luxplan transport/include/luxplan optimize/include/luxplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY src/include/luxplan src/report/include/luxplan transport/include/luxplan optimize/include/luxplan src/study/include/luxplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT luxplanTargets NAMESPACE luxplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/luxplan)
 configure_package_config_file(cmake/luxplanConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/luxplanConfig.cmake"

@@ -8,13 +8,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "analysis.h"
+#include "luxplan/study/analysis.h"
 #include "commands.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/io/luminaire_file.h"
 #include "luxplan/report/exports.h"
-#include "report_builder.h"
+#include "luxplan/study/report_builder.h"
+#include "room_table.h"
 #include "report_outputs.h"
 #include "terminal.h"
 
@@ -42,7 +43,7 @@ struct AnalyzeOptions {
   ReportRequest report;
 };
 
-nlohmann::json settingsJson(const io::Project& project, const AnalysisResult& result,
+nlohmann::json settingsJson(const io::Project& project, const study::AnalysisResult& result,
                             const AnalyzeOptions& options) {
   const compliance::Settings& s = project.settings;
   const transport::RadiositySettings& rs = options.radiosity;
@@ -74,7 +75,7 @@ nlohmann::json settingsJson(const io::Project& project, const AnalysisResult& re
           {"furniture", "grid points inside closed furniture are excluded"}};
 }
 
-std::string csvText(const Scene& scene, const AnalysisResult& result, double maintenanceFactor) {
+std::string csvText(const Scene& scene, const study::AnalysisResult& result, double maintenanceFactor) {
   std::string out =
       "room,storey,type,area_m2,points,Em_lx,Emin_lx,Emax_lx,U0,target_Em_lx,target_U0,pass,maintenance_factor,"
       "transport\n";
@@ -93,7 +94,7 @@ std::string csvText(const Scene& scene, const AnalysisResult& result, double mai
   if (!result.probes.empty()) {
     out += "\nprobe,x,y,z,nx,ny,nz,E_lx,E_direct_lx,E_indirect_lx\n";
     for (std::size_t i = 0; i < result.probes.size(); ++i) {
-      const ProbeResult& p = result.probes[i];
+      const study::ProbeResult& p = result.probes[i];
       out += fmt::format("{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f}\n", i + 1, p.point.position.x(),
                          p.point.position.y(), p.point.position.z(), p.point.normal.x(), p.point.normal.y(),
                          p.point.normal.z(), p.total, p.direct, p.indirect);
@@ -127,21 +128,21 @@ int run(const AnalyzeOptions& options) {
   if (options.workPlaneHeight) project.settings.workPlaneHeight = *options.workPlaneHeight;
   if (options.gridSpacing) project.settings.gridSpacing = *options.gridSpacing;
   std::vector<transport::SamplePoint> probes;
-  if (!options.probes.empty()) probes = readProbes(options.probes);
+  if (!options.probes.empty()) probes = study::readProbes(options.probes);
   if (project.scene.luminaires.empty())
     diagnostics.warn(options.scene + ": no luminaires (give --luminaires L.json or list them in the project)");
 
   ProgressBar bar(!options.quiet && stderrIsTerminal());
-  AnalysisOptions analysisOptions;
+  study::AnalysisOptions analysisOptions;
   analysisOptions.interreflections = !options.directOnly;
   analysisOptions.radiosity = options.radiosity;
-  AnalysisResult result = analyze(project, probes, analysisOptions, bar.progress(), diagnostics);
+  study::AnalysisResult result = study::analyze(project, probes, analysisOptions, bar.progress(), diagnostics);
   bar.finish();
   for (const std::string& w : diagnostics.warnings) spdlog::warn("{}", w);
 
   const Scene& scene = project.scene;
   const report::Report report =
-      buildReport(project, result, {"analyze", !options.directOnly, options.radiosity}, diagnostics);
+      study::buildReport(project, result, {"analyze", !options.directOnly, options.radiosity}, diagnostics);
   // Every output is staged before any is committed: an error leaves nothing half-written.
   io::AtomicOutputs outputs;
   if (!options.json.empty()) {
@@ -163,7 +164,7 @@ int run(const AnalyzeOptions& options) {
                                    {"flux_lm", l.photometry->flux()},
                                    {"power_w", l.powerW}});
     doc["probes"] = nlohmann::json::array();
-    for (const ProbeResult& p : result.probes)
+    for (const study::ProbeResult& p : result.probes)
       doc["probes"].push_back({{"position", {p.point.position.x(), p.point.position.y(), p.point.position.z()}},
                                {"normal", {p.point.normal.x(), p.point.normal.y(), p.point.normal.z()}},
                                {"E_lx", p.total},
@@ -222,7 +223,7 @@ int run(const AnalyzeOptions& options) {
     if (!result.probes.empty()) {
       Table probeTable({"probe", "x", "y", "z", "E lx", "E direct lx", "E indirect lx"});
       for (std::size_t i = 0; i < result.probes.size(); ++i) {
-        const ProbeResult& p = result.probes[i];
+        const study::ProbeResult& p = result.probes[i];
         probeTable.addRow({std::to_string(i + 1), fmt::format("{:.3f}", p.point.position.x()),
                        fmt::format("{:.3f}", p.point.position.y()), fmt::format("{:.3f}", p.point.position.z()),
                        fmt::format("{:.2f}", p.total), fmt::format("{:.2f}", p.direct),

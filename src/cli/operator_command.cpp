@@ -10,12 +10,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "analysis.h"
+#include "luxplan/study/analysis.h"
 #include "commands.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/transport/operator.h"
-#include "operator_study.h"
+#include "luxplan/study/operator_study.h"
 #include "terminal.h"
 
 namespace luxplan::cli {
@@ -25,7 +25,7 @@ using Clock = std::chrono::steady_clock;
 
 struct OperatorOptions {
   std::string scene;
-  OperatorRequest request;
+  study::OperatorRequest request;
   std::string json;
   bool quiet = false;
 };
@@ -49,7 +49,7 @@ int run(const OperatorOptions& options) {
   const io::Project project = io::loadProject(options.scene, io::LoadOptions{}, diagnostics);
   const Scene& scene = project.scene;
   ProgressBar bar(!options.quiet && stderrIsTerminal());
-  const OperatorStudy study = buildOperatorStudy(project, options.scene, options.request, bar.progress(), diagnostics);
+  const study::OperatorStudy study = study::buildOperatorStudy(project, options.scene, options.request, bar.progress(), diagnostics);
   const transport::CandidateSet& candidates = study.op->candidates();
   const transport::CandidateSettings& candidateSettings = study.candidateSettings;
   const transport::CandidateLuminaire& luminaire = study.luminaire;
@@ -158,7 +158,7 @@ std::function<int()> addOperatorCommand(CLI::App& app) {
   cmd->add_option("scene", options->scene, "Model: .obj, .ifc, .plan.json or .luxplan.json project")
       ->required()
       ->check(CLI::ExistingFile);
-  OperatorRequest& r = options->request;
+  study::OperatorRequest& r = options->request;
   cmd->add_option("--mount", r.mount, "Candidate cells: free, ceiling (default) or pendant:H (m above floor)");
   auto* resolution = cmd->add_option("--resolution", r.resolution,
                                      "Cells along the longest side of the model (default 64)")

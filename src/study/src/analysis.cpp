@@ -1,7 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "analysis.h"
-
-#include "terminal.h"
+#include "luxplan/study/analysis.h"
 
 #include <fmt/format.h>
 
@@ -15,7 +13,7 @@
 #include "luxplan/core/error.h"
 #include "luxplan/transport/solids.h"
 
-namespace luxplan::cli {
+namespace luxplan::study {
 
 std::vector<compliance::CalcGrid> roomGrids(const io::Project& project, const transport::RayCaster& caster,
                                             Diagnostics& diagnostics) {
@@ -212,28 +210,6 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   return result;
 }
 
-std::string roomTableText(const Scene& scene, const AnalysisResult& result) {
-  // Mean wall / ceiling lx where the room has a requirement for them, with the target.
-  auto surfaces = [](const compliance::RoomResult& r) -> std::string {
-    if (r.targetWallIlluminance <= 0 && r.targetCeilingIlluminance <= 0) return "-";
-    auto one = [](const compliance::SurfaceResult& s, bool checked, bool pass) {
-      if (!s.computed) return std::string("-");
-      return fmt::format("{:.0f}{}", s.average, checked && !pass ? "!" : "");
-    };
-    return one(r.walls, r.wallsChecked, r.passWalls) + "/" + one(r.ceiling, r.ceilingChecked, r.passCeiling);
-  };
-  Table table({"room", "area m²", "Em lx", "Emin lx", "Emax lx", "U0", "target Em", "target U0", "walls/ceiling lx",
-               "verdict"});
-  for (const auto& r : result.rooms) {
-    const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
-    table.addRow({room.label(), fmt::format("{:.1f}", r.areaM2), fmt::format("{:.0f}", r.average),
-                  fmt::format("{:.0f}", r.minimum), fmt::format("{:.0f}", r.maximum),
-                  fmt::format("{:.2f}", r.uniformity), fmt::format("{:.0f}", r.targetIlluminance),
-                  fmt::format("{:.2f}", r.targetUniformity), surfaces(r), r.pass ? "pass" : "FAIL"});
-  }
-  return table.render();
-}
-
 std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw Error(file.string(), "cannot open file");
@@ -282,4 +258,4 @@ std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file
   return probes;
 }
 
-}  // namespace luxplan::cli
+}  // namespace luxplan::study

@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: MIT
-#include "operator_study.h"
+#include "luxplan/study/operator_study.h"
 
 #include <fmt/format.h>
 
 #include <chrono>
 #include <cstdlib>
 
-#include "analysis.h"
+#include "luxplan/study/analysis.h"
 #include "luxplan/core/error.h"
 #include "luxplan/photometry/photometry.h"
 
-namespace luxplan::cli {
+namespace luxplan::study {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -99,4 +99,4 @@ OperatorStudy buildOperatorStudy(const io::Project& project, const std::string& 
   return st;
 }
 
-}  // namespace luxplan::cli
+}  // namespace luxplan::study

@@ -4,12 +4,12 @@
 
 #include <string>
 
-#include "analysis.h"
+#include "luxplan/study/analysis.h"
 #include "luxplan/core/diagnostics.h"
 #include "luxplan/io/project.h"
 #include "luxplan/report/model.h"
 
-namespace luxplan::cli {
+namespace luxplan::study {
 
 /// What the report says about how the numbers were made, beyond the project and the result.
 struct ReportContext {
@@ -26,4 +26,4 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
 /// that a report can be reproduced byte for byte.
 std::string reportDate();
 
-}  // namespace luxplan::cli
+}  // namespace luxplan::study

@@ -12,7 +12,7 @@
 #include "luxplan/transport/direct_light.h"
 #include "luxplan/transport/radiosity.h"
 
-namespace luxplan::cli {
+namespace luxplan::study {
 
 /// A user probe and its result; illuminances are maintained values in lx.
 struct ProbeResult {
@@ -76,10 +76,7 @@ std::vector<transport::GatherPoint> gridSamples(const std::vector<compliance::Ca
 AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
                        const AnalysisOptions& options, Progress& progress, Diagnostics& diagnostics);
 
-/// The per-room table `analyze` prints: area, Em, Emin, Emax, U0, targets, verdict.
-std::string roomTableText(const Scene& scene, const AnalysisResult& result);
-
 /// Reads probes from a CSV file with the header x,y,z,nx,ny,nz (m; the normal is normalised).
 std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file);
 
-}  // namespace luxplan::cli
+}  // namespace luxplan::study

@@ -13,7 +13,7 @@
 #include "luxplan/io/project.h"
 #include "luxplan/transport/operator.h"
 
-namespace luxplan::cli {
+namespace luxplan::study {
 
 struct OperatorRequest {
   std::string mount = "ceiling";
@@ -50,4 +50,4 @@ OperatorStudy buildOperatorStudy(const io::Project& project, const std::string& 
 /// The cache directory: the request's, else $XDG_CACHE_HOME/luxplan, else ~/.cache/luxplan.
 std::filesystem::path cacheDirectory(const std::string& requested);
 
-}  // namespace luxplan::cli
+}  // namespace luxplan::study

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "report_builder.h"
+#include "luxplan/study/report_builder.h"
 
 #include <fmt/format.h>
 
@@ -11,7 +11,7 @@
 #include <map>
 #include <set>
 
-namespace luxplan::cli {
+namespace luxplan::study {
 namespace {
 
 // A luminaire belongs to the room whose footprint holds it and whose height range (a little
@@ -268,4 +268,4 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
   return out;
 }
 
-}  // namespace luxplan::cli
+}  // namespace luxplan::study

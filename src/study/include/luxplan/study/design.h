@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+// Inverse design of a project: goal, transport operator, annealing (with --lights auto the count
+// search), and the independent re-check of the layout by a forward analysis. `luxplan design`
+// and the GUI's Design both run this, so they give the same layout.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "luxplan/io/project.h"
+#include "luxplan/optimize/design.h"
+#include "luxplan/study/analysis.h"
+#include "luxplan/study/operator_study.h"
+
+namespace luxplan::study {
+
+/// What to design for and how.
+struct DesignRequest {
+  std::optional<int> lights;  ///< number of luminaires (1..1000); empty: auto (the fewest that meet every room)
+  std::vector<Luminaire> goalLayout;  ///< goal: this layout's illuminance (empty: not this goal)
+  std::filesystem::path goalPaint;    ///< goal: painted regions JSON (empty: not this goal)
+  optimize::Method method = optimize::Method::CoverageSA;
+  int iterations = 1000;  ///< annealing iterations per chain
+  std::uint64_t seed = 1;
+  int chains = 8;
+  std::optional<double> maxOutput;  ///< highest output, × the photometry's flux (default 1 for room targets)
+  bool refine = true;               ///< Nelder–Mead refinement of positions
+  bool hybridRefinement = true;     ///< false: positions and outputs together by Nelder–Mead
+  OperatorRequest request;          ///< candidates, luminaire, radiosity, cache
+};
+
+/// One count tried by the search.
+struct DesignAttempt {
+  int lights = 0;
+  bool refined = false;
+  double normalizedError = 0;  ///< the operator's estimate
+  bool allRoomsPass = false;   ///< by the operator
+};
+
+/// Everything a design produced. Holds the operator study (which refers to the project's scene:
+/// the project given to design() must outlive this).
+struct DesignOutcome {
+  OperatorStudy study;
+  optimize::DesignSettings settings;
+  optimize::Goal goal;
+  optimize::DesignResult result;
+  bool roomTargets = true;  ///< the goal is every room's target Em
+  bool autoCount = false;
+  bool met = false;  ///< the operator says every room passes
+  std::vector<DesignAttempt> tried;
+  std::vector<Luminaire> layout;  ///< the designed luminaires (ids D01, D02, ...)
+  io::Project check;              ///< the project with `layout` as its luminaires
+  AnalysisResult analysis;        ///< forward analysis of `check`
+  double error = 0;               ///< normalised difference of the forward analysis from the goal
+  double installedW = 0;          ///< installed power of the layout, W
+  std::size_t roomsPassing = 0;   ///< by the forward analysis
+  double goalSeconds = 0, designSeconds = 0, checkSeconds = 0, totalSeconds = 0;
+};
+
+/// Designs a layout for `project`. `sceneArgument` names the model in error messages. Throws
+/// luxplan::Error for bad requests, Cancelled when `progress` is cancelled.
+std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::string& sceneArgument,
+                                      const DesignRequest& request, Progress& progress, Diagnostics& diagnostics);
+
+}  // namespace luxplan::study
