@@ -89,7 +89,11 @@ MainWindow::MainWindow(QWidget* parent)
   statusBar()->showMessage(tr("Open a building: File > Open (IFC, OBJ, floor plan or project)"));
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The undo stack is a child, destroyed after the study: it must not call back into this.
+  disconnect(m_undo, nullptr, this, nullptr);
+  m_undo->clear();
+}
 
 void MainWindow::createActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));

@@ -73,3 +73,22 @@ luxplan_add_test_binary(optimize_tests
     optimize/coverage_index_test.cpp
     optimize/design_test.cpp
   LIBS luxplan::optimize)
+
+# The GUI: driven under xvfb-run (QT_QPA_PLATFORM=offscreen cannot create a GL context). One
+# test per process; they share an X server lock so two never start Xvfb at once.
+if(LUXPLAN_BUILD_GUI)
+  find_program(LUXPLAN_XVFB_RUN xvfb-run REQUIRED)
+  add_executable(gui_tests gui/gui_test.cpp)
+  target_link_libraries(gui_tests PRIVATE luxplan_gui GTest::gtest nlohmann_json::nlohmann_json luxplan::warnings)
+  target_compile_definitions(gui_tests PRIVATE
+    LUXPLAN_SHARED_DATA_DIR="${LUXPLAN_SHARED_DATA_DIR}"
+    LUXPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LUXPLAN_CLI_PATH="$<TARGET_FILE:luxplan>")
+  add_dependencies(gui_tests luxplan)
+  foreach(test RoomsPanelMatchesCliAnalyzeJson UndoRedoOfLuminaireMoveRestoresNumbers CancelStopsDesignWithinOneSecond
+               OpensEveryIfcFile ApartmentViewMatchesBaseline)
+    add_test(NAME Gui.${test}
+             COMMAND ${LUXPLAN_XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:gui_tests> --gtest_filter=Gui.${test})
+    set_tests_properties(Gui.${test} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 300)
+  endforeach()
+endif()
