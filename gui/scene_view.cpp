@@ -11,7 +11,8 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
-#include <vtkCornerAnnotation.h>
+#include <vtkCoordinate.h>
+#include <vtkTextActor.h>
 #include <vtkDoubleArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIntArray.h>
@@ -183,12 +184,18 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), m_widget(new QVTKOpenGL
   m_scalarBar->GetTitleTextProperty()->SetFontSize(20);
   m_scalarBar->GetTitleTextProperty()->BoldOn();
   m_renderer->AddActor2D(m_scalarBar);
-  m_caption = vtkSmartPointer<vtkCornerAnnotation>::New();
-  m_caption->SetMinimumFontSize(16);
-  m_caption->SetMaximumFontSize(18);
-  m_caption->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
-  m_caption->GetTextProperty()->ShadowOff();
-  m_renderer->AddViewProp(m_caption);
+  // The caption, top left, at a fixed size in pixels.
+  m_caption = vtkSmartPointer<vtkTextActor>::New();
+  m_caption->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  m_caption->SetPosition(0.012, 0.985);
+  vtkTextProperty* text = m_caption->GetTextProperty();
+  text->SetFontSize(18);
+  text->SetColor(0.1, 0.1, 0.1);
+  text->ShadowOff();
+  text->SetJustificationToLeft();
+  text->SetVerticalJustificationToTop();
+  text->SetLineSpacing(1.15);
+  m_renderer->AddActor2D(m_caption);
 }
 
 SceneView::~SceneView() = default;
@@ -411,7 +418,7 @@ void SceneView::buildIlluminance() {
     else if (!analysis)
       caption += "\nNot analysed yet: Analysis > Analyze (Ctrl+R) shows the illuminance";
   }
-  m_caption->SetText(vtkCornerAnnotation::UpperLeft, caption.c_str());
+  m_caption->SetInput(caption.c_str());
 }
 
 void SceneView::buildLuminaires(int previewIndex, const Vec3& previewPosition) {
@@ -500,7 +507,7 @@ void SceneView::resetCamera() {
   camera->SetViewAngle(30);
   // Fit the storey (its bounding sphere) into the view along that direction.
   m_renderer->ResetCamera(bounds);
-  camera->Zoom(1.1);
+  camera->Zoom(1.05);
   m_renderer->ResetCameraClippingRange();
   m_cameraSet = true;
   render();

@@ -17,7 +17,7 @@
 
 class QVTKOpenGLNativeWidget;
 class vtkActor;
-class vtkCornerAnnotation;
+class vtkTextActor;
 class vtkGenericOpenGLRenderWindow;
 class vtkLookupTable;
 class vtkRenderer;
@@ -86,7 +86,7 @@ class SceneView : public QWidget {
   vtkSmartPointer<vtkActor> m_building, m_walls, m_grids, m_luminaires, m_outline;
   vtkSmartPointer<vtkLookupTable> m_lut;
   vtkSmartPointer<vtkScalarBarActor> m_scalarBar;
-  vtkSmartPointer<vtkCornerAnnotation> m_caption;
+  vtkSmartPointer<vtkTextActor> m_caption;
   QStringList m_storeys;
   int m_storey = 0;
   bool m_cutaway = true;

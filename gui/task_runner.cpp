@@ -110,6 +110,10 @@ TaskOutcome TaskRunner::run(const QString& title, const std::function<void(Progr
   m_busy = false;
 
   outcome.seconds = std::chrono::duration<double>(returnedAt - start).count();
+  {
+    std::lock_guard lock(reported->mutex);
+    outcome.stage = QString::fromStdString(reported->stage);
+  }
   if (cancelRequested) outcome.cancelLatency = std::chrono::duration<double>(returnedAt - cancelledAt).count();
   if (cancelled) outcome.status = TaskOutcome::Status::Cancelled;
   else if (!error.isEmpty()) {

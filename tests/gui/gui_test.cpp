@@ -165,7 +165,8 @@ TEST(Gui, CancelStopsDesignWithinOneSecond) {
     const TaskOutcome outcome = window->design(request);
     QObject::disconnect(connection);
     ASSERT_EQ(outcome.status, TaskOutcome::Status::Cancelled) << outcome.message.toStdString();
-    std::printf("design cancelled after %.2f s: stopped %.3f s after Cancel\n", outcome.seconds, outcome.cancelLatency);
+    std::printf("design cancelled after %.2f s (stage \"%s\"): stopped %.3f s after Cancel\n", outcome.seconds,
+                outcome.stage.toStdString().c_str(), outcome.cancelLatency);
     EXPECT_GE(outcome.cancelLatency, 0.0);
     EXPECT_LT(outcome.cancelLatency, 1.0);
     EXPECT_EQ(window->study()->scene().luminaires.size(), 10u) << "a cancelled design changes nothing";
