@@ -11,7 +11,7 @@ packages=(
   qtbase5-dev libqt5svg5-dev libvtk9-dev libvtk9-qt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev
-  xvfb xauth poppler-utils
+  xvfb xauth libgl1-mesa-dri fonts-dejavu-core poppler-utils
 )
 
 missing=()
