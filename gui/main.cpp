@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// luxplan-gui [FILE] [--analyze] [--design K|auto] [--screenshot PNG]: the desktop app.
+// luxplan-gui [FILE] [--analyze] [--design K|auto] [--isolux] [--screenshot PNG]: the desktop app.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QSurfaceFormat>
@@ -38,6 +38,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshotOption(
       QStringLiteral("screenshot"), QStringLiteral("Save the main window to PNG (1600 x 1000) and exit"),
       QStringLiteral("PNG"));
+  const QCommandLineOption isoluxOption(QStringLiteral("isolux"), QStringLiteral("Show isolux lines in the 3D view"));
+  parser.addOption(isoluxOption);
   parser.addOption(analyzeOption);
   parser.addOption(designOption);
   parser.addOption(screenshotOption);
@@ -68,6 +70,7 @@ int main(int argc, char** argv) {
   window.setInteractive(!batch);
   window.resize(1600, 1000);
   window.show();
+  if (parser.isSet(isoluxOption)) window.setIsolux(true);
   settle();
   if (!files.isEmpty() && !window.openFile(files.front())) {
     if (batch) return 2;

@@ -137,6 +137,10 @@ void MainWindow::createActions() {
   m_falseColour->setChecked(true);
   m_falseColour->setShortcut(QKeySequence(tr("Ctrl+F")));
   connect(m_falseColour, &QAction::toggled, m_view, &SceneView::setFalseColour);
+  m_isolux = view->addAction(tr("&Isolux Lines"));
+  m_isolux->setCheckable(true);
+  m_isolux->setShortcut(QKeySequence(tr("Ctrl+I")));
+  connect(m_isolux, &QAction::toggled, m_view, &SceneView::setIsolux);
   m_resetCamera = view->addAction(tr("&Reset Camera"), m_view, &SceneView::resetCamera);
   m_resetCamera->setShortcut(QKeySequence(tr("Ctrl+0")));
 
@@ -165,6 +169,7 @@ void MainWindow::createActions() {
   connect(m_storeyBox, qOverload<int>(&QComboBox::activated), this, &MainWindow::setStorey);
   bar->addAction(m_cutaway);
   bar->addAction(m_falseColour);
+  bar->addAction(m_isolux);
   bar->addAction(m_resetCamera);
 }
 
@@ -178,6 +183,8 @@ void MainWindow::showMessage(const QString& title, const QString& text, bool err
   if (error) QMessageBox::critical(this, title, text);
   else QMessageBox::warning(this, title, text);
 }
+
+void MainWindow::setIsolux(bool on) { m_isolux->setChecked(on); }
 
 bool MainWindow::openFile(const QString& file) {
   if (m_runner->busy()) return false;

@@ -42,6 +42,8 @@ class MainWindow : public QMainWindow {
   TaskOutcome design(const study::DesignRequest& request);
   /// Saves the study as a project file; returns whether it did.
   bool saveAs(const QString& file);
+  /// Shows or hides the isolux lines (View > Isolux Lines).
+  void setIsolux(bool on);
   /// The main window with the 3D view composed in (grab() alone can leave a GL widget black).
   QImage screenshot();
 
@@ -85,7 +87,7 @@ class MainWindow : public QMainWindow {
   QMenu* m_recentMenu = nullptr;
   QMenu* m_storeyMenu = nullptr;
   QAction *m_save = nullptr, *m_saveAs = nullptr, *m_export = nullptr, *m_analyze = nullptr, *m_design = nullptr,
-          *m_addLuminaire = nullptr, *m_deleteLuminaire = nullptr, *m_cutaway = nullptr, *m_falseColour = nullptr,
+          *m_addLuminaire = nullptr, *m_deleteLuminaire = nullptr, *m_cutaway = nullptr, *m_falseColour = nullptr, *m_isolux = nullptr,
           *m_resetCamera = nullptr;
   bool m_interactive = true;
   QString m_lastMessage;

@@ -93,9 +93,7 @@ void RoomsPanel::refresh() {
         m_table->setItem(row, kU0, number(result->uniformity, 2));
         auto* verdict = readOnly(result->pass ? tr("pass") : tr("FAIL"));
         verdict->setBackground(result->pass ? kPass : kFail);
-        m_table->item(row, kEm)->setBackground(result->passWorkPlane || result->average >= result->targetIlluminance
-                                                   ? kPass
-                                                   : kFail);
+        m_table->item(row, kEm)->setBackground(result->average >= result->targetIlluminance ? kPass : kFail);
         m_table->item(row, kU0)->setBackground(result->uniformity >= result->targetUniformity ? kPass : kFail);
         if (!result->passWalls || !result->passCeiling)
           verdict->setToolTip(tr("Walls or ceiling below their required mean illuminance"));

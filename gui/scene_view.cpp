@@ -11,6 +11,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
+#include <vtkContourFilter.h>
 #include <vtkCoordinate.h>
 #include <vtkTextActor.h>
 #include <vtkDoubleArray.h>
@@ -146,10 +147,15 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), m_widget(new QVTKOpenGL
   m_grids = makeActor();
   m_luminaires = makeActor();
   m_outline = makeActor();
+  m_isolux = makeActor();
+  m_isolux->GetProperty()->SetColor(0.05, 0.05, 0.05);
+  m_isolux->GetProperty()->SetLineWidth(2);
+  m_isolux->GetProperty()->LightingOff();
+  m_isolux->GetMapper()->ScalarVisibilityOff();
   m_outline->GetProperty()->SetColor(0.1, 0.1, 0.1);
   m_outline->GetProperty()->SetLineWidth(4);
   m_outline->GetProperty()->LightingOff();
-  for (vtkActor* a : {m_building.Get(), m_walls.Get(), m_grids.Get(), m_luminaires.Get(), m_outline.Get()})
+  for (vtkActor* a : {m_building.Get(), m_walls.Get(), m_grids.Get(), m_luminaires.Get(), m_outline.Get(), m_isolux.Get()})
     m_renderer->AddActor(a);
   // Coloured patches lie on the walls: pull them towards the camera a little.
   for (vtkActor* a : {m_walls.Get(), m_grids.Get()}) {
@@ -241,6 +247,11 @@ void SceneView::setCutaway(bool on) {
 
 void SceneView::setFalseColour(bool on) {
   m_falseColour = on;
+  refresh();
+}
+
+void SceneView::setIsolux(bool on) {
+  m_isoluxLines = on;
   refresh();
 }
 
@@ -408,6 +419,45 @@ void SceneView::buildIlluminance() {
   vtkPolyDataMapper::SafeDownCast(m_walls->GetMapper())->SetInputData(walls);
   vtkPolyDataMapper::SafeDownCast(m_outline->GetMapper())->SetInputData(outline);
   m_scalarBar->SetVisibility(show);
+
+  // Isolux lines: the grid points of each room joined into cells between neighbours, contoured
+  // at the colour bar's labels (the interpolation is the contour filter's, linear per cell).
+  auto isolux = vtkSmartPointer<vtkPolyData>::New();
+  if (show && m_isoluxLines) {
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    auto values = vtkSmartPointer<vtkDoubleArray>::New();
+    for (std::size_t r = 0; r < analysis->grids.size(); ++r) {
+      const compliance::CalcGrid& g = analysis->grids[r];
+      if (!onStorey(g.room) || g.points.empty()) continue;
+      std::map<std::pair<int, int>, vtkIdType> id;
+      for (std::size_t k = 0; k < g.points.size(); ++k) {
+        const Vec3& p = g.points[k];
+        id[{g.cells[k][0], g.cells[k][1]}] = points->InsertNextPoint(p.x(), p.y(), p.z() + 0.01);
+        values->InsertNextValue(analysis->gridIlluminance[r][k]);
+      }
+      for (const auto& [cell, first] : id) {
+        const auto right = id.find({cell.first + 1, cell.second});
+        const auto up = id.find({cell.first, cell.second + 1});
+        const auto diagonal = id.find({cell.first + 1, cell.second + 1});
+        if (right == id.end() || up == id.end() || diagonal == id.end()) continue;
+        const vtkIdType quad[4] = {first, right->second, diagonal->second, up->second};
+        cells->InsertNextCell(4, quad);
+      }
+    }
+    auto grid = vtkSmartPointer<vtkPolyData>::New();
+    grid->SetPoints(points);
+    grid->SetPolys(cells);
+    grid->GetPointData()->SetScalars(values);
+    auto contour = vtkSmartPointer<vtkContourFilter>::New();
+    contour->SetInputData(grid);
+    const auto labels = scaleLabels(lowest, top);
+    for (vtkIdType k = 1; k + 1 < labels->GetNumberOfTuples(); ++k)
+      contour->SetValue(static_cast<int>(k - 1), labels->GetValue(k));
+    contour->Update();
+    isolux->DeepCopy(contour->GetOutput());
+  }
+  vtkPolyDataMapper::SafeDownCast(m_isolux->GetMapper())->SetInputData(isolux);
 
   std::string caption;
   if (m_study) {

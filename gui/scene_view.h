@@ -42,6 +42,8 @@ class SceneView : public QWidget {
   int storey() const { return m_storey; }
   void setCutaway(bool on);
   void setFalseColour(bool on);
+  /// Lines of equal illuminance on the work planes, at the colour bar's labelled values.
+  void setIsolux(bool on);
   bool falseColour() const { return m_falseColour; }
   void setSelectedLuminaire(int index);
   void setSelectedRoom(int index);
@@ -83,7 +85,7 @@ class SceneView : public QWidget {
   QVTKOpenGLNativeWidget* m_widget;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> m_window;
   vtkSmartPointer<vtkRenderer> m_renderer;
-  vtkSmartPointer<vtkActor> m_building, m_walls, m_grids, m_luminaires, m_outline;
+  vtkSmartPointer<vtkActor> m_building, m_walls, m_grids, m_luminaires, m_outline, m_isolux;
   vtkSmartPointer<vtkLookupTable> m_lut;
   vtkSmartPointer<vtkScalarBarActor> m_scalarBar;
   vtkSmartPointer<vtkTextActor> m_caption;
@@ -91,6 +93,7 @@ class SceneView : public QWidget {
   int m_storey = 0;
   bool m_cutaway = true;
   bool m_falseColour = true;
+  bool m_isoluxLines = false;
   int m_selectedLuminaire = -1;
   int m_selectedRoom = -1;
   double m_scaleMax = 0;

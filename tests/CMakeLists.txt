@@ -74,6 +74,10 @@ luxplan_add_test_binary(optimize_tests
     optimize/design_test.cpp
   LIBS luxplan::optimize)
 
+luxplan_add_test_binary(study_tests
+  SOURCES study/study_test.cpp
+  LIBS luxplan::study)
+
 # The GUI: driven under xvfb-run (QT_QPA_PLATFORM=offscreen cannot create a GL context). One
 # test per process; they share an X server lock so two never start Xvfb at once.
 if(LUXPLAN_BUILD_GUI)

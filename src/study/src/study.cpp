@@ -103,7 +103,8 @@ void Study::setRoomTarget(std::size_t room, std::optional<double> illuminance, s
 }
 
 std::string Study::freeLuminaireId(const std::string& prefix) const {
-  for (int n = 1;; ++n) {
+  // Numbered after the luminaires there are ("L11" for the eleventh), the first free number on.
+  for (auto n = m_project.scene.luminaires.size() + 1;; ++n) {
     const std::string id = fmt::format("{}{:02}", prefix, n);
     if (std::none_of(m_project.scene.luminaires.begin(), m_project.scene.luminaires.end(),
                      [&](const Luminaire& l) { return l.id == id; }))

@@ -63,7 +63,7 @@ class Study {
   void setLuminaires(std::vector<Luminaire> luminaires);
   /// Sets room `room`'s required maintained Em (lx) and U0; empty: the requirements table's.
   void setRoomTarget(std::size_t room, std::optional<double> illuminance, std::optional<double> uniformity);
-  /// A luminaire id not used yet ("L11").
+  /// A luminaire id not used yet: the prefix and the count after the last ("L11" when there are ten).
   std::string freeLuminaireId(const std::string& prefix = "L") const;
   /// Reads a luminaire from an .ies or .ldt file, pointing down at `position` (m).
   static Luminaire luminaireFromFile(const std::filesystem::path& file, const Vec3& position, const std::string& id);

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: MIT
+// The Study object: edits, the analysis kept per state, and a saved project that reads back to
+// the same study.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "luxplan/core/error.h"
+#include "luxplan/study/study.h"
+
+namespace {
+
+using luxplan::Vec3;
+using luxplan::study::Study;
+
+const std::filesystem::path kApartment = std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/apartment/apartment.luxplan.json";
+const std::filesystem::path kPhotometry = std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/photometry/sample_05.ldt";
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / ("luxplan-study-" + std::to_string(::getpid())) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+TEST(Study, SavedProjectReadsBackToTheSameStudy) {
+  auto study = Study::open(kApartment);
+  ASSERT_EQ(study->scene().luminaires.size(), 10u);
+  EXPECT_FALSE(study->modified());
+  study->moveLuminaire(0, Vec3(3.1, 2.4, 10.95));
+  study->insertLuminaire(10, Study::luminaireFromFile(kPhotometry, Vec3(9.0, 7.0, 11.27), study->freeLuminaireId()));
+  study->removeLuminaire(3);
+  study->setRoomTarget(5, 750.0, 0.7);
+  EXPECT_TRUE(study->modified());
+
+  // Saved in another directory: geometry and photometry paths are rewritten relative to it.
+  const auto file = scratch("saved") / "copy.luxplan.json";
+  study->save(file);
+  EXPECT_FALSE(study->modified());
+  EXPECT_EQ(study->projectFile(), file);
+
+  auto reopened = Study::open(file);
+  const auto& a = study->scene().luminaires;
+  const auto& b = reopened->scene().luminaires;
+  ASSERT_EQ(b.size(), 10u);
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    SCOPED_TRACE(a[j].id);
+    EXPECT_EQ(b[j].id, a[j].id);
+    EXPECT_EQ(b[j].position, a[j].position);
+    EXPECT_EQ(b[j].aim, a[j].aim);
+    EXPECT_DOUBLE_EQ(b[j].spinDeg, a[j].spinDeg);
+    EXPECT_NEAR(b[j].photometry->flux(), a[j].photometry->flux(), 1e-9 * a[j].photometry->flux());
+    EXPECT_DOUBLE_EQ(b[j].powerW, a[j].powerW);
+    EXPECT_EQ(std::filesystem::weakly_canonical(b[j].photometrySource),
+              std::filesystem::weakly_canonical(a[j].photometrySource));
+  }
+  EXPECT_EQ(b[9].id, "L11");
+  EXPECT_EQ(reopened->scene().rooms[5].calculation.targetIlluminance, 750.0);
+  EXPECT_EQ(reopened->scene().rooms[5].calculation.targetUniformity, 0.7);
+  EXPECT_FALSE(reopened->scene().rooms[4].calculation.targetIlluminance.has_value());
+  EXPECT_EQ(reopened->scene().rooms.size(), study->scene().rooms.size());
+  EXPECT_EQ(reopened->scene().triangleCount(), study->scene().triangleCount());
+  EXPECT_DOUBLE_EQ(reopened->project().settings.maintenanceFactor, study->project().settings.maintenanceFactor);
+  EXPECT_FALSE(reopened->modified());
+}
+
+TEST(Study, EditsAreCheckedAndSavesAreAtomic) {
+  auto study = Study::open(kApartment);
+  EXPECT_THROW(study->insertLuminaire(0, study->scene().luminaires[2]), luxplan::Error);  // its id is taken
+  EXPECT_THROW(study->save(scratch("bad") / "copy.json"), luxplan::Error);              // not *.luxplan.json
+  EXPECT_THROW(study->save("/nonexistent-dir/x.luxplan.json"), luxplan::Error);
+  EXPECT_THROW(Study::luminaireFromFile(kApartment, Vec3::Zero(), "X"), luxplan::Error);
+  EXPECT_THROW(study->report(), luxplan::Error);  // nothing analysed yet
+  EXPECT_EQ(study->analysis(), nullptr);
+  // A failed save leaves the earlier file as it was.
+  const auto file = scratch("atomic") / "a.luxplan.json";
+  std::ofstream(file) << "before";
+  std::filesystem::permissions(file.parent_path(), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  if (::geteuid() != 0) {  // root writes anyway
+    EXPECT_THROW(study->save(file), luxplan::Error);
+    std::ifstream in(file);
+    std::string text;
+    in >> text;
+    EXPECT_EQ(text, "before");
+  }
+  std::filesystem::permissions(file.parent_path(), std::filesystem::perms::owner_all);
+}
+
+TEST(Study, OpeningBadFilesNamesThem) {
+  const auto dir = scratch("bad-files");
+  std::ofstream(dir / "broken.luxplan.json") << "{\"format\": \"luxplan-project\", \"geometry\": {\"file\": \"missing.plan.json\"}}";
+  try {
+    Study::open(dir / "broken.luxplan.json");
+    FAIL() << "no error";
+  } catch (const luxplan::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.plan.json"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(Study::open(dir / "model.xyz"), luxplan::Error);
+}
+
+TEST(Study, PolarCurveFollowsThePhotometry) {
+  const auto l = Study::luminaireFromFile(kPhotometry, Vec3::Zero(), "X");
+  const auto curve = luxplan::study::polarCurve(*l.photometry, 90, 36);
+  ASSERT_EQ(curve.gammaDeg.size(), 37u);
+  EXPECT_DOUBLE_EQ(curve.gammaDeg.front(), 0);
+  EXPECT_DOUBLE_EQ(curve.gammaDeg.back(), 180);
+  for (std::size_t k = 0; k < curve.gammaDeg.size(); ++k) {
+    EXPECT_DOUBLE_EQ(curve.front[k], l.photometry->intensity(90, curve.gammaDeg[k]));
+    EXPECT_DOUBLE_EQ(curve.back[k], l.photometry->intensity(270, curve.gammaDeg[k]));
+  }
+  EXPECT_GT(curve.front[0], 0);  // a downlight: light at the nadir
+}
+
+}  // namespace
