@@ -329,7 +329,16 @@ void MainWindow::onDesign() {
   DesignDialog dialog(this);
   if (dialog.exec() != QDialog::Accepted) return;
   try {
-    design(dialog.request());
+    const study::DesignRequest request = dialog.request();
+    if (request.request.photometry.empty() && m_study->scene().luminaires.empty()) {
+      showMessage(tr("Design"),
+                  tr("%1 has no luminaire to place: choose an IES or LDT file under Luminaire in the "
+                     "design dialog.")
+                      .arg(QString::fromStdString(m_study->project().name)),
+                  true);
+      return;
+    }
+    design(request);
   } catch (const std::exception& e) {
     showMessage(tr("Design"), QString::fromStdString(e.what()), true);
   }

@@ -608,6 +608,14 @@ void SceneView::pickAt(int x, int y) {
   if (room >= 0) emit roomPicked(room);
 }
 
+QPoint SceneView::displayPosition(const Vec3& point) {
+  m_renderer->SetWorldPoint(point.x(), point.y(), point.z(), 1);
+  m_renderer->WorldToDisplay();
+  double display[3];
+  m_renderer->GetDisplayPoint(display);
+  return {static_cast<int>(std::lround(display[0])), static_cast<int>(std::lround(display[1]))};
+}
+
 bool SceneView::pointOnPlane(int x, int y, double z, Vec3& point) {
   double near[4], far[4];
   m_renderer->SetDisplayPoint(x, y, 0);

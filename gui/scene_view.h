@@ -55,6 +55,9 @@ class SceneView : public QWidget {
   /// The VTK widget, for composing screenshots.
   QWidget* renderWidget() const;
 
+  /// Where world point `point` (m) appears in the view, in VTK display coordinates (pixels
+  /// from the lower left).
+  QPoint displayPosition(const Vec3& point);
   /// Called by the interactor: a click at display coordinates (x, y).
   void pickAt(int x, int y);
   /// Called by the interactor: index of the luminaire under (x, y), or −1.

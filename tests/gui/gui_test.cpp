@@ -13,6 +13,7 @@
 #include <QTimer>
 #include <QUndoStack>
 #include <QVTKOpenGLNativeWidget.h>
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -256,6 +257,39 @@ TEST(Gui, ApartmentViewMatchesBaseline) {
       coloured += c.hsvSaturation() > 150 ? 1 : 0;
     }
   EXPECT_GT(coloured, static_cast<std::size_t>(actual.width() * actual.height() / 10));
+
+  // Picking: a click on a luminaire's glyph selects it; a click on a room's work-plane grid
+  // selects that room; a drag point on a luminaire's plane lands where the cursor is.
+  int pickedLuminaire = -1, pickedRoom = -1;
+  QObject::connect(&view, &luxplan::gui::SceneView::luminairePicked, [&](int index) { pickedLuminaire = index; });
+  QObject::connect(&view, &luxplan::gui::SceneView::roomPicked, [&](int room) { pickedRoom = room; });
+  const auto& luminaires = study->scene().luminaires;
+  for (int j : {0, 2, 9}) {
+    const QPoint at = view.displayPosition(luminaires[static_cast<std::size_t>(j)].position);
+    EXPECT_EQ(view.luminaireAt(at.x(), at.y()), j);
+    view.pickAt(at.x(), at.y());
+    EXPECT_EQ(pickedLuminaire, j);
+  }
+  const auto analysis = study->analysis();
+  ASSERT_NE(analysis, nullptr);
+  for (int room : {0, 4}) {
+    const auto& grid = analysis->grids[static_cast<std::size_t>(room)];
+    // The grid point nearest the grid's middle: not hidden behind a wall from this camera.
+    luxplan::Vec3 middle = luxplan::Vec3::Zero();
+    for (const auto& p : grid.points) middle += p;
+    middle /= static_cast<double>(grid.points.size());
+    const auto nearest = std::min_element(grid.points.begin(), grid.points.end(), [&](const auto& a, const auto& b) {
+      return (a - middle).norm() < (b - middle).norm();
+    });
+    const QPoint at = view.displayPosition(*nearest);
+    view.pickAt(at.x(), at.y());
+    EXPECT_EQ(pickedRoom, room);
+  }
+  const luxplan::Vec3 target(4.0, 3.0, luminaires[0].position.z());
+  const QPoint at = view.displayPosition(target);
+  luxplan::Vec3 onPlane;
+  ASSERT_TRUE(view.pointOnPlane(at.x(), at.y(), target.z(), onPlane));
+  EXPECT_NEAR((onPlane - target).norm(), 0.0, 0.03);  // one pixel is about 2 cm here
 }
 
 }  // namespace
