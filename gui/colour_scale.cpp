@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "colour_scale.h"
 
-#include <algorithm>
-#include <cmath>
 #include <vtkDoubleArray.h>
 #include <vtkLookupTable.h>
+
+#include <algorithm>
+#include <cmath>
 
 namespace luxplan::gui {
 
@@ -19,7 +20,8 @@ void fillLookupTable(vtkLookupTable* table) {
 }
 
 double niceScaleMaximum(std::vector<double> values) {
-  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !(v > 0); }), values.end());
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !(v > 0); }),
+               values.end());
   if (values.empty()) return 0;
   const std::size_t k = static_cast<std::size_t>(0.98 * static_cast<double>(values.size() - 1));
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
@@ -33,7 +35,8 @@ double niceScaleMaximum(std::vector<double> values) {
 vtkSmartPointer<vtkDoubleArray> scaleLabels(double lowest, double highest) {
   auto labels = vtkSmartPointer<vtkDoubleArray>::New();
   labels->InsertNextValue(lowest);
-  for (double decade = std::pow(10.0, std::floor(std::log10(lowest))); decade <= highest; decade *= 10)
+  for (double decade = std::pow(10.0, std::floor(std::log10(lowest))); decade <= highest;
+       decade *= 10)
     for (double step : {1.0, 2.0, 5.0}) {
       const double v = step * decade;
       if (v > lowest * 1.15 && v < highest / 1.15) labels->InsertNextValue(v);

@@ -2,9 +2,10 @@
 // The false-colour scale of the 3D view: its colours and the top of its range.
 #pragma once
 
-#include <vector>
 #include <vtkDoubleArray.h>
 #include <vtkSmartPointer.h>
+
+#include <vector>
 
 class vtkLookupTable;
 
@@ -19,7 +20,8 @@ void fillLookupTable(vtkLookupTable* table);
 /// when `values` is empty or all zero.
 double niceScaleMaximum(std::vector<double> values);
 
-/// Labels for the colour bar from `lowest` to `highest` lx: 1, 2, 5 × 10^n between them, and both ends.
+/// Labels for the colour bar from `lowest` to `highest` lx: 1, 2, 5 × 10^n between them, and both
+/// ends.
 vtkSmartPointer<vtkDoubleArray> scaleLabels(double lowest, double highest);
 
 }  // namespace luxplan::gui

@@ -14,9 +14,13 @@
 namespace luxplan::gui {
 
 DesignDialog::DesignDialog(QWidget* parent)
-    : QDialog(parent), m_auto(new QCheckBox(tr("Auto: the fewest that meet every room"), this)),
-      m_lights(new QSpinBox(this)), m_method(new QComboBox(this)), m_mount(new QComboBox(this)),
-      m_photometry(new QLineEdit(this)), m_iterations(new QSpinBox(this)) {
+    : QDialog(parent),
+      m_auto(new QCheckBox(tr("Auto: the fewest that meet every room"), this)),
+      m_lights(new QSpinBox(this)),
+      m_method(new QComboBox(this)),
+      m_mount(new QComboBox(this)),
+      m_photometry(new QLineEdit(this)),
+      m_iterations(new QSpinBox(this)) {
   setWindowTitle(tr("Design luminaire layout"));
   auto* form = new QFormLayout(this);
   m_auto->setChecked(true);

@@ -10,8 +10,12 @@ QString tr(const char* text) { return QCoreApplication::translate("EditCommands"
 
 }  // namespace
 
-MoveLuminaireCommand::MoveLuminaireCommand(study::Study& study, std::size_t index, const Vec3& to, Changed changed)
-    : m_study(study), m_index(index), m_from(study.scene().luminaires.at(index).position), m_to(to),
+MoveLuminaireCommand::MoveLuminaireCommand(study::Study& study, std::size_t index, const Vec3& to,
+                                           Changed changed)
+    : m_study(study),
+      m_index(index),
+      m_from(study.scene().luminaires.at(index).position),
+      m_to(to),
       m_changed(std::move(changed)) {
   setText(tr("Move %1").arg(QString::fromStdString(study.scene().luminaires[index].id)));
 }
@@ -25,7 +29,9 @@ void MoveLuminaireCommand::undo() {
 }
 
 AddLuminaireCommand::AddLuminaireCommand(study::Study& study, Luminaire luminaire, Changed changed)
-    : m_study(study), m_luminaire(std::move(luminaire)), m_index(study.scene().luminaires.size()),
+    : m_study(study),
+      m_luminaire(std::move(luminaire)),
+      m_index(study.scene().luminaires.size()),
       m_changed(std::move(changed)) {
   setText(tr("Add %1").arg(QString::fromStdString(m_luminaire.id)));
 }
@@ -38,8 +44,12 @@ void AddLuminaireCommand::undo() {
   m_changed();
 }
 
-RemoveLuminaireCommand::RemoveLuminaireCommand(study::Study& study, std::size_t index, Changed changed)
-    : m_study(study), m_index(index), m_luminaire(study.scene().luminaires.at(index)), m_changed(std::move(changed)) {
+RemoveLuminaireCommand::RemoveLuminaireCommand(study::Study& study, std::size_t index,
+                                               Changed changed)
+    : m_study(study),
+      m_index(index),
+      m_luminaire(study.scene().luminaires.at(index)),
+      m_changed(std::move(changed)) {
   setText(tr("Delete %1").arg(QString::fromStdString(m_luminaire.id)));
 }
 void RemoveLuminaireCommand::redo() {
@@ -51,9 +61,12 @@ void RemoveLuminaireCommand::undo() {
   m_changed();
 }
 
-SetLayoutCommand::SetLayoutCommand(study::Study& study, std::vector<Luminaire> layout, const QString& text,
-                                   Changed changed)
-    : m_study(study), m_before(study.scene().luminaires), m_after(std::move(layout)), m_changed(std::move(changed)) {
+SetLayoutCommand::SetLayoutCommand(study::Study& study, std::vector<Luminaire> layout,
+                                   const QString& text, Changed changed)
+    : m_study(study),
+      m_before(study.scene().luminaires),
+      m_after(std::move(layout)),
+      m_changed(std::move(changed)) {
   setText(text);
 }
 void SetLayoutCommand::redo() {
@@ -65,11 +78,16 @@ void SetLayoutCommand::undo() {
   m_changed();
 }
 
-SetRoomTargetCommand::SetRoomTargetCommand(study::Study& study, std::size_t room, std::optional<double> illuminance,
+SetRoomTargetCommand::SetRoomTargetCommand(study::Study& study, std::size_t room,
+                                           std::optional<double> illuminance,
                                            std::optional<double> uniformity, Changed changed)
-    : m_study(study), m_room(room), m_oldEm(study.scene().rooms.at(room).calculation.targetIlluminance),
-      m_oldU0(study.scene().rooms.at(room).calculation.targetUniformity), m_newEm(illuminance),
-      m_newU0(uniformity), m_changed(std::move(changed)) {
+    : m_study(study),
+      m_room(room),
+      m_oldEm(study.scene().rooms.at(room).calculation.targetIlluminance),
+      m_oldU0(study.scene().rooms.at(room).calculation.targetUniformity),
+      m_newEm(illuminance),
+      m_newU0(uniformity),
+      m_changed(std::move(changed)) {
   setText(tr("Target of %1").arg(QString::fromStdString(study.scene().rooms[room].label())));
 }
 void SetRoomTargetCommand::redo() {

@@ -56,7 +56,8 @@ class RemoveLuminaireCommand : public QUndoCommand {
 /// Replaces every luminaire (a design's layout).
 class SetLayoutCommand : public QUndoCommand {
  public:
-  SetLayoutCommand(study::Study& study, std::vector<Luminaire> layout, const QString& text, Changed changed);
+  SetLayoutCommand(study::Study& study, std::vector<Luminaire> layout, const QString& text,
+                   Changed changed);
   void redo() override;
   void undo() override;
 

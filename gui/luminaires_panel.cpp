@@ -41,17 +41,23 @@ QDoubleSpinBox* coordinate(QWidget* parent) {
 }  // namespace
 
 LuminairesPanel::LuminairesPanel(QWidget* parent)
-    : QWidget(parent), m_table(new QTableWidget(this)), m_x(coordinate(this)), m_y(coordinate(this)),
-      m_z(coordinate(this)), m_move(new QPushButton(tr("Move"), this)),
-      m_add(new QPushButton(tr("Add from IES/LDT…"), this)), m_delete(new QPushButton(tr("Delete"), this)),
+    : QWidget(parent),
+      m_table(new QTableWidget(this)),
+      m_x(coordinate(this)),
+      m_y(coordinate(this)),
+      m_z(coordinate(this)),
+      m_move(new QPushButton(tr("Move"), this)),
+      m_add(new QPushButton(tr("Add from IES/LDT…"), this)),
+      m_delete(new QPushButton(tr("Delete"), this)),
       m_plot(new PolarPlot(this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
-  layout->addWidget(new QLabel(tr("<b>Luminaires</b> — drag one in the 3D view, or type its position"), this));
+  layout->addWidget(
+      new QLabel(tr("<b>Luminaires</b> — drag one in the 3D view, or type its position"), this));
   layout->addWidget(m_table, 5);
   m_table->setColumnCount(kColumnCount);
-  m_table->setHorizontalHeaderLabels(
-      {tr("Id"), tr("Photometry"), tr("Flux\nlm"), tr("Power\nW"), tr("x\nm"), tr("y\nm"), tr("z\nm")});
+  m_table->setHorizontalHeaderLabels({tr("Id"), tr("Photometry"), tr("Flux\nlm"), tr("Power\nW"),
+                                      tr("x\nm"), tr("y\nm"), tr("z\nm")});
   m_table->verticalHeader()->hide();
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_table->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -110,7 +116,8 @@ void LuminairesPanel::refresh() {
       m_table->setItem(row, kPhotometry, cell(photometryName(l)));
       m_table->item(row, kPhotometry)->setToolTip(QString::fromStdString(l.photometrySource));
       m_table->setItem(row, kFlux, cell(QString::number(l.photometry->flux(), 'f', 0), true));
-      m_table->setItem(row, kPower, cell(l.powerW > 0 ? QString::number(l.powerW, 'f', 1) : tr("–"), true));
+      m_table->setItem(row, kPower,
+                       cell(l.powerW > 0 ? QString::number(l.powerW, 'f', 1) : tr("–"), true));
       m_table->setItem(row, kX, cell(QString::number(l.position.x(), 'f', 2), true));
       m_table->setItem(row, kY, cell(QString::number(l.position.y(), 'f', 2), true));
       m_table->setItem(row, kZ, cell(QString::number(l.position.z(), 'f', 2), true));
@@ -134,9 +141,11 @@ void LuminairesPanel::selectLuminaire(int index) {
 
 void LuminairesPanel::showSelected() {
   const int index = selectedLuminaire();
-  const bool any = m_study && index >= 0 && index < static_cast<int>(m_study->scene().luminaires.size());
-  for (QWidget* w : {static_cast<QWidget*>(m_x), static_cast<QWidget*>(m_y), static_cast<QWidget*>(m_z),
-                     static_cast<QWidget*>(m_move), static_cast<QWidget*>(m_delete)})
+  const bool any =
+      m_study && index >= 0 && index < static_cast<int>(m_study->scene().luminaires.size());
+  for (QWidget* w :
+       {static_cast<QWidget*>(m_x), static_cast<QWidget*>(m_y), static_cast<QWidget*>(m_z),
+        static_cast<QWidget*>(m_move), static_cast<QWidget*>(m_delete)})
     w->setEnabled(any);
   m_add->setEnabled(m_study != nullptr);
   if (!any) {

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // luxplan-gui [FILE] [--analyze] [--design K|auto] [--isolux] [--screenshot PNG]: the desktop app.
+#include <QVTKOpenGLNativeWidget.h>
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QSurfaceFormat>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
 #include <iostream>
 
 #include "main_window.h"
@@ -26,19 +27,25 @@ int main(int argc, char** argv) {
   QApplication::setApplicationVersion(QStringLiteral(LUXPLAN_VERSION));
 
   QCommandLineParser parser;
-  parser.setApplicationDescription(QStringLiteral("luxplan — lighting analysis and inverse lighting design"));
+  parser.setApplicationDescription(
+      QStringLiteral("luxplan — lighting analysis and inverse lighting design"));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("Model or project to open (.ifc, .obj, .plan.json, .luxplan.json)"),
-                               QStringLiteral("[FILE]"));
-  const QCommandLineOption analyzeOption(QStringLiteral("analyze"), QStringLiteral("Analyse FILE after opening it"));
-  const QCommandLineOption designOption(QStringLiteral("design"),
-                                        QStringLiteral("Design a layout with K lights (or auto) after opening FILE"),
-                                        QStringLiteral("K"));
+  parser.addPositionalArgument(
+      QStringLiteral("file"),
+      QStringLiteral("Model or project to open (.ifc, .obj, .plan.json, .luxplan.json)"),
+      QStringLiteral("[FILE]"));
+  const QCommandLineOption analyzeOption(QStringLiteral("analyze"),
+                                         QStringLiteral("Analyse FILE after opening it"));
+  const QCommandLineOption designOption(
+      QStringLiteral("design"),
+      QStringLiteral("Design a layout with K lights (or auto) after opening FILE"),
+      QStringLiteral("K"));
   const QCommandLineOption screenshotOption(
-      QStringLiteral("screenshot"), QStringLiteral("Save the main window to PNG (1600 x 1000) and exit"),
-      QStringLiteral("PNG"));
-  const QCommandLineOption isoluxOption(QStringLiteral("isolux"), QStringLiteral("Show isolux lines in the 3D view"));
+      QStringLiteral("screenshot"),
+      QStringLiteral("Save the main window to PNG (1600 x 1000) and exit"), QStringLiteral("PNG"));
+  const QCommandLineOption isoluxOption(QStringLiteral("isolux"),
+                                        QStringLiteral("Show isolux lines in the 3D view"));
   parser.addOption(isoluxOption);
   parser.addOption(analyzeOption);
   parser.addOption(designOption);
@@ -76,12 +83,14 @@ int main(int argc, char** argv) {
     if (batch) return 2;
   } else if (!files.isEmpty()) {
     settle();
-    if (parser.isSet(analyzeOption) && window.analyze().status != luxplan::gui::TaskOutcome::Status::Finished && batch)
+    if (parser.isSet(analyzeOption) &&
+        window.analyze().status != luxplan::gui::TaskOutcome::Status::Finished && batch)
       return 1;
     if (parser.isSet(designOption)) {
       luxplan::study::DesignRequest request;
       request.lights = lights;
-      if (window.design(request).status != luxplan::gui::TaskOutcome::Status::Finished && batch) return 1;
+      if (window.design(request).status != luxplan::gui::TaskOutcome::Status::Finished && batch)
+        return 1;
     }
   }
   if (batch) {

@@ -41,8 +41,13 @@ QString seconds(double s) { return QString::number(s, 'f', s < 10 ? 2 : 1) + QSt
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), m_undo(new QUndoStack(this)), m_view(new SceneView(this)), m_rooms(new RoomsPanel(this)),
-      m_luminaires(new LuminairesPanel(this)), m_runner(new TaskRunner(this)), m_storeyBox(new QComboBox(this)),
+    : QMainWindow(parent),
+      m_undo(new QUndoStack(this)),
+      m_view(new SceneView(this)),
+      m_rooms(new RoomsPanel(this)),
+      m_luminaires(new LuminairesPanel(this)),
+      m_runner(new TaskRunner(this)),
+      m_storeyBox(new QComboBox(this)),
       m_timing(new QLabel(this)) {
   setWindowTitle(tr("luxplan"));
   setCentralWidget(m_view);
@@ -71,19 +76,23 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(m_view, &SceneView::luminaireMoved, this, &MainWindow::moveLuminaire);
   connect(m_rooms, &RoomsPanel::roomSelected, m_view, &SceneView::setSelectedRoom);
-  connect(m_rooms, &RoomsPanel::invalidInput, this, [this](const QString& text) { showMessage(tr("Target"), text, true); });
+  connect(m_rooms, &RoomsPanel::invalidInput, this,
+          [this](const QString& text) { showMessage(tr("Target"), text, true); });
   // Queued: the edit arrives from inside the table's itemChanged, and the table is refilled.
   connect(
       m_rooms, &RoomsPanel::targetEdited, this,
       [this](int room, std::optional<double> em, std::optional<double> u0) {
         if (m_study)
-          m_undo->push(new SetRoomTargetCommand(*m_study, static_cast<std::size_t>(room), em, u0, [this] { studyChanged(); }));
+          m_undo->push(new SetRoomTargetCommand(*m_study, static_cast<std::size_t>(room), em, u0,
+                                                [this] { studyChanged(); }));
       },
       Qt::QueuedConnection);
-  connect(m_luminaires, &LuminairesPanel::luminaireSelected, m_view, &SceneView::setSelectedLuminaire);
+  connect(m_luminaires, &LuminairesPanel::luminaireSelected, m_view,
+          &SceneView::setSelectedLuminaire);
   connect(m_luminaires, &LuminairesPanel::moveRequested, this, &MainWindow::moveLuminaire);
   connect(m_luminaires, &LuminairesPanel::addRequested, this, &MainWindow::onAddLuminaire);
-  connect(m_luminaires, &LuminairesPanel::deleteRequested, this, [this](int) { onDeleteLuminaire(); });
+  connect(m_luminaires, &LuminairesPanel::deleteRequested, this,
+          [this](int) { onDeleteLuminaire(); });
   connect(m_undo, &QUndoStack::cleanChanged, this, [this] { updateActions(); });
   updateActions();
   statusBar()->showMessage(tr("Open a building: File > Open (IFC, OBJ, floor plan or project)"));
@@ -120,9 +129,11 @@ void MainWindow::createActions() {
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addSeparator();
-  m_addLuminaire = edit->addAction(tr("&Add Luminaire from IES/LDT…"), this, &MainWindow::onAddLuminaire);
+  m_addLuminaire =
+      edit->addAction(tr("&Add Luminaire from IES/LDT…"), this, &MainWindow::onAddLuminaire);
   m_addLuminaire->setShortcut(QKeySequence(tr("Ctrl+L")));
-  m_deleteLuminaire = edit->addAction(tr("&Delete Luminaire"), this, &MainWindow::onDeleteLuminaire);
+  m_deleteLuminaire =
+      edit->addAction(tr("&Delete Luminaire"), this, &MainWindow::onDeleteLuminaire);
   m_deleteLuminaire->setShortcut(QKeySequence::Delete);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -180,8 +191,10 @@ void MainWindow::showMessage(const QString& title, const QString& text, bool err
     std::cerr << (error ? "error: " : "warning: ") << text.toStdString() << "\n";
     return;
   }
-  if (error) QMessageBox::critical(this, title, text);
-  else QMessageBox::warning(this, title, text);
+  if (error)
+    QMessageBox::critical(this, title, text);
+  else
+    QMessageBox::warning(this, title, text);
 }
 
 void MainWindow::setIsolux(bool on) { m_isolux->setChecked(on); }
@@ -192,7 +205,8 @@ bool MainWindow::openFile(const QString& file) {
   try {
     opened = study::Study::open(file.toStdString());
   } catch (const std::exception& e) {
-    showMessage(tr("Open"), tr("Could not open %1:\n%2").arg(file, QString::fromStdString(e.what())), true);
+    showMessage(tr("Open"),
+                tr("Could not open %1:\n%2").arg(file, QString::fromStdString(e.what())), true);
     return false;
   }
   m_undo->clear();
@@ -226,9 +240,14 @@ bool MainWindow::openFile(const QString& file) {
   const std::vector<std::string>& warnings = m_study->diagnostics().warnings;
   if (!warnings.empty()) {
     QStringList lines;
-    for (std::size_t k = 0; k < warnings.size() && k < 12; ++k) lines << QString::fromStdString(warnings[k]);
+    for (std::size_t k = 0; k < warnings.size() && k < 12; ++k)
+      lines << QString::fromStdString(warnings[k]);
     if (warnings.size() > 12) lines << tr("… and %1 more").arg(warnings.size() - 12);
-    showMessage(tr("Open"), tr("%1 opened with %2 warning(s):\n%3").arg(QFileInfo(file).fileName()).arg(warnings.size()).arg(lines.join('\n')),
+    showMessage(tr("Open"),
+                tr("%1 opened with %2 warning(s):\n%3")
+                    .arg(QFileInfo(file).fileName())
+                    .arg(warnings.size())
+                    .arg(lines.join('\n')),
                 false);
   } else {
     statusBar()->showMessage(tr("%1: %2 rooms, %3 luminaires, %4 triangles")
@@ -257,7 +276,8 @@ void MainWindow::studyChanged() {
 
 void MainWindow::updateActions() {
   const bool open = m_study != nullptr;
-  for (QAction* a : {m_save, m_saveAs, m_analyze, m_design, m_addLuminaire, m_deleteLuminaire, m_resetCamera})
+  for (QAction* a :
+       {m_save, m_saveAs, m_analyze, m_design, m_addLuminaire, m_deleteLuminaire, m_resetCamera})
     a->setEnabled(open);
   m_export->setEnabled(open && m_study->analysis() != nullptr);
   if (open) {
@@ -280,8 +300,11 @@ TaskOutcome MainWindow::analyze() {
     const auto result = st.analysis();
     std::size_t passing = 0;
     for (const auto& r : result->rooms) passing += r.pass ? 1 : 0;
-    m_timing->setText(tr("Analysis %1 (radiosity %2 patches)").arg(seconds(outcome.seconds)).arg(result->radiosity.patches));
-    statusBar()->showMessage(tr("%1 of %2 rooms meet their target").arg(passing).arg(result->rooms.size()));
+    m_timing->setText(tr("Analysis %1 (radiosity %2 patches)")
+                          .arg(seconds(outcome.seconds))
+                          .arg(result->radiosity.patches));
+    statusBar()->showMessage(
+        tr("%1 of %2 rooms meet their target").arg(passing).arg(result->rooms.size()));
   } else if (outcome.status == TaskOutcome::Status::Cancelled) {
     statusBar()->showMessage(tr("Analysis cancelled after %1 (stopped %2 after Cancel)")
                                  .arg(seconds(outcome.seconds), seconds(outcome.cancelLatency)));
@@ -301,19 +324,22 @@ TaskOutcome MainWindow::design(const study::DesignRequest& request) {
   }
   study::Study& st = *m_study;
   std::shared_ptr<const study::DesignOutcome> designed;
-  outcome = m_runner->run(tr("Designing a layout for %1").arg(QString::fromStdString(st.project().name)),
-                          [&](Progress& progress) { designed = st.design(request, progress); });
+  outcome =
+      m_runner->run(tr("Designing a layout for %1").arg(QString::fromStdString(st.project().name)),
+                    [&](Progress& progress) { designed = st.design(request, progress); });
   if (outcome.status == TaskOutcome::Status::Finished) {
-    m_undo->push(new SetLayoutCommand(st, designed->layout, tr("Design (%1 lights)").arg(designed->layout.size()),
+    m_undo->push(new SetLayoutCommand(st, designed->layout,
+                                      tr("Design (%1 lights)").arg(designed->layout.size()),
                                       [this] { studyChanged(); }));
     m_timing->setText(tr("Design %1 (operator %2, %3)")
                           .arg(seconds(outcome.seconds), seconds(designed->study.totalSeconds),
                                designed->study.cacheHit() ? tr("cached") : tr("computed")));
-    statusBar()->showMessage(tr("Design: %1 lights, %2 W installed, %3 of %4 rooms meet their target")
-                                 .arg(designed->layout.size())
-                                 .arg(designed->installedW, 0, 'f', 0)
-                                 .arg(designed->roomsPassing)
-                                 .arg(designed->analysis.rooms.size()));
+    statusBar()->showMessage(
+        tr("Design: %1 lights, %2 W installed, %3 of %4 rooms meet their target")
+            .arg(designed->layout.size())
+            .arg(designed->installedW, 0, 'f', 0)
+            .arg(designed->roomsPassing)
+            .arg(designed->analysis.rooms.size()));
   } else if (outcome.status == TaskOutcome::Status::Cancelled) {
     statusBar()->showMessage(tr("Design cancelled after %1 (stopped %2 after Cancel)")
                                  .arg(seconds(outcome.seconds), seconds(outcome.cancelLatency)));
@@ -331,11 +357,12 @@ void MainWindow::onDesign() {
   try {
     const study::DesignRequest request = dialog.request();
     if (request.request.photometry.empty() && m_study->scene().luminaires.empty()) {
-      showMessage(tr("Design"),
-                  tr("%1 has no luminaire to place: choose an IES or LDT file under Luminaire in the "
-                     "design dialog.")
-                      .arg(QString::fromStdString(m_study->project().name)),
-                  true);
+      showMessage(
+          tr("Design"),
+          tr("%1 has no luminaire to place: choose an IES or LDT file under Luminaire in the "
+             "design dialog.")
+              .arg(QString::fromStdString(m_study->project().name)),
+          true);
       return;
     }
     design(request);
@@ -345,8 +372,10 @@ void MainWindow::onDesign() {
 }
 
 void MainWindow::moveLuminaire(int index, double x, double y, double z) {
-  if (!m_study || index < 0 || index >= static_cast<int>(m_study->scene().luminaires.size())) return;
-  m_undo->push(new MoveLuminaireCommand(*m_study, static_cast<std::size_t>(index), Vec3(x, y, z), [this] { studyChanged(); }));
+  if (!m_study || index < 0 || index >= static_cast<int>(m_study->scene().luminaires.size()))
+    return;
+  m_undo->push(new MoveLuminaireCommand(*m_study, static_cast<std::size_t>(index), Vec3(x, y, z),
+                                        [this] { studyChanged(); }));
   m_luminaires->selectLuminaire(index);
 }
 
@@ -368,18 +397,22 @@ void MainWindow::onAddLuminaire() {
     position = Vec3(centre.x(), centre.y(), r.floorZ + r.height - 0.03);
   }
   try {
-    Luminaire l = study::Study::luminaireFromFile(file.toStdString(), position, m_study->freeLuminaireId());
+    Luminaire l =
+        study::Study::luminaireFromFile(file.toStdString(), position, m_study->freeLuminaireId());
     m_undo->push(new AddLuminaireCommand(*m_study, std::move(l), [this] { studyChanged(); }));
     m_luminaires->selectLuminaire(static_cast<int>(m_study->scene().luminaires.size()) - 1);
   } catch (const std::exception& e) {
-    showMessage(tr("Add luminaire"), tr("Could not read %1:\n%2").arg(file, QString::fromStdString(e.what())), true);
+    showMessage(tr("Add luminaire"),
+                tr("Could not read %1:\n%2").arg(file, QString::fromStdString(e.what())), true);
   }
 }
 
 void MainWindow::onDeleteLuminaire() {
   const int index = m_luminaires->selectedLuminaire();
-  if (!m_study || index < 0 || index >= static_cast<int>(m_study->scene().luminaires.size())) return;
-  m_undo->push(new RemoveLuminaireCommand(*m_study, static_cast<std::size_t>(index), [this] { studyChanged(); }));
+  if (!m_study || index < 0 || index >= static_cast<int>(m_study->scene().luminaires.size()))
+    return;
+  m_undo->push(new RemoveLuminaireCommand(*m_study, static_cast<std::size_t>(index),
+                                          [this] { studyChanged(); }));
 }
 
 void MainWindow::onOpen() {
@@ -397,7 +430,8 @@ bool MainWindow::saveAs(const QString& file) {
   try {
     m_study->save(target.toStdString());
   } catch (const std::exception& e) {
-    showMessage(tr("Save"), tr("Could not save %1:\n%2").arg(target, QString::fromStdString(e.what())), true);
+    showMessage(tr("Save"),
+                tr("Could not save %1:\n%2").arg(target, QString::fromStdString(e.what())), true);
     return false;
   }
   addRecentFile(target);
@@ -424,15 +458,19 @@ void MainWindow::onExportReport() {
     showMessage(tr("Export report"), tr("Analyze the layout first (Analysis > Analyze)."), true);
     return;
   }
-  const QString file = QFileDialog::getSaveFileName(this, tr("Export report"), QString(),
-                                                    tr("PDF report (*.pdf);;CSV, one row per room (*.csv);;JSON (*.json)"));
+  const QString file = QFileDialog::getSaveFileName(
+      this, tr("Export report"), QString(),
+      tr("PDF report (*.pdf);;CSV, one row per room (*.csv);;JSON (*.json)"));
   if (file.isEmpty()) return;
   try {
     const report::Report report = m_study->report();
     std::string content;
-    if (file.endsWith(QStringLiteral(".csv"), Qt::CaseInsensitive)) content = report::roomsCsv(report);
-    else if (file.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive)) content = report::reportJson(report).dump(2) + "\n";
-    else content = report::renderPdf(report);
+    if (file.endsWith(QStringLiteral(".csv"), Qt::CaseInsensitive))
+      content = report::roomsCsv(report);
+    else if (file.endsWith(QStringLiteral(".json"), Qt::CaseInsensitive))
+      content = report::reportJson(report).dump(2) + "\n";
+    else
+      content = report::renderPdf(report);
     io::writeFileAtomically(file.toStdString(), content);
     statusBar()->showMessage(tr("Report written to %1").arg(file), 8000);
   } catch (const std::exception& e) {
@@ -442,9 +480,10 @@ void MainWindow::onExportReport() {
 
 bool MainWindow::maybeSave() {
   if (!m_study || !m_study->modified() || !m_interactive) return true;
-  const auto answer = QMessageBox::question(this, tr("Unsaved changes"),
-                                            tr("Save the changes to %1?").arg(QString::fromStdString(m_study->project().name)),
-                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"),
+      tr("Save the changes to %1?").arg(QString::fromStdString(m_study->project().name)),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (answer == QMessageBox::Cancel) return false;
   return answer == QMessageBox::Discard || onSave();
 }
@@ -455,8 +494,10 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     return;
   }
-  if (maybeSave()) event->accept();
-  else event->ignore();
+  if (maybeSave())
+    event->accept();
+  else
+    event->ignore();
 }
 
 void MainWindow::addRecentFile(const QString& file) {
@@ -474,9 +515,12 @@ void MainWindow::updateRecentMenu() {
   m_recentMenu->clear();
   const QStringList files = QSettings().value(QStringLiteral("recentFiles")).toStringList();
   for (const QString& f : files)
-    m_recentMenu->addAction(QFileInfo(f).fileName(), this, [this, f] {
-      if (maybeSave()) openFile(f);
-    })->setToolTip(f);
+    m_recentMenu
+        ->addAction(QFileInfo(f).fileName(), this,
+                    [this, f] {
+                      if (maybeSave()) openFile(f);
+                    })
+        ->setToolTip(f);
   m_recentMenu->setEnabled(!files.isEmpty());
 }
 

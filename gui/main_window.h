@@ -86,8 +86,9 @@ class MainWindow : public QMainWindow {
   QLabel* m_timing;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_storeyMenu = nullptr;
-  QAction *m_save = nullptr, *m_saveAs = nullptr, *m_export = nullptr, *m_analyze = nullptr, *m_design = nullptr,
-          *m_addLuminaire = nullptr, *m_deleteLuminaire = nullptr, *m_cutaway = nullptr, *m_falseColour = nullptr, *m_isolux = nullptr,
+  QAction *m_save = nullptr, *m_saveAs = nullptr, *m_export = nullptr, *m_analyze = nullptr,
+          *m_design = nullptr, *m_addLuminaire = nullptr, *m_deleteLuminaire = nullptr,
+          *m_cutaway = nullptr, *m_falseColour = nullptr, *m_isolux = nullptr,
           *m_resetCamera = nullptr;
   bool m_interactive = true;
   QString m_lastMessage;

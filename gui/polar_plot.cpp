@@ -27,7 +27,8 @@ PolarPlot::PolarPlot(QWidget* parent) : QWidget(parent) {
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
 }
 
-void PolarPlot::setPhotometry(std::shared_ptr<const photometry::Photometry> photometry, const QString& title) {
+void PolarPlot::setPhotometry(std::shared_ptr<const photometry::Photometry> photometry,
+                              const QString& title) {
   m_photometry = std::move(photometry);
   m_title = title;
   if (m_photometry) {
@@ -44,7 +45,8 @@ void PolarPlot::paintEvent(QPaintEvent*) {
   const QFontMetrics fm(font());
   p.setPen(palette().text().color());
   if (!m_photometry) {
-    p.drawText(rect(), Qt::AlignCenter, tr("Select a luminaire to see its\nintensity distribution"));
+    p.drawText(rect(), Qt::AlignCenter,
+               tr("Select a luminaire to see its\nintensity distribution"));
     return;
   }
   const int titleHeight = fm.height() + 4;
@@ -72,8 +74,9 @@ void PolarPlot::paintEvent(QPaintEvent*) {
   p.setPen(palette().text().color());
   for (int k = 2; k <= 4; k += 2)
     p.drawText(centre + QPointF(4, -radius * k / 4 - 2), QString::number(outer * k / 4, 'g', 4));
-  p.drawText(centre + QPointF(-fm.horizontalAdvance(QStringLiteral("0°")) / 2.0, radius + fm.ascent() + 1),
-             QStringLiteral("0°"));
+  p.drawText(
+      centre + QPointF(-fm.horizontalAdvance(QStringLiteral("0°")) / 2.0, radius + fm.ascent() + 1),
+      QStringLiteral("0°"));
 
   // Right half: C0 (or C90); left half: C180 (or C270); γ from the nadir.
   auto curve = [&](const study::PolarCurve& c) {

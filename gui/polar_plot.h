@@ -14,7 +14,8 @@ class PolarPlot : public QWidget {
  public:
   explicit PolarPlot(QWidget* parent = nullptr);
   /// Plots `photometry` (null: empty), spun by `spinDeg` (its C0 plane's rotation), titled `title`.
-  void setPhotometry(std::shared_ptr<const photometry::Photometry> photometry, const QString& title);
+  void setPhotometry(std::shared_ptr<const photometry::Photometry> photometry,
+                     const QString& title);
   QSize sizeHint() const override { return {320, 300}; }
 
  protected:

@@ -31,13 +31,16 @@ const QColor kPass(198, 239, 206), kFail(255, 199, 206), kStale(235, 235, 235);
 RoomsPanel::RoomsPanel(QWidget* parent) : QWidget(parent), m_table(new QTableWidget(this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
-  auto* title = new QLabel(tr("<b>Rooms</b> — maintained illuminance on the work plane; double-click a target to edit it"), this);
+  auto* title = new QLabel(tr("<b>Rooms</b> — maintained illuminance on the work plane; "
+                              "double-click a target to edit it"),
+                           this);
   title->setWordWrap(true);
   layout->addWidget(title);
   layout->addWidget(m_table);
   m_table->setColumnCount(kColumnCount);
-  m_table->setHorizontalHeaderLabels({tr("Room"), tr("Storey"), tr("Type"), tr("Target Em\nlx"), tr("Target\nU0"),
-                                      tr("Em\nlx"), tr("Emin\nlx"), tr("U0"), tr("Verdict")});
+  m_table->setHorizontalHeaderLabels({tr("Room"), tr("Storey"), tr("Type"), tr("Target Em\nlx"),
+                                      tr("Target\nU0"), tr("Em\nlx"), tr("Emin\nlx"), tr("U0"),
+                                      tr("Verdict")});
   m_table->verticalHeader()->hide();
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_table->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -75,7 +78,8 @@ void RoomsPanel::refresh() {
       auto* em = new QTableWidgetItem(QString::number(required.targetIlluminance, 'f', 0));
       em->setData(Qt::UserRole, required.targetIlluminance);
       em->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-      em->setToolTip(tr("Required maintained illuminance, lx (EN 12464-1: %1). Clear it for the table's value.")
+      em->setToolTip(tr("Required maintained illuminance, lx (EN 12464-1: %1). Clear it for the "
+                        "table's value.")
                          .arg(QString::fromStdString(required.requirement.reference)));
       auto* u0 = new QTableWidgetItem(QString::number(required.targetUniformity, 'f', 2));
       u0->setData(Qt::UserRole, required.targetUniformity);
@@ -93,8 +97,10 @@ void RoomsPanel::refresh() {
         m_table->setItem(row, kU0, number(result->uniformity, 2));
         auto* verdict = readOnly(result->pass ? tr("pass") : tr("FAIL"));
         verdict->setBackground(result->pass ? kPass : kFail);
-        m_table->item(row, kEm)->setBackground(result->average >= result->targetIlluminance ? kPass : kFail);
-        m_table->item(row, kU0)->setBackground(result->uniformity >= result->targetUniformity ? kPass : kFail);
+        m_table->item(row, kEm)->setBackground(
+            result->average >= result->targetIlluminance ? kPass : kFail);
+        m_table->item(row, kU0)->setBackground(
+            result->uniformity >= result->targetUniformity ? kPass : kFail);
         if (!result->passWalls || !result->passCeiling)
           verdict->setToolTip(tr("Walls or ceiling below their required mean illuminance"));
         m_table->setItem(row, kVerdict, verdict);
@@ -132,17 +138,20 @@ void RoomsPanel::onItemChanged(QTableWidgetItem* item) {
     const double v = text.toDouble(&ok);
     const double highest = column == kTargetEm ? 1e5 : 1;
     if (!ok || !(v >= 0) || v > highest) {
-      emit invalidInput(tr("Room %1: \"%2\" is not a %3 between 0 and %4")
-                            .arg(m_table->item(row, kName)->text(), text,
-                                 column == kTargetEm ? tr("maintained illuminance in lx") : tr("uniformity"))
-                            .arg(highest));
+      emit invalidInput(
+          tr("Room %1: \"%2\" is not a %3 between 0 and %4")
+              .arg(m_table->item(row, kName)->text(), text,
+                   column == kTargetEm ? tr("maintained illuminance in lx") : tr("uniformity"))
+              .arg(highest));
       refresh();
       return;
     }
     value = v;
   }
-  if (column == kTargetEm) em = value;
-  else u0 = value;
+  if (column == kTargetEm)
+    em = value;
+  else
+    u0 = value;
   emit targetEdited(row, em, u0);
 }
 

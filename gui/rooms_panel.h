@@ -17,7 +17,18 @@ class RoomsPanel : public QWidget {
   Q_OBJECT
  public:
   /// Table columns. Achieved values keep their full value in Qt::UserRole (lx, or 1 for U0).
-  enum Column { kName, kStorey, kType, kTargetEm, kTargetU0, kEm, kEmin, kU0, kVerdict, kColumnCount };
+  enum Column {
+    kName,
+    kStorey,
+    kType,
+    kTargetEm,
+    kTargetU0,
+    kEm,
+    kEmin,
+    kU0,
+    kVerdict,
+    kColumnCount
+  };
 
   explicit RoomsPanel(QWidget* parent = nullptr);
   void setStudy(const study::Study* study);

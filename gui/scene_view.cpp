@@ -1,11 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "scene_view.h"
 
-#include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
-#include <algorithm>
-#include <cmath>
-#include <map>
 #include <vtkAppendPolyData.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -13,13 +9,14 @@
 #include <vtkCellPicker.h>
 #include <vtkContourFilter.h>
 #include <vtkCoordinate.h>
-#include <vtkTextActor.h>
 #include <vtkDoubleArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkIntArray.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLineSource.h>
 #include <vtkLookupTable.h>
 #include <vtkObjectFactory.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -29,11 +26,15 @@
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
-#include <vtkLineSource.h>
-#include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
+
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <map>
 
 #include "colour_scale.h"
 
@@ -47,7 +48,7 @@ class ViewInteractorStyle : public vtkInteractorStyleTrackballCamera {
   static ViewInteractorStyle* New();
   vtkTypeMacro(ViewInteractorStyle, vtkInteractorStyleTrackballCamera)
 
-  SceneView* view = nullptr;
+      SceneView* view = nullptr;
 
   void OnLeftButtonDown() override {
     const int* p = GetInteractor()->GetEventPosition();
@@ -77,8 +78,10 @@ class ViewInteractorStyle : public vtkInteractorStyleTrackballCamera {
   void OnLeftButtonUp() override {
     if (m_drag >= 0) {
       const int index = std::exchange(m_drag, -1);
-      if (m_moved) view->finishDrag(index, m_position);
-      else view->pickAt(m_press[0], m_press[1]);
+      if (m_moved)
+        view->finishDrag(index, m_position);
+      else
+        view->pickAt(m_press[0], m_press[1]);
       return;
     }
     Superclass::OnLeftButtonUp();
@@ -93,15 +96,22 @@ class ViewInteractorStyle : public vtkInteractorStyleTrackballCamera {
 };
 vtkStandardNewMacro(ViewInteractorStyle)
 
-std::array<unsigned char, 3> roleColour(SurfaceRole role) {
+    std::array<unsigned char, 3> roleColour(SurfaceRole role) {
   switch (role) {
-    case SurfaceRole::Floor: return {205, 195, 180};
-    case SurfaceRole::Wall: return {226, 226, 222};
-    case SurfaceRole::Ceiling: return {240, 240, 240};
-    case SurfaceRole::Furniture: return {170, 140, 110};
-    case SurfaceRole::Door: return {150, 112, 75};
-    case SurfaceRole::Glazing: return {160, 195, 225};
-    case SurfaceRole::Other: return {195, 195, 195};
+    case SurfaceRole::Floor:
+      return {205, 195, 180};
+    case SurfaceRole::Wall:
+      return {226, 226, 222};
+    case SurfaceRole::Ceiling:
+      return {240, 240, 240};
+    case SurfaceRole::Furniture:
+      return {170, 140, 110};
+    case SurfaceRole::Door:
+      return {150, 112, 75};
+    case SurfaceRole::Glazing:
+      return {160, 195, 225};
+    case SurfaceRole::Other:
+      return {195, 195, 195};
   }
   return {195, 195, 195};
 }
@@ -114,7 +124,9 @@ vtkSmartPointer<vtkActor> makeActor() {
   return actor;
 }
 
-vtkPolyData* polyOf(vtkActor* actor) { return vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput()); }
+vtkPolyData* polyOf(vtkActor* actor) {
+  return vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput());
+}
 
 // A planar quad centred at `c` with half-sides `u` and `v`.
 void addQuad(vtkPoints* points, vtkCellArray* cells, const Vec3& c, const Vec3& u, const Vec3& v) {
@@ -127,7 +139,8 @@ void addQuad(vtkPoints* points, vtkCellArray* cells, const Vec3& c, const Vec3& 
 
 }  // namespace
 
-SceneView::SceneView(QWidget* parent) : QWidget(parent), m_widget(new QVTKOpenGLNativeWidget(this)) {
+SceneView::SceneView(QWidget* parent)
+    : QWidget(parent), m_widget(new QVTKOpenGLNativeWidget(this)) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(m_widget);
@@ -155,12 +168,14 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), m_widget(new QVTKOpenGL
   m_outline->GetProperty()->SetColor(0.1, 0.1, 0.1);
   m_outline->GetProperty()->SetLineWidth(4);
   m_outline->GetProperty()->LightingOff();
-  for (vtkActor* a : {m_building.Get(), m_walls.Get(), m_grids.Get(), m_luminaires.Get(), m_outline.Get(), m_isolux.Get()})
+  for (vtkActor* a : {m_building.Get(), m_walls.Get(), m_grids.Get(), m_luminaires.Get(),
+                      m_outline.Get(), m_isolux.Get()})
     m_renderer->AddActor(a);
   // Coloured patches lie on the walls: pull them towards the camera a little.
   for (vtkActor* a : {m_walls.Get(), m_grids.Get()}) {
     a->GetProperty()->LightingOff();
-    vtkPolyDataMapper::SafeDownCast(a->GetMapper())->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1, -4);
+    vtkPolyDataMapper::SafeDownCast(a->GetMapper())
+        ->SetRelativeCoincidentTopologyPolygonOffsetParameters(-1, -4);
   }
 
   m_lut = vtkSmartPointer<vtkLookupTable>::New();
@@ -179,8 +194,9 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), m_widget(new QVTKOpenGL
   m_scalarBar->GetBackgroundProperty()->SetColor(1, 1, 1);
   m_scalarBar->GetBackgroundProperty()->SetOpacity(0.85);
   m_scalarBar->SetTextPad(4);
-  for (vtkTextProperty* t : {m_scalarBar->GetTitleTextProperty(), m_scalarBar->GetLabelTextProperty(),
-                             m_scalarBar->GetAnnotationTextProperty()}) {
+  for (vtkTextProperty* t :
+       {m_scalarBar->GetTitleTextProperty(), m_scalarBar->GetLabelTextProperty(),
+        m_scalarBar->GetAnnotationTextProperty()}) {
     t->SetColor(0.1, 0.1, 0.1);
     t->SetFontSize(16);
     t->ShadowOff();
@@ -231,7 +247,8 @@ void SceneView::setStudy(const study::Study* study) {
 bool SceneView::onStorey(int room) const {
   if (!m_study || room < 0) return false;
   if (m_storey < 0 || m_storey >= m_storeys.size()) return true;
-  return QString::fromStdString(m_study->scene().rooms[static_cast<std::size_t>(room)].storey) == m_storeys[m_storey];
+  return QString::fromStdString(m_study->scene().rooms[static_cast<std::size_t>(room)].storey) ==
+         m_storeys[m_storey];
 }
 
 void SceneView::setStorey(int index) {
@@ -298,7 +315,8 @@ void SceneView::buildBuilding() {
     for (const Vec3& v : scene.vertices()) points->InsertNextPoint(v.x(), v.y(), v.z());
     for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
       const auto& tri = scene.triangles()[t];
-      const Vec3 c = (scene.vertices()[tri[0]] + scene.vertices()[tri[1]] + scene.vertices()[tri[2]]) / 3;
+      const Vec3 c =
+          (scene.vertices()[tri[0]] + scene.vertices()[tri[1]] + scene.vertices()[tri[2]]) / 3;
       const int room = scene.faceRooms()[t];
       const SurfaceRole role = scene.faceRoles()[t];
       const bool inRange = c.z() >= bottom - 0.3 && c.z() <= top + 0.3;
@@ -329,7 +347,8 @@ void SceneView::buildBuilding() {
 }
 
 void SceneView::buildIlluminance() {
-  const std::shared_ptr<const study::AnalysisResult> analysis = m_study ? m_study->analysis() : nullptr;
+  const std::shared_ptr<const study::AnalysisResult> analysis =
+      m_study ? m_study->analysis() : nullptr;
   const bool show = analysis && m_falseColour;
   // The scale: the same for walls and work planes, its top a round number near the brightest 2 %.
   m_scaleMax = 0;
@@ -337,7 +356,8 @@ void SceneView::buildIlluminance() {
     std::vector<double> all;
     for (std::size_t r = 0; r < analysis->rooms.size(); ++r)
       if (onStorey(analysis->rooms[r].room))
-        all.insert(all.end(), analysis->gridIlluminance[r].begin(), analysis->gridIlluminance[r].end());
+        all.insert(all.end(), analysis->gridIlluminance[r].begin(),
+                   analysis->gridIlluminance[r].end());
     m_scaleMax = niceScaleMaximum(all);
   }
   // A logarithmic scale over two decades: walls at tens of lx and desks at hundreds both read.
@@ -373,7 +393,8 @@ void SceneView::buildIlluminance() {
         for (std::size_t k = 0; k < s.walls.size(); ++k) {
           const compliance::SurfaceSample& p = s.walls[k];
           const Vec3 n = p.normal.normalized();
-          const Vec3 t1 = (std::abs(n.z()) < 0.9 ? n.cross(Vec3(0, 0, 1)) : n.cross(Vec3(1, 0, 0))).normalized();
+          const Vec3 t1 = (std::abs(n.z()) < 0.9 ? n.cross(Vec3(0, 0, 1)) : n.cross(Vec3(1, 0, 0)))
+                              .normalized();
           const Vec3 t2 = n.cross(t1);
           const double half = 0.75 * std::sqrt(std::max(p.area, 1e-6));
           addQuad(wallPoints, wallCells, p.position + 0.003 * n, half * t1, half * t2);
@@ -393,7 +414,8 @@ void SceneView::buildIlluminance() {
   {
     auto points = vtkSmartPointer<vtkPoints>::New();
     auto lines = vtkSmartPointer<vtkCellArray>::New();
-    if (m_study && m_selectedRoom >= 0 && m_selectedRoom < static_cast<int>(m_study->scene().rooms.size()) &&
+    if (m_study && m_selectedRoom >= 0 &&
+        m_selectedRoom < static_cast<int>(m_study->scene().rooms.size()) &&
         onStorey(m_selectedRoom)) {
       const Room& room = m_study->scene().rooms[static_cast<std::size_t>(m_selectedRoom)];
       const double z = room.floorZ + 0.02;
@@ -461,8 +483,10 @@ void SceneView::buildIlluminance() {
 
   std::string caption;
   if (m_study) {
-    const QString storey = m_storey >= 0 && m_storey < m_storeys.size() ? m_storeys[m_storey] : QString();
-    caption = m_study->project().name + (storey.isEmpty() ? std::string() : " — storey " + storey.toStdString());
+    const QString storey =
+        m_storey >= 0 && m_storey < m_storeys.size() ? m_storeys[m_storey] : QString();
+    caption = m_study->project().name +
+              (storey.isEmpty() ? std::string() : " — storey " + storey.toStdString());
     if (show)
       caption += "\nMaintained illuminance (lx) on the work plane (grid cells) and on the walls";
     else if (!analysis)
@@ -502,7 +526,8 @@ void SceneView::buildLuminaires(int previewIndex, const Vec3& previewPosition) {
       tube->SetRadius(0.025);
       tube->SetNumberOfSides(8);
       tube->CappingOn();
-      for (vtkAlgorithm* source : {static_cast<vtkAlgorithm*>(sphere.Get()), static_cast<vtkAlgorithm*>(tube.Get())}) {
+      for (vtkAlgorithm* source :
+           {static_cast<vtkAlgorithm*>(sphere.Get()), static_cast<vtkAlgorithm*>(tube.Get())}) {
         source->Update();
         auto piece = vtkSmartPointer<vtkPolyData>::New();
         piece->DeepCopy(vtkPolyData::SafeDownCast(source->GetOutputDataObject(0)));
@@ -574,7 +599,8 @@ QImage SceneView::renderImage() {
 }
 
 Vec3 SceneView::luminairePosition(int index) const {
-  if (!m_study || index < 0 || index >= static_cast<int>(m_study->scene().luminaires.size())) return Vec3::Zero();
+  if (!m_study || index < 0 || index >= static_cast<int>(m_study->scene().luminaires.size()))
+    return Vec3::Zero();
   return m_study->scene().luminaires[static_cast<std::size_t>(index)].position;
 }
 
@@ -584,7 +610,8 @@ int SceneView::luminaireAt(int x, int y) {
   picker->PickFromListOn();
   picker->AddPickList(m_luminaires);
   if (!picker->Pick(x, y, 0, m_renderer) || picker->GetCellId() < 0) return -1;
-  auto* index = vtkIntArray::SafeDownCast(polyOf(m_luminaires)->GetCellData()->GetArray("luminaire"));
+  auto* index =
+      vtkIntArray::SafeDownCast(polyOf(m_luminaires)->GetCellData()->GetArray("luminaire"));
   return index ? index->GetValue(picker->GetCellId()) : -1;
 }
 

@@ -4,13 +4,13 @@
 // aim. Clicking picks a room or a luminaire; dragging a luminaire moves it on its mounting plane.
 #pragma once
 
+#include <vtkSmartPointer.h>
+
 #include <QImage>
 #include <QStringList>
 #include <QWidget>
 #include <memory>
 #include <vector>
-
-#include <vtkSmartPointer.h>
 
 #include "luxplan/core/geometry.h"
 #include "luxplan/study/study.h"

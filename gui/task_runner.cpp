@@ -114,8 +114,10 @@ TaskOutcome TaskRunner::run(const QString& title, const std::function<void(Progr
     std::lock_guard lock(reported->mutex);
     outcome.stage = QString::fromStdString(reported->stage);
   }
-  if (cancelRequested) outcome.cancelLatency = std::chrono::duration<double>(returnedAt - cancelledAt).count();
-  if (cancelled) outcome.status = TaskOutcome::Status::Cancelled;
+  if (cancelRequested)
+    outcome.cancelLatency = std::chrono::duration<double>(returnedAt - cancelledAt).count();
+  if (cancelled)
+    outcome.status = TaskOutcome::Status::Cancelled;
   else if (!error.isEmpty()) {
     outcome.status = TaskOutcome::Status::Failed;
     outcome.message = error;

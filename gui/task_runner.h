@@ -16,10 +16,10 @@ namespace luxplan::gui {
 /// How a task ended.
 struct TaskOutcome {
   enum class Status { Finished, Cancelled, Failed } status = Status::Finished;
-  QString message;              ///< the error, when Failed
-  double seconds = 0;           ///< wall time of the task, s
-  double cancelLatency = -1;    ///< s from Cancel to the worker's return (−1: not cancelled)
-  QString stage;                ///< the stage last reported (where a cancel stopped it)
+  QString message;            ///< the error, when Failed
+  double seconds = 0;         ///< wall time of the task, s
+  double cancelLatency = -1;  ///< s from Cancel to the worker's return (−1: not cancelled)
+  QString stage;              ///< the stage last reported (where a cancel stopped it)
 };
 
 class TaskRunner : public QObject {

@@ -15,16 +15,18 @@ std::string roomTableText(const Scene& scene, const study::AnalysisResult& resul
       if (!s.computed) return std::string("-");
       return fmt::format("{:.0f}{}", s.average, checked && !pass ? "!" : "");
     };
-    return one(r.walls, r.wallsChecked, r.passWalls) + "/" + one(r.ceiling, r.ceilingChecked, r.passCeiling);
+    return one(r.walls, r.wallsChecked, r.passWalls) + "/" +
+           one(r.ceiling, r.ceilingChecked, r.passCeiling);
   };
-  Table table({"room", "area m²", "Em lx", "Emin lx", "Emax lx", "U0", "target Em", "target U0", "walls/ceiling lx",
-               "verdict"});
+  Table table({"room", "area m²", "Em lx", "Emin lx", "Emax lx", "U0", "target Em", "target U0",
+               "walls/ceiling lx", "verdict"});
   for (const auto& r : result.rooms) {
     const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
     table.addRow({room.label(), fmt::format("{:.1f}", r.areaM2), fmt::format("{:.0f}", r.average),
                   fmt::format("{:.0f}", r.minimum), fmt::format("{:.0f}", r.maximum),
                   fmt::format("{:.2f}", r.uniformity), fmt::format("{:.0f}", r.targetIlluminance),
-                  fmt::format("{:.2f}", r.targetUniformity), surfaces(r), r.pass ? "pass" : "FAIL"});
+                  fmt::format("{:.2f}", r.targetUniformity), surfaces(r),
+                  r.pass ? "pass" : "FAIL"});
   }
   return table.render();
 }

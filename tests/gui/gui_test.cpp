@@ -2,6 +2,7 @@
 // luxplan-gui driven as a user would: open, analyse, edit, undo, design and cancel, open IFC
 // models, and the 3D view against a baseline image. Runs under xvfb-run (a GL context is needed;
 // QT_QPA_PLATFORM=offscreen has none).
+#include <QVTKOpenGLNativeWidget.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,7 +13,6 @@
 #include <QTableWidget>
 #include <QTimer>
 #include <QUndoStack>
-#include <QVTKOpenGLNativeWidget.h>
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -33,10 +33,12 @@ using luxplan::gui::MainWindow;
 using luxplan::gui::RoomsPanel;
 using luxplan::gui::TaskOutcome;
 
-const std::filesystem::path kApartment = std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/apartment/apartment.luxplan.json";
+const std::filesystem::path kApartment =
+    std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/apartment/apartment.luxplan.json";
 
 std::filesystem::path scratch() {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("luxplan-gui-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::path(::testing::TempDir()) / ("luxplan-gui-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -51,7 +53,8 @@ double cell(const RoomsPanel* panel, int row, int column) {
   EXPECT_NE(item, nullptr);
   if (!item) return -1;
   const QVariant v = item->data(Qt::UserRole);
-  EXPECT_TRUE(v.isValid()) << "row " << row << " column " << column << ": " << item->text().toStdString();
+  EXPECT_TRUE(v.isValid()) << "row " << row << " column " << column << ": "
+                           << item->text().toStdString();
   return v.isValid() ? v.toDouble() : -1;
 }
 
@@ -75,7 +78,8 @@ std::unique_ptr<MainWindow> openWindow(const std::filesystem::path& file) {
   window->resize(1600, 1000);
   window->show();
   QApplication::processEvents();
-  EXPECT_TRUE(window->openFile(QString::fromStdString(file.string()))) << window->lastMessage().toStdString();
+  EXPECT_TRUE(window->openFile(QString::fromStdString(file.string())))
+      << window->lastMessage().toStdString();
   return window;
 }
 
@@ -83,8 +87,8 @@ std::unique_ptr<MainWindow> openWindow(const std::filesystem::path& file) {
 // to the last bit, since both run the same deterministic calculation.
 TEST(Gui, RoomsPanelMatchesCliAnalyzeJson) {
   const auto json = scratch() / "apartment.json";
-  const int code = runCommand(std::string(LUXPLAN_CLI_PATH) + " analyze " + kApartment.string() + " -q --json " +
-                              json.string() + " > /dev/null 2>&1");
+  const int code = runCommand(std::string(LUXPLAN_CLI_PATH) + " analyze " + kApartment.string() +
+                              " -q --json " + json.string() + " > /dev/null 2>&1");
   ASSERT_TRUE(code == 0 || code == 3) << code;
   std::ifstream in(json);
   const nlohmann::json cli = nlohmann::json::parse(in);
@@ -101,7 +105,10 @@ TEST(Gui, RoomsPanelMatchesCliAnalyzeJson) {
   for (int row = 0; row < panel->table()->rowCount(); ++row) {
     const nlohmann::json& room = cli["rooms"][static_cast<std::size_t>(row)];
     SCOPED_TRACE(room["name"].get<std::string>());
-    EXPECT_TRUE(panel->table()->item(row, RoomsPanel::kName)->text().startsWith(QString::fromStdString(room["name"])));
+    EXPECT_TRUE(panel->table()
+                    ->item(row, RoomsPanel::kName)
+                    ->text()
+                    .startsWith(QString::fromStdString(room["name"])));
     EXPECT_DOUBLE_EQ(cell(panel, row, RoomsPanel::kEm), room["Em_lx"].get<double>());
     EXPECT_DOUBLE_EQ(cell(panel, row, RoomsPanel::kEmin), room["Emin_lx"].get<double>());
     EXPECT_DOUBLE_EQ(cell(panel, row, RoomsPanel::kU0), room["U0"].get<double>());
@@ -109,7 +116,8 @@ TEST(Gui, RoomsPanelMatchesCliAnalyzeJson) {
     // What the user reads: the value rounded to whole lx.
     EXPECT_EQ(panel->table()->item(row, RoomsPanel::kEm)->text(),
               QString::number(room["Em_lx"].get<double>(), 'f', 0));
-    EXPECT_EQ(panel->table()->item(row, RoomsPanel::kVerdict)->text(), room["pass"].get<bool>() ? "pass" : "FAIL");
+    EXPECT_EQ(panel->table()->item(row, RoomsPanel::kVerdict)->text(),
+              room["pass"].get<bool>() ? "pass" : "FAIL");
   }
 }
 
@@ -158,19 +166,19 @@ TEST(Gui, CancelStopsDesignWithinOneSecond) {
   request.request.noCache = true;
   for (int delayMs : {1500, 4000}) {
     SCOPED_TRACE(delayMs);
-    QMetaObject::Connection connection = QObject::connect(window->taskRunner(), &luxplan::gui::TaskRunner::started,
-                                                          window.get(), [&] {
-                                                            QTimer::singleShot(delayMs, window.get(),
-                                                                               [&] { window->taskRunner()->cancel(); });
-                                                          });
+    QMetaObject::Connection connection = QObject::connect(
+        window->taskRunner(), &luxplan::gui::TaskRunner::started, window.get(), [&] {
+          QTimer::singleShot(delayMs, window.get(), [&] { window->taskRunner()->cancel(); });
+        });
     const TaskOutcome outcome = window->design(request);
     QObject::disconnect(connection);
     ASSERT_EQ(outcome.status, TaskOutcome::Status::Cancelled) << outcome.message.toStdString();
-    std::printf("design cancelled after %.2f s (stage \"%s\"): stopped %.3f s after Cancel\n", outcome.seconds,
-                outcome.stage.toStdString().c_str(), outcome.cancelLatency);
+    std::printf("design cancelled after %.2f s (stage \"%s\"): stopped %.3f s after Cancel\n",
+                outcome.seconds, outcome.stage.toStdString().c_str(), outcome.cancelLatency);
     EXPECT_GE(outcome.cancelLatency, 0.0);
     EXPECT_LT(outcome.cancelLatency, 1.0);
-    EXPECT_EQ(window->study()->scene().luminaires.size(), 10u) << "a cancelled design changes nothing";
+    EXPECT_EQ(window->study()->scene().luminaires.size(), 10u)
+        << "a cancelled design changes nothing";
     EXPECT_EQ(window->undoStack()->count(), 0);
   }
 }
@@ -187,16 +195,19 @@ TEST(Gui, OpensEveryIfcFile) {
     window.setInteractive(false);
     window.resize(1600, 1000);
     window.show();
-    ASSERT_TRUE(window.openFile(QString::fromStdString(entry.path().string()))) << window.lastMessage().toStdString();
+    ASSERT_TRUE(window.openFile(QString::fromStdString(entry.path().string())))
+        << window.lastMessage().toStdString();
     QApplication::processEvents();
     EXPECT_GT(window.study()->scene().triangleCount(), 100u);
     EXPECT_GE(window.roomsPanel()->table()->rowCount(), 1);
-    EXPECT_EQ(window.roomsPanel()->table()->rowCount(), static_cast<int>(window.study()->scene().rooms.size()));
+    EXPECT_EQ(window.roomsPanel()->table()->rowCount(),
+              static_cast<int>(window.study()->scene().rooms.size()));
     EXPECT_FALSE(window.sceneView()->storeys().isEmpty());
     EXPECT_FALSE(window.sceneView()->renderImage().isNull());
     if (entry.path().filename() == "IfcOpenHouse_IFC4.ifc") {
       EXPECT_EQ(window.study()->scene().rooms.size(), 1u);
-      EXPECT_TRUE(window.lastMessage().contains("since the model has no rooms")) << window.lastMessage().toStdString();
+      EXPECT_TRUE(window.lastMessage().contains("since the model has no rooms"))
+          << window.lastMessage().toStdString();
     }
     ++opened;
   }
@@ -224,13 +235,17 @@ TEST(Gui, ApartmentViewMatchesBaseline) {
   ASSERT_EQ(actual.size(), QSize(900, 600));
   EXPECT_DOUBLE_EQ(view.colourScaleMaximum(), 2000.0);
 
-  const std::filesystem::path baselineFile = std::filesystem::path(LUXPLAN_SOURCE_DIR) / "tests/gui/baseline/apartment_view.png";
+  const std::filesystem::path baselineFile =
+      std::filesystem::path(LUXPLAN_SOURCE_DIR) / "tests/gui/baseline/apartment_view.png";
   // Written on failure into the build tree (the test's working directory), kept for inspection.
-  const std::filesystem::path actualFile = std::filesystem::current_path() / "apartment_view.actual.png";
-  const QImage baseline = QImage(QString::fromStdString(baselineFile.string())).convertToFormat(QImage::Format_RGB32);
+  const std::filesystem::path actualFile =
+      std::filesystem::current_path() / "apartment_view.actual.png";
+  const QImage baseline =
+      QImage(QString::fromStdString(baselineFile.string())).convertToFormat(QImage::Format_RGB32);
   if (baseline.isNull() || baseline.size() != actual.size()) {
     actual.save(QString::fromStdString(actualFile.string()));
-    FAIL() << "no baseline of this size at " << baselineFile << "; the actual image is " << actualFile;
+    FAIL() << "no baseline of this size at " << baselineFile << "; the actual image is "
+           << actualFile;
   }
   // Pixels whose largest channel differs by more than 40 of 255 (a different colour band of
   // the scale, or an edge moved) may make up 1 % of the image: llvmpipe under Xvfb renders the
@@ -240,8 +255,9 @@ TEST(Gui, ApartmentViewMatchesBaseline) {
     const auto* a = reinterpret_cast<const QRgb*>(actual.constScanLine(y));
     const auto* b = reinterpret_cast<const QRgb*>(baseline.constScanLine(y));
     for (int x = 0; x < actual.width(); ++x) {
-      const int d = std::max({std::abs(qRed(a[x]) - qRed(b[x])), std::abs(qGreen(a[x]) - qGreen(b[x])),
-                              std::abs(qBlue(a[x]) - qBlue(b[x]))});
+      const int d =
+          std::max({std::abs(qRed(a[x]) - qRed(b[x])), std::abs(qGreen(a[x]) - qGreen(b[x])),
+                    std::abs(qBlue(a[x]) - qBlue(b[x]))});
       differing += d > 40 ? 1 : 0;
     }
   }
@@ -261,8 +277,10 @@ TEST(Gui, ApartmentViewMatchesBaseline) {
   // Picking: a click on a luminaire's glyph selects it; a click on a room's work-plane grid
   // selects that room; a drag point on a luminaire's plane lands where the cursor is.
   int pickedLuminaire = -1, pickedRoom = -1;
-  QObject::connect(&view, &luxplan::gui::SceneView::luminairePicked, [&](int index) { pickedLuminaire = index; });
-  QObject::connect(&view, &luxplan::gui::SceneView::roomPicked, [&](int room) { pickedRoom = room; });
+  QObject::connect(&view, &luxplan::gui::SceneView::luminairePicked,
+                   [&](int index) { pickedLuminaire = index; });
+  QObject::connect(&view, &luxplan::gui::SceneView::roomPicked,
+                   [&](int room) { pickedRoom = room; });
   const auto& luminaires = study->scene().luminaires;
   for (int j : {0, 2, 9}) {
     const QPoint at = view.displayPosition(luminaires[static_cast<std::size_t>(j)].position);
@@ -278,9 +296,9 @@ TEST(Gui, ApartmentViewMatchesBaseline) {
     luxplan::Vec3 middle = luxplan::Vec3::Zero();
     for (const auto& p : grid.points) middle += p;
     middle /= static_cast<double>(grid.points.size());
-    const auto nearest = std::min_element(grid.points.begin(), grid.points.end(), [&](const auto& a, const auto& b) {
-      return (a - middle).norm() < (b - middle).norm();
-    });
+    const auto nearest = std::min_element(
+        grid.points.begin(), grid.points.end(),
+        [&](const auto& a, const auto& b) { return (a - middle).norm() < (b - middle).norm(); });
     const QPoint at = view.displayPosition(*nearest);
     view.pickAt(at.x(), at.y());
     EXPECT_EQ(pickedRoom, room);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The Study object: edits, the analysis kept per state, and a saved project that reads back to
 // the same study.
+#include "luxplan/study/study.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -8,18 +10,20 @@
 #include <fstream>
 
 #include "luxplan/core/error.h"
-#include "luxplan/study/study.h"
 
 namespace {
 
 using luxplan::Vec3;
 using luxplan::study::Study;
 
-const std::filesystem::path kApartment = std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/apartment/apartment.luxplan.json";
-const std::filesystem::path kPhotometry = std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/photometry/sample_05.ldt";
+const std::filesystem::path kApartment =
+    std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/apartment/apartment.luxplan.json";
+const std::filesystem::path kPhotometry =
+    std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/photometry/sample_05.ldt";
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("luxplan-study-" + std::to_string(::getpid())) / name;
+  const auto dir = std::filesystem::path(::testing::TempDir()) /
+                   ("luxplan-study-" + std::to_string(::getpid())) / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -30,7 +34,8 @@ TEST(Study, SavedProjectReadsBackToTheSameStudy) {
   ASSERT_EQ(study->scene().luminaires.size(), 10u);
   EXPECT_FALSE(study->modified());
   study->moveLuminaire(0, Vec3(3.1, 2.4, 10.95));
-  study->insertLuminaire(10, Study::luminaireFromFile(kPhotometry, Vec3(9.0, 7.0, 11.27), study->freeLuminaireId()));
+  study->insertLuminaire(
+      10, Study::luminaireFromFile(kPhotometry, Vec3(9.0, 7.0, 11.27), study->freeLuminaireId()));
   study->removeLuminaire(3);
   study->setRoomTarget(5, 750.0, 0.7);
   EXPECT_TRUE(study->modified());
@@ -62,14 +67,16 @@ TEST(Study, SavedProjectReadsBackToTheSameStudy) {
   EXPECT_FALSE(reopened->scene().rooms[4].calculation.targetIlluminance.has_value());
   EXPECT_EQ(reopened->scene().rooms.size(), study->scene().rooms.size());
   EXPECT_EQ(reopened->scene().triangleCount(), study->scene().triangleCount());
-  EXPECT_DOUBLE_EQ(reopened->project().settings.maintenanceFactor, study->project().settings.maintenanceFactor);
+  EXPECT_DOUBLE_EQ(reopened->project().settings.maintenanceFactor,
+                   study->project().settings.maintenanceFactor);
   EXPECT_FALSE(reopened->modified());
 }
 
 TEST(Study, EditsAreCheckedAndSavesAreAtomic) {
   auto study = Study::open(kApartment);
-  EXPECT_THROW(study->insertLuminaire(0, study->scene().luminaires[2]), luxplan::Error);  // its id is taken
-  EXPECT_THROW(study->save(scratch("bad") / "copy.json"), luxplan::Error);              // not *.luxplan.json
+  EXPECT_THROW(study->insertLuminaire(0, study->scene().luminaires[2]),
+               luxplan::Error);                                             // its id is taken
+  EXPECT_THROW(study->save(scratch("bad") / "copy.json"), luxplan::Error);  // not *.luxplan.json
   EXPECT_THROW(study->save("/nonexistent-dir/x.luxplan.json"), luxplan::Error);
   EXPECT_THROW(Study::luminaireFromFile(kApartment, Vec3::Zero(), "X"), luxplan::Error);
   EXPECT_THROW(study->report(), luxplan::Error);  // nothing analysed yet
@@ -77,7 +84,8 @@ TEST(Study, EditsAreCheckedAndSavesAreAtomic) {
   // A failed save leaves the earlier file as it was.
   const auto file = scratch("atomic") / "a.luxplan.json";
   std::ofstream(file) << "before";
-  std::filesystem::permissions(file.parent_path(), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+  std::filesystem::permissions(
+      file.parent_path(), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
   if (::geteuid() != 0) {  // root writes anyway
     EXPECT_THROW(study->save(file), luxplan::Error);
     std::ifstream in(file);
@@ -90,7 +98,8 @@ TEST(Study, EditsAreCheckedAndSavesAreAtomic) {
 
 TEST(Study, OpeningBadFilesNamesThem) {
   const auto dir = scratch("bad-files");
-  std::ofstream(dir / "broken.luxplan.json") << "{\"format\": \"luxplan-project\", \"geometry\": {\"file\": \"missing.plan.json\"}}";
+  std::ofstream(dir / "broken.luxplan.json")
+      << "{\"format\": \"luxplan-project\", \"geometry\": {\"file\": \"missing.plan.json\"}}";
   try {
     Study::open(dir / "broken.luxplan.json");
     FAIL() << "no error";

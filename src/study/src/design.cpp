@@ -17,37 +17,45 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // Computed illuminance (no maintenance factor) of `luminaires` at the samples: direct plus
 // interreflections on the study's radiosity model, as `analyze` computes them.
-Eigen::VectorXd forwardIlluminance(OperatorStudy& study, const std::vector<Luminaire>& luminaires, Progress& progress) {
+Eigen::VectorXd forwardIlluminance(OperatorStudy& study, const std::vector<Luminaire>& luminaires,
+                                   Progress& progress) {
   std::vector<transport::SamplePoint> points;
   for (const auto& s : study.samples) points.push_back({s.position, s.normal});
-  const std::vector<double> direct = transport::directIlluminance(luminaires, points, *study.caster, progress);
+  const std::vector<double> direct =
+      transport::directIlluminance(luminaires, points, *study.caster, progress);
   study.model->buildLinks(progress);
   const std::vector<double> indirect =
-      transport::solveAndGatherForLight(*study.model, transport::patchDirectIrradiance(*study.model, luminaires, progress),
-                                        study.samples, direct, progress)
+      transport::solveAndGatherForLight(
+          *study.model, transport::patchDirectIrradiance(*study.model, luminaires, progress),
+          study.samples, direct, progress)
           .irradiance;
   Eigen::VectorXd e(static_cast<Eigen::Index>(points.size()));
-  for (std::size_t k = 0; k < points.size(); ++k) e[static_cast<Eigen::Index>(k)] = direct[k] + indirect[k];
+  for (std::size_t k = 0; k < points.size(); ++k)
+    e[static_cast<Eigen::Index>(k)] = direct[k] + indirect[k];
   return e;
 }
 
 // A painted goal: {"regions": [{"polygon": [[x, y], ...], "E_lx": maintained lx}], "outside":
 // "ignore" | "dark"}. Samples inside a region take its value (the last region listed wins);
 // outside them they are left out of the cost ("ignore", the default) or asked to be dark.
-void paintGoal(const std::filesystem::path& file, const OperatorStudy& study, double mf, optimize::Goal& goal,
-               Diagnostics& diagnostics) {
+void paintGoal(const std::filesystem::path& file, const OperatorStudy& study, double mf,
+               optimize::Goal& goal, Diagnostics& diagnostics) {
   const nlohmann::json root = io::readJsonFile(file);
   const io::JsonObject doc(root, file.string(), "");
   const std::string outside = doc.optionalString("outside").value_or("ignore");
   doc.optionalString("format");  // "luxplan-goal-paint", informative
   if (const auto unit = doc.optionalString("unit"); unit && *unit != "m")
-    throw Error(file.string(), doc.pointer("unit") + ": \"" + *unit + "\": painted regions are in m");
+    throw Error(file.string(),
+                doc.pointer("unit") + ": \"" + *unit + "\": painted regions are in m");
   if (outside != "ignore" && outside != "dark")
-    throw Error(file.string(), doc.pointer("outside") + ": \"" + outside + "\" is not ignore or dark");
+    throw Error(file.string(),
+                doc.pointer("outside") + ": \"" + outside + "\" is not ignore or dark");
   std::vector<std::pair<Polygon2, double>> regions;
   doc.forEachObject("regions", [&](const io::JsonObject& region) {
     region.optionalString("name");
@@ -83,7 +91,8 @@ std::vector<Luminaire> layoutOf(const OperatorStudy& study, const optimize::Desi
     if (!(scale > 0)) continue;  // NNLS switched it off
     Luminaire l = study.luminaire.at(d.positions[j]);
     l.id = fmt::format("D{:02}", layout.size() + 1);
-    l.photometry = std::make_shared<const photometry::Photometry>(study.luminaire.photometry->scaled(scale));
+    l.photometry =
+        std::make_shared<const photometry::Photometry>(study.luminaire.photometry->scaled(scale));
     l.powerW = l.photometry->metadata().inputPowerW;
     layout.push_back(l);
   }
@@ -93,7 +102,8 @@ std::vector<Luminaire> layoutOf(const OperatorStudy& study, const optimize::Desi
 }  // namespace
 
 std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::string& sceneArgument,
-                                      const DesignRequest& request, Progress& progress, Diagnostics& diagnostics) {
+                                      const DesignRequest& request, Progress& progress,
+                                      Diagnostics& diagnostics) {
   const auto start = Clock::now();
   if (request.lights && (*request.lights < 1 || *request.lights > 1000))
     throw Error("--lights", "the number of lights must be 1 to 1000");
@@ -118,7 +128,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     std::size_t k = 0;
     for (const compliance::CalcGrid& grid : study.grids) {
       const std::vector<double> none(grid.points.size(), 0.0);
-      const compliance::RoomResult requirement = compliance::evaluateRoom(scene, grid, none, project.settings);
+      const compliance::RoomResult requirement =
+          compliance::evaluateRoom(scene, grid, none, project.settings);
       settings.rooms.push_back({requirement.targetIlluminance, requirement.targetUniformity});
       for (std::size_t p = 0; p < grid.points.size(); ++p, ++k) {
         goal.weight[static_cast<Eigen::Index>(k)] = grid.spacingU * grid.spacingV;
@@ -129,7 +140,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   out.roomTargets = request.goalLayout.empty() && request.goalPaint.empty();
   const bool roomTargets = out.roomTargets;
   auto t = Clock::now();
-  if (!request.goalLayout.empty()) goal.target = forwardIlluminance(study, request.goalLayout, progress);
+  if (!request.goalLayout.empty())
+    goal.target = forwardIlluminance(study, request.goalLayout, progress);
   if (!request.goalPaint.empty()) paintGoal(request.goalPaint, study, mf, goal, diagnostics);
   out.goalSeconds = since(t);
 
@@ -141,8 +153,10 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   settings.hybridRefinement = request.hybridRefinement;
   // Room targets are met with real luminaires: none above its rated output unless asked. A goal
   // from another layout may need other fluxes than the photometry's: unbounded by default.
-  if (request.maxOutput) settings.maxEmittance = *request.maxOutput;
-  else if (roomTargets) settings.maxEmittance = 1.0;
+  if (request.maxOutput)
+    settings.maxEmittance = *request.maxOutput;
+  else if (roomTargets)
+    settings.maxEmittance = 1.0;
   const double clearance = request.request.clearance;
   const transport::RayCaster* caster = study.caster.get();
   settings.allowed = [&scene, caster, clearance](const Vec3& p, std::int32_t room) {
@@ -166,14 +180,16 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     const double flux = study.luminaire.photometry->flux();
     for (std::size_t r = 0; r < study.grids.size(); ++r) {
       if (study.grids[r].points.empty()) continue;
-      const double area = std::abs(signedArea(scene.rooms[static_cast<std::size_t>(study.grids[r].room)].footprint));
+      const double area = std::abs(
+          signedArea(scene.rooms[static_cast<std::size_t>(study.grids[r].room)].footprint));
       const double n = settings.rooms[r].em * area / (mf * kUtilisation * std::max(flux, 1e-9));
       lumenCount += std::max(1, static_cast<int>(std::ceil(n)));
     }
   }
   const int fewest = std::max<int>(1, static_cast<int>(roomsWithSamples));
   const int first = autoCount ? std::max(fewest, lumenCount) : lights;
-  const int last = autoCount ? std::min<int>(static_cast<int>(op.candidates().size()), 4 * first + 8) : lights;
+  const int last =
+      autoCount ? std::min<int>(static_cast<int>(op.candidates().size()), 4 * first + 8) : lights;
   bool met = false;
   // One design at k lights: whether every room passes (by the operator), and the design.
   auto attempt = [&](int k, bool refine) {
@@ -203,8 +219,10 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     }
     while (passing > 0 && passing - failing > 1) {
       const int k = failing + (passing - failing) / 2;
-      if (attempt(k, false).first) passing = k;
-      else failing = k;
+      if (attempt(k, false).first)
+        passing = k;
+      else
+        failing = k;
     }
     const int k = passing > 0 ? passing : last;
     std::tie(met, result) = attempt(k, request.refine);
@@ -215,7 +233,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   out.met = met;
   out.designSeconds = since(t);
   if (autoCount && !met)
-    diagnostics.warn(fmt::format("no design with up to {} lights meets every room; the last one is kept", last));
+    diagnostics.warn(
+        fmt::format("no design with up to {} lights meets every room; the last one is kept", last));
 
   // The independent re-check: a forward analysis of the layout.
   std::vector<Luminaire> layout = layoutOf(study, result);
@@ -237,7 +256,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     // the rated output, and checked again.
     double factor = 1;
     for (const auto& r : analysis.rooms)
-      if (r.average > 0 && r.average < r.targetIlluminance) factor = std::max(factor, r.targetIlluminance / r.average);
+      if (r.average > 0 && r.average < r.targetIlluminance)
+        factor = std::max(factor, r.targetIlluminance / r.average);
     const double highest = result.emittance.size() > 0 ? result.emittance.maxCoeff() : 0.0;
     if (factor > 1 && factor <= 1.05 && highest * factor <= settings.maxEmittance * (1 + 1e-12)) {
       result.emittance *= factor * (1 + 1e-6);

@@ -10,8 +10,10 @@ namespace luxplan::study {
 namespace {
 
 // Paths in a project are relative to the project file, as readProjectFile resolves them.
-std::string relativeTo(const std::filesystem::path& target, const std::filesystem::path& directory) {
-  return std::filesystem::relative(std::filesystem::absolute(target), std::filesystem::absolute(directory))
+std::string relativeTo(const std::filesystem::path& target,
+                       const std::filesystem::path& directory) {
+  return std::filesystem::relative(std::filesystem::absolute(target),
+                                   std::filesystem::absolute(directory))
       .generic_string();
 }
 
@@ -55,13 +57,14 @@ std::string projectJson(const io::Project& project, const std::filesystem::path&
   nlohmann::ordered_json luminaires = nlohmann::ordered_json::array();
   for (const Luminaire& l : project.scene.luminaires) {
     const bool builtIn = l.photometrySource == "isotropic" || l.photometrySource == "lambertian";
-    luminaires.push_back({{"id", l.id},
-                          {"position", vec3(l.position)},
-                          {"photometry", builtIn ? l.photometrySource : relativeTo(l.photometrySource, directory)},
-                          {"flux_lm", l.photometry->flux()},
-                          {"aim", vec3(l.aim)},
-                          {"spin_deg", l.spinDeg},
-                          {"power_w", l.powerW}});
+    luminaires.push_back(
+        {{"id", l.id},
+         {"position", vec3(l.position)},
+         {"photometry", builtIn ? l.photometrySource : relativeTo(l.photometrySource, directory)},
+         {"flux_lm", l.photometry->flux()},
+         {"aim", vec3(l.aim)},
+         {"spin_deg", l.spinDeg},
+         {"power_w", l.powerW}});
   }
   doc["luminaires"] = luminaires;
 
@@ -81,7 +84,8 @@ std::set<std::string> declaredRooms(const std::filesystem::path& file) {
   const nlohmann::json doc = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (!doc.is_object() || !doc.contains("rooms") || !doc["rooms"].is_array()) return names;
   for (const auto& room : doc["rooms"])
-    if (room.is_object() && room.contains("polygon") && room.contains("name") && room["name"].is_string())
+    if (room.is_object() && room.contains("polygon") && room.contains("name") &&
+        room["name"].is_string())
       names.insert(room["name"].get<std::string>());
   return names;
 }

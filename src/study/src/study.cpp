@@ -27,14 +27,16 @@ PolarCurve polarCurve(const photometry::Photometry& photometry, double cPlaneDeg
   return curve;
 }
 
-std::unique_ptr<Study> Study::open(const std::filesystem::path& file, const io::LoadOptions& options) {
+std::unique_ptr<Study> Study::open(const std::filesystem::path& file,
+                                   const io::LoadOptions& options) {
   std::unique_ptr<Study> study(new Study());
   study->m_project = io::loadProject(file, options, study->m_diagnostics);
   study->m_declaredRooms = declaredRooms(file);
   // Rooms the loader made for a model without any are declared by a saved project.
   if (io::inputKind(file) != io::InputKind::Project && io::inputKind(file) != io::InputKind::Plan)
     for (const Room& room : study->m_project.scene.rooms)
-      if (room.guid.empty() && room.name == study->m_project.name) study->m_declaredRooms.insert(room.name);
+      if (room.guid.empty() && room.name == study->m_project.name)
+        study->m_declaredRooms.insert(room.name);
   if (io::inputKind(file) == io::InputKind::Project) study->m_projectFile = file;
   study->m_savedKey = study->stateKey();
   return study;
@@ -50,7 +52,8 @@ std::shared_ptr<const AnalysisResult> Study::analyze(Progress& progress) {
   AnalysisOptions options;  // the CLI's defaults
   auto result = std::make_shared<const AnalysisResult>(
       study::analyze(m_project, {}, options, progress, diagnostics));
-  m_diagnostics.warnings.insert(m_diagnostics.warnings.end(), diagnostics.warnings.begin(), diagnostics.warnings.end());
+  m_diagnostics.warnings.insert(m_diagnostics.warnings.end(), diagnostics.warnings.begin(),
+                                diagnostics.warnings.end());
   m_analyses[stateKey()] = result;
   return result;
 }
@@ -60,10 +63,13 @@ std::shared_ptr<const AnalysisResult> Study::analysis() const {
   return it == m_analyses.end() ? nullptr : it->second;
 }
 
-std::shared_ptr<const DesignOutcome> Study::design(const DesignRequest& request, Progress& progress) {
+std::shared_ptr<const DesignOutcome> Study::design(const DesignRequest& request,
+                                                   Progress& progress) {
   Diagnostics diagnostics;
-  std::shared_ptr<DesignOutcome> outcome = study::design(m_project, m_project.file.string(), request, progress, diagnostics);
-  m_diagnostics.warnings.insert(m_diagnostics.warnings.end(), diagnostics.warnings.begin(), diagnostics.warnings.end());
+  std::shared_ptr<DesignOutcome> outcome =
+      study::design(m_project, m_project.file.string(), request, progress, diagnostics);
+  m_diagnostics.warnings.insert(m_diagnostics.warnings.end(), diagnostics.warnings.begin(),
+                                diagnostics.warnings.end());
   // The forward analysis belongs to the state with the layout applied.
   std::vector<Luminaire> current = std::exchange(m_project.scene.luminaires, outcome->layout);
   const std::uint64_t key = stateKey();
@@ -93,9 +99,12 @@ Luminaire Study::removeLuminaire(std::size_t index) {
   return removed;
 }
 
-void Study::setLuminaires(std::vector<Luminaire> luminaires) { m_project.scene.luminaires = std::move(luminaires); }
+void Study::setLuminaires(std::vector<Luminaire> luminaires) {
+  m_project.scene.luminaires = std::move(luminaires);
+}
 
-void Study::setRoomTarget(std::size_t room, std::optional<double> illuminance, std::optional<double> uniformity) {
+void Study::setRoomTarget(std::size_t room, std::optional<double> illuminance,
+                          std::optional<double> uniformity) {
   LUXPLAN_CHECK(room < m_project.scene.rooms.size());
   RoomCalculation& c = m_project.scene.rooms[room].calculation;
   c.targetIlluminance = illuminance;
@@ -112,7 +121,8 @@ std::string Study::freeLuminaireId(const std::string& prefix) const {
   }
 }
 
-Luminaire Study::luminaireFromFile(const std::filesystem::path& file, const Vec3& position, const std::string& id) {
+Luminaire Study::luminaireFromFile(const std::filesystem::path& file, const Vec3& position,
+                                   const std::string& id) {
   Luminaire l;
   l.id = id;
   l.position = position;
@@ -132,8 +142,10 @@ void Study::save(const std::filesystem::path& file) {
 
 report::Report Study::report() const {
   const auto result = analysis();
-  if (!result) throw Error(m_project.file.string(), "no analysis of the current layout: analyse it first");
-  return buildReport(m_project, *result, {"analyze", true, transport::RadiositySettings{}}, m_diagnostics);
+  if (!result)
+    throw Error(m_project.file.string(), "no analysis of the current layout: analyse it first");
+  return buildReport(m_project, *result, {"analyze", true, transport::RadiositySettings{}},
+                     m_diagnostics);
 }
 
 }  // namespace luxplan::study

@@ -19,17 +19,19 @@ namespace luxplan::study {
 
 /// What to design for and how.
 struct DesignRequest {
-  std::optional<int> lights;  ///< number of luminaires (1..1000); empty: auto (the fewest that meet every room)
+  std::optional<int>
+      lights;  ///< number of luminaires (1..1000); empty: auto (the fewest that meet every room)
   std::vector<Luminaire> goalLayout;  ///< goal: this layout's illuminance (empty: not this goal)
   std::filesystem::path goalPaint;    ///< goal: painted regions JSON (empty: not this goal)
   optimize::Method method = optimize::Method::CoverageSA;
   int iterations = 1000;  ///< annealing iterations per chain
   std::uint64_t seed = 1;
   int chains = 8;
-  std::optional<double> maxOutput;  ///< highest output, × the photometry's flux (default 1 for room targets)
-  bool refine = true;               ///< Nelder–Mead refinement of positions
-  bool hybridRefinement = true;     ///< false: positions and outputs together by Nelder–Mead
-  OperatorRequest request;          ///< candidates, luminaire, radiosity, cache
+  std::optional<double>
+      maxOutput;       ///< highest output, × the photometry's flux (default 1 for room targets)
+  bool refine = true;  ///< Nelder–Mead refinement of positions
+  bool hybridRefinement = true;  ///< false: positions and outputs together by Nelder–Mead
+  OperatorRequest request;       ///< candidates, luminaire, radiosity, cache
 };
 
 /// One count tried by the search.
@@ -63,6 +65,7 @@ struct DesignOutcome {
 /// Designs a layout for `project`. `sceneArgument` names the model in error messages. Throws
 /// luxplan::Error for bad requests, Cancelled when `progress` is cancelled.
 std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::string& sceneArgument,
-                                      const DesignRequest& request, Progress& progress, Diagnostics& diagnostics);
+                                      const DesignRequest& request, Progress& progress,
+                                      Diagnostics& diagnostics);
 
 }  // namespace luxplan::study

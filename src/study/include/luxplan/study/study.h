@@ -34,7 +34,8 @@ class Study {
  public:
   /// Opens an IFC, OBJ, floor plan or *.luxplan.json project; throws luxplan::Error naming the
   /// file and place on bad input. Warnings of the import are in diagnostics().
-  static std::unique_ptr<Study> open(const std::filesystem::path& file, const io::LoadOptions& options = {});
+  static std::unique_ptr<Study> open(const std::filesystem::path& file,
+                                     const io::LoadOptions& options = {});
 
   const io::Project& project() const { return m_project; }
   const Scene& scene() const { return m_project.scene; }
@@ -62,11 +63,14 @@ class Study {
   /// Replaces all luminaires (a design's layout, or its undo).
   void setLuminaires(std::vector<Luminaire> luminaires);
   /// Sets room `room`'s required maintained Em (lx) and U0; empty: the requirements table's.
-  void setRoomTarget(std::size_t room, std::optional<double> illuminance, std::optional<double> uniformity);
-  /// A luminaire id not used yet: the prefix and the count after the last ("L11" when there are ten).
+  void setRoomTarget(std::size_t room, std::optional<double> illuminance,
+                     std::optional<double> uniformity);
+  /// A luminaire id not used yet: the prefix and the count after the last ("L11" when there are
+  /// ten).
   std::string freeLuminaireId(const std::string& prefix = "L") const;
   /// Reads a luminaire from an .ies or .ldt file, pointing down at `position` (m).
-  static Luminaire luminaireFromFile(const std::filesystem::path& file, const Vec3& position, const std::string& id);
+  static Luminaire luminaireFromFile(const std::filesystem::path& file, const Vec3& position,
+                                     const std::string& id);
 
   /// Writes the study as a *.luxplan.json project at `file` (atomically: a temporary file, then a
   /// rename); later saves go to the same file. Throws luxplan::Error on I/O errors.
