@@ -17,6 +17,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTableWidget>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
 #include <iostream>
@@ -78,15 +79,16 @@ MainWindow::MainWindow(QWidget* parent)
   connect(m_rooms, &RoomsPanel::roomSelected, m_view, &SceneView::setSelectedRoom);
   connect(m_rooms, &RoomsPanel::invalidInput, this,
           [this](const QString& text) { showMessage(tr("Target"), text, true); });
-  // Queued: the edit arrives from inside the table's itemChanged, and the table is refilled.
-  connect(
-      m_rooms, &RoomsPanel::targetEdited, this,
-      [this](int room, std::optional<double> em, std::optional<double> u0) {
-        if (m_study)
-          m_undo->push(new SetRoomTargetCommand(*m_study, static_cast<std::size_t>(room), em, u0,
-                                                [this] { studyChanged(); }));
-      },
-      Qt::QueuedConnection);
+  // Pushed from the event loop: the edit arrives from inside the table's itemChanged, and the
+  // command refills the table.
+  connect(m_rooms, &RoomsPanel::targetEdited, this,
+          [this](int room, std::optional<double> em, std::optional<double> u0) {
+            QTimer::singleShot(0, this, [this, room, em, u0] {
+              if (m_study && room < static_cast<int>(m_study->scene().rooms.size()))
+                m_undo->push(new SetRoomTargetCommand(*m_study, static_cast<std::size_t>(room), em,
+                                                      u0, [this] { studyChanged(); }));
+            });
+          });
   connect(m_luminaires, &LuminairesPanel::luminaireSelected, m_view,
           &SceneView::setSelectedLuminaire);
   connect(m_luminaires, &LuminairesPanel::moveRequested, this, &MainWindow::moveLuminaire);

@@ -89,7 +89,8 @@ if(LUXPLAN_BUILD_GUI)
     LUXPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LUXPLAN_CLI_PATH="$<TARGET_FILE:luxplan>")
   add_dependencies(gui_tests luxplan)
-  foreach(test RoomsPanelMatchesCliAnalyzeJson UndoRedoOfLuminaireMoveRestoresNumbers CancelStopsDesignWithinOneSecond
+  foreach(test RoomsPanelMatchesCliAnalyzeJson UndoRedoOfLuminaireMoveRestoresNumbers
+               EditedTargetIsJudgedAsTheCliJudgesTheSavedProject CancelStopsDesignWithinOneSecond
                OpensEveryIfcFile ApartmentViewMatchesBaseline)
     add_test(NAME Gui.${test}
              COMMAND ${LUXPLAN_XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:gui_tests> --gtest_filter=Gui.${test})

@@ -27,6 +27,15 @@ RoomResult requirementFor(const Room& room) {
   return result;
 }
 
+namespace {
+
+// Em and U0 on the work plane against the targets.
+bool workPlanePasses(const RoomResult& r) {
+  return r.pointCount > 0 && r.average >= r.targetIlluminance && r.uniformity >= r.targetUniformity;
+}
+
+}  // namespace
+
 RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<const double> illuminance,
                         const Settings& settings) {
   LUXPLAN_CHECK(illuminance.size() == grid.points.size());
@@ -45,10 +54,25 @@ RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<cons
     result.maximum = mf * *std::max_element(illuminance.begin(), illuminance.end());
     result.uniformity = result.average > 0 ? result.minimum / result.average : 0;
   }
-  result.passWorkPlane = !illuminance.empty() && result.average >= result.targetIlluminance &&
-                         result.uniformity >= result.targetUniformity;
+  result.passWorkPlane = workPlanePasses(result);
   result.pass = result.passWorkPlane;
   return result;
+}
+
+void rejudgeRoom(RoomResult& result, const Room& room, const Settings& settings) {
+  RoomResult judged = requirementFor(room);
+  judged.room = result.room;
+  judged.areaM2 = result.areaM2;
+  judged.pointCount = result.pointCount;
+  judged.average = result.average;
+  judged.minimum = result.minimum;
+  judged.maximum = result.maximum;
+  judged.uniformity = result.uniformity;
+  judged.passWorkPlane = workPlanePasses(judged);
+  judged.pass = judged.passWorkPlane;
+  if (result.walls.computed || result.ceiling.computed)
+    applySurfaceResults(judged, result.walls, result.ceiling, settings);
+  result = std::move(judged);
 }
 
 void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const SurfaceResult& ceiling,

@@ -158,6 +158,58 @@ TEST(Gui, UndoRedoOfLuminaireMoveRestoresNumbers) {
   EXPECT_EQ(redone.u0, moved.u0);
 }
 
+// A target typed into the rooms panel judges the room again at once (the light is unchanged);
+// the CLI's analysis of the project saved from the window agrees, and undo restores the verdict.
+TEST(Gui, EditedTargetIsJudgedAsTheCliJudgesTheSavedProject) {
+  auto window = openWindow(kApartment);
+  ASSERT_EQ(window->analyze().status, TaskOutcome::Status::Finished);
+  QTableWidget* table = window->roomsPanel()->table();
+  const int study = 5;
+  ASSERT_TRUE(table->item(study, RoomsPanel::kName)->text().startsWith("Study"));
+  ASSERT_EQ(table->item(study, RoomsPanel::kVerdict)->text(),
+            "FAIL");  // 437 lx < 500 lx, U0 0.08 < 0.60
+  const double em = cell(window->roomsPanel(), study, RoomsPanel::kEm);
+
+  table->item(study, RoomsPanel::kTargetEm)->setText("400");
+  QApplication::processEvents();
+  table->item(study, RoomsPanel::kTargetU0)->setText("0.05");
+  QApplication::processEvents();
+  EXPECT_EQ(window->undoStack()->count(), 2);
+  EXPECT_EQ(table->item(study, RoomsPanel::kVerdict)->text(), "pass");
+  EXPECT_DOUBLE_EQ(cell(window->roomsPanel(), study, RoomsPanel::kTargetEm), 400.0);
+  EXPECT_DOUBLE_EQ(cell(window->roomsPanel(), study, RoomsPanel::kEm), em);
+  // Not a number: refused with a message naming the room, nothing changes.
+  table->item(study, RoomsPanel::kTargetEm)->setText("lots");
+  QApplication::processEvents();
+  EXPECT_TRUE(window->lastMessage().contains("Study")) << window->lastMessage().toStdString();
+  EXPECT_EQ(window->undoStack()->count(), 2);
+
+  const auto saved = scratch() / "edited.luxplan.json";
+  ASSERT_TRUE(window->saveAs(QString::fromStdString(saved.string())));
+  const auto json = scratch() / "edited.json";
+  const int code = runCommand(std::string(LUXPLAN_CLI_PATH) + " analyze " + saved.string() +
+                              " -q --json " + json.string() + " > /dev/null 2>&1");
+  ASSERT_TRUE(code == 0 || code == 3) << code;
+  std::ifstream in(json);
+  const nlohmann::json cli = nlohmann::json::parse(in);
+  for (int row = 0; row < table->rowCount(); ++row) {
+    const nlohmann::json& room = cli["rooms"][static_cast<std::size_t>(row)];
+    SCOPED_TRACE(room["name"].get<std::string>());
+    EXPECT_DOUBLE_EQ(cell(window->roomsPanel(), row, RoomsPanel::kEm), room["Em_lx"].get<double>());
+    EXPECT_DOUBLE_EQ(cell(window->roomsPanel(), row, RoomsPanel::kU0), room["U0"].get<double>());
+    EXPECT_DOUBLE_EQ(cell(window->roomsPanel(), row, RoomsPanel::kTargetEm),
+                     room["target_Em_lx"].get<double>());
+    EXPECT_EQ(table->item(row, RoomsPanel::kVerdict)->text(),
+              room["pass"].get<bool>() ? "pass" : "FAIL");
+  }
+
+  window->undoStack()->undo();
+  window->undoStack()->undo();
+  QApplication::processEvents();
+  EXPECT_EQ(table->item(study, RoomsPanel::kVerdict)->text(), "FAIL");
+  EXPECT_DOUBLE_EQ(cell(window->roomsPanel(), study, RoomsPanel::kTargetEm), 500.0);
+}
+
 // Cancel in the progress dialog stops a design (operator not cached, so it is still computing)
 // within a second.
 TEST(Gui, CancelStopsDesignWithinOneSecond) {

@@ -22,7 +22,7 @@ nlohmann::json vec3(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace
 
 std::string projectJson(const io::Project& project, const std::filesystem::path& file,
-                        const std::set<std::string>& declaredRooms) {
+                        const std::set<std::string>& declaredRooms, bool withTargets) {
   const std::filesystem::path directory = std::filesystem::absolute(file).parent_path();
   nlohmann::ordered_json doc;
   doc["format"] = "luxplan-project";
@@ -46,10 +46,12 @@ std::string projectJson(const io::Project& project, const std::filesystem::path&
     if (c.workPlaneHeight) entry["workplane_height"] = *c.workPlaneHeight;
     if (c.borderZone) entry["border"] = *c.borderZone;
     if (c.gridSpacing) entry["grid_spacing"] = *c.gridSpacing;
-    if (c.targetIlluminance) entry["target_Em"] = *c.targetIlluminance;
-    if (c.targetUniformity) entry["target_U0"] = *c.targetUniformity;
-    if (c.targetWallIlluminance) entry["target_E_wall"] = *c.targetWallIlluminance;
-    if (c.targetCeilingIlluminance) entry["target_E_ceiling"] = *c.targetCeilingIlluminance;
+    if (withTargets) {
+      if (c.targetIlluminance) entry["target_Em"] = *c.targetIlluminance;
+      if (c.targetUniformity) entry["target_U0"] = *c.targetUniformity;
+      if (c.targetWallIlluminance) entry["target_E_wall"] = *c.targetWallIlluminance;
+      if (c.targetCeilingIlluminance) entry["target_E_ceiling"] = *c.targetCeilingIlluminance;
+    }
     if (entry.size() > 1) rooms.push_back(entry);
   }
   if (!rooms.empty()) doc["rooms"] = rooms;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <utility>
 
+#include "luxplan/compliance/statistics.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/photometry/photometry.h"
@@ -31,6 +32,7 @@ std::unique_ptr<Study> Study::open(const std::filesystem::path& file,
                                    const io::LoadOptions& options) {
   std::unique_ptr<Study> study(new Study());
   study->m_project = io::loadProject(file, options, study->m_diagnostics);
+  study->m_importWarnings = study->m_diagnostics.warnings;
   study->m_declaredRooms = declaredRooms(file);
   // Rooms the loader made for a model without any are declared by a saved project.
   if (io::inputKind(file) != io::InputKind::Project && io::inputKind(file) != io::InputKind::Plan)
@@ -43,8 +45,9 @@ std::unique_ptr<Study> Study::open(const std::filesystem::path& file,
 }
 
 // The state an analysis depends on, as the project file would hold it (geometry aside).
-std::uint64_t Study::stateKey() const {
-  return std::hash<std::string>{}(projectJson(m_project, "study.luxplan.json", m_declaredRooms));
+std::uint64_t Study::stateKey(bool withTargets) const {
+  return std::hash<std::string>{}(
+      projectJson(m_project, "study.luxplan.json", m_declaredRooms, withTargets));
 }
 
 std::shared_ptr<const AnalysisResult> Study::analyze(Progress& progress) {
@@ -52,15 +55,22 @@ std::shared_ptr<const AnalysisResult> Study::analyze(Progress& progress) {
   AnalysisOptions options;  // the CLI's defaults
   auto result = std::make_shared<const AnalysisResult>(
       study::analyze(m_project, {}, options, progress, diagnostics));
-  m_diagnostics.warnings.insert(m_diagnostics.warnings.end(), diagnostics.warnings.begin(),
-                                diagnostics.warnings.end());
-  m_analyses[stateKey()] = result;
+  keep(stateKey(), stateKey(false), result, diagnostics);
   return result;
 }
 
 std::shared_ptr<const AnalysisResult> Study::analysis() const {
-  const auto it = m_analyses.find(stateKey());
-  return it == m_analyses.end() ? nullptr : it->second;
+  const std::uint64_t key = stateKey();
+  if (const auto it = m_analyses.find(key); it != m_analyses.end()) return it->second;
+  // The same light with other targets: the statistics hold, the verdicts are judged again.
+  const auto same = m_byLight.find(stateKey(false));
+  if (same == m_byLight.end()) return nullptr;
+  auto judged = std::make_shared<AnalysisResult>(*same->second);
+  for (compliance::RoomResult& room : judged->rooms)
+    compliance::rejudgeRoom(room, m_project.scene.rooms[static_cast<std::size_t>(room.room)],
+                            m_project.settings);
+  m_analyses[key] = judged;
+  return judged;
 }
 
 std::shared_ptr<const DesignOutcome> Study::design(const DesignRequest& request,
@@ -68,14 +78,29 @@ std::shared_ptr<const DesignOutcome> Study::design(const DesignRequest& request,
   Diagnostics diagnostics;
   std::shared_ptr<DesignOutcome> outcome =
       study::design(m_project, m_project.file.string(), request, progress, diagnostics);
-  m_diagnostics.warnings.insert(m_diagnostics.warnings.end(), diagnostics.warnings.begin(),
-                                diagnostics.warnings.end());
   // The forward analysis belongs to the state with the layout applied.
   std::vector<Luminaire> current = std::exchange(m_project.scene.luminaires, outcome->layout);
-  const std::uint64_t key = stateKey();
+  const std::uint64_t key = stateKey(), lightKey = stateKey(false);
   m_project.scene.luminaires = std::move(current);
-  m_analyses[key] = std::shared_ptr<const AnalysisResult>(outcome, &outcome->analysis);
+  keep(key, lightKey, std::shared_ptr<const AnalysisResult>(outcome, &outcome->analysis),
+       diagnostics);
   return outcome;
+}
+
+void Study::keep(std::uint64_t key, std::uint64_t lightKey,
+                 std::shared_ptr<const AnalysisResult> result, const Diagnostics& run) {
+  m_diagnostics.warnings = m_importWarnings;
+  m_diagnostics.warnings.insert(m_diagnostics.warnings.end(), run.warnings.begin(),
+                                run.warnings.end());
+  // An analysis holds every grid and wall point (a few MB for an apartment): past kKeptAnalyses
+  // the older ones are dropped, and an undo that far back analyses again.
+  constexpr std::size_t kKeptAnalyses = 32;
+  if (m_byLight.size() >= kKeptAnalyses) {
+    m_byLight.clear();
+    m_analyses.clear();
+  }
+  m_byLight[lightKey] = result;
+  m_analyses[key] = std::move(result);
 }
 
 void Study::moveLuminaire(std::size_t index, const Vec3& position) {

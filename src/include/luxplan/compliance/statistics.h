@@ -51,4 +51,9 @@ RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<cons
 void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const SurfaceResult& ceiling,
                          const Settings& settings);
 
+/// `result` judged again against `room`'s requirement as it is now (after its target was
+/// edited): the targets, the table row and every verdict are set again; the statistics (Em,
+/// Emin, Emax, U0, walls and ceiling) are kept, since they do not depend on the targets.
+void rejudgeRoom(RoomResult& result, const Room& room, const Settings& settings);
+
 }  // namespace luxplan::compliance

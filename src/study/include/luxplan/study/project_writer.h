@@ -14,8 +14,9 @@ namespace luxplan::study {
 /// inline (photometry paths relative to `file`), every room's overrides (target Em in lx, target
 /// U0, work plane, border and grid in m), and the settings. Rooms named in `declaredRooms` do
 /// not come from the geometry and are written with their footprint, floor level and height.
+/// With `withTargets` false the rooms' targets are left out (the state the light depends on).
 std::string projectJson(const io::Project& project, const std::filesystem::path& file,
-                        const std::set<std::string>& declaredRooms);
+                        const std::set<std::string>& declaredRooms, bool withTargets = true);
 
 /// The names of the rooms a project file declares itself (entries with a "polygon"), so that a
 /// saved project declares them again; empty for other files or on any read error.

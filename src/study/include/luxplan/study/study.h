@@ -39,14 +39,15 @@ class Study {
 
   const io::Project& project() const { return m_project; }
   const Scene& scene() const { return m_project.scene; }
-  /// Warnings of the import and of the latest analysis or design.
+  /// Warnings of the import and of the latest analysis or design (not of earlier ones).
   const Diagnostics& diagnostics() const { return m_diagnostics; }
 
   /// Runs the analysis of the current luminaires (direct light and interreflections, room
   /// surfaces, the CLI's defaults) and keeps it. Throws Cancelled.
   std::shared_ptr<const AnalysisResult> analyze(Progress& progress);
-  /// The analysis of the current state (luminaires, targets, settings), if one was run for exactly
-  /// this state; an edit and its undo find the earlier analysis again.
+  /// The analysis of the current state (luminaires, targets, settings), if one was run for this
+  /// state, or for one that differs only in room targets (then judged against the current
+  /// targets: the light is the same); an edit and its undo find the earlier analysis again.
   std::shared_ptr<const AnalysisResult> analysis() const;
 
   /// Runs a design on the current project (luminaires are not changed: apply the outcome's
@@ -85,14 +86,21 @@ class Study {
 
  private:
   Study() = default;
-  std::uint64_t stateKey() const;
+  /// Hash of the state an analysis depends on; without targets, of what the light depends on.
+  std::uint64_t stateKey(bool withTargets = true) const;
+  /// Keeps `result` as the analysis of state `key`, with the warnings of the run that made it.
+  void keep(std::uint64_t key, std::uint64_t lightKey, std::shared_ptr<const AnalysisResult> result,
+            const Diagnostics& run);
 
   io::Project m_project;
   Diagnostics m_diagnostics;
+  std::vector<std::string> m_importWarnings;
   std::set<std::string> m_declaredRooms;
   std::filesystem::path m_projectFile;
   std::uint64_t m_savedKey = 0;
-  std::map<std::uint64_t, std::shared_ptr<const AnalysisResult>> m_analyses;  ///< by stateKey()
+  /// By stateKey(); analysis() adds the rejudged ones.
+  mutable std::map<std::uint64_t, std::shared_ptr<const AnalysisResult>> m_analyses;
+  std::map<std::uint64_t, std::shared_ptr<const AnalysisResult>> m_byLight;  ///< by stateKey(false)
 };
 
 }  // namespace luxplan::study
