@@ -160,6 +160,16 @@ void MainWindow::createActions() {
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
   m_analyze = analysis->addAction(tr("&Analyze"), this, [this] { analyze(); });
   m_analyze->setShortcut(QKeySequence(tr("Ctrl+R")));
+  m_interreflections = analysis->addAction(tr("&Interreflections (Radiosity)"));
+  m_interreflections->setCheckable(true);
+  m_interreflections->setChecked(true);
+  m_interreflections->setToolTip(tr("Off: direct light only, as luxplan analyze --direct-only"));
+  connect(m_interreflections, &QAction::toggled, this, [this](bool on) {
+    if (!m_study) return;
+    m_study->setInterreflections(on);
+    studyChanged();
+  });
+  analysis->addSeparator();
   m_design = analysis->addAction(tr("&Design Layout…"), this, &MainWindow::onDesign);
   m_design->setShortcut(QKeySequence(tr("Ctrl+D")));
 
@@ -213,6 +223,7 @@ bool MainWindow::openFile(const QString& file) {
   }
   m_undo->clear();
   m_study = std::move(opened);
+  m_study->setInterreflections(m_interreflections->isChecked());
   m_view->setStudy(m_study.get());
   m_rooms->setStudy(m_study.get());
   m_luminaires->setStudy(m_study.get());
@@ -278,8 +289,8 @@ void MainWindow::studyChanged() {
 
 void MainWindow::updateActions() {
   const bool open = m_study != nullptr;
-  for (QAction* a :
-       {m_save, m_saveAs, m_analyze, m_design, m_addLuminaire, m_deleteLuminaire, m_resetCamera})
+  for (QAction* a : {m_save, m_saveAs, m_analyze, m_design, m_addLuminaire, m_deleteLuminaire,
+                     m_resetCamera, m_interreflections})
     a->setEnabled(open);
   m_export->setEnabled(open && m_study->analysis() != nullptr);
   if (open) {
@@ -296,6 +307,14 @@ TaskOutcome MainWindow::analyze() {
     return outcome;
   }
   study::Study& st = *m_study;
+  if (st.scene().luminaires.empty()) {
+    outcome.status = TaskOutcome::Status::Failed;
+    outcome.message = tr("%1 has no luminaires: add one (Edit > Add Luminaire) or let Analysis > "
+                         "Design Layout place them.")
+                          .arg(QString::fromStdString(st.project().name));
+    showMessage(tr("Analyze"), outcome.message, true);
+    return outcome;
+  }
   outcome = m_runner->run(tr("Analyzing %1").arg(QString::fromStdString(st.project().name)),
                           [&st](Progress& progress) { st.analyze(progress); });
   if (outcome.status == TaskOutcome::Status::Finished) {

@@ -89,7 +89,7 @@ class MainWindow : public QMainWindow {
   QAction *m_save = nullptr, *m_saveAs = nullptr, *m_export = nullptr, *m_analyze = nullptr,
           *m_design = nullptr, *m_addLuminaire = nullptr, *m_deleteLuminaire = nullptr,
           *m_cutaway = nullptr, *m_falseColour = nullptr, *m_isolux = nullptr,
-          *m_resetCamera = nullptr;
+          *m_resetCamera = nullptr, *m_interreflections = nullptr;
   bool m_interactive = true;
   QString m_lastMessage;
 };

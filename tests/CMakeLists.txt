@@ -76,7 +76,8 @@ luxplan_add_test_binary(optimize_tests
 
 luxplan_add_test_binary(study_tests
   SOURCES study/study_test.cpp
-  LIBS luxplan::study)
+  LIBS luxplan::study nlohmann_json::nlohmann_json)
+add_dependencies(study_tests luxplan)
 
 # The GUI: driven under xvfb-run (QT_QPA_PLATFORM=offscreen cannot create a GL context). One
 # test per process; they share an X server lock so two never start Xvfb at once.

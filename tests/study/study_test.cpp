@@ -4,10 +4,12 @@
 #include "luxplan/study/study.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "luxplan/core/error.h"
 
@@ -107,6 +109,33 @@ TEST(Study, OpeningBadFilesNamesThem) {
     EXPECT_NE(std::string(e.what()).find("missing.plan.json"), std::string::npos) << e.what();
   }
   EXPECT_THROW(Study::open(dir / "model.xyz"), luxplan::Error);
+}
+
+// Direct light only, as `luxplan analyze --direct-only` computes it: the same numbers; the
+// analysis is kept for that mode alone, and the report says which light transport it used.
+TEST(Study, DirectOnlyAnalysisIsTheClis) {
+  const auto json = scratch("direct") / "direct.json";
+  const std::string command = std::string(LUXPLAN_CLI_PATH) + " analyze " + kApartment.string() +
+                              " --direct-only -q --json " + json.string() + " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 3));
+  std::ifstream in(json);
+  const nlohmann::json cli = nlohmann::json::parse(in);
+
+  auto study = Study::open(kApartment);
+  study->setInterreflections(false);
+  const auto result = study->analyze(luxplan::Progress::none());
+  ASSERT_EQ(result->rooms.size(), cli["rooms"].size());
+  for (std::size_t r = 0; r < result->rooms.size(); ++r) {
+    EXPECT_DOUBLE_EQ(result->rooms[r].average, cli["rooms"][r]["Em_lx"].get<double>());
+    EXPECT_DOUBLE_EQ(result->rooms[r].uniformity, cli["rooms"][r]["U0"].get<double>());
+  }
+  EXPECT_EQ(study->analysis(), result);
+  EXPECT_EQ(study->report().settings.transport, "direct only");
+  EXPECT_FALSE(study->report().settings.interreflections);
+  study->setInterreflections(true);
+  EXPECT_EQ(study->analysis(), nullptr) << "a direct-only analysis must not stand for one with interreflections";
+  EXPECT_FALSE(study->modified()) << "the transport is not part of the project file";
 }
 
 TEST(Study, PolarCurveFollowsThePhotometry) {

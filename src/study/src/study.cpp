@@ -40,19 +40,21 @@ std::unique_ptr<Study> Study::open(const std::filesystem::path& file,
       if (room.guid.empty() && room.name == study->m_project.name)
         study->m_declaredRooms.insert(room.name);
   if (io::inputKind(file) == io::InputKind::Project) study->m_projectFile = file;
-  study->m_savedKey = study->stateKey();
+  study->m_savedKey = study->stateKey(true, false);
   return study;
 }
 
 // The state an analysis depends on, as the project file would hold it (geometry aside).
-std::uint64_t Study::stateKey(bool withTargets) const {
+std::uint64_t Study::stateKey(bool withTargets, bool withTransport) const {
+  const std::string transport = !withTransport ? "" : m_interreflections ? "radiosity" : "direct";
   return std::hash<std::string>{}(
-      projectJson(m_project, "study.luxplan.json", m_declaredRooms, withTargets));
+      projectJson(m_project, "study.luxplan.json", m_declaredRooms, withTargets) + transport);
 }
 
 std::shared_ptr<const AnalysisResult> Study::analyze(Progress& progress) {
   Diagnostics diagnostics;
   AnalysisOptions options;  // the CLI's defaults
+  options.interreflections = m_interreflections;
   auto result = std::make_shared<const AnalysisResult>(
       study::analyze(m_project, {}, options, progress, diagnostics));
   keep(stateKey(), stateKey(false), result, diagnostics);
@@ -162,14 +164,15 @@ void Study::save(const std::filesystem::path& file) {
     throw Error(file.string(), "a project file name ends in .luxplan.json");
   io::writeFileAtomically(file, projectJson(m_project, file, m_declaredRooms));
   m_projectFile = file;
-  m_savedKey = stateKey();
+  m_savedKey = stateKey(true, false);
 }
 
 report::Report Study::report() const {
   const auto result = analysis();
   if (!result)
     throw Error(m_project.file.string(), "no analysis of the current layout: analyse it first");
-  return buildReport(m_project, *result, {"analyze", true, transport::RadiositySettings{}},
+  return buildReport(m_project, *result,
+                     {"analyze", m_interreflections, transport::RadiositySettings{}},
                      m_diagnostics);
 }
 

@@ -42,9 +42,14 @@ class Study {
   /// Warnings of the import and of the latest analysis or design (not of earlier ones).
   const Diagnostics& diagnostics() const { return m_diagnostics; }
 
-  /// Runs the analysis of the current luminaires (direct light and interreflections, room
-  /// surfaces, the CLI's defaults) and keeps it. Throws Cancelled.
+  /// Runs the analysis of the current luminaires with the CLI's defaults (direct light and
+  /// interreflections, room surfaces) and keeps it. Throws Cancelled.
   std::shared_ptr<const AnalysisResult> analyze(Progress& progress);
+  /// Whether analyze() adds interreflections (hierarchical radiosity; the default) or computes
+  /// direct light only, as `luxplan analyze --direct-only`. Part of the state analysis() answers
+  /// for.
+  void setInterreflections(bool on) { m_interreflections = on; }
+  bool interreflections() const { return m_interreflections; }
   /// The analysis of the current state (luminaires, targets, settings), if one was run for this
   /// state, or for one that differs only in room targets (then judged against the current
   /// targets: the light is the same); an edit and its undo find the earlier analysis again.
@@ -79,15 +84,16 @@ class Study {
   /// The project file saves go to (empty until saved, or the project opened).
   const std::filesystem::path& projectFile() const { return m_projectFile; }
   /// True when edits were made since it was opened or saved.
-  bool modified() const { return m_savedKey != stateKey(); }
+  bool modified() const { return m_savedKey != stateKey(true, false); }
 
   /// The compliance report of the current analysis (analysis() must be set).
   report::Report report() const;
 
  private:
   Study() = default;
-  /// Hash of the state an analysis depends on; without targets, of what the light depends on.
-  std::uint64_t stateKey(bool withTargets = true) const;
+  /// Hash of the state an analysis depends on; without targets, of what the light depends on;
+  /// without the transport (interreflections or not), of what a project file holds.
+  std::uint64_t stateKey(bool withTargets = true, bool withTransport = true) const;
   /// Keeps `result` as the analysis of state `key`, with the warnings of the run that made it.
   void keep(std::uint64_t key, std::uint64_t lightKey, std::shared_ptr<const AnalysisResult> result,
             const Diagnostics& run);
@@ -95,6 +101,7 @@ class Study {
   io::Project m_project;
   Diagnostics m_diagnostics;
   std::vector<std::string> m_importWarnings;
+  bool m_interreflections = true;
   std::set<std::string> m_declaredRooms;
   std::filesystem::path m_projectFile;
   std::uint64_t m_savedKey = 0;
