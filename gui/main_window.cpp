@@ -321,16 +321,15 @@ TaskOutcome MainWindow::analyze() {
     const auto result = st.analysis();
     std::size_t passing = 0;
     for (const auto& r : result->rooms) passing += r.pass ? 1 : 0;
-    m_timing->setText(tr("Analysis %1 (radiosity %2 patches)")
-                          .arg(seconds(outcome.seconds))
-                          .arg(result->radiosity.patches));
+    m_timing->setText(tr("Analysis %1 (%2)")
+                          .arg(seconds(outcome.seconds),
+                               result->radiosity.patches > 0
+                                   ? tr("radiosity, %1 patches").arg(result->radiosity.patches)
+                                   : tr("direct light only")));
     statusBar()->showMessage(
         tr("%1 of %2 rooms meet their target").arg(passing).arg(result->rooms.size()));
-  } else if (outcome.status == TaskOutcome::Status::Cancelled) {
-    statusBar()->showMessage(tr("Analysis cancelled after %1 (stopped %2 after Cancel)")
-                                 .arg(seconds(outcome.seconds), seconds(outcome.cancelLatency)));
   } else {
-    showMessage(tr("Analyze"), outcome.message, true);
+    reportUnfinished(outcome, tr("Analysis"));
   }
   studyChanged();
   return outcome;
@@ -361,14 +360,20 @@ TaskOutcome MainWindow::design(const study::DesignRequest& request) {
             .arg(designed->installedW, 0, 'f', 0)
             .arg(designed->roomsPassing)
             .arg(designed->analysis.rooms.size()));
-  } else if (outcome.status == TaskOutcome::Status::Cancelled) {
-    statusBar()->showMessage(tr("Design cancelled after %1 (stopped %2 after Cancel)")
-                                 .arg(seconds(outcome.seconds), seconds(outcome.cancelLatency)));
   } else {
-    showMessage(tr("Design"), outcome.message, true);
+    reportUnfinished(outcome, tr("Design"));
   }
   studyChanged();
   return outcome;
+}
+
+void MainWindow::reportUnfinished(const TaskOutcome& outcome, const QString& task) {
+  if (outcome.status == TaskOutcome::Status::Cancelled)
+    statusBar()->showMessage(
+        tr("%1 cancelled after %2 (stopped %3 after Cancel)")
+            .arg(task, seconds(outcome.seconds), seconds(outcome.cancelLatency)));
+  else
+    showMessage(task, outcome.message, true);
 }
 
 void MainWindow::onDesign() {

@@ -62,6 +62,8 @@ class MainWindow : public QMainWindow {
   void studyChanged();
   void updateActions();
   void showMessage(const QString& title, const QString& text, bool error);
+  /// The status line (cancelled) or the error message of a task that did not finish.
+  void reportUnfinished(const TaskOutcome& outcome, const QString& task);
   bool maybeSave();
   void addRecentFile(const QString& file);
   void updateRecentMenu();
