@@ -9,6 +9,7 @@ add_executable(luxplan
   room_table.cpp
   info_command.cpp
   terminal.cpp
+  model_options.cpp
 )
 target_link_libraries(luxplan PRIVATE luxplan::study CLI11::CLI11 fmt::fmt
                                       spdlog::spdlog luxplan::warnings)

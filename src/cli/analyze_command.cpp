@@ -10,6 +10,7 @@
 
 #include "luxplan/study/analysis.h"
 #include "commands.h"
+#include "model_options.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/io/luminaire_file.h"
@@ -28,9 +29,7 @@ struct AnalyzeOptions {
   std::string probes;
   std::string json;
   std::string csv;
-  std::string unit;
-  std::string up;
-  std::string doors;
+  ModelOptions model;
   std::optional<double> maintenanceFactor;
   std::string gridRule;
   std::optional<double> border;
@@ -116,11 +115,7 @@ int run(const AnalyzeOptions& options) {
   checkWritable(options.csv);
   checkReportTargets(options.report);
   Diagnostics diagnostics;
-  io::LoadOptions load;
-  if (!options.unit.empty()) load.unit = io::parseLengthUnit(options.unit, "--unit");
-  if (!options.up.empty()) load.yUp = options.up == "y";
-  load.openDoors = options.doors == "open";
-  io::Project project = io::loadProject(options.scene, load, diagnostics);
+  io::Project project = io::loadProject(options.scene, loadOptionsOf(options.model), diagnostics);
   if (!options.luminaires.empty()) project.scene.luminaires = io::readLuminaireFile(options.luminaires, diagnostics);
   if (options.maintenanceFactor) project.settings.maintenanceFactor = *options.maintenanceFactor;
   if (!options.gridRule.empty()) project.settings.gridRule = *compliance::parseGridRule(options.gridRule);
@@ -188,6 +183,10 @@ int run(const AnalyzeOptions& options) {
                          {"solve_seconds", result.solveSeconds},
                          {"gather_seconds", result.gatherSeconds},
                          {"radiosity_memory_bytes", result.radiosity.memoryBytes},
+                         {"faces_facing_no_room", result.radiosity.outsideFaces},
+                         {"faces_facing_no_room_area_m2", result.radiosity.outsideArea},
+                         {"small_regions_left_out", result.radiosity.smallRegions},
+                         {"small_regions_left_out_area_m2", result.radiosity.smallArea},
                          {"total_seconds", result.totalSeconds}};
     outputs.stage(options.json, doc.dump(2) + "\n");
   }
@@ -214,6 +213,10 @@ int run(const AnalyzeOptions& options) {
                                result.solveIterations, result.solveResidual, options.radiosity.patchSize,
                                options.radiosity.epsilon, options.radiosity.lightEpsilon,
                                options.radiosity.visibilityRays);
+    if (!options.directOnly && (result.radiosity.outsideFaces > 0 || result.radiosity.smallRegions > 0))
+      std::cout << fmt::format("Not patches (they block light, reflect none): {:.1f} m² of faces facing no room, "
+                               "{:.2f} m² of parts under the minimum patch area.\n",
+                               result.radiosity.outsideArea, result.radiosity.smallArea);
     std::size_t excluded = 0;
     for (const auto& g : result.grids) excluded += g.excludedInsideFurniture;
     if (excluded > 0)
@@ -251,10 +254,7 @@ std::function<int()> addAnalyzeCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--json", options->json, "Write results as JSON to this file");
   cmd->add_option("--csv", options->csv, "Write per-room results (and probes) as CSV to this file");
-  cmd->add_option("--unit", options->unit, "Length unit of an OBJ model")->check(CLI::IsMember({"mm", "cm", "m", "ft"}));
-  cmd->add_option("--up", options->up, "Up axis of an OBJ model (default y)")->check(CLI::IsMember({"y", "z"}));
-  cmd->add_option("--doors", options->doors, "Door leaves of an IFC model: closed (default) or open (left out)")
-      ->check(CLI::IsMember({"open", "closed"}));
+  addModelOptions(*cmd, options->model);
   cmd->add_option("--maintenance-factor", options->maintenanceFactor, "Maintenance factor (default 0.80)")
       ->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--grid-rule", options->gridRule, "Grid point rule (default EN12464-1:2021)")

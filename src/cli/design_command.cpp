@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "model_options.h"
 #include "luxplan/compliance/statistics.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
@@ -34,6 +35,7 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 struct DesignOptions {
   std::string scene;
+  ModelOptions model;
   std::string lights = "auto";
   std::string goalFrom;
   std::string goalPaint;
@@ -103,7 +105,7 @@ int run(const DesignOptions& options) {
     throw Error("--refinement", "\"" + options.refinement + "\" is not hybrid or joint");
 
   Diagnostics diagnostics;
-  io::Project project = io::loadProject(options.scene, io::LoadOptions{}, diagnostics);
+  io::Project project = io::loadProject(options.scene, loadOptionsOf(options.model), diagnostics);
   study::DesignRequest request;
   if (!autoCount) request.lights = lights;
   if (!options.goalFrom.empty()) request.goalLayout = io::readLuminaireFile(options.goalFrom, diagnostics);
@@ -272,6 +274,7 @@ std::function<int()> addDesignCommand(CLI::App& app) {
                   "hybrid (positions by Nelder-Mead, outputs by NNLS; default) or joint (both by Nelder-Mead)");
   cmd->add_option("--out", options->out, "Write the layout (luminaire file, as --luminaires reads)");
   cmd->add_option("--json", options->json, "Write the result as JSON");
+  addModelOptions(*cmd, options->model);
   cmd->add_option("--curve", options->curve, "Write the convergence curve as CSV");
   study::OperatorRequest& r = options->request;
   cmd->add_option("--mount", r.mount, "Candidate cells: free, ceiling (default) or pendant:H");

@@ -12,6 +12,7 @@
 
 #include "luxplan/study/analysis.h"
 #include "commands.h"
+#include "model_options.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/transport/operator.h"
@@ -25,6 +26,7 @@ using Clock = std::chrono::steady_clock;
 
 struct OperatorOptions {
   std::string scene;
+  ModelOptions model;
   study::OperatorRequest request;
   std::string json;
   bool quiet = false;
@@ -46,7 +48,7 @@ int run(const OperatorOptions& options) {
       throw Error(options.json, "cannot write: directory " + parent.string() + " does not exist");
   }
   Diagnostics diagnostics;
-  const io::Project project = io::loadProject(options.scene, io::LoadOptions{}, diagnostics);
+  const io::Project project = io::loadProject(options.scene, loadOptionsOf(options.model), diagnostics);
   const Scene& scene = project.scene;
   ProgressBar bar(!options.quiet && stderrIsTerminal());
   const study::OperatorStudy study = study::buildOperatorStudy(project, options.scene, options.request, bar.progress(), diagnostics);
@@ -174,6 +176,7 @@ std::function<int()> addOperatorCommand(CLI::App& app) {
   cmd->add_option("--cache", r.cache, "Cache directory (default $XDG_CACHE_HOME/luxplan or ~/.cache/luxplan)");
   cmd->add_flag("--no-cache", r.noCache, "Neither read nor write the cache");
   cmd->add_option("--json", options->json, "Write sizes, rays and timings as JSON to this file");
+  addModelOptions(*cmd, options->model);
   cmd->add_option("--patch-size", r.radiosity.patchSize, "Radiosity patch edge length, m (default 0.3)")
       ->check(CLI::Range(0.02, 5.0));
   cmd->add_option("--epsilon", r.radiosity.epsilon, "Radiosity refinement threshold, m² (default 0.01)")

@@ -66,6 +66,8 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
   m_stats.regions = m_mesh.regions.size();
   m_stats.outsideFaces = m_mesh.outsideFaces;
   m_stats.outsideArea = m_mesh.outsideArea;
+  m_stats.smallRegions = m_mesh.smallRegions;
+  m_stats.smallArea = m_mesh.smallArea;
 
   // Rooms that may exchange light: the same room, or rooms of one storey whose outlines lie
   // within a wall's thickness of each other (neighbours through a door or an opening).

@@ -76,6 +76,8 @@ struct RadiosityStats {
   std::size_t memoryBytes = 0;       ///< patches, nodes and links
   std::size_t outsideFaces = 0;      ///< scene faces facing no room, left out (PatchMesh::outsideFaces)
   double outsideArea = 0;            ///< their area, m²
+  std::size_t smallRegions = 0;      ///< planar regions under the minimum patch area, left out
+  double smallArea = 0;              ///< their area, m²
 };
 
 /// The light-independent part: patches, hierarchy and links. Built once per scene and

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: MIT
+#include "model_options.h"
+
+namespace luxplan::cli {
+
+void addModelOptions(CLI::App& command, ModelOptions& options) {
+  command.add_option("--unit", options.unit, "Length unit of an OBJ model")->check(CLI::IsMember({"mm", "cm", "m", "ft"}));
+  command.add_option("--up", options.up, "Up axis of an OBJ model (default y)")->check(CLI::IsMember({"y", "z"}));
+  command.add_option("--doors", options.doors, "Door leaves of an IFC model: closed (default) or open (left out)")
+      ->check(CLI::IsMember({"open", "closed"}));
+}
+
+io::LoadOptions loadOptionsOf(const ModelOptions& options) {
+  io::LoadOptions load;
+  if (!options.unit.empty()) load.unit = io::parseLengthUnit(options.unit, "--unit");
+  if (!options.up.empty()) load.yUp = options.up == "y";
+  load.openDoors = options.doors == "open";
+  return load;
+}
+
+}  // namespace luxplan::cli

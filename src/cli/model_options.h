@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// How a model file is read (OBJ unit and up axis, IFC door leaves): the same options on every
+// command that takes a SCENE.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "luxplan/io/project.h"
+
+namespace luxplan::cli {
+
+struct ModelOptions {
+  std::string unit;   ///< OBJ length unit: mm, cm, m, ft (empty: m, or the project's)
+  std::string up;     ///< OBJ up axis: y or z (empty: y, or the project's)
+  std::string doors;  ///< IFC door leaves: open (left out) or closed (empty: closed)
+};
+
+/// Adds --unit, --up and --doors to `command`.
+void addModelOptions(CLI::App& command, ModelOptions& options);
+/// The load options they give.
+io::LoadOptions loadOptionsOf(const ModelOptions& options);
+
+}  // namespace luxplan::cli
