@@ -486,6 +486,13 @@ DesignResult refineLayout(const transport::TransportOperator& op, const Goal& go
   } catch (const nlopt::roundoff_limited&) {
     // The simplex collapsed: the best point seen stands.
   }
+  if (bestEmittance.size() == 0) {
+    // No evaluated layout was allowed (not even the start): the coarse one stands.
+    bestPositions = start;
+    bestEmittance = startEmittance;
+    const Eigen::MatrixXd a = sqrtW.asDiagonal() * op.evaluate(start);
+    best = (a * startEmittance - b).norm() / bNorm;
+  }
   result.positions = bestPositions;
   result.emittance = bestEmittance;
   result.error = best;

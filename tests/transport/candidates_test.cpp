@@ -212,7 +212,7 @@ TEST(CandidateGrid, CeilingModeFollowsASlopedRoofAndStaysUnderIt) {
   ASSERT_GT(set.size(), 20u);
   const Vec3 up = Vec3(0, -1, 3).normalized();  // the roof plane z = 2 + y / 3, its upper side
   for (const Vec3& p : set.positions) {
-    EXPECT_NEAR(-(p - Vec3(0, 0, 2)).dot(up), 0.1, 1e-5) << p.transpose();  // under it, along its normal
+    EXPECT_NEAR(-(p - Vec3(0, 0, 2)).dot(up), 0.1, 2e-5) << p.transpose();  // under it, along its normal
     EXPECT_LT(p.z(), 2 + p.y() / 3) << p.transpose();
   }
 }

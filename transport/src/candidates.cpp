@@ -296,7 +296,8 @@ CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
             const auto ceiling = ceilingOver(from, settings.ceilingOffset);
             // Under the room's own ceiling (within the ray's single precision) or above it: the
             // exact layer; under a lower or sloped one, the offset from it along its normal.
-            if (ceiling && ceiling->first < v.ceiling - 1e-4) p.z() = ceiling->first - ceiling->second;
+            // (10 µm more, so the ray's single precision does not bring it within the clearance.)
+            if (ceiling && ceiling->first < v.ceiling - 1e-4) p.z() = ceiling->first - ceiling->second - 1e-5;
             if (p.z() - v.floor < settings.clearance - kLengthTolerance || !ceilingAbove(p)) continue;
             cellZ[c] = p.z();
           } else if (!ceilingAbove(p)) {

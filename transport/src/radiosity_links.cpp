@@ -69,18 +69,21 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
   m_stats.smallRegions = m_mesh.smallRegions;
   m_stats.smallArea = m_mesh.smallArea;
 
-  // Rooms that may exchange light: the same room, or rooms of one storey whose outlines lie
-  // within a wall's thickness of each other (neighbours through a door or an opening).
+  // Rooms that may exchange light: the same room, rooms of one storey whose outlines lie
+  // within a wall's thickness of each other (neighbours through a door or an opening), and
+  // rooms one above the other across a slab (a gallery over a living room, a stairwell).
   const std::size_t rooms = scene.rooms.size();
   m_roomsMayInteract.assign(rooms, std::vector<char>(rooms, 0));
   constexpr double kMaxWall = 0.7;    // m
   constexpr double kStoreyGap = 0.5;  // m
+  constexpr double kMaxSlab = 0.7;    // m
   for (std::size_t a = 0; a < rooms; ++a) {
     m_roomsMayInteract[a][a] = 1;
     for (std::size_t b = a + 1; b < rooms; ++b) {
       const Room& ra = scene.rooms[a];
       const Room& rb = scene.rooms[b];
-      if (std::abs(ra.floorZ - rb.floorZ) > kStoreyGap) continue;
+      const double slab = std::max(ra.floorZ - (rb.floorZ + rb.height), rb.floorZ - (ra.floorZ + ra.height));
+      if (std::abs(ra.floorZ - rb.floorZ) > kStoreyGap && slab > kMaxSlab) continue;
       double gap = std::numeric_limits<double>::infinity();
       for (const Vec2& p : ra.footprint)
         gap = std::min(gap, contains(rb.footprint, p) ? 0.0 : distanceToBoundary(rb.footprint, p));
