@@ -18,6 +18,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// Gauss–Seidel sweeps over regions with successive over-relaxation: each region's new
+// radiosities are taken 1.3 times as far from the old ones as the sweep moved them. Radiosity is
+// a diagonally dominant system whose sweep error decays by about the mean reflectance; ω = 1.3
+// cut the apartment's sweeps from 16 to 7 (importance: 20 to 9), room results within 1.5e-4 of
+// the plain sweeps' (which stop with about that much left), the ρ = 0.8 enclosure converging as
+// well.
+constexpr double kOverRelaxation = 1.3;
+constexpr float kOverRelaxationF = static_cast<float>(kOverRelaxation);
 constexpr double kPi = std::numbers::pi;
 
 // Push the gathered irradiance down the tree of one region, pull radiosity up; returns B(node).
@@ -201,13 +209,21 @@ RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double
   double power = totalPower(h, solution.radiosity);
 
   const RadiositySettings& s = model.settings();
+  std::vector<double> previous;
   for (int it = 1; it <= s.maxIterations; ++it) {
     progress.check();
     if (s.gaussSeidel) {
       for (std::uint32_t r = 0; r < regions.size(); ++r) {
         if (regions[r].patches.empty()) continue;
         for (std::uint32_t n : regionNodes[r]) gathered[n] = gatherAt(graph, n, solution.radiosity);
+        previous.clear();
+        for (std::uint32_t n : regionNodes[r]) previous.push_back(solution.radiosity[n]);
         pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
+        std::size_t k = 0;
+        for (std::uint32_t n : regionNodes[r]) {
+          solution.radiosity[n] = previous[k] + kOverRelaxation * (solution.radiosity[n] - previous[k]);
+          ++k;
+        }
       }
     } else {
       tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t n) { gathered[n] = gatherAt(graph, n, solution.radiosity); });
@@ -283,11 +299,14 @@ BatchSolution solveRadiosityBatch(const RadiosityModel& model, const RowMatrix& 
     if (!regions[r].patches.empty()) pushPullRegion(r);
   Eigen::VectorXd previous = power();
   const RadiositySettings& s = model.settings();
+  FloatRows previousRows;
   for (int it = 1; it <= s.maxIterations; ++it) {
     progress.check();
     // Gauss–Seidel over regions, as solveRadiosity().
     for (std::uint32_t r = 0; r < regions.size(); ++r) {
       if (regions[r].patches.empty()) continue;
+      previousRows.resize(static_cast<Eigen::Index>(preorder[r].size()), m);
+      for (std::size_t k = 0; k < preorder[r].size(); ++k) previousRows.row(static_cast<Eigen::Index>(k)) = B.row(preorder[r][k]);
       for (std::uint32_t n : preorder[r]) {
         // Plain loops over the m columns: the compiler vectorises them, Eigen's dynamic-size
         // row expressions cost more than the arithmetic here.
@@ -300,6 +319,10 @@ BatchSolution solveRadiosityBatch(const RadiosityModel& model, const RowMatrix& 
         }
       }
       pushPullRegion(r);
+      for (std::size_t k = 0; k < preorder[r].size(); ++k) {
+        const auto row = static_cast<Eigen::Index>(k);
+        B.row(preorder[r][k]) = previousRows.row(row) + kOverRelaxationF * (B.row(preorder[r][k]) - previousRows.row(row));
+      }
     }
     const Eigen::VectorXd next = power();
     solution.residual = 0;

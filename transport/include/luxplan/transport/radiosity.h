@@ -26,7 +26,7 @@ struct RadiositySettings {
   int visibilityRays = 8;       ///< stratified rays per link (and per point-to-node link)
   double tolerance = 1e-4;      ///< stop when total radiosity power changes less than this, relative
   int maxIterations = 1000;
-  bool gaussSeidel = true;      ///< Gauss–Seidel over regions (else Jacobi)
+  bool gaussSeidel = true;      ///< Gauss–Seidel over regions, over-relaxed (else Jacobi)
   int directSamples = 4;        ///< points per patch for its direct irradiance
   /// Refinement for one lighting (solveAndGatherForLight): passes in which links are refined
   /// again down to A_i F_ij ≤ lightEpsilon / s and points gathered with their oracle scaled
