@@ -21,6 +21,15 @@ const char* kBoxObj =
     "v 0 0 0\nv 4 0 0\nv 4 3 0\nv 0 3 0\nv 0 0 2.5\nv 4 0 2.5\nv 4 3 2.5\nv 0 3 2.5\n"
     "g floor\nf 1 2 3 4\ng ceiling\nf 5 8 7 6\n";
 
+TEST(Diagnostics, AWarningGivenTwiceIsKeptOnce) {
+  Diagnostics d;
+  d.warn("room \"WC\": border zone 0.50 m leaves too little");
+  d.warn("room \"WC\": border zone 0.50 m leaves too little");
+  d.warn("room \"Utility\": border zone 0.50 m leaves too little");
+  ASSERT_EQ(d.warnings.size(), 2u);
+  EXPECT_THAT(d.warnings[1], HasSubstr("Utility"));
+}
+
 TEST(Project, ObjWithoutProjectGetsOneRoomAndAWarning) {
   const auto dir = testDirectory();
   const auto obj = writeFile(dir / "box.obj", kBoxObj);
