@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "model_options.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/io/ifc_reader.h"
@@ -24,7 +25,7 @@ namespace {
 struct InfoOptions {
   std::string file;
   std::string json;
-  bool openDoors = false;
+  ModelOptions model;
 };
 
 const char* formatName(io::InputKind kind) {
@@ -50,13 +51,12 @@ struct LoadedModel {
   Diagnostics diagnostics;
 };
 
-std::unique_ptr<LoadedModel> loadModel(const std::string& file, bool openDoors) {
+std::unique_ptr<LoadedModel> loadModel(const std::string& file, const ModelOptions& modelOptions) {
   auto model = std::make_unique<LoadedModel>();
-  io::LoadOptions options;
-  options.openDoors = openDoors;
+  const io::LoadOptions options = loadOptionsOf(modelOptions);
   if (io::inputKind(file) == io::InputKind::Ifc) {
     io::IfcOptions ifc;
-    ifc.openDoors = openDoors;
+    ifc.openDoors = options.openDoors;
     model->scene = io::readIfc(file, ifc, model->diagnostics, &model->ifc);
     model->isIfc = true;
   } else {
@@ -67,7 +67,7 @@ std::unique_ptr<LoadedModel> loadModel(const std::string& file, bool openDoors) 
 
 int runInfo(const InfoOptions& options) {
   const io::InputKind kind = io::inputKind(options.file);
-  const auto model = loadModel(options.file, options.openDoors);
+  const auto model = loadModel(options.file, options.model);
   const Scene& scene = model->scene;
   for (const std::string& w : model->diagnostics.warnings) spdlog::warn("{}", w);
 
@@ -147,7 +147,7 @@ int runInfo(const InfoOptions& options) {
 struct ConvertOptions {
   std::string input;
   std::string output;
-  bool openDoors = false;
+  ModelOptions model;
 };
 
 // OBJ names may not contain white space.
@@ -162,7 +162,7 @@ int runConvert(const ConvertOptions& options) {
   if (output.extension() != ".obj")
     throw Error(options.output,
                 "the output must be an .obj file (its materials go beside it as .mtl)");
-  const auto model = loadModel(options.input, options.openDoors);
+  const auto model = loadModel(options.input, options.model);
   const Scene& scene = model->scene;
   for (const std::string& w : model->diagnostics.warnings) spdlog::warn("{}", w);
 
@@ -229,6 +229,7 @@ std::function<int()> addInfoCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--json", options->json,
                   "Also write the description as JSON to this file ('-': stdout only)");
+  addModelOptions(*cmd, options->model);
   return [options, cmd]() { return cmd->parsed() ? runInfo(*options) : -1; };
 }
 
@@ -241,10 +242,7 @@ std::function<int()> addConvertCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("output", options->output, "The .obj to write (the .mtl goes beside it)")
       ->required();
-  cmd->add_option_function<std::string>(
-         "--doors", [options](const std::string& v) { options->openDoors = v == "open"; },
-         "Door leaves of an IFC model: closed (default) or open (left out)")
-      ->check(CLI::IsMember({"open", "closed"}));
+  addModelOptions(*cmd, options->model);
   return [options, cmd]() { return cmd->parsed() ? runConvert(*options) : -1; };
 }
 
