@@ -579,14 +579,11 @@ enum class RegionMeshing { Remeshed, Kept, Fallback };
 // remeshing (more uniform patch sizes); the isotropic result is kept where it meets the angle
 // and edge bounds, the Delaunay mesh elsewhere. Borders the Delaunay path cannot take
 // (overlapping faces) are remeshed isotropically from their own faces. Detail regions (small
-// or narrow, see kDetailArea) keep their faces bisected to the target; where every way fails or exceeds the patch budget, the
-// source faces are bisected to the target (the fallback).
-RegionTriangles remeshRegion(const Scene& scene, const SourceRegion& source, double target,
-                             double minArea, double weld, RegionMeshing& how) {
-  double sourceArea = 0;
-  for (const std::uint32_t t : source.faces) sourceArea += scene.faceArea(t);
-  how = RegionMeshing::Kept;
-  if (sourceArea < minArea) return sourceTriangles(scene, source);
+// or narrow, see kDetailArea) keep their faces bisected to the target; where every way fails
+// or exceeds the patch budget, the source faces are bisected to the target (the fallback).
+// `sourceArea`: the area of the region's faces, m² (at least the minimum patch area).
+RegionTriangles remeshRegion(const Scene& scene, const SourceRegion& source, double sourceArea,
+                             double target, double weld, RegionMeshing& how) {
   how = RegionMeshing::Remeshed;
   std::optional<RegionTriangles> delaunay, isotropic;
   std::size_t fallbackBudget = source.faces.size();
@@ -662,12 +659,11 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
     throw std::invalid_argument("patch mesh: the target edge length must be a positive length");
   PatchMesh mesh;
   progress.check();
-  if (!scene.rooms.empty())
-    for (std::size_t t = 0; t < scene.triangleCount(); ++t)
-      if (scene.faceRooms()[t] < 0) {
-        ++mesh.outsideFaces;
-        mesh.outsideArea += scene.faceArea(t);
-      }
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t)
+    if (!facesARoom(scene, t)) {
+      ++mesh.outsideFaces;
+      mesh.outsideArea += scene.faceArea(t);
+    }
   std::vector<SourceRegion> sources = planarRegions(scene);
   if (sources.empty()) return mesh;
   // Coincident vertices are welded within 1e-9 of the scene's size.
@@ -685,7 +681,7 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
     }
     RegionMeshing how = RegionMeshing::Remeshed;
     RegionTriangles patches =
-        remeshRegion(scene, sources[r], target, settings.minPatchArea, weld, how);
+        remeshRegion(scene, sources[r], sourceArea, target, weld, how);
     if (how == RegionMeshing::Kept) ++mesh.keptRegions;
     if (how == RegionMeshing::Fallback) ++mesh.fallbackRegions;
     PatchRegion& region = mesh.regions.emplace_back(std::move(sources[r].region));

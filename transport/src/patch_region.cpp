@@ -58,6 +58,8 @@ CellKey cellOf(const Vec3& n) {
 
 }  // namespace
 
+bool facesARoom(const Scene& scene, std::size_t face) { return scene.rooms.empty() || scene.faceRooms()[face] >= 0; }
+
 std::vector<SourceRegion> planarRegions(const Scene& scene) {
   std::vector<SourceRegion> regions;
   if (scene.triangleCount() == 0) return regions;
@@ -73,7 +75,7 @@ std::vector<SourceRegion> planarRegions(const Scene& scene) {
     const double area = scene.faceArea(t);
     const Vec3 n = scene.faceNormal(t);
     if (!(area > 0) || n.isZero()) continue;
-    if (!scene.rooms.empty() && scene.faceRooms()[t] < 0) continue;  // faces no room: not a patch
+    if (!facesARoom(scene, t)) continue;
     const Vec3 c = (verts[tris[t][0]] + verts[tris[t][1]] + verts[tris[t][2]]) / 3.0;
     const double offset = n.dot(c);
     AttributeGroup& group = groups[{scene.faceElements()[t], scene.faceMaterials()[t],

@@ -60,7 +60,12 @@ struct SourceRegion {
   std::vector<std::uint32_t> faces;  ///< indices of the scene's triangles, ascending
 };
 
-/// Groups the scene's non-degenerate faces by (element, material, role, room, plane). Faces
+/// Whether face `face` can be a patch: in a scene with rooms, only a face that faces one (see
+/// PatchMesh::outsideFaces); in a scene without rooms, every face.
+bool facesARoom(const Scene& scene, std::size_t face);
+
+/// Groups the scene's non-degenerate faces that face a room (facesARoom()) by (element,
+/// material, role, room, plane). Faces
 /// share a plane when their unit normals differ by less than about 1e-4 rad and their offsets
 /// by less than 1e-6 m × the scene's size (bounding-box diagonal, at least 1 m). The region
 /// normal is the area-weighted mean face normal (unit); its offset is the normal · the
