@@ -68,7 +68,11 @@ class Hierarchy {
   // Per node, the points of samplePoints for each of kCachedCounts, one after the other, as
   // single-precision offsets from the node's centroid (exact to 1e-7 of the node's size).
   std::vector<Eigen::Vector3f> m_cachedOffsets;
-  static constexpr int kCachedPerNode = kCachedCounts[0] + kCachedCounts[1];
+  static constexpr int kCachedPerNode = [] {
+    int n = 0;
+    for (int count : kCachedCounts) n += count;
+    return n;
+  }();
 
   void stratifiedPoints(std::size_t node, int count, std::vector<Vec3>& points) const;
 };
