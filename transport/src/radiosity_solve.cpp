@@ -18,13 +18,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-// Gauss–Seidel sweeps over regions with successive over-relaxation: each region's new
-// radiosities are taken 1.3 times as far from the old ones as the sweep moved them. Radiosity is
-// a diagonally dominant system whose sweep error decays by about the mean reflectance; ω = 1.3
-// cut the apartment's sweeps from 16 to 7 (importance: 20 to 9), room results within 1.5e-4 of
-// the plain sweeps' (which stop with about that much left), the ρ = 0.8 enclosure converging as
-// well.
-constexpr double kOverRelaxation = 1.3;
+// Gauss–Seidel sweeps over regions with successive over-relaxation (kOverRelaxation): each
+// region's new radiosities are taken 1.3 times as far from the old ones as the sweep moved them.
+// Radiosity is a diagonally dominant system whose sweep error decays by about the mean
+// reflectance; ω = 1.3 cut the apartment's sweeps from 16 to 7 (importance: 20 to 9), room
+// results within 1.5e-4 of the plain sweeps' (which stop with about that much left), the
+// ρ = 0.8 enclosure converging as well.
 constexpr float kOverRelaxationF = static_cast<float>(kOverRelaxation);
 constexpr double kPi = std::numbers::pi;
 

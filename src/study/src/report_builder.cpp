@@ -235,8 +235,9 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
   s.minArea = context.radiosity.minArea;
   s.visibilityRays = context.radiosity.visibilityRays;
   s.tolerance = context.radiosity.tolerance;
-  s.solver =
-      context.radiosity.gaussSeidel ? "Gauss-Seidel with push-pull" : "Jacobi with push-pull";
+  s.solver = context.radiosity.gaussSeidel
+                 ? fmt::format("Gauss-Seidel, over-relaxed (ω = {}), with push-pull", transport::kOverRelaxation)
+                 : std::string("Jacobi with push-pull");
   s.directSamplesPerPatch = context.radiosity.directSamples;
   s.iterations = result.solveIterations;
   s.residual = result.solveResidual;

@@ -19,6 +19,10 @@
 
 namespace luxplan::transport {
 
+/// The Gauss–Seidel sweeps move each region's radiosities this many times as far as a plain
+/// sweep would (successive over-relaxation; see solveRadiosity()).
+inline constexpr double kOverRelaxation = 1.3;
+
 struct RadiositySettings {
   double patchSize = 0.3;       ///< target patch edge length, m
   double epsilon = 0.01;        ///< refine a link while A_i F_ij (m²) exceeds this
