@@ -300,22 +300,17 @@ void MainWindow::updateActions() {
 }
 
 TaskOutcome MainWindow::analyze() {
-  TaskOutcome outcome;
-  if (!m_study) {
-    outcome.status = TaskOutcome::Status::Failed;
-    outcome.message = tr("No building is open.");
-    return outcome;
-  }
+  if (!m_study) return TaskOutcome::failed(tr("No building is open."));
   study::Study& st = *m_study;
   if (st.scene().luminaires.empty()) {
-    outcome.status = TaskOutcome::Status::Failed;
-    outcome.message = tr("%1 has no luminaires: add one (Edit > Add Luminaire) or let Analysis > "
-                         "Design Layout place them.")
-                          .arg(QString::fromStdString(st.project().name));
+    const TaskOutcome outcome = TaskOutcome::failed(
+        tr("%1 has no luminaires: add one (Edit > Add Luminaire) or let Analysis > Design Layout "
+           "place them.")
+            .arg(QString::fromStdString(st.project().name)));
     showMessage(tr("Analyze"), outcome.message, true);
     return outcome;
   }
-  outcome = m_runner->run(tr("Analyzing %1").arg(QString::fromStdString(st.project().name)),
+  const TaskOutcome outcome = m_runner->run(tr("Analyzing %1").arg(QString::fromStdString(st.project().name)),
                           [&st](Progress& progress) { st.analyze(progress); });
   if (outcome.status == TaskOutcome::Status::Finished) {
     const auto result = st.analysis();
@@ -336,15 +331,10 @@ TaskOutcome MainWindow::analyze() {
 }
 
 TaskOutcome MainWindow::design(const study::DesignRequest& request) {
-  TaskOutcome outcome;
-  if (!m_study) {
-    outcome.status = TaskOutcome::Status::Failed;
-    outcome.message = tr("No building is open.");
-    return outcome;
-  }
+  if (!m_study) return TaskOutcome::failed(tr("No building is open."));
   study::Study& st = *m_study;
   std::shared_ptr<const study::DesignOutcome> designed;
-  outcome =
+  const TaskOutcome outcome =
       m_runner->run(tr("Designing a layout for %1").arg(QString::fromStdString(st.project().name)),
                     [&](Progress& progress) { designed = st.design(request, progress); });
   if (outcome.status == TaskOutcome::Status::Finished) {

@@ -33,12 +33,8 @@ void TaskRunner::cancel() {
 }
 
 TaskOutcome TaskRunner::run(const QString& title, const std::function<void(Progress&)>& work) {
+  if (m_busy) return TaskOutcome::failed(tr("Another calculation is running."));
   TaskOutcome outcome;
-  if (m_busy) {
-    outcome.status = TaskOutcome::Status::Failed;
-    outcome.message = tr("Another calculation is running.");
-    return outcome;
-  }
   m_busy = true;
   auto reported = std::make_shared<Reported>();
   Progress progress([reported](std::string_view stage, double fraction) {

@@ -20,6 +20,14 @@ struct TaskOutcome {
   double seconds = 0;         ///< wall time of the task, s
   double cancelLatency = -1;  ///< s from Cancel to the worker's return (−1: not cancelled)
   QString stage;              ///< the stage last reported (where a cancel stopped it)
+
+  /// A task that did not run, with its reason.
+  static TaskOutcome failed(QString reason) {
+    TaskOutcome outcome;
+    outcome.status = Status::Failed;
+    outcome.message = std::move(reason);
+    return outcome;
+  }
 };
 
 class TaskRunner : public QObject {
