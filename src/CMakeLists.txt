@@ -7,6 +7,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${LUXPLAN_REQUIR
 file(READ "${LUXPLAN_REQUIREMENTS_JSON}" LUXPLAN_REQUIREMENTS_TEXT)
 configure_file(compliance/requirements_data.cpp.in
                "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp" @ONLY)
+# So is the luminaire a design places when it is given none.
+set(LUXPLAN_DEFAULT_LUMINAIRE "${PROJECT_SOURCE_DIR}/data/photometry/examp1.ies")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${LUXPLAN_DEFAULT_LUMINAIRE}")
+file(READ "${LUXPLAN_DEFAULT_LUMINAIRE}" LUXPLAN_DEFAULT_LUMINAIRE_TEXT)
+configure_file(photometry/default_luminaire.cpp.in
+               "${CMAKE_CURRENT_BINARY_DIR}/default_luminaire.cpp" @ONLY)
 
 add_library(luxplan_core
   core/error.cpp
@@ -38,6 +44,7 @@ add_library(luxplan_core
   compliance/statistics.cpp
   compliance/surfaces.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp"
+  "${CMAKE_CURRENT_BINARY_DIR}/default_luminaire.cpp"
 )
 add_library(luxplan::core ALIAS luxplan_core)
 target_include_directories(luxplan_core PUBLIC

@@ -30,6 +30,7 @@ struct Weighted {
   Eigen::VectorXd sqrtW;
   Eigen::VectorXd b;
   double bNorm = 0;
+  std::vector<std::int32_t> room;  // of each candidate
 };
 
 Weighted weighted(const transport::TransportOperator& op, const Goal& goal) {
@@ -42,6 +43,7 @@ Weighted weighted(const transport::TransportOperator& op, const Goal& goal) {
   w.b = w.sqrtW.cwiseProduct(goal.target);
   w.bNorm = w.b.norm();
   if (!(w.bNorm > 0)) throw Error("inverse design", "the goal is zero everywhere");
+  w.room = op.candidates().room;
   const auto& T = op.matrix();
   w.a = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(samples), static_cast<Eigen::Index>(T.cols()));
   const Eigen::VectorXf sqrtWf = w.sqrtW.cast<float>();
@@ -65,55 +67,101 @@ Eigen::MatrixXd columns(const Weighted& w, const std::vector<std::uint32_t>& cel
   return m;
 }
 
+// What annealing needs to know of the rooms: where each light may go (room targets keep a
+// count per room) and the uniformity term of the cost.
+struct RoomTerms {
+  std::vector<std::int32_t> lightRoom;              // per light of the state; empty: unconstrained
+  std::vector<std::vector<std::uint32_t>> cells;    // per room: the cells that light some sample
+  std::vector<std::vector<Eigen::Index>> samples;   // per room with a U0 target: its samples
+  std::vector<double> share, u0;                    // per room: share of the goal weight, U0 target
+  double weight = 0;                                // of the uniformity term
+};
+
 struct Evaluated {
-  double error = 0;
+  double error = 0;  // normalised illumination difference
+  double cost = 0;   // error + the uniformity term
   Eigen::VectorXd emittance;
 };
 
-Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cells, double maxEmittance) {
-  const NnlsResult r = nnls(columns(w, cells), w.b, upperBounds(static_cast<int>(cells.size()), maxEmittance));
-  return {r.residual / w.bNorm, r.x};
+// Σ over rooms with a U0 target of share × max(0, 1 − U0 / target), U0 of the weighted fit
+// a·x = √w ⊙ E (the √w cancel in U0 within a room only where the weights are equal, so they
+// are divided out).
+double uniformityShortfall(const Weighted& w, const Eigen::MatrixXd& a, const Eigen::VectorXd& x,
+                           const RoomTerms& rooms) {
+  const Eigen::VectorXd e = a * x;
+  double sum = 0;
+  for (std::size_t r = 0; r < rooms.samples.size(); ++r) {
+    if (rooms.samples[r].empty() || !(rooms.u0[r] > 0)) continue;
+    double total = 0, minimum = std::numeric_limits<double>::infinity();
+    std::size_t counted = 0;
+    for (Eigen::Index smp : rooms.samples[r]) {
+      if (!(w.sqrtW[smp] > 0)) continue;
+      const double value = e[smp] / w.sqrtW[smp];
+      total += value;
+      minimum = std::min(minimum, value);
+      ++counted;
+    }
+    const double mean = counted > 0 ? total / static_cast<double>(counted) : 0.0;
+    const double u0 = mean > 0 ? minimum / mean : 0.0;
+    sum += rooms.share[r] * std::max(0.0, 1.0 - u0 / rooms.u0[r]);
+  }
+  return sum;
+}
+
+Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cells, double maxEmittance,
+                        const RoomTerms* rooms = nullptr) {
+  const Eigen::MatrixXd a = columns(w, cells);
+  const NnlsResult r = nnls(a, w.b, upperBounds(static_cast<int>(cells.size()), maxEmittance));
+  Evaluated e{r.residual / w.bNorm, r.residual / w.bNorm, r.x};
+  if (rooms && rooms->weight > 0) e.cost += rooms->weight * uniformityShortfall(w, a, r.x, *rooms);
+  return e;
 }
 
 // One annealing chain.
 struct Chain {
   std::vector<std::uint32_t> best;
-  double bestError = std::numeric_limits<double>::infinity();
+  double bestError = std::numeric_limits<double>::infinity();  // of the best state
+  double bestCost = std::numeric_limits<double>::infinity();
   std::vector<double> curve;
   int accepted = 0, uphill = 0;
 };
 
-Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings& s, std::uint64_t seed,
-             Progress& progress) {
+Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings& s, const RoomTerms& rooms,
+             std::uint64_t seed, Progress& progress) {
   const auto n = static_cast<std::uint32_t>(w.a.cols());
   const auto k = static_cast<std::size_t>(s.lights);
+  const bool perRoom = !rooms.lightRoom.empty();
   std::mt19937_64 random(seed);
   std::uniform_int_distribution<std::uint32_t> anyCell(0, n - 1);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto contains = [](const std::vector<std::uint32_t>& state, std::uint32_t c) {
     return std::find(state.begin(), state.end(), c) != state.end();
   };
-  // Cells that light no sample can never help: draw among the others.
+  // Cells that light no sample can never help: draw among the others (of the light's room when
+  // rooms keep their counts).
   std::vector<std::uint32_t> useful;
   for (std::uint32_t c = 0; c < n; ++c)
     if (w.a.col(c).squaredNorm() > 0) useful.push_back(c);
   if (useful.size() < k) useful.resize(0);
-  auto randomCell = [&]() {
-    if (useful.empty()) return anyCell(random);
-    return useful[std::uniform_int_distribution<std::size_t>(0, useful.size() - 1)(random)];
+  auto randomCell = [&](std::size_t light) {
+    const std::vector<std::uint32_t>& from =
+        perRoom ? rooms.cells[static_cast<std::size_t>(rooms.lightRoom[light])] : useful;
+    if (from.empty()) return anyCell(random);
+    return from[std::uniform_int_distribution<std::size_t>(0, from.size() - 1)(random)];
   };
   std::vector<std::uint32_t> state;
   while (state.size() < k) {
-    const std::uint32_t c = randomCell();
+    const std::uint32_t c = randomCell(state.size());
     if (!contains(state, c)) state.push_back(c);
   }
-  double error = evaluateCells(w, state, s.maxEmittance).error;
+  Evaluated current = evaluateCells(w, state, s.maxEmittance, &rooms);
   Chain chain;
   chain.best = state;
-  chain.bestError = error;
-  // Temperature from the cost scale: a tenth of the starting error, cooled geometrically to a
+  chain.bestError = current.error;
+  chain.bestCost = current.cost;
+  // Temperature from the cost scale: a tenth of the starting cost, cooled geometrically to a
   // thousandth of that over the run.
-  const double t0 = 0.1 * error, t1 = 1e-3 * t0;
+  const double t0 = 0.1 * current.cost, t1 = 1e-3 * t0;
   bool randomNext = s.method == Method::RandomSA;
   for (int it = 0; it < s.iterations; ++it) {
     if (it % 64 == 0) progress.check();
@@ -121,47 +169,66 @@ Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings
     std::vector<std::uint32_t> next = state;
     const std::size_t out = std::uniform_int_distribution<std::size_t>(0, k - 1)(random);
     std::uint32_t replacement = n;
-    if (!randomNext && index && k > 1) {
+    if (!randomNext && index) {
       // The paper's mutation: drop one light, fit the rest, and look up cells whose coverage
       // matches what is still missing.
       std::vector<std::uint32_t> rest = state;
       rest.erase(rest.begin() + static_cast<std::ptrdiff_t>(out));
-      const NnlsResult fit = nnls(columns(w, rest), w.b, upperBounds(static_cast<int>(rest.size()), s.maxEmittance));
-      const Eigen::VectorXd residual = (w.b - columns(w, rest) * fit.x).cwiseMax(0.0);
+      Eigen::VectorXd residual = w.b;
+      if (!rest.empty()) {
+        const Eigen::MatrixXd a = columns(w, rest);
+        const NnlsResult fit = nnls(a, w.b, upperBounds(static_cast<int>(rest.size()), s.maxEmittance));
+        residual -= a * fit.x;
+      }
+      residual = residual.cwiseMax(0.0);
       if (residual.squaredNorm() > 0) {
-        std::vector<std::uint32_t> near = index->nearest(residual.cast<float>(), s.nearest + static_cast<int>(k));
-        near.erase(std::remove_if(near.begin(), near.end(), [&](std::uint32_t c) { return contains(rest, c); }),
+        // Cells the others hold are left out, and with counts per room those of other rooms:
+        // ask for that many more neighbours.
+        const int asked = (perRoom ? 4 : 1) * s.nearest + static_cast<int>(rest.size() > 0 ? k : 0);
+        std::vector<std::uint32_t> near = index->nearest(residual.cast<float>(), asked);
+        near.erase(std::remove_if(near.begin(), near.end(),
+                                  [&](std::uint32_t c) {
+                                    return contains(rest, c) || (perRoom && w.room[c] != rooms.lightRoom[out]);
+                                  }),
                    near.end());
         if (near.size() > static_cast<std::size_t>(s.nearest)) near.resize(static_cast<std::size_t>(s.nearest));
         if (!near.empty()) replacement = near[std::uniform_int_distribution<std::size_t>(0, near.size() - 1)(random)];
       }
-    } else if (!randomNext && index && k == 1) {
-      const std::vector<std::uint32_t> near = index->nearest(w.b.cast<float>(), s.nearest);
-      if (!near.empty()) replacement = near[std::uniform_int_distribution<std::size_t>(0, near.size() - 1)(random)];
     }
     if (replacement == n || contains(next, replacement)) {
-      do replacement = randomCell();
-      while (contains(next, replacement));
+      // A random cell; a room whose every cell is taken keeps its light where it is.
+      const std::size_t room = perRoom ? static_cast<std::size_t>(rooms.lightRoom[out]) : 0;
+      const std::size_t choices = perRoom ? rooms.cells[room].size() : (useful.empty() ? n : useful.size());
+      std::size_t taken = 0;
+      if (perRoom)
+        for (std::uint32_t c : state) taken += w.room[c] == rooms.lightRoom[out] ? 1 : 0;
+      if (choices <= taken) {
+        replacement = state[out];
+      } else {
+        do replacement = randomCell(out);
+        while (contains(next, replacement));
+      }
     }
     next[out] = replacement;
-    const double nextError = evaluateCells(w, next, s.maxEmittance).error;
-    const double delta = nextError - error;
+    const Evaluated candidate = evaluateCells(w, next, s.maxEmittance, &rooms);
+    const double delta = candidate.cost - current.cost;
     const bool accept = delta <= 0 || unit(random) < std::exp(-delta / temperature);
     if (accept) {
       ++chain.accepted;
       state = std::move(next);
-      error = nextError;
+      current = candidate;
       // After an accepted uphill move the next mutation is a plain random one (paper §4.2).
       randomNext = s.method == Method::RandomSA || delta > 0;
       if (delta > 0) ++chain.uphill;
     } else {
       randomNext = s.method == Method::RandomSA;
     }
-    if (error < chain.bestError) {
-      chain.bestError = error;
+    if (current.cost < chain.bestCost) {
+      chain.bestCost = current.cost;
+      chain.bestError = current.error;
       chain.best = state;
     }
-    chain.curve.push_back(chain.bestError);
+    chain.curve.push_back(chain.bestCost);
   }
   return chain;
 }
@@ -180,6 +247,48 @@ std::size_t roomCount(const transport::TransportOperator& op, const DesignSettin
   std::size_t rooms = s.rooms.size();
   for (std::int32_t r : op.candidates().room) rooms = std::max(rooms, static_cast<std::size_t>(r + 1));
   return rooms;
+}
+
+// The room terms of annealing: counts per room (checked against the cells each room has) and
+// the uniformity term.
+RoomTerms roomTerms(const transport::TransportOperator& op, const Weighted& w, const Goal& goal,
+                    const DesignSettings& s) {
+  RoomTerms t;
+  const std::size_t rooms = std::max(roomCount(op, s), s.perRoom.size());
+  t.cells.resize(rooms);
+  for (std::uint32_t c = 0; c < w.a.cols(); ++c)
+    if (w.room[c] >= 0 && w.a.col(c).squaredNorm() > 0) t.cells[static_cast<std::size_t>(w.room[c])].push_back(c);
+  if (!s.perRoom.empty()) {
+    int sum = 0;
+    for (std::size_t r = 0; r < s.perRoom.size(); ++r) {
+      const int n = s.perRoom[r];
+      if (n < 0 || static_cast<std::size_t>(n) > t.cells[r].size())
+        throw Error("inverse design", "room " + std::to_string(r) + " cannot hold " + std::to_string(n) +
+                                          " lights: " + std::to_string(t.cells[r].size()) +
+                                          " of its candidate cells light the goal's samples");
+      for (int j = 0; j < n; ++j) t.lightRoom.push_back(static_cast<std::int32_t>(r));
+      sum += n;
+    }
+    if (sum != s.lights)
+      throw Error("inverse design", "the lights per room add up to " + std::to_string(sum) + ", not " +
+                                        std::to_string(s.lights));
+  }
+  t.weight = s.uniformityWeight;
+  if (t.weight > 0) {
+    const auto byRoom = samplesByRoom(op, rooms);
+    const double total = goal.weight.cwiseMax(0.0).sum();
+    t.samples.resize(rooms);
+    t.share.assign(rooms, 0.0);
+    t.u0.assign(rooms, 0.0);
+    for (std::size_t r = 0; r < rooms && r < s.rooms.size(); ++r) {
+      t.u0[r] = s.rooms[r].u0;
+      for (std::size_t smp : byRoom[r]) {
+        t.samples[r].push_back(static_cast<Eigen::Index>(smp));
+        t.share[r] += std::max(0.0, goal.weight[static_cast<Eigen::Index>(smp)]) / std::max(total, 1e-300);
+      }
+    }
+  }
+  return t;
 }
 
 // The uniform-array baseline: per room an nx × ny array of cells (snapped to the room's
@@ -387,17 +496,30 @@ RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eige
   return c;
 }
 
-double scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings) {
-  const RoomCompliance c = roomCompliance(op, result.illuminance, settings);
-  double factor = 0;
-  for (std::size_t r = 0; r < c.em.size() && r < settings.rooms.size(); ++r)
-    if (c.em[r] > 0 && settings.rooms[r].em > 0) factor = std::max(factor, settings.rooms[r].em / c.em[r]);
-  if (!(factor > 0)) return 1.0;
-  const double highest = result.emittance.size() > 0 ? result.emittance.maxCoeff() : 0.0;
-  if (highest > 0 && std::isfinite(settings.maxEmittance)) factor = std::min(factor, settings.maxEmittance / highest);
-  result.emittance *= factor;
-  result.illuminance *= factor;
-  return factor;
+int scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings) {
+  const Eigen::Index k = result.emittance.size();
+  if (k == 0) return 0;
+  const Eigen::MatrixXd columns = op.evaluate(result.positions);
+  // Jacobi rounds: every room's lights by its target over its Em. Light crossing rooms is a
+  // small share of a room's own, so the factors converge geometrically.
+  int rounds = 0;
+  for (; rounds < 50; ++rounds) {
+    const RoomCompliance c = roomCompliance(op, columns * result.emittance, settings);
+    double change = 0;
+    Eigen::VectorXd next = result.emittance;
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const auto r = static_cast<std::size_t>(result.rooms[static_cast<std::size_t>(j)]);
+      if (r >= c.em.size() || r >= settings.rooms.size() || !(c.em[r] > 0) || !(settings.rooms[r].em > 0)) continue;
+      next[j] = std::min(settings.maxEmittance, result.emittance[j] * settings.rooms[r].em / c.em[r]);
+      if (result.emittance[j] > 0) change = std::max(change, std::abs(next[j] / result.emittance[j] - 1));
+    }
+    result.emittance = next;
+    if (change < 1e-9) break;
+  }
+  // Rounding can leave a room a hair under its target: a last nudge up, within the rating.
+  result.emittance = (result.emittance * (1 + 1e-9)).cwiseMin(settings.maxEmittance);
+  result.illuminance = columns * result.emittance;
+  return rounds + 1;
 }
 
 DesignResult refineLayout(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
@@ -511,15 +633,16 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
                                       std::to_string(s.lights) + " lights");
   DesignResult result;
   if (s.method == Method::Uniform) {
-    // Lights per room in proportion to the room's samples' area, at least one in each room
-    // with candidates while there are lights to give.
+    // Lights per room as asked, else in proportion to the room's samples' area, at least one
+    // in each room with candidates while there are lights to give.
     const std::size_t rooms = roomCount(op, s);
     const auto byRoom = samplesByRoom(op, rooms);
     std::vector<double> area(rooms, 0.0);
     for (std::size_t r = 0; r < rooms; ++r)
       for (std::size_t smp : byRoom[r]) area[r] += goal.weight[static_cast<Eigen::Index>(smp)];
     std::vector<int> perRoom(rooms, 0);
-    int left = s.lights;
+    int left = s.perRoom.empty() ? s.lights : 0;
+    if (!s.perRoom.empty()) perRoom = s.perRoom;
     std::vector<std::size_t> order(rooms);
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });
@@ -563,14 +686,16 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
     if (s.method == Method::CoverageSA) index = std::make_unique<CoverageIndex>(w.a, indexSettings);
     result.indexSeconds = since(t);
     t = Clock::now();
+    const RoomTerms rooms = roomTerms(op, w, goal, s);
     const int chains = std::max(1, s.chains);
     std::vector<Chain> runs(static_cast<std::size_t>(chains));
     tbb::parallel_for(0, chains, [&](int c) {
-      runs[static_cast<std::size_t>(c)] = anneal(w, index.get(), s, s.seed * 7919 + static_cast<std::uint64_t>(c), progress);
+      runs[static_cast<std::size_t>(c)] =
+          anneal(w, index.get(), s, rooms, s.seed * 7919 + static_cast<std::uint64_t>(c), progress);
     });
     progress.check();
     const auto bestChain = std::min_element(runs.begin(), runs.end(),
-                                            [](const Chain& a, const Chain& b) { return a.bestError < b.bestError; });
+                                            [](const Chain& a, const Chain& b) { return a.bestCost < b.bestCost; });
     result.cells = bestChain->best;
     result.curve = bestChain->curve;
     result.coarseError = bestChain->bestError;

@@ -59,7 +59,7 @@ std::string layoutJson(const std::vector<Luminaire>& layout, const std::filesyst
                        const std::string& photometrySource) {
   // Photometry paths are relative to the layout file, as `--luminaires` reads them.
   std::string photometry = photometrySource;
-  if (photometry != "isotropic" && photometry != "lambertian") {
+  if (!photometry::isBuiltIn(photometry)) {
     const auto dir = std::filesystem::absolute(outFile).parent_path();
     photometry = std::filesystem::relative(std::filesystem::absolute(photometrySource), dir).generic_string();
   }
@@ -142,9 +142,12 @@ int run(const DesignOptions& options) {
                checkSeconds = outcome->checkSeconds;
   const double totalSeconds = since(start);
   std::vector<nlohmann::json> tried;
-  for (const study::DesignAttempt& a : outcome->tried)
-    tried.push_back({{"lights", a.lights}, {"refined", a.refined}, {"normalized_error", a.normalizedError},
-                     {"all_rooms_pass", a.allRoomsPass}});
+  for (const study::DesignAttempt& a : outcome->tried) {
+    nlohmann::json entry{{"lights", a.lights}, {"refined", a.refined}, {"normalized_error", a.normalizedError},
+                         {"all_rooms_pass", a.allRoomsPass}};
+    if (!a.perRoom.empty()) entry["lights_per_room"] = a.perRoom;
+    tried.push_back(std::move(entry));
+  }
 
   io::AtomicOutputs outputs;
   if (!options.out.empty()) outputs.stage(options.out, layoutJson(layout, options.out, study.luminaire.source));

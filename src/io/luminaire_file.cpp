@@ -27,7 +27,11 @@ std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::stri
     const std::optional<double> flux = entry.optionalNumber("flux_lm");
     if (flux && *flux <= 0) entry.fail("flux_lm must be positive", "flux_lm");
     photometry::Photometry base;
-    if (source == "isotropic" || source == "lambertian") {
+    if (source == photometry::kDefaultLuminaire) {
+      base = photometry::defaultLuminaire();
+      if (flux) base = base.scaled(*flux / base.flux());
+      lum.photometrySource = source;
+    } else if (photometry::isBuiltIn(source)) {
       if (!flux) entry.fail("flux_lm is required for the built-in photometry \"" + source + "\"");
       base = source == "isotropic" ? photometry::Photometry::isotropic(*flux)
                                    : photometry::Photometry::lambertian(*flux);

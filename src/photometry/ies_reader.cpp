@@ -222,9 +222,10 @@ Photometry typeBToTypeC(const std::vector<double>& h, const std::vector<double>&
 
 }  // namespace
 
-Photometry readIes(const std::filesystem::path& file) {
-  const std::string fileName = file.string();
-  const std::vector<std::string> lines = splitLines(readTextFile(file));
+Photometry readIes(const std::filesystem::path& file) { return parseIes(readTextFile(file), file.string()); }
+
+Photometry parseIes(const std::string& text, const std::string& fileName) {
+  const std::vector<std::string> lines = splitLines(text);
   const int lineCount = static_cast<int>(lines.size());
   if (lines.empty()) throw Error(fileName, "file is empty");
 
@@ -372,7 +373,7 @@ Photometry readIes(const std::filesystem::path& file) {
   else if (keywords.contains("LUMINAIRE") && !keywords["LUMINAIRE"].empty())
     metadata.name = keywords["LUMINAIRE"];
   else
-    metadata.name = file.stem().string();
+    metadata.name = std::filesystem::path(fileName).stem().string();
   std::replace(metadata.name.begin(), metadata.name.end(), '\n', ' ');
   if (keywords.contains("MANUFAC")) metadata.manufacturer = keywords["MANUFAC"];
   std::replace(metadata.manufacturer.begin(), metadata.manufacturer.end(), '\n', ' ');

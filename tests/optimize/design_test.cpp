@@ -154,5 +154,97 @@ TEST_F(DesignScene, BaselinesRunOnTheSameOperator) {
   EXPECT_THROW(parseMethod("lin"), Error);
 }
 
+// Each room's lights are scaled to its own target: both rooms land on their Em (by the
+// operator), with less light than one factor for all would need.
+TEST_F(DesignScene, ScalingMeetsEveryRoomsTargetWithItsOwnLights) {
+  const auto& room = s_op->candidates().room;
+  const auto& start = s_op->candidates().roomStart;
+  ASSERT_EQ(start.size(), 3u);
+  // Two lights in the office, a quarter and three quarters along its cells, one in the archive.
+  const std::vector<std::uint32_t> cells{static_cast<std::uint32_t>(start[0] + (start[1] - start[0]) / 4),
+                                         static_cast<std::uint32_t>(start[0] + 3 * (start[1] - start[0]) / 4),
+                                         static_cast<std::uint32_t>((start[1] + start[2]) / 2)};
+  ASSERT_EQ(cells.size(), 3u);
+  DesignSettings settings;
+  settings.rooms = {{300.0, 0.0}, {100.0, 0.0}};
+  settings.maintenanceFactor = 0.8;
+  DesignResult result;
+  for (std::uint32_t c : cells) {
+    result.positions.push_back(s_op->candidates().positions[c]);
+    result.rooms.push_back(room[c]);
+  }
+  result.emittance = Eigen::VectorXd::Ones(3);
+  const int rounds = scaleToTargets(*s_op, result, settings);
+  const RoomCompliance c = roomCompliance(*s_op, result.illuminance, settings);
+  std::cout << "  " << rounds << " rounds: Em " << c.em[0] << " and " << c.em[1] << " lx\n";
+  EXPECT_NEAR(c.em[0], 300.0, 300.0 * 1e-6);
+  EXPECT_NEAR(c.em[1], 100.0, 100.0 * 1e-6);
+  EXPECT_TRUE(c.all);
+  EXPECT_LT(rounds, 50);
+  // The office's two lights share one factor.
+  EXPECT_NEAR(result.emittance[0], result.emittance[1], 1e-9 * result.emittance[0]);
+  // One factor for all, from the room that needs most, gives the other room more than it needs.
+  const Eigen::MatrixXd columns = s_op->evaluate(result.positions);
+  const RoomCompliance unit = roomCompliance(*s_op, columns * Eigen::VectorXd::Ones(3), settings);
+  const double common = std::max(300.0 / unit.em[0], 100.0 / unit.em[1]);
+  EXPECT_LT(result.emittance.sum(), 3 * common);
+  // Within the rating, a room that cannot reach its target stays short.
+  settings.maxEmittance = 0.5 * result.emittance.minCoeff();
+  scaleToTargets(*s_op, result, settings);
+  EXPECT_LE(result.emittance.maxCoeff(), settings.maxEmittance);
+  EXPECT_FALSE(roomCompliance(*s_op, result.illuminance, settings).all);
+}
+
+// With counts per room the annealing keeps them; counts a room cannot hold are refused.
+TEST_F(DesignScene, AnnealingKeepsTheLightsOfEachRoom) {
+  const std::size_t n = s_op->candidates().size();
+  const Goal goal = goalOf({static_cast<std::uint32_t>(n / 5), static_cast<std::uint32_t>(n / 3),
+                            static_cast<std::uint32_t>(n - 4)},
+                           {1.0, 0.6, 1.5});
+  DesignSettings settings;
+  settings.lights = 3;
+  settings.perRoom = {1, 2};  // the truth has two in the office and one in the archive
+  settings.iterations = 200;
+  settings.refine = false;
+  const DesignResult result = design(*s_op, goal, settings, Progress::none());
+  EXPECT_EQ(std::count(result.rooms.begin(), result.rooms.end(), 0), 1);
+  EXPECT_EQ(std::count(result.rooms.begin(), result.rooms.end(), 1), 2);
+  settings.perRoom = {2, 1};
+  const DesignResult right = design(*s_op, goal, settings, Progress::none());
+  std::cout << "  counts 1 + 2: error " << result.coarseError << "; counts 2 + 1 (the goal's): " << right.coarseError
+            << "\n";
+  EXPECT_LT(right.coarseError, 1e-3);
+  EXPECT_GT(result.coarseError, 10 * right.coarseError);
+  settings.perRoom = {2, 2};  // adds up to 4, not 3
+  EXPECT_THROW(design(*s_op, goal, settings, Progress::none()), Error);
+  settings.lights = 100000;
+  settings.perRoom = {100000 - 1, 1};
+  EXPECT_THROW(design(*s_op, goal, settings, Progress::none()), Error);
+}
+
+// The uniformity term: among one-light-per-room designs, weighing the office's U0 shortfall
+// gives the office a U0 at least that of the design for the illumination difference alone.
+TEST_F(DesignScene, UniformityTermRaisesAFailingRoomsUniformity) {
+  Goal goal;
+  goal.target = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(s_op->samples().size()), 200.0);
+  goal.weight = Eigen::VectorXd::Constant(goal.target.size(), 0.25);
+  DesignSettings settings;
+  settings.lights = 2;
+  settings.perRoom = {1, 1};
+  settings.iterations = 300;
+  settings.refine = false;
+  settings.rooms = {{160.0, 0.9}, {160.0, 0.0}};
+  const DesignResult plain = design(*s_op, goal, settings, Progress::none());
+  settings.uniformityWeight = 10;
+  const DesignResult weighted = design(*s_op, goal, settings, Progress::none());
+  const RoomCompliance a = roomCompliance(*s_op, plain.illuminance, settings);
+  const RoomCompliance b = roomCompliance(*s_op, weighted.illuminance, settings);
+  std::cout << "  office U0 " << a.u0[0] << " (error " << plain.coarseError << ") → " << b.u0[0] << " (error "
+            << weighted.coarseError << ")\n";
+  EXPECT_GE(b.u0[0], a.u0[0] - 1e-9);
+  EXPECT_GE(weighted.coarseError, plain.coarseError - 1e-9);  // bought with illumination difference
+  EXPECT_GT(b.u0[0], a.u0[0] + 0.01);
+}
+
 }  // namespace
 }  // namespace luxplan::optimize

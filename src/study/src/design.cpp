@@ -5,6 +5,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <numeric>
+#include <tuple>
 #include <nlohmann/json.hpp>
 
 #include "luxplan/compliance/statistics.h"
@@ -16,6 +18,14 @@ namespace luxplan::study {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Weight of the annealing cost's uniformity term for room targets (DesignSettings): a room that
+// holds a tenth of the grid and reaches half its U0 target costs 0.05 more, about what one
+// light too few costs in the illumination difference of a ten-light design.
+constexpr double kUniformityWeight = 1.0;
+// What designs aim at, × the required U0 (operator against forward analysis: up to 0.02 apart
+// at U0 ≈ 0.4 on FZK-Haus).
+constexpr double kUniformityMargin = 1.05;
 
 double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -130,7 +140,9 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
       const std::vector<double> none(grid.points.size(), 0.0);
       const compliance::RoomResult requirement =
           compliance::evaluateRoom(scene, grid, none, project.settings);
-      settings.rooms.push_back({requirement.targetIlluminance, requirement.targetUniformity});
+      // The operator's U0 can be a little above the forward analysis's (its links are not
+      // refined for the layout's light): designs aim a few per cent above the required U0.
+      settings.rooms.push_back({requirement.targetIlluminance, requirement.targetUniformity * kUniformityMargin});
       for (std::size_t p = 0; p < grid.points.size(); ++p, ++k) {
         goal.weight[static_cast<Eigen::Index>(k)] = grid.spacingU * grid.spacingV;
         goal.target[static_cast<Eigen::Index>(k)] = requirement.targetIlluminance / mf;
@@ -166,75 +178,135 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
            !caster->surfaceWithin(p, clearance * (1 - 1e-6));
   };
 
-  // The design; with --lights auto the smallest count whose design meets every room.
+  // The design; with --lights auto the fewest lights whose design meets every room.
   t = Clock::now();
   optimize::DesignResult result;
   std::vector<DesignAttempt>& tried = out.tried;
-  std::size_t roomsWithSamples = 0;
-  for (const auto& g : study.grids) roomsWithSamples += g.points.empty() ? 0 : 1;
-  // Where the count search starts: the lumen method with a utilisation factor of 0.6 (high for
-  // small rooms, so it seldom overshoots), n = Em A / (MF UF Φ) per room, at least one per room.
-  int lumenCount = 0;
-  if (autoCount) {
-    constexpr double kUtilisation = 0.6;
-    const double flux = study.luminaire.photometry->flux();
-    for (std::size_t r = 0; r < study.grids.size(); ++r) {
-      if (study.grids[r].points.empty()) continue;
-      const double area = std::abs(
-          signedArea(scene.rooms[static_cast<std::size_t>(study.grids[r].room)].footprint));
-      const double n = settings.rooms[r].em * area / (mf * kUtilisation * std::max(flux, 1e-9));
-      lumenCount += std::max(1, static_cast<int>(std::ceil(n)));
-    }
-  }
-  const int fewest = std::max<int>(1, static_cast<int>(roomsWithSamples));
-  const int first = autoCount ? std::max(fewest, lumenCount) : lights;
-  const int last =
-      autoCount ? std::min<int>(static_cast<int>(op.candidates().size()), 4 * first + 8) : lights;
-  bool met = false;
-  // One design at k lights: whether every room passes (by the operator), and the design.
-  auto attempt = [&](int k, bool refine) {
+  const std::size_t rooms = std::max(settings.rooms.size(), scene.rooms.size());
+  // Room targets: the annealing cost weighs each room's uniformity shortfall too, since a
+  // room with its Em and a dark corner fails.
+  if (roomTargets) settings.uniformityWeight = kUniformityWeight;
+  // One design: whether every room passes (by the operator), and the design.
+  auto attempt = [&](const std::vector<int>& perRoom, int k, bool refine) {
+    settings.perRoom = perRoom;
     settings.lights = k;
     settings.refine = refine;
     optimize::DesignResult r = optimize::design(op, goal, settings, progress);
     if (roomTargets) optimize::scaleToTargets(op, r, settings);
-    const optimize::RoomCompliance c = optimize::roomCompliance(op, r.illuminance, settings);
-    tried.push_back({k, refine, r.error, c.all});
-    return std::pair{c.all, std::move(r)};
+    optimize::RoomCompliance c = optimize::roomCompliance(op, r.illuminance, settings);
+    tried.push_back({k, refine, r.error, c.all, perRoom});
+    return std::tuple{c.all, std::move(r), std::move(c)};
   };
+  bool met = false;
+  optimize::RoomCompliance compliance;
   if (!autoCount) {
-    std::tie(met, result) = attempt(lights, request.refine);
+    std::tie(met, result, compliance) = attempt({}, lights, request.refine);
   } else {
-    // The smallest count that passes, searched with annealing alone (refinement only improves
-    // a design): from the lumen-method count, + 1, 2, 4, ... until one passes, then bisection
-    // between the last that failed (or one per room) and it. Only the count found is refined.
-    int failing = fewest - 1, passing = -1;
-    for (int step = 0;; step = step == 0 ? 1 : 2 * step) {
-      const int k = std::min(last, first + step);
-      if (attempt(k, false).first) {
-        passing = k;
+    // Counts per room: from the lumen method with a utilisation factor of 0.6 (high for small
+    // rooms, so it seldom overshoots), n = Em A / (MF UF Φ), at least one in every room with
+    // grid points and candidates. Annealing alone at each count (refinement only improves a
+    // design); rooms that fail get more lights (1, 2, 4, ... more in a row), then rooms that
+    // pass give one back while they still pass. Only the counts found are refined.
+    constexpr double kUtilisation = 0.6;
+    const double flux = std::max(study.luminaire.photometry->flux(), 1e-9);
+    const transport::CandidateSet& cs = op.candidates();
+    std::vector<int> count(rooms, 0), most(rooms, 0), step(rooms, 1);
+    for (std::size_t g = 0; g < study.grids.size(); ++g) {
+      if (study.grids[g].points.empty()) continue;
+      const auto r = static_cast<std::size_t>(study.grids[g].room);
+      const std::size_t cells = r + 1 < cs.roomStart.size() ? cs.roomStart[r + 1] - cs.roomStart[r] : 0;
+      if (cells == 0) continue;  // no light can go there: the room keeps what its neighbours give
+      const double area = std::abs(signedArea(scene.rooms[r].footprint));
+      const double n = settings.rooms[r].em * area / (mf * kUtilisation * flux);
+      count[r] = std::max(1, static_cast<int>(std::ceil(n)));
+      most[r] = static_cast<int>(std::min<std::size_t>(cells, 4 * static_cast<std::size_t>(count[r]) + 8));
+      count[r] = std::min(count[r], most[r]);
+    }
+    auto total = [](const std::vector<int>& c) { return std::accumulate(c.begin(), c.end(), 0); };
+    if (total(count) == 0)
+      throw Error(sceneArgument, "no room has both grid points and candidate cells: nothing to design");
+    std::vector<int> best;
+    optimize::DesignResult bestResult;
+    optimize::RoomCompliance bestCompliance;
+    // Up: more lights in the rooms that fail, until every room passes or none can grow.
+    for (;;) {
+      auto [all, r, c] = attempt(count, total(count), false);
+      bool more = false;
+      for (std::size_t room = 0; room < rooms; ++room)
+        if (room < c.pass.size() && !c.pass[room] && count[room] > 0 && count[room] < most[room]) {
+          count[room] = std::min(most[room], count[room] + step[room]);
+          step[room] *= 2;
+          more = true;
+        }
+      if (all || !more) {
+        best = settings.perRoom;
+        bestResult = std::move(r);
+        bestCompliance = std::move(c);
+        met = all;
         break;
       }
-      failing = k;
-      if (k == last) break;
     }
-    while (passing > 0 && passing - failing > 1) {
-      const int k = failing + (passing - failing) / 2;
-      if (attempt(k, false).first)
-        passing = k;
-      else
-        failing = k;
+    // Down: a room that passes gives one light back while it still passes (all rooms at once,
+    // each round one design; a room that fails at one fewer keeps its count from then on).
+    if (met) {
+      std::vector<char> settled(rooms, 0);
+      for (int round = 0; round < 8; ++round) {
+        std::vector<int> fewer = best;
+        bool any = false;
+        for (std::size_t room = 0; room < rooms; ++room)
+          if (!settled[room] && fewer[room] > 1) {
+            --fewer[room];
+            any = true;
+          }
+        if (!any) break;
+        auto [all, r, c] = attempt(fewer, total(fewer), false);
+        if (all) {
+          best = fewer;
+          bestResult = std::move(r);
+          bestCompliance = std::move(c);
+          continue;
+        }
+        // Keep the reductions of the rooms that still pass, when the others are restored.
+        bool kept = false;
+        for (std::size_t room = 0; room < rooms; ++room)
+          if (fewer[room] != best[room]) {
+            if (room < c.pass.size() && c.pass[room]) {
+              kept = true;
+            } else {
+              fewer[room] = best[room];
+              settled[room] = 1;
+            }
+          }
+        if (!kept) break;
+        auto [all2, r2, c2] = attempt(fewer, total(fewer), false);
+        if (!all2) break;
+        best = fewer;
+        bestResult = std::move(r2);
+        bestCompliance = std::move(c2);
+      }
     }
-    const int k = passing > 0 ? passing : last;
-    std::tie(met, result) = attempt(k, request.refine);
-    // Refinement moves lights within a cell, so a count that passed before refinement passes
-    // after it in all but rare cases; one more light if not.
-    if (!met && k < last) std::tie(met, result) = attempt(k + 1, request.refine);
+    // The counts found, refined; refinement follows the illumination difference, so where it
+    // costs a room its pass the annealed layout stands.
+    auto [all, r, c] = attempt(best, total(best), request.refine);
+    if (all || !met) {
+      met = all;
+      result = std::move(r);
+      compliance = std::move(c);
+    } else {
+      result = std::move(bestResult);
+      compliance = std::move(bestCompliance);
+    }
   }
   out.met = met;
   out.designSeconds = since(t);
-  if (autoCount && !met)
-    diagnostics.warn(
-        fmt::format("no design with up to {} lights meets every room; the last one is kept", last));
+  if (autoCount && !met) {
+    std::string names;
+    for (std::size_t r = 0; r < compliance.pass.size() && r < scene.rooms.size(); ++r)
+      if (!compliance.pass[r]) names += (names.empty() ? "" : ", ") + scene.rooms[r].name;
+    diagnostics.warn(fmt::format("no design meets every room ({} {} short even with the most lights "
+                                 "the search gives a room); the last one is kept",
+                                 names, names.find(',') == std::string::npos ? "is" : "are"));
+  }
 
   // The independent re-check: a forward analysis of the layout.
   std::vector<Luminaire> layout = layoutOf(study, result);
@@ -251,16 +323,29 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   analysisOptions.model = study.model.get();
   AnalysisResult analysis = analyze(check, {}, analysisOptions, progress, diagnostics);
   if (roomTargets) {
-    // The operator's estimate of a room can fall short of the forward analysis by a little; a
-    // room short of its Em by at most 5 % is brought up by scaling all outputs once more, within
-    // the rated output, and checked again.
-    double factor = 1;
-    for (const auto& r : analysis.rooms)
-      if (r.average > 0 && r.average < r.targetIlluminance)
-        factor = std::max(factor, r.targetIlluminance / r.average);
-    const double highest = result.emittance.size() > 0 ? result.emittance.maxCoeff() : 0.0;
-    if (factor > 1 && factor <= 1.05 && highest * factor <= settings.maxEmittance * (1 + 1e-12)) {
-      result.emittance *= factor * (1 + 1e-6);
+    // The forward analysis refines the links for this layout's light, so a room's Em can differ
+    // from the operator's estimate by a few per cent, and it checks walls and ceilings, which the
+    // operator does not see. Each room's lights are scaled again so that the forward analysis
+    // meets the room's requirement with no light to spare: by linearity a room needs its
+    // operator Em × (what it needs / what the analysis gave); then checked again.
+    for (int pass = 0; pass < 2; ++pass) {
+      const optimize::RoomCompliance estimate = optimize::roomCompliance(op, result.illuminance, settings);
+      optimize::DesignSettings calibrated = settings;
+      bool change = false;
+      for (const compliance::RoomResult& r : analysis.rooms) {
+        const auto room = static_cast<std::size_t>(r.room);
+        if (room >= estimate.em.size() || room >= calibrated.rooms.size() || !(r.average > 0)) continue;
+        double need = r.targetIlluminance / r.average;
+        if (r.wallsChecked && r.walls.average > 0)
+          need = std::max(need, r.targetWallIlluminance / r.walls.average);
+        if (r.ceilingChecked && r.ceiling.average > 0)
+          need = std::max(need, r.targetCeilingIlluminance / r.ceiling.average);
+        // A margin of 0.1 % for what the next analysis differs by.
+        calibrated.rooms[room].em = estimate.em[room] * need * 1.001;
+        change = change || std::abs(need - 1) > 0.002;
+      }
+      if (!change) break;
+      optimize::scaleToTargets(op, result, calibrated);
       layout = layoutOf(study, result);
       check.scene.luminaires = layout;
       analysis = analyze(check, {}, analysisOptions, progress, diagnostics);

@@ -46,7 +46,16 @@ OperatorStudy buildOperatorStudy(const io::Project& project, const std::string& 
     st.luminaire.aim = scene.luminaires.front().aim;
     st.luminaire.spinDeg = scene.luminaires.front().spinDeg;
   } else {
-    throw Error(sceneArgument, "no luminaire to place: give --photometry FILE (.ies or .ldt)");
+    // Nothing named and none in the model (an IFC file without light fixtures): a general-
+    // lighting luminaire, said so.
+    st.luminaire.photometry = std::make_shared<const photometry::Photometry>(photometry::defaultLuminaire());
+    st.luminaire.source = photometry::kDefaultLuminaire;
+    const photometry::Metadata& m = st.luminaire.photometry->metadata();
+    diagnostics.warn(fmt::format("{}: no luminaire given and none in the model: placing the built-in default "
+                                 "\"{}\", {} {} (a direct/indirect pendant, {:.0f} lm, {:.1f} W); give "
+                                 "--photometry FILE (.ies or .ldt) to choose",
+                                 sceneArgument, photometry::kDefaultLuminaire, m.manufacturer.substr(0, m.manufacturer.find("  ")),
+                                 m.name, st.luminaire.photometry->flux(), m.inputPowerW));
   }
 
   st.caster = std::make_unique<transport::RayCaster>(scene);

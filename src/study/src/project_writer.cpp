@@ -58,7 +58,7 @@ std::string projectJson(const io::Project& project, const std::filesystem::path&
 
   nlohmann::ordered_json luminaires = nlohmann::ordered_json::array();
   for (const Luminaire& l : project.scene.luminaires) {
-    const bool builtIn = l.photometrySource == "isotropic" || l.photometrySource == "lambertian";
+    const bool builtIn = photometry::isBuiltIn(l.photometrySource);
     luminaires.push_back(
         {{"id", l.id},
          {"position", vec3(l.position)},

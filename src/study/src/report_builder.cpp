@@ -39,8 +39,7 @@ std::string mounting(const Scene& scene, const Luminaire& l, int room) {
 std::string luminaireName(const Luminaire& l) {
   const std::string& name = l.photometry->metadata().name;
   if (!name.empty()) return name;
-  if (l.photometrySource == "isotropic" || l.photometrySource == "lambertian")
-    return l.photometrySource;
+  if (photometry::isBuiltIn(l.photometrySource)) return l.photometrySource;
   return std::filesystem::path(l.photometrySource).stem().string();
 }
 

@@ -45,6 +45,14 @@ struct RoomTarget {
 
 struct DesignSettings {
   int lights = 10;
+  /// Lights per room (indexed by room), summing to `lights`: annealing then keeps every room's
+  /// count, replacing a light only by a cell of its own room (room targets). Empty: the lights
+  /// may go to any cell.
+  std::vector<int> perRoom;
+  /// Weight of the uniformity term in the annealing cost (room targets): the cost is the
+  /// normalised error plus this × Σ over rooms with a U0 target of the room's share of the goal's
+  /// weight × max(0, 1 − U0 / U0_target), U0 of the NNLS fit. 0: the error alone (the paper's).
+  double uniformityWeight = 0;
   Method method = Method::CoverageSA;
   int iterations = 1000;       ///< annealing iterations per chain
   std::uint64_t seed = 1;
@@ -76,7 +84,7 @@ struct DesignResult {
   Eigen::VectorXd illuminance;        ///< at the samples from the operator, computed lx
   double coarseError = 0;             ///< normalised error after the coarse stage
   double error = 0;                   ///< after refinement
-  std::vector<double> curve;          ///< best normalised error after each annealing iteration (best chain)
+  std::vector<double> curve;          ///< best cost after each annealing iteration (best chain): the normalised error, plus the uniformity term when weighted
   std::vector<double> refineCurve;    ///< best normalised error after each refinement evaluation
   double indexSeconds = 0, coarseSeconds = 0, refineSeconds = 0;
   int refineEvaluations = 0;
@@ -104,8 +112,10 @@ struct RoomCompliance {
 RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eigen::VectorXd& illuminance,
                               const DesignSettings& settings);
 
-/// Scales the emittances so that every room that has light reaches its Em (one factor for all,
-/// within maxEmittance); returns the factor.
-double scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings);
+/// Scales the emittances so that every room reaches its Em with as little light as the layout
+/// allows: the lights of each room by one factor (its target over its Em), repeated since light
+/// crosses rooms, each light within maxEmittance. A room without lights of its own keeps what
+/// its neighbours give it. Returns the number of rounds.
+int scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings);
 
 }  // namespace luxplan::optimize

@@ -98,10 +98,21 @@ class Photometry {
 /// Reads an IES LM-63 file (1986, IESNA91, LM-63-1995, -2002, -2019). Throws luxplan::Error with
 /// file and line on malformed input.
 Photometry readIes(const std::filesystem::path& file);
+/// The same from the file's text; `name` stands for the file in messages.
+Photometry parseIes(const std::string& text, const std::string& name);
 /// Reads a EULUMDAT (.ldt) file. Throws luxplan::Error with file and line on malformed input.
 Photometry readEulumdat(const std::filesystem::path& file);
 /// Reads a photometry file by its extension (.ies, .ldt; case-insensitive).
 Photometry readFile(const std::filesystem::path& file);
+
+/// The name a luminaire file gives the luminaire placed when a design names none.
+inline constexpr const char* kDefaultLuminaire = "default";
+/// That luminaire, carried in the program: data/photometry/examp1.ies, the Ledalite 251602SN-12EO
+/// direct/indirect pendant (5,297 lm, 63.7 W, 78.5° beam), a general-lighting luminaire.
+Photometry defaultLuminaire();
+/// Whether a luminaire file's photometry is one luxplan carries rather than a file:
+/// "isotropic", "lambertian" (both need a flux) and kDefaultLuminaire.
+bool isBuiltIn(const std::string& name);
 
 /// Figures a lighting designer reads off a photometry (see `luxplan luminaire`).
 struct Summary {

@@ -40,6 +40,7 @@ struct DesignAttempt {
   bool refined = false;
   double normalizedError = 0;  ///< the operator's estimate
   bool allRoomsPass = false;   ///< by the operator
+  std::vector<int> perRoom;    ///< lights per room (--lights auto), else empty
 };
 
 /// Everything a design produced. Holds the operator study (which refers to the project's scene:
