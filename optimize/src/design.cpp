@@ -86,7 +86,7 @@ struct Evaluated {
 // Σ over rooms with a U0 target of share × max(0, 1 − U0 / target), U0 of the weighted fit
 // a·x = √w ⊙ E (the √w cancel in U0 within a room only where the weights are equal, so they
 // are divided out).
-double uniformityShortfall(const Weighted& w, const Eigen::MatrixXd& a, const Eigen::VectorXd& x,
+double uniformityShortfall(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& a, const Eigen::VectorXd& x,
                            const RoomTerms& rooms) {
   const Eigen::VectorXd e = a * x;
   double sum = 0;
@@ -95,8 +95,8 @@ double uniformityShortfall(const Weighted& w, const Eigen::MatrixXd& a, const Ei
     double total = 0, minimum = std::numeric_limits<double>::infinity();
     std::size_t counted = 0;
     for (Eigen::Index smp : rooms.samples[r]) {
-      if (!(w.sqrtW[smp] > 0)) continue;
-      const double value = e[smp] / w.sqrtW[smp];
+      if (!(sqrtW[smp] > 0)) continue;
+      const double value = e[smp] / sqrtW[smp];
       total += value;
       minimum = std::min(minimum, value);
       ++counted;
@@ -113,7 +113,7 @@ Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cel
   const Eigen::MatrixXd a = columns(w, cells);
   const NnlsResult r = nnls(a, w.b, upperBounds(static_cast<int>(cells.size()), maxEmittance));
   Evaluated e{r.residual / w.bNorm, r.residual / w.bNorm, r.x};
-  if (rooms && rooms->weight > 0) e.cost += rooms->weight * uniformityShortfall(w, a, r.x, *rooms);
+  if (rooms && rooms->weight > 0) e.cost += rooms->weight * uniformityShortfall(w.sqrtW, a, r.x, *rooms);
   return e;
 }
 
@@ -249,11 +249,32 @@ std::size_t roomCount(const transport::TransportOperator& op, const DesignSettin
   return rooms;
 }
 
-// The room terms of annealing: counts per room (checked against the cells each room has) and
-// the uniformity term.
+// The uniformity term of the cost (empty when not weighted).
+RoomTerms uniformityTerms(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s) {
+  RoomTerms t;
+  t.weight = s.uniformityWeight;
+  if (!(t.weight > 0)) return t;
+  const std::size_t rooms = std::max(roomCount(op, s), s.perRoom.size());
+  const auto byRoom = samplesByRoom(op, rooms);
+  const double total = goal.weight.cwiseMax(0.0).sum();
+  t.samples.resize(rooms);
+  t.share.assign(rooms, 0.0);
+  t.u0.assign(rooms, 0.0);
+  for (std::size_t r = 0; r < rooms && r < s.rooms.size(); ++r) {
+    t.u0[r] = s.rooms[r].u0;
+    for (std::size_t smp : byRoom[r]) {
+      t.samples[r].push_back(static_cast<Eigen::Index>(smp));
+      t.share[r] += std::max(0.0, goal.weight[static_cast<Eigen::Index>(smp)]) / std::max(total, 1e-300);
+    }
+  }
+  return t;
+}
+
+// The room terms of annealing: the uniformity term, and counts per room (checked against the
+// cells each room has).
 RoomTerms roomTerms(const transport::TransportOperator& op, const Weighted& w, const Goal& goal,
                     const DesignSettings& s) {
-  RoomTerms t;
+  RoomTerms t = uniformityTerms(op, goal, s);
   const std::size_t rooms = std::max(roomCount(op, s), s.perRoom.size());
   t.cells.resize(rooms);
   for (std::uint32_t c = 0; c < w.a.cols(); ++c)
@@ -272,21 +293,6 @@ RoomTerms roomTerms(const transport::TransportOperator& op, const Weighted& w, c
     if (sum != s.lights)
       throw Error("inverse design", "the lights per room add up to " + std::to_string(sum) + ", not " +
                                         std::to_string(s.lights));
-  }
-  t.weight = s.uniformityWeight;
-  if (t.weight > 0) {
-    const auto byRoom = samplesByRoom(op, rooms);
-    const double total = goal.weight.cwiseMax(0.0).sum();
-    t.samples.resize(rooms);
-    t.share.assign(rooms, 0.0);
-    t.u0.assign(rooms, 0.0);
-    for (std::size_t r = 0; r < rooms && r < s.rooms.size(); ++r) {
-      t.u0[r] = s.rooms[r].u0;
-      for (std::size_t smp : byRoom[r]) {
-        t.samples[r].push_back(static_cast<Eigen::Index>(smp));
-        t.share[r] += std::max(0.0, goal.weight[static_cast<Eigen::Index>(smp)]) / std::max(total, 1e-300);
-      }
-    }
   }
   return t;
 }
@@ -538,7 +544,12 @@ DesignResult refineLayout(const transport::TransportOperator& op, const Goal& go
   const std::size_t perLight = volume ? 3 : 2;
   DesignResult result;
   result.rooms = rooms;
-  double best = std::numeric_limits<double>::infinity();
+  // The annealing's cost: the normalised error, plus the uniformity term when weighted.
+  const RoomTerms terms = uniformityTerms(op, goal, s);
+  auto costOf = [&](double error, const Eigen::MatrixXd& a, const Eigen::VectorXd& emittance) {
+    return terms.weight > 0 ? error + terms.weight * uniformityShortfall(sqrtW, a, emittance, terms) : error;
+  };
+  double best = std::numeric_limits<double>::infinity(), bestError = best;
   std::vector<Vec3> bestPositions = start;
   Eigen::VectorXd bestEmittance;
 
@@ -573,13 +584,15 @@ DesignResult refineLayout(const transport::TransportOperator& op, const Goal& go
       error = (a * emittance - b).norm() / bNorm;
     }
     ++result.refineEvaluations;
-    if (error < best) {
-      best = error;
+    const double cost = costOf(error, a, emittance);
+    if (cost < best) {
+      best = cost;
+      bestError = error;
       bestPositions = p;
       bestEmittance = emittance;
     }
     result.refineCurve.push_back(best);
-    return error;
+    return cost;
   };
   const std::size_t dims = k * perLight + (hybrid ? 0 : k);
   std::vector<double> x(dims, 0.0), lower(dims, -cell), upper(dims, cell), step(dims, 0.5 * cell);
@@ -613,11 +626,13 @@ DesignResult refineLayout(const transport::TransportOperator& op, const Goal& go
     bestPositions = start;
     bestEmittance = startEmittance;
     const Eigen::MatrixXd a = sqrtW.asDiagonal() * op.evaluate(start);
-    best = (a * startEmittance - b).norm() / bNorm;
+    bestError = (a * startEmittance - b).norm() / bNorm;
+    best = costOf(bestError, a, startEmittance);
   }
   result.positions = bestPositions;
   result.emittance = bestEmittance;
-  result.error = best;
+  result.error = bestError;
+  result.cost = best;
   result.illuminance = op.evaluate(bestPositions) * bestEmittance;
   result.refineSeconds = since(t0);
   return result;
@@ -666,13 +681,16 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
     }
     const auto t = Clock::now();
     result = uniformArray(op, w, s, perRoom);
+    result.cost = result.error;
     result.coarseSeconds = since(t);
   } else if (s.method == Method::Lin2013) {
     const auto t = Clock::now();
     result.cells = lin2013Cells(op, w, s);
-    const Evaluated fit = evaluateCells(w, result.cells, s.maxEmittance);
+    const RoomTerms terms = uniformityTerms(op, goal, s);
+    const Evaluated fit = evaluateCells(w, result.cells, s.maxEmittance, &terms);
     result.emittance = fit.emittance;
     result.coarseError = fit.error;
+    result.cost = fit.cost;
     for (std::uint32_t c : result.cells) {
       result.positions.push_back(cs.positions[c]);
       result.rooms.push_back(cs.room[c]);
@@ -699,6 +717,7 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
     result.cells = bestChain->best;
     result.curve = bestChain->curve;
     result.coarseError = bestChain->bestError;
+    result.cost = bestChain->bestCost;
     for (const Chain& c : runs) {
       result.acceptedMoves += c.accepted;
       result.uphillMoves += c.uphill;
@@ -714,9 +733,10 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
   progress.report("refinement", 0);
   if (s.refine && s.method != Method::Uniform) {  // a uniform array stays on its grid
     DesignResult refined = refineLayout(op, goal, s, result.positions, result.rooms, s.hybridRefinement);
-    if (refined.error <= result.coarseError) {
+    if (refined.cost <= result.cost) {
       result.positions = refined.positions;
       result.emittance = refined.emittance;
+      result.cost = refined.cost;
     }
     result.refineCurve = std::move(refined.refineCurve);
     result.refineEvaluations = refined.refineEvaluations;

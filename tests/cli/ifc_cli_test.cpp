@@ -163,4 +163,38 @@ TEST(CliIfc, LightPassesOpenDoorsOnly) {
   EXPECT_GT(closedTotal["1"], 1.1 * closed["1"]);
 }
 
+// The workflow on an ArchiCAD house without light fixtures: `design --lights auto`
+// places the built-in luminaire and meets every room; `analyze` of the layout it wrote prints
+// the same table, with the IFC room names.
+TEST(CliIfc, DesignAutoMeetsEveryRoomOfFzkHausAndAnalyzeAgrees) {
+  if (!fs::exists(kFzk)) GTEST_SKIP() << "no shared data";
+  const fs::path dir = freshDir("ifc-design");
+  const fs::path layout = dir / "layout.json";
+  const CliRun design = luxplan("design " + kFzk + " --lights auto --cache " + (dir / "cache").string() + " --out " +
+                                layout.string() + " --json " + (dir / "design.json").string());
+  EXPECT_EQ(design.exitCode, 0) << design.output;
+  EXPECT_THAT(design.output, HasSubstr("placing the built-in luminaire \"default\""));
+  const CliRun check = luxplan("analyze " + kFzk + " --luminaires " + layout.string() + " --json " +
+                               (dir / "analyze.json").string());
+  EXPECT_EQ(check.exitCode, 0) << check.output;
+  auto table = [](const std::string& out) {
+    const std::size_t from = out.find("room ");
+    return out.substr(from, out.find("\n\n", from) - from);
+  };
+  EXPECT_EQ(table(design.output), table(check.output));
+  for (const char* name : {"2 Buero", "1 Flur", "5 Wohnen", "7 Galerie"}) EXPECT_THAT(table(check.output), HasSubstr(name));
+  const nlohmann::json d = readJson(dir / "design.json");
+  const nlohmann::json a = readJson(dir / "analyze.json");
+  EXPECT_EQ(d["rooms_passing"], 7);
+  ASSERT_EQ(a["rooms"].size(), 7u);
+  for (const auto& room : a["rooms"]) {
+    EXPECT_TRUE(room["pass"].get<bool>()) << room["name"];
+    // Outputs are set so each room just meets its Em: no room more than 10 % over.
+    EXPECT_LT(room["Em_lx"].get<double>(), 1.1 * room["target_Em_lx"].get<double>()) << room["name"];
+  }
+  const nlohmann::json lights = readJson(layout);
+  EXPECT_EQ(lights["luminaires"].size(), d["lights"].get<std::size_t>());
+  for (const auto& l : lights["luminaires"]) EXPECT_EQ(l["photometry"], "default");
+}
+
 }  // namespace

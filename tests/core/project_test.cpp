@@ -112,6 +112,29 @@ TEST(Project, LuminaireFileErrorsNameThePointer) {
   EXPECT_THROW(readLuminaireFile(missing, d), Error);
 }
 
+// "default" is the luminaire the program carries: the shipped examp1.ies, bit for bit, at its
+// own flux unless the file gives one, with its power scaled with it.
+TEST(Project, DefaultLuminaireIsTheShippedExamp1) {
+  const auto dir = testDirectory();
+  const auto file = writeFile(dir / "default.json", R"({"luminaires": [
+    {"id": "D1", "position": [0,0,2.6], "photometry": "default"},
+    {"id": "D2", "position": [1,0,2.6], "photometry": "default", "flux_lm": 2648.35}]})");
+  Diagnostics d;
+  const auto lums = readLuminaireFile(file, d);
+  ASSERT_EQ(lums.size(), 2u);
+  const photometry::Photometry shipped =
+      photometry::readIes(std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data" / "photometry" / "examp1.ies");
+  EXPECT_DOUBLE_EQ(lums[0].photometry->flux(), shipped.flux());
+  EXPECT_NEAR(shipped.flux(), 5296.7, 0.05);  // as `luxplan luminaire` prints it
+  for (double gamma : {0.0, 35.0, 90.0, 150.0})
+    EXPECT_DOUBLE_EQ(lums[0].photometry->intensity(30.0, gamma), shipped.intensity(30.0, gamma)) << gamma;
+  EXPECT_DOUBLE_EQ(lums[0].powerW, 63.7);
+  EXPECT_NEAR(lums[1].photometry->flux(), 2648.35, 1e-9);
+  EXPECT_EQ(lums[0].photometrySource, "default");
+  EXPECT_TRUE(photometry::isBuiltIn(lums[0].photometrySource));
+  EXPECT_FALSE(photometry::isBuiltIn("examp1.ies"));
+}
+
 TEST(Project, MeasuredPhotometryIsRescaledAndUnknownKeysWarn) {
   const auto dir = testDirectory();
   const auto file = writeFile(dir / "lum.json", std::string(R"({"luminaires": [

@@ -179,7 +179,6 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   };
 
   // The design; with --lights auto the fewest lights whose design meets every room.
-  t = Clock::now();
   optimize::DesignResult result;
   std::vector<DesignAttempt>& tried = out.tried;
   const std::size_t rooms = std::max(settings.rooms.size(), scene.rooms.size());
@@ -187,30 +186,91 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   // room with its Em and a dark corner fails.
   if (roomTargets) settings.uniformityWeight = kUniformityWeight;
   // One design: whether every room passes (by the operator), and the design.
-  auto attempt = [&](const std::vector<int>& perRoom, int k, bool refine) {
-    settings.perRoom = perRoom;
-    settings.lights = k;
-    settings.refine = refine;
-    optimize::DesignResult r = optimize::design(op, goal, settings, progress);
-    if (roomTargets) optimize::scaleToTargets(op, r, settings);
-    optimize::RoomCompliance c = optimize::roomCompliance(op, r.illuminance, settings);
-    tried.push_back({k, refine, r.error, c.all, perRoom});
-    return std::tuple{c.all, std::move(r), std::move(c)};
+  struct Trial {
+    bool all = false;
+    optimize::DesignResult result;
+    optimize::RoomCompliance compliance;
   };
+  auto attempt = [&](const std::vector<int>& perRoom, bool refine) {
+    settings.perRoom = perRoom;
+    settings.lights = perRoom.empty() ? lights : std::accumulate(perRoom.begin(), perRoom.end(), 0);
+    settings.refine = refine;
+    Trial trial;
+    trial.result = optimize::design(op, goal, settings, progress);
+    if (roomTargets) optimize::scaleToTargets(op, trial.result, settings);
+    trial.compliance = optimize::roomCompliance(op, trial.result.illuminance, settings);
+    trial.all = trial.compliance.all;
+    tried.push_back({settings.lights, refine, trial.result.error, trial.all, perRoom});
+    return trial;
+  };
+
+  // The independent re-check: a forward analysis of the layout. The study's caster and model
+  // are those of this scene and settings: reused (the luminaires differ, and analyze() reads
+  // them from `check`).
+  io::Project& check = out.check;
+  check = project;
+  AnalysisOptions analysisOptions;
+  analysisOptions.radiosity = request.request.radiosity;
+  analysisOptions.caster = study.caster.get();
+  analysisOptions.model = study.model.get();
+  double designSeconds = 0, checkSeconds = 0;
+  auto forwardCheck = [&](optimize::DesignResult& r) {
+    const auto started = Clock::now();
+    study.model->buildLinks(progress);
+    check.scene.luminaires = layoutOf(study, r);
+    AnalysisResult analysis = analyze(check, {}, analysisOptions, progress, diagnostics);
+    // The forward analysis refines the links for this layout's light, so a room's Em can differ
+    // from the operator's estimate by a few per cent, and it checks walls and ceilings, which the
+    // operator does not see. Each room's lights are scaled again so that the forward analysis
+    // meets the room's requirement with no light to spare: by linearity a room needs its
+    // operator Em × (what it needs / what the analysis gave); then checked again.
+    for (int pass = 0; roomTargets && pass < 2; ++pass) {
+      const optimize::RoomCompliance estimate = optimize::roomCompliance(op, r.illuminance, settings);
+      optimize::DesignSettings calibrated = settings;
+      bool change = false;
+      for (const compliance::RoomResult& room : analysis.rooms) {
+        const auto index = static_cast<std::size_t>(room.room);
+        if (index >= estimate.em.size() || index >= calibrated.rooms.size() || !(room.average > 0)) continue;
+        double need = room.targetIlluminance / room.average;
+        if (room.wallsChecked && room.walls.average > 0)
+          need = std::max(need, room.targetWallIlluminance / room.walls.average);
+        if (room.ceilingChecked && room.ceiling.average > 0)
+          need = std::max(need, room.targetCeilingIlluminance / room.ceiling.average);
+        // A margin of 0.1 % for what the next analysis differs by.
+        calibrated.rooms[index].em = estimate.em[index] * need * 1.001;
+        change = change || std::abs(need - 1) > 0.002;
+      }
+      if (!change) break;
+      optimize::scaleToTargets(op, r, calibrated);
+      check.scene.luminaires = layoutOf(study, r);
+      analysis = analyze(check, {}, analysisOptions, progress, diagnostics);
+    }
+    checkSeconds += since(started);
+    return analysis;
+  };
+
   bool met = false;
   optimize::RoomCompliance compliance;
+  AnalysisResult analysis;
   if (!autoCount) {
-    std::tie(met, result, compliance) = attempt({}, lights, request.refine);
+    t = Clock::now();
+    Trial trial = attempt({}, request.refine);
+    designSeconds += since(t);
+    met = trial.all;
+    result = std::move(trial.result);
+    compliance = std::move(trial.compliance);
+    analysis = forwardCheck(result);
   } else {
     // Counts per room: from the lumen method with a utilisation factor of 0.6 (high for small
     // rooms, so it seldom overshoots), n = Em A / (MF UF Φ), at least one in every room with
     // grid points and candidates. Annealing alone at each count (refinement only improves a
     // design); rooms that fail get more lights (1, 2, 4, ... more in a row), then rooms that
-    // pass give one back while they still pass. Only the counts found are refined.
+    // pass give one back while they still pass. Only the counts found are refined, and checked
+    // by a forward analysis; a room that fails there gets one more light and the search goes on.
     constexpr double kUtilisation = 0.6;
     const double flux = std::max(study.luminaire.photometry->flux(), 1e-9);
     const transport::CandidateSet& cs = op.candidates();
-    std::vector<int> count(rooms, 0), most(rooms, 0), step(rooms, 1);
+    std::vector<int> count(rooms, 0), most(rooms, 0);
     for (std::size_t g = 0; g < study.grids.size(); ++g) {
       if (study.grids[g].points.empty()) continue;
       const auto r = static_cast<std::size_t>(study.grids[g].room);
@@ -222,36 +282,35 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
       most[r] = static_cast<int>(std::min<std::size_t>(cells, 4 * static_cast<std::size_t>(count[r]) + 8));
       count[r] = std::min(count[r], most[r]);
     }
-    auto total = [](const std::vector<int>& c) { return std::accumulate(c.begin(), c.end(), 0); };
-    if (total(count) == 0)
+    if (std::accumulate(count.begin(), count.end(), 0) == 0)
       throw Error(sceneArgument, "no room has both grid points and candidate cells: nothing to design");
-    std::vector<int> best;
-    optimize::DesignResult bestResult;
-    optimize::RoomCompliance bestCompliance;
-    // Up: more lights in the rooms that fail, until every room passes or none can grow.
-    for (;;) {
-      auto [all, r, c] = attempt(count, total(count), false);
-      bool more = false;
-      for (std::size_t room = 0; room < rooms; ++room)
-        if (room < c.pass.size() && !c.pass[room] && count[room] > 0 && count[room] < most[room]) {
-          count[room] = std::min(most[room], count[room] + step[room]);
-          step[room] *= 2;
-          more = true;
+    std::vector<char> keep(rooms, 0);  // rooms whose count the down pass leaves alone
+    for (int round = 0;; ++round) {
+      t = Clock::now();
+      std::vector<int> step(rooms, 1);
+      Trial best;
+      // Up: more lights in the rooms that fail, until every room passes or none can grow.
+      for (;;) {
+        Trial trial = attempt(count, false);
+        bool more = false;
+        for (std::size_t room = 0; room < rooms; ++room)
+          if (room < trial.compliance.pass.size() && !trial.compliance.pass[room] && count[room] > 0 &&
+              count[room] < most[room]) {
+            count[room] = std::min(most[room], count[room] + step[room]);
+            step[room] *= 2;
+            more = true;
+          }
+        if (trial.all || !more) {
+          count = settings.perRoom;
+          best = std::move(trial);
+          break;
         }
-      if (all || !more) {
-        best = settings.perRoom;
-        bestResult = std::move(r);
-        bestCompliance = std::move(c);
-        met = all;
-        break;
       }
-    }
-    // Down: a room that passes gives one light back while it still passes (all rooms at once,
-    // each round one design; a room that fails at one fewer keeps its count from then on).
-    if (met) {
-      std::vector<char> settled(rooms, 0);
-      for (int round = 0; round < 8; ++round) {
-        std::vector<int> fewer = best;
+      // Down: a room that passes gives one light back while it still passes (all rooms at
+      // once, each round one design; a room that fails at one fewer keeps its count from then).
+      std::vector<char> settled = keep;
+      for (int down = 0; best.all && down < 8; ++down) {
+        std::vector<int> fewer = count;
         bool any = false;
         for (std::size_t room = 0; room < rooms; ++room)
           if (!settled[room] && fewer[room] > 1) {
@@ -259,46 +318,53 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
             any = true;
           }
         if (!any) break;
-        auto [all, r, c] = attempt(fewer, total(fewer), false);
-        if (all) {
-          best = fewer;
-          bestResult = std::move(r);
-          bestCompliance = std::move(c);
-          continue;
-        }
-        // Keep the reductions of the rooms that still pass, when the others are restored.
-        bool kept = false;
-        for (std::size_t room = 0; room < rooms; ++room)
-          if (fewer[room] != best[room]) {
-            if (room < c.pass.size() && c.pass[room]) {
-              kept = true;
-            } else {
-              fewer[room] = best[room];
-              settled[room] = 1;
+        Trial trial = attempt(fewer, false);
+        if (!trial.all) {
+          // The reductions of the rooms that still pass are kept, the others restored.
+          bool kept = false;
+          for (std::size_t room = 0; room < rooms; ++room)
+            if (fewer[room] != count[room]) {
+              if (room < trial.compliance.pass.size() && trial.compliance.pass[room]) {
+                kept = true;
+              } else {
+                fewer[room] = count[room];
+                settled[room] = 1;
+              }
             }
-          }
-        if (!kept) break;
-        auto [all2, r2, c2] = attempt(fewer, total(fewer), false);
-        if (!all2) break;
-        best = fewer;
-        bestResult = std::move(r2);
-        bestCompliance = std::move(c2);
+          if (!kept) break;
+          trial = attempt(fewer, false);
+          if (!trial.all) break;
+        }
+        count = fewer;
+        best = std::move(trial);
       }
-    }
-    // The counts found, refined; refinement follows the illumination difference, so where it
-    // costs a room its pass the annealed layout stands.
-    auto [all, r, c] = attempt(best, total(best), request.refine);
-    if (all || !met) {
-      met = all;
-      result = std::move(r);
-      compliance = std::move(c);
-    } else {
-      result = std::move(bestResult);
-      compliance = std::move(bestCompliance);
+      // The counts found, refined; refinement follows the illumination difference, so where it
+      // costs a room its pass the annealed layout stands.
+      Trial refined = attempt(count, request.refine);
+      if (refined.all || !best.all) best = std::move(refined);
+      met = best.all;
+      result = std::move(best.result);
+      compliance = std::move(best.compliance);
+      designSeconds += since(t);
+      analysis = forwardCheck(result);
+      if (!met || round == 2) break;
+      // The forward analysis can fail a room the operator passed (its U0 a little lower): one
+      // more light there, and the search again from these counts.
+      bool more = false;
+      for (const compliance::RoomResult& room : analysis.rooms) {
+        const auto r = static_cast<std::size_t>(room.room);
+        if (!room.pass && r < rooms && count[r] > 0 && count[r] < most[r]) {
+          ++count[r];
+          keep[r] = 1;
+          more = true;
+        }
+      }
+      if (!more) break;
     }
   }
   out.met = met;
-  out.designSeconds = since(t);
+  out.designSeconds = designSeconds;
+  out.checkSeconds = checkSeconds;
   if (autoCount && !met) {
     std::string names;
     for (std::size_t r = 0; r < compliance.pass.size() && r < scene.rooms.size(); ++r)
@@ -307,51 +373,7 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
                                  "the search gives a room); the last one is kept",
                                  names, names.find(',') == std::string::npos ? "is" : "are"));
   }
-
-  // The independent re-check: a forward analysis of the layout.
-  std::vector<Luminaire> layout = layoutOf(study, result);
-  t = Clock::now();
-  io::Project& check = out.check;
-  check = project;
-  check.scene.luminaires = layout;
-  AnalysisOptions analysisOptions;
-  analysisOptions.radiosity = request.request.radiosity;
-  // The study's caster and model are those of this scene and settings: reuse them (the
-  // luminaires differ, and analyze() reads them from `check`).
-  study.model->buildLinks(progress);
-  analysisOptions.caster = study.caster.get();
-  analysisOptions.model = study.model.get();
-  AnalysisResult analysis = analyze(check, {}, analysisOptions, progress, diagnostics);
-  if (roomTargets) {
-    // The forward analysis refines the links for this layout's light, so a room's Em can differ
-    // from the operator's estimate by a few per cent, and it checks walls and ceilings, which the
-    // operator does not see. Each room's lights are scaled again so that the forward analysis
-    // meets the room's requirement with no light to spare: by linearity a room needs its
-    // operator Em × (what it needs / what the analysis gave); then checked again.
-    for (int pass = 0; pass < 2; ++pass) {
-      const optimize::RoomCompliance estimate = optimize::roomCompliance(op, result.illuminance, settings);
-      optimize::DesignSettings calibrated = settings;
-      bool change = false;
-      for (const compliance::RoomResult& r : analysis.rooms) {
-        const auto room = static_cast<std::size_t>(r.room);
-        if (room >= estimate.em.size() || room >= calibrated.rooms.size() || !(r.average > 0)) continue;
-        double need = r.targetIlluminance / r.average;
-        if (r.wallsChecked && r.walls.average > 0)
-          need = std::max(need, r.targetWallIlluminance / r.walls.average);
-        if (r.ceilingChecked && r.ceiling.average > 0)
-          need = std::max(need, r.targetCeilingIlluminance / r.ceiling.average);
-        // A margin of 0.1 % for what the next analysis differs by.
-        calibrated.rooms[room].em = estimate.em[room] * need * 1.001;
-        change = change || std::abs(need - 1) > 0.002;
-      }
-      if (!change) break;
-      optimize::scaleToTargets(op, result, calibrated);
-      layout = layoutOf(study, result);
-      check.scene.luminaires = layout;
-      analysis = analyze(check, {}, analysisOptions, progress, diagnostics);
-    }
-  }
-  out.checkSeconds = since(t);
+  std::vector<Luminaire> layout = check.scene.luminaires;
 
   Eigen::VectorXd forward(goal.target.size());
   {

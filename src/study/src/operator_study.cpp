@@ -51,11 +51,12 @@ OperatorStudy buildOperatorStudy(const io::Project& project, const std::string& 
     st.luminaire.photometry = std::make_shared<const photometry::Photometry>(photometry::defaultLuminaire());
     st.luminaire.source = photometry::kDefaultLuminaire;
     const photometry::Metadata& m = st.luminaire.photometry->metadata();
-    diagnostics.warn(fmt::format("{}: no luminaire given and none in the model: placing the built-in default "
-                                 "\"{}\", {} {} (a direct/indirect pendant, {:.0f} lm, {:.1f} W); give "
+    diagnostics.warn(fmt::format("{}: no luminaire given and none in the model: placing the built-in luminaire "
+                                 "\"{}\" ({} {}, a direct/indirect pendant, {:.0f} lm, {:.1f} W); give "
                                  "--photometry FILE (.ies or .ldt) to choose",
-                                 sceneArgument, photometry::kDefaultLuminaire, m.manufacturer.substr(0, m.manufacturer.find("  ")),
-                                 m.name, st.luminaire.photometry->flux(), m.inputPowerW));
+                                 sceneArgument, photometry::kDefaultLuminaire,
+                                 m.manufacturer.substr(0, m.manufacturer.find("  ")), m.name,
+                                 st.luminaire.photometry->flux(), m.inputPowerW));
   }
 
   st.caster = std::make_unique<transport::RayCaster>(scene);
