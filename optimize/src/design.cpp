@@ -72,9 +72,10 @@ Eigen::MatrixXd columns(const Weighted& w, const std::vector<std::uint32_t>& cel
 struct RoomTerms {
   std::vector<std::int32_t> lightRoom;              // per light of the state; empty: unconstrained
   std::vector<std::vector<std::uint32_t>> cells;    // per room: the cells that light some sample
-  std::vector<std::vector<Eigen::Index>> samples;   // per room with a U0 target: its samples
-  std::vector<double> share, u0;                    // per room: share of the goal weight, U0 target
+  std::vector<std::vector<Eigen::Index>> samples;   // per room: its samples (uniformity term only)
+  std::vector<double> share, u0, em;                // per room: share of the goal weight, U0 and Em target
   double weight = 0;                                // of the uniformity term
+  double maintenanceFactor = 1, maxEmittance = std::numeric_limits<double>::infinity();
 };
 
 struct Evaluated {
@@ -83,26 +84,49 @@ struct Evaluated {
   Eigen::VectorXd emittance;
 };
 
-// Σ over rooms with a U0 target of share × max(0, 1 − U0 / target), U0 of the weighted fit
-// a·x = √w ⊙ E (the √w cancel in U0 within a room only where the weights are equal, so they
-// are divided out).
-double uniformityShortfall(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& a, const Eigen::VectorXd& x,
-                           const RoomTerms& rooms) {
-  const Eigen::VectorXd e = a * x;
-  double sum = 0;
-  for (std::size_t r = 0; r < rooms.samples.size(); ++r) {
-    if (rooms.samples[r].empty() || !(rooms.u0[r] > 0)) continue;
-    double total = 0, minimum = std::numeric_limits<double>::infinity();
-    std::size_t counted = 0;
-    for (Eigen::Index smp : rooms.samples[r]) {
-      if (!(sqrtW[smp] > 0)) continue;
-      const double value = e[smp] / sqrtW[smp];
-      total += value;
-      minimum = std::min(minimum, value);
-      ++counted;
+// Σ over rooms with a U0 target of share × max(0, 1 − U0 / target). U0 is that of the layout
+// as it will be judged: each room's lights (`room` of each column) scaled to its Em target as
+// scaleToTargets() does, since light from the neighbours changes a room's U0 when its own
+// lights are scaled. `a` holds the weighted columns √w ⊙ T, so √w is divided out.
+double uniformityShortfall(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& a, Eigen::VectorXd x,
+                           const std::vector<std::int32_t>& room, const RoomTerms& rooms) {
+  const std::size_t n = rooms.samples.size();
+  std::vector<double> mean(n), minimum(n);
+  Eigen::VectorXd e;
+  auto statistics = [&] {
+    e = a * x;
+    for (std::size_t r = 0; r < n; ++r) {
+      double total = 0, least = std::numeric_limits<double>::infinity();
+      std::size_t counted = 0;
+      for (Eigen::Index smp : rooms.samples[r]) {
+        if (!(sqrtW[smp] > 0)) continue;
+        const double value = e[smp] / sqrtW[smp];
+        total += value;
+        least = std::min(least, value);
+        ++counted;
+      }
+      mean[r] = counted > 0 ? total / static_cast<double>(counted) : 0.0;
+      minimum[r] = least;
     }
-    const double mean = counted > 0 ? total / static_cast<double>(counted) : 0.0;
-    const double u0 = mean > 0 ? minimum / mean : 0.0;
+  };
+  statistics();
+  for (int round = 0; round < 20; ++round) {
+    double change = 0;
+    for (Eigen::Index j = 0; j < x.size(); ++j) {
+      const auto r = static_cast<std::size_t>(room[static_cast<std::size_t>(j)]);
+      if (r >= n || !(mean[r] > 0) || !(rooms.em[r] > 0)) continue;
+      const double f = rooms.em[r] / (rooms.maintenanceFactor * mean[r]);
+      const double next = std::min(rooms.maxEmittance, x[j] * f);
+      if (x[j] > 0) change = std::max(change, std::abs(next / x[j] - 1));
+      x[j] = next;
+    }
+    if (change < 1e-4) break;
+    statistics();
+  }
+  double sum = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    if (rooms.samples[r].empty() || !(rooms.u0[r] > 0)) continue;
+    const double u0 = mean[r] > 0 ? minimum[r] / mean[r] : 0.0;
     sum += rooms.share[r] * std::max(0.0, 1.0 - u0 / rooms.u0[r]);
   }
   return sum;
@@ -113,7 +137,11 @@ Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cel
   const Eigen::MatrixXd a = columns(w, cells);
   const NnlsResult r = nnls(a, w.b, upperBounds(static_cast<int>(cells.size()), maxEmittance));
   Evaluated e{r.residual / w.bNorm, r.residual / w.bNorm, r.x};
-  if (rooms && rooms->weight > 0) e.cost += rooms->weight * uniformityShortfall(w.sqrtW, a, r.x, *rooms);
+  if (rooms && rooms->weight > 0) {
+    std::vector<std::int32_t> room;
+    for (std::uint32_t c : cells) room.push_back(w.room[c]);
+    e.cost += rooms->weight * uniformityShortfall(w.sqrtW, a, r.x, room, *rooms);
+  }
   return e;
 }
 
@@ -257,11 +285,15 @@ RoomTerms uniformityTerms(const transport::TransportOperator& op, const Goal& go
   const std::size_t rooms = std::max(roomCount(op, s), s.perRoom.size());
   const auto byRoom = samplesByRoom(op, rooms);
   const double total = goal.weight.cwiseMax(0.0).sum();
+  t.maintenanceFactor = s.maintenanceFactor;
+  t.maxEmittance = s.maxEmittance;
   t.samples.resize(rooms);
   t.share.assign(rooms, 0.0);
   t.u0.assign(rooms, 0.0);
+  t.em.assign(rooms, 0.0);
   for (std::size_t r = 0; r < rooms && r < s.rooms.size(); ++r) {
     t.u0[r] = s.rooms[r].u0;
+    t.em[r] = s.rooms[r].em;
     for (std::size_t smp : byRoom[r]) {
       t.samples[r].push_back(static_cast<Eigen::Index>(smp));
       t.share[r] += std::max(0.0, goal.weight[static_cast<Eigen::Index>(smp)]) / std::max(total, 1e-300);
@@ -547,7 +579,7 @@ DesignResult refineLayout(const transport::TransportOperator& op, const Goal& go
   // The annealing's cost: the normalised error, plus the uniformity term when weighted.
   const RoomTerms terms = uniformityTerms(op, goal, s);
   auto costOf = [&](double error, const Eigen::MatrixXd& a, const Eigen::VectorXd& emittance) {
-    return terms.weight > 0 ? error + terms.weight * uniformityShortfall(sqrtW, a, emittance, terms) : error;
+    return terms.weight > 0 ? error + terms.weight * uniformityShortfall(sqrtW, a, emittance, rooms, terms) : error;
   };
   double best = std::numeric_limits<double>::infinity(), bestError = best;
   std::vector<Vec3> bestPositions = start;
