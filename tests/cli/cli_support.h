@@ -66,6 +66,15 @@ inline std::filesystem::path freshDir(const std::string& name) {
   return dir;
 }
 
+/// The per-room table `analyze` and `design` print: from its header line ("room  area m² ...",
+/// at the start of a line) to the blank line after it; empty when there is none.
+inline std::string roomTable(const std::string& output) {
+  const std::size_t header = output.find("\nroom ");
+  if (header == std::string::npos) return {};
+  const std::size_t from = header + 1;
+  return output.substr(from, output.find("\n\n", from) - from);
+}
+
 inline nlohmann::json readJson(const std::filesystem::path& file) {
   std::ifstream in(file);
   return nlohmann::json::parse(in);

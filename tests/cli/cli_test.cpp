@@ -185,12 +185,9 @@ TEST(Cli, DesignLayoutReanalysesToTheSameNumbers) {
   const CliRun check = luxplan("analyze " + studio + " --luminaires " + (dir / "layout.json").string() + " --json " +
                                (dir / "analyze.json").string());
   ASSERT_TRUE(finished(check.exitCode)) << check.output;
-  // The per-room tables (from the header line to the blank line after it) are identical.
-  auto table = [](const std::string& out) {
-    const std::size_t from = out.find("room ");
-    return out.substr(from, out.find("\n\n", from) - from);
-  };
-  EXPECT_EQ(table(design.output), table(check.output));
+  // The per-room tables are identical.
+  ASSERT_FALSE(roomTable(design.output).empty()) << design.output;
+  EXPECT_EQ(roomTable(design.output), roomTable(check.output));
   const auto d = readJson(dir / "design.json");
   const auto a = readJson(dir / "analyze.json");
   EXPECT_EQ(design.exitCode, verdictCode(d));

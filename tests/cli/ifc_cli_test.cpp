@@ -177,12 +177,10 @@ TEST(CliIfc, DesignAutoMeetsEveryRoomOfFzkHausAndAnalyzeAgrees) {
   const CliRun check = luxplan("analyze " + kFzk + " --luminaires " + layout.string() + " --json " +
                                (dir / "analyze.json").string());
   EXPECT_EQ(check.exitCode, 0) << check.output;
-  auto table = [](const std::string& out) {
-    const std::size_t from = out.find("room ");
-    return out.substr(from, out.find("\n\n", from) - from);
-  };
-  EXPECT_EQ(table(design.output), table(check.output));
-  for (const char* name : {"2 Buero", "1 Flur", "5 Wohnen", "7 Galerie"}) EXPECT_THAT(table(check.output), HasSubstr(name));
+  ASSERT_FALSE(roomTable(design.output).empty()) << design.output;
+  EXPECT_EQ(roomTable(design.output), roomTable(check.output));
+  for (const char* name : {"2 Buero", "1 Flur", "5 Wohnen", "7 Galerie"})
+    EXPECT_THAT(roomTable(check.output), HasSubstr(name));
   const nlohmann::json d = readJson(dir / "design.json");
   const nlohmann::json a = readJson(dir / "analyze.json");
   EXPECT_EQ(d["rooms_passing"], 7);
