@@ -75,7 +75,9 @@ struct RoomTerms {
   std::vector<std::vector<Eigen::Index>> samples;   // per room: its samples (uniformity term only)
   std::vector<double> share, u0, em;                // per room: share of the goal weight, U0 and Em target
   double weight = 0;                                // of the uniformity term
+  double powerWeight = 0, referenceEmittance = 1;   // of the power term
   double maintenanceFactor = 1, maxEmittance = std::numeric_limits<double>::infinity();
+  bool active() const { return weight > 0 || powerWeight > 0; }
 };
 
 struct Evaluated {
@@ -84,11 +86,13 @@ struct Evaluated {
   Eigen::VectorXd emittance;
 };
 
-// Σ over rooms with a U0 target of share × max(0, 1 − U0 / target). U0 is that of the layout
-// as it will be judged: each room's lights (`room` of each column) scaled to its Em target as
-// scaleToTargets() does, since light from the neighbours changes a room's U0 when its own
-// lights are scaled. `a` holds the weighted columns √w ⊙ T, so √w is divided out.
-double uniformityShortfall(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& a, Eigen::VectorXd x,
+// The room terms of the cost for the layout as it will be judged, each room's lights (`room`
+// of each column) scaled to its Em target as scaleToTargets() does (light from the neighbours
+// changes a room's U0 when its own lights are scaled): the uniformity term, weight × Σ over
+// rooms with a U0 target of share × max(0, 1 − U0 / target), plus the power term, powerWeight
+// × Σ emittance / referenceEmittance. `a` holds the weighted columns √w ⊙ T, so √w is divided
+// out.
+double roomCost(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& a, Eigen::VectorXd x,
                            const std::vector<std::int32_t>& room, const RoomTerms& rooms) {
   const std::size_t n = rooms.samples.size();
   std::vector<double> mean(n), minimum(n);
@@ -123,13 +127,13 @@ double uniformityShortfall(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& 
     if (change < 1e-4) break;
     statistics();
   }
-  double sum = 0;
+  double shortfall = 0;
   for (std::size_t r = 0; r < n; ++r) {
     if (rooms.samples[r].empty() || !(rooms.u0[r] > 0)) continue;
     const double u0 = mean[r] > 0 ? minimum[r] / mean[r] : 0.0;
-    sum += rooms.share[r] * std::max(0.0, 1.0 - u0 / rooms.u0[r]);
+    shortfall += rooms.share[r] * std::max(0.0, 1.0 - u0 / rooms.u0[r]);
   }
-  return sum;
+  return rooms.weight * shortfall + rooms.powerWeight * x.sum() / rooms.referenceEmittance;
 }
 
 Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cells, double maxEmittance,
@@ -137,10 +141,10 @@ Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cel
   const Eigen::MatrixXd a = columns(w, cells);
   const NnlsResult r = nnls(a, w.b, upperBounds(static_cast<int>(cells.size()), maxEmittance));
   Evaluated e{r.residual / w.bNorm, r.residual / w.bNorm, r.x};
-  if (rooms && rooms->weight > 0) {
+  if (rooms && rooms->active()) {
     std::vector<std::int32_t> room;
     for (std::uint32_t c : cells) room.push_back(w.room[c]);
-    e.cost += rooms->weight * uniformityShortfall(w.sqrtW, a, r.x, room, *rooms);
+    e.cost += roomCost(w.sqrtW, a, r.x, room, *rooms);
   }
   return e;
 }
@@ -281,7 +285,11 @@ std::size_t roomCount(const transport::TransportOperator& op, const DesignSettin
 RoomTerms uniformityTerms(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s) {
   RoomTerms t;
   t.weight = s.uniformityWeight;
-  if (!(t.weight > 0)) return t;
+  t.powerWeight = s.powerWeight;
+  if (s.powerWeight > 0 && !(s.referenceEmittance > 0))
+    throw Error("inverse design", "the power term needs a positive reference emittance");
+  t.referenceEmittance = s.referenceEmittance;
+  if (!t.active()) return t;
   const std::size_t rooms = std::max(roomCount(op, s), s.perRoom.size());
   const auto byRoom = samplesByRoom(op, rooms);
   const double total = goal.weight.cwiseMax(0.0).sum();
@@ -579,7 +587,7 @@ DesignResult refineLayout(const transport::TransportOperator& op, const Goal& go
   // The annealing's cost: the normalised error, plus the uniformity term when weighted.
   const RoomTerms terms = uniformityTerms(op, goal, s);
   auto costOf = [&](double error, const Eigen::MatrixXd& a, const Eigen::VectorXd& emittance) {
-    return terms.weight > 0 ? error + terms.weight * uniformityShortfall(sqrtW, a, emittance, rooms, terms) : error;
+    return terms.active() ? error + roomCost(sqrtW, a, emittance, rooms, terms) : error;
   };
   double best = std::numeric_limits<double>::infinity(), bestError = best;
   std::vector<Vec3> bestPositions = start;

@@ -19,10 +19,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Weight of the annealing cost's uniformity term for room targets (DesignSettings): a room that
-// holds a tenth of the grid and reaches half its U0 target costs 0.05 more, about what one
-// light too few costs in the illumination difference of a ten-light design.
-constexpr double kUniformityWeight = 1.0;
+// Weights of the annealing cost's room terms for room targets (DesignSettings). Power: a layout
+// that needs 10 % more light than the lumen method's estimate costs 0.05 more, what the
+// illumination difference of a ten-light design changes by with one light misplaced. U0: a room
+// with a tenth of the grid 5 % short of its U0 costs 0.05, as much as saving a tenth of the
+// power: uniformity is not traded for power.
+constexpr double kPowerWeight = 0.5;
+constexpr double kUniformityWeight = 10.0;
 // What designs aim at, × the required U0 (operator against forward analysis: up to 0.02 apart
 // at U0 ≈ 0.4 on FZK-Haus).
 constexpr double kUniformityMargin = 1.05;
@@ -184,7 +187,23 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   const std::size_t rooms = std::max(settings.rooms.size(), scene.rooms.size());
   // Room targets: the annealing cost weighs each room's uniformity shortfall too, since a
   // room with its Em and a dark corner fails.
-  if (roomTargets) settings.uniformityWeight = kUniformityWeight;
+  // The lumen method per room with a utilisation factor of 0.6 (high for small rooms, so it
+  // seldom overshoots): n = Em A / (MF UF Φ) luminaires at full output, where the count search
+  // starts; their sum is what the power term of the cost is measured against.
+  constexpr double kUtilisation = 0.6;
+  const double flux = std::max(study.luminaire.photometry->flux(), 1e-9);
+  std::vector<double> lumen(rooms, 0.0);
+  for (std::size_t g = 0; g < study.grids.size(); ++g) {
+    if (study.grids[g].points.empty()) continue;
+    const auto r = static_cast<std::size_t>(study.grids[g].room);
+    const double area = std::abs(signedArea(scene.rooms[r].footprint));
+    lumen[r] = settings.rooms[r].em * area / (mf * kUtilisation * flux);
+  }
+  if (roomTargets) {
+    settings.uniformityWeight = kUniformityWeight;
+    settings.powerWeight = kPowerWeight;
+    settings.referenceEmittance = std::max(1e-9, std::accumulate(lumen.begin(), lumen.end(), 0.0));
+  }
   // One design: whether every room passes (by the operator), and the design.
   struct Trial {
     bool all = false;
@@ -261,14 +280,11 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     compliance = std::move(trial.compliance);
     analysis = forwardCheck(result);
   } else {
-    // Counts per room: from the lumen method with a utilisation factor of 0.6 (high for small
-    // rooms, so it seldom overshoots), n = Em A / (MF UF Φ), at least one in every room with
-    // grid points and candidates. Annealing alone at each count (refinement only improves a
+    // Counts per room: from the lumen method, at least one in every room with grid points and
+    // candidates. Annealing alone at each count (refinement only improves a
     // design); rooms that fail get more lights (1, 2, 4, ... more in a row), then rooms that
     // pass give one back while they still pass. Only the counts found are refined, and checked
     // by a forward analysis; a room that fails there gets one more light and the search goes on.
-    constexpr double kUtilisation = 0.6;
-    const double flux = std::max(study.luminaire.photometry->flux(), 1e-9);
     const transport::CandidateSet& cs = op.candidates();
     std::vector<int> count(rooms, 0), most(rooms, 0);
     for (std::size_t g = 0; g < study.grids.size(); ++g) {
@@ -276,9 +292,7 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
       const auto r = static_cast<std::size_t>(study.grids[g].room);
       const std::size_t cells = r + 1 < cs.roomStart.size() ? cs.roomStart[r + 1] - cs.roomStart[r] : 0;
       if (cells == 0) continue;  // no light can go there: the room keeps what its neighbours give
-      const double area = std::abs(signedArea(scene.rooms[r].footprint));
-      const double n = settings.rooms[r].em * area / (mf * kUtilisation * flux);
-      count[r] = std::max(1, static_cast<int>(std::ceil(n)));
+      count[r] = std::max(1, static_cast<int>(std::ceil(lumen[r])));
       most[r] = static_cast<int>(std::min<std::size_t>(cells, 4 * static_cast<std::size_t>(count[r]) + 8));
       count[r] = std::min(count[r], most[r]);
     }

@@ -51,8 +51,14 @@ struct DesignSettings {
   std::vector<int> perRoom;
   /// Weight of the uniformity term in the annealing cost (room targets): the cost is the
   /// normalised error plus this × Σ over rooms with a U0 target of the room's share of the goal's
-  /// weight × max(0, 1 − U0 / U0_target), U0 of the NNLS fit. 0: the error alone (the paper's).
+  /// weight × max(0, 1 − U0 / U0_target), U0 of the NNLS fit after each room's lights are scaled
+  /// to its Em. 0: the error alone (the paper's).
   double uniformityWeight = 0;
+  /// Weight of the power term in the annealing cost (room targets): this × the layout's total
+  /// emittance, after each room's lights are scaled to its Em (as scaleToTargets does), over
+  /// `referenceEmittance`. 0: no power term (the paper's cost).
+  double powerWeight = 0;
+  double referenceEmittance = 1;  ///< what the power term divides by (> 0), e.g. the lumen method's count
   Method method = Method::CoverageSA;
   int iterations = 1000;       ///< annealing iterations per chain
   std::uint64_t seed = 1;
