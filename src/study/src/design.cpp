@@ -185,8 +185,6 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   optimize::DesignResult result;
   std::vector<DesignAttempt>& tried = out.tried;
   const std::size_t rooms = std::max(settings.rooms.size(), scene.rooms.size());
-  // Room targets: the annealing cost weighs each room's uniformity shortfall too, since a
-  // room with its Em and a dark corner fails.
   // The lumen method per room with a utilisation factor of 0.6 (high for small rooms, so it
   // seldom overshoots): n = Em A / (MF UF Φ) luminaires at full output, where the count search
   // starts; their sum is what the power term of the cost is measured against.
@@ -199,6 +197,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     const double area = std::abs(signedArea(scene.rooms[r].footprint));
     lumen[r] = settings.rooms[r].em * area / (mf * kUtilisation * flux);
   }
+  // Room targets: the annealing cost weighs each room's uniformity shortfall (a room with its
+  // Em and a dark corner fails) and the power the layout needs.
   if (roomTargets) {
     settings.uniformityWeight = kUniformityWeight;
     settings.powerWeight = kPowerWeight;
@@ -281,10 +281,10 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     analysis = forwardCheck(result);
   } else {
     // Counts per room: from the lumen method, at least one in every room with grid points and
-    // candidates. Annealing alone at each count (refinement only improves a
-    // design); rooms that fail get more lights (1, 2, 4, ... more in a row), then rooms that
-    // pass give one back while they still pass. Only the counts found are refined, and checked
-    // by a forward analysis; a room that fails there gets one more light and the search goes on.
+    // candidates. Annealing alone at each count (refinement only improves a design); rooms that
+    // fail get more lights (1, 2, 4, ... more in a row), then rooms that pass give one back
+    // while they still pass. Only the counts found are refined, and checked by a forward
+    // analysis; a room that fails there gets one more light and the search goes on.
     const transport::CandidateSet& cs = op.candidates();
     std::vector<int> count(rooms, 0), most(rooms, 0);
     for (std::size_t g = 0; g < study.grids.size(); ++g) {
