@@ -68,11 +68,11 @@ Eigen::MatrixXd columns(const Weighted& w, const std::vector<std::uint32_t>& cel
 }
 
 // What annealing needs to know of the rooms: where each light may go (room targets keep a
-// count per room) and the uniformity term of the cost.
+// count per room) and the room terms of the cost (uniformity and power).
 struct RoomTerms {
   std::vector<std::int32_t> lightRoom;              // per light of the state; empty: unconstrained
   std::vector<std::vector<std::uint32_t>> cells;    // per room: the cells that light some sample
-  std::vector<std::vector<Eigen::Index>> samples;   // per room: its samples (uniformity term only)
+  std::vector<std::vector<Eigen::Index>> samples;   // per room: its samples (room terms only)
   std::vector<double> share, u0, em;                // per room: share of the goal weight, U0 and Em target
   double weight = 0;                                // of the uniformity term
   double powerWeight = 0, referenceEmittance = 1;   // of the power term
@@ -82,7 +82,7 @@ struct RoomTerms {
 
 struct Evaluated {
   double error = 0;  // normalised illumination difference
-  double cost = 0;   // error + the uniformity term
+  double cost = 0;   // error + the room terms
   Eigen::VectorXd emittance;
 };
 
@@ -93,7 +93,7 @@ struct Evaluated {
 // × Σ emittance / referenceEmittance. `a` holds the weighted columns √w ⊙ T, so √w is divided
 // out.
 double roomCost(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& a, Eigen::VectorXd x,
-                           const std::vector<std::int32_t>& room, const RoomTerms& rooms) {
+                const std::vector<std::int32_t>& room, const RoomTerms& rooms) {
   const std::size_t n = rooms.samples.size();
   std::vector<double> mean(n), minimum(n);
   Eigen::VectorXd e;
@@ -281,8 +281,8 @@ std::size_t roomCount(const transport::TransportOperator& op, const DesignSettin
   return rooms;
 }
 
-// The uniformity term of the cost (empty when not weighted).
-RoomTerms uniformityTerms(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s) {
+// The room terms of the cost (inactive when neither is weighted).
+RoomTerms costTerms(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s) {
   RoomTerms t;
   t.weight = s.uniformityWeight;
   t.powerWeight = s.powerWeight;
@@ -310,11 +310,11 @@ RoomTerms uniformityTerms(const transport::TransportOperator& op, const Goal& go
   return t;
 }
 
-// The room terms of annealing: the uniformity term, and counts per room (checked against the
+// The room terms of annealing: the cost terms, and counts per room (checked against the
 // cells each room has).
 RoomTerms roomTerms(const transport::TransportOperator& op, const Weighted& w, const Goal& goal,
                     const DesignSettings& s) {
-  RoomTerms t = uniformityTerms(op, goal, s);
+  RoomTerms t = costTerms(op, goal, s);
   const std::size_t rooms = std::max(roomCount(op, s), s.perRoom.size());
   t.cells.resize(rooms);
   for (std::uint32_t c = 0; c < w.a.cols(); ++c)
@@ -584,8 +584,8 @@ DesignResult refineLayout(const transport::TransportOperator& op, const Goal& go
   const std::size_t perLight = volume ? 3 : 2;
   DesignResult result;
   result.rooms = rooms;
-  // The annealing's cost: the normalised error, plus the uniformity term when weighted.
-  const RoomTerms terms = uniformityTerms(op, goal, s);
+  // The annealing's cost: the normalised error, plus the room terms when weighted.
+  const RoomTerms terms = costTerms(op, goal, s);
   auto costOf = [&](double error, const Eigen::MatrixXd& a, const Eigen::VectorXd& emittance) {
     return terms.active() ? error + roomCost(sqrtW, a, emittance, rooms, terms) : error;
   };
@@ -726,7 +726,7 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
   } else if (s.method == Method::Lin2013) {
     const auto t = Clock::now();
     result.cells = lin2013Cells(op, w, s);
-    const RoomTerms terms = uniformityTerms(op, goal, s);
+    const RoomTerms terms = costTerms(op, goal, s);
     const Evaluated fit = evaluateCells(w, result.cells, s.maxEmittance, &terms);
     result.emittance = fit.emittance;
     result.coarseError = fit.error;

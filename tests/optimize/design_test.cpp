@@ -246,5 +246,32 @@ TEST_F(DesignScene, UniformityTermRaisesAFailingRoomsUniformity) {
   EXPECT_GT(b.u0[0], a.u0[0] + 0.01);
 }
 
+// The power term: among one-light-per-room designs that each room's target is scaled to, weighing
+// power finds a layout that needs no more light than the design for the difference alone.
+TEST_F(DesignScene, PowerTermFindsALayoutThatNeedsLessLight) {
+  Goal goal;
+  goal.target = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(s_op->samples().size()), 200.0);
+  goal.weight = Eigen::VectorXd::Constant(goal.target.size(), 0.25);
+  DesignSettings settings;
+  settings.lights = 2;
+  settings.perRoom = {1, 1};
+  settings.iterations = 300;
+  settings.refine = false;
+  settings.rooms = {{160.0, 0.0}, {160.0, 0.0}};
+  DesignResult plain = design(*s_op, goal, settings, Progress::none());
+  settings.powerWeight = 10;
+  settings.referenceEmittance = 1;
+  DesignResult frugal = design(*s_op, goal, settings, Progress::none());
+  scaleToTargets(*s_op, plain, settings);
+  scaleToTargets(*s_op, frugal, settings);
+  std::cout << "  total output " << plain.emittance.sum() << " (error " << plain.coarseError << ") → "
+            << frugal.emittance.sum() << " (error " << frugal.coarseError << ")\n";
+  EXPECT_LE(frugal.emittance.sum(), plain.emittance.sum() * (1 + 1e-6));
+  EXPECT_GE(frugal.coarseError, plain.coarseError - 1e-9);
+  EXPECT_TRUE(roomCompliance(*s_op, frugal.illuminance, settings).all);
+  settings.referenceEmittance = 0;
+  EXPECT_THROW(design(*s_op, goal, settings, Progress::none()), Error);
+}
+
 }  // namespace
 }  // namespace luxplan::optimize

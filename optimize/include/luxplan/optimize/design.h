@@ -90,8 +90,8 @@ struct DesignResult {
   Eigen::VectorXd illuminance;        ///< at the samples from the operator, computed lx
   double coarseError = 0;             ///< normalised error after the coarse stage
   double error = 0;                   ///< after refinement
-  double cost = 0;                    ///< what annealing and refinement minimise: the error, plus the uniformity term when weighted (of the coarse choice until refined)
-  std::vector<double> curve;          ///< best cost after each annealing iteration (best chain): the normalised error, plus the uniformity term when weighted
+  double cost = 0;                    ///< what annealing and refinement minimise: the error, plus the room terms (uniformity, power) when weighted (of the coarse choice until refined)
+  std::vector<double> curve;          ///< best cost after each annealing iteration (best chain): the normalised error, plus the room terms when weighted
   std::vector<double> refineCurve;    ///< best normalised error after each refinement evaluation
   double indexSeconds = 0, coarseSeconds = 0, refineSeconds = 0;
   int refineEvaluations = 0;
