@@ -71,6 +71,31 @@ class DesignScene : public ::testing::Test {
     return goal;
   }
 
+  // The goal of three candidates: one in the archive (lit only by itself), two in the office.
+  static std::vector<std::uint32_t> threeLights() {
+    const std::size_t n = s_op->candidates().size();
+    return {static_cast<std::uint32_t>(n / 5), static_cast<std::uint32_t>(n / 3), static_cast<std::uint32_t>(n - 4)};
+  }
+  static Goal threeLightGoal() { return goalOf(threeLights(), {1.0, 0.6, 1.5}); }
+
+  // The same illuminance at every sample, as room targets ask.
+  static Goal uniformGoal(double lx) {
+    Goal goal;
+    goal.target = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(s_op->samples().size()), lx);
+    goal.weight = Eigen::VectorXd::Constant(goal.target.size(), 0.25);
+    return goal;
+  }
+
+  // Annealing alone, one light in each room.
+  static DesignSettings oneLightPerRoom() {
+    DesignSettings settings;
+    settings.lights = 2;
+    settings.perRoom = {1, 1};
+    settings.iterations = 300;
+    settings.refine = false;
+    return settings;
+  }
+
   static std::unique_ptr<Scene> s_scene;
   static std::unique_ptr<transport::RayCaster> s_caster;
   static std::unique_ptr<transport::RadiosityModel> s_model;
@@ -85,10 +110,7 @@ std::unique_ptr<transport::TransportOperator> DesignScene::s_op;
 TEST_F(DesignScene, CoverageAnnealingRecoversAnAchievableGoal) {
   const std::size_t n = s_op->candidates().size();
   ASSERT_GT(n, 50u);
-  // One light in the archive (lit only by itself), two in the office.
-  const std::vector<std::uint32_t> truth{static_cast<std::uint32_t>(n / 5), static_cast<std::uint32_t>(n / 3),
-                                         static_cast<std::uint32_t>(n - 4)};
-  const Goal goal = goalOf(truth, {1.0, 0.6, 1.5});
+  const Goal goal = threeLightGoal();
   DesignSettings settings;
   settings.lights = 3;
   settings.iterations = 400;
@@ -126,10 +148,7 @@ TEST_F(DesignScene, RefinementNeverMakesADesignWorse) {
 }
 
 TEST_F(DesignScene, BaselinesRunOnTheSameOperator) {
-  const std::size_t n = s_op->candidates().size();
-  const Goal goal = goalOf({static_cast<std::uint32_t>(n / 5), static_cast<std::uint32_t>(n / 3),
-                            static_cast<std::uint32_t>(n - 4)},
-                           {1.0, 0.6, 1.5});
+  const Goal goal = threeLightGoal();
   DesignSettings settings;
   settings.lights = 3;
   settings.iterations = 400;
@@ -197,10 +216,7 @@ TEST_F(DesignScene, ScalingMeetsEveryRoomsTargetWithItsOwnLights) {
 
 // With counts per room the annealing keeps them; counts a room cannot hold are refused.
 TEST_F(DesignScene, AnnealingKeepsTheLightsOfEachRoom) {
-  const std::size_t n = s_op->candidates().size();
-  const Goal goal = goalOf({static_cast<std::uint32_t>(n / 5), static_cast<std::uint32_t>(n / 3),
-                            static_cast<std::uint32_t>(n - 4)},
-                           {1.0, 0.6, 1.5});
+  const Goal goal = threeLightGoal();
   DesignSettings settings;
   settings.lights = 3;
   settings.perRoom = {1, 2};  // the truth has two in the office and one in the archive
@@ -225,14 +241,8 @@ TEST_F(DesignScene, AnnealingKeepsTheLightsOfEachRoom) {
 // The uniformity term: among one-light-per-room designs, weighing the office's U0 shortfall
 // gives the office a U0 at least that of the design for the illumination difference alone.
 TEST_F(DesignScene, UniformityTermRaisesAFailingRoomsUniformity) {
-  Goal goal;
-  goal.target = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(s_op->samples().size()), 200.0);
-  goal.weight = Eigen::VectorXd::Constant(goal.target.size(), 0.25);
-  DesignSettings settings;
-  settings.lights = 2;
-  settings.perRoom = {1, 1};
-  settings.iterations = 300;
-  settings.refine = false;
+  const Goal goal = uniformGoal(200.0);
+  DesignSettings settings = oneLightPerRoom();
   settings.rooms = {{160.0, 0.9}, {160.0, 0.0}};
   const DesignResult plain = design(*s_op, goal, settings, Progress::none());
   settings.uniformityWeight = 10;
@@ -249,14 +259,8 @@ TEST_F(DesignScene, UniformityTermRaisesAFailingRoomsUniformity) {
 // The power term: among one-light-per-room designs that each room's target is scaled to, weighing
 // power finds a layout that needs no more light than the design for the difference alone.
 TEST_F(DesignScene, PowerTermFindsALayoutThatNeedsLessLight) {
-  Goal goal;
-  goal.target = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(s_op->samples().size()), 200.0);
-  goal.weight = Eigen::VectorXd::Constant(goal.target.size(), 0.25);
-  DesignSettings settings;
-  settings.lights = 2;
-  settings.perRoom = {1, 1};
-  settings.iterations = 300;
-  settings.refine = false;
+  const Goal goal = uniformGoal(200.0);
+  DesignSettings settings = oneLightPerRoom();
   settings.rooms = {{160.0, 0.0}, {160.0, 0.0}};
   DesignResult plain = design(*s_op, goal, settings, Progress::none());
   settings.powerWeight = 10;
