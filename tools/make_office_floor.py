@@ -7,7 +7,10 @@ One storey of an office building: a central corridor with a band of rooms on eac
 every room to the corridor, windows in the exterior walls and furniture boxes. The output is
 deterministic: running the script again gives the same bytes. Python 3 standard library only.
 
-    python3 tools/make_office_floor.py [--output PATH]
+    python3 tools/make_office_floor.py [--output PATH] [--south-offices N] [--north-offices N]
+
+The office counts make floors of other sizes (the sample has 10 and 7), e.g. for measuring how
+the transport operator grows with the floor.
 """
 
 import argparse
@@ -22,17 +25,20 @@ CORRIDOR_WIDTH = 1.8  # m
 
 # Rooms of each band from west to east: (name, type, clear width in m). The last room of the
 # north band is stretched so that both bands end at the same x.
-SOUTH = ([("Reception", "reception", 7.2)]
-         + [(f"Office S{i:02d}", "office", 3.0) for i in range(1, 11)]
-         + [("Meeting room 1", "conference", 6.0)])
-NORTH = ([("Meeting room 2", "conference", 5.4)]
-         + [(f"Office N{i:02d}", "office", 3.0) for i in range(1, 4)]
-         + [("Rest room", "rest_room", 4.2),
-            ("Toilets women", "sanitary", 2.7),
-            ("Toilets men", "sanitary", 2.7),
-            ("Stairs", "stairs", 3.3),
-            ("Archive", "archive", 3.6)]
-         + [(f"Office N{i:02d}", "office", 3.0) for i in range(4, 8)])
+def bands(south_offices=10, north_offices=7):
+    south = ([("Reception", "reception", 7.2)]
+             + [(f"Office S{i:02d}", "office", 3.0) for i in range(1, south_offices + 1)]
+             + [("Meeting room 1", "conference", 6.0)])
+    west = min(3, north_offices)
+    north = ([("Meeting room 2", "conference", 5.4)]
+             + [(f"Office N{i:02d}", "office", 3.0) for i in range(1, west + 1)]
+             + [("Rest room", "rest_room", 4.2),
+                ("Toilets women", "sanitary", 2.7),
+                ("Toilets men", "sanitary", 2.7),
+                ("Stairs", "stairs", 3.3),
+                ("Archive", "archive", 3.6)]
+             + [(f"Office N{i:02d}", "office", 3.0) for i in range(west + 1, north_offices + 1)])
+    return south, north
 
 
 def r(x):
@@ -116,10 +122,13 @@ def furnish(name, kind, x0, x1, y0, y1, south):
     return items
 
 
-def build():
-    south = layout_band(SOUTH)
+def build(south_offices=10, north_offices=7):
+    south_rooms, north_rooms = bands(south_offices, north_offices)
+    south = layout_band(south_rooms)
     x_end = south[-1][3]
-    north = layout_band(NORTH, x_end)
+    north = layout_band(north_rooms, x_end)
+    if north[-1][3] - north[-1][2] < 2.0:
+        raise SystemExit("the north band is longer than the south band: give fewer north offices")
     s0, s1 = 0.0, BAND_DEPTH
     c0, c1 = s1 + WALL, s1 + WALL + CORRIDOR_WIDTH
     n0, n1 = c1 + WALL, c1 + WALL + BAND_DEPTH
@@ -288,9 +297,11 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--output", type=pathlib.Path,
                         default=root / "data" / "office_floor" / "office_floor.plan.json")
+    parser.add_argument("--south-offices", type=int, default=10, help="cellular offices in the south band")
+    parser.add_argument("--north-offices", type=int, default=7, help="cellular offices in the north band")
     args = parser.parse_args()
     args.output.parent.mkdir(parents=True, exist_ok=True)
-    plan = build()
+    plan = build(args.south_offices, args.north_offices)
     args.output.write_text(dump(plan) + "\n", encoding="utf-8")
     print(f"wrote {args.output}")
     stem = args.output.name.removesuffix(".plan.json")
