@@ -14,6 +14,8 @@ add_library(luxplan_transport
   src/reference_radiosity.cpp
   src/candidates.cpp
   src/operator_file.cpp
+  src/low_rank_blocks.cpp
+  src/low_rank_builder.cpp
   src/operator.cpp
 )
 add_library(luxplan::transport ALIAS luxplan_transport)

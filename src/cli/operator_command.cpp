@@ -94,6 +94,14 @@ int run(const OperatorOptions& options) {
           {"stored_entries", st.storedEntries},
           {"dense_entries", st.samples * st.candidates},
           {"importance_entries", st.importanceEntries},
+          {"importance_dense_entries", st.denseImportanceEntries},
+          {"importance_tolerance", st.importanceTolerance},
+          {"importance_low_rank",
+           {{"blocks", st.lowRankBlocks},
+            {"rank_sum", st.lowRankTotal},
+            {"rank_max", st.lowRankMost},
+            {"entries", st.importanceEntries - st.denseImportanceEntries},
+            {"dense_entries", st.lowRankFullEntries}}},
           {"memory_bytes", st.memoryBytes},
           {"dropped_importance_share", st.droppedImportance},
           {"light_links", st.lightLinks},
@@ -131,10 +139,14 @@ int run(const OperatorOptions& options) {
     std::cout << table.render();
     std::cout << fmt::format(
         "\nOperator: {} samples × {} candidates; {} stored entries of {} ({:.1f} %), T and W {}; "
-        "importance outside stored blocks {:.2e}.\n",
+        "importance outside stored blocks {:.2e}.\n"
+        "Importance between rooms: {} blocks at relative tolerance {:g}, ranks {} in all (at most {}), {} entries "
+        "instead of {}.\n",
         st.samples, st.candidates, st.storedEntries, st.samples * st.candidates,
         100.0 * static_cast<double>(st.storedEntries) / static_cast<double>(std::max<std::size_t>(1, st.samples * st.candidates)),
-        bytesText(static_cast<double>(st.memoryBytes)), st.droppedImportance);
+        bytesText(static_cast<double>(st.memoryBytes)), st.droppedImportance, st.lowRankBlocks,
+        st.importanceTolerance, st.lowRankTotal, st.lowRankMost, st.importanceEntries - st.denseImportanceEntries,
+        st.lowRankFullEntries);
     if (cacheState == "hit") {
       std::cout << fmt::format("Loaded from the cache {} in {:.2f} s; {:.2f} s in all.\n", cacheFile.string(),
                                loadSeconds, totalSeconds);
@@ -184,6 +196,10 @@ std::function<int()> addOperatorCommand(CLI::App& app) {
   cmd->add_option("--solid-angle", r.op.solidAngle,
                   "Light-to-node links: largest solid angle of an accepted node, sr (default 0.02)")
       ->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--importance-tolerance", r.op.importanceTolerance,
+                  "Importance between rooms: relative tolerance of its low-rank blocks, 0 keeps them dense "
+                  "(default 1e-3)")
+      ->check(CLI::Range(0.0, 0.5));
   cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");
   return [options, cmd]() { return cmd->parsed() ? run(*options) : -1; };
 }

@@ -349,14 +349,14 @@ TEST(OperatorFileVerify, WrongMagicIsNotAnOperatorFile) {
 TEST(OperatorFileVerify, OtherFormatVersionIsNamed) {
   const std::filesystem::path dir = freshDirectory();
   std::string future = readText(writeSample(dir / "operator.bin"));
-  // Version 2 with a valid header checksum (FNV-1a over the header with the checksum zeroed),
+  // Version 3 with a valid header checksum (FNV-1a over the header with the checksum zeroed),
   // as a later writer would produce it.
-  const std::uint32_t version = 2;
+  const std::uint32_t version = 3;
   std::memcpy(future.data() + 8, &version, sizeof version);
   std::memset(future.data() + 40, 0, 8);
   const std::uint64_t checksum = KeyHasher().bytes(future.data(), 64).digest();
   std::memcpy(future.data() + 40, &checksum, sizeof checksum);
-  EXPECT_EQ(rejection(writeFile(dir / "future.bin", future)), "format version 2, expected 1");
+  EXPECT_EQ(rejection(writeFile(dir / "future.bin", future)), "format version 3, expected 2");
 }
 
 /// `bytes` with both checksums recomputed, as a faulty writer would seal a bad table.

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <random>
 
@@ -16,6 +18,7 @@
 #include "luxplan/io/plan_reader.h"
 #include "luxplan/io/project.h"
 #include "luxplan/transport/direct_light.h"
+#include "luxplan/transport/operator_file.h"
 #include "scene_builders.h"
 
 namespace luxplan::transport {
@@ -71,9 +74,12 @@ class OperatorScene : public ::testing::Test {
     s_scene.reset();
   }
 
-  static TransportOperator build(double solidAngle) {
+  // `importanceTolerance` 0 keeps W dense: the identities below are exact for it.
+  static TransportOperator build(double solidAngle,
+                                 double importanceTolerance = OperatorSettings{}.importanceTolerance) {
     OperatorSettings settings;
     settings.solidAngle = solidAngle;
+    settings.importanceTolerance = importanceTolerance;
     return TransportOperator(*s_model, s_samples, s_candidates, s_luminaire, settings, Progress::none());
   }
 
@@ -112,8 +118,9 @@ CandidateLuminaire OperatorScene::s_luminaire;
 
 TEST_F(OperatorScene, AdjointEqualsTheForwardSolve) {
   // W(q, s) summed against any direct light on the patches is the forward solve's indirect
-  // light at s: for random non-negative patch irradiances.
-  const TransportOperator op = build(0.02);
+  // light at s: for random non-negative patch irradiances. Dense W, for the identity itself
+  // (LowRankImportanceStaysWithinItsTolerance bounds what the low-rank blocks change).
+  const TransportOperator op = build(0.02, 0.0);
   const Hierarchy& h = s_model->hierarchy();
   std::mt19937 random(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -137,7 +144,7 @@ TEST_F(OperatorScene, AdjointEqualsTheForwardSolve) {
 }
 
 TEST_F(OperatorScene, ColumnsEqualAForwardAnalysisOfOneLuminaire) {
-  const TransportOperator exact = build(0.0);  // every patch's own four points, as the forward
+  const TransportOperator exact = build(0.0, 0.0);  // every patch's own four points and dense W, as the forward
   const TransportOperator fast = build(0.02);
   double worstDirect = 0, worstExact = 0, worstFast = 0, sumFast = 0;
   std::size_t compared = 0;
@@ -189,6 +196,65 @@ TEST_F(OperatorScene, BlockedProductsEqualDenseProducts) {
   const Eigen::VectorXd blocked = op.apply(x);
   EXPECT_LT((blocked - dense * x).cwiseAbs().maxCoeff(), 1e-5 * blocked.cwiseAbs().maxCoeff());
   EXPECT_EQ(op.stats().storedEntries, s_samples.size() * s_candidates.size());  // both rooms interact
+}
+
+TEST_F(OperatorScene, LowRankImportanceStaysWithinItsTolerance) {
+  // The importance a sample has in the other room, kept as a basis of that room's nodes and the
+  // sample's coefficients, against the dense W: per sample, the residual on the other room is at
+  // most the tolerance times its norm there (area-weighted, W/√A), and T x moves by less than
+  // the tolerance times its peak. At the default tolerance the ranks here reach the samples of
+  // a room (48 and 34: every sample sees other surfaces through the doorway, and the blocks are
+  // kept whole); 3e-2 truncates them to 43 and 33.
+  const TransportOperator dense = build(0.02, 0.0);
+  EXPECT_EQ(dense.stats().lowRankBlocks, 0u);
+  const Hierarchy& h = s_model->hierarchy();
+  for (const double tolerance : {OperatorSettings{}.importanceTolerance, 3e-2}) {
+    const TransportOperator low = build(0.02, tolerance);
+    EXPECT_EQ(low.stats().lowRankBlocks, 2u);  // office → archive and archive → office
+    EXPECT_EQ(low.stats().importanceTolerance, tolerance);
+    double worstShare = 0;
+    for (std::size_t s = 0; s < s_samples.size(); ++s) {
+      const Eigen::VectorXd wd = dense.importance(s), wl = low.importance(s);
+      double norm2 = 0, residual2 = 0, within = 0;
+      for (std::uint32_t q = 0; q < h.nodes().size(); ++q) {
+        const double area = h.node(q).area;
+        if (h.mesh().regions[h.node(q).region].room == s_samples[s].room) {
+          within = std::max(within, std::abs(wl[q] - wd[q]));  // dense in both
+          continue;
+        }
+        norm2 += wd[q] * wd[q] / area;
+        residual2 += (wl[q] - wd[q]) * (wl[q] - wd[q]) / area;
+      }
+      EXPECT_EQ(within, 0.0) << "sample " << s;
+      if (norm2 > 0) worstShare = std::max(worstShare, std::sqrt(residual2 / norm2));
+    }
+    // Float rounding of the basis and coefficients on top of the tolerance.
+    EXPECT_LT(worstShare, tolerance * 1.01 + 1e-5);
+
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    double worstProduct = 0, worstColumn = 0;
+    for (int trial = 0; trial < 4; ++trial) {
+      Eigen::VectorXd x(static_cast<Eigen::Index>(s_candidates.size()));
+      for (Eigen::Index k = 0; k < x.size(); ++k) x[k] = unit(random);
+      const Eigen::VectorXd yd = dense.apply(x), yl = low.apply(x);
+      worstProduct = std::max(worstProduct, (yl - yd).cwiseAbs().maxCoeff() / yd.cwiseAbs().maxCoeff());
+    }
+    for (std::size_t c = 0; c < s_candidates.size(); ++c) {
+      const Eigen::VectorXd cd = dense.matrix().denseColumn(c), cl = low.matrix().denseColumn(c);
+      for (Eigen::Index s = 0; s < cd.size(); ++s)
+        worstColumn = std::max(worstColumn, std::abs(cl[s] - cd[s]) / std::max(cd[s], 1e-3 * cd.maxCoeff()));
+    }
+    std::cout << "  low-rank W at tolerance " << tolerance << ": ranks " << low.stats().lowRankTotal << " (at most "
+              << low.stats().lowRankMost << "), W " << low.stats().importanceEntries << " entries, dense "
+              << dense.stats().importanceEntries << "; worst residual share " << worstShare << "; T x worst "
+              << worstProduct << " of its peak; columns worst relative " << worstColumn << "\n";
+    // Measured: T x 2.9e-8 and 1.4e-5 of its peak; columns relative to max(E, 1e-3 × their
+    // peak) 6.5e-7 and 0.96 %. (At 0.1 the columns reach 12 %: the bound is on norms, and a
+    // column may fall on the part of a sample's importance that was cut.)
+    EXPECT_LT(worstProduct, tolerance);
+    EXPECT_LT(worstColumn, tolerance);
+  }
 }
 
 }  // namespace
@@ -272,6 +338,94 @@ TEST_F(OperatorScene, CacheHitInvalidationAndCorruption) {
   EXPECT_FALSE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, settings, reason));
   EXPECT_NE(reason.find("truncated"), std::string::npos) << reason;
   std::filesystem::remove_all(file.parent_path());
+}
+
+TEST_F(OperatorScene, CorruptLowRankCacheIsRejected) {
+  // Files whose checksum is right but whose low-rank blocks do not fit together (as a bug in
+  // a writer would leave them) are rejected with a reason; so are files without them.
+  const TransportOperator op = build(0.02);
+  ASSERT_GT(op.stats().lowRankBlocks, 0u);
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "luxplan" /
+                                    ("operator-low-rank-" + std::to_string(::getpid()));
+  const std::filesystem::path file = dir / "T.luxop";
+  op.save(file);
+  OperatorSettings settings;
+  const std::uint64_t key = TransportOperator::key(*s_model, s_samples, s_candidates, s_luminaire, settings);
+  std::string reason;
+  ASSERT_TRUE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, settings, reason))
+      << reason;
+  const std::vector<std::string> names{"T.row_start", "T.col_start", "T.block_groups", "T.block_offsets", "T.data",
+                                       "WT.row_start", "WT.col_start", "WT.block_groups", "WT.block_offsets",
+                                       "WT.data", "WL.block_groups", "WL.ranks", "WL.basis", "WL.coefficients",
+                                       "node_order", "stats"};
+  // Rewrites the file with `edit` applied to copies of its arrays (all kept as raw bytes).
+  auto rewritten = [&](const std::string& name, auto edit) {
+    std::map<std::string, std::pair<ArrayType, std::vector<std::uint64_t>>> copies;
+    {
+      std::string why;
+      const std::optional<OperatorFile> in = OperatorFile::open(file, key, why);
+      EXPECT_TRUE(in.has_value()) << why;
+      auto copy = [&](const std::string& n, ArrayType type, auto span) {
+        std::vector<std::uint64_t> words((span.size_bytes() + 7) / 8);
+        std::memcpy(words.data(), span.data(), span.size_bytes());
+        words.push_back(span.size());
+        copies[n] = {type, std::move(words)};
+      };
+      for (const std::string& n : names) {
+        if (n.ends_with("data") || n == "WL.basis" || n == "WL.coefficients")
+          copy(n, ArrayType::Float32, in->array<float>(n));
+        else if (n == "stats")
+          copy(n, ArrayType::Float64, in->array<double>(n));
+        else if (n.ends_with("groups") || n == "node_order")
+          copy(n, ArrayType::UInt32, in->array<std::uint32_t>(n));
+        else
+          copy(n, ArrayType::UInt64, in->array<std::uint64_t>(n));
+      }
+    }
+    edit(copies);
+    std::vector<ArrayView> arrays;
+    for (auto& [n, c] : copies) {
+      const std::uint64_t count = c.second.back();
+      arrays.push_back({n, c.first, c.second.data(), count});
+    }
+    const std::filesystem::path out = dir / (name + ".luxop");
+    writeOperatorFile(out, key, arrays);
+    std::string why;
+    const bool loaded =
+        TransportOperator::load(out, *s_model, s_samples, s_candidates, s_luminaire, settings, why).has_value();
+    return loaded ? std::string("loaded") : why;
+  };
+  using Copies = std::map<std::string, std::pair<ArrayType, std::vector<std::uint64_t>>>;
+  EXPECT_EQ(rewritten("same", [](Copies&) {}), "loaded");
+  const std::string lowerRank = rewritten("rank", [](Copies& c) { c["WL.ranks"].second[0] -= 1; });
+  EXPECT_NE(lowerRank.find("do not match the ranks"), std::string::npos) << lowerRank;
+  const std::string tooHigh = rewritten("high", [](Copies& c) { c["WL.ranks"].second[0] = 1u << 20; });
+  EXPECT_NE(tooHigh.find("above the block's size"), std::string::npos) << tooHigh;
+  const std::string shorter = rewritten("short", [](Copies& c) { c["WL.basis"].second.back() -= 1; });
+  EXPECT_NE(shorter.find("do not match the ranks"), std::string::npos) << shorter;
+  const std::string diagonal = rewritten("diagonal", [](Copies& c) {
+    auto& groups = c["WL.block_groups"].second;  // two uint32 per block, packed in the words
+    std::uint32_t pair[2];
+    std::memcpy(pair, groups.data(), sizeof pair);
+    pair[1] = pair[0];
+    std::memcpy(groups.data(), pair, sizeof pair);
+  });
+  EXPECT_NE(diagonal.find("within one room"), std::string::npos) << diagonal;
+  const std::string dropped = rewritten("dropped", [](Copies& c) {
+    c["WL.ranks"].second.back() = 0;  // no low-rank blocks at all: importance between the rooms lost
+    c["WL.block_groups"].second.back() = 0;
+    c["WL.basis"].second.back() = 0;
+    c["WL.coefficients"].second.back() = 0;
+  });
+  EXPECT_NE(dropped.find("do not match the rooms"), std::string::npos) << dropped;
+  const std::string absent = rewritten("absent", [](Copies& c) { c.erase("WL.basis"); });
+  EXPECT_NE(absent.find("WL.basis"), std::string::npos) << absent;
+  // The tolerance is part of the key.
+  OperatorSettings looser = settings;
+  looser.importanceTolerance = 1e-2;
+  EXPECT_FALSE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, looser, reason));
+  EXPECT_NE(reason.find("key mismatch"), std::string::npos) << reason;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

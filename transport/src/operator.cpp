@@ -4,6 +4,7 @@
 
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -14,6 +15,7 @@
 #include "luxplan/core/error.h"
 #include "luxplan/transport/direct_light.h"
 #include "luxplan/transport/operator_file.h"
+#include "low_rank_builder.h"
 #include "node_form_factor.h"
 
 namespace luxplan::transport {
@@ -230,13 +232,26 @@ TransportOperator::TransportOperator(const RadiosityModel& model, std::vector<Ga
   m_stats.directSeconds = directSeconds * share;
   m_stats.lightLinkSeconds = lightSeconds * share;
   m_stats.productSeconds = productSeconds * share;
+  fillStats();
+  m_stats.totalSeconds = secondsSince(start);
+}
+
+void TransportOperator::fillStats() {
   m_stats.samples = m_samples.size();
   m_stats.candidates = m_candidates.size();
-  m_stats.nodes = model.hierarchy().nodes().size();
+  m_stats.nodes = m_model->hierarchy().nodes().size();
   m_stats.storedEntries = m_T.storedEntries();
-  m_stats.importanceEntries = m_WT.storedEntries();
-  m_stats.memoryBytes = (m_T.storedEntries() + m_WT.storedEntries()) * sizeof(float);
-  m_stats.totalSeconds = secondsSince(start);
+  m_stats.denseImportanceEntries = m_WT.storedEntries();
+  m_stats.importanceEntries = m_WT.storedEntries() + m_WL.storedEntries();
+  m_stats.lowRankBlocks = m_WL.blocks().size();
+  m_stats.lowRankTotal = m_WL.totalRank();
+  m_stats.lowRankMost = m_WL.maxRank();
+  m_stats.lowRankFullEntries = 0;
+  for (const LowRankBlocks::Block& b : m_WL.blocks())
+    m_stats.lowRankFullEntries += (m_WL.sampleStart()[b.sampleGroup + 1] - m_WL.sampleStart()[b.sampleGroup]) *
+                                  (m_WL.nodeStart()[b.nodeGroup + 1] - m_WL.nodeStart()[b.nodeGroup]);
+  m_stats.importanceTolerance = m_settings.importanceTolerance;
+  m_stats.memoryBytes = (m_T.storedEntries() + m_stats.importanceEntries) * sizeof(float);
 }
 
 void TransportOperator::buildImportance(Progress& progress) {
@@ -266,7 +281,24 @@ void TransportOperator::buildImportance(Progress& progress) {
   }
   std::vector<std::size_t> sampleGroups;
   for (const GatherPoint& s : m_samples) sampleGroups.push_back(groupOf(s.room));
-  m_WT = BlockMatrix(groupStarts(sampleGroups, groups, "samples"), groupStarts(nodeGroups, groups, "nodes"), m_interact);
+  // Dense: the blocks within one room; between two rooms, low rank unless the tolerance is 0.
+  const bool lowRank = m_settings.importanceTolerance > 0;
+  std::vector<std::size_t> sampleStart = groupStarts(sampleGroups, groups, "samples");
+  std::vector<std::size_t> nodeStart = groupStarts(nodeGroups, groups, "nodes");
+  std::vector<std::vector<char>> dense = m_interact;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> lowRankPairs;
+  for (std::uint32_t gs = 0; gs < groups; ++gs)
+    for (std::uint32_t gq = 0; gq < groups; ++gq)
+      if (lowRank && gs != gq && m_interact[gs][gq]) {
+        dense[gs][gq] = 0;
+        if (sampleStart[gs + 1] > sampleStart[gs] && nodeStart[gq + 1] > nodeStart[gq])
+          lowRankPairs.emplace_back(gs, gq);
+      }
+  std::vector<float> sqrtArea(nodes);
+  for (std::uint32_t k = 0; k < nodes; ++k) sqrtArea[k] = static_cast<float>(std::sqrt(h.node(m_nodeOrder[k]).area));
+  LowRankBuilder lowRankBuilder(sampleStart, nodeStart, lowRankPairs, std::move(sqrtArea),
+                                lowRank ? m_settings.importanceTolerance : 1.0);
+  m_WT = BlockMatrix(std::move(sampleStart), std::move(nodeStart), dense);
 
   // The gather of every sample as weights over nodes (light-independent).
   auto t0 = Clock::now();
@@ -296,7 +328,10 @@ void TransportOperator::buildImportance(Progress& progress) {
   tbb::combinable<double> dropped([] { return 0.0; }), total([] { return 0.0; });
   std::atomic<int> mostIterations{0};
   std::atomic<std::size_t> batchesDone{0};
-  tbb::parallel_for(std::size_t{0}, batches.size(), [&](std::size_t b) {
+  // Batches are taken in order, so that the low-rank blocks, which apply a room's batches in
+  // sample order, seldom hold one back.
+  std::atomic<std::size_t> nextBatch{0};
+  auto solveBatch = [&](std::size_t b) {
     progress.check();
     const auto [first, last] = batches[b];
     const auto m = static_cast<Eigen::Index>(last - first);
@@ -327,6 +362,18 @@ void TransportOperator::buildImportance(Progress& progress) {
     }
     // Rows [first, last) of Wᵀ, one stored block (sample group, node group) at a time.
     for (std::size_t nodeGroup = 0; nodeGroup < groups; ++nodeGroup) {
+      const std::int64_t low = lowRank ? lowRankBuilder.blockOf(sampleGroup, nodeGroup) : -1;
+      if (low >= 0) {
+        const std::size_t c0 = m_WT.colStart()[nodeGroup];
+        Eigen::MatrixXf values(static_cast<Eigen::Index>(m_WT.colStart()[nodeGroup + 1] - c0), m);
+        for (Eigen::Index i = 0; i < values.rows(); ++i) {
+          const std::uint32_t q = m_nodeOrder[c0 + static_cast<std::size_t>(i)];
+          for (Eigen::Index j = 0; j < m; ++j)
+            values(i, j) = static_cast<float>(h.node(q).area * solution.radiosity(q, j));
+        }
+        lowRankBuilder.add(static_cast<std::size_t>(low), first, std::move(values));
+        continue;
+      }
       float* block = m_WT.block(sampleGroup, nodeGroup);
       if (!block) continue;
       const std::size_t rows = m_WT.rowStart()[sampleGroup + 1] - m_WT.rowStart()[sampleGroup];
@@ -338,8 +385,13 @@ void TransportOperator::buildImportance(Progress& progress) {
       }
     }
     progress.report("importance", static_cast<double>(++batchesDone) / static_cast<double>(batches.size()));
+  };
+  const int workers = std::max(1, tbb::this_task_arena::max_concurrency());
+  tbb::parallel_for(0, workers, [&](int) {
+    for (std::size_t b = nextBatch++; b < batches.size(); b = nextBatch++) solveBatch(b);
   });
   progress.check();
+  if (lowRank) m_WL = lowRankBuilder.finish();
   const double all = total.combine(std::plus<>());
   m_stats.droppedImportance = all > 0 ? dropped.combine(std::plus<>()) / all : 0.0;
   m_stats.importanceIterations = mostIterations.load();
@@ -446,11 +498,39 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
 
 void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links,
                                     Eigen::Ref<Eigen::VectorXd> column) const {
-  for (const auto& [q, e] : links)
-    m_WT.forEachSegment(m_nodeRow[q], [&, e = e](std::size_t first, const float* values, std::size_t count) {
+  // Low-rank blocks: Σ_q W(q, s) L(q) = coefficients(s) · Σ_q basis(q) L(q), the sum over the
+  // links first (z, per block), then one short dot product per sample.
+  thread_local std::vector<double> z;
+  thread_local std::vector<char> touched;
+  if (!m_WL.empty()) {
+    z.assign(m_WL.totalRank(), 0.0);
+    touched.assign(m_WL.blocks().size(), 0);
+  }
+  for (const auto& [q, e] : links) {
+    const std::size_t row = m_nodeRow[q];
+    m_WT.forEachSegment(row, [&, e = e](std::size_t first, const float* values, std::size_t count) {
       column.segment(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count)) +=
           e * Eigen::Map<const Eigen::VectorXf>(values, static_cast<Eigen::Index>(count)).cast<double>();
     });
+    if (m_WL.empty()) continue;
+    for (std::uint32_t b : m_WL.blocksOfNodeGroup(m_WT.colGroupOf(row))) {
+      const LowRankBlocks::Block& block = m_WL.blocks()[b];
+      const float* u = m_WL.basisRow(b, row);
+      double* zb = z.data() + block.rankOffset;
+      for (std::size_t k = 0; k < block.rank; ++k) zb[k] += e * u[k];
+      touched[b] = 1;
+    }
+  }
+  for (std::size_t b = 0; b < touched.size() && !m_WL.empty(); ++b) {
+    if (!touched[b]) continue;
+    const LowRankBlocks::Block& block = m_WL.blocks()[b];
+    const auto r = static_cast<Eigen::Index>(block.rank);
+    const std::size_t s0 = m_WL.sampleStart()[block.sampleGroup], s1 = m_WL.sampleStart()[block.sampleGroup + 1];
+    const Eigen::Map<const Eigen::MatrixXf> c(m_WL.coefficients(b, s0), r, static_cast<Eigen::Index>(s1 - s0));
+    const Eigen::VectorXf zb = Eigen::Map<const Eigen::VectorXd>(z.data() + block.rankOffset, r).cast<float>();
+    column.segment(static_cast<Eigen::Index>(s0), static_cast<Eigen::Index>(s1 - s0)) +=
+        (c.transpose() * zb).cast<double>();
+  }
 }
 
 std::int32_t TransportOperator::roomOf(const Vec3& position) const {
@@ -507,6 +587,12 @@ Eigen::VectorXd TransportOperator::importance(std::size_t s) const {
     m_WT.forEachSegment(m_nodeRow[q], [&](std::size_t first, const float* values, std::size_t count) {
       if (s >= first && s < first + count) w[q] = values[s - first];
     });
+  for (std::size_t b = 0; b < m_WL.blocks().size(); ++b) {
+    const LowRankBlocks::Block& block = m_WL.blocks()[b];
+    if (s < m_WL.sampleStart()[block.sampleGroup] || s >= m_WL.sampleStart()[block.sampleGroup + 1]) continue;
+    for (std::size_t row = m_WL.nodeStart()[block.nodeGroup]; row < m_WL.nodeStart()[block.nodeGroup + 1]; ++row)
+      w[m_nodeOrder[row]] = m_WL.value(b, row, s);
+  }
   return w;
 }
 
@@ -518,7 +604,7 @@ Eigen::VectorXd TransportOperator::importance(std::size_t s) const {
 namespace {
 
 // Bump when the operator's computation changes, so old caches are recomputed.
-constexpr std::uint64_t kOperatorAlgorithm = 1;
+constexpr std::uint64_t kOperatorAlgorithm = 2;
 
 void hashVec(KeyHasher& k, const Vec3& v) { k.value(v.x()).value(v.y()).value(v.z()); }
 
@@ -584,6 +670,9 @@ std::uint64_t TransportOperator::key(const RadiosityModel& model, std::span<cons
   k.value(rs.patchSize).value(rs.epsilon).value(rs.minArea).value(rs.visibilityRays).value(rs.tolerance);
   k.value(rs.maxIterations).value(rs.gaussSeidel).value(rs.directSamples);
   k.value(settings.solidAngle).value(settings.nodePoints);
+  // The low-rank bases depend on the tolerance and on how the samples are batched.
+  k.value(settings.importanceTolerance);
+  if (settings.importanceTolerance > 0) k.value(settings.batchSamples);
   k.value(samples.size());
   for (const GatherPoint& s : samples) {
     hashVec(k, s.position);
@@ -611,6 +700,17 @@ void TransportOperator::save(const std::filesystem::path& path) const {
   std::vector<ArrayView> arrays;
   addParts(arrays, "T.", t, m_T);
   addParts(arrays, "WT.", w, m_WT);
+  std::vector<std::uint32_t> lowGroups;
+  std::vector<std::uint64_t> lowRanks;
+  for (const LowRankBlocks::Block& b : m_WL.blocks()) {
+    lowGroups.push_back(b.sampleGroup);
+    lowGroups.push_back(b.nodeGroup);
+    lowRanks.push_back(b.rank);
+  }
+  arrays.push_back({"WL.block_groups", ArrayType::UInt32, lowGroups.data(), lowGroups.size()});
+  arrays.push_back({"WL.ranks", ArrayType::UInt64, lowRanks.data(), lowRanks.size()});
+  arrays.push_back({"WL.basis", ArrayType::Float32, m_WL.basis().data(), m_WL.basis().size()});
+  arrays.push_back({"WL.coefficients", ArrayType::Float32, m_WL.coefficients().data(), m_WL.coefficients().size()});
   arrays.push_back({"node_order", ArrayType::UInt32, m_nodeOrder.data(), m_nodeOrder.size()});
   arrays.push_back({"stats", ArrayType::Float64, stats.data(), stats.size()});
   writeOperatorFile(path, k, arrays);
@@ -640,6 +740,24 @@ std::optional<TransportOperator> TransportOperator::load(const std::filesystem::
       reason = "sizes do not match the model";
       return std::nullopt;
     }
+    {
+      const auto lowGroups = file->array<std::uint32_t>("WL.block_groups");
+      const auto lowRanks = file->array<std::uint64_t>("WL.ranks");
+      if (lowGroups.size() != 2 * lowRanks.size()) throw Error(path.string(), "low-rank block table sizes differ");
+      std::vector<LowRankBlocks::Block> blocks;
+      for (std::size_t i = 0; i < lowRanks.size(); ++i) {
+        LowRankBlocks::Block b;
+        b.sampleGroup = lowGroups[2 * i];
+        b.nodeGroup = lowGroups[2 * i + 1];
+        b.rank = lowRanks[i];
+        blocks.push_back(b);
+      }
+      const auto basis = file->array<float>("WL.basis");
+      const auto coefficients = file->array<float>("WL.coefficients");
+      op.m_WL = LowRankBlocks::fromParts(op.m_WT.rowStart(), op.m_WT.colStart(), std::move(blocks),
+                                         std::vector<float>(basis.begin(), basis.end()),
+                                         std::vector<float>(coefficients.begin(), coefficients.end()));
+    }
     op.m_nodeOrder.assign(order.begin(), order.end());
     op.m_nodeRow.assign(nodes, 0);
     for (std::uint32_t r = 0; r < nodes; ++r) {
@@ -651,6 +769,23 @@ std::optional<TransportOperator> TransportOperator::load(const std::filesystem::
     }
     const std::size_t groups = op.m_T.groups();
     op.m_interact = interactingGroups(model, groups);
+    // Every pair of interacting, non-empty groups is in exactly one of W's two stores.
+    if (op.m_WT.groups() != groups) {
+      reason = "importance groups do not match the model";
+      return std::nullopt;
+    }
+    std::vector<std::vector<char>> low(groups, std::vector<char>(groups, 0));
+    for (const LowRankBlocks::Block& b : op.m_WL.blocks()) low[b.sampleGroup][b.nodeGroup] = 1;
+    for (std::size_t gs = 0; gs < groups; ++gs)
+      for (std::size_t gq = 0; gq < groups; ++gq) {
+        const bool empty = op.m_WT.rowStart()[gs + 1] == op.m_WT.rowStart()[gs] ||
+                           op.m_WT.colStart()[gq + 1] == op.m_WT.colStart()[gq];
+        const int held = (op.m_WT.stores(gs, gq) ? 1 : 0) + low[gs][gq];
+        if (held != (op.m_interact[gs][gq] && !empty ? 1 : 0) || (low[gs][gq] && settings.importanceTolerance <= 0)) {
+          reason = "importance blocks do not match the rooms";
+          return std::nullopt;
+        }
+      }
     op.m_stats.lightLinks = static_cast<std::uint64_t>(stats[0]);
     op.m_stats.droppedImportance = stats[1];
     op.m_stats.importanceIterations = static_cast<int>(stats[2]);
@@ -658,12 +793,7 @@ std::optional<TransportOperator> TransportOperator::load(const std::filesystem::
     reason = e.what();
     return std::nullopt;
   }
-  op.m_stats.samples = op.m_samples.size();
-  op.m_stats.candidates = op.m_candidates.size();
-  op.m_stats.nodes = model.hierarchy().nodes().size();
-  op.m_stats.storedEntries = op.m_T.storedEntries();
-  op.m_stats.importanceEntries = op.m_WT.storedEntries();
-  op.m_stats.memoryBytes = (op.m_T.storedEntries() + op.m_WT.storedEntries()) * sizeof(float);
+  op.fillStats();
   return op;
 }
 

@@ -53,7 +53,9 @@ static_assert(std::endian::native == std::endian::little,
               "the operator file format is little-endian");
 
 constexpr char kMagic[8] = {'L', 'U', 'X', 'P', 'L', 'O', 'P', '\0'};
-constexpr std::uint32_t kFormatVersion = 1;
+// 2: the operator's importance W in dense blocks within rooms and low-rank blocks between them
+// (arrays WL.*), where version 1 held every block dense.
+constexpr std::uint32_t kFormatVersion = 2;
 constexpr std::uint64_t kAlignment = 64;
 constexpr std::size_t kNameBytes = 32;
 

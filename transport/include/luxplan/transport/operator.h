@@ -12,8 +12,10 @@
 //      sample's gather weights, divided by node area and pushed to the patches, as its direct
 //      light: W(q, s) = A_q B'_q(s) (docs/radiosity.md derives it).
 // Light stays within a room and its neighbours (RadiosityModel::roomsMayInteract), so T and W
-// are stored in dense blocks for the pairs of rooms that interact: memory follows the rooms,
-// not samples × candidates.
+// are stored in blocks for the pairs of rooms that interact: memory follows the rooms, not
+// samples × candidates. T and the blocks of W within one room are dense; W's blocks between two
+// rooms (importance that crossed an opening) are of low rank, kept as a node basis and
+// per-sample coefficients to an explicit relative tolerance (OperatorSettings).
 #pragma once
 
 #include <Eigen/Core>
@@ -28,6 +30,7 @@
 #include "luxplan/core/progress.h"
 #include "luxplan/core/scene.h"
 #include "luxplan/transport/candidates.h"
+#include "luxplan/transport/low_rank_blocks.h"
 #include "luxplan/transport/radiosity.h"
 
 namespace luxplan::transport {
@@ -77,6 +80,7 @@ class BlockMatrix {
   }
   /// The stored block (row group, column group), column-major, or nullptr.
   float* block(std::size_t rowGroup, std::size_t colGroup);
+  bool stores(std::size_t rowGroup, std::size_t colGroup) const { return m_blockOf[rowGroup][colGroup] >= 0; }
   /// The whole column as a dense vector (zero outside stored blocks).
   Eigen::VectorXd denseColumn(std::size_t col) const;
   /// y = M x.
@@ -112,13 +116,24 @@ struct OperatorSettings {
   double solidAngle = 0.02;
   int nodePoints = 4;       ///< irradiance points (one ray each) on an accepted node above a patch
   int batchSamples = 32;    ///< right-hand sides per importance solve
+  /// Importance between two rooms is kept to this relative tolerance: each sample's importance
+  /// on the nodes of another room is projected on a low-rank basis of that block, with a
+  /// residual of at most this share of its norm there (area-weighted L² of the adjoint
+  /// radiosity). 0 keeps those blocks dense.
+  double importanceTolerance = 1e-3;
 };
 
 /// Sizes, work and time of an operator build.
 struct OperatorStats {
   std::size_t samples = 0, candidates = 0, nodes = 0;
   std::size_t storedEntries = 0;     ///< of T
-  std::size_t importanceEntries = 0; ///< of W
+  std::size_t importanceEntries = 0; ///< of W: dense blocks, bases and coefficients
+  std::size_t denseImportanceEntries = 0;  ///< of W's dense blocks (within one room, or all at tolerance 0)
+  std::size_t lowRankBlocks = 0;     ///< blocks of W between two rooms kept at low rank
+  std::size_t lowRankTotal = 0;      ///< Σ of their ranks
+  std::size_t lowRankMost = 0;       ///< largest of their ranks
+  std::size_t lowRankFullEntries = 0;  ///< what those blocks would hold dense
+  double importanceTolerance = 0;    ///< OperatorSettings::importanceTolerance they were built with
   std::size_t memoryBytes = 0;       ///< T and W
   std::uint64_t directRays = 0, lightLinkRays = 0, gatherRays = 0;
   std::uint64_t lightLinks = 0;      ///< accepted light-to-node links, all candidates
@@ -190,6 +205,7 @@ class TransportOperator {
   void addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links, Eigen::Ref<Eigen::VectorXd> column) const;
   std::int32_t roomOf(const Vec3& position) const;
   void buildImportance(Progress& progress);
+  void fillStats();
 
   const RadiosityModel* m_model = nullptr;
   std::vector<GatherPoint> m_samples;
@@ -200,6 +216,7 @@ class TransportOperator {
   std::vector<std::uint32_t> m_nodeRow;     // node → row of W
   std::vector<std::vector<char>> m_interact;  // [group][group]
   BlockMatrix m_WT;  // Wᵀ: samples × nodes (in m_nodeOrder), so a node's importance is a column
+  LowRankBlocks m_WL;  // W's blocks between two rooms (absent from m_WT) unless the tolerance is 0
   BlockMatrix m_T;  // samples × candidates, lx per candidate at its own output
   OperatorStats m_stats;
 };

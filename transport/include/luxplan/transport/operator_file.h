@@ -49,8 +49,8 @@ void writeOperatorFile(const std::filesystem::path& path, std::uint64_t key, std
 class OperatorFile {
  public:
   /// Opens and verifies `path` against `key`. Returns nullopt and sets `reason` (e.g. "no such
-  /// file", "truncated: 1024 of 4096 bytes", "not a luxplan operator file", "format version 2,
-  /// expected 1", "key mismatch (computed for another model or settings)", "checksum mismatch
+  /// file", "truncated: 1024 of 4096 bytes", "not a luxplan operator file", "format version 3,
+  /// expected 2", "key mismatch (computed for another model or settings)", "checksum mismatch
   /// (file corrupt)") when it cannot be used. Reads the whole payload once, for its checksum.
   static std::optional<OperatorFile> open(const std::filesystem::path& path, std::uint64_t key,
                                           std::string& reason);

@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+// Streaming Gram–Schmidt of the importance blocks (see low_rank_builder.h).
+#include "low_rank_builder.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "luxplan/core/error.h"
+
+namespace luxplan::transport {
+
+struct LowRankBuilder::State {
+  std::mutex mutex;
+  bool busy = false;
+  std::size_t next = 0;                         // first sample of the batch to apply next
+  std::map<std::size_t, Eigen::MatrixXf> pending;  // batches that came early, by first sample
+  std::uint32_t sampleGroup = 0, nodeGroup = 0;
+  std::size_t nodes = 0, rank = 0;
+  std::vector<float> basis;                     // orthonormal columns of W/√A, column-major
+  std::vector<std::vector<float>> coefficients;  // per sample of the group, as many as the rank after its batch
+};
+
+LowRankBuilder::LowRankBuilder(std::vector<std::size_t> sampleStart, std::vector<std::size_t> nodeStart,
+                               const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
+                               std::vector<float> sqrtArea, double tolerance)
+    : m_sampleStart(std::move(sampleStart)),
+      m_nodeStart(std::move(nodeStart)),
+      m_pairs(pairs),
+      m_sqrtArea(std::move(sqrtArea)),
+      m_tolerance(tolerance) {
+  LUXPLAN_CHECK(tolerance > 0 && m_sampleStart.size() == m_nodeStart.size() && !m_sampleStart.empty());
+  const std::size_t groups = m_sampleStart.size() - 1;
+  m_blockOf.assign(groups, std::vector<std::int64_t>(groups, -1));
+  for (const auto& [gs, gq] : m_pairs) {
+    LUXPLAN_CHECK(gs < groups && gq < groups && m_blockOf[gs][gq] < 0);
+    m_blockOf[gs][gq] = static_cast<std::int64_t>(m_states.size());
+    auto state = std::make_unique<State>();
+    state->sampleGroup = gs;
+    state->nodeGroup = gq;
+    state->next = m_sampleStart[gs];
+    state->nodes = m_nodeStart[gq + 1] - m_nodeStart[gq];
+    state->coefficients.resize(m_sampleStart[gs + 1] - m_sampleStart[gs]);
+    m_states.push_back(std::move(state));
+  }
+}
+
+LowRankBuilder::~LowRankBuilder() = default;
+
+void LowRankBuilder::add(std::size_t b, std::size_t first, Eigen::MatrixXf values) {
+  State& state = *m_states[b];
+  std::unique_lock lock(state.mutex);
+  state.pending.emplace(first, std::move(values));
+  if (state.busy) return;  // the thread applying this block's batches takes it in turn
+  state.busy = true;
+  for (auto it = state.pending.find(state.next); it != state.pending.end(); it = state.pending.find(state.next)) {
+    Eigen::MatrixXf batch = std::move(it->second);
+    state.pending.erase(it);
+    lock.unlock();
+    apply(state, state.next, batch);
+    lock.lock();
+    state.next += static_cast<std::size_t>(batch.cols());
+  }
+  state.busy = false;
+}
+
+void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) const {
+  const auto n = static_cast<Eigen::Index>(state.nodes);
+  const Eigen::Index m = y.cols();
+  LUXPLAN_CHECK(y.rows() == n);
+  // Into the orthonormal frame of the area-weighted product: y = W / √A.
+  const float* sqrtArea = m_sqrtArea.data() + m_nodeStart[state.nodeGroup];
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index i = 0; i < n; ++i) y(i, j) /= sqrtArea[i];
+  std::vector<double> norm(static_cast<std::size_t>(m));
+  for (Eigen::Index j = 0; j < m; ++j) norm[static_cast<std::size_t>(j)] = y.col(j).cast<double>().norm();
+
+  // Projection on the basis so far, twice: classical Gram–Schmidt loses orthogonality in
+  // float once, a second pass restores it to rounding.
+  Eigen::MatrixXf c = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(state.rank), m);
+  if (state.rank > 0) {
+    const Eigen::Map<const Eigen::MatrixXf> u(state.basis.data(), n, static_cast<Eigen::Index>(state.rank));
+    for (int pass = 0; pass < 2; ++pass) {
+      const Eigen::MatrixXf d = u.transpose() * y;
+      y.noalias() -= u * d;
+      c += d;
+    }
+  }
+  std::vector<std::vector<float>> added(static_cast<std::size_t>(m));
+  for (;;) {
+    // The sample worst represented, relative to its own norm on the block.
+    Eigen::Index worst = -1;
+    double worstRatio = m_tolerance;
+    std::vector<double> residual(static_cast<std::size_t>(m));
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const double nj = norm[static_cast<std::size_t>(j)];
+      if (nj <= 0) continue;
+      const double r = y.col(j).cast<double>().norm();
+      residual[static_cast<std::size_t>(j)] = r;
+      if (r > worstRatio * nj) {
+        worstRatio = r / nj;
+        worst = j;
+      }
+    }
+    if (worst < 0) break;
+    Eigen::VectorXf direction = y.col(worst) / static_cast<float>(residual[static_cast<std::size_t>(worst)]);
+    if (state.rank > 0) {
+      const Eigen::Map<const Eigen::MatrixXf> u(state.basis.data(), n, static_cast<Eigen::Index>(state.rank));
+      direction -= u * (u.transpose() * direction);
+      direction /= direction.norm();
+    }
+    state.basis.insert(state.basis.end(), direction.data(), direction.data() + n);
+    ++state.rank;
+    const Eigen::RowVectorXf d = direction.transpose() * y;
+    y.noalias() -= direction * d;
+    for (Eigen::Index j = 0; j < m; ++j) added[static_cast<std::size_t>(j)].push_back(d[j]);
+  }
+  for (Eigen::Index j = 0; j < m; ++j) {
+    std::vector<float>& k = state.coefficients[first - m_sampleStart[state.sampleGroup] + static_cast<std::size_t>(j)];
+    k.assign(c.col(j).data(), c.col(j).data() + c.rows());
+    k.insert(k.end(), added[static_cast<std::size_t>(j)].begin(), added[static_cast<std::size_t>(j)].end());
+  }
+}
+
+LowRankBlocks LowRankBuilder::finish() {
+  std::vector<LowRankBlocks::Block> blocks;
+  std::vector<float> basis, coefficients;
+  for (std::size_t b = 0; b < m_states.size(); ++b) {
+    State& state = *m_states[b];
+    LUXPLAN_CHECK(state.pending.empty() && !state.busy);
+    const auto [gs, gq] = m_pairs[b];
+    LowRankBlocks::Block block;
+    block.sampleGroup = gs;
+    block.nodeGroup = gq;
+    block.rank = state.rank;
+    blocks.push_back(block);
+    // Node-major, with √A folded back in: a product reads one node's row.
+    const std::size_t r = state.rank, n = state.nodes;
+    const float* sqrtArea = m_sqrtArea.data() + m_nodeStart[gq];
+    const std::size_t base = basis.size();
+    basis.resize(base + n * r);
+    for (std::size_t k = 0; k < r; ++k)
+      for (std::size_t i = 0; i < n; ++i) basis[base + i * r + k] = state.basis[k * n + i] * sqrtArea[i];
+    state.basis = {};
+    for (std::vector<float>& c : state.coefficients) {
+      LUXPLAN_CHECK(c.size() <= r);
+      c.resize(r, 0.0f);  // directions added after its batch
+      coefficients.insert(coefficients.end(), c.begin(), c.end());
+      c = {};
+    }
+  }
+  m_states.clear();
+  return LowRankBlocks::fromParts(m_sampleStart, m_nodeStart, std::move(blocks), std::move(basis),
+                                  std::move(coefficients));
+}
+
+}  // namespace luxplan::transport
