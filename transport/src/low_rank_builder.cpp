@@ -74,15 +74,26 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
   std::vector<double> norm(static_cast<std::size_t>(m));
   for (Eigen::Index j = 0; j < m; ++j) norm[static_cast<std::size_t>(j)] = y.col(j).cast<double>().norm();
 
-  // Projection on the basis so far, twice: classical Gram–Schmidt loses orthogonality in
-  // float once, a second pass restores it to rounding.
+  // Projection on the basis so far. A sample whose residual is then still above the tolerance
+  // is projected a second time, since classical Gram–Schmidt loses orthogonality in float
+  // once ("twice is enough"); the others are represented already and keep their coefficients.
   Eigen::MatrixXf c = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(state.rank), m);
   if (state.rank > 0) {
     const Eigen::Map<const Eigen::MatrixXf> u(state.basis.data(), n, static_cast<Eigen::Index>(state.rank));
-    for (int pass = 0; pass < 2; ++pass) {
-      const Eigen::MatrixXf d = u.transpose() * y;
-      y.noalias() -= u * d;
-      c += d;
+    c = u.transpose() * y;
+    y.noalias() -= u * c;
+    std::vector<Eigen::Index> again;
+    for (Eigen::Index j = 0; j < m; ++j)
+      if (y.col(j).cast<double>().norm() > m_tolerance * norm[static_cast<std::size_t>(j)]) again.push_back(j);
+    if (!again.empty()) {
+      Eigen::MatrixXf z(n, static_cast<Eigen::Index>(again.size()));
+      for (std::size_t k = 0; k < again.size(); ++k) z.col(static_cast<Eigen::Index>(k)) = y.col(again[k]);
+      const Eigen::MatrixXf d = u.transpose() * z;
+      z.noalias() -= u * d;
+      for (std::size_t k = 0; k < again.size(); ++k) {
+        y.col(again[k]) = z.col(static_cast<Eigen::Index>(k));
+        c.col(again[k]) += d.col(static_cast<Eigen::Index>(k));
+      }
     }
   }
   std::vector<std::vector<float>> added(static_cast<std::size_t>(m));
