@@ -198,7 +198,7 @@ std::function<int()> addOperatorCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--importance-tolerance", r.op.importanceTolerance,
                   "Importance between rooms: relative tolerance of its low-rank blocks, 0 keeps them dense "
-                  "(default 1e-3)")
+                  "(default 3e-4)")
       ->check(CLI::Range(0.0, 0.5));
   cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");
   return [options, cmd]() { return cmd->parsed() ? run(*options) : -1; };

@@ -210,7 +210,7 @@ TEST_F(OperatorScene, LowRankImportanceStaysWithinItsTolerance) {
   const Hierarchy& h = s_model->hierarchy();
   for (const double tolerance : {OperatorSettings{}.importanceTolerance, 3e-2}) {
     const TransportOperator low = build(0.02, tolerance);
-    EXPECT_EQ(low.stats().lowRankBlocks, 2u);  // office → archive and archive → office
+    EXPECT_GE(low.stats().lowRankBlocks, 2u);  // office → archive and archive → office, by clusters
     EXPECT_EQ(low.stats().importanceTolerance, tolerance);
     double worstShare = 0;
     for (std::size_t s = 0; s < s_samples.size(); ++s) {
@@ -356,7 +356,7 @@ TEST_F(OperatorScene, CorruptLowRankCacheIsRejected) {
       << reason;
   const std::vector<std::string> names{"T.row_start", "T.col_start", "T.block_groups", "T.block_offsets", "T.data",
                                        "WT.row_start", "WT.col_start", "WT.block_groups", "WT.block_offsets",
-                                       "WT.data", "WL.block_groups", "WL.ranks", "WL.basis", "WL.coefficients",
+                                       "WT.data", "WL.block_groups", "WL.block_rows", "WL.ranks", "WL.basis", "WL.coefficients",
                                        "node_order", "stats"};
   // Rewrites the file with `edit` applied to copies of its arrays (all kept as raw bytes).
   auto rewritten = [&](const std::string& name, auto edit) {
@@ -403,17 +403,20 @@ TEST_F(OperatorScene, CorruptLowRankCacheIsRejected) {
   EXPECT_NE(tooHigh.find("above the block's size"), std::string::npos) << tooHigh;
   const std::string shorter = rewritten("short", [](Copies& c) { c["WL.basis"].second.back() -= 1; });
   EXPECT_NE(shorter.find("do not match the ranks"), std::string::npos) << shorter;
-  const std::string diagonal = rewritten("diagonal", [](Copies& c) {
+  const std::string shifted = rewritten("shifted", [](Copies& c) { c["WL.block_rows"].second[0] += 1; });
+  EXPECT_NE(shifted.find("do not cover the nodes"), std::string::npos) << shifted;
+  const std::string otherRoom = rewritten("other", [](Copies& c) {
     auto& groups = c["WL.block_groups"].second;  // two uint32 per block, packed in the words
     std::uint32_t pair[2];
     std::memcpy(pair, groups.data(), sizeof pair);
-    pair[1] = pair[0];
+    std::swap(pair[0], pair[1]);  // the block's rows now lie outside its node group
     std::memcpy(groups.data(), pair, sizeof pair);
   });
-  EXPECT_NE(diagonal.find("within one room"), std::string::npos) << diagonal;
+  EXPECT_NE(otherRoom.find("do not cover the nodes"), std::string::npos) << otherRoom;
   const std::string dropped = rewritten("dropped", [](Copies& c) {
     c["WL.ranks"].second.back() = 0;  // no low-rank blocks at all: importance between the rooms lost
     c["WL.block_groups"].second.back() = 0;
+    c["WL.block_rows"].second.back() = 0;
     c["WL.basis"].second.back() = 0;
     c["WL.coefficients"].second.back() = 0;
   });

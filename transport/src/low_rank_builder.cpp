@@ -15,30 +15,33 @@ struct LowRankBuilder::State {
   std::size_t next = 0;                         // first sample of the batch to apply next
   std::map<std::size_t, Eigen::MatrixXf> pending;  // batches that came early, by first sample
   std::uint32_t sampleGroup = 0, nodeGroup = 0;
-  std::size_t nodes = 0, rank = 0;
+  std::size_t rowBegin = 0, nodes = 0, rank = 0;
   std::vector<float> basis;                     // orthonormal columns of W/√A, column-major
   std::vector<std::vector<float>> coefficients;  // per sample of the group, as many as the rank after its batch
 };
 
 LowRankBuilder::LowRankBuilder(std::vector<std::size_t> sampleStart, std::vector<std::size_t> nodeStart,
-                               const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs,
-                               std::vector<float> sqrtArea, double tolerance)
+                               std::vector<LowRankBlocks::Block> blocks, std::vector<float> sqrtArea,
+                               double tolerance)
     : m_sampleStart(std::move(sampleStart)),
       m_nodeStart(std::move(nodeStart)),
-      m_pairs(pairs),
+      m_blocks(std::move(blocks)),
       m_sqrtArea(std::move(sqrtArea)),
       m_tolerance(tolerance) {
   LUXPLAN_CHECK(tolerance > 0 && m_sampleStart.size() == m_nodeStart.size() && !m_sampleStart.empty());
   const std::size_t groups = m_sampleStart.size() - 1;
-  m_blockOf.assign(groups, std::vector<std::int64_t>(groups, -1));
-  for (const auto& [gs, gq] : m_pairs) {
-    LUXPLAN_CHECK(gs < groups && gq < groups && m_blockOf[gs][gq] < 0);
-    m_blockOf[gs][gq] = static_cast<std::int64_t>(m_states.size());
+  m_blocksOf.assign(groups, std::vector<std::vector<std::uint32_t>>(groups));
+  for (const LowRankBlocks::Block& b : m_blocks) {
+    const std::uint32_t gs = b.sampleGroup, gq = b.nodeGroup;
+    LUXPLAN_CHECK(gs < groups && gq < groups && b.rowBegin >= m_nodeStart[gq] &&
+                  b.rowBegin + b.rowCount <= m_nodeStart[gq + 1]);
+    m_blocksOf[gs][gq].push_back(static_cast<std::uint32_t>(m_states.size()));
     auto state = std::make_unique<State>();
     state->sampleGroup = gs;
     state->nodeGroup = gq;
+    state->rowBegin = b.rowBegin;
     state->next = m_sampleStart[gs];
-    state->nodes = m_nodeStart[gq + 1] - m_nodeStart[gq];
+    state->nodes = b.rowCount;
     state->coefficients.resize(m_sampleStart[gs + 1] - m_sampleStart[gs]);
     m_states.push_back(std::move(state));
   }
@@ -68,7 +71,7 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
   const Eigen::Index m = y.cols();
   LUXPLAN_CHECK(y.rows() == n);
   // Into the orthonormal frame of the area-weighted product: y = W / √A.
-  const float* sqrtArea = m_sqrtArea.data() + m_nodeStart[state.nodeGroup];
+  const float* sqrtArea = m_sqrtArea.data() + state.rowBegin;
   for (Eigen::Index j = 0; j < m; ++j)
     for (Eigen::Index i = 0; i < n; ++i) y(i, j) /= sqrtArea[i];
   std::vector<double> norm(static_cast<std::size_t>(m));
@@ -138,15 +141,12 @@ LowRankBlocks LowRankBuilder::finish() {
   for (std::size_t b = 0; b < m_states.size(); ++b) {
     State& state = *m_states[b];
     LUXPLAN_CHECK(state.pending.empty() && !state.busy);
-    const auto [gs, gq] = m_pairs[b];
-    LowRankBlocks::Block block;
-    block.sampleGroup = gs;
-    block.nodeGroup = gq;
+    LowRankBlocks::Block block = m_blocks[b];
     block.rank = state.rank;
     blocks.push_back(block);
     // Node-major, with √A folded back in: a product reads one node's row.
     const std::size_t r = state.rank, n = state.nodes;
-    const float* sqrtArea = m_sqrtArea.data() + m_nodeStart[gq];
+    const float* sqrtArea = m_sqrtArea.data() + state.rowBegin;
     const std::size_t base = basis.size();
     basis.resize(base + n * r);
     for (std::size_t k = 0; k < r; ++k)

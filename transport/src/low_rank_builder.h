@@ -25,21 +25,21 @@ namespace luxplan::transport {
 /// depend on the scheduling.
 class LowRankBuilder {
  public:
-  /// `pairs`: the blocks as (sample group, node group); `sqrtArea[row]`: √A (m) of the node at
-  /// each row of W; `tolerance` > 0.
+  /// `blocks`: sample group, node group and node rows of each block (ranks and offsets are
+  /// found); `sqrtArea[row]`: √A (m) of the node at each row of W; `tolerance` > 0.
   LowRankBuilder(std::vector<std::size_t> sampleStart, std::vector<std::size_t> nodeStart,
-                 const std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::vector<float> sqrtArea,
-                 double tolerance);
+                 std::vector<LowRankBlocks::Block> blocks, std::vector<float> sqrtArea, double tolerance);
   ~LowRankBuilder();
 
-  /// Block index of (sample group, node group), or −1.
-  std::int64_t blockOf(std::size_t sampleGroup, std::size_t nodeGroup) const {
-    return m_blockOf[sampleGroup][nodeGroup];
+  /// Indices of the blocks of (sample group, node group), none when it is not kept at low rank.
+  const std::vector<std::uint32_t>& blocksOf(std::size_t sampleGroup, std::size_t nodeGroup) const {
+    return m_blocksOf[sampleGroup][nodeGroup];
   }
+  const LowRankBlocks::Block& block(std::size_t b) const { return m_blocks[b]; }
   /// W of the samples [first, first + values.cols()) on the nodes of block b:
-  /// values(i, j) = W(row nodeStart[node group] + i, sample first + j).
+  /// values(i, j) = W(row rowBegin + i, sample first + j).
   void add(std::size_t b, std::size_t first, Eigen::MatrixXf values);
-  /// The blocks in the order of `pairs`; the builder is left empty.
+  /// The blocks in the order given; the builder is left empty.
   LowRankBlocks finish();
 
  private:
@@ -47,8 +47,8 @@ class LowRankBuilder {
   void apply(State& state, std::size_t first, Eigen::MatrixXf& values) const;
 
   std::vector<std::size_t> m_sampleStart, m_nodeStart;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> m_pairs;
-  std::vector<std::vector<std::int64_t>> m_blockOf;
+  std::vector<LowRankBlocks::Block> m_blocks;
+  std::vector<std::vector<std::vector<std::uint32_t>>> m_blocksOf;
   std::vector<float> m_sqrtArea;
   double m_tolerance;
   std::vector<std::unique_ptr<State>> m_states;

@@ -51,6 +51,33 @@ std::vector<std::vector<char>> interactingGroups(const RadiosityModel& model, st
   return interact;
 }
 
+// Rows of one low-rank block: the nodes of a room are split in halves along the longest extent
+// of their centroids until at most this many remain, so that a block's basis spans one part of
+// the room (the importance that parts far from a sample receive is smooth there, of low rank).
+constexpr std::size_t kClusterNodes = 2048;
+// A room with more samples keeps its own importance in low-rank blocks too (a corridor: samples
+// far along it see a part of it smoothly); in smaller rooms every sample sees every part, and
+// their block stays dense.
+constexpr std::size_t kDenseRoomSamples = 128;
+
+// Splits `nodes` (reordering them) into clusters; appends their sizes.
+void clusterNodes(const Hierarchy& h, std::span<std::uint32_t> nodes, std::vector<std::size_t>& sizes) {
+  if (nodes.size() <= kClusterNodes) {
+    if (!nodes.empty()) sizes.push_back(nodes.size());
+    return;
+  }
+  Eigen::AlignedBox3d box;
+  for (std::uint32_t q : nodes) box.extend(h.node(q).centroid);
+  Eigen::Index axis = 0;
+  box.sizes().maxCoeff(&axis);
+  std::stable_sort(nodes.begin(), nodes.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return h.node(a).centroid[axis] < h.node(b).centroid[axis];
+  });
+  const std::size_t half = nodes.size() / 2;
+  clusterNodes(h, nodes.first(half), sizes);
+  clusterNodes(h, nodes.subspan(half), sizes);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -248,8 +275,8 @@ void TransportOperator::fillStats() {
   m_stats.lowRankMost = m_WL.maxRank();
   m_stats.lowRankFullEntries = 0;
   for (const LowRankBlocks::Block& b : m_WL.blocks())
-    m_stats.lowRankFullEntries += (m_WL.sampleStart()[b.sampleGroup + 1] - m_WL.sampleStart()[b.sampleGroup]) *
-                                  (m_WL.nodeStart()[b.nodeGroup + 1] - m_WL.nodeStart()[b.nodeGroup]);
+    m_stats.lowRankFullEntries +=
+        (m_WL.sampleStart()[b.sampleGroup + 1] - m_WL.sampleStart()[b.sampleGroup]) * b.rowCount;
   m_stats.importanceTolerance = m_settings.importanceTolerance;
   m_stats.memoryBytes = (m_T.storedEntries() + m_stats.importanceEntries) * sizeof(float);
 }
@@ -274,6 +301,19 @@ void TransportOperator::buildImportance(Progress& progress) {
   for (std::uint32_t q = 0; q < nodes; ++q) m_nodeOrder[q] = q;
   std::stable_sort(m_nodeOrder.begin(), m_nodeOrder.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return nodeGroup(a) < nodeGroup(b); });
+  const bool lowRank = m_settings.importanceTolerance > 0;
+  // Within each group, nodes in clusters for the low-rank blocks: [begin, count) of rows.
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> clusters(groups);
+  for (std::size_t k = 0; k < nodes && lowRank;) {
+    std::size_t end = k;
+    while (end < nodes && nodeGroup(m_nodeOrder[end]) == nodeGroup(m_nodeOrder[k])) ++end;
+    std::vector<std::size_t> sizes;
+    clusterNodes(h, std::span(m_nodeOrder).subspan(k, end - k), sizes);
+    for (std::size_t size : sizes) {
+      clusters[nodeGroup(m_nodeOrder[k])].emplace_back(k, size);
+      k += size;
+    }
+  }
   m_nodeRow.assign(nodes, 0);
   for (std::uint32_t k = 0; k < nodes; ++k) {
     m_nodeRow[m_nodeOrder[k]] = k;
@@ -281,22 +321,31 @@ void TransportOperator::buildImportance(Progress& progress) {
   }
   std::vector<std::size_t> sampleGroups;
   for (const GatherPoint& s : m_samples) sampleGroups.push_back(groupOf(s.room));
-  // Dense: the blocks within one room; between two rooms, low rank unless the tolerance is 0.
-  const bool lowRank = m_settings.importanceTolerance > 0;
+  // Low rank unless the tolerance is 0: the blocks between two rooms, and those within a room
+  // of many samples, one per cluster of nodes; the others dense.
   std::vector<std::size_t> sampleStart = groupStarts(sampleGroups, groups, "samples");
   std::vector<std::size_t> nodeStart = groupStarts(nodeGroups, groups, "nodes");
   std::vector<std::vector<char>> dense = m_interact;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> lowRankPairs;
+  std::vector<LowRankBlocks::Block> lowRankBlocks;
   for (std::uint32_t gs = 0; gs < groups; ++gs)
-    for (std::uint32_t gq = 0; gq < groups; ++gq)
-      if (lowRank && gs != gq && m_interact[gs][gq]) {
-        dense[gs][gq] = 0;
-        if (sampleStart[gs + 1] > sampleStart[gs] && nodeStart[gq + 1] > nodeStart[gq])
-          lowRankPairs.emplace_back(gs, gq);
+    for (std::uint32_t gq = 0; gq < groups; ++gq) {
+      const std::size_t samples = sampleStart[gs + 1] - sampleStart[gs];
+      if (!lowRank || !m_interact[gs][gq] || (gs == gq && (samples <= kDenseRoomSamples || clusters[gq].size() < 2)))
+        continue;
+      dense[gs][gq] = 0;
+      if (samples == 0) continue;
+      for (const auto& [begin, count] : clusters[gq]) {
+        LowRankBlocks::Block b;
+        b.sampleGroup = gs;
+        b.nodeGroup = gq;
+        b.rowBegin = begin;
+        b.rowCount = count;
+        lowRankBlocks.push_back(b);
       }
+    }
   std::vector<float> sqrtArea(nodes);
   for (std::uint32_t k = 0; k < nodes; ++k) sqrtArea[k] = static_cast<float>(std::sqrt(h.node(m_nodeOrder[k]).area));
-  LowRankBuilder lowRankBuilder(sampleStart, nodeStart, lowRankPairs, std::move(sqrtArea),
+  LowRankBuilder lowRankBuilder(sampleStart, nodeStart, std::move(lowRankBlocks), std::move(sqrtArea),
                                 lowRank ? m_settings.importanceTolerance : 1.0);
   m_WT = BlockMatrix(std::move(sampleStart), std::move(nodeStart), dense);
 
@@ -362,16 +411,17 @@ void TransportOperator::buildImportance(Progress& progress) {
     }
     // Rows [first, last) of Wᵀ, one stored block (sample group, node group) at a time.
     for (std::size_t nodeGroup = 0; nodeGroup < groups; ++nodeGroup) {
-      const std::int64_t low = lowRank ? lowRankBuilder.blockOf(sampleGroup, nodeGroup) : -1;
-      if (low >= 0) {
-        const std::size_t c0 = m_WT.colStart()[nodeGroup];
-        Eigen::MatrixXf values(static_cast<Eigen::Index>(m_WT.colStart()[nodeGroup + 1] - c0), m);
-        for (Eigen::Index i = 0; i < values.rows(); ++i) {
-          const std::uint32_t q = m_nodeOrder[c0 + static_cast<std::size_t>(i)];
-          for (Eigen::Index j = 0; j < m; ++j)
-            values(i, j) = static_cast<float>(h.node(q).area * solution.radiosity(q, j));
+      if (lowRank && !lowRankBuilder.blocksOf(sampleGroup, nodeGroup).empty()) {
+        for (std::uint32_t low : lowRankBuilder.blocksOf(sampleGroup, nodeGroup)) {
+          const LowRankBlocks::Block& spec = lowRankBuilder.block(low);
+          Eigen::MatrixXf values(static_cast<Eigen::Index>(spec.rowCount), m);
+          for (Eigen::Index i = 0; i < values.rows(); ++i) {
+            const std::uint32_t q = m_nodeOrder[spec.rowBegin + static_cast<std::size_t>(i)];
+            for (Eigen::Index j = 0; j < m; ++j)
+              values(i, j) = static_cast<float>(h.node(q).area * solution.radiosity(q, j));
+          }
+          lowRankBuilder.add(low, first, std::move(values));
         }
-        lowRankBuilder.add(static_cast<std::size_t>(low), first, std::move(values));
         continue;
       }
       float* block = m_WT.block(sampleGroup, nodeGroup);
@@ -513,7 +563,7 @@ void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, d
           e * Eigen::Map<const Eigen::VectorXf>(values, static_cast<Eigen::Index>(count)).cast<double>();
     });
     if (m_WL.empty()) continue;
-    for (std::uint32_t b : m_WL.blocksOfNodeGroup(m_WT.colGroupOf(row))) {
+    for (std::uint32_t b : m_WL.blocksOfRow(row)) {
       const LowRankBlocks::Block& block = m_WL.blocks()[b];
       const float* u = m_WL.basisRow(b, row);
       double* zb = z.data() + block.rankOffset;
@@ -590,7 +640,7 @@ Eigen::VectorXd TransportOperator::importance(std::size_t s) const {
   for (std::size_t b = 0; b < m_WL.blocks().size(); ++b) {
     const LowRankBlocks::Block& block = m_WL.blocks()[b];
     if (s < m_WL.sampleStart()[block.sampleGroup] || s >= m_WL.sampleStart()[block.sampleGroup + 1]) continue;
-    for (std::size_t row = m_WL.nodeStart()[block.nodeGroup]; row < m_WL.nodeStart()[block.nodeGroup + 1]; ++row)
+    for (std::size_t row = block.rowBegin; row < block.rowBegin + block.rowCount; ++row)
       w[m_nodeOrder[row]] = m_WL.value(b, row, s);
   }
   return w;
@@ -701,13 +751,16 @@ void TransportOperator::save(const std::filesystem::path& path) const {
   addParts(arrays, "T.", t, m_T);
   addParts(arrays, "WT.", w, m_WT);
   std::vector<std::uint32_t> lowGroups;
-  std::vector<std::uint64_t> lowRanks;
+  std::vector<std::uint64_t> lowRows, lowRanks;
   for (const LowRankBlocks::Block& b : m_WL.blocks()) {
     lowGroups.push_back(b.sampleGroup);
     lowGroups.push_back(b.nodeGroup);
+    lowRows.push_back(b.rowBegin);
+    lowRows.push_back(b.rowCount);
     lowRanks.push_back(b.rank);
   }
   arrays.push_back({"WL.block_groups", ArrayType::UInt32, lowGroups.data(), lowGroups.size()});
+  arrays.push_back({"WL.block_rows", ArrayType::UInt64, lowRows.data(), lowRows.size()});
   arrays.push_back({"WL.ranks", ArrayType::UInt64, lowRanks.data(), lowRanks.size()});
   arrays.push_back({"WL.basis", ArrayType::Float32, m_WL.basis().data(), m_WL.basis().size()});
   arrays.push_back({"WL.coefficients", ArrayType::Float32, m_WL.coefficients().data(), m_WL.coefficients().size()});
@@ -742,13 +795,17 @@ std::optional<TransportOperator> TransportOperator::load(const std::filesystem::
     }
     {
       const auto lowGroups = file->array<std::uint32_t>("WL.block_groups");
+      const auto lowRows = file->array<std::uint64_t>("WL.block_rows");
       const auto lowRanks = file->array<std::uint64_t>("WL.ranks");
-      if (lowGroups.size() != 2 * lowRanks.size()) throw Error(path.string(), "low-rank block table sizes differ");
+      if (lowGroups.size() != 2 * lowRanks.size() || lowRows.size() != 2 * lowRanks.size())
+        throw Error(path.string(), "low-rank block table sizes differ");
       std::vector<LowRankBlocks::Block> blocks;
       for (std::size_t i = 0; i < lowRanks.size(); ++i) {
         LowRankBlocks::Block b;
         b.sampleGroup = lowGroups[2 * i];
         b.nodeGroup = lowGroups[2 * i + 1];
+        b.rowBegin = lowRows[2 * i];
+        b.rowCount = lowRows[2 * i + 1];
         b.rank = lowRanks[i];
         blocks.push_back(b);
       }

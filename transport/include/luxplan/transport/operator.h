@@ -120,7 +120,7 @@ struct OperatorSettings {
   /// on the nodes of another room is projected on a low-rank basis of that block, with a
   /// residual of at most this share of its norm there (area-weighted L² of the adjoint
   /// radiosity). 0 keeps those blocks dense.
-  double importanceTolerance = 1e-3;
+  double importanceTolerance = 3e-4;
 };
 
 /// Sizes, work and time of an operator build.
