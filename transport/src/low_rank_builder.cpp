@@ -100,23 +100,34 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
     }
   }
   std::vector<std::vector<float>> added(static_cast<std::size_t>(m));
+  // Squared residual norms, downdated as directions are taken out (as in LAPACK's pivoted QR)
+  // and recomputed once they have fallen by 4, or before the batch is declared done.
+  std::vector<double> residual2(static_cast<std::size_t>(m)), exact2(static_cast<std::size_t>(m));
+  auto recompute = [&](Eigen::Index j) {
+    residual2[static_cast<std::size_t>(j)] = exact2[static_cast<std::size_t>(j)] = y.col(j).cast<double>().squaredNorm();
+  };
+  for (Eigen::Index j = 0; j < m; ++j) recompute(j);
+  bool fresh = true;  // residual2 exact for every column
   for (;;) {
     // The sample worst represented, relative to its own norm on the block.
     Eigen::Index worst = -1;
     double worstRatio = m_tolerance;
-    std::vector<double> residual(static_cast<std::size_t>(m));
     for (Eigen::Index j = 0; j < m; ++j) {
       const double nj = norm[static_cast<std::size_t>(j)];
-      if (nj <= 0) continue;
-      const double r = y.col(j).cast<double>().norm();
-      residual[static_cast<std::size_t>(j)] = r;
-      if (r > worstRatio * nj) {
+      const double r = std::sqrt(std::max(0.0, residual2[static_cast<std::size_t>(j)]));
+      if (nj > 0 && r > worstRatio * nj) {
         worstRatio = r / nj;
         worst = j;
       }
     }
-    if (worst < 0) break;
-    Eigen::VectorXf direction = y.col(worst) / static_cast<float>(residual[static_cast<std::size_t>(worst)]);
+    if (worst < 0) {
+      if (fresh) break;
+      for (Eigen::Index j = 0; j < m; ++j) recompute(j);
+      fresh = true;
+      continue;
+    }
+    Eigen::VectorXf direction = y.col(worst);
+    direction /= direction.norm();
     if (state.rank > 0) {
       const Eigen::Map<const Eigen::MatrixXf> u(state.basis.data(), n, static_cast<Eigen::Index>(state.rank));
       direction -= u * (u.transpose() * direction);
@@ -126,7 +137,13 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
     ++state.rank;
     const Eigen::RowVectorXf d = direction.transpose() * y;
     y.noalias() -= direction * d;
-    for (Eigen::Index j = 0; j < m; ++j) added[static_cast<std::size_t>(j)].push_back(d[j]);
+    fresh = false;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      added[static_cast<std::size_t>(j)].push_back(d[j]);
+      double& r2 = residual2[static_cast<std::size_t>(j)];
+      r2 -= static_cast<double>(d[j]) * d[j];
+      if (r2 < 0.25 * exact2[static_cast<std::size_t>(j)] || j == worst) recompute(j);
+    }
   }
   for (Eigen::Index j = 0; j < m; ++j) {
     std::vector<float>& k = state.coefficients[first - m_sampleStart[state.sampleGroup] + static_cast<std::size_t>(j)];
