@@ -13,9 +13,10 @@
 //      light: W(q, s) = A_q B'_q(s) (docs/radiosity.md derives it).
 // Light stays within a room and its neighbours (RadiosityModel::roomsMayInteract), so T and W
 // are stored in blocks for the pairs of rooms that interact: memory follows the rooms, not
-// samples × candidates. T and the blocks of W within one room are dense; W's blocks between two
-// rooms (importance that crossed an opening) are of low rank, kept as a node basis and
-// per-sample coefficients to an explicit relative tolerance (OperatorSettings).
+// samples × candidates. T is dense in its blocks, and so is W within a room of few samples; W's
+// blocks between two rooms (importance that crossed an opening) and within a room of many
+// samples (a corridor) are of low rank, kept per cluster of nodes as a basis and per-sample
+// coefficients to an explicit relative tolerance (OperatorSettings::importanceTolerance).
 #pragma once
 
 #include <Eigen/Core>
@@ -116,10 +117,10 @@ struct OperatorSettings {
   double solidAngle = 0.02;
   int nodePoints = 4;       ///< irradiance points (one ray each) on an accepted node above a patch
   int batchSamples = 32;    ///< right-hand sides per importance solve
-  /// Importance between two rooms is kept to this relative tolerance: each sample's importance
-  /// on the nodes of another room is projected on a low-rank basis of that block, with a
-  /// residual of at most this share of its norm there (area-weighted L² of the adjoint
-  /// radiosity). 0 keeps those blocks dense.
+  /// Importance between two rooms, and within a room of many samples, is kept to this relative
+  /// tolerance: each sample's importance on a cluster of nodes is projected on a low-rank basis
+  /// of that block, with a residual of at most this share of its norm there (area-weighted L²
+  /// of the adjoint radiosity). 0 keeps all of W dense.
   double importanceTolerance = 3e-4;
 };
 
@@ -128,8 +129,8 @@ struct OperatorStats {
   std::size_t samples = 0, candidates = 0, nodes = 0;
   std::size_t storedEntries = 0;     ///< of T
   std::size_t importanceEntries = 0; ///< of W: dense blocks, bases and coefficients
-  std::size_t denseImportanceEntries = 0;  ///< of W's dense blocks (within one room, or all at tolerance 0)
-  std::size_t lowRankBlocks = 0;     ///< blocks of W between two rooms kept at low rank
+  std::size_t denseImportanceEntries = 0;  ///< of W's dense blocks (rooms of few samples, or all at tolerance 0)
+  std::size_t lowRankBlocks = 0;     ///< blocks of W kept at low rank (a sample room × a node cluster)
   std::size_t lowRankTotal = 0;      ///< Σ of their ranks
   std::size_t lowRankMost = 0;       ///< largest of their ranks
   std::size_t lowRankFullEntries = 0;  ///< what those blocks would hold dense
