@@ -32,6 +32,7 @@ add_library(luxplan_core
   io/ifc/mesh_boolean.cpp
   io/ifc/room_type.cpp
   io/ifc/footprint.cpp
+  io/ifc/wall_boundary.cpp
   io/ifc/ifc_reader.cpp
   io/luminaire_file.cpp
   io/project.cpp

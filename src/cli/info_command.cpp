@@ -88,9 +88,14 @@ int runInfo(const InfoOptions& options) {
         {"type", room.type},        {"floor_area_m2", std::abs(signedArea(room.footprint))},
         {"floor_z_m", room.floorZ}, {"height_m", room.height},
         {"footprint", footprint}};
+    if (model->isIfc && model->ifc.wallCentreArea[r])
+      entry["wall_centre_floor_area_m2"] = *model->ifc.wallCentreArea[r];
     if (model->isIfc && model->ifc.declaredFloorArea[r]) {
       entry["declared_floor_area_m2"] = *model->ifc.declaredFloorArea[r];
       entry["declared_quantity"] = model->ifc.declaredFloorAreaName[r];
+      // The declared quantity's measuring rule applied to the geometry, to compare like with like.
+      entry["declared_rule"] = model->ifc.ruleAreaName[r];
+      if (model->ifc.ruleArea[r]) entry["declared_rule_floor_area_m2"] = *model->ifc.ruleArea[r];
     }
     rooms.push_back(entry);
   }
@@ -131,11 +136,23 @@ int runInfo(const InfoOptions& options) {
     std::cout << fmt::format("    {:<24} elevation {:.3f} m, height {:.3f} m\n", s.name,
                              s.elevation, s.height);
   std::cout << fmt::format("  rooms       {}\n", scene.rooms.size());
-  for (const auto& r : rooms)
-    std::cout << fmt::format("    {:<10} {:<22} {:<14} {:<22} {:8.2f} m²  h {:.2f} m\n",
+  for (const auto& r : rooms) {
+    // The footprint's area, then the file's quantity and the same rule measured on the geometry.
+    std::string declared;
+    if (r.contains("declared_floor_area_m2")) {
+      declared = fmt::format("  {} {:.2f} m²", r["declared_quantity"].get<std::string>(),
+                             r["declared_floor_area_m2"].get<double>());
+      if (r.contains("declared_rule_floor_area_m2"))
+        declared +=
+            fmt::format(", by its rule ({}) {:.2f} m²", r["declared_rule"].get<std::string>(),
+                        r["declared_rule_floor_area_m2"].get<double>());
+    }
+    std::cout << fmt::format("    {:<10} {:<22} {:<14} {:<22} {:8.2f} m²  h {:.2f} m{}\n",
                              r["name"].get<std::string>(), r["long_name"].get<std::string>(),
                              r["storey"].get<std::string>(), r["type"].get<std::string>(),
-                             r["floor_area_m2"].get<double>(), r["height_m"].get<double>());
+                             r["floor_area_m2"].get<double>(), r["height_m"].get<double>(),
+                             declared);
+  }
   std::cout << "  elements\n";
   for (const auto& [name, count] : counts) std::cout << fmt::format("    {:<28} {}\n", name, count);
   if (!model->ifc.unsupported.empty())

@@ -15,6 +15,7 @@
 #include "ifc_model.h"
 #include "luxplan/core/error.h"
 #include "step.h"
+#include "wall_boundary.h"
 
 namespace luxplan::io {
 namespace {
@@ -99,6 +100,9 @@ struct SpaceRoom {
   std::optional<double> declaredArea;
   std::string declaredAreaName;
   double footprintArea = 0;
+  std::optional<double> wallCentreArea;  // m², the footprint grown to the walls' centre lines
+  std::optional<double> ruleArea;        // m², by the rule of the stated quantity
+  std::string ruleName;
 };
 
 // Quantities of an IfcElementQuantity that give a floor area, in order of preference: the
@@ -123,6 +127,7 @@ class IfcReader {
     readStoreys();
     readSpaces();  // rooms first: element faces are split and assigned as they are added
     readProducts();
+    measureRoomAreas();
     readLightFixtures();
     warnUnsupported();
 
@@ -138,6 +143,9 @@ class IfcReader {
         report->declaredFloorArea.push_back(s.declaredArea);
         report->declaredFloorAreaName.push_back(s.declaredAreaName);
         report->footprintArea.push_back(s.footprintArea);
+        report->wallCentreArea.push_back(s.wallCentreArea);
+        report->ruleArea.push_back(s.ruleArea);
+        report->ruleAreaName.push_back(s.ruleName);
       }
       report->loadSeconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -159,6 +167,7 @@ class IfcReader {
   std::map<std::string, int> m_counts;
   std::vector<SpaceRoom> m_rooms;
   std::vector<Eigen::AlignedBox2d> m_roomBoxes;  // bounds of each room's footprint
+  std::vector<Mesh> m_wallBodies;                // world meshes (file units) of the walls, uncut
 
   std::unordered_map<std::uint32_t, std::uint32_t>
       m_parent;  // spatial parent (aggregation, containment)
@@ -354,6 +363,9 @@ class IfcReader {
       if (category == Category::Door && m_options.openDoors) continue;
       product.expectAtLeast(7);
       std::vector<Mesh> parts = worldParts(product);
+      // Walls as drawn, before their openings are cut: a room's area reaches into the wall
+      // across a doorway too.
+      if (category == Category::Wall && !parts.empty()) m_wallBodies.push_back(merged(parts));
       if (parts.empty() && m_geometry->hasBody(product.ref(6))) empty.push_back(describe(product));
       cutOpenings(product, parts);
       addElement(product, category, merged(parts));
@@ -738,6 +750,74 @@ class IfcReader {
            " room(s) have a name that matches no room type of the "
            "requirements table and get the type \"unspecified\": " +
            list + "; set \"type\" for them in a project file's \"rooms\"");
+    }
+  }
+
+  // The height (m above the room's floor) at which the walls around a room are cut to find
+  // them. Revit measures rooms at its levels' computation height, 0 above the level by default
+  // (4 ft before Revit 2014); just above the floor finish the walls stand, parapets included.
+  static double sectionHeight(const Room& room) { return std::min(0.1, 0.5 * room.height); }
+  // Walls whose bounds come no closer to a room's footprint than this (m) are not looked at.
+  static constexpr double kWallReach = 1.2;
+
+  // The walls around each room, cut at its section height, and its footprint grown to their
+  // centre lines; then the area by the rule of the quantity the file states.
+  void measureRoomAreas() {
+    std::vector<Eigen::AlignedBox3d> wallBoxes;
+    for (const Mesh& wall : m_wallBodies) {
+      const Eigen::AlignedBox3d box = wall.bounds();
+      wallBoxes.emplace_back(box.min() * m_scale, box.max() * m_scale);
+    }
+    std::vector<std::string> notSimple;
+    for (std::size_t r = 0; r < m_scene.rooms.size(); ++r) {
+      const Room& room = m_scene.rooms[r];
+      SpaceRoom& s = m_rooms[r];
+      const double z = room.floorZ + sectionHeight(room);
+      Eigen::AlignedBox2d reach = m_roomBoxes[r];
+      reach.extend(reach.min() - Vec2(kWallReach, kWallReach));
+      reach.extend(reach.max() + Vec2(kWallReach, kWallReach));
+      std::vector<ifc::WallSection> sections;
+      for (std::size_t w = 0; w < m_wallBodies.size(); ++w) {
+        const Eigen::AlignedBox3d& box = wallBoxes[w];
+        if (box.min().z() > z || box.max().z() < z ||
+            !reach.intersects(Eigen::AlignedBox2d(box.min().head<2>(), box.max().head<2>())))
+          continue;
+        sections.push_back(ifc::horizontalSection(m_wallBodies[w], z, m_scale));
+      }
+      std::vector<const ifc::WallSection*> walls;
+      for (const ifc::WallSection& section : sections) walls.push_back(&section);
+      auto inRoom = [&](const Vec2& p) {
+        for (std::size_t o = 0; o < m_scene.rooms.size(); ++o) {
+          const Room& other = m_scene.rooms[o];
+          if (z < other.floorZ - kRoomZTolerance || z > other.floorZ + other.height) continue;
+          if (m_roomBoxes[o].contains(p) && contains(other.footprint, p)) return true;
+        }
+        return false;
+      };
+      std::vector<double> offsets;
+      for (const ifc::EdgeWall& e : ifc::edgeWalls(room.footprint, walls, inRoom))
+        offsets.push_back(e.walled ? 0.5 * (e.nearFace + e.farFace) : 0.0);
+      if (const auto grown = ifc::offsetEdges(room.footprint, offsets))
+        s.wallCentreArea = signedArea(*grown);
+      else
+        notSimple.push_back(describe(Instance(*m_file, s.id)));
+
+      if (!s.declaredArea) continue;
+      if (s.declaredAreaName == "GSA BIM Area") {
+        s.ruleArea = s.wallCentreArea;
+        s.ruleName = "wall centre";
+      } else {
+        s.ruleArea = s.footprintArea;
+        s.ruleName = "space outline";
+      }
+    }
+    if (!notSimple.empty()) {
+      std::string list;
+      for (const auto& n : notSimple) list += (list.empty() ? "" : ", ") + n;
+      warn(std::to_string(notSimple.size()) +
+           " room(s) have no area to the wall centre lines (their outline, grown to the walls' "
+           "centres, crosses itself): " +
+           list);
     }
   }
 

@@ -36,6 +36,16 @@ struct IfcReport {
   std::vector<std::string> declaredFloorAreaName;
   /// Per room: the floor area of its footprint polygon, m².
   std::vector<double> footprintArea;
+  /// Per room: the area of its footprint grown to the centre lines of the walls around it, m²:
+  /// each edge with a wall right outside moved out to the wall's centre line, the others kept
+  /// (Revit's room area "at wall center"). nullopt when the grown outline crosses itself.
+  std::vector<std::optional<double>> wallCentreArea;
+  /// Per room: the floor area measured on the geometry by the rule the stated quantity follows,
+  /// m²: the footprint's for the IFC base quantities (GrossFloorArea, NetFloorArea, ...), the
+  /// wall centre area for 'GSA BIM Area'. nullopt when the file states no area.
+  std::vector<std::optional<double>> ruleArea;
+  /// Per room: that rule, "space outline" or "wall centre"; empty when the file states no area.
+  std::vector<std::string> ruleAreaName;
   double loadSeconds = 0;  ///< wall time of the whole import, s
 };
 
