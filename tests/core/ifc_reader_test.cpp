@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <numbers>
 
+#include "ifc/ifc_geometry.h"
 #include "ifc/step.h"
+#include "ifc/wall_boundary.h"
 #include "luxplan/core/error.h"
 #include "luxplan/core/text.h"
 #include "luxplan/io/project.h"
@@ -282,6 +284,108 @@ TEST(IfcReader, BadInputNamesFileLineAndEntity) {
   }
 }
 
+// ---- room areas to the wall centre lines -------------------------------------------------
+
+// Closed forms of the polygon grown edge by edge: a rectangle's sides move apart by their
+// offsets; a rectilinear polygon grown by d everywhere gains P d + (convex - concave corners) d².
+TEST(WallBoundary, OffsetEdgesMovesEachEdgeByItsOwnOffset) {
+  const Polygon2 rectangle{{0, 0}, {4, 0}, {4, 3}, {0, 3}};
+  const auto grown = ifc::offsetEdges(rectangle, {0.1, 0.2, 0.0, 0.3});
+  ASSERT_TRUE(grown);
+  EXPECT_NEAR(signedArea(*grown), (4 + 0.2 + 0.3) * (3 + 0.1), 1e-12);
+  EXPECT_NEAR((*grown)[0].x(), -0.3, 1e-12);
+  EXPECT_NEAR((*grown)[0].y(), -0.1, 1e-12);
+  // An L of 12 m², perimeter 16 m, five convex corners and one concave one.
+  const Polygon2 ell{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}};
+  const double d = 0.1;
+  const auto grownEll = ifc::offsetEdges(ell, std::vector<double>(ell.size(), d));
+  ASSERT_TRUE(grownEll);
+  EXPECT_NEAR(signedArea(*grownEll), 12 + 16 * d + (5 - 1) * d * d, 1e-12);
+  // Unmoved edges give the polygon back; edges moved in past each other give none.
+  EXPECT_NEAR(signedArea(*ifc::offsetEdges(ell, std::vector<double>(ell.size(), 0.0))), 12, 1e-12);
+  EXPECT_FALSE(ifc::offsetEdges(rectangle, {-1.0, -0.1, -2.5, -0.1}));
+}
+
+// A room (0..4 m x 0..3 m) with walls of known thickness on three sides, cut by the section.
+TEST(WallBoundary, EdgeWallsFindTheWallRightOutsideEachEdge) {
+  auto box = [](double x0, double y0, double x1, double y1) {
+    ifc::Profile profile;
+    profile.outer = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    return ifc::horizontalSection(ifc::extrudeProfile(profile, Vec3(0, 0, 2.5)), 0.1, 1.0);
+  };
+  const ifc::WallSection south = box(-0.2, -0.3, 4.6, 0.0);   // 0.3 m, the outside beyond
+  const ifc::WallSection lining = box(4.0, -0.3, 4.05, 3.0);  // 0.05 m of furring ...
+  const ifc::WallSection east = box(4.05, -0.3, 4.6, 3.0);    // ... on a 0.55 m wall
+  const ifc::WallSection west = box(-0.2, 0.0, 0.0, 3.0);     // 0.2 m, another room beyond
+  const Polygon2 footprint{{0, 0}, {4, 0}, {4, 3}, {0, 3}};
+  const auto edges = ifc::edgeWalls(footprint, {&south, &lining, &east, &west},
+                                    [](const Vec2& p) { return p.x() < -0.2; });
+  ASSERT_EQ(edges.size(), 4u);
+  EXPECT_TRUE(edges[0].walled);
+  EXPECT_NEAR(edges[0].nearFace, 0.0, 1e-9);
+  EXPECT_NEAR(edges[0].farFace, 0.3, 1e-9);
+  EXPECT_TRUE(edges[0].exterior);
+  // The room is measured to the centre of the lining it touches, not of lining and wall.
+  EXPECT_TRUE(edges[1].walled);
+  EXPECT_NEAR(edges[1].farFace, 0.05, 1e-9);
+  EXPECT_TRUE(edges[1].exterior);
+  EXPECT_FALSE(edges[2].walled);  // open: the footprint's edge stays
+  EXPECT_TRUE(edges[3].walled);
+  EXPECT_NEAR(edges[3].farFace, 0.2, 1e-9);
+  EXPECT_FALSE(edges[3].exterior);
+}
+
+// Two 4 m x 3 m rooms either side of the synthetic model's 0.2 m wall, which has a 2.5 m wide,
+// 2 m high doorway as well as its window: each room grows by half the wall (0.1 m) along the
+// shared 4 m edge only, the doorway included (the walls are taken before their openings are
+// cut), so 12.4 m² by the wall centres; the footprints keep their 12 m².
+TEST(IfcReader, TwoRoomsShareTheirWallToItsCentreLine) {
+  for (const auto& [unit, metres] : {std::pair{kMetre, 1.0}, std::pair{kFoot, 0.3048}}) {
+    SCOPED_TRACE(metres);
+    auto L = [&](double m) {
+      char buffer[64];
+      std::snprintf(buffer, sizeof buffer, "%.9f", m / metres);
+      return std::string(buffer);
+    };
+    const std::string secondRoom =
+        "#80=IFCRECTANGLEPROFILEDEF(.AREA.,$,#81," + L(4) + "," + L(3) +
+        ");\n#81=IFCAXIS2PLACEMENT2D(#82,$);\n#82=IFCCARTESIANPOINT((" + L(2) + "," + L(-1.5) +
+        "));\n#83=IFCEXTRUDEDAREASOLID(#80,#11,#33," + L(2.5) +
+        ");\n#84=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#83));\n"
+        "#85=IFCPRODUCTDEFINITIONSHAPE($,$,(#84));\n"
+        "#86=IFCSPACE('space2-guid',$,'R2',$,$,#12,#85,'Office',.ELEMENT.,.INTERNAL.,$);\n"
+        "#87=IFCRELAGGREGATES('a2',$,$,$,#20,(#86));\n"
+        "#88=IFCQUANTITYAREA('GSA BIM Area',$,$,12.4,$);\n"
+        "#89=IFCELEMENTQUANTITY('q2',$,'GSA Space Areas',$,$,(#88));\n"
+        "#90=IFCRELDEFINESBYPROPERTIES('d2',$,$,$,(#86),#89);\n"
+        "#91=IFCRECTANGLEPROFILEDEF(.AREA.,$,#92," +
+        L(2.5) + "," + L(2) + ");\n#92=IFCAXIS2PLACEMENT2D(#93,$);\n#93=IFCCARTESIANPOINT((" +
+        L(2) + "," + L(-1) + "));\n#94=IFCEXTRUDEDAREASOLID(#91,#43,#33," + L(0.4) +
+        ");\n#95=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#94));\n"
+        "#96=IFCPRODUCTDEFINITIONSHAPE($,$,(#95));\n"
+        "#97=IFCOPENINGELEMENT('door-opening-guid',$,'O2',$,$,#12,#96,$,.OPENING.);\n"
+        "#98=IFCRELVOIDSELEMENT('v2',$,$,$,#37,#97);\n";
+    const auto file = writeTemp("two-rooms.ifc", syntheticIfc(metres, unit, secondRoom));
+    Diagnostics d;
+    IfcReport report;
+    const Scene scene = readIfc(file, IfcOptions{}, d, &report);
+    EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
+    ASSERT_EQ(scene.rooms.size(), 2u);
+    for (std::size_t r = 0; r < 2; ++r) {
+      SCOPED_TRACE(scene.rooms[r].name);
+      // Coordinates written with 9 decimals in file units bound the error.
+      EXPECT_NEAR(signedArea(scene.rooms[r].footprint), 12.0, 1e-6);
+      ASSERT_TRUE(report.wallCentreArea[r]);
+      EXPECT_NEAR(*report.wallCentreArea[r], 12.0 + 4 * 0.1, 1e-6);
+    }
+    // R1 states a NetFloorArea, measured at the space's outline; R2 a 'GSA BIM Area'.
+    EXPECT_EQ(report.ruleAreaName[0], "space outline");
+    EXPECT_NEAR(*report.ruleArea[0], 12.0, 1e-6);
+    EXPECT_EQ(report.ruleAreaName[1], "wall centre");
+    EXPECT_NEAR(*report.ruleArea[1], 12.4, 1e-6);
+  }
+}
+
 TEST(IfcReader, RoomTypesFromEnglishAndGermanNames) {
   EXPECT_EQ(roomTypeFromName("Schlafzimmer"), "residential.bedroom");
   EXPECT_EQ(roomTypeFromName("Bad"), "residential.bathroom");
@@ -334,27 +438,40 @@ Loaded load(const char* name) {
   return l;
 }
 
-// Relative errors of each room's footprint area against the floor area the file states (one
-// row printed per room); fails when a room states none.
-std::vector<double> areaErrors(const Loaded& l) {
-  std::vector<double> errors;
+// Relative errors against the floor area the file states, of each room's footprint area and of
+// its area measured by the stated quantity's rule (one row printed per room, then the largest
+// and the median of each); fails when a room states none.
+struct AreaErrors {
+  std::vector<double> footprint, byRule;
+};
+
+AreaErrors areaErrors(const Loaded& l) {
+  AreaErrors errors;
   for (std::size_t r = 0; r < l.scene.rooms.size(); ++r) {
     const Room& room = l.scene.rooms[r];
     EXPECT_TRUE(l.report.declaredFloorArea[r]) << room.name << " states no floor area";
-    if (!l.report.declaredFloorArea[r]) continue;
+    EXPECT_TRUE(l.report.ruleArea[r]) << room.name << " has no area by the stated rule";
+    if (!l.report.declaredFloorArea[r] || !l.report.ruleArea[r]) continue;
     const double declared = *l.report.declaredFloorArea[r];
-    const double geometric = signedArea(room.footprint);
-    errors.push_back(std::abs(geometric - declared) / declared);
-    std::printf("  %-8s %-22s %-14s %-22s %8.3f m² (file %8.3f m², %s) %6.3f %%\n",
-                room.name.c_str(), room.longName.c_str(), room.storey.c_str(), room.type.c_str(),
-                geometric, declared, l.report.declaredFloorAreaName[r].c_str(),
-                100 * errors.back());
+    const double footprint = signedArea(room.footprint);
+    const double byRule = *l.report.ruleArea[r];
+    errors.footprint.push_back(std::abs(footprint - declared) / declared);
+    errors.byRule.push_back(std::abs(byRule - declared) / declared);
+    std::printf(
+        "  %-8s %-16s %-13s file %8.3f m² (%s) | footprint %8.3f m² %6.2f %% | %s %8.3f m² %6.3f "
+        "%%\n",
+        room.name.c_str(), room.longName.c_str(), room.storey.c_str(), declared,
+        l.report.declaredFloorAreaName[r].c_str(), footprint, 100 * errors.footprint.back(),
+        l.report.ruleAreaName[r].c_str(), byRule, 100 * errors.byRule.back());
   }
-  std::vector<double> sorted = errors;
-  std::sort(sorted.begin(), sorted.end());
-  if (!sorted.empty())
-    std::printf("  area error: max %.3f %%, median %.3f %%\n", 100 * sorted.back(),
-                100 * sorted[sorted.size() / 2]);
+  for (const auto& [what, values] :
+       {std::pair{"footprint", errors.footprint}, std::pair{"by the stated rule", errors.byRule}}) {
+    std::vector<double> sorted = values;
+    std::sort(sorted.begin(), sorted.end());
+    if (!sorted.empty())
+      std::printf("  area error, %s: max %.3f %%, median %.3f %%\n", what, 100 * sorted.back(),
+                  100 * sorted[sorted.size() / 2]);
+  }
   return errors;
 }
 
@@ -372,11 +489,14 @@ TEST(IfcFiles, FzkHausHasItsSevenRoomsWithTheirAreas) {
   EXPECT_EQ(l.spaces, 7u);
   ASSERT_EQ(l.scene.rooms.size(), l.spaces);
   // GrossFloorArea (BaseQuantities) is the area inside the space's outline, so the footprint
-  // must agree with it up to the file's rounding.
+  // must agree with it up to the file's rounding, and it is the area by the quantity's rule.
   const auto errors = areaErrors(l);
-  ASSERT_EQ(errors.size(), l.spaces);
-  for (std::size_t r = 0; r < errors.size(); ++r)
-    EXPECT_LE(errors[r], 0.03) << l.scene.rooms[r].name;
+  ASSERT_EQ(errors.byRule.size(), l.spaces);
+  for (std::size_t r = 0; r < errors.byRule.size(); ++r) {
+    EXPECT_EQ(l.report.ruleAreaName[r], "space outline");
+    EXPECT_LE(errors.footprint[r], 0.03) << l.scene.rooms[r].name;
+    EXPECT_LE(errors.byRule[r], 0.03) << l.scene.rooms[r].name;
+  }
   EXPECT_EQ(l.scene.storeys.size(), 2u);
   EXPECT_EQ(l.report.elementCounts.at("IfcWallStandardCase"), 13);
   EXPECT_EQ(l.report.elementCounts.at("IfcDoor"), 5);
@@ -472,15 +592,18 @@ TEST(IfcFiles, DuplexHasItsTwentyOneRoomsWithTheirAreas) {
   EXPECT_EQ(l.spaces, 21u);
   ASSERT_EQ(l.scene.rooms.size(), l.spaces);
   // Duplex states each room's 'GSA BIM Area' (the same value as its Revit 'Area' property),
-  // which is 7-23 % larger than the IfcSpace bodies: the bodies stop at the wall finish, the
-  // stated area is measured further out (the extrusion profiles' own shoelace areas equal the
-  // footprints). So the 3 % agreement holds for no room; what is checked is that the
-  // difference is a strip along the room's perimeter, wider than 0.05 m and narrower than half
-  // of the thickest wall (duplex's wall layer sets are 0.124 m to about 0.55 m thick).
+  // which is 7-23 % larger than the IfcSpace bodies: the bodies, and so the footprints, stop at
+  // the wall finish, while the file's Revit project measures rooms at the wall centre lines.
+  // The footprint grown to the centre line of each edge's wall comes within 3 % of the stated
+  // area in every room (measured: max 1.14 %, median 0.00 %).
   const auto errors = areaErrors(l);
-  ASSERT_EQ(errors.size(), l.spaces);
+  ASSERT_EQ(errors.byRule.size(), l.spaces);
   for (std::size_t r = 0; r < l.scene.rooms.size(); ++r) {
     const Room& room = l.scene.rooms[r];
+    EXPECT_EQ(l.report.ruleAreaName[r], "wall centre") << room.name;
+    EXPECT_LE(errors.byRule[r], 0.03) << room.name;
+    // The footprint stays the finish outline: smaller by a strip along the room's perimeter,
+    // wider than 0.05 m and narrower than half of the thickest wall (0.55 m).
     const double strip =
         (*l.report.declaredFloorArea[r] - signedArea(room.footprint)) / perimeter(room.footprint);
     EXPECT_GT(strip, 0.05) << room.name;
