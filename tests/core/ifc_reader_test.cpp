@@ -595,7 +595,8 @@ TEST(IfcFiles, DuplexHasItsTwentyOneRoomsWithTheirAreas) {
   // which is 7-23 % larger than the IfcSpace bodies: the bodies, and so the footprints, stop at
   // the wall finish, while the file's Revit project measures rooms at the wall centre lines.
   // The footprint grown to the centre line of each edge's wall comes within 3 % of the stated
-  // area in every room (measured: max 1.14 %, median 0.00 %).
+  // area in every room (measured: 19 rooms to 0.001 %; the living rooms +0.25 % and kitchens
+  // -0.15 %, which share an edge without a wall, where Revit draws a separation line).
   const auto errors = areaErrors(l);
   ASSERT_EQ(errors.byRule.size(), l.spaces);
   for (std::size_t r = 0; r < l.scene.rooms.size(); ++r) {

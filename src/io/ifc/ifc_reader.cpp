@@ -167,7 +167,11 @@ class IfcReader {
   std::map<std::string, int> m_counts;
   std::vector<SpaceRoom> m_rooms;
   std::vector<Eigen::AlignedBox2d> m_roomBoxes;  // bounds of each room's footprint
-  std::vector<Mesh> m_wallBodies;                // world meshes (file units) of the walls, uncut
+  struct WallBody {
+    Mesh mesh;                                      // world, file units, uncut
+    std::optional<std::array<Vec2, 2>> centreLine;  // world point and direction, m
+  };
+  std::vector<WallBody> m_wallBodies;
 
   std::unordered_map<std::uint32_t, std::uint32_t>
       m_parent;  // spatial parent (aggregation, containment)
@@ -176,6 +180,7 @@ class IfcReader {
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>>
       m_quantities;                                              // object -> IfcElementQuantity
   std::unordered_map<std::uint32_t, std::string> m_storeyNames;  // storey id -> Scene name
+  std::unordered_map<std::uint32_t, std::uint32_t> m_materials;  // object -> its material
 
   void warn(const std::string& message) { m_diagnostics.warn(m_name + ": " + message); }
 
@@ -209,6 +214,13 @@ class IfcReader {
       const Instance rel(f, id);
       rel.expectAtLeast(6);
       m_openings[rel.ref(4).id()].push_back(rel.ref(5).id());
+    }
+    for (auto id : f.ofType("IFCRELASSOCIATESMATERIAL")) {
+      const Instance rel(f, id);
+      rel.expectAtLeast(6);
+      if (rel.isUnset(5)) continue;
+      const auto material = rel.ref(5).id();
+      for (const Instance& object : rel.refs(4)) m_materials.emplace(object.id(), material);
     }
     for (auto id : f.ofType("IFCRELDEFINESBYPROPERTIES")) {
       const Instance rel(f, id);
@@ -365,7 +377,8 @@ class IfcReader {
       std::vector<Mesh> parts = worldParts(product);
       // Walls as drawn, before their openings are cut: a room's area reaches into the wall
       // across a doorway too.
-      if (category == Category::Wall && !parts.empty()) m_wallBodies.push_back(merged(parts));
+      if (category == Category::Wall && !parts.empty())
+        m_wallBodies.push_back({merged(parts), layerCentreLine(product)});
       if (parts.empty() && m_geometry->hasBody(product.ref(6))) empty.push_back(describe(product));
       cutOpenings(product, parts);
       addElement(product, category, merged(parts));
@@ -654,6 +667,28 @@ class IfcReader {
     }
   }
 
+  // The middle of a wall's material layers (IfcMaterialLayerSetUsage across its local y axis,
+  // the axis running along local x) in world coordinates, m; nullopt when the file gives no
+  // such layer set or the wall's axis is not horizontal.
+  std::optional<std::array<Vec2, 2>> layerCentreLine(const Instance& wall) {
+    const auto material = m_materials.find(wall.id());
+    if (material == m_materials.end() || wall.isUnset(5)) return std::nullopt;
+    const Instance usage(*m_file, material->second);
+    if (!usage.is("IFCMATERIALLAYERSETUSAGE")) return std::nullopt;
+    usage.expectAtLeast(4);
+    if (usage.enumeration(1) != "AXIS2") return std::nullopt;
+    double thickness = 0;
+    for (const Instance& layer : usage.ref(0).refs(0)) thickness += layer.number(1);
+    const double sense = usage.enumeration(2) == "NEGATIVE" ? -1.0 : 1.0;
+    const double middle = usage.number(3) + sense * 0.5 * thickness;
+    const Transform& placement = m_placements->world(wall.ref(5));
+    const Vec3 point = placement * Vec3(0, middle, 0);
+    const Vec3 along = placement.linear() * Vec3(1, 0, 0);
+    if (along.head<2>().norm() < 1e-9 || std::abs(along.normalized().z()) > 1e-6)
+      return std::nullopt;
+    return std::array<Vec2, 2>{point.head<2>() * m_scale, along.head<2>().normalized()};
+  }
+
   // ---- rooms ----------------------------------------------------------------------------------
 
   std::optional<double> declaredArea(std::uint32_t space, std::string& quantityName) const {
@@ -764,8 +799,8 @@ class IfcReader {
   // centre lines; then the area by the rule of the quantity the file states.
   void measureRoomAreas() {
     std::vector<Eigen::AlignedBox3d> wallBoxes;
-    for (const Mesh& wall : m_wallBodies) {
-      const Eigen::AlignedBox3d box = wall.bounds();
+    for (const WallBody& wall : m_wallBodies) {
+      const Eigen::AlignedBox3d box = wall.mesh.bounds();
       wallBoxes.emplace_back(box.min() * m_scale, box.max() * m_scale);
     }
     std::vector<std::string> notSimple;
@@ -782,7 +817,8 @@ class IfcReader {
         if (box.min().z() > z || box.max().z() < z ||
             !reach.intersects(Eigen::AlignedBox2d(box.min().head<2>(), box.max().head<2>())))
           continue;
-        sections.push_back(ifc::horizontalSection(m_wallBodies[w], z, m_scale));
+        sections.push_back(ifc::horizontalSection(m_wallBodies[w].mesh, z, m_scale));
+        sections.back().centreLine = m_wallBodies[w].centreLine;
       }
       std::vector<const ifc::WallSection*> walls;
       for (const ifc::WallSection& section : sections) walls.push_back(&section);
@@ -796,7 +832,7 @@ class IfcReader {
       };
       std::vector<double> offsets;
       for (const ifc::EdgeWall& e : ifc::edgeWalls(room.footprint, walls, inRoom))
-        offsets.push_back(e.walled ? 0.5 * (e.nearFace + e.farFace) : 0.0);
+        offsets.push_back(e.walled ? e.centre : 0.0);
       if (const auto grown = ifc::offsetEdges(room.footprint, offsets))
         s.wallCentreArea = signedArea(*grown);
       else

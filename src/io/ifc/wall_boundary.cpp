@@ -17,6 +17,8 @@ constexpr double kWallGap = 0.03;
 constexpr double kMaxWallThickness = 1.0;
 /// Material reaching less far out than this (m) is the edge's own neighbour, not its wall.
 constexpr double kMinWallReach = 0.005;
+/// A wall's stated centre line counts as parallel to an edge within this sine (about 0.6°).
+constexpr double kParallel = 0.01;
 /// Sections closer than this (m) touch: a wall's lining and the wall behind it.
 constexpr double kTouching = 1e-3;
 /// How far beyond a wall's far face (m) a point is looked up in the rooms.
@@ -24,10 +26,11 @@ constexpr double kBeyondWall = 0.1;
 
 struct Interval {
   double start, end;
+  const WallSection* wall;
 };
 
 struct Hit {
-  double nearFace, farFace;
+  double nearFace, farFace, centre;
   bool exterior;
 };
 
@@ -106,7 +109,7 @@ std::vector<EdgeWall> edgeWalls(const Polygon2& footprint,
         if (crossings.size() % 2) continue;  // the line grazes a vertex: no reliable answer
         std::sort(crossings.begin(), crossings.end());
         for (std::size_t k = 0; k + 1 < crossings.size(); k += 2)
-          intervals.push_back({crossings[k], crossings[k + 1]});
+          intervals.push_back({crossings[k], crossings[k + 1], wall});
       }
       // The wall right outside: the material starting nearest to the edge. A wall lined by
       // another (furring on a party wall) ends where the lining ends: each is a wall of its own,
@@ -131,17 +134,26 @@ std::vector<EdgeWall> edgeWalls(const Polygon2& footprint,
             grew = true;
           }
       }
-      hits.push_back({nearest->start, nearest->end, !inRoom(p + (beyond + kBeyondWall) * normal)});
+      double centre = 0.5 * (nearest->start + nearest->end);
+      if (const auto& line = nearest->wall->centreLine;
+          line && std::abs(cross((*line)[1], along)) < kParallel) {
+        const double stated = ((*line)[0] - p).dot(normal);
+        if (stated > nearest->start && stated < nearest->start + kMaxWallThickness) centre = stated;
+      }
+      hits.push_back(
+          {nearest->start, nearest->end, centre, !inRoom(p + (beyond + kBeyondWall) * normal)});
     }
     if (2 * hits.size() <= static_cast<std::size_t>(samples)) continue;
-    std::vector<double> nearFaces, farFaces;
+    std::vector<double> nearFaces, farFaces, centres;
     std::size_t exterior = 0;
     for (const Hit& h : hits) {
       nearFaces.push_back(h.nearFace);
       farFaces.push_back(h.farFace);
+      centres.push_back(h.centre);
       exterior += h.exterior;
     }
-    result[i] = {true, median(nearFaces), median(farFaces), 2 * exterior > hits.size()};
+    result[i] = {true, median(nearFaces), median(farFaces), median(centres),
+                 2 * exterior > hits.size()};
   }
   return result;
 }
