@@ -335,37 +335,45 @@ TEST(WallBoundary, EdgeWallsFindTheWallRightOutsideEachEdge) {
   EXPECT_FALSE(edges[3].exterior);
 }
 
-// Two 4 m x 3 m rooms either side of the synthetic model's 0.2 m wall, which has a 2.5 m wide,
-// 2 m high doorway as well as its window: each room grows by half the wall (0.1 m) along the
-// shared 4 m edge only, the doorway included (the walls are taken before their openings are
-// cut), so 12.4 m² by the wall centres; the footprints keep their 12 m².
+// The synthetic model with a second 4 m x 3 m room on the wall's other side (y from -3 to 0,
+// stating a 'GSA BIM Area'), a 2.5 m wide, 2 m high doorway in the wall as well as its window,
+// and whatever `extra` adds.
+std::string twoRoomsIfc(double metresPerUnit, const std::string& unitEntities,
+                        const std::string& extra = "") {
+  auto L = [&](double metres) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.9f", metres / metresPerUnit);
+    return std::string(buffer);
+  };
+  return syntheticIfc(
+      metresPerUnit, unitEntities,
+      "#80=IFCRECTANGLEPROFILEDEF(.AREA.,$,#81," + L(4) + "," + L(3) +
+          ");\n#81=IFCAXIS2PLACEMENT2D(#82,$);\n#82=IFCCARTESIANPOINT((" + L(2) + "," + L(-1.5) +
+          "));\n#83=IFCEXTRUDEDAREASOLID(#80,#11,#33," + L(2.5) +
+          ");\n#84=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#83));\n"
+          "#85=IFCPRODUCTDEFINITIONSHAPE($,$,(#84));\n"
+          "#86=IFCSPACE('space2-guid',$,'R2',$,$,#12,#85,'Office',.ELEMENT.,.INTERNAL.,$);\n"
+          "#87=IFCRELAGGREGATES('a2',$,$,$,#20,(#86));\n"
+          "#88=IFCQUANTITYAREA('GSA BIM Area',$,$,12.4,$);\n"
+          "#89=IFCELEMENTQUANTITY('q2',$,'GSA Space Areas',$,$,(#88));\n"
+          "#90=IFCRELDEFINESBYPROPERTIES('d2',$,$,$,(#86),#89);\n"
+          "#91=IFCRECTANGLEPROFILEDEF(.AREA.,$,#92," +
+          L(2.5) + "," + L(2) + ");\n#92=IFCAXIS2PLACEMENT2D(#93,$);\n#93=IFCCARTESIANPOINT((" +
+          L(2) + "," + L(-1) + "));\n#94=IFCEXTRUDEDAREASOLID(#91,#43,#33," + L(0.4) +
+          ");\n#95=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#94));\n"
+          "#96=IFCPRODUCTDEFINITIONSHAPE($,$,(#95));\n"
+          "#97=IFCOPENINGELEMENT('door-opening-guid',$,'O2',$,$,#12,#96,$,.OPENING.);\n"
+          "#98=IFCRELVOIDSELEMENT('v2',$,$,$,#37,#97);\n" +
+          extra);
+}
+
+// Each room grows by half the 0.2 m wall (0.1 m) along the shared 4 m edge only, the doorway
+// included (the walls are taken before their openings are cut): 12.4 m² by the wall centres;
+// the footprints keep their 12 m².
 TEST(IfcReader, TwoRoomsShareTheirWallToItsCentreLine) {
   for (const auto& [unit, metres] : {std::pair{kMetre, 1.0}, std::pair{kFoot, 0.3048}}) {
     SCOPED_TRACE(metres);
-    auto L = [&](double m) {
-      char buffer[64];
-      std::snprintf(buffer, sizeof buffer, "%.9f", m / metres);
-      return std::string(buffer);
-    };
-    const std::string secondRoom =
-        "#80=IFCRECTANGLEPROFILEDEF(.AREA.,$,#81," + L(4) + "," + L(3) +
-        ");\n#81=IFCAXIS2PLACEMENT2D(#82,$);\n#82=IFCCARTESIANPOINT((" + L(2) + "," + L(-1.5) +
-        "));\n#83=IFCEXTRUDEDAREASOLID(#80,#11,#33," + L(2.5) +
-        ");\n#84=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#83));\n"
-        "#85=IFCPRODUCTDEFINITIONSHAPE($,$,(#84));\n"
-        "#86=IFCSPACE('space2-guid',$,'R2',$,$,#12,#85,'Office',.ELEMENT.,.INTERNAL.,$);\n"
-        "#87=IFCRELAGGREGATES('a2',$,$,$,#20,(#86));\n"
-        "#88=IFCQUANTITYAREA('GSA BIM Area',$,$,12.4,$);\n"
-        "#89=IFCELEMENTQUANTITY('q2',$,'GSA Space Areas',$,$,(#88));\n"
-        "#90=IFCRELDEFINESBYPROPERTIES('d2',$,$,$,(#86),#89);\n"
-        "#91=IFCRECTANGLEPROFILEDEF(.AREA.,$,#92," +
-        L(2.5) + "," + L(2) + ");\n#92=IFCAXIS2PLACEMENT2D(#93,$);\n#93=IFCCARTESIANPOINT((" +
-        L(2) + "," + L(-1) + "));\n#94=IFCEXTRUDEDAREASOLID(#91,#43,#33," + L(0.4) +
-        ");\n#95=IFCSHAPEREPRESENTATION($,'Body','SweptSolid',(#94));\n"
-        "#96=IFCPRODUCTDEFINITIONSHAPE($,$,(#95));\n"
-        "#97=IFCOPENINGELEMENT('door-opening-guid',$,'O2',$,$,#12,#96,$,.OPENING.);\n"
-        "#98=IFCRELVOIDSELEMENT('v2',$,$,$,#37,#97);\n";
-    const auto file = writeTemp("two-rooms.ifc", syntheticIfc(metres, unit, secondRoom));
+    const auto file = writeTemp("two-rooms.ifc", twoRoomsIfc(metres, unit));
     Diagnostics d;
     IfcReport report;
     const Scene scene = readIfc(file, IfcOptions{}, d, &report);
@@ -383,6 +391,31 @@ TEST(IfcReader, TwoRoomsShareTheirWallToItsCentreLine) {
     EXPECT_NEAR(*report.ruleArea[0], 12.0, 1e-6);
     EXPECT_EQ(report.ruleAreaName[1], "wall centre");
     EXPECT_NEAR(*report.ruleArea[1], 12.4, 1e-6);
+  }
+}
+
+// The same wall with a material layer set 0.3 m thick from its axis (y = 0) towards +y: its
+// body is 0.2 m thick (trimmed, as where another wall overlaps), its centre line is at y = 0.15,
+// so R1 (from y = 0.2) grows by 0.05 m and R2 (up to y = 0) by 0.15 m along the 4 m edge.
+TEST(IfcReader, AWallsCentreLineIsTheMiddleOfItsLayers) {
+  for (const auto& [unit, metres] : {std::pair{kMetre, 1.0}, std::pair{kFoot, 0.3048}}) {
+    SCOPED_TRACE(metres);
+    char thickness[64];
+    std::snprintf(thickness, sizeof thickness, "%.9f", 0.3 / metres);
+    const std::string layers = "#100=IFCMATERIAL('Masonry',$,$);\n#101=IFCMATERIALLAYER(#100," +
+                               std::string(thickness) +
+                               ",$,$,$,$,$);\n"
+                               "#102=IFCMATERIALLAYERSET((#101),'Wall 300',$);\n"
+                               "#103=IFCMATERIALLAYERSETUSAGE(#102,.AXIS2.,.POSITIVE.,0.,$);\n"
+                               "#104=IFCRELASSOCIATESMATERIAL('m',$,$,$,(#37),#103);\n";
+    const auto file = writeTemp("two-rooms-layers.ifc", twoRoomsIfc(metres, unit, layers));
+    Diagnostics d;
+    IfcReport report;
+    const Scene scene = readIfc(file, IfcOptions{}, d, &report);
+    ASSERT_EQ(scene.rooms.size(), 2u);
+    ASSERT_TRUE(report.wallCentreArea[0] && report.wallCentreArea[1]);
+    EXPECT_NEAR(*report.wallCentreArea[0], 12.0 + 4 * 0.05, 1e-6);
+    EXPECT_NEAR(*report.wallCentreArea[1], 12.0 + 4 * 0.15, 1e-6);
   }
 }
 
