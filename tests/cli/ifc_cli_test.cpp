@@ -37,16 +37,24 @@ TEST(CliIfc, InfoDescribesRoomsStoreysAndElements) {
   const CliRun run = luxplan("info " + kFzk + " --json " + (dir / "info.json").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("Schlafzimmer"));
+  EXPECT_THAT(run.output,
+              HasSubstr("GrossFloorArea 22.07 m², by its rule (space outline) 22.07 m²"));
   const nlohmann::json doc = readJson(dir / "info.json");
   EXPECT_EQ(doc["schema"], "IFC4");
   EXPECT_EQ(doc["units"]["length"], "m");
   EXPECT_EQ(doc["storeys"].size(), 2u);
   ASSERT_EQ(doc["rooms"].size(), 7u);
   for (const auto& room : doc["rooms"]) {
-    for (const char* key :
-         {"name", "long_name", "guid", "storey", "type", "floor_area_m2", "height_m"})
+    for (const char* key : {"name", "long_name", "guid", "storey", "type", "floor_area_m2",
+                            "height_m", "wall_centre_floor_area_m2", "declared_floor_area_m2",
+                            "declared_quantity", "declared_rule", "declared_rule_floor_area_m2"})
       EXPECT_TRUE(room.contains(key)) << key;
     EXPECT_GT(room["floor_area_m2"].get<double>(), 5.0);
+    // GrossFloorArea is measured on the space's outline: the footprint's own area.
+    EXPECT_EQ(room["declared_rule"], "space outline");
+    EXPECT_DOUBLE_EQ(room["declared_rule_floor_area_m2"].get<double>(),
+                     room["floor_area_m2"].get<double>());
+    EXPECT_GT(room["wall_centre_floor_area_m2"].get<double>(), room["floor_area_m2"].get<double>());
     EXPECT_EQ(room["guid"].get<std::string>().size(), 22u);  // IFC GlobalId
   }
   EXPECT_EQ(doc["element_counts"]["IfcWallStandardCase"], 13);
