@@ -789,8 +789,9 @@ class IfcReader {
   }
 
   // The height (m above the room's floor) at which the walls around a room are cut to find
-  // them. Revit measures rooms at its levels' computation height, 0 above the level by default
-  // (4 ft before Revit 2014); just above the floor finish the walls stand, parapets included.
+  // them. Revit measures rooms at its levels' computation height, by default 0 above the level
+  // in its help from 2014 on (4 ft in 2009); just above the floor finish the walls stand,
+  // parapets included (duplex's roof room is bounded by parapets 0.61 m high).
   static double sectionHeight(const Room& room) { return std::min(0.1, 0.5 * room.height); }
   // Walls whose bounds come no closer to a room's footprint than this (m) are not looked at.
   static constexpr double kWallReach = 1.2;

@@ -42,7 +42,8 @@ struct IfcReport {
   std::vector<std::optional<double>> wallCentreArea;
   /// Per room: the floor area measured on the geometry by the rule the stated quantity follows,
   /// m²: the footprint's for the IFC base quantities (GrossFloorArea, NetFloorArea, ...), the
-  /// wall centre area for 'GSA BIM Area'. nullopt when the file states no area.
+  /// wall centre area for 'GSA BIM Area'. nullopt when the file states no area, or the rule's
+  /// outline crosses itself.
   std::vector<std::optional<double>> ruleArea;
   /// Per room: that rule, "space outline" or "wall centre"; empty when the file states no area.
   std::vector<std::string> ruleAreaName;
