@@ -26,15 +26,18 @@ using ::testing::HasSubstr;
 
 // ---- a small synthetic model -----------------------------------------------------------------
 
+// A length of `metres` m written in a unit of `metresPerUnit` m, as a STEP real.
+std::string inUnits(double metres, double metresPerUnit) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.9f", metres / metresPerUnit);
+  return buffer;
+}
+
 // A 4 m x 0.2 m x 2.5 m wall with a 1 m x 1 m opening (sill 0.5 m), a 4 m x 3 m space beside it
 // and whatever `extra` adds, written in a length unit of `metresPerUnit` m.
 std::string syntheticIfc(double metresPerUnit, const std::string& unitEntities,
                          const std::string& extra = "") {
-  auto L = [&](double metres) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.9f", metres / metresPerUnit);
-    return std::string(buffer);
-  };
+  auto L = [&](double metres) { return inUnits(metres, metresPerUnit); };
   std::string s =
       "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION((''),'2;1');\nFILE_NAME('','',(''),(''),'','','');"
       "\n"
@@ -340,11 +343,7 @@ TEST(WallBoundary, EdgeWallsFindTheWallRightOutsideEachEdge) {
 // and whatever `extra` adds.
 std::string twoRoomsIfc(double metresPerUnit, const std::string& unitEntities,
                         const std::string& extra = "") {
-  auto L = [&](double metres) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.9f", metres / metresPerUnit);
-    return std::string(buffer);
-  };
+  auto L = [&](double metres) { return inUnits(metres, metresPerUnit); };
   return syntheticIfc(
       metresPerUnit, unitEntities,
       "#80=IFCRECTANGLEPROFILEDEF(.AREA.,$,#81," + L(4) + "," + L(3) +

@@ -10,6 +10,9 @@
 #include <set>
 #include <unordered_map>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include "footprint.h"
 #include "ifc_geometry.h"
 #include "ifc_model.h"
@@ -384,12 +387,9 @@ class IfcReader {
       addElement(product, category, merged(parts));
     }
     if (!empty.empty()) {
-      std::string list;
-      for (const auto& e : empty) list += (list.empty() ? "" : ", ") + e;
-      warn(std::to_string(empty.size()) +
-           " element(s) have a body representation that gave no "
-           "surfaces (see the unsupported items) and are left out: " +
-           list);
+      warn(fmt::format("{} element(s) have a body representation that gave no surfaces (see the unsupported "
+                       "items) and are left out: {}",
+                       empty.size(), fmt::join(empty, ", ")));
     }
   }
 
@@ -779,12 +779,9 @@ class IfcReader {
       for (const Vec2& p : room.footprint) m_roomBoxes.back().extend(p);
     }
     if (!untyped.empty()) {
-      std::string list;
-      for (const auto& u : untyped) list += (list.empty() ? "" : ", ") + u;
-      warn(std::to_string(untyped.size()) +
-           " room(s) have a name that matches no room type of the "
-           "requirements table and get the type \"unspecified\": " +
-           list + "; set \"type\" for them in a project file's \"rooms\"");
+      warn(fmt::format("{} room(s) have a name that matches no room type of the requirements table and get the "
+                       "type \"unspecified\": {}; set \"type\" for them in a project file's \"rooms\"",
+                       untyped.size(), fmt::join(untyped, ", ")));
     }
   }
 
@@ -849,12 +846,9 @@ class IfcReader {
       }
     }
     if (!notSimple.empty()) {
-      std::string list;
-      for (const auto& n : notSimple) list += (list.empty() ? "" : ", ") + n;
-      warn(std::to_string(notSimple.size()) +
-           " room(s) have no area to the wall centre lines (their outline, grown to the walls' "
-           "centres, crosses itself): " +
-           list);
+      warn(fmt::format("{} room(s) have no area to the wall centre lines (their outline, grown to the walls' "
+                       "centres, crosses itself): {}",
+                       notSimple.size(), fmt::join(notSimple, ", ")));
     }
   }
 
@@ -908,13 +902,9 @@ class IfcReader {
       m_scene.luminaires.push_back(std::move(luminaire));
     }
     if (!guessed.empty()) {
-      std::string list;
-      for (const auto& g : guessed) list += (list.empty() ? "" : ", ") + g;
-      warn(
-          std::to_string(guessed.size()) +
-          " light fixture(s) state no luminous flux; they are "
-          "isotropic 1000 lm sources below their bodies (give a luminaire file to replace them): " +
-          list);
+      warn(fmt::format("{} light fixture(s) state no luminous flux; they are isotropic 1000 lm sources below "
+                       "their bodies (give a luminaire file to replace them): {}",
+                       guessed.size(), fmt::join(guessed, ", ")));
     }
   }
 

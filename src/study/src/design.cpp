@@ -2,6 +2,7 @@
 #include "luxplan/study/design.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 #include <cmath>
@@ -380,12 +381,12 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   out.designSeconds = designSeconds;
   out.checkSeconds = checkSeconds;
   if (autoCount && !met) {
-    std::string names;
+    std::vector<std::string> names;
     for (std::size_t r = 0; r < compliance.pass.size() && r < scene.rooms.size(); ++r)
-      if (!compliance.pass[r]) names += (names.empty() ? "" : ", ") + scene.rooms[r].name;
+      if (!compliance.pass[r]) names.push_back(scene.rooms[r].name);
     diagnostics.warn(fmt::format("no design meets every room ({} {} short even with the most lights "
                                  "the search gives a room); the last one is kept",
-                                 names, names.find(',') == std::string::npos ? "is" : "are"));
+                                 fmt::join(names, ", "), names.size() == 1 ? "is" : "are"));
   }
   std::vector<Luminaire> layout = check.scene.luminaires;
 
