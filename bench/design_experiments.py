@@ -25,6 +25,7 @@ APARTMENT_SAME_TYPE = os.path.join(ROOT, "data/apartment/apartment.same-type.lum
 STUDIO = os.path.join(ROOT, "data/studio/studio.luxplan.json")
 STUDIO_PAINT = os.path.join(ROOT, "data/studio/studio.paint.json")
 OFFICE = os.path.join(ROOT, "data/office_floor/office_floor.luxplan.json")
+OFFICE_LUMINAIRE = os.path.join(ROOT, "data/photometry/sample_01.ldt")
 
 # name: (arguments, what the paper reports)
 EXPERIMENTS = {
@@ -72,6 +73,12 @@ EXPERIMENTS = {
         "per-room EN 12464-1 targets, ceiling mount"),
     "5-targets-apartment-uniform-auto": (
         [APARTMENT, "--targets", "rooms", "--lights", "auto", "--method", "uniform"],
+        "baseline: uniform array per room"),
+    "5-targets-office-auto": (
+        [OFFICE, "--targets", "rooms", "--lights", "auto", "--photometry", OFFICE_LUMINAIRE],
+        "per-room EN 12464-1 targets (walls and ceilings too), ceiling mount, 26 rooms"),
+    "5-targets-office-uniform-auto": (
+        [OFFICE, "--targets", "rooms", "--lights", "auto", "--photometry", OFFICE_LUMINAIRE, "--method", "uniform"],
         "baseline: uniform array per room"),
 }
 

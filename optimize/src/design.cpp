@@ -30,7 +30,8 @@ struct Weighted {
   Eigen::VectorXd sqrtW;
   Eigen::VectorXd b;
   double bNorm = 0;
-  std::vector<std::int32_t> room;  // of each candidate
+  std::vector<std::int32_t> room;   // of each column
+  std::vector<std::uint32_t> cell;  // candidate of each column (a room's problem holds its own)
 };
 
 Weighted weighted(const transport::TransportOperator& op, const Goal& goal) {
@@ -44,6 +45,8 @@ Weighted weighted(const transport::TransportOperator& op, const Goal& goal) {
   w.bNorm = w.b.norm();
   if (!(w.bNorm > 0)) throw Error("inverse design", "the goal is zero everywhere");
   w.room = op.candidates().room;
+  w.cell.resize(w.room.size());
+  std::iota(w.cell.begin(), w.cell.end(), 0U);
   const auto& T = op.matrix();
   w.a = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(samples), static_cast<Eigen::Index>(T.cols()));
   const Eigen::VectorXf sqrtWf = w.sqrtW.cast<float>();
@@ -52,6 +55,58 @@ Weighted weighted(const transport::TransportOperator& op, const Goal& goal) {
       for (std::size_t k = 0; k < count; ++k)
         w.a(static_cast<Eigen::Index>(first + k), static_cast<Eigen::Index>(c)) = values[k] * sqrtWf[static_cast<Eigen::Index>(first + k)];
     });
+  return w;
+}
+
+// One room's problem (designRoom): the rows of the room's samples that carry weight, the columns
+// of the room's candidates, and the goal less the light the other rooms' lights give there
+// (`background`, computed lx), at least 0. `rows` receives the samples of the rows.
+Weighted roomProblem(const transport::TransportOperator& op, const Goal& goal, std::size_t room,
+                     const Eigen::VectorXd& background, std::vector<Eigen::Index>& rows) {
+  const std::size_t samples = op.samples().size();
+  if (static_cast<std::size_t>(goal.target.size()) != samples || static_cast<std::size_t>(goal.weight.size()) != samples ||
+      static_cast<std::size_t>(background.size()) != samples)
+    throw Error("inverse design", "the goal or the background does not have one value per sample (" +
+                                      std::to_string(samples) + ")");
+  const transport::CandidateSet& cs = op.candidates();
+  if (room + 1 >= cs.roomStart.size() || cs.roomStart[room + 1] == cs.roomStart[room])
+    throw Error("inverse design", "room " + std::to_string(room) + " has no candidate cells");
+  rows.clear();
+  for (std::size_t s = 0; s < samples; ++s)
+    if (op.samples()[s].room == static_cast<std::int32_t>(room) && goal.weight[static_cast<Eigen::Index>(s)] > 0)
+      rows.push_back(static_cast<Eigen::Index>(s));
+  if (rows.empty()) throw Error("inverse design", "room " + std::to_string(room) + " has no weighted sample");
+  std::vector<Eigen::Index> row(samples, -1);
+  for (std::size_t i = 0; i < rows.size(); ++i) row[static_cast<std::size_t>(rows[i])] = static_cast<Eigen::Index>(i);
+  const std::size_t first = cs.roomStart[room], last = cs.roomStart[room + 1];
+  Weighted w;
+  const auto m = static_cast<Eigen::Index>(rows.size());
+  w.sqrtW.resize(m);
+  w.b.resize(m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    w.sqrtW[i] = std::sqrt(goal.weight[rows[static_cast<std::size_t>(i)]]);
+    const Eigen::Index s = rows[static_cast<std::size_t>(i)];
+    w.b[i] = w.sqrtW[i] * std::max(0.0, goal.target[s] - background[s]);
+  }
+  w.bNorm = w.b.norm();
+  if (!(w.bNorm > 0)) {
+    // The neighbours already give the room its goal: errors are measured against the goal itself.
+    for (Eigen::Index i = 0; i < m; ++i) w.bNorm += std::pow(w.sqrtW[i] * goal.target[rows[static_cast<std::size_t>(i)]], 2);
+    w.bNorm = std::sqrt(w.bNorm);
+    if (!(w.bNorm > 0)) throw Error("inverse design", "the goal is zero in room " + std::to_string(room));
+  }
+  w.a = Eigen::MatrixXf::Zero(m, static_cast<Eigen::Index>(last - first));
+  const auto& T = op.matrix();
+  for (std::size_t c = first; c < last; ++c) {
+    w.room.push_back(cs.room[c]);
+    w.cell.push_back(static_cast<std::uint32_t>(c));
+    T.forEachSegment(c, [&](std::size_t from, const float* values, std::size_t count) {
+      for (std::size_t k = 0; k < count; ++k) {
+        const Eigen::Index i = row[from + k];
+        if (i >= 0) w.a(i, static_cast<Eigen::Index>(c - first)) = values[k] * static_cast<float>(w.sqrtW[i]);
+      }
+    });
+  }
   return w;
 }
 
@@ -77,6 +132,7 @@ struct RoomTerms {
   double weight = 0;                                // of the uniformity term
   double powerWeight = 0, referenceEmittance = 1;   // of the power term
   double maintenanceFactor = 1, maxEmittance = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd offset;  // per row: illuminance from lights outside the state (computed lx); empty: none
   bool active() const { return weight > 0 || powerWeight > 0; }
 };
 
@@ -91,7 +147,7 @@ struct Evaluated {
 // changes a room's U0 when its own lights are scaled): the uniformity term, weight × Σ over
 // rooms with a U0 target of share × max(0, 1 − U0 / target), plus the power term, powerWeight
 // × Σ emittance / referenceEmittance. `a` holds the weighted columns √w ⊙ T, so √w is divided
-// out.
+// out; `rooms.offset` is added (the light of the other rooms' lights in a room's problem).
 double roomCost(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& a, Eigen::VectorXd x,
                 const std::vector<std::int32_t>& room, const RoomTerms& rooms) {
   const std::size_t n = rooms.samples.size();
@@ -104,7 +160,7 @@ double roomCost(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& a, Eigen::V
       std::size_t counted = 0;
       for (Eigen::Index smp : rooms.samples[r]) {
         if (!(sqrtW[smp] > 0)) continue;
-        const double value = e[smp] / sqrtW[smp];
+        const double value = e[smp] / sqrtW[smp] + (rooms.offset.size() > 0 ? rooms.offset[smp] : 0.0);
         total += value;
         least = std::min(least, value);
         ++counted;
@@ -337,40 +393,46 @@ RoomTerms roomTerms(const transport::TransportOperator& op, const Weighted& w, c
   return t;
 }
 
-// The uniform-array baseline: per room an nx × ny array of cells (snapped to the room's
-// nearest candidates), `perRoom[r]` lights, one common output per room by NNLS.
+// A regular nx × ny array of `n` cells in room `room` (each the room's candidate nearest its
+// array point), nx / ny close to the room's aspect ratio, nx · ny ≥ n.
+std::vector<std::uint32_t> arrayCells(const transport::CandidateSet& cs, std::size_t room, int n) {
+  std::vector<std::uint32_t> cells;
+  if (n <= 0 || room + 1 >= cs.roomStart.size()) return cells;
+  const std::size_t first = cs.roomStart[room], last = cs.roomStart[room + 1];
+  if (first == last) return cells;
+  Eigen::AlignedBox2d box;
+  for (std::size_t c = first; c < last; ++c) box.extend(cs.positions[c].head<2>());
+  const double aspect = std::max(1e-6, box.sizes().x()) / std::max(1e-6, box.sizes().y());
+  int nx = std::max(1, static_cast<int>(std::round(std::sqrt(n * aspect))));
+  int ny = std::max(1, (n + nx - 1) / nx);
+  while (nx * ny < n) ++nx;
+  for (int i = 0; i < nx && static_cast<int>(cells.size()) < n; ++i)
+    for (int j = 0; j < ny && static_cast<int>(cells.size()) < n; ++j) {
+      const Vec2 target = box.min() + Vec2((i + 0.5) / nx * box.sizes().x(), (j + 0.5) / ny * box.sizes().y());
+      std::uint32_t bestCell = static_cast<std::uint32_t>(first);
+      double bestDistance = std::numeric_limits<double>::infinity();
+      for (std::size_t c = first; c < last; ++c) {
+        const double d = (cs.positions[c].head<2>() - target).squaredNorm();
+        if (d < bestDistance && std::find(cells.begin(), cells.end(), c) == cells.end()) {
+          bestDistance = d;
+          bestCell = static_cast<std::uint32_t>(c);
+        }
+      }
+      cells.push_back(bestCell);
+    }
+  return cells;
+}
+
+// The uniform-array baseline: per room an array of `perRoom[r]` cells (arrayCells), one common
+// output per room by NNLS.
 DesignResult uniformArray(const transport::TransportOperator& op, const Weighted& w, const DesignSettings& s,
                           const std::vector<int>& perRoom) {
   const transport::CandidateSet& cs = op.candidates();
   DesignResult result;
   std::vector<std::vector<std::uint32_t>> groups;
   for (std::size_t r = 0; r + 1 < cs.roomStart.size() && r < perRoom.size(); ++r) {
-    const std::size_t first = cs.roomStart[r], last = cs.roomStart[r + 1];
-    const int n = perRoom[r];
-    if (n <= 0 || first == last) continue;
-    Eigen::AlignedBox2d box;
-    for (std::size_t c = first; c < last; ++c) box.extend(cs.positions[c].head<2>());
-    // The array's shape follows the room's: nx / ny close to the aspect ratio, nx · ny ≥ n.
-    const double aspect = std::max(1e-6, box.sizes().x()) / std::max(1e-6, box.sizes().y());
-    int nx = std::max(1, static_cast<int>(std::round(std::sqrt(n * aspect))));
-    int ny = std::max(1, (n + nx - 1) / nx);
-    while (nx * ny < n) ++nx;
-    std::vector<std::uint32_t> cells;
-    for (int i = 0; i < nx && static_cast<int>(cells.size()) < n; ++i)
-      for (int j = 0; j < ny && static_cast<int>(cells.size()) < n; ++j) {
-        const Vec2 target = box.min() + Vec2((i + 0.5) / nx * box.sizes().x(), (j + 0.5) / ny * box.sizes().y());
-        std::uint32_t bestCell = static_cast<std::uint32_t>(first);
-        double bestDistance = std::numeric_limits<double>::infinity();
-        for (std::size_t c = first; c < last; ++c) {
-          const double d = (cs.positions[c].head<2>() - target).squaredNorm();
-          if (d < bestDistance && std::find(cells.begin(), cells.end(), c) == cells.end()) {
-            bestDistance = d;
-            bestCell = static_cast<std::uint32_t>(c);
-          }
-        }
-        cells.push_back(bestCell);
-      }
-    groups.push_back(cells);
+    std::vector<std::uint32_t> cells = arrayCells(cs, r, perRoom[r]);
+    if (!cells.empty()) groups.push_back(std::move(cells));
   }
   // One column per room: the sum of its array's columns.
   Eigen::MatrixXd a(w.a.rows(), static_cast<Eigen::Index>(groups.size()));
@@ -401,13 +463,15 @@ std::vector<std::uint32_t> lin2013Cells(const transport::TransportOperator& op, 
                                         const DesignSettings& s) {
   const transport::CandidateSet& cs = op.candidates();
   const double h = cs.spacing > 0 ? cs.spacing : 1.0;
+  // Column c of `w` is candidate w.cell[c].
+  auto position = [&](std::size_t c) -> const Vec3& { return cs.positions[w.cell[c]]; };
   Eigen::AlignedBox3d box;
-  for (const Vec3& p : cs.positions) box.extend(p);
+  for (std::size_t c = 0; c < w.cell.size(); ++c) box.extend(position(c));
   auto key = [&](std::size_t c, int level) {
     const double size = h * static_cast<double>(1 << level);
-    const Eigen::Array3d q = ((cs.positions[c] - box.min()) / size).array().floor();
+    const Eigen::Array3d q = ((position(c) - box.min()) / size).array().floor();
     return std::array<long, 4>{static_cast<long>(q.x()), static_cast<long>(q.y()), static_cast<long>(q.z()),
-                               static_cast<long>(cs.room[c])};  // cubes do not span rooms
+                               static_cast<long>(w.room[c])};  // cubes do not span rooms
   };
   auto groupBy = [&](const std::vector<std::uint32_t>& cells, int level) {
     std::map<std::array<long, 4>, std::vector<std::uint32_t>> groups;
@@ -417,7 +481,7 @@ std::vector<std::uint32_t> lin2013Cells(const transport::TransportOperator& op, 
     return out;
   };
   std::vector<std::uint32_t> all;
-  for (std::uint32_t c = 0; c < cs.size(); ++c)
+  for (std::uint32_t c = 0; c < w.a.cols(); ++c)
     if (w.a.col(c).squaredNorm() > 0) all.push_back(c);
   int level = 0;
   while (groupBy(all, level).size() > 256 && level < 20) ++level;
@@ -456,13 +520,13 @@ std::vector<std::uint32_t> lin2013Cells(const transport::TransportOperator& op, 
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return litEmittance[a] > litEmittance[b]; });
   std::vector<Vec3> centre;
-  for (std::size_t j = 0; j < k; ++j) centre.push_back(cs.positions[lit[order[j]]]);
+  for (std::size_t j = 0; j < k; ++j) centre.push_back(position(lit[order[j]]));
   std::vector<std::size_t> cluster(lit.size(), 0);
   for (int it = 0; it < 30; ++it) {
     for (std::size_t i = 0; i < lit.size(); ++i) {
       double best = std::numeric_limits<double>::infinity();
       for (std::size_t j = 0; j < k; ++j) {
-        const double d = (cs.positions[lit[i]] - centre[j]).squaredNorm();
+        const double d = (position(lit[i]) - centre[j]).squaredNorm();
         if (d < best) {
           best = d;
           cluster[i] = j;
@@ -472,7 +536,7 @@ std::vector<std::uint32_t> lin2013Cells(const transport::TransportOperator& op, 
     std::vector<Vec3> sum(k, Vec3::Zero());
     std::vector<double> weight(k, 0.0);
     for (std::size_t i = 0; i < lit.size(); ++i) {
-      sum[cluster[i]] += litEmittance[static_cast<Eigen::Index>(i)] * cs.positions[lit[i]];
+      sum[cluster[i]] += litEmittance[static_cast<Eigen::Index>(i)] * position(lit[i]);
       weight[cluster[i]] += litEmittance[static_cast<Eigen::Index>(i)];
     }
     for (std::size_t j = 0; j < k; ++j)
@@ -482,9 +546,9 @@ std::vector<std::uint32_t> lin2013Cells(const transport::TransportOperator& op, 
   std::vector<std::uint32_t> cells;
   for (std::size_t j = 0; j < k; ++j) {
     double best = std::numeric_limits<double>::infinity();
-    std::uint32_t pick = cs.size() > 0 ? lit[order[j]] : 0;
+    std::uint32_t pick = lit[order[j]];
     for (std::size_t i = 0; i < lit.size(); ++i) {
-      const double d = (cs.positions[lit[i]] - centre[j]).squaredNorm();
+      const double d = (position(lit[i]) - centre[j]).squaredNorm();
       if (cluster[i] == j && d < best && std::find(cells.begin(), cells.end(), lit[i]) == cells.end()) {
         best = d;
         pick = lit[i];
@@ -542,15 +606,22 @@ RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eige
   return c;
 }
 
-int scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings) {
+int scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings,
+                   const Eigen::VectorXd& background) {
   const Eigen::Index k = result.emittance.size();
   if (k == 0) return 0;
+  if (background.size() != 0 && static_cast<std::size_t>(background.size()) != op.samples().size())
+    throw Error("inverse design", "the background has " + std::to_string(background.size()) + " values for " +
+                                      std::to_string(op.samples().size()) + " samples");
   const Eigen::MatrixXd columns = op.evaluate(result.positions);
+  auto total = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+    return background.size() != 0 ? Eigen::VectorXd(columns * x + background) : Eigen::VectorXd(columns * x);
+  };
   // Jacobi rounds: every room's lights by its target over its Em. Light crossing rooms is a
   // small share of a room's own, so the factors converge geometrically.
   int rounds = 0;
   for (; rounds < 50; ++rounds) {
-    const RoomCompliance c = roomCompliance(op, columns * result.emittance, settings);
+    const RoomCompliance c = roomCompliance(op, total(result.emittance), settings);
     double change = 0;
     Eigen::VectorXd next = result.emittance;
     for (Eigen::Index j = 0; j < k; ++j) {
@@ -568,8 +639,12 @@ int scaleToTargets(const transport::TransportOperator& op, DesignResult& result,
   return rounds + 1;
 }
 
-DesignResult refineLayout(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
-                          const std::vector<Vec3>& start, const std::vector<std::int32_t>& rooms, bool hybrid) {
+namespace {
+
+// The refinement with the cost's room terms given (a room's problem adds its background).
+DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
+                        const RoomTerms& terms, const std::vector<Vec3>& start,
+                        const std::vector<std::int32_t>& rooms, bool hybrid) {
   const auto t0 = Clock::now();
   const Eigen::VectorXd sqrtW = goal.weight.cwiseMax(0.0).cwiseSqrt();
   const Eigen::VectorXd b = sqrtW.cwiseProduct(goal.target);
@@ -585,7 +660,6 @@ DesignResult refineLayout(const transport::TransportOperator& op, const Goal& go
   DesignResult result;
   result.rooms = rooms;
   // The annealing's cost: the normalised error, plus the room terms when weighted.
-  const RoomTerms terms = costTerms(op, goal, s);
   auto costOf = [&](double error, const Eigen::MatrixXd& a, const Eigen::VectorXd& emittance) {
     return terms.active() ? error + roomCost(sqrtW, a, emittance, rooms, terms) : error;
   };
@@ -678,6 +752,35 @@ DesignResult refineLayout(const transport::TransportOperator& op, const Goal& go
   return result;
 }
 
+// Independent chains in parallel; the best one's cells (columns of `w`), curve and cost go to
+// `result`, with every chain's move counts.
+void annealChains(const Weighted& w, const CoverageIndex* index, const DesignSettings& s, const RoomTerms& rooms,
+                  DesignResult& result, Progress& progress) {
+  const int chains = std::max(1, s.chains);
+  std::vector<Chain> runs(static_cast<std::size_t>(chains));
+  tbb::parallel_for(0, chains, [&](int c) {
+    runs[static_cast<std::size_t>(c)] = anneal(w, index, s, rooms, s.seed * 7919 + static_cast<std::uint64_t>(c), progress);
+  });
+  progress.check();
+  const auto bestChain =
+      std::min_element(runs.begin(), runs.end(), [](const Chain& a, const Chain& b) { return a.bestCost < b.bestCost; });
+  result.cells = bestChain->best;
+  result.curve = bestChain->curve;
+  result.coarseError = bestChain->bestError;
+  result.cost = bestChain->bestCost;
+  for (const Chain& c : runs) {
+    result.acceptedMoves += c.accepted;
+    result.uphillMoves += c.uphill;
+  }
+}
+
+}  // namespace
+
+DesignResult refineLayout(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
+                          const std::vector<Vec3>& start, const std::vector<std::int32_t>& rooms, bool hybrid) {
+  return refineWith(op, goal, s, costTerms(op, goal, s), start, rooms, hybrid);
+}
+
 DesignResult design(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
                     Progress& progress) {
   const Weighted w = weighted(op, goal);
@@ -745,23 +848,7 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
     result.indexSeconds = since(t);
     t = Clock::now();
     const RoomTerms rooms = roomTerms(op, w, goal, s);
-    const int chains = std::max(1, s.chains);
-    std::vector<Chain> runs(static_cast<std::size_t>(chains));
-    tbb::parallel_for(0, chains, [&](int c) {
-      runs[static_cast<std::size_t>(c)] =
-          anneal(w, index.get(), s, rooms, s.seed * 7919 + static_cast<std::uint64_t>(c), progress);
-    });
-    progress.check();
-    const auto bestChain = std::min_element(runs.begin(), runs.end(),
-                                            [](const Chain& a, const Chain& b) { return a.bestCost < b.bestCost; });
-    result.cells = bestChain->best;
-    result.curve = bestChain->curve;
-    result.coarseError = bestChain->bestError;
-    result.cost = bestChain->bestCost;
-    for (const Chain& c : runs) {
-      result.acceptedMoves += c.accepted;
-      result.uphillMoves += c.uphill;
-    }
+    annealChains(w, index.get(), s, rooms, result, progress);
     result.coarseSeconds = since(t);
     const Evaluated fit = evaluateCells(w, result.cells, s.maxEmittance);
     result.emittance = fit.emittance;
@@ -784,6 +871,111 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
   }
   result.illuminance = op.evaluate(result.positions) * result.emittance;
   result.error = normalizedError(result.illuminance, goal);
+  return result;
+}
+
+DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
+                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress) {
+  if (lights < 1) throw Error("inverse design", "the number of lights must be at least 1");
+  std::vector<Eigen::Index> rows;
+  const Weighted w = roomProblem(op, goal, room, background, rows);
+  const transport::CandidateSet& cs = op.candidates();
+  if (w.a.cols() < lights)
+    throw Error("inverse design", "room " + std::to_string(room) + " has " + std::to_string(w.a.cols()) +
+                                      " candidate cells, too few for " + std::to_string(lights) + " lights");
+  DesignSettings rs = s;
+  rs.lights = lights;
+  rs.perRoom.clear();
+  // The room terms on the room's rows, with the background added to what the lights give.
+  RoomTerms terms;
+  terms.weight = s.uniformityWeight;
+  terms.powerWeight = s.powerWeight;
+  const RoomTarget target = room < s.rooms.size() ? s.rooms[room] : RoomTarget{};
+  terms.referenceEmittance = target.referenceEmittance > 0 ? target.referenceEmittance : s.referenceEmittance;
+  if (s.powerWeight > 0 && !(terms.referenceEmittance > 0))
+    throw Error("inverse design", "the power term needs a positive reference emittance");
+  terms.maintenanceFactor = s.maintenanceFactor;
+  terms.maxEmittance = s.maxEmittance;
+  const std::size_t rooms = std::max(roomCount(op, s), room + 1);
+  terms.samples.resize(rooms);
+  terms.share.assign(rooms, 0.0);
+  terms.u0.assign(rooms, 0.0);
+  terms.em.assign(rooms, 0.0);
+  terms.share[room] = 1;
+  terms.u0[room] = target.u0;
+  terms.em[room] = target.em;
+  terms.offset.resize(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    terms.samples[room].push_back(static_cast<Eigen::Index>(i));
+    terms.offset[static_cast<Eigen::Index>(i)] = background[rows[i]];
+  }
+  DesignResult result;
+  auto t = Clock::now();
+  std::vector<std::uint32_t> local;  // columns of w
+  if (s.method == Method::Uniform) {
+    const std::size_t first = cs.roomStart[room];
+    for (std::uint32_t c : arrayCells(cs, room, lights)) local.push_back(static_cast<std::uint32_t>(c - first));
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(w.a.rows(), 1);
+    for (std::uint32_t c : local) a.col(0) += w.a.col(c).cast<double>();
+    const NnlsResult fit = nnls(a, w.b, upperBounds(1, s.maxEmittance));
+    result.emittance = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(local.size()), fit.x[0]);
+    result.coarseError = fit.residual / w.bNorm;
+    const std::vector<std::int32_t> of(local.size(), static_cast<std::int32_t>(room));
+    result.cost =
+        result.coarseError + (terms.active() ? roomCost(w.sqrtW, columns(w, local), result.emittance, of, terms) : 0.0);
+  } else if (s.method == Method::Lin2013) {
+    local = lin2013Cells(op, w, rs);
+    const Evaluated fit = evaluateCells(w, local, s.maxEmittance, &terms);
+    result.emittance = fit.emittance;
+    result.coarseError = fit.error;
+    result.cost = fit.cost;
+  } else {
+    std::unique_ptr<CoverageIndex> index;
+    IndexSettings indexSettings = s.index;
+    indexSettings.seed = static_cast<unsigned>(s.seed);
+    if (s.method == Method::CoverageSA) index = std::make_unique<CoverageIndex>(w.a, indexSettings);
+    result.indexSeconds = since(t);
+    t = Clock::now();
+    annealChains(w, index.get(), rs, terms, result, progress);
+    local = result.cells;
+    result.emittance = evaluateCells(w, local, s.maxEmittance).emittance;
+  }
+  result.coarseSeconds = since(t);
+  result.cells.clear();
+  for (std::uint32_t c : local) {
+    result.cells.push_back(w.cell[c]);
+    result.positions.push_back(cs.positions[w.cell[c]]);
+    result.rooms.push_back(cs.room[w.cell[c]]);
+  }
+  if (s.refine && s.method != Method::Uniform) {
+    // The same problem on every sample, for op.evaluate(): weight and goal outside the room 0.
+    Goal masked{Eigen::VectorXd::Zero(goal.target.size()), Eigen::VectorXd::Zero(goal.weight.size())};
+    RoomTerms full = terms;
+    full.samples[room].clear();
+    full.offset = background;
+    for (Eigen::Index i : rows) {
+      masked.weight[i] = goal.weight[i];
+      masked.target[i] = std::max(0.0, goal.target[i] - background[i]);
+      full.samples[room].push_back(i);
+    }
+    DesignResult refined = refineWith(op, masked, rs, full, result.positions, result.rooms, s.hybridRefinement);
+    if (refined.cost <= result.cost) {
+      result.positions = refined.positions;
+      result.emittance = refined.emittance;
+      result.cost = refined.cost;
+    }
+    result.refineCurve = std::move(refined.refineCurve);
+    result.refineEvaluations = refined.refineEvaluations;
+    result.refineSeconds = refined.refineSeconds;
+  }
+  scaleToTargets(op, result, s, background);
+  // The room's normalised difference from its goal, with the background.
+  double difference = 0, norm = 0;
+  for (Eigen::Index i : rows) {
+    difference += goal.weight[i] * std::pow(result.illuminance[i] + background[i] - goal.target[i], 2);
+    norm += goal.weight[i] * goal.target[i] * goal.target[i];
+  }
+  result.error = norm > 0 ? std::sqrt(difference / norm) : 0.0;
   return result;
 }
 

@@ -119,6 +119,7 @@ int run(const DesignOptions& options) {
   request.hybridRefinement = options.refinement == "hybrid";
   request.request = options.request;
   ProgressBar bar(!options.quiet && stderrIsTerminal());
+  if (!options.quiet) request.log = [&bar](const std::string& line) { bar.note(line); };
   Progress& progress = bar.progress();
   const std::unique_ptr<study::DesignOutcome> outcome =
       study::design(project, options.scene, request, progress, diagnostics);

@@ -41,6 +41,14 @@ void ProgressBar::finish() {
   }
 }
 
+void ProgressBar::note(std::string_view line) {
+  std::lock_guard lock(m_mutex);
+  std::fprintf(stderr, "%s%.*s\n", m_drawn ? "\r\033[K" : "", static_cast<int>(line.size()), line.data());
+  std::fflush(stderr);
+  m_drawn = false;
+  m_last = {};
+}
+
 std::string Table::render() const {
   std::vector<std::size_t> width(m_header.size(), 0);
   auto measure = [&](const std::vector<std::string>& row) {

@@ -22,6 +22,9 @@ class ProgressBar {
   Progress& progress() { return m_progress; }
   /// Clears the bar's line.
   void finish();
+  /// Prints `line` on stderr (terminal or not), above the bar, which is drawn again with the
+  /// next report.
+  void note(std::string_view line);
 
  private:
   void draw(std::string_view stage, double fraction);

@@ -16,5 +16,5 @@ target_include_directories(luxplan_study PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(luxplan_study
   PUBLIC luxplan::core luxplan::transport luxplan::optimize luxplan::report
-  PRIVATE fmt::fmt luxplan::warnings)
+  PRIVATE fmt::fmt TBB::tbb luxplan::warnings)
 set_target_properties(luxplan_study PROPERTIES EXPORT_NAME study POSITION_INDEPENDENT_CODE ON)

@@ -4,8 +4,14 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <mutex>
 #include <numeric>
 #include <tuple>
 #include <nlohmann/json.hpp>
@@ -113,6 +119,262 @@ std::vector<Luminaire> layoutOf(const OperatorStudy& study, const optimize::Desi
   return layout;
 }
 
+// The count search of --lights auto, room by room: each room's lights are designed on its own
+// samples (optimize::designRoom) against the light the other rooms' current lights give it, so a
+// room's search costs what a design of its few lights costs, rooms are searched in parallel,
+// and a room that changes leaves the others' designs alone. Rooms barely light each other
+// (through doors and open sides), so what one room's design assumes of its neighbours is
+// checked on the whole layout after each step (the operator, then the forward analysis).
+struct RoomSearch {
+  RoomSearch(const transport::TransportOperator& o, const optimize::Goal& g, const optimize::DesignSettings& s,
+             std::function<AnalysisResult(optimize::DesignResult&)> check, std::function<void(const std::string&)> l,
+             std::vector<DesignAttempt>& t, Progress& p)
+      : op(o), goal(g), settings(s), forwardCheck(std::move(check)), log(std::move(l)), tried(t), progress(p) {}
+
+  const transport::TransportOperator& op;
+  const optimize::Goal& goal;
+  const optimize::DesignSettings& settings;
+  std::vector<int> start, most;    // per room: where the count search starts, the most lights it gives
+  std::vector<std::string> names;  // per room, for the log
+  std::function<AnalysisResult(optimize::DesignResult&)> forwardCheck;
+  std::function<void(const std::string&)> log;
+  std::vector<DesignAttempt>& tried;
+  Progress& progress;
+  bool refine = true;
+
+  struct Room {
+    int lights = 0;  // 0: not designed (no candidates or grid)
+    bool pass = false;
+    bool refined = false;
+    optimize::DesignResult design;
+    Eigen::MatrixXd columns;  // op.evaluate(design.positions)
+  };
+  std::vector<Room> room;
+  optimize::RoomCompliance compliance;  // of the layout by the operator, before the forward analysis calibrates it
+  std::mutex logMutex;
+  double indexSeconds = 0, coarseSeconds = 0, refineSeconds = 0;
+  int refineEvaluations = 0;
+
+  void say(const std::string& line) {
+    if (!log) return;
+    std::lock_guard lock(logMutex);
+    log(line);
+  }
+
+  // The light every designed room's lights give, at every sample.
+  Eigen::VectorXd total() const {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(goal.target.size());
+    for (const Room& r : room)
+      if (r.lights > 0) e += r.design.illuminance;
+    return e;
+  }
+
+  // One design of room r with n lights against `background`; whether the room passes, by the
+  // operator, with that background.
+  Room trial(std::size_t r, int n, const Eigen::VectorXd& background, bool refined) {
+    optimize::DesignSettings s = settings;
+    s.refine = refined;
+    s.seed = settings.seed * 1000 + r;  // each room its own random sequence, whatever the others do
+    Room d;
+    d.lights = n;
+    d.refined = refined;
+    d.design = optimize::designRoom(op, goal, s, r, n, background, progress);
+    d.columns = op.evaluate(d.design.positions);
+    const Eigen::VectorXd e = d.design.illuminance + background;
+    d.pass = optimize::roomCompliance(op, e, settings).pass[r];
+    return d;
+  }
+
+  // The count search of room r against `background`: from `from` lights, 1, 2, 4, ... more while
+  // it fails (up to most[r]), then one fewer while it still passes, never below `lowest`.
+  Room searchRoom(std::size_t r, const Eigen::VectorXd& background, int from, int lowest) {
+    const auto started = Clock::now();
+    int n = std::clamp(from, std::max(1, lowest), most[r]);
+    int failing = std::max(0, lowest - 1);  // the most lights known to fail (or not allowed)
+    std::vector<int> counts{n};
+    Room best = trial(r, n, background, false);
+    for (int step = 1; !best.pass && n < most[r]; step *= 2) {
+      failing = n;
+      n = std::min(most[r], n + step);
+      counts.push_back(n);
+      best = trial(r, n, background, false);
+    }
+    while (best.pass && n - 1 > failing) {
+      counts.push_back(n - 1);
+      Room fewer = trial(r, n - 1, background, false);
+      if (!fewer.pass) break;
+      --n;
+      best = std::move(fewer);
+    }
+    say(fmt::format("  {}: {} light{} ({} by the operator; tried {}) in {:.1f} s", names[r], n, n == 1 ? "" : "s",
+                    best.pass ? "passes" : "fails", fmt::join(counts, ", "), since(started)));
+    return best;
+  }
+
+  // The rooms' designs as one layout.
+  optimize::DesignResult assemble() const {
+    optimize::DesignResult d;
+    std::vector<double> emittance;
+    d.illuminance = total();
+    for (const Room& r : room) {
+      if (r.lights == 0) continue;
+      d.cells.insert(d.cells.end(), r.design.cells.begin(), r.design.cells.end());
+      d.positions.insert(d.positions.end(), r.design.positions.begin(), r.design.positions.end());
+      d.rooms.insert(d.rooms.end(), r.design.rooms.begin(), r.design.rooms.end());
+      emittance.insert(emittance.end(), r.design.emittance.begin(), r.design.emittance.end());
+    }
+    d.emittance = Eigen::Map<const Eigen::VectorXd>(emittance.data(), static_cast<Eigen::Index>(emittance.size()));
+    d.error = d.coarseError = d.cost = optimize::normalizedError(d.illuminance, goal);
+    return d;
+  }
+
+  // Outputs of `layout` (as assemble() ordered them) back to the rooms.
+  void takeOutputs(const optimize::DesignResult& layout) {
+    Eigen::Index j = 0;
+    for (Room& r : room) {
+      if (r.lights == 0) continue;
+      const Eigen::Index k = r.design.emittance.size();
+      r.design.emittance = layout.emittance.segment(j, k);
+      r.design.illuminance = r.columns * r.design.emittance;
+      j += k;
+    }
+  }
+
+  // The rooms' outputs scaled together (each room's light reaches its neighbours, so together
+  // they need less); which rooms pass, by the operator.
+  optimize::RoomCompliance together(bool record) {
+    optimize::DesignResult layout = assemble();
+    optimize::scaleToTargets(op, layout, settings);
+    takeOutputs(layout);
+    layout = assemble();
+    const optimize::RoomCompliance c = optimize::roomCompliance(op, layout.illuminance, settings);
+    std::vector<int> perRoom;
+    bool refinedAll = true;
+    for (const Room& r : room) {
+      perRoom.push_back(r.lights);
+      refinedAll = refinedAll && (r.lights == 0 || r.refined);
+    }
+    if (record)
+      tried.push_back({static_cast<int>(layout.positions.size()), refinedAll, layout.error, c.all, perRoom});
+    return c;
+  }
+
+  // Runs `work(r)` for the rooms in `which`, in parallel, reporting progress as `stage`.
+  template <typename F>
+  void forRooms(const std::vector<std::size_t>& which, const std::string& stage, F&& work) {
+    std::atomic<std::size_t> done{0};
+    progress.report(stage, 0);
+    tbb::parallel_for(std::size_t{0}, which.size(), [&](std::size_t i) {
+      work(which[i]);
+      progress.report(stage, static_cast<double>(++done) / static_cast<double>(which.size()));
+    });
+    progress.check();
+  }
+
+  std::vector<std::size_t> failing(const optimize::RoomCompliance& c, const std::vector<std::size_t>& among) const {
+    std::vector<std::size_t> out;
+    for (std::size_t r : among)
+      if (r < c.pass.size() && !c.pass[r] && room[r].lights > 0) out.push_back(r);
+    return out;
+  }
+
+  int lights() const {
+    int n = 0;
+    for (const Room& r : room) n += r.lights;
+    return n;
+  }
+
+  std::size_t passing(const optimize::RoomCompliance& c) const {
+    return static_cast<std::size_t>(std::count(c.pass.begin(), c.pass.end(), true));
+  }
+
+  // The search; `result` receives the layout, the forward analysis of it is returned.
+  AnalysisResult run(optimize::DesignResult& result) {
+    room.assign(start.size(), Room{});
+    std::vector<std::size_t> all;
+    for (std::size_t r = 0; r < start.size(); ++r)
+      if (start[r] > 0) all.push_back(r);
+    std::vector<std::size_t> todo = all;
+    std::vector<int> lowest(start.size(), 1);
+    AnalysisResult analysis;
+    for (int round = 0;; ++round) {
+      // The rooms to search, each against the light of the others' current lights (none before
+      // the first designs).
+      auto started = Clock::now();
+      const Eigen::VectorXd before = total();
+      say(fmt::format("Searching {} room{} ({}):", todo.size(), todo.size() == 1 ? "" : "s",
+                      round == 0 ? "each on its own light" : "with the light of the others"));
+      forRooms(todo, "design: rooms", [&](std::size_t r) {
+        const Eigen::VectorXd background =
+            room[r].lights > 0 ? Eigen::VectorXd(before - room[r].design.illuminance) : before;
+        room[r] = searchRoom(r, background, round == 0 ? start[r] : lowest[r], lowest[r]);
+      });
+      // Together: a room can fail with its neighbours' light (its own lights dimmed, its U0
+      // changed); it is searched again against that light, with no fewer lights.
+      optimize::RoomCompliance c = together(true);
+      for (int sweep = 0; sweep < 3; ++sweep) {
+        const std::vector<std::size_t> again = failing(c, all);
+        say(fmt::format("Together: {} lights, {} of {} rooms pass by the operator", lights(), passing(c), c.pass.size()));
+        if (again.empty()) break;
+        const Eigen::VectorXd now = total();
+        forRooms(again, "design: rooms again", [&](std::size_t r) {
+          room[r] = searchRoom(r, now - room[r].design.illuminance, room[r].lights, room[r].lights);
+        });
+        c = together(true);
+      }
+      coarseSeconds += since(started);
+      // Refinement of the rooms searched this round, each against the others' light; a room
+      // keeps its refined design only if it still passes, alone and together.
+      if (refine) {
+        started = Clock::now();
+        std::vector<Room> previous = room;
+        const Eigen::VectorXd now = total();
+        forRooms(todo, "design: refinement", [&](std::size_t r) {
+          Room refined = trial(r, room[r].lights, now - room[r].design.illuminance, true);
+          if (refined.pass || !room[r].pass) room[r] = std::move(refined);
+        });
+        c = together(true);
+        const std::vector<std::size_t> worse = failing(c, todo);
+        bool reverted = false;
+        for (std::size_t r : worse)
+          if (previous[r].pass) {
+            room[r] = std::move(previous[r]);
+            reverted = true;
+          }
+        if (reverted) c = together(true);
+        for (std::size_t r : todo) refineEvaluations += room[r].design.refineEvaluations;
+        refineSeconds += since(started);
+        say(fmt::format("Refined: {} lights, {} of {} rooms pass by the operator", lights(), passing(c), c.pass.size()));
+      }
+      for (const Room& r : room) indexSeconds += r.design.indexSeconds;
+      // The forward analysis; a room that fails there gets one more light, and only those rooms
+      // are searched again.
+      compliance = c;
+      result = assemble();
+      analysis = forwardCheck(result);
+      takeOutputs(result);
+      std::size_t forwardPassing = 0;
+      todo.clear();
+      for (const compliance::RoomResult& a : analysis.rooms) {
+        forwardPassing += a.pass ? 1 : 0;
+        const auto r = static_cast<std::size_t>(a.room);
+        if (!a.pass && r < room.size() && room[r].lights > 0 && room[r].lights < most[r]) {
+          lowest[r] = room[r].lights + 1;
+          todo.push_back(r);
+        }
+      }
+      say(fmt::format("Forward analysis: {} of {} rooms pass", forwardPassing, analysis.rooms.size()));
+      if (todo.empty() || !c.all || round == 2) break;
+    }
+    result = assemble();
+    result.indexSeconds = indexSeconds;
+    result.coarseSeconds = coarseSeconds;
+    result.refineSeconds = refineSeconds;
+    result.refineEvaluations = refineEvaluations;
+    return analysis;
+  }
+};
+
 }  // namespace
 
 std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::string& sceneArgument,
@@ -205,24 +467,6 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     settings.powerWeight = kPowerWeight;
     settings.referenceEmittance = std::max(1e-9, std::accumulate(lumen.begin(), lumen.end(), 0.0));
   }
-  // One design: whether every room passes (by the operator), and the design.
-  struct Trial {
-    bool all = false;
-    optimize::DesignResult result;
-    optimize::RoomCompliance compliance;
-  };
-  auto attempt = [&](const std::vector<int>& perRoom, bool refine) {
-    settings.perRoom = perRoom;
-    settings.lights = perRoom.empty() ? lights : std::accumulate(perRoom.begin(), perRoom.end(), 0);
-    settings.refine = refine;
-    Trial trial;
-    trial.result = optimize::design(op, goal, settings, progress);
-    if (roomTargets) optimize::scaleToTargets(op, trial.result, settings);
-    trial.compliance = optimize::roomCompliance(op, trial.result.illuminance, settings);
-    trial.all = trial.compliance.all;
-    tried.push_back({settings.lights, refine, trial.result.error, trial.all, perRoom});
-    return trial;
-  };
 
   // The independent re-check: a forward analysis of the layout. The study's caster and model
   // are those of this scene and settings: reused (the luminaires differ, and analyze() reads
@@ -244,7 +488,7 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     // operator does not see. Each room's lights are scaled again so that the forward analysis
     // meets the room's requirement with no light to spare: by linearity a room needs its
     // operator Em × (what it needs / what the analysis gave); then checked again.
-    for (int pass = 0; roomTargets && pass < 2; ++pass) {
+    for (int pass = 0; roomTargets && pass < 3; ++pass) {
       const optimize::RoomCompliance estimate = optimize::roomCompliance(op, r.illuminance, settings);
       optimize::DesignSettings calibrated = settings;
       bool change = false;
@@ -256,9 +500,10 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
           need = std::max(need, room.targetWallIlluminance / room.walls.average);
         if (room.ceilingChecked && room.ceiling.average > 0)
           need = std::max(need, room.targetCeilingIlluminance / room.ceiling.average);
-        // A margin of 0.1 % for what the next analysis differs by.
+        // A margin of 0.1 % for what the next analysis differs by; a room short of any target
+        // is always scaled again, one over them by more than 0.2 % too.
         calibrated.rooms[index].em = estimate.em[index] * need * 1.001;
-        change = change || std::abs(need - 1) > 0.002;
+        change = change || need > 1 || need < 1 - 0.002;
       }
       if (!change) break;
       optimize::scaleToTargets(op, r, calibrated);
@@ -274,108 +519,42 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   AnalysisResult analysis;
   if (!autoCount) {
     t = Clock::now();
-    Trial trial = attempt({}, request.refine);
+    settings.lights = lights;
+    result = optimize::design(op, goal, settings, progress);
+    if (roomTargets) optimize::scaleToTargets(op, result, settings);
+    compliance = optimize::roomCompliance(op, result.illuminance, settings);
+    met = compliance.all;
+    tried.push_back({lights, request.refine, result.error, met, {}});
     designSeconds += since(t);
-    met = trial.all;
-    result = std::move(trial.result);
-    compliance = std::move(trial.compliance);
     analysis = forwardCheck(result);
   } else {
     // Counts per room: from the lumen method, at least one in every room with grid points and
-    // candidates. Annealing alone at each count (refinement only improves a design); rooms that
-    // fail get more lights (1, 2, 4, ... more in a row), then rooms that pass give one back
-    // while they still pass. Only the counts found are refined, and checked by a forward
-    // analysis; a room that fails there gets one more light and the search goes on.
+    // candidates, and at most 4 × that + 8 (or the room's cells).
     const transport::CandidateSet& cs = op.candidates();
-    std::vector<int> count(rooms, 0), most(rooms, 0);
+    RoomSearch search(op, goal, settings, forwardCheck, request.log, tried, progress);
+    search.start.assign(rooms, 0);
+    search.most.assign(rooms, 0);
     for (std::size_t g = 0; g < study.grids.size(); ++g) {
       if (study.grids[g].points.empty()) continue;
       const auto r = static_cast<std::size_t>(study.grids[g].room);
       const std::size_t cells = r + 1 < cs.roomStart.size() ? cs.roomStart[r + 1] - cs.roomStart[r] : 0;
       if (cells == 0) continue;  // no light can go there: the room keeps what its neighbours give
-      count[r] = std::max(1, static_cast<int>(std::ceil(lumen[r])));
-      most[r] = static_cast<int>(std::min<std::size_t>(cells, 4 * static_cast<std::size_t>(count[r]) + 8));
-      count[r] = std::min(count[r], most[r]);
+      search.start[r] = std::max(1, static_cast<int>(std::ceil(lumen[r])));
+      search.most[r] = static_cast<int>(std::min<std::size_t>(cells, 4 * static_cast<std::size_t>(search.start[r]) + 8));
+      search.start[r] = std::min(search.start[r], search.most[r]);
     }
-    if (std::accumulate(count.begin(), count.end(), 0) == 0)
+    if (std::accumulate(search.start.begin(), search.start.end(), 0) == 0)
       throw Error(sceneArgument, "no room has both grid points and candidate cells: nothing to design");
-    std::vector<char> keep(rooms, 0);  // rooms whose count the down pass leaves alone
-    for (int round = 0;; ++round) {
-      t = Clock::now();
-      std::vector<int> step(rooms, 1);
-      Trial best;
-      // Up: more lights in the rooms that fail, until every room passes or none can grow.
-      for (;;) {
-        Trial trial = attempt(count, false);
-        bool more = false;
-        for (std::size_t room = 0; room < rooms; ++room)
-          if (room < trial.compliance.pass.size() && !trial.compliance.pass[room] && count[room] > 0 &&
-              count[room] < most[room]) {
-            count[room] = std::min(most[room], count[room] + step[room]);
-            step[room] *= 2;
-            more = true;
-          }
-        if (trial.all || !more) {
-          count = settings.perRoom;
-          best = std::move(trial);
-          break;
-        }
-      }
-      // Down: a room that passes gives one light back while it still passes (all rooms at
-      // once, each round one design; a room that fails at one fewer keeps its count from then).
-      std::vector<char> settled = keep;
-      for (int down = 0; best.all && down < 8; ++down) {
-        std::vector<int> fewer = count;
-        bool any = false;
-        for (std::size_t room = 0; room < rooms; ++room)
-          if (!settled[room] && fewer[room] > 1) {
-            --fewer[room];
-            any = true;
-          }
-        if (!any) break;
-        Trial trial = attempt(fewer, false);
-        if (!trial.all) {
-          // The reductions of the rooms that still pass are kept, the others restored.
-          bool kept = false;
-          for (std::size_t room = 0; room < rooms; ++room)
-            if (fewer[room] != count[room]) {
-              if (room < trial.compliance.pass.size() && trial.compliance.pass[room]) {
-                kept = true;
-              } else {
-                fewer[room] = count[room];
-                settled[room] = 1;
-              }
-            }
-          if (!kept) break;
-          trial = attempt(fewer, false);
-          if (!trial.all) break;
-        }
-        count = fewer;
-        best = std::move(trial);
-      }
-      // The counts found, refined; refinement follows the illumination difference, so where it
-      // costs a room its pass the annealed layout stands.
-      Trial refined = attempt(count, request.refine);
-      if (refined.all || !best.all) best = std::move(refined);
-      met = best.all;
-      result = std::move(best.result);
-      compliance = std::move(best.compliance);
-      designSeconds += since(t);
-      analysis = forwardCheck(result);
-      if (!met || round == 2) break;
-      // The forward analysis can fail a room the operator passed (its U0 a little lower): one
-      // more light there, and the search again from these counts.
-      bool more = false;
-      for (const compliance::RoomResult& room : analysis.rooms) {
-        const auto r = static_cast<std::size_t>(room.room);
-        if (!room.pass && r < rooms && count[r] > 0 && count[r] < most[r]) {
-          ++count[r];
-          keep[r] = 1;
-          more = true;
-        }
-      }
-      if (!more) break;
+    for (std::size_t r = 0; r < rooms; ++r) {
+      search.names.push_back(r < scene.rooms.size() ? scene.rooms[r].name : fmt::format("room {}", r));
+      if (r < settings.rooms.size()) settings.rooms[r].referenceEmittance = std::max(lumen[r], 1e-3);
     }
+    search.refine = request.refine;
+    t = Clock::now();
+    analysis = search.run(result);
+    compliance = search.compliance;
+    met = compliance.all;
+    designSeconds = since(t) - checkSeconds;
   }
   out.met = met;
   out.designSeconds = designSeconds;

@@ -41,6 +41,9 @@ struct Goal {
 struct RoomTarget {
   double em = 0;          ///< maintained illuminance to reach, lx
   double u0 = 0;          ///< uniformity Emin / Em to reach
+  /// designRoom's power term: what the room's total emittance is measured against (e.g. the
+  /// lumen method's count for the room); 0: DesignSettings::referenceEmittance.
+  double referenceEmittance = 0;
 };
 
 struct DesignSettings {
@@ -119,10 +122,27 @@ struct RoomCompliance {
 RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eigen::VectorXd& illuminance,
                               const DesignSettings& settings);
 
+/// One room of a design for room targets (the room-by-room count search of --lights auto):
+/// `lights` luminaires among room `room`'s candidates, placed by settings.method on that room's
+/// weighted samples alone against the goal less `background` (computed lx per sample: the light
+/// the other rooms' luminaires give; the goal less it is taken at least 0), and refined when
+/// settings.refine. Annealing and refinement minimise the room's normalised error plus its room
+/// terms: uniformity, and power against settings.rooms[room].referenceEmittance (when set). The
+/// emittances are then scaled so that the room, with its background, reaches its Em within
+/// maxEmittance (scaleToTargets). In the result, `illuminance` is the room's lights' own at every
+/// sample, `error` the room's normalised difference from its goal with the background, `cells`
+/// candidate indices. settings.lights and perRoom are not used. Throws luxplan::Error when the
+/// room has no candidate cell, fewer cells than lights or no weighted sample; Cancelled.
+DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& settings,
+                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress);
+
 /// Scales the emittances so that every room reaches its Em with as little light as the layout
 /// allows: the lights of each room by one factor (its target over its Em), repeated since light
 /// crosses rooms, each light within maxEmittance. A room without lights of its own keeps what
-/// its neighbours give it. Returns the number of rounds.
-int scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings);
+/// its neighbours give it. `background` (computed lx per sample, or empty) is light from
+/// luminaires outside `result` that the rooms also receive; result.illuminance stays that of
+/// `result`'s lights alone. Returns the number of rounds.
+int scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings,
+                   const Eigen::VectorXd& background = Eigen::VectorXd());
 
 }  // namespace luxplan::optimize

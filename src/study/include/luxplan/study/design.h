@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,6 +33,9 @@ struct DesignRequest {
   bool refine = true;  ///< Nelder–Mead refinement of positions
   bool hybridRefinement = true;  ///< false: positions and outputs together by Nelder–Mead
   OperatorRequest request;       ///< candidates, luminaire, radiosity, cache
+  /// --lights auto: a line for each step of the count search (each room's count, then how many
+  /// rooms pass together); called from worker threads, one call at a time. Empty: silent.
+  std::function<void(const std::string&)> log;
 };
 
 /// One count tried by the search.
