@@ -277,5 +277,80 @@ TEST_F(DesignScene, PowerTermFindsALayoutThatNeedsLessLight) {
   EXPECT_THROW(design(*s_op, goal, settings, Progress::none()), Error);
 }
 
+// One room's design against the light of the other room's lights: each room of the three-light
+// goal is recovered from its own samples alone, with the other room's true lights as its
+// background; the outputs are scaled so the room meets its Em with that background.
+TEST_F(DesignScene, RoomDesignRecoversEachRoomAgainstItsNeighboursLight) {
+  const std::vector<std::uint32_t> truth = threeLights();
+  const std::vector<double> scale{1.0, 0.6, 1.5};
+  const Goal goal = threeLightGoal();
+  const auto& room = s_op->candidates().room;
+  DesignSettings settings;
+  settings.iterations = 300;
+  settings.refine = false;
+  settings.maintenanceFactor = 0.8;
+  // Each room's Em target is what the goal gives it, so scaling keeps the true outputs.
+  const RoomCompliance goalRooms = roomCompliance(*s_op, goal.target, settings);
+  settings.rooms = {{goalRooms.em[0], 0.0}, {goalRooms.em[1], 0.0}};
+  for (std::size_t r = 0; r < 2; ++r) {
+    SCOPED_TRACE(r);
+    Eigen::VectorXd background = Eigen::VectorXd::Zero(goal.target.size());
+    int lights = 0;
+    for (std::size_t j = 0; j < truth.size(); ++j) {
+      if (static_cast<std::size_t>(room[truth[j]]) == r)
+        ++lights;
+      else
+        background += scale[j] * s_op->matrix().denseColumn(truth[j]);
+    }
+    const DesignResult d = designRoom(*s_op, goal, settings, r, lights, background, Progress::none());
+    ASSERT_EQ(d.positions.size(), static_cast<std::size_t>(lights));
+    for (std::size_t j = 0; j < d.cells.size(); ++j) {
+      EXPECT_EQ(room[d.cells[j]], static_cast<std::int32_t>(r));
+      EXPECT_EQ(d.rooms[j], static_cast<std::int32_t>(r));
+    }
+    // The room's own error, by its definition, from the result's illuminance.
+    double difference = 0, norm = 0;
+    for (std::size_t smp = 0; smp < s_op->samples().size(); ++smp) {
+      if (static_cast<std::size_t>(s_op->samples()[smp].room) != r) continue;
+      const auto k = static_cast<Eigen::Index>(smp);
+      difference += goal.weight[k] * std::pow(d.illuminance[k] + background[k] - goal.target[k], 2);
+      norm += goal.weight[k] * goal.target[k] * goal.target[k];
+    }
+    EXPECT_NEAR(d.error, std::sqrt(difference / norm), 1e-12);
+    const RoomCompliance with = roomCompliance(*s_op, d.illuminance + background, settings);
+    const RoomCompliance own = roomCompliance(*s_op, d.illuminance, settings);
+    const RoomCompliance neighbours = roomCompliance(*s_op, background, settings);
+    std::cout << "  room " << r << ": " << lights << " light(s), error " << d.error << ", Em " << with.em[r]
+              << " lx of which " << neighbours.em[r] << " from the other room\n";
+    EXPECT_LT(d.error, 1e-3);
+    EXPECT_NEAR(with.em[r], settings.rooms[r].em, 1e-6 * settings.rooms[r].em);
+    EXPECT_NEAR(own.em[r] + neighbours.em[r], with.em[r], 1e-9 * with.em[r]);
+    // The true outputs, to the precision of the recovered illuminance.
+    std::vector<double> expected, got(d.emittance.data(), d.emittance.data() + d.emittance.size());
+    for (std::size_t j = 0; j < truth.size(); ++j)
+      if (static_cast<std::size_t>(room[truth[j]]) == r) expected.push_back(scale[j]);
+    std::sort(expected.begin(), expected.end());
+    std::sort(got.begin(), got.end());
+    for (std::size_t j = 0; j < expected.size(); ++j) EXPECT_NEAR(got[j], expected[j], 1e-3 * expected[j]);
+  }
+  // The uniform array: equal outputs, all in the room; Lin et al. 2013 keeps to the room too.
+  settings.method = Method::Uniform;
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(goal.target.size());
+  const DesignResult uniform = designRoom(*s_op, goal, settings, 0, 4, none, Progress::none());
+  ASSERT_EQ(uniform.emittance.size(), 4);
+  EXPECT_NEAR(uniform.emittance.minCoeff(), uniform.emittance.maxCoeff(), 1e-12);
+  EXPECT_EQ(std::count(uniform.rooms.begin(), uniform.rooms.end(), 0), 4);
+  settings.method = Method::Lin2013;
+  const DesignResult lin = designRoom(*s_op, goal, settings, 0, 2, none, Progress::none());
+  EXPECT_GE(lin.positions.size(), 1u);
+  EXPECT_EQ(std::count(lin.rooms.begin(), lin.rooms.end(), 0), static_cast<long>(lin.rooms.size()));
+  // What a room cannot hold, or a background of the wrong size, is refused.
+  const auto cells = s_op->candidates().roomStart[2] - s_op->candidates().roomStart[1];
+  EXPECT_THROW(designRoom(*s_op, goal, settings, 1, static_cast<int>(cells) + 1, none, Progress::none()), Error);
+  EXPECT_THROW(designRoom(*s_op, goal, settings, 1, 0, none, Progress::none()), Error);
+  EXPECT_THROW(designRoom(*s_op, goal, settings, 0, 1, Eigen::VectorXd::Zero(3), Progress::none()), Error);
+  EXPECT_THROW(designRoom(*s_op, goal, settings, 7, 1, none, Progress::none()), Error);
+}
+
 }  // namespace
 }  // namespace luxplan::optimize
