@@ -393,8 +393,10 @@ RoomTerms roomTerms(const transport::TransportOperator& op, const Weighted& w, c
   return t;
 }
 
-// A regular nx × ny array of `n` cells in room `room` (each the room's candidate nearest its
-// array point), nx / ny close to the room's aspect ratio, nx · ny ≥ n.
+// A regular array of `n` cells in room `room`, each the room's candidate nearest its array
+// point: ny rows of nx, the shape whose cells are closest to square on the room's candidates'
+// bounding box, every row full but the middle one, which holds what is left, evenly spaced (a
+// row left short at one end would leave a dark corner).
 std::vector<std::uint32_t> arrayCells(const transport::CandidateSet& cs, std::size_t room, int n) {
   std::vector<std::uint32_t> cells;
   if (n <= 0 || room + 1 >= cs.roomStart.size()) return cells;
@@ -402,13 +404,24 @@ std::vector<std::uint32_t> arrayCells(const transport::CandidateSet& cs, std::si
   if (first == last) return cells;
   Eigen::AlignedBox2d box;
   for (std::size_t c = first; c < last; ++c) box.extend(cs.positions[c].head<2>());
-  const double aspect = std::max(1e-6, box.sizes().x()) / std::max(1e-6, box.sizes().y());
-  int nx = std::max(1, static_cast<int>(std::round(std::sqrt(n * aspect))));
-  int ny = std::max(1, (n + nx - 1) / nx);
-  while (nx * ny < n) ++nx;
-  for (int i = 0; i < nx && static_cast<int>(cells.size()) < n; ++i)
-    for (int j = 0; j < ny && static_cast<int>(cells.size()) < n; ++j) {
-      const Vec2 target = box.min() + Vec2((i + 0.5) / nx * box.sizes().x(), (j + 0.5) / ny * box.sizes().y());
+  const double width = std::max(1e-6, box.sizes().x()), depth = std::max(1e-6, box.sizes().y());
+  int nx = 1, ny = n;
+  double best = std::numeric_limits<double>::infinity();
+  for (int x = 1; x <= n; ++x) {
+    const int y = (n + x - 1) / x;
+    const double shape = (width / x) / (depth / y);
+    const double score = std::max(shape, 1 / shape);
+    if (score < best - 1e-9) {
+      best = score;
+      nx = x;
+      ny = y;
+    }
+  }
+  const int shortRow = ny / 2, inShortRow = n - nx * (ny - 1);
+  for (int j = 0; j < ny; ++j) {
+    const int m = j == shortRow ? inShortRow : nx;
+    for (int i = 0; i < m; ++i) {
+      const Vec2 target = box.min() + Vec2((i + 0.5) / m * width, (j + 0.5) / ny * depth);
       std::uint32_t bestCell = static_cast<std::uint32_t>(first);
       double bestDistance = std::numeric_limits<double>::infinity();
       for (std::size_t c = first; c < last; ++c) {
@@ -420,6 +433,7 @@ std::vector<std::uint32_t> arrayCells(const transport::CandidateSet& cs, std::si
       }
       cells.push_back(bestCell);
     }
+  }
   return cells;
 }
 

@@ -146,6 +146,7 @@ struct RoomSearch {
     int lights = 0;  // 0: not designed (no candidates or grid)
     bool pass = false;
     bool refined = false;
+    double em = 0, u0 = 0;  // by the operator, with the background of its design
     optimize::DesignResult design;
     Eigen::MatrixXd columns;  // op.evaluate(design.positions)
   };
@@ -180,8 +181,10 @@ struct RoomSearch {
     d.refined = refined;
     d.design = optimize::designRoom(op, goal, s, r, n, background, progress);
     d.columns = op.evaluate(d.design.positions);
-    const Eigen::VectorXd e = d.design.illuminance + background;
-    d.pass = optimize::roomCompliance(op, e, settings).pass[r];
+    const optimize::RoomCompliance c = optimize::roomCompliance(op, d.design.illuminance + background, settings);
+    d.pass = c.pass[r];
+    d.em = c.em[r];
+    d.u0 = c.u0[r];
     return d;
   }
 
@@ -206,8 +209,9 @@ struct RoomSearch {
       --n;
       best = std::move(fewer);
     }
-    say(fmt::format("  {}: {} light{} ({} by the operator; tried {}) in {:.1f} s", names[r], n, n == 1 ? "" : "s",
-                    best.pass ? "passes" : "fails", fmt::join(counts, ", "), since(started)));
+    say(fmt::format("  {}: {} light{} ({} by the operator: Em {:.0f} lx, U0 {:.2f}; tried {}) in {:.1f} s", names[r], n,
+                    n == 1 ? "" : "s", best.pass ? "passes" : "fails", best.em, best.u0, fmt::join(counts, ", "),
+                    since(started)));
     return best;
   }
 
@@ -549,7 +553,7 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
       search.names.push_back(r < scene.rooms.size() ? scene.rooms[r].name : fmt::format("room {}", r));
       if (r < settings.rooms.size()) settings.rooms[r].referenceEmittance = std::max(lumen[r], 1e-3);
     }
-    search.refine = request.refine;
+    search.refine = request.refine && request.method != optimize::Method::Uniform;  // an array stays on its grid
     t = Clock::now();
     analysis = search.run(result);
     compliance = search.compliance;

@@ -38,7 +38,8 @@ struct DesignRequest {
   std::function<void(const std::string&)> log;
 };
 
-/// One count tried by the search.
+/// One layout the design made: with --lights auto, each time the rooms' designs are put
+/// together (after the rooms' searches, each repair and the refinement); else the one design.
 struct DesignAttempt {
   int lights = 0;
   bool refined = false;
@@ -53,6 +54,8 @@ struct DesignOutcome {
   OperatorStudy study;
   optimize::DesignSettings settings;
   optimize::Goal goal;
+  /// The design. With --lights auto its stage times are those of the room-by-room search: index
+  /// the rooms' index builds summed, coarse and refinement the search's wall-clock stages.
   optimize::DesignResult result;
   bool roomTargets = true;  ///< the goal is every room's target Em
   bool autoCount = false;
