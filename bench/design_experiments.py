@@ -91,7 +91,8 @@ def run_design(luxplan, args, seed, out_dir, name, cache):
     start = time.monotonic()
     done = subprocess.run(command, capture_output=True, text=True)
     wall = time.monotonic() - start
-    if done.returncode != 0:
+    # 3: the design finished and wrote its outputs, but some room fails (a result, not an error).
+    if done.returncode not in (0, 3):
         sys.exit(f"{' '.join(command)} failed ({done.returncode}):\n{done.stderr}")
     with open(result) as f:
         doc = json.load(f)

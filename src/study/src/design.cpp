@@ -315,16 +315,20 @@ struct RoomSearch {
       });
       // Together: a room can fail with its neighbours' light (its own lights dimmed, its U0
       // changed); it is searched again against that light, with no fewer lights.
+      auto sayTogether = [&](const optimize::RoomCompliance& c, const char* what) {
+        say(fmt::format("{}: {} lights, {} of {} rooms pass by the operator", what, lights(), passing(c), c.pass.size()));
+      };
       optimize::RoomCompliance c = together(true);
+      sayTogether(c, "Together");
       for (int sweep = 0; sweep < 3; ++sweep) {
         const std::vector<std::size_t> again = failing(c, all);
-        say(fmt::format("Together: {} lights, {} of {} rooms pass by the operator", lights(), passing(c), c.pass.size()));
         if (again.empty()) break;
         const Eigen::VectorXd now = total();
         forRooms(again, "design: rooms again", [&](std::size_t r) {
           room[r] = searchRoom(r, now - room[r].design.illuminance, room[r].lights, room[r].lights);
         });
         c = together(true);
+        sayTogether(c, "Together");
       }
       coarseSeconds += since(started);
       // Refinement of the rooms searched this round, each against the others' light; a room
@@ -348,7 +352,7 @@ struct RoomSearch {
         if (reverted) c = together(true);
         for (std::size_t r : todo) refineEvaluations += room[r].design.refineEvaluations;
         refineSeconds += since(started);
-        say(fmt::format("Refined: {} lights, {} of {} rooms pass by the operator", lights(), passing(c), c.pass.size()));
+        sayTogether(c, "Refined");
       }
       for (const Room& r : room) indexSeconds += r.design.indexSeconds;
       // The forward analysis; a room that fails there gets one more light, and only those rooms
