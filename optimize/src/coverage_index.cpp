@@ -10,6 +10,7 @@
 #include <cmath>
 #include <flann/flann.hpp>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -81,15 +82,20 @@ CoverageIndex::CoverageIndex(const Eigen::MatrixXf& columns, const IndexSettings
     if (settings.kmeans) {
       // FLANN's hierarchical k-means tree with k-means++ centres draws from std::rand only, so a
       // fixed seed makes it reproducible (its randomised k-d trees shuffle with
-      // std::random_device and cannot be seeded).
+      // std::random_device and cannot be seeded). std::rand is one sequence for the process:
+      // indices built at once on several threads (one per room) would interleave their draws,
+      // so seeding and building hold a lock.
+      static std::mutex randomSequence;
+      const std::lock_guard lock(randomSequence);
       flann::seed_random(settings.seed);
       impl.flannIndex = std::make_unique<flann::Index<flann::L2<float>>>(
           dataset, flann::KMeansIndexParams(settings.branching, 11, flann::FLANN_CENTERS_KMEANSPP));
+      impl.flannIndex->buildIndex();
     } else {
       impl.flannIndex = std::make_unique<flann::Index<flann::L2<float>>>(
           dataset, flann::KDTreeIndexParams(settings.trees));
+      impl.flannIndex->buildIndex();
     }
-    impl.flannIndex->buildIndex();
   }
   impl.buildSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

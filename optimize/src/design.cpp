@@ -631,18 +631,59 @@ int scaleToTargets(const transport::TransportOperator& op, DesignResult& result,
   auto total = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
     return background.size() != 0 ? Eigen::VectorXd(columns * x + background) : Eigen::VectorXd(columns * x);
   };
+  const std::size_t rooms = roomCount(op, settings);
+  const auto byRoom = samplesByRoom(op, rooms);
+  std::vector<std::vector<Eigen::Index>> lightsOf(rooms);
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const auto r = static_cast<std::size_t>(result.rooms[static_cast<std::size_t>(j)]);
+    if (r < rooms) lightsOf[r].push_back(j);
+  }
   // Jacobi rounds: every room's lights by its target over its Em. Light crossing rooms is a
   // small share of a room's own, so the factors converge geometrically.
   int rounds = 0;
   for (; rounds < 50; ++rounds) {
-    const RoomCompliance c = roomCompliance(op, total(result.emittance), settings);
+    const Eigen::VectorXd e = total(result.emittance);
+    const RoomCompliance c = roomCompliance(op, e, settings);
     double change = 0;
     Eigen::VectorXd next = result.emittance;
-    for (Eigen::Index j = 0; j < k; ++j) {
-      const auto r = static_cast<std::size_t>(result.rooms[static_cast<std::size_t>(j)]);
-      if (r >= c.em.size() || r >= settings.rooms.size() || !(c.em[r] > 0) || !(settings.rooms[r].em > 0)) continue;
-      next[j] = std::min(settings.maxEmittance, result.emittance[j] * settings.rooms[r].em / c.em[r]);
-      if (result.emittance[j] > 0) change = std::max(change, std::abs(next[j] / result.emittance[j] - 1));
+    for (std::size_t r = 0; r < rooms; ++r) {
+      if (lightsOf[r].empty() || r >= settings.rooms.size() || !(c.em[r] > 0) || !(settings.rooms[r].em > 0)) continue;
+      double f = settings.rooms[r].em / c.em[r];
+      const double u0 = settings.rooms[r].u0;
+      if (u0 > 0 && !byRoom[r].empty()) {
+        // Where the neighbours' light is uneven, the room's own lights dimmed to its Em can leave
+        // it short of its U0 though they would meet it on their own: they then go up until the
+        // room meets its U0, within their rating (a room they cannot lift stays at its Em).
+        Eigen::VectorXd own = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(byRoom[r].size()));
+        Eigen::VectorXd rest(own.size());
+        for (std::size_t i = 0; i < byRoom[r].size(); ++i) {
+          const auto smp = static_cast<Eigen::Index>(byRoom[r][i]);
+          for (Eigen::Index j : lightsOf[r]) own[static_cast<Eigen::Index>(i)] += columns(smp, j) * result.emittance[j];
+          rest[static_cast<Eigen::Index>(i)] = e[smp] - own[static_cast<Eigen::Index>(i)];
+        }
+        auto uniformity = [&](double g) {
+          const Eigen::VectorXd v = g * own + rest;
+          const double mean = v.mean();
+          return mean > 0 ? v.minCoeff() / mean : 0.0;
+        };
+        if (uniformity(f) < u0) {
+          double most = 16 * f;  // the lift is bounded: a room 16× over its Em is no design
+          for (Eigen::Index j : lightsOf[r])
+            if (result.emittance[j] > 0) most = std::min(most, settings.maxEmittance / result.emittance[j]);
+          if (most > f && uniformity(most) >= u0) {
+            double low = f, high = most;
+            for (int it = 0; it < 60 && high - low > 1e-12 * high; ++it) {
+              const double mid = 0.5 * (low + high);
+              (uniformity(mid) >= u0 ? high : low) = mid;
+            }
+            f = high;
+          }
+        }
+      }
+      for (Eigen::Index j : lightsOf[r]) {
+        next[j] = std::min(settings.maxEmittance, result.emittance[j] * f);
+        if (result.emittance[j] > 0) change = std::max(change, std::abs(next[j] / result.emittance[j] - 1));
+      }
     }
     result.emittance = next;
     if (change < 1e-9) break;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -295,6 +296,26 @@ TEST(CoverageKMeans, IsReproducibleAndRecallsTheNearest) {
   std::cout << "  k-means tree recall@10: " << recall128 << " at 128 checks, " << recall512 << " at 512\n";
   EXPECT_GT(recall512, recall128);
   EXPECT_GT(recall128, 0.95);  // measured 0.989 (the k-d trees: 0.28)
+}
+
+// Indices built at once on several threads (the room-by-room design builds one per room) answer
+// as one built alone with the same seed: FLANN's k-means draws from the process's one std::rand
+// sequence, which the builds must not share out between them.
+TEST(CoverageKMeans, IndicesBuiltOnSeveralThreadsMatchOneBuiltAlone) {
+  const auto op = operatorLike(200, 3000, 8, 11);
+  const std::vector<Eigen::VectorXf> queries = residualQueries(op, 50, 3);
+  const CoverageIndex alone(op.columns, flannSettings(true, 32));
+  std::vector<std::vector<std::uint32_t>> expected;
+  for (const Eigen::VectorXf& q : queries) expected.push_back(alone.nearest(q, 10));
+  for (int round = 0; round < 3; ++round) {
+    std::vector<std::unique_ptr<CoverageIndex>> built(4);
+    std::vector<std::thread> threads;
+    for (std::size_t t = 0; t < built.size(); ++t)
+      threads.emplace_back([&, t] { built[t] = std::make_unique<CoverageIndex>(op.columns, flannSettings(true, 32)); });
+    for (std::thread& t : threads) t.join();
+    for (const auto& index : built)
+      for (std::size_t i = 0; i < queries.size(); ++i) ASSERT_EQ(index->nearest(queries[i], 10), expected[i]) << i;
+  }
 }
 
 }  // namespace

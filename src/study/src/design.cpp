@@ -512,6 +512,14 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
         // is always scaled again, one over them by more than 0.2 % too.
         calibrated.rooms[index].em = estimate.em[index] * need * 1.001;
         change = change || need > 1 || need < 1 - 0.002;
+        // A room short of its U0 in the analysis asks the operator for as much more U0 (the
+        // scaling lifts the room's lights where that evens its light out).
+        if (room.targetUniformity > 0 && room.uniformity > 0 && room.uniformity < room.targetUniformity &&
+            index < estimate.u0.size()) {
+          calibrated.rooms[index].u0 = std::max(calibrated.rooms[index].u0,
+                                                estimate.u0[index] * room.targetUniformity / room.uniformity * 1.001);
+          change = true;
+        }
       }
       if (!change) break;
       optimize::scaleToTargets(op, r, calibrated);

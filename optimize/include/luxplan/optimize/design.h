@@ -138,7 +138,10 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
 
 /// Scales the emittances so that every room reaches its Em with as little light as the layout
 /// allows: the lights of each room by one factor (its target over its Em), repeated since light
-/// crosses rooms, each light within maxEmittance. A room without lights of its own keeps what
+/// crosses rooms, each light within maxEmittance. A room whose U0 falls short at that factor
+/// (its neighbours' light is uneven, and its own lights dimmed to its Em do not even it out) gets
+/// the smallest higher factor that meets its U0, if its lights reach that within their rating
+/// and 16× the Em factor; otherwise it stays at its Em. A room without lights of its own keeps what
 /// its neighbours give it. `background` (computed lx per sample, or empty) is light from
 /// luminaires outside `result` that the rooms also receive; result.illuminance stays that of
 /// `result`'s lights alone. Returns the number of rounds.
