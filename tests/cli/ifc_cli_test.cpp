@@ -195,8 +195,12 @@ TEST(CliIfc, DesignAutoMeetsEveryRoomOfFzkHausAndAnalyzeAgrees) {
   ASSERT_EQ(a["rooms"].size(), 7u);
   for (const auto& room : a["rooms"]) {
     EXPECT_TRUE(room["pass"].get<bool>()) << room["name"];
-    // Outputs are set so each room just meets its Em: no room more than 10 % over.
-    EXPECT_LT(room["Em_lx"].get<double>(), 1.1 * room["target_Em_lx"].get<double>()) << room["name"];
+    // Outputs are set so each room just meets its Em, or, where its neighbours' light is uneven,
+    // just meets its U0 (the lights lifted above the Em): no room more than 10 % over its Em
+    // unless its U0 is within 15 % of its target.
+    const double em = room["Em_lx"].get<double>(), u0 = room["U0"].get<double>();
+    EXPECT_TRUE(em < 1.1 * room["target_Em_lx"].get<double>() || u0 < 1.15 * room["target_U0"].get<double>())
+        << room["name"] << ": Em " << em << " lx, U0 " << u0;
   }
   const nlohmann::json lights = readJson(layout);
   EXPECT_EQ(lights["luminaires"].size(), d["lights"].get<std::size_t>());
