@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
+#include <vector>
 
 #include "ifc/ifc_geometry.h"
 #include "ifc/step.h"
@@ -512,6 +513,23 @@ std::map<SurfaceRole, double> areaByRole(const Scene& scene) {
   for (std::size_t t = 0; t < scene.triangleCount(); ++t)
     out[scene.faceRoles()[t]] += scene.faceArea(t);
   return out;
+}
+
+// The same file gives the same scene to the last bit, whatever the heap held before: CGAL's
+// corefinement (the openings cut from the walls) returns its triangles in an order that can
+// follow heap addresses, and the reader puts them in a canonical order. Without it, FZK-Haus's
+// vertices differed between two runs of the CLI that differed only in their arguments.
+TEST(IfcFiles, FzkHausImportsTheSameWhateverTheHeapHolds) {
+  if (!std::filesystem::exists(sharedIfc("AC20-FZK-Haus.ifc"))) GTEST_SKIP() << "no shared data";
+  const Loaded first = load("AC20-FZK-Haus.ifc");
+  // Blocks of many sizes kept alive, so the second read allocates elsewhere.
+  std::vector<std::vector<char>> ballast;
+  for (std::size_t k = 1; k < 3000; ++k) ballast.emplace_back((k * 7919) % 4093 + 16 * (k % 97), static_cast<char>(k));
+  const Loaded second = load("AC20-FZK-Haus.ifc");
+  ASSERT_EQ(first.scene.vertices().size(), second.scene.vertices().size());
+  ASSERT_EQ(first.scene.triangles().size(), second.scene.triangles().size());
+  EXPECT_TRUE(first.scene.vertices() == second.scene.vertices());
+  EXPECT_TRUE(first.scene.triangles() == second.scene.triangles());
 }
 
 TEST(IfcFiles, FzkHausHasItsSevenRoomsWithTheirAreas) {

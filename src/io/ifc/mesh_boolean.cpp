@@ -12,6 +12,10 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
+#include <numeric>
+#include <tuple>
+
 #include "ifc_mesh.h"
 
 namespace luxplan::io::ifc {
@@ -57,24 +61,44 @@ bool toSurfaceMesh(const Mesh& mesh, SurfaceMesh& out) {
   return true;
 }
 
+// The result in a canonical order: vertices sorted by position, each triangle starting at its
+// lowest vertex (winding kept), triangles sorted. CGAL's corefinement returns the same triangles
+// in an order that can follow heap addresses, which made an IFC model import differently from
+// one run to the next (and so its patch mesh, operator and designs).
 Mesh fromSurfaceMesh(SurfaceMesh& sm) {
   if (!CGAL::is_triangle_mesh(sm)) PMP::triangulate_faces(sm);
-  Mesh mesh;
+  std::vector<Vec3> points;
   std::vector<std::uint32_t> index(sm.number_of_vertices() + sm.number_of_removed_vertices());
   for (auto v : sm.vertices()) {
     const auto& p = sm.point(v);
-    index[v.idx()] = static_cast<std::uint32_t>(mesh.vertices.size());
-    mesh.vertices.emplace_back(p.x(), p.y(), p.z());
+    index[v.idx()] = static_cast<std::uint32_t>(points.size());
+    points.emplace_back(p.x(), p.y(), p.z());
+  }
+  const auto less = [](const Vec3& a, const Vec3& b) {
+    return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+  };
+  std::vector<std::uint32_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return less(points[a], points[b]); });
+  std::vector<std::uint32_t> rank(points.size());
+  Mesh mesh;
+  mesh.vertices.reserve(points.size());
+  for (std::uint32_t k = 0; k < order.size(); ++k) {
+    rank[order[k]] = k;
+    mesh.vertices.push_back(points[order[k]]);
   }
   for (auto f : sm.faces()) {
     std::array<std::uint32_t, 3> t{};
     int k = 0;
     for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) {
-      if (k < 3) t[static_cast<std::size_t>(k)] = index[v.idx()];
+      if (k < 3) t[static_cast<std::size_t>(k)] = rank[index[v.idx()]];
       ++k;
     }
-    if (k == 3) mesh.triangles.push_back(t);
+    if (k != 3) continue;
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    mesh.triangles.push_back(t);
   }
+  std::sort(mesh.triangles.begin(), mesh.triangles.end());
   return mesh;
 }
 
