@@ -829,6 +829,28 @@ void annealChains(const Weighted& w, const CoverageIndex* index, const DesignSet
   }
 }
 
+// The positions and rooms of result.cells (candidate indices).
+void placeCells(const transport::CandidateSet& cs, DesignResult& result) {
+  result.positions.clear();
+  result.rooms.clear();
+  for (std::uint32_t c : result.cells) {
+    result.positions.push_back(cs.positions[c]);
+    result.rooms.push_back(cs.room[c]);
+  }
+}
+
+// The refined layout where it costs no more than the coarse one; the refinement's record either way.
+void adoptRefinement(DesignResult& result, DesignResult refined) {
+  if (refined.cost <= result.cost) {
+    result.positions = std::move(refined.positions);
+    result.emittance = std::move(refined.emittance);
+    result.cost = refined.cost;
+  }
+  result.refineCurve = std::move(refined.refineCurve);
+  result.refineEvaluations = refined.refineEvaluations;
+  result.refineSeconds = refined.refineSeconds;
+}
+
 }  // namespace
 
 DesignResult refineLayout(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
@@ -889,10 +911,7 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
     result.emittance = fit.emittance;
     result.coarseError = fit.error;
     result.cost = fit.cost;
-    for (std::uint32_t c : result.cells) {
-      result.positions.push_back(cs.positions[c]);
-      result.rooms.push_back(cs.room[c]);
-    }
+    placeCells(cs, result);
     result.coarseSeconds = since(t);
   } else {
     auto t = Clock::now();
@@ -907,22 +926,11 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
     result.coarseSeconds = since(t);
     const Evaluated fit = evaluateCells(w, result.cells, s.maxEmittance);
     result.emittance = fit.emittance;
-    for (std::uint32_t c : result.cells) {
-      result.positions.push_back(cs.positions[c]);
-      result.rooms.push_back(cs.room[c]);
-    }
+    placeCells(cs, result);
   }
   progress.report("refinement", 0);
   if (s.refine && s.method != Method::Uniform) {  // a uniform array stays on its grid
-    DesignResult refined = refineLayout(op, goal, s, result.positions, result.rooms, s.hybridRefinement);
-    if (refined.cost <= result.cost) {
-      result.positions = refined.positions;
-      result.emittance = refined.emittance;
-      result.cost = refined.cost;
-    }
-    result.refineCurve = std::move(refined.refineCurve);
-    result.refineEvaluations = refined.refineEvaluations;
-    result.refineSeconds = refined.refineSeconds;
+    adoptRefinement(result, refineLayout(op, goal, s, result.positions, result.rooms, s.hybridRefinement));
   }
   result.illuminance = op.evaluate(result.positions) * result.emittance;
   result.error = normalizedError(result.illuminance, goal);
@@ -997,11 +1005,8 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
   }
   result.coarseSeconds = since(t);
   result.cells.clear();
-  for (std::uint32_t c : local) {
-    result.cells.push_back(w.cell[c]);
-    result.positions.push_back(cs.positions[w.cell[c]]);
-    result.rooms.push_back(cs.room[w.cell[c]]);
-  }
+  for (std::uint32_t c : local) result.cells.push_back(w.cell[c]);
+  placeCells(cs, result);
   if (s.refine && s.method != Method::Uniform) {
     // The same problem on every sample, for op.evaluate(): weight and goal outside the room 0.
     Goal masked{Eigen::VectorXd::Zero(goal.target.size()), Eigen::VectorXd::Zero(goal.weight.size())};
@@ -1013,15 +1018,7 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
       masked.target[i] = std::max(0.0, goal.target[i] - background[i]);
       full.samples[room].push_back(i);
     }
-    DesignResult refined = refineWith(op, masked, rs, full, result.positions, result.rooms, s.hybridRefinement);
-    if (refined.cost <= result.cost) {
-      result.positions = refined.positions;
-      result.emittance = refined.emittance;
-      result.cost = refined.cost;
-    }
-    result.refineCurve = std::move(refined.refineCurve);
-    result.refineEvaluations = refined.refineEvaluations;
-    result.refineSeconds = refined.refineSeconds;
+    adoptRefinement(result, refineWith(op, masked, rs, full, result.positions, result.rooms, s.hybridRefinement));
   }
   scaleToTargets(op, result, s, background);
   // The room's normalised difference from its goal, with the background.
