@@ -152,13 +152,13 @@ struct RoomSearch {
   };
   std::vector<Room> room;
   optimize::RoomCompliance compliance;  // of the layout by the operator, before the forward analysis calibrates it
-  std::mutex logMutex;
+  std::mutex mutex;  // of the log and the two totals trials add to from worker threads
   double indexSeconds = 0, coarseSeconds = 0, refineSeconds = 0;
-  int refineEvaluations = 0;
+  int refineEvaluations = 0;  // every refinement's, kept or not
 
   void say(const std::string& line) {
     if (!log) return;
-    std::lock_guard lock(logMutex);
+    std::lock_guard lock(mutex);
     log(line);
   }
 
@@ -180,6 +180,11 @@ struct RoomSearch {
     d.lights = n;
     d.refined = refined;
     d.design = optimize::designRoom(op, goal, s, r, n, background, progress);
+    {
+      std::lock_guard lock(mutex);
+      indexSeconds += d.design.indexSeconds;
+      refineEvaluations += d.design.refineEvaluations;
+    }
     d.columns = op.evaluate(d.design.positions);
     const optimize::RoomCompliance c = optimize::roomCompliance(op, d.design.illuminance + background, settings);
     d.pass = c.pass[r];
@@ -350,11 +355,9 @@ struct RoomSearch {
             reverted = true;
           }
         if (reverted) c = together(true);
-        for (std::size_t r : todo) refineEvaluations += room[r].design.refineEvaluations;
         refineSeconds += since(started);
         sayTogether(c, "Refined");
       }
-      for (const Room& r : room) indexSeconds += r.design.indexSeconds;
       // The forward analysis; a room that fails there gets one more light, and only those rooms
       // are searched again.
       compliance = c;
