@@ -25,6 +25,19 @@ namespace {
 using luxplan::testing::writeTemp;
 using ::testing::HasSubstr;
 
+// A model read with its report and what the reader warned of.
+struct ReadModel {
+  Scene scene;
+  IfcReport report;
+  Diagnostics diagnostics;
+};
+
+ReadModel readModel(const std::filesystem::path& file) {
+  ReadModel m;
+  m.scene = readIfc(file, IfcOptions{}, m.diagnostics, &m.report);
+  return m;
+}
+
 // ---- a small synthetic model -----------------------------------------------------------------
 
 // A length of `metres` m written in a unit of `metresPerUnit` m, as a STEP real.
@@ -126,9 +139,7 @@ TEST(IfcReader, CutsTheOpeningAndReadsTheRoomInEveryLengthUnit) {
        {std::pair{kMetre, 1.0}, std::pair{kMillimetre, 0.001}, std::pair{kFoot, 0.3048}}) {
     SCOPED_TRACE(metres);
     const auto file = writeTemp("wall.ifc", syntheticIfc(metres, unit));
-    Diagnostics d;
-    IfcReport report;
-    const Scene scene = readIfc(file, IfcOptions{}, d, &report);
+    auto [scene, report, d] = readModel(file);
     EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
     EXPECT_DOUBLE_EQ(report.metresPerUnit, metres);
     // Rounding of the coordinates written with 9 decimals in file units bounds the error.
@@ -220,9 +231,7 @@ TEST(IfcReader, PartsOfAWindowAreGlazing) {
       "#104=IFCWINDOW('window',$,$,$,$,#12,$,$,1.,1.,.WINDOW.,.SINGLE_PANEL.,$);\n"
       "#105=IFCRELAGGREGATES('w',$,$,$,#104,(#103));\n";
   const auto file = writeTemp("window.ifc", syntheticIfc(1.0, kMetre, extra));
-  Diagnostics d;
-  IfcReport report;
-  const Scene scene = readIfc(file, IfcOptions{}, d, &report);
+  auto [scene, report, d] = readModel(file);
   std::size_t pane = 0;
   for (std::size_t t = 0; t < scene.triangleCount(); ++t)
     if (scene.elements()[scene.faceElements()[t]].id == "pane") {
@@ -262,9 +271,7 @@ TEST(IfcReader, UnsupportedItemsAreListedInAWarning) {
       "#102=IFCPRODUCTDEFINITIONSHAPE($,$,(#101));\n"
       "#103=IFCBUILDINGELEMENTPROXY('ball',$,$,$,$,#12,#102,$,$);\n";
   const auto file = writeTemp("sphere.ifc", syntheticIfc(1.0, kMetre, extra));
-  Diagnostics d;
-  IfcReport report;
-  readIfc(file, IfcOptions{}, d, &report);
+  auto [scene, report, d] = readModel(file);
   ASSERT_EQ(d.warnings.size(), 2u);
   EXPECT_THAT(d.warnings[0], HasSubstr("gave no surfaces"));
   EXPECT_THAT(d.warnings[0], HasSubstr("#103 IFCBUILDINGELEMENTPROXY"));
@@ -374,9 +381,7 @@ TEST(IfcReader, TwoRoomsShareTheirWallToItsCentreLine) {
   for (const auto& [unit, metres] : {std::pair{kMetre, 1.0}, std::pair{kFoot, 0.3048}}) {
     SCOPED_TRACE(metres);
     const auto file = writeTemp("two-rooms.ifc", twoRoomsIfc(metres, unit));
-    Diagnostics d;
-    IfcReport report;
-    const Scene scene = readIfc(file, IfcOptions{}, d, &report);
+    auto [scene, report, d] = readModel(file);
     EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
     ASSERT_EQ(scene.rooms.size(), 2u);
     for (std::size_t r = 0; r < 2; ++r) {
@@ -409,9 +414,7 @@ TEST(IfcReader, AWallsCentreLineIsTheMiddleOfItsLayers) {
                                "#103=IFCMATERIALLAYERSETUSAGE(#102,.AXIS2.,.POSITIVE.,0.,$);\n"
                                "#104=IFCRELASSOCIATESMATERIAL('m',$,$,$,(#37),#103);\n";
     const auto file = writeTemp("two-rooms-layers.ifc", twoRoomsIfc(metres, unit, layers));
-    Diagnostics d;
-    IfcReport report;
-    const Scene scene = readIfc(file, IfcOptions{}, d, &report);
+    auto [scene, report, d] = readModel(file);
     ASSERT_EQ(scene.rooms.size(), 2u);
     ASSERT_TRUE(report.wallCentreArea[0] && report.wallCentreArea[1]);
     EXPECT_NEAR(*report.wallCentreArea[0], 12.0 + 4 * 0.05, 1e-6);
@@ -460,9 +463,9 @@ struct Loaded {
 };
 
 Loaded load(const char* name) {
-  Loaded l;
   const auto file = sharedIfc(name);
-  l.scene = readIfc(file, IfcOptions{}, l.diagnostics, &l.report);
+  auto [scene, report, diagnostics] = readModel(file);
+  Loaded l{std::move(scene), std::move(report), std::move(diagnostics), 0};
   l.spaces = step::File::read(file)->ofType("IFCSPACE").size();
   std::printf("[ %s ] %zu entities, %zu triangles, %zu rooms, read in %.3f s\n", name,
               l.report.entityCount, l.scene.triangleCount(), l.scene.rooms.size(),
@@ -692,9 +695,7 @@ TEST(IfcFiles, FiveMegabyteModelLoadsInUnderFiveSeconds) {
   const std::string doubled = text.substr(0, dataEnd) + copy + text.substr(dataEnd);
   ASSERT_GT(doubled.size(), 4u << 20);
   const auto file = writeTemp("fzk-twice.ifc", doubled);
-  Diagnostics d;
-  IfcReport report;
-  const Scene scene = readIfc(file, IfcOptions{}, d, &report);
+  auto [scene, report, d] = readModel(file);
   std::printf("[ fzk-twice.ifc ] %.1f MB, %zu entities, %zu rooms, read in %.3f s\n",
               static_cast<double>(doubled.size()) / (1 << 20), report.entityCount,
               scene.rooms.size(), report.loadSeconds);
