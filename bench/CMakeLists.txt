@@ -20,3 +20,8 @@ target_compile_definitions(operator_bench PRIVATE
 
 add_executable(coverage_index_bench coverage_index_bench.cpp)
 target_link_libraries(coverage_index_bench PRIVATE luxplan::optimize fmt::fmt luxplan::warnings)
+
+add_executable(locality_bench locality_bench.cpp)
+target_link_libraries(locality_bench PRIVATE luxplan::core luxplan::transport fmt::fmt luxplan::warnings)
+target_compile_definitions(locality_bench PRIVATE
+  LUXPLAN_BENCH_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/data/office_floor/office_floor.luxplan.json")

@@ -16,6 +16,7 @@ add_library(luxplan_transport
   src/operator_file.cpp
   src/low_rank_blocks.cpp
   src/low_rank_builder.cpp
+  src/neighbourhood.cpp
   src/operator.cpp
 )
 add_library(luxplan::transport ALIAS luxplan_transport)

@@ -322,9 +322,11 @@ Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings
 }
 
 // Room of each sample, and the samples of each room.
-std::vector<std::vector<std::size_t>> samplesByRoom(const transport::TransportOperator& op, std::size_t rooms) {
+std::vector<std::vector<std::size_t>> samplesByRoom(const transport::TransportOperator& op, std::size_t rooms,
+                                                   const DesignSettings& settings) {
   std::vector<std::vector<std::size_t>> byRoom(rooms);
   for (std::size_t s = 0; s < op.samples().size(); ++s) {
+    if (s < settings.excludedSamples.size() && settings.excludedSamples[s]) continue;
     const std::int32_t r = op.samples()[s].room;
     if (r >= 0 && static_cast<std::size_t>(r) < rooms) byRoom[static_cast<std::size_t>(r)].push_back(s);
   }
@@ -347,7 +349,7 @@ RoomTerms costTerms(const transport::TransportOperator& op, const Goal& goal, co
   t.referenceEmittance = s.referenceEmittance;
   if (!t.active()) return t;
   const std::size_t rooms = std::max(roomCount(op, s), s.perRoom.size());
-  const auto byRoom = samplesByRoom(op, rooms);
+  const auto byRoom = samplesByRoom(op, rooms, s);
   const double total = goal.weight.cwiseMax(0.0).sum();
   t.maintenanceFactor = s.maintenanceFactor;
   t.maxEmittance = s.maxEmittance;
@@ -599,7 +601,7 @@ double normalizedError(const Eigen::VectorXd& illuminance, const Goal& goal) {
 
 RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eigen::VectorXd& illuminance,
                               const DesignSettings& settings) {
-  const auto byRoom = samplesByRoom(op, roomCount(op, settings));
+  const auto byRoom = samplesByRoom(op, roomCount(op, settings), settings);
   RoomCompliance c;
   for (std::size_t r = 0; r < byRoom.size(); ++r) {
     double sum = 0, minimum = std::numeric_limits<double>::infinity();
@@ -632,7 +634,7 @@ int scaleToTargets(const transport::TransportOperator& op, DesignResult& result,
     return background.size() != 0 ? Eigen::VectorXd(columns * x + background) : Eigen::VectorXd(columns * x);
   };
   const std::size_t rooms = roomCount(op, settings);
-  const auto byRoom = samplesByRoom(op, rooms);
+  const auto byRoom = samplesByRoom(op, rooms, settings);
   std::vector<std::vector<Eigen::Index>> lightsOf(rooms);
   for (Eigen::Index j = 0; j < k; ++j) {
     const auto r = static_cast<std::size_t>(result.rooms[static_cast<std::size_t>(j)]);
@@ -871,7 +873,7 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
     // Lights per room as asked, else in proportion to the room's samples' area, at least one
     // in each room with candidates while there are lights to give.
     const std::size_t rooms = roomCount(op, s);
-    const auto byRoom = samplesByRoom(op, rooms);
+    const auto byRoom = samplesByRoom(op, rooms, s);
     std::vector<double> area(rooms, 0.0);
     for (std::size_t r = 0; r < rooms; ++r)
       for (std::size_t smp : byRoom[r]) area[r] += goal.weight[static_cast<Eigen::Index>(smp)];

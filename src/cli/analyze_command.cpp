@@ -127,7 +127,7 @@ int run(const AnalyzeOptions& options) {
   if (project.scene.luminaires.empty())
     diagnostics.warn(options.scene + ": no luminaires (give --luminaires L.json or list them in the project)");
 
-  ProgressBar bar(!options.quiet && stderrIsTerminal());
+  ProgressBar bar(!options.quiet);
   study::AnalysisOptions analysisOptions;
   analysisOptions.interreflections = !options.directOnly;
   analysisOptions.radiosity = options.radiosity;

@@ -118,7 +118,7 @@ int run(const DesignOptions& options) {
   request.refine = !options.noRefine;
   request.hybridRefinement = options.refinement == "hybrid";
   request.request = options.request;
-  ProgressBar bar(!options.quiet && stderrIsTerminal());
+  ProgressBar bar(!options.quiet);
   if (!options.quiet) request.log = [&bar](const std::string& line) { bar.note(line); };
   Progress& progress = bar.progress();
   const std::unique_ptr<study::DesignOutcome> outcome =

@@ -50,7 +50,7 @@ int run(const OperatorOptions& options) {
   Diagnostics diagnostics;
   const io::Project project = io::loadProject(options.scene, loadOptionsOf(options.model), diagnostics);
   const Scene& scene = project.scene;
-  ProgressBar bar(!options.quiet && stderrIsTerminal());
+  ProgressBar bar(!options.quiet);
   const study::OperatorStudy study = study::buildOperatorStudy(project, options.scene, options.request, bar.progress(), diagnostics);
   const transport::CandidateSet& candidates = study.op->candidates();
   const transport::CandidateSettings& candidateSettings = study.candidateSettings;
@@ -104,6 +104,13 @@ int run(const OperatorOptions& options) {
             {"dense_entries", st.lowRankFullEntries}}},
           {"memory_bytes", st.memoryBytes},
           {"dropped_importance_share", st.droppedImportance},
+          {"neighbourhood",
+           {{"bound", st.neighbourhoodBound},
+            {"leaving_importance_share", st.leavingImportance},
+            {"leaving_importance_share_max", st.leavingImportanceMost},
+            {"leaving_stored_room_share_max", st.leavingStoredMost},
+            {"rooms_mean", st.neighbourhoodRoomsMean},
+            {"rooms_max", st.neighbourhoodRoomsMost}}},
           {"light_links", st.lightLinks},
           {"importance_iterations", st.importanceIterations},
           {"solid_angle_sr", options.request.op.solidAngle}}},
@@ -140,11 +147,14 @@ int run(const OperatorOptions& options) {
     std::cout << fmt::format(
         "\nOperator: {} samples × {} candidates; {} stored entries of {} ({:.1f} %), T and W {}; "
         "importance outside stored blocks {:.2e}.\n"
+        "Importance solved room by room: {:.1f} rooms per neighbourhood on average (at most {}); at most {:.2e} of a "
+        "stored room's importance left it (bound {:g}); {:.2e} of all left, {:.2e} of one sample's at most.\n"
         "Importance between rooms: {} blocks at relative tolerance {:g}, ranks {} in all (at most {}), {} entries "
         "instead of {}.\n",
         st.samples, st.candidates, st.storedEntries, st.samples * st.candidates,
         100.0 * static_cast<double>(st.storedEntries) / static_cast<double>(std::max<std::size_t>(1, st.samples * st.candidates)),
-        bytesText(static_cast<double>(st.memoryBytes)), st.droppedImportance, st.lowRankBlocks,
+        bytesText(static_cast<double>(st.memoryBytes)), st.droppedImportance, st.neighbourhoodRoomsMean,
+        st.neighbourhoodRoomsMost, st.leavingStoredMost, st.neighbourhoodBound, st.leavingImportance, st.leavingImportanceMost, st.lowRankBlocks,
         st.importanceTolerance, st.lowRankTotal, st.lowRankMost, st.importanceEntries - st.denseImportanceEntries,
         st.lowRankFullEntries);
     if (cacheState == "hit") {
@@ -199,6 +209,10 @@ std::function<int()> addOperatorCommand(CLI::App& app) {
   cmd->add_option("--importance-tolerance", r.op.importanceTolerance,
                   "Importance between rooms: relative tolerance of its low-rank blocks, 0 keeps them dense "
                   "(default 3e-4)")
+      ->check(CLI::Range(0.0, 0.5));
+  cmd->add_option("--neighbourhood-bound", r.op.neighbourhoodBound,
+                  "Importance of each room's samples solved on the rooms it reaches, grown until at most this share "
+                  "leaves a stored room; 0 solves on the whole building (default 1e-3)")
       ->check(CLI::Range(0.0, 0.5));
   cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");
   return [options, cmd]() { return cmd->parsed() ? run(*options) : -1; };

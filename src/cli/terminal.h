@@ -3,7 +3,9 @@
 #pragma once
 
 #include <chrono>
+#include <condition_variable>
 #include <mutex>
+#include <thread>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,8 +16,12 @@ namespace luxplan::cli {
 
 /// Draws "stage [#####     ] 45 %" on stderr when it is a terminal; silent otherwise.
 /// Thread-safe; redraws at most ten times a second.
+/// Progress on stderr: a bar redrawn in place on a terminal; elsewhere (a log file, a CI job,
+/// a pipe) one line when a stage starts and ends and one at least every 10 s in between, with
+/// the share done, the time spent and an estimate of the time left.
 class ProgressBar {
  public:
+  /// `enabled` false prints nothing (--quiet).
   explicit ProgressBar(bool enabled);
   ~ProgressBar();
   /// A Progress that reports to this bar.
@@ -28,11 +34,20 @@ class ProgressBar {
 
  private:
   void draw(std::string_view stage, double fraction);
+  void log(std::string_view stage, double fraction);
+  void logLine(double fraction);
+  void heartbeat();
   bool m_enabled;
+  bool m_terminal;
   std::mutex m_mutex;
   std::chrono::steady_clock::time_point m_last{};
+  std::chrono::steady_clock::time_point m_stageStart{};
   std::string m_stage;
+  double m_fraction = 0;
   bool m_drawn = false;
+  bool m_stopping = false;
+  std::condition_variable m_wake;
+  std::thread m_heartbeat;  // off a terminal: a line every 10 s while a stage reports nothing
   Progress m_progress;
 };
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "luxplan/compliance/grid.h"
 
+#include "luxplan/core/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -35,7 +37,8 @@ double gridDimension(double sideA, double sideB) {
   return longer >= 2 * shorter ? shorter : longer;
 }
 
-void CalcGrid::excludeInsideFurniture(std::span<const std::uint8_t> drop) {
+std::size_t CalcGrid::dropPoints(std::span<const std::uint8_t> drop) {
+  LUXPLAN_CHECK(drop.size() == points.size());
   std::size_t kept = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (drop[i]) continue;
@@ -43,10 +46,15 @@ void CalcGrid::excludeInsideFurniture(std::span<const std::uint8_t> drop) {
     cells[kept] = cells[i];
     ++kept;
   }
-  excludedInsideFurniture += points.size() - kept;
+  const std::size_t dropped = points.size() - kept;
   points.resize(kept);
   cells.resize(kept);
+  return dropped;
 }
+
+void CalcGrid::excludeInsideFurniture(std::span<const std::uint8_t> drop) { excludedInsideFurniture += dropPoints(drop); }
+
+void CalcGrid::excludeUnlit(std::span<const std::uint8_t> drop) { excludedUnlit += dropPoints(drop); }
 
 CalcGrid makeGrid(const Scene& scene, int room, const Settings& settings, Diagnostics& diagnostics) {
   const Room& r = scene.rooms.at(static_cast<std::size_t>(room));

@@ -76,6 +76,8 @@ std::string syntheticLdt(int isym, const std::vector<double>& cAngles,
 TEST(EulumdatReader, ParsesEveryFile) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kLdtDir)) {
+    // reference/ beside the files holds other programs' tables of them (SOURCES.md).
+    if (!entry.is_regular_file() || entry.path().extension() != ".ldt") continue;
     SCOPED_TRACE(entry.path().string());
     const Photometry p = readEulumdat(entry.path());
     EXPECT_GT(p.flux(), 0.0);

@@ -3,6 +3,7 @@
 // analysis of one luminaire, the blocked storage, evaluation at arbitrary positions.
 #include "luxplan/transport/operator.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -509,6 +510,92 @@ TEST(OperatorApartment, RandomCandidatesMatchForwardSolves) {
   EXPECT_EQ(worstDirect, 0.0);
   EXPECT_LT(worstTotal, 0.005);
   EXPECT_LT(lostOutside / total, 0.006);
+}
+
+}  // namespace
+}  // namespace luxplan::transport
+
+namespace luxplan::transport {
+namespace {
+
+// Six 3 m rooms in a row, each open to the next by a doorway: light from one end reaches the
+// other only through five openings.
+std::string roomRowPlan() {
+  std::string rooms, openings;
+  for (int k = 0; k < 6; ++k) {
+    const double x = 3.12 * k;
+    rooms += fmt::format("{}{{\"name\": \"R{}\", \"type\": \"office\", \"polygon\": [[{}, 0], [{}, 0], [{}, 3], [{}, 3]]}}",
+                         k ? ",\n" : "", k, x, x + 3, x + 3, x);
+    if (k > 0)
+      openings += fmt::format("{}{{\"type\": \"doorway\", \"rooms\": [\"R{}\", \"R{}\"], \"at\": [{}, 1.5], "
+                              "\"width\": 0.9, \"height\": 2.1}}",
+                              k > 1 ? ",\n" : "", k - 1, k, x - 0.06);
+  }
+  return fmt::format(R"({{"format": "luxplan-plan", "version": 1, "name": "Rooms in a row", "unit": "m",
+  "defaults": {{"wall_thickness": 0.12, "room_height": 2.6}},
+  "storeys": [{{"name": "Ground floor", "rooms": [{}], "openings": [{}]}}]}})",
+                     rooms, openings);
+}
+
+// The importance of each room's samples solved on its neighbourhood, grown until at most the
+// bound of a stored room's importance leaves it, against the whole-model solve: the operator's
+// entries agree to a few times the bound, and the far rooms are left out.
+TEST(OperatorRoomRow, RoomLocalImportanceMatchesTheWholeModel) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "luxplan" /
+                                    ("OperatorRoomRow-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "row.plan.json", std::ios::binary) << roomRowPlan();
+  Diagnostics diagnostics;
+  const Scene scene = io::readPlan(dir / "row.plan.json", diagnostics);
+  ASSERT_EQ(scene.rooms.size(), 6u);
+  const RayCaster caster(scene);
+  RadiositySettings rs;
+  rs.patchSize = 0.5;
+  rs.tolerance = 1e-7;  // the solver's own error well below what is compared
+  const RadiosityModel model(scene, caster, rs, Progress::none());
+  std::vector<GatherPoint> samples;
+  CandidateSet candidates;
+  for (std::int32_t r = 0; r < 6; ++r) {
+    candidates.roomStart.push_back(candidates.size());
+    const double x0 = 3.12 * r;
+    for (double x = x0 + 0.25; x < x0 + 3; x += 0.5)
+      for (double y = 0.25; y < 3; y += 0.5) samples.push_back({Vec3(x, y, 0.8), Vec3(0, 0, 1), 1.0, r});
+    for (double x = x0 + 0.5; x < x0 + 3; x += 1.0)
+      for (double y = 0.5; y < 3; y += 1.0) {
+        candidates.positions.emplace_back(x, y, 2.5);
+        candidates.room.push_back(r);
+      }
+  }
+  candidates.roomStart.push_back(candidates.size());
+  candidates.spacing = 1.0;
+  CandidateLuminaire luminaire;
+  luminaire.photometry = std::make_shared<const photometry::Photometry>(photometry::Photometry::lambertian(1000));
+  OperatorSettings whole, local;
+  whole.neighbourhoodBound = 0;
+  whole.importanceTolerance = local.importanceTolerance = 0;  // dense W: the neighbourhood is all that differs
+  local.neighbourhoodBound = 1e-3;
+  const TransportOperator reference(model, samples, candidates, luminaire, whole, Progress::none());
+  const TransportOperator op(model, samples, candidates, luminaire, local, Progress::none());
+  EXPECT_EQ(reference.stats().neighbourhoodRoomsMost, 6u);
+  EXPECT_DOUBLE_EQ(reference.stats().leavingImportance, 0.0);
+  // Every room's batch reaches past its stored neighbours, but no batch needs the whole row.
+  EXPECT_GT(op.stats().neighbourhoodRoomsMean, 3.0);
+  EXPECT_LT(op.stats().neighbourhoodRoomsMost, 6u);
+  EXPECT_LE(op.stats().leavingStoredMost, local.neighbourhoodBound);
+  const Eigen::MatrixXd exact = reference.matrix().dense(), T = op.matrix().dense();
+  double worst = 0;
+  for (Eigen::Index c = 0; c < T.cols(); ++c) {
+    const double peak = exact.col(c).maxCoeff();
+    for (Eigen::Index s = 0; s < T.rows(); ++s)
+      worst = std::max(worst, std::abs(T(s, c) - exact(s, c)) / std::max(exact(s, c), 1e-3 * peak));
+  }
+  std::cout << "  room row: rooms per neighbourhood " << op.stats().neighbourhoodRoomsMean << " (at most "
+            << op.stats().neighbourhoodRoomsMost << "), stored room's share left at most " << op.stats().leavingStoredMost
+            << ", entries against the whole model worst relative " << worst << "\n";
+  // Measured: 4 rooms per neighbourhood (5 at most), entries within 2.0e-6. The error is what
+  // left the rooms past the stored ones and would have come back; on the office floor sample,
+  // whose corridor opens into every room, it is 2.4 times the bound (bench/locality_bench).
+  EXPECT_LT(worst, 5 * local.neighbourhoodBound);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "luxplan/transport/direct_light.h"
 #include "luxplan/transport/operator_file.h"
 #include "low_rank_builder.h"
+#include "neighbourhood.h"
 #include "node_form_factor.h"
 
 namespace luxplan::transport {
@@ -59,6 +60,9 @@ constexpr std::size_t kClusterNodes = 2048;
 // far along it see a part of it smoothly); in smaller rooms every sample sees every part, and
 // their block stays dense.
 constexpr std::size_t kDenseRoomSamples = 128;
+// Rounds of growth of a batch's neighbourhood before what still leaves it is accepted (and
+// reported in the stats).
+constexpr int kNeighbourhoodRounds = 8;
 
 // Splits `nodes` (reordering them) into clusters; appends their sizes.
 void clusterNodes(const Hierarchy& h, std::span<std::uint32_t> nodes, std::vector<std::size_t>& sizes) {
@@ -362,19 +366,15 @@ void TransportOperator::buildImportance(Progress& progress) {
   for (std::size_t grp = 0; grp < groups; ++grp)
     for (std::size_t s = m_WT.rowStart()[grp]; s < m_WT.rowStart()[grp + 1]; s += batch)
       batches.emplace_back(s, std::min(s + batch, m_WT.rowStart()[grp + 1]));
-  // Pre-order of every region, for pushing node values down to the patches.
-  std::vector<std::uint32_t> preorder;
-  for (std::uint32_t r : h.roots()) {
-    std::vector<std::uint32_t> stack{r};
-    while (!stack.empty()) {
-      const std::uint32_t q = stack.back();
-      stack.pop_back();
-      preorder.push_back(q);
-      if (!h.node(q).isLeaf())
-        for (std::int32_t c : h.node(q).children) stack.push_back(static_cast<std::uint32_t>(c));
-    }
-  }
-  tbb::combinable<double> dropped([] { return 0.0; }), total([] { return 0.0; });
+  // Each batch's importance is solved on its room's neighbourhood (neighbourhood.h): the rooms
+  // whose nodes it is stored on, grown by the rooms that receive more than the bound of what
+  // leaves it, until at most that share of the importance of every sample leaves (there it is
+  // absorbed). A bound of 0 solves on the whole model.
+  const NeighbourhoodIndex neighbourhoods(model, groups);
+  const double bound = m_settings.neighbourhoodBound;
+  tbb::combinable<double> dropped([] { return 0.0; }), total([] { return 0.0; }), leavingSum([] { return 0.0; });
+  tbb::combinable<double> mostLeaving([] { return 0.0; }), mostWatched([] { return 0.0; });
+  tbb::combinable<std::size_t> partRooms([] { return std::size_t{0}; }), mostRooms([] { return std::size_t{0}; });
   std::atomic<int> mostIterations{0};
   std::atomic<std::size_t> batchesDone{0};
   // Batches are taken in order, so that the low-rank blocks, which apply a room's batches in
@@ -384,31 +384,77 @@ void TransportOperator::buildImportance(Progress& progress) {
     progress.check();
     const auto [first, last] = batches[b];
     const auto m = static_cast<Eigen::Index>(last - first);
-    RowMatrix nodeValue = RowMatrix::Zero(static_cast<Eigen::Index>(nodes), m);
-    for (std::size_t s = first; s < last; ++s)
-      for (std::size_t k = g.start[s]; k < g.start[s + 1]; ++k)
-        nodeValue(g.node[k], static_cast<Eigen::Index>(s - first)) += g.weight[k] / h.node(g.node[k]).area;
-    for (std::uint32_t q : preorder)
-      if (h.node(q).parent >= 0) nodeValue.row(q) += nodeValue.row(h.node(q).parent);
-    RowMatrix patchValue(static_cast<Eigen::Index>(model.mesh().patchCount()), m);
-    for (std::size_t p = 0; p < model.mesh().patchCount(); ++p)
-      patchValue.row(static_cast<Eigen::Index>(p)) = nodeValue.row(h.leafOfPatch()[p]);
-    nodeValue.resize(0, 0);
-    const BatchSolution solution = solveRadiosityBatch(model, patchValue, progress);
-    int seen = mostIterations.load();
-    while (solution.iterations > seen && !mostIterations.compare_exchange_weak(seen, solution.iterations)) {
-    }
-    // W(q, s) = A_q B'_q(s) into the stored blocks; the share outside them is measured over
-    // the patches (each counted once).
     const std::size_t sampleGroup = m_WT.rowGroupOf(first);
+    std::vector<char> included(groups, 1);
+    if (bound > 0 && sampleGroup != 0) included = m_interact[sampleGroup];
+    auto part = std::make_unique<Neighbourhood>(neighbourhoods, included);
+    FloatRows B;
+    int iterations = 0;
+    Leaving leaving;
+    for (int round = 0;; ++round) {
+      // The sample's gather weights over node area, pushed down to the leaves, as the "direct
+      // light" of the adjoint (the samples gather only from nodes of interacting rooms, all in
+      // the neighbourhood).
+      FloatRows direct = FloatRows::Zero(static_cast<Eigen::Index>(part->size()), m);
+      for (std::size_t s = first; s < last; ++s)
+        for (std::size_t k = g.start[s]; k < g.start[s + 1]; ++k) {
+          LUXPLAN_CHECK(part->contains(g.node[k]));
+          direct(static_cast<Eigen::Index>(part->local(g.node[k])), static_cast<Eigen::Index>(s - first)) +=
+              static_cast<float>(g.weight[k] / h.node(g.node[k]).area);
+        }
+      for (std::size_t row = 0; row < part->size(); ++row) {
+        const std::int32_t parent = h.node(part->global(row)).parent;
+        if (parent >= 0)
+          direct.row(static_cast<Eigen::Index>(row)) += direct.row(static_cast<Eigen::Index>(part->local(static_cast<std::uint32_t>(parent))));
+      }
+      const NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, B, round > 0, progress);
+      iterations += solution.iterations;
+      leaving = measureLeaving(*part, B, m_interact[sampleGroup]);
+      if (bound <= 0 || leaving.mostWatchedShare <= bound || round >= kNeighbourhoodRounds) break;
+      // Grow by the rooms outside that receive the most from the stored rooms: every one that
+      // receives at least a quarter of what the first receives.
+      std::size_t top = groups;
+      for (std::size_t grp = 0; grp < groups; ++grp)
+        if (!included[grp] && leaving.byGroup[grp] > 0 && (top == groups || leaving.byGroup[grp] > leaving.byGroup[top]))
+          top = grp;
+      if (top == groups) break;
+      for (std::size_t grp = 0; grp < groups; ++grp)
+        if (!included[grp] && leaving.byGroup[grp] >= 0.25 * leaving.byGroup[top]) included[grp] = 1;
+      // The grown neighbourhood starts from this solution.
+      auto grown = std::make_unique<Neighbourhood>(neighbourhoods, included);
+      FloatRows start = FloatRows::Zero(static_cast<Eigen::Index>(grown->size()), m);
+      for (std::size_t row = 0; row < part->size(); ++row)
+        start.row(static_cast<Eigen::Index>(grown->local(part->global(row)))) = B.row(static_cast<Eigen::Index>(row));
+      B = std::move(start);
+      part = std::move(grown);
+    }
+    int seen = mostIterations.load();
+    while (iterations > seen && !mostIterations.compare_exchange_weak(seen, iterations)) {
+    }
+    partRooms.local() += part->rooms();
+    mostRooms.local() = std::max(mostRooms.local(), part->rooms());
+    // The value of node q for column j: W(q, s) = A_q B'_q(s), zero outside the neighbourhood.
+    auto radiosity = [&](std::uint32_t q, Eigen::Index j) {
+      return part->contains(q) ? static_cast<double>(B(static_cast<Eigen::Index>(part->local(q)), j)) : 0.0;
+    };
+    // The share of W outside the stored blocks, measured over the leaves (each patch counted
+    // once), with what left the neighbourhood.
     double& localDropped = dropped.local();
     double& localTotal = total.local();
-    for (std::size_t p = 0; p < model.mesh().patchCount(); ++p) {
-      const std::uint32_t leaf = h.leafOfPatch()[p];
-      const double w = h.node(leaf).area * solution.radiosity.row(leaf).cwiseAbs().sum();
+    for (std::size_t row = 0; row < part->size(); ++row) {
+      const std::uint32_t q = part->global(row);
+      if (!h.node(q).isLeaf()) continue;
+      const double w = h.node(q).area * B.row(static_cast<Eigen::Index>(row)).cwiseAbs().sum();
       localTotal += w;
-      if (!m_interact[sampleGroup][nodeGroup(leaf)]) localDropped += w;
+      if (!m_interact[sampleGroup][nodeGroup(q)]) localDropped += w;
     }
+    double left = 0;
+    for (double v : leaving.leaving) left += v;
+    localTotal += left;
+    localDropped += left;
+    leavingSum.local() += left;
+    mostLeaving.local() = std::max(mostLeaving.local(), leaving.mostShare());
+    mostWatched.local() = std::max(mostWatched.local(), leaving.mostWatchedShare);
     // Rows [first, last) of Wᵀ, one stored block (sample group, node group) at a time.
     for (std::size_t nodeGroup = 0; nodeGroup < groups; ++nodeGroup) {
       if (lowRank && !lowRankBuilder.blocksOf(sampleGroup, nodeGroup).empty()) {
@@ -418,7 +464,7 @@ void TransportOperator::buildImportance(Progress& progress) {
           for (Eigen::Index i = 0; i < values.rows(); ++i) {
             const std::uint32_t q = m_nodeOrder[spec.rowBegin + static_cast<std::size_t>(i)];
             for (Eigen::Index j = 0; j < m; ++j)
-              values(i, j) = static_cast<float>(h.node(q).area * solution.radiosity(q, j));
+              values(i, j) = static_cast<float>(h.node(q).area * radiosity(q, j));
           }
           lowRankBuilder.add(low, first, std::move(values));
         }
@@ -431,7 +477,7 @@ void TransportOperator::buildImportance(Progress& progress) {
         const std::uint32_t q = m_nodeOrder[col];
         float* values = block + (col - m_WT.colStart()[nodeGroup]) * rows + (first - m_WT.rowStart()[sampleGroup]);
         for (std::size_t s = first; s < last; ++s)
-          values[s - first] = static_cast<float>(h.node(q).area * solution.radiosity(q, static_cast<Eigen::Index>(s - first)));
+          values[s - first] = static_cast<float>(h.node(q).area * radiosity(q, static_cast<Eigen::Index>(s - first)));
       }
     }
     progress.report("importance", static_cast<double>(++batchesDone) / static_cast<double>(batches.size()));
@@ -444,6 +490,13 @@ void TransportOperator::buildImportance(Progress& progress) {
   if (lowRank) m_WL = lowRankBuilder.finish();
   const double all = total.combine(std::plus<>());
   m_stats.droppedImportance = all > 0 ? dropped.combine(std::plus<>()) / all : 0.0;
+  m_stats.leavingImportance = all > 0 ? leavingSum.combine(std::plus<>()) / all : 0.0;
+  m_stats.leavingImportanceMost = mostLeaving.combine([](double a, double c) { return std::max(a, c); });
+  m_stats.neighbourhoodBound = bound;
+  m_stats.leavingStoredMost = mostWatched.combine([](double a, double c) { return std::max(a, c); });
+  m_stats.neighbourhoodRoomsMean =
+      batches.empty() ? 0.0 : static_cast<double>(partRooms.combine(std::plus<>())) / static_cast<double>(batches.size());
+  m_stats.neighbourhoodRoomsMost = mostRooms.combine([](std::size_t a, std::size_t c) { return std::max(a, c); });
   m_stats.importanceIterations = mostIterations.load();
   m_stats.importanceSeconds = secondsSince(t0);
 }
@@ -480,9 +533,8 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
     return luminaire.photometry->intensity(worldToLocal * omega) * cosine / r2;
   };
 
-  for (std::uint32_t r = 0; r < regions.size(); ++r) {
+  for (std::uint32_t r : model.regionsSeenFrom(room)) {
     const PatchRegion& region = regions[r];
-    if (region.patches.empty() || !model.roomsMayInteract(room, region.room)) continue;
     if (region.normal.dot(p) - region.offset <= 1e-9) continue;  // behind the region's plane
     stack.assign(1, h.roots()[r]);
     while (!stack.empty()) {
@@ -654,7 +706,7 @@ Eigen::VectorXd TransportOperator::importance(std::size_t s) const {
 namespace {
 
 // Bump when the operator's computation changes, so old caches are recomputed.
-constexpr std::uint64_t kOperatorAlgorithm = 2;
+constexpr std::uint64_t kOperatorAlgorithm = 3;  // 3: room-local importance
 
 void hashVec(KeyHasher& k, const Vec3& v) { k.value(v.x()).value(v.y()).value(v.z()); }
 
@@ -723,6 +775,7 @@ std::uint64_t TransportOperator::key(const RadiosityModel& model, std::span<cons
   // The low-rank bases depend on the tolerance and on how the samples are batched.
   k.value(settings.importanceTolerance);
   if (settings.importanceTolerance > 0) k.value(settings.batchSamples);
+  k.value(settings.neighbourhoodBound);
   k.value(samples.size());
   for (const GatherPoint& s : samples) {
     hashVec(k, s.position);
@@ -745,8 +798,15 @@ std::uint64_t TransportOperator::key(const RadiosityModel& model, std::span<cons
 void TransportOperator::save(const std::filesystem::path& path) const {
   const std::uint64_t k = key(*m_model, m_samples, m_candidates, m_luminaire, m_settings);
   const BlockParts t = partsOf(m_T), w = partsOf(m_WT);
-  const std::vector<double> stats{static_cast<double>(m_stats.lightLinks), m_stats.droppedImportance,
-                                  static_cast<double>(m_stats.importanceIterations), m_stats.totalSeconds};
+  const std::vector<double> stats{static_cast<double>(m_stats.lightLinks),
+                                  m_stats.droppedImportance,
+                                  static_cast<double>(m_stats.importanceIterations),
+                                  m_stats.totalSeconds,
+                                  m_stats.leavingImportance,
+                                  m_stats.leavingImportanceMost,
+                                  m_stats.neighbourhoodRoomsMean,
+                                  static_cast<double>(m_stats.neighbourhoodRoomsMost),
+                                  m_stats.leavingStoredMost};
   std::vector<ArrayView> arrays;
   addParts(arrays, "T.", t, m_T);
   addParts(arrays, "WT.", w, m_WT);
@@ -788,7 +848,7 @@ std::optional<TransportOperator> TransportOperator::load(const std::filesystem::
     const auto order = file->array<std::uint32_t>("node_order");
     const auto stats = file->array<double>("stats");
     const std::size_t nodes = model.hierarchy().nodes().size();
-    if (order.size() != nodes || stats.size() != 4 || op.m_T.rows() != op.m_samples.size() ||
+    if (order.size() != nodes || stats.size() != 9 || op.m_T.rows() != op.m_samples.size() ||
         op.m_T.cols() != op.m_candidates.size() || op.m_WT.cols() != nodes || op.m_WT.rows() != op.m_samples.size()) {
       reason = "sizes do not match the model";
       return std::nullopt;
@@ -846,6 +906,12 @@ std::optional<TransportOperator> TransportOperator::load(const std::filesystem::
     op.m_stats.lightLinks = static_cast<std::uint64_t>(stats[0]);
     op.m_stats.droppedImportance = stats[1];
     op.m_stats.importanceIterations = static_cast<int>(stats[2]);
+    op.m_stats.leavingImportance = stats[4];
+    op.m_stats.leavingImportanceMost = stats[5];
+    op.m_stats.neighbourhoodRoomsMean = stats[6];
+    op.m_stats.neighbourhoodRoomsMost = static_cast<std::size_t>(stats[7]);
+    op.m_stats.neighbourhoodBound = settings.neighbourhoodBound;
+    op.m_stats.leavingStoredMost = stats[8];
   } catch (const Error& e) {
     reason = e.what();
     return std::nullopt;

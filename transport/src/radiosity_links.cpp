@@ -93,6 +93,16 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
     }
   }
   cullHiddenNeighbours();
+  // Regions seen from each room, so that points, luminaires and links of one room visit its
+  // neighbours' regions, not the whole building's.
+  m_regionsSeen.assign(rooms + 1, {});
+  for (std::uint32_t r = 0; r < m_mesh.regions.size(); ++r) {
+    const std::int32_t room = m_mesh.regions[r].room;
+    if (m_mesh.regions[r].patches.empty()) continue;
+    m_regionsSeen[0].push_back(r);
+    for (std::size_t a = 0; a < rooms; ++a)
+      if (room < 0 ? true : m_roomsMayInteract[a][static_cast<std::size_t>(room)]) m_regionsSeen[a + 1].push_back(r);
+  }
   if (withLinks) buildLinks(progress);
 }
 
@@ -155,9 +165,9 @@ void RadiosityModel::link(Progress& progress) {
   std::vector<NodePair> rootPairs;
   for (std::uint32_t ra = 0; ra < regions.size(); ++ra) {
     if (regions[ra].patches.empty()) continue;
-    for (std::uint32_t rb = ra + 1; rb < regions.size(); ++rb) {
-      if (regions[rb].patches.empty()) continue;
-      if (!roomsMayInteract(regions[ra].room, regions[rb].room)) continue;
+    const std::vector<std::uint32_t>& seen = regionsSeenFrom(regions[ra].room);
+    for (auto it = std::upper_bound(seen.begin(), seen.end(), ra); it != seen.end(); ++it) {
+      const std::uint32_t rb = *it;
       const HierarchyNode& a = h.node(h.roots()[ra]);
       const HierarchyNode& b = h.node(h.roots()[rb]);
       if (!inFront(b.bounds, regions[ra].normal, a.centroid) ||

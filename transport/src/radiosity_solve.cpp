@@ -17,14 +17,12 @@ namespace luxplan::transport {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 // Gauss–Seidel sweeps over regions with successive over-relaxation (kOverRelaxation): each
 // region's new radiosities are taken 1.3 times as far from the old ones as the sweep moved them.
 // Radiosity is a diagonally dominant system whose sweep error decays by about the mean
 // reflectance; ω = 1.3 cut the apartment's sweeps from 16 to 7 (importance: 20 to 9), room
 // results within 1.5e-4 of the plain sweeps' (which stop with about that much left), the
 // ρ = 0.8 enclosure converging as well.
-constexpr float kOverRelaxationF = static_cast<float>(kOverRelaxation);
 constexpr double kPi = std::numbers::pi;
 
 // Push the gathered irradiance down the tree of one region, pull radiosity up; returns B(node).
@@ -86,9 +84,8 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
   std::vector<Vec3>& samples = scratch.samples;
   detail::NodeKernel& kernel = scratch.kernel;
   std::vector<std::uint32_t>& stack = scratch.stack;
-  for (std::uint32_t r = 0; r < regions.size(); ++r) {
+  for (std::uint32_t r : model.regionsSeenFrom(pt.room)) {
     const PatchRegion& region = regions[r];
-    if (region.patches.empty() || !model.roomsMayInteract(pt.room, region.room)) continue;
     // The point must lie in front of the region's plane.
     if (region.normal.dot(pt.position) - region.offset <= 1e-9) continue;
     stack.assign(1, h.roots()[r]);
@@ -240,101 +237,6 @@ RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double
     }
   }
   solution.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return solution;
-}
-
-BatchSolution solveRadiosityBatch(const RadiosityModel& model, const RowMatrix& patchDirect, Progress& progress) {
-  const Hierarchy& h = model.hierarchy();
-  LUXPLAN_CHECK(static_cast<std::size_t>(patchDirect.rows()) == model.mesh().patchCount());
-  LUXPLAN_CHECK(model.hasLinks());
-  const Eigen::Index m = patchDirect.cols();
-  const std::size_t nodes = h.nodes().size();
-  const auto& regions = h.mesh().regions;
-  const auto& start = model.adjacencyStart();
-  const auto& adj = model.adjacency();
-
-  // Nodes of each region in pre-order (parents before children): the push walks it forward,
-  // the pull backward.
-  std::vector<std::vector<std::uint32_t>> preorder(regions.size());
-  for (std::uint32_t r = 0; r < regions.size(); ++r) {
-    if (regions[r].patches.empty()) continue;
-    std::vector<std::uint32_t> stack{h.roots()[r]};
-    while (!stack.empty()) {
-      const std::uint32_t n = stack.back();
-      stack.pop_back();
-      preorder[r].push_back(n);
-      if (!h.node(n).isLeaf())
-        for (std::int32_t c : h.node(n).children) stack.push_back(static_cast<std::uint32_t>(c));
-    }
-  }
-  BatchSolution solution;
-  using FloatRows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  FloatRows B = FloatRows::Zero(static_cast<Eigen::Index>(nodes), m);
-  FloatRows irradiance = FloatRows::Zero(static_cast<Eigen::Index>(nodes), m);  // gathered, then pushed
-  const FloatRows direct = patchDirect.cast<float>();
-  auto pushPullRegion = [&](std::uint32_t r) {
-    for (std::uint32_t n : preorder[r]) {
-      const HierarchyNode& node = h.node(n);
-      if (node.parent >= 0) irradiance.row(n) += irradiance.row(node.parent);
-    }
-    for (auto it = preorder[r].rbegin(); it != preorder[r].rend(); ++it) {
-      const HierarchyNode& node = h.node(*it);
-      if (node.isLeaf()) {
-        const std::uint32_t patch = h.patchOrder()[node.firstPatch];
-        B.row(*it) = static_cast<float>(node.reflectance) * (direct.row(patch) + irradiance.row(*it));
-      } else {
-        B.row(*it) = (static_cast<float>(h.node(static_cast<std::uint32_t>(node.children[0])).area / node.area) * B.row(node.children[0]) +
-                      static_cast<float>(h.node(static_cast<std::uint32_t>(node.children[1])).area / node.area) * B.row(node.children[1]));
-      }
-    }
-  };
-  auto power = [&]() {
-    Eigen::VectorXd p = Eigen::VectorXd::Zero(m);
-    for (std::uint32_t r = 0; r < regions.size(); ++r)
-      if (!regions[r].patches.empty()) p += h.node(h.roots()[r]).area * B.row(h.roots()[r]).transpose().cast<double>();
-    return p;
-  };
-  for (std::uint32_t r = 0; r < regions.size(); ++r)
-    if (!regions[r].patches.empty()) pushPullRegion(r);
-  Eigen::VectorXd previous = power();
-  const RadiositySettings& s = model.settings();
-  FloatRows previousRows;
-  for (int it = 1; it <= s.maxIterations; ++it) {
-    progress.check();
-    // Gauss–Seidel over regions, as solveRadiosity().
-    for (std::uint32_t r = 0; r < regions.size(); ++r) {
-      if (regions[r].patches.empty()) continue;
-      previousRows.resize(static_cast<Eigen::Index>(preorder[r].size()), m);
-      for (std::size_t k = 0; k < preorder[r].size(); ++k) previousRows.row(static_cast<Eigen::Index>(k)) = B.row(preorder[r][k]);
-      for (std::uint32_t n : preorder[r]) {
-        // Plain loops over the m columns: the compiler vectorises them, Eigen's dynamic-size
-        // row expressions cost more than the arithmetic here.
-        float* out = irradiance.row(n).data();
-        std::fill(out, out + m, 0.0f);
-        for (std::uint32_t k = start[n]; k < start[n + 1]; ++k) {
-          const auto w = static_cast<float>(adj[k].second);
-          const float* in = B.row(adj[k].first).data();
-          for (Eigen::Index c = 0; c < m; ++c) out[c] += w * in[c];
-        }
-      }
-      pushPullRegion(r);
-      for (std::size_t k = 0; k < preorder[r].size(); ++k) {
-        const auto row = static_cast<Eigen::Index>(k);
-        B.row(preorder[r][k]) = previousRows.row(row) + kOverRelaxationF * (B.row(preorder[r][k]) - previousRows.row(row));
-      }
-    }
-    const Eigen::VectorXd next = power();
-    solution.residual = 0;
-    for (Eigen::Index j = 0; j < m; ++j)
-      if (next[j] > 0) solution.residual = std::max(solution.residual, std::abs(next[j] - previous[j]) / next[j]);
-    solution.iterations = it;
-    previous = next;
-    if (solution.residual < s.tolerance) {
-      solution.converged = true;
-      break;
-    }
-  }
-  solution.radiosity = B.cast<double>();
   return solution;
 }
 

@@ -133,6 +133,8 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
 
   // All grid points and the probes go through one parallel direct-light pass.
   result.grids = roomGrids(project, caster, diagnostics);
+  for (std::size_t r = 0; r < options.unlitPoints.size() && r < result.grids.size(); ++r)
+    if (!options.unlitPoints[r].empty()) result.grids[r].excludeUnlit(options.unlitPoints[r]);
   std::vector<transport::SamplePoint> samples;
   for (const compliance::CalcGrid& grid : result.grids)
     for (const Vec3& p : grid.points) samples.push_back({p, Vec3(0, 0, 1)});

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <tuple>
@@ -119,6 +120,33 @@ std::vector<Luminaire> layoutOf(const OperatorStudy& study, const optimize::Desi
   return layout;
 }
 
+// Grid points that no candidate cell lights: their largest entry in T is 0 or below this share
+// of the median of their room's points' largest entries (through reflections every point of an
+// open room gets some per cent of the light that reaches it directly).
+constexpr double kUnlitShare = 1e-4;
+
+std::vector<char> unlitSamples(const transport::TransportOperator& op) {
+  const auto& samples = op.samples();
+  std::vector<float> most(samples.size(), 0.0f);
+  const transport::BlockMatrix& T = op.matrix();
+  for (std::size_t c = 0; c < T.cols(); ++c)
+    T.forEachSegment(c, [&](std::size_t first, const float* values, std::size_t count) {
+      for (std::size_t k = 0; k < count; ++k) most[first + k] = std::max(most[first + k], values[k]);
+    });
+  std::map<std::int32_t, std::vector<float>> byRoom;
+  for (std::size_t s = 0; s < samples.size(); ++s) byRoom[samples[s].room].push_back(most[s]);
+  std::map<std::int32_t, float> median;
+  for (auto& [room, values] : byRoom) {
+    auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    median[room] = *middle;
+  }
+  std::vector<char> unlit(samples.size(), 0);
+  for (std::size_t s = 0; s < samples.size(); ++s)
+    unlit[s] = !(most[s] > 0) || most[s] < kUnlitShare * median[samples[s].room] ? 1 : 0;
+  return unlit;
+}
+
 // The count search of --lights auto, room by room: each room's lights are designed on its own
 // samples (optimize::designRoom) against the light the other rooms' current lights give it, so a
 // room's search costs what a design of its few lights costs, rooms are searched in parallel,
@@ -194,7 +222,8 @@ struct RoomSearch {
   }
 
   // The count search of room r against `background`: from `from` lights, 1, 2, 4, ... more while
-  // it fails (up to most[r]), then one fewer while it still passes, never below `lowest`.
+  // it fails (up to most[r]), then bisection between the most lights known to fail and the
+  // fewest known to pass, never below `lowest`: about 2 log2(most) designs, whatever the count.
   Room searchRoom(std::size_t r, const Eigen::VectorXd& background, int from, int lowest) {
     const auto started = Clock::now();
     int n = std::clamp(from, std::max(1, lowest), most[r]);
@@ -208,16 +237,37 @@ struct RoomSearch {
       best = trial(r, n, background, false);
     }
     while (best.pass && n - 1 > failing) {
-      counts.push_back(n - 1);
-      Room fewer = trial(r, n - 1, background, false);
-      if (!fewer.pass) break;
-      --n;
-      best = std::move(fewer);
+      const int middle = failing + (n - failing) / 2;
+      counts.push_back(middle);
+      Room fewer = trial(r, middle, background, false);
+      if (fewer.pass) {
+        n = middle;
+        best = std::move(fewer);
+      } else {
+        failing = middle;
+      }
     }
+    std::string verdict = best.pass ? "passes" : "fails";
+    if (!best.pass) verdict += " at the most lights the search gives it: " + whyFails(r, best);
     say(fmt::format("  {}: {} light{} ({} by the operator: Em {:.0f} lx, U0 {:.2f}; tried {}) in {:.1f} s", names[r], n,
-                    n == 1 ? "" : "s", best.pass ? "passes" : "fails", best.em, best.u0, fmt::join(counts, ", "),
-                    since(started)));
+                    n == 1 ? "" : "s", verdict, best.em, best.u0, fmt::join(counts, ", "), since(started)));
     return best;
+  }
+
+  // Why room r fails with the design `d` at its most lights.
+  std::string whyFails(std::size_t r, const Room& d) const {
+    const optimize::RoomTarget& target = settings.rooms[r];
+    const std::size_t cells = op.candidates().roomStart[r + 1] - op.candidates().roomStart[r];
+    std::string why;
+    if (d.em < target.em * 0.999) {
+      const bool full = d.design.emittance.size() > 0 && d.design.emittance.maxCoeff() >= settings.maxEmittance * 0.999;
+      why = fmt::format("Em {:.0f} of {:.0f} lx{}", d.em, target.em,
+                        full ? " with its lights at their rated output (too little light per luminaire)" : "");
+    } else {
+      why = fmt::format("U0 {:.2f} of {:.2f} (grid points its candidate cells light poorly)", d.u0, target.u0);
+    }
+    if (static_cast<std::size_t>(d.lights) >= cells) why += fmt::format("; all {} candidate cells used", cells);
+    return why;
   }
 
   // The rooms' designs as one layout.
@@ -434,6 +484,32 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   if (!request.goalPaint.empty()) paintGoal(request.goalPaint, study, mf, goal, diagnostics);
   out.goalSeconds = since(t);
 
+  // Points out of every candidate's reach count in no statistics, here and in the forward
+  // analysis: no count of lights could make their room pass.
+  settings.excludedSamples = unlitSamples(op);
+  std::vector<std::vector<std::uint8_t>> unlitPoints(study.grids.size());
+  {
+    std::size_t k = 0;
+    for (std::size_t g = 0; g < study.grids.size(); ++g) {
+      std::size_t count = 0;
+      for (std::size_t p = 0; p < study.grids[g].points.size(); ++p, ++k) {
+        const bool unlit = settings.excludedSamples[k] != 0;
+        unlitPoints[g].push_back(unlit ? 1 : 0);
+        if (unlit) goal.weight[static_cast<Eigen::Index>(k)] = 0;
+        count += unlit ? 1 : 0;
+      }
+      if (count > 0) {
+        const auto room = static_cast<std::size_t>(study.grids[g].room);
+        diagnostics.warn(fmt::format("room \"{}\": {} of its {} grid points no candidate cell can light (inside a "
+                                     "column or shaft, or cut off by the model) are left out of its Em and U0",
+                                     room < scene.rooms.size() ? scene.rooms[room].name : std::to_string(room), count,
+                                     study.grids[g].points.size()));
+      } else {
+        unlitPoints[g].clear();
+      }
+    }
+  }
+
   settings.method = request.method;
   settings.iterations = request.iterations;
   settings.seed = request.seed;
@@ -488,6 +564,7 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   analysisOptions.radiosity = request.request.radiosity;
   analysisOptions.caster = study.caster.get();
   analysisOptions.model = study.model.get();
+  analysisOptions.unlitPoints = unlitPoints;
   double designSeconds = 0, checkSeconds = 0;
   auto forwardCheck = [&](optimize::DesignResult& r) {
     const auto started = Clock::now();
@@ -588,11 +665,19 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   }
   std::vector<Luminaire> layout = check.scene.luminaires;
 
-  Eigen::VectorXd forward(goal.target.size());
+  // The forward analysis's points are the study's less the unlit ones (weight 0 in the goal).
+  Eigen::VectorXd forward = Eigen::VectorXd::Zero(goal.target.size());
   {
     std::size_t k = 0;
-    for (const auto& values : analysis.gridIlluminance)
-      for (double e : values) forward[static_cast<Eigen::Index>(k++)] = e / mf;
+    for (std::size_t g = 0; g < study.grids.size(); ++g) {
+      std::size_t q = 0;
+      for (std::size_t p = 0; p < study.grids[g].points.size(); ++p, ++k) {
+        if (settings.excludedSamples[k]) continue;
+        if (g < analysis.gridIlluminance.size() && q < analysis.gridIlluminance[g].size())
+          forward[static_cast<Eigen::Index>(k)] = analysis.gridIlluminance[g][q] / mf;
+        ++q;
+      }
+    }
   }
   out.error = optimize::normalizedError(forward, goal);
   for (const Luminaire& l : layout) out.installedW += l.powerW;

@@ -77,6 +77,9 @@ struct DesignSettings {
   /// Whether a refined position is allowed (in the light's room, clear of surfaces); refinement
   /// treats a disallowed position as much worse than any allowed one. Empty: all allowed.
   std::function<bool(const Vec3& position, std::int32_t room)> allowed;
+  /// Per sample, 1 where it counts in no room's statistics (Em, U0, scaling): a grid point that
+  /// no candidate cell can light (inside a column or shaft, cut off by the model). Empty: all count.
+  std::vector<char> excludedSamples;
   /// Uniform baseline and compliance: the requirement of each room and the maintenance factor.
   std::vector<RoomTarget> rooms;
   double maintenanceFactor = 0.8;

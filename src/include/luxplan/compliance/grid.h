@@ -37,10 +37,17 @@ struct CalcGrid {
   std::vector<Vec3> points;           ///< cell centres inside the area, m
   std::vector<std::array<int, 2>> cells;  ///< (iu, iv) of each point
   std::size_t excludedInsideFurniture = 0;  ///< points dropped because they lie inside furniture
+  std::size_t excludedUnlit = 0;  ///< points dropped because no candidate luminaire cell can light them
 
   /// Drops the points whose `drop` flag is set (and their cells), counting them as inside
   /// furniture.
   void excludeInsideFurniture(std::span<const std::uint8_t> drop);
+  /// Drops the points whose `drop` flag is set, counting them as out of every light's reach
+  /// (inside a column or shaft, a space cut off by the model).
+  void excludeUnlit(std::span<const std::uint8_t> drop);
+
+ private:
+  std::size_t dropPoints(std::span<const std::uint8_t> drop);
 };
 
 /// Builds the grid of `scene.rooms[room]`: axes along the footprint's longest edge, the area

@@ -122,6 +122,13 @@ struct OperatorSettings {
   /// of that block, with a residual of at most this share of its norm there (area-weighted L²
   /// of the adjoint radiosity). 0 keeps all of W dense.
   double importanceTolerance = 3e-4;
+  /// Each batch of samples has its importance solved on its room's neighbourhood: the rooms
+  /// it is stored on (the room and the rooms that exchange light with it), grown by the rooms
+  /// that receive the most of what leaves them, until what leaves each stored room in one
+  /// bounce is at most this share of that room's own importance (Σ A|B'|, for every sample;
+  /// a room of less than 1e-3 of the sample's importance counted as 1e-3); outside it is
+  /// absorbed. 0 solves every batch on the whole model.
+  double neighbourhoodBound = 1e-3;
 };
 
 /// Sizes, work and time of an operator build.
@@ -138,7 +145,13 @@ struct OperatorStats {
   std::size_t memoryBytes = 0;       ///< T and W
   std::uint64_t directRays = 0, lightLinkRays = 0, gatherRays = 0;
   std::uint64_t lightLinks = 0;      ///< accepted light-to-node links, all candidates
-  double droppedImportance = 0;      ///< share of Σ|W| outside the stored blocks
+  double droppedImportance = 0;      ///< share of Σ|W| outside the stored blocks (leaving included)
+  double leavingImportance = 0;      ///< share of Σ|W| that left the samples' neighbourhoods
+  double leavingImportanceMost = 0;  ///< largest share that left one sample's neighbourhood
+  double leavingStoredMost = 0;      ///< largest share that left a stored room of one sample (≤ the bound unless growth stopped)
+  double neighbourhoodBound = 0;     ///< OperatorSettings::neighbourhoodBound it was built with
+  double neighbourhoodRoomsMean = 0; ///< rooms per batch's neighbourhood, mean over batches
+  std::size_t neighbourhoodRoomsMost = 0;  ///< and the most
   int importanceIterations = 0;      ///< most sweeps of any batch
   double gatherSeconds = 0, importanceSeconds = 0, directSeconds = 0, lightLinkSeconds = 0, productSeconds = 0;
   double totalSeconds = 0;

@@ -122,6 +122,12 @@ class RadiosityModel {
     return a < 0 || b < 0 || m_roomsMayInteract[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
   }
 
+  /// The regions holding patches whose room may interact with `room` (every one for −1),
+  /// ascending: what a point, a luminaire or a region of that room can exchange light with.
+  const std::vector<std::uint32_t>& regionsSeenFrom(std::int32_t room) const {
+    return m_regionsSeen[room < 0 ? 0 : static_cast<std::size_t>(room) + 1];
+  }
+
   /// Sample points and the normal of every patch for its direct irradiance
   /// (settings().directSamples per patch, offset a little off the surface), m.
   std::vector<std::pair<Vec3, Vec3>> directSamplePoints() const;
@@ -145,6 +151,7 @@ class RadiosityModel {
   std::unique_ptr<Hierarchy> m_hierarchy;
   LinkGraph m_graph;
   std::vector<std::vector<char>> m_roomsMayInteract;
+  std::vector<std::vector<std::uint32_t>> m_regionsSeen;  // [room + 1], see regionsSeenFrom()
   RadiosityStats m_stats;
   bool m_linked = false;
 };
@@ -158,20 +165,6 @@ struct RadiositySolution {
   bool converged = false;
   double seconds = 0;
 };
-
-/// Radiosities of many right-hand sides at once (nodes × m, row-major).
-struct BatchSolution {
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> radiosity;
-  int iterations = 0;
-  double residual = 0;  ///< largest last relative change of a column's power
-  bool converged = false;
-};
-
-/// solveRadiosity() for the m columns of `patchDirect` (patches × m, row-major) at once, with
-/// the same sweeps; converged when every column's power changes by less than the tolerance.
-BatchSolution solveRadiosityBatch(const RadiosityModel& model,
-                                  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& patchDirect,
-                                  Progress& progress);
 
 /// Direct irradiance per patch in lx (average over its sample points) from the luminaires.
 std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,

@@ -60,6 +60,10 @@ struct AnalysisOptions {
   /// neither); null: built here.
   const transport::RayCaster* caster = nullptr;
   const transport::RadiosityModel* model = nullptr;
+  /// Per room (in room order), per point of its grid (furniture already left out): 1 where the
+  /// point is out of every light's reach and counts in no statistics (a design found it so).
+  /// Empty: every point counts.
+  std::vector<std::vector<std::uint8_t>> unlitPoints;
 };
 
 /// The EN 12464-1 calculation grid of every room (in room order), points inside furniture left out.
