@@ -3,8 +3,9 @@
 """How `luxplan design --lights auto` grows with the building: time, CPU time and peak memory of
 one end-to-end run (operator computed, not cached) per building size, and the growth exponents.
 
-Usage: python3 bench/scale_bench.py [--sizes 25,50,100,200,400] [--rooms-per-storey 33] [--timeout SEC]
-                                    [--luxplan PATH] [--photometry FILE] [--work DIR]
+Usage: python3 bench/scale_bench.py [--sizes 25,50,100,200,400] [--rooms-per-storey 33]
+           [--timeout SEC] [--luxplan PATH] [--photometry FILE] [--work DIR]
+           [--spacing M] [--open-plan-areas A,B,...]
 
 For each size N it generates an office building with tools/make_office_building.py:
 S = max(1, round(N / R)) storeys (R = --rooms-per-storey, default 33) of round(N / S) rooms each
@@ -13,19 +14,19 @@ S = max(1, round(N / R)) storeys (R = --rooms-per-storey, default 33) of round(N
     luxplan design BUILDING.plan.json --lights auto --photometry data/photometry/sample_01.ldt \\
         --no-cache --cache WORK/cache --out WORK/N/layout.json --json WORK/N/design.json
 
-under /usr/bin/time -v (XDG_CACHE_HOME also points into WORK, so no cache is read or written
-anywhere else). It records the wall seconds, the CPU seconds (user + system), the peak resident
-set size (MiB) and the exit code: 0, or 3 when some room fails its requirements, are results;
-anything else is an error (its log is named). A run that passes --timeout (default 1800 s) is
-killed and recorded as such, and the larger sizes are skipped. Without /usr/bin/time the CPU time
-and peak RSS come from resource.getrusage(RUSAGE_CHILDREN) (the peak is then the largest of all
-runs so far, which is the current run's while sizes grow).
+(and --spacing M when given) under /usr/bin/time -v; XDG_CACHE_HOME also points into WORK, so no
+cache is read or written anywhere else. It records the wall seconds, the CPU seconds (user +
+system), the peak resident set size (MiB) and the exit code: 0, or 3 when some room fails its
+requirements, are results; anything else is an error (its log is named). A run that passes
+--timeout (default 1800 s) is killed and recorded as such, and the larger sizes are skipped.
+Without /usr/bin/time the CPU time and peak RSS come from resource.getrusage(RUSAGE_CHILDREN)
+(the peak is then the largest of all runs so far, which is the current run's while sizes grow).
 
 The growth exponent of each quantity is the least-squares slope of log(value) on log(rooms) over
 the sizes that finished (0 or 3), null with fewer than two. The script prints progress on stderr
 (the size that is running, the path of the log that receives luxplan's stderr, and every minute
-the time so far and that log's last line), then a table
-and, as the last line of stdout, one JSON object:
+the time so far and that log's last line), then a table and, as the last line of stdout, one
+JSON object:
 
     {"bench": "scale", "sizes": [...], "rooms": [...], "storeys": [...], "wall_s": [...],
      "cpu_s": [...], "rss_mib": [...], "exit": [...], "status": [...],
@@ -33,8 +34,15 @@ and, as the last line of stdout, one JSON object:
 
 Lists follow --sizes; a size that did not finish has null values. WORK (default: a new
 directory under the system's temporary directory) keeps every building, layout, design JSON and
-log; it is not removed. A full run takes a long time and all cores: run it on a quiet machine.
-Python 3 standard library only.
+log; it is not removed. Python 3 standard library only.
+
+Cost: a full run takes a long time and every core; run it on a quiet machine. One try on 2 cores
+shared with a compiler: the 25-room building's operator took under a minute and its 300 m2
+open-plan office 27 s (50 lights), but after 9 minutes the search had finished only 2 of its 25
+rooms (the log does not say which rooms were in progress; the 500 m2 open-plan office is a likely
+one). --open-plan-areas 100,150 makes smaller open-plan offices. design's candidate cells are the
+building's longest side / 64 unless --spacing is given (1.6 m at 25 rooms, 1.8 m from 100 rooms
+up with 33 rooms a storey).
 """
 import argparse
 import json
@@ -66,7 +74,8 @@ def last_line(path):
     try:
         with open(path, "rb") as f:
             f.seek(max(0, os.path.getsize(path) - 4096))
-            lines = [line.strip() for line in f.read().decode("utf-8", "replace").splitlines() if line.strip()]
+            text = f.read().decode("utf-8", "replace")
+        lines = [line.strip() for line in text.splitlines() if line.strip()]
         return lines[-1][:160] if lines else ""
     except OSError:
         return ""
@@ -107,7 +116,7 @@ def run_size(options, size, work):
         return result
     directory = os.path.join(work, str(size))
     os.makedirs(directory, exist_ok=True)
-    plan, summary = make_office_building.build(storeys, per_storey)
+    plan, summary = make_office_building.build(storeys, per_storey, options.open_plan_areas)
     building = os.path.join(directory, "building.plan.json")
     with open(building, "w", encoding="utf-8") as f:
         f.write(dump(plan) + "\n")
@@ -120,6 +129,8 @@ def run_size(options, size, work):
     command = [options.luxplan, "design", building, "--lights", "auto", "--photometry", options.photometry,
                "--no-cache", "--cache", os.path.join(work, "cache"),
                "--out", os.path.join(directory, "layout.json"), "--json", design_json]
+    if options.spacing:
+        command += ["--spacing", f"{options.spacing:g}"]
     use_time = os.access(TIME, os.X_OK)
     if use_time:
         command = [TIME, "-v", "-o", time_report] + command
@@ -169,11 +180,12 @@ def run_size(options, size, work):
                 doc = json.load(f)
             seconds = doc.get("seconds", {})
             result.update({"lights": doc.get("lights"), "rooms_passing": doc.get("rooms_passing"),
-                           "operator_s": seconds.get("operator"), "design_s": seconds.get("design_all_counts"),
-                           "check_s": seconds.get("check")})
+                           "operator_s": seconds.get("operator"),
+                           "design_s": seconds.get("design_all_counts"), "check_s": seconds.get("check")})
         except (OSError, ValueError):
             pass
-        log(f"[scale]   exit {code} in {wall:.1f} s, CPU {user + system:.1f} s, peak RSS {rss_kib / 1024:.0f} MiB")
+        log(f"[scale]   exit {code} in {wall:.1f} s, CPU {user + system:.1f} s, "
+            f"peak RSS {rss_kib / 1024:.0f} MiB")
     else:
         log(f"[scale]   luxplan failed with exit code {code}; see {stderr_log}")
         try:
@@ -200,7 +212,8 @@ def slope(xs, ys):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--sizes", type=parse_sizes, default=[25, 50, 100, 200, 400],
                         help="room counts, comma-separated (default 25,50,100,200,400)")
     parser.add_argument("--rooms-per-storey", type=int, default=33,
@@ -212,7 +225,15 @@ def main():
                         help="the luminaire to place (default data/photometry/sample_01.ldt)")
     parser.add_argument("--work", default=None,
                         help="directory for buildings, outputs and logs (default: a new temporary one)")
+    parser.add_argument("--spacing", type=float, default=None,
+                        help="candidate cell size in m, passed to design (default: design's own, the "
+                             "building's longest side / 64)")
+    parser.add_argument("--open-plan-areas", type=make_office_building.parse_areas,
+                        default=make_office_building.OPEN_PLAN_AREAS,
+                        help="areas of the open-plan offices in m2, in turn (default: the generator's)")
     options = parser.parse_args()
+    if options.spacing is not None and options.spacing <= 0:
+        parser.error("--spacing must be positive")
     if options.rooms_per_storey < make_office_building.MIN_ROOMS_PER_STOREY:
         parser.error(f"--rooms-per-storey must be at least {make_office_building.MIN_ROOMS_PER_STOREY}")
     if options.timeout <= 0:
@@ -264,7 +285,8 @@ def main():
         "exit": column("exit"), "status": column("status"), "exponents": exponents,
         "lights": column("lights"), "rooms_passing": column("rooms_passing"),
         "operator_s": column("operator_s"), "design_s": column("design_s"), "check_s": column("check_s"),
-        "floor_area_m2": column("floor_area_m2"), "timeout_s": options.timeout,
+        "floor_area_m2": column("floor_area_m2"), "open_plan_m2": column("open_plan_m2"),
+        "spacing_m": options.spacing, "timeout_s": options.timeout,
         "luxplan": options.luxplan, "photometry": os.path.relpath(options.photometry, ROOT),
         "time_v": os.access(TIME, os.X_OK), "cpus": os.cpu_count(), "work": work,
     }))

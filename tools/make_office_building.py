@@ -3,7 +3,7 @@
 """Generates a multi-storey office building as a luxplan floor plan (*.plan.json).
 
     python3 tools/make_office_building.py --output PATH [--storeys S]
-                                          [--rooms N | --rooms-per-storey R]
+                                          [--rooms N | --rooms-per-storey R] [--open-plan-areas A,B,...]
 
     # 3 storeys of 33 rooms each, given directly to `luxplan design` (no project file needed):
     python3 tools/make_office_building.py --storeys 3 --rooms 100 --output /tmp/b/building.plan.json
@@ -27,10 +27,11 @@ offices side by side, WALL (0.12 m) apart.
   (its bands and the two blocks beside it); a storey has as many wings as that needs, and at
   least one fewer than its open-plan offices.
 - Open-plan offices (type `office`) take the full depth of the bar, one per 15 rooms of the
-  storey (rounded half up, at least one), 100 to 600 m^2 (300, 500, 150, 600, 250, 400, 100, 550,
-  200, 450, 350 m^2 in turn), with desk islands, shelves and cabinets either side of an aisle on
-  the corridor's line. They sit between wings and at the east end (and at the west end when there
-  are more of them than wings), so the corridor of a wing opens into them through a doorway.
+  storey (rounded half up, at least one), 100 to 600 m^2: 300, 500, 150, 600, 250, 400, 100, 550,
+  200, 450, 350 m^2 in turn, or the --open-plan-areas given (widths in 0.1 m steps). Desk islands,
+  shelves and cabinets stand either side of an aisle on the corridors' line. They sit between
+  wings and at the east end (and at the west end when there are more of them than wings), so the
+  corridor of a wing opens into them through a doorway.
 - Adjacent wings' corridors are separate rooms joined by a doorway; every band room has a door to
   its corridor, every open-plan office a doorway to each corridor beside it.
 - Windows in every exterior wall (the long sides and the two ends); the reception has the entrance.
@@ -43,6 +44,11 @@ corridor, stairs, sanitary, rest_room, archive. Materials, dimensions and the fu
 cellular rooms come from tools/office_plan.py, which tools/make_office_floor.py shares. The output
 is deterministic: the same arguments give the same bytes. Python 3 standard library only.
 The script prints a summary (rooms, storeys, floor area, open-plan sizes) on stdout.
+
+Note for `design`: its candidate cells are, by default, the longest side of the model's bounding
+box / 64 (--resolution 64): 1.6 m for a storey of 25 rooms (a 104 m bar), 1.8 m for 33 rooms, and
+22 m for 400 rooms on one storey. Give `--spacing M` to `design` for a density that does not
+depend on the length of the bar.
 """
 
 import argparse
@@ -75,9 +81,9 @@ def half_up(x):
     return int(math.floor(x + 0.5))
 
 
-def open_plan_width(k):
+def open_plan_width(k, areas=OPEN_PLAN_AREAS):
     """Clear width (x) of the k-th open-plan office of a storey, 0.1 m steps, area in 100..600 m^2."""
-    width = round(OPEN_PLAN_AREAS[k % len(OPEN_PLAN_AREAS)] / DEPTH, 1)
+    width = round(areas[k % len(areas)] / DEPTH, 1)
     while width * DEPTH < 100.0:
         width = round(width + 0.1, 1)
     while width * DEPTH > 600.0:
@@ -194,7 +200,7 @@ def open_plan_furniture(name, x0, x1):
     return items
 
 
-def build_storey(storey, blocks):
+def build_storey(storey, blocks, areas=OPEN_PLAN_AREAS):
     """Rooms, openings and furniture of storey `storey` (1-based)."""
     rooms, openings, furniture = [], [], []
     counters = {"office": 0, "meeting": 0, "door": 0, "S": 0, "N": 0}
@@ -205,7 +211,7 @@ def build_storey(storey, blocks):
     for kind, value in blocks:
         if kind == "open":
             name = f"Open-plan office {storey}.{value + 1}"
-            x1 = x + open_plan_width(value)
+            x1 = x + open_plan_width(value, areas)
             rooms.append({"name": name, "type": "office", "polygon": rect(x, S0, x1, DEPTH)})
             furniture += open_plan_furniture(name, x, x1)
             placed.append(("open", name, x, x1))
@@ -275,14 +281,15 @@ def build_storey(storey, blocks):
     return rooms, openings, furniture, x_end
 
 
-def build(storeys, rooms_per_storey):
-    """The plan of a building of `storeys` storeys of `rooms_per_storey` rooms each, and a summary."""
+def build(storeys, rooms_per_storey, open_plan_areas=OPEN_PLAN_AREAS):
+    """The plan of a building of `storeys` storeys of `rooms_per_storey` rooms each, and a summary.
+    `open_plan_areas` (m^2, each 100..600) are the open-plan offices' areas, in turn."""
     if storeys < 1:
         raise SystemExit("make_office_building.py: --storeys must be at least 1")
     blocks = composition(rooms_per_storey)
     plan_storeys = []
     for s in range(1, storeys + 1):
-        rooms, openings, furniture, x_end = build_storey(s, blocks)
+        rooms, openings, furniture, x_end = build_storey(s, blocks, open_plan_areas)
         assert len(rooms) == rooms_per_storey, (len(rooms), rooms_per_storey)
         plan_storeys.append({"name": f"Level {s}", "elevation": r((s - 1) * STOREY_HEIGHT),
                              "height": r(STOREY_HEIGHT), "rooms": rooms, "openings": openings,
@@ -331,6 +338,17 @@ def describe(summary):
             f"bar {summary['length_m']:g} x {summary['depth_m']:g} m")
 
 
+def parse_areas(text):
+    """--open-plan-areas: comma-separated m^2, each 100 to 600."""
+    try:
+        areas = tuple(float(a) for a in text.split(",") if a.strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a comma-separated list of areas in m2")
+    if not areas or any(not 100 <= a <= 600 for a in areas):
+        raise argparse.ArgumentTypeError(f"{text!r}: give areas from 100 to 600 m2, e.g. 150,300")
+    return areas
+
+
 def rooms_per_storey_of(storeys, rooms=None, rooms_per_storey=None):
     """Rooms per storey from the options: --rooms N spreads N over the storeys (half up)."""
     if rooms is not None:
@@ -349,6 +367,9 @@ def main(argv=None):
     count.add_argument("--rooms", type=int,
                        help="rooms in the whole building (each storey gets round(N / S), half up)")
     count.add_argument("--rooms-per-storey", type=int, help="rooms per storey (default 33)")
+    parser.add_argument("--open-plan-areas", type=parse_areas, default=OPEN_PLAN_AREAS,
+                        help="areas of the open-plan offices in m2, used in turn (default "
+                             + ",".join(str(a) for a in OPEN_PLAN_AREAS) + ")")
     args = parser.parse_args(argv)
     if args.storeys < 1:
         parser.error("--storeys must be at least 1")
@@ -358,7 +379,7 @@ def main(argv=None):
                  else f"--rooms-per-storey {per_storey}")
         parser.error(f"{given} rooms per storey; a storey needs at least {MIN_ROOMS_PER_STOREY} (corridor, "
                      "stairs, two toilets, an open-plan office and a few more)")
-    plan, summary = build(args.storeys, per_storey)
+    plan, summary = build(args.storeys, per_storey, args.open_plan_areas)
     args.output.parent.mkdir(parents=True, exist_ok=True)
     args.output.write_text(dump(plan) + "\n", encoding="utf-8")
     print(f"wrote {args.output}: {describe(summary)}")
