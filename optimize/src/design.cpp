@@ -9,8 +9,9 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <map>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <numeric>
 #include <random>
 
@@ -61,8 +62,12 @@ Weighted weighted(const transport::TransportOperator& op, const Goal& goal) {
 // One room's problem (designRoom): the rows of the room's samples that carry weight, the columns
 // of the room's candidates, and the goal less the light the other rooms' lights give there
 // (`background`, computed lx), at least 0. `rows` receives the samples of the rows.
+// `zoneRows`/`zoneCells`, when given, restrict it to those samples and candidates of the room
+// (one zone of a large room, designRoom()).
 Weighted roomProblem(const transport::TransportOperator& op, const Goal& goal, std::size_t room,
-                     const Eigen::VectorXd& background, std::vector<Eigen::Index>& rows) {
+                     const Eigen::VectorXd& background, std::vector<Eigen::Index>& rows,
+                     const std::vector<Eigen::Index>* zoneRows = nullptr,
+                     const std::vector<std::uint32_t>* zoneCells = nullptr) {
   const std::size_t samples = op.samples().size();
   if (static_cast<std::size_t>(goal.target.size()) != samples || static_cast<std::size_t>(goal.weight.size()) != samples ||
       static_cast<std::size_t>(background.size()) != samples)
@@ -72,9 +77,12 @@ Weighted roomProblem(const transport::TransportOperator& op, const Goal& goal, s
   if (room + 1 >= cs.roomStart.size() || cs.roomStart[room + 1] == cs.roomStart[room])
     throw Error("inverse design", "room " + std::to_string(room) + " has no candidate cells");
   rows.clear();
-  for (std::size_t s = 0; s < samples; ++s)
-    if (op.samples()[s].room == static_cast<std::int32_t>(room) && goal.weight[static_cast<Eigen::Index>(s)] > 0)
-      rows.push_back(static_cast<Eigen::Index>(s));
+  if (zoneRows)
+    rows = *zoneRows;
+  else
+    for (std::size_t s = 0; s < samples; ++s)
+      if (op.samples()[s].room == static_cast<std::int32_t>(room) && goal.weight[static_cast<Eigen::Index>(s)] > 0)
+        rows.push_back(static_cast<Eigen::Index>(s));
   if (rows.empty()) throw Error("inverse design", "room " + std::to_string(room) + " has no weighted sample");
   std::vector<Eigen::Index> row(samples, -1);
   for (std::size_t i = 0; i < rows.size(); ++i) row[static_cast<std::size_t>(rows[i])] = static_cast<Eigen::Index>(i);
@@ -95,15 +103,21 @@ Weighted roomProblem(const transport::TransportOperator& op, const Goal& goal, s
     w.bNorm = std::sqrt(w.bNorm);
     if (!(w.bNorm > 0)) throw Error("inverse design", "the goal is zero in room " + std::to_string(room));
   }
-  w.a = Eigen::MatrixXf::Zero(m, static_cast<Eigen::Index>(last - first));
+  std::vector<std::uint32_t> cells;
+  if (zoneCells)
+    cells = *zoneCells;
+  else
+    for (std::size_t c = first; c < last; ++c) cells.push_back(static_cast<std::uint32_t>(c));
+  w.a = Eigen::MatrixXf::Zero(m, static_cast<Eigen::Index>(cells.size()));
   const auto& T = op.matrix();
-  for (std::size_t c = first; c < last; ++c) {
+  for (std::size_t j = 0; j < cells.size(); ++j) {
+    const std::uint32_t c = cells[j];
     w.room.push_back(cs.room[c]);
-    w.cell.push_back(static_cast<std::uint32_t>(c));
+    w.cell.push_back(c);
     T.forEachSegment(c, [&](std::size_t from, const float* values, std::size_t count) {
       for (std::size_t k = 0; k < count; ++k) {
         const Eigen::Index i = row[from + k];
-        if (i >= 0) w.a(i, static_cast<Eigen::Index>(c - first)) = values[k] * static_cast<float>(w.sqrtW[i]);
+        if (i >= 0) w.a(i, static_cast<Eigen::Index>(j)) = values[k] * static_cast<float>(w.sqrtW[i]);
       }
     });
   }
@@ -228,9 +242,16 @@ Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings
   // Cells that light no sample can never help: draw among the others (of the light's room when
   // rooms keep their counts).
   std::vector<std::uint32_t> useful;
+  std::vector<char> isUseful(n, 0);
   for (std::uint32_t c = 0; c < n; ++c)
-    if (w.a.col(c).squaredNorm() > 0) useful.push_back(c);
-  if (useful.size() < k) useful.resize(0);
+    if (w.a.col(c).squaredNorm() > 0) {
+      useful.push_back(c);
+      isUseful[c] = 1;
+    }
+  if (useful.size() < k) {
+    useful.resize(0);
+    std::fill(isUseful.begin(), isUseful.end(), 1);
+  }
   auto randomCell = [&](std::size_t light) {
     const std::vector<std::uint32_t>& from =
         perRoom ? rooms.cells[static_cast<std::size_t>(rooms.lightRoom[light])] : useful;
@@ -287,9 +308,11 @@ Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings
       // A random cell; a room whose every cell is taken keeps its light where it is.
       const std::size_t room = perRoom ? static_cast<std::size_t>(rooms.lightRoom[out]) : 0;
       const std::size_t choices = perRoom ? rooms.cells[room].size() : (useful.empty() ? n : useful.size());
+      // Cells of the pool the layout holds: when it holds them all (a zone or room with as many
+      // lights as useful cells), there is nothing to draw.
       std::size_t taken = 0;
-      if (perRoom)
-        for (std::uint32_t c : state) taken += w.room[c] == rooms.lightRoom[out] ? 1 : 0;
+      for (std::uint32_t c : state)
+        taken += (perRoom ? w.room[c] == rooms.lightRoom[out] : isUseful[c] != 0) ? 1 : 0;
       if (choices <= taken) {
         replacement = state[out];
       } else {
@@ -939,11 +962,16 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
   return result;
 }
 
-DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
-                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress) {
-  if (lights < 1) throw Error("inverse design", "the number of lights must be at least 1");
+namespace {
+
+// designRoom() on the room's samples and candidates, or on one zone's (`zoneRows`, `zoneCells`);
+// `scale`: the outputs scaled to the room's targets (scaleToTargets), else left as NNLS gave them.
+DesignResult designPart(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
+                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress,
+                        const std::vector<Eigen::Index>* zoneRows, const std::vector<std::uint32_t>* zoneCells,
+                        bool scale) {
   std::vector<Eigen::Index> rows;
-  const Weighted w = roomProblem(op, goal, room, background, rows);
+  const Weighted w = roomProblem(op, goal, room, background, rows, zoneRows, zoneCells);
   const transport::CandidateSet& cs = op.candidates();
   if (w.a.cols() < lights)
     throw Error("inverse design", "room " + std::to_string(room) + " has " + std::to_string(w.a.cols()) +
@@ -978,6 +1006,7 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
   auto t = Clock::now();
   std::vector<std::uint32_t> local;  // columns of w
   if (s.method == Method::Uniform) {
+    LUXPLAN_CHECK(zoneCells == nullptr);  // an array covers the whole room
     const std::size_t first = cs.roomStart[room];
     for (std::uint32_t c : arrayCells(cs, room, lights)) local.push_back(static_cast<std::uint32_t>(c - first));
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(w.a.rows(), 1);
@@ -1022,6 +1051,7 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
     }
     adoptRefinement(result, refineWith(op, masked, rs, full, result.positions, result.rooms, s.hybridRefinement));
   }
+  if (!scale) return result;
   scaleToTargets(op, result, s, background);
   // The room's normalised difference from its goal, with the background.
   double difference = 0, norm = 0;
@@ -1033,4 +1063,133 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
   return result;
 }
 
+// A room that needs more than this many lights is designed in zones of about kZoneLights each:
+// annealing with NNLS at every mutation costs about the cube of the lights it places, so a
+// 100-light open-plan office designed whole took minutes per count tried.
+constexpr int kZoneLightsMost = 16;
+constexpr int kZoneLights = 12;
+
+// Splits `rows` (samples) into `zones` parts of about equal count by cuts across the longer side
+// of their extent in plan, recursively.
+void splitZones(const transport::TransportOperator& op, std::vector<Eigen::Index> rows, int zones,
+                std::vector<std::vector<Eigen::Index>>& out) {
+  if (zones <= 1 || rows.size() < 2) {
+    out.push_back(std::move(rows));
+    return;
+  }
+  Eigen::AlignedBox2d box;
+  for (Eigen::Index r : rows) box.extend(op.samples()[static_cast<std::size_t>(r)].position.head<2>());
+  Eigen::Index axis = 0;
+  box.sizes().maxCoeff(&axis);
+  std::stable_sort(rows.begin(), rows.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return op.samples()[static_cast<std::size_t>(a)].position[axis] < op.samples()[static_cast<std::size_t>(b)].position[axis];
+  });
+  const int left = zones / 2;
+  const auto cut = static_cast<std::ptrdiff_t>(rows.size() * static_cast<std::size_t>(left) / static_cast<std::size_t>(zones));
+  splitZones(op, std::vector<Eigen::Index>(rows.begin(), rows.begin() + cut), left, out);
+  splitZones(op, std::vector<Eigen::Index>(rows.begin() + cut, rows.end()), zones - left, out);
+}
+
+}  // namespace
+
+DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
+                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress) {
+  if (lights < 1) throw Error("inverse design", "the number of lights must be at least 1");
+  const bool annealing = s.method == Method::CoverageSA || s.method == Method::RandomSA;
+  if (!annealing || lights <= kZoneLightsMost)
+    return designPart(op, goal, s, room, lights, background, progress, nullptr, nullptr, true);
+
+  // A large room in zones: each zone's lights designed on its own samples and cells (in
+  // parallel, against the other rooms' light), then the outputs of all of them fitted together
+  // on the room's samples (light crosses the zones' borders) and scaled to the room's targets.
+  std::vector<Eigen::Index> rows;
+  const Weighted w = roomProblem(op, goal, room, background, rows);
+  if (w.a.cols() < lights)
+    throw Error("inverse design", "room " + std::to_string(room) + " has " + std::to_string(w.a.cols()) +
+                                      " candidate cells, too few for " + std::to_string(lights) + " lights");
+  const int zoneCount = (lights + kZoneLights - 1) / kZoneLights;
+  std::vector<std::vector<Eigen::Index>> zoneRows;
+  splitZones(op, rows, zoneCount, zoneRows);
+  const std::size_t zones = zoneRows.size();
+  // Each cell to the zone of its nearest sample in plan.
+  std::vector<std::vector<std::uint32_t>> zoneCells(zones);
+  for (std::uint32_t c : w.cell) {
+    const Vec2 p = op.candidates().positions[c].head<2>();
+    std::size_t best = 0;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t z = 0; z < zones; ++z)
+      for (Eigen::Index r : zoneRows[z]) {
+        const double d = (op.samples()[static_cast<std::size_t>(r)].position.head<2>() - p).squaredNorm();
+        if (d < nearest) {
+          nearest = d;
+          best = z;
+        }
+      }
+    zoneCells[best].push_back(c);
+  }
+  // Lights per zone in proportion to its samples' weight (largest remainders), at least one
+  // where it has cells, at most its cells.
+  std::vector<double> share(zones, 0.0);
+  double all = 0;
+  for (std::size_t z = 0; z < zones; ++z) {
+    for (Eigen::Index r : zoneRows[z]) share[z] += goal.weight[r];
+    all += share[z];
+  }
+  std::vector<int> count(zones, 0);
+  int given = 0;
+  for (std::size_t z = 0; z < zones; ++z) {
+    count[z] = zoneCells[z].empty() ? 0 : std::max(1, static_cast<int>(std::floor(lights * share[z] / all)));
+    count[z] = std::min<int>(count[z], static_cast<int>(zoneCells[z].size()));
+    given += count[z];
+  }
+  while (given != lights) {
+    // One light to (or from) the zone furthest below (above) its share that can take it.
+    std::size_t pick = zones;
+    double gap = 0;
+    for (std::size_t z = 0; z < zones; ++z) {
+      const double d = lights * share[z] / all - count[z];
+      const bool can = given < lights ? count[z] < static_cast<int>(zoneCells[z].size()) : count[z] > 1;
+      if (can && (pick == zones || (given < lights ? d > gap : d < gap))) {
+        pick = z;
+        gap = d;
+      }
+    }
+    LUXPLAN_CHECK(pick < zones);  // the room has at least `lights` cells
+    count[pick] += given < lights ? 1 : -1;
+    given += given < lights ? 1 : -1;
+  }
+  std::vector<DesignResult> parts(zones);
+  tbb::parallel_for(std::size_t{0}, zones, [&](std::size_t z) {
+    if (count[z] == 0) return;
+    DesignSettings zs = s;
+    zs.seed = s.seed * 7919 + z;  // each zone its own random sequence
+    parts[z] = designPart(op, goal, zs, room, count[z], background, progress, &zoneRows[z], &zoneCells[z], false);
+  });
+  progress.check();
+  DesignResult result;
+  for (const DesignResult& part : parts) {
+    result.cells.insert(result.cells.end(), part.cells.begin(), part.cells.end());
+    result.positions.insert(result.positions.end(), part.positions.begin(), part.positions.end());
+    result.rooms.insert(result.rooms.end(), part.rooms.begin(), part.rooms.end());
+    result.indexSeconds += part.indexSeconds;
+    result.coarseSeconds += part.coarseSeconds;
+    result.refineSeconds += part.refineSeconds;
+    result.refineEvaluations += part.refineEvaluations;
+  }
+  // The outputs together, by NNLS on the room's weighted samples.
+  const Eigen::MatrixXd columns = op.evaluate(result.positions);
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(rows.size()), columns.cols());
+  for (std::size_t i = 0; i < rows.size(); ++i) a.row(static_cast<Eigen::Index>(i)) = w.sqrtW[static_cast<Eigen::Index>(i)] * columns.row(rows[i]);
+  const NnlsResult fit = nnls(a, w.b, upperBounds(static_cast<int>(a.cols()), s.maxEmittance));
+  result.emittance = fit.x;
+  result.coarseError = result.cost = fit.residual / w.bNorm;
+  scaleToTargets(op, result, s, background);
+  double difference = 0, norm = 0;
+  for (Eigen::Index i : rows) {
+    difference += goal.weight[i] * std::pow(result.illuminance[i] + background[i] - goal.target[i], 2);
+    norm += goal.weight[i] * goal.target[i] * goal.target[i];
+  }
+  result.error = norm > 0 ? std::sqrt(difference / norm) : 0.0;
+  return result;
+}
 }  // namespace luxplan::optimize

@@ -282,7 +282,7 @@ std::function<int()> addDesignCommand(CLI::App& app) {
   cmd->add_option("--curve", options->curve, "Write the convergence curve as CSV");
   study::OperatorRequest& r = options->request;
   cmd->add_option("--mount", r.mount, "Candidate cells: free, ceiling (default) or pendant:H");
-  auto* resolution = cmd->add_option("--resolution", r.resolution, "Cells along the longest side (default 64)")
+  auto* resolution = cmd->add_option("--resolution", r.resolution, "Cells along the longest side (default 64, cells at most 0.75 m)")
                          ->check(CLI::Range(2, 4096));
   cmd->add_option("--spacing", r.spacing, "Cell size, m (instead of --resolution)")
       ->check(CLI::Range(0.01, 10.0))

@@ -185,7 +185,7 @@ std::function<int()> addOperatorCommand(CLI::App& app) {
   study::OperatorRequest& r = options->request;
   cmd->add_option("--mount", r.mount, "Candidate cells: free, ceiling (default) or pendant:H (m above floor)");
   auto* resolution = cmd->add_option("--resolution", r.resolution,
-                                     "Cells along the longest side of the model (default 64)")
+                                     "Cells along the longest side of the model (default 64, cells at most 0.75 m)")
                          ->check(CLI::Range(2, 4096));
   cmd->add_option("--spacing", r.spacing, "Cell size, m (instead of --resolution)")
       ->check(CLI::Range(0.01, 10.0))

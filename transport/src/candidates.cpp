@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <atomic>
 #include <charconv>
@@ -185,7 +186,9 @@ CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
   if (bounds.isEmpty()) return set;  // no geometry, no grid
   const Vec3 origin = bounds.min();
   const double h =
-      settings.spacing > 0 ? settings.spacing : bounds.sizes().maxCoeff() / settings.resolution;
+      settings.spacing > 0 ? settings.spacing
+                           : std::min(bounds.sizes().maxCoeff() / settings.resolution,
+                                      settings.maxSpacing > 0 ? settings.maxSpacing : std::numeric_limits<double>::infinity());
   set.spacing = h;
   // Cells per axis; the tolerance stops extent / (extent / resolution) rounding up to one more.
   const Vec3 gridCells = (bounds.sizes() / h).array().unaryExpr([](double n) {

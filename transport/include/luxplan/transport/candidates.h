@@ -24,6 +24,9 @@ struct CandidateSettings {
   MountMode mode = MountMode::Ceiling;
   int resolution = 64;         ///< cells along the longest side of the building's bounding box
   double spacing = 0;          ///< cell size in m; > 0 overrides `resolution`
+  /// Largest cell from the resolution, m: 64 cells over a 100 m building would be 1.6 m, two to
+  /// a small office; a ceiling grid's module is 0.6–0.75 m.
+  double maxSpacing = 0.75;
   double clearance = 0.1;      ///< least distance from any surface, m
   double ceilingOffset = 0.1;  ///< Ceiling mode: distance below the ceiling, m
   double pendantHeight = 2.2;  ///< Pendant mode: height above the room's floor, m
