@@ -964,6 +964,17 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
 
 namespace {
 
+// A room's normalised difference from its goal at its rows, with the background.
+double roomError(const DesignResult& result, const std::vector<Eigen::Index>& rows, const Goal& goal,
+                 const Eigen::VectorXd& background) {
+  double difference = 0, norm = 0;
+  for (Eigen::Index i : rows) {
+    difference += goal.weight[i] * std::pow(result.illuminance[i] + background[i] - goal.target[i], 2);
+    norm += goal.weight[i] * goal.target[i] * goal.target[i];
+  }
+  return norm > 0 ? std::sqrt(difference / norm) : 0.0;
+}
+
 // designRoom() on the room's samples and candidates, or on one zone's (`zoneRows`, `zoneCells`);
 // `scale`: the outputs scaled to the room's targets (scaleToTargets), else left as NNLS gave them.
 DesignResult designPart(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
@@ -1054,12 +1065,7 @@ DesignResult designPart(const transport::TransportOperator& op, const Goal& goal
   if (!scale) return result;
   scaleToTargets(op, result, s, background);
   // The room's normalised difference from its goal, with the background.
-  double difference = 0, norm = 0;
-  for (Eigen::Index i : rows) {
-    difference += goal.weight[i] * std::pow(result.illuminance[i] + background[i] - goal.target[i], 2);
-    norm += goal.weight[i] * goal.target[i] * goal.target[i];
-  }
-  result.error = norm > 0 ? std::sqrt(difference / norm) : 0.0;
+  result.error = roomError(result, rows, goal, background);
   return result;
 }
 
@@ -1184,12 +1190,7 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
   result.emittance = fit.x;
   result.coarseError = result.cost = fit.residual / w.bNorm;
   scaleToTargets(op, result, s, background);
-  double difference = 0, norm = 0;
-  for (Eigen::Index i : rows) {
-    difference += goal.weight[i] * std::pow(result.illuminance[i] + background[i] - goal.target[i], 2);
-    norm += goal.weight[i] * goal.target[i] * goal.target[i];
-  }
-  result.error = norm > 0 ? std::sqrt(difference / norm) : 0.0;
+  result.error = roomError(result, rows, goal, background);
   return result;
 }
 }  // namespace luxplan::optimize
