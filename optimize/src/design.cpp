@@ -1105,7 +1105,7 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
   if (!annealing || lights <= kZoneLightsMost)
     return designPart(op, goal, s, room, lights, background, progress, nullptr, nullptr, true);
 
-  // A large room in zones: each zone's lights designed on its own samples and cells (in
+  // A large room in zones: each zone's lights annealed on its own samples and cells (in
   // parallel, against the other rooms' light), then the outputs of all of them fitted together
   // on the room's samples (light crosses the zones' borders) and scaled to the room's targets.
   std::vector<Eigen::Index> rows;
@@ -1169,6 +1169,9 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
     if (count[z] == 0) return;
     DesignSettings zs = s;
     zs.seed = s.seed * 7919 + z;  // each zone its own random sequence
+    // No position refinement in zones: Nelder–Mead moves each light within a cell, and a
+    // 140-light room's 12 zones took 3.8 min of it for what a 0.75 m cell grid already places.
+    zs.refine = false;
     parts[z] = designPart(op, goal, zs, room, count[z], background, progress, &zoneRows[z], &zoneCells[z], false);
   });
   progress.check();

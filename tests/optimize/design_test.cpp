@@ -352,5 +352,70 @@ TEST_F(DesignScene, RoomDesignRecoversEachRoomAgainstItsNeighboursLight) {
   EXPECT_THROW(designRoom(*s_op, goal, settings, 7, 1, none, Progress::none()), Error);
 }
 
+// A room of more than 16 lights is designed in zones: its lights spread over the whole room,
+// each on a cell of its own, and the room reaches its target with them. A room given every one
+// of its cells gets them all (annealing once looked forever for a free cell there).
+TEST_F(DesignScene, LargeRoomsAreDesignedInZonesAndFullRoomsTakeEveryCell) {
+  DesignSettings settings;
+  settings.iterations = 200;
+  settings.refine = false;
+  settings.maintenanceFactor = 0.8;
+  settings.rooms = {{400.0, 0.0}, {200.0, 0.0}};
+  const Goal goal = uniformGoal(400.0 / 0.8);
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(goal.target.size());
+  const auto& start = s_op->candidates().roomStart;
+  ASSERT_GT(start[1] - start[0], 40u);
+  const DesignResult zoned = designRoom(*s_op, goal, settings, 0, 24, none, Progress::none());
+  ASSERT_EQ(zoned.positions.size(), 24u);
+  std::vector<std::uint32_t> cells = zoned.cells;
+  std::sort(cells.begin(), cells.end());
+  EXPECT_EQ(std::unique(cells.begin(), cells.end()), cells.end());
+  int west = 0;
+  for (std::size_t j = 0; j < zoned.positions.size(); ++j) {
+    EXPECT_EQ(zoned.rooms[j], 0);
+    west += zoned.positions[j].x() < 2.0 ? 1 : 0;
+  }
+  // Two zones of 12, cut across the 4 m side: each half of the office holds about half.
+  std::cout << "  24 lights in zones: " << west << " in the west half, error " << zoned.error << "\n";
+  EXPECT_GE(west, 8);
+  EXPECT_LE(west, 16);
+  const RoomCompliance c = roomCompliance(*s_op, zoned.illuminance, settings);
+  EXPECT_NEAR(c.em[0], 400.0, 400.0 * 1e-6);
+
+  const int all = static_cast<int>(start[2] - start[1]);
+  settings.method = Method::RandomSA;  // every mutation draws a random cell
+  const DesignResult full = designRoom(*s_op, goal, settings, 1, all, none, Progress::none());
+  EXPECT_EQ(full.positions.size(), static_cast<std::size_t>(all));
+}
+
+// Grid points that count in no statistics (no candidate can light them): a point left dark
+// sets a room's U0 to 0 unless it is excluded, and then the room's Em and U0 are those of the
+// other points.
+TEST_F(DesignScene, ExcludedSamplesCountInNoRoomStatistics) {
+  DesignSettings settings;
+  settings.maintenanceFactor = 0.8;
+  settings.rooms = {{100.0, 0.4}, {100.0, 0.4}};
+  const std::size_t n = s_op->samples().size();
+  Eigen::VectorXd e = Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(n), 150.0, 250.0);
+  std::size_t dark = 0;
+  while (s_op->samples()[dark].room != 0) ++dark;
+  e[static_cast<Eigen::Index>(dark)] = 0;
+  EXPECT_EQ(roomCompliance(*s_op, e, settings).u0[0], 0.0);
+  settings.excludedSamples.assign(n, 0);
+  settings.excludedSamples[dark] = 1;
+  double sum = 0, least = 1e300;
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (s_op->samples()[k].room == 0 && k != dark) {
+      sum += 0.8 * e[static_cast<Eigen::Index>(k)];
+      least = std::min(least, 0.8 * e[static_cast<Eigen::Index>(k)]);
+      ++count;
+    }
+  const RoomCompliance c = roomCompliance(*s_op, e, settings);
+  EXPECT_NEAR(c.em[0], sum / static_cast<double>(count), 1e-9);
+  EXPECT_NEAR(c.u0[0], least / (sum / static_cast<double>(count)), 1e-12);
+  EXPECT_TRUE(c.pass[0]);
+}
+
 }  // namespace
 }  // namespace luxplan::optimize

@@ -56,7 +56,7 @@ double transferEstimate(const Vec3& ca, const Vec3& na, double areaA, const Vec3
 
 RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
                                const RadiositySettings& settings, Progress& progress, bool withLinks)
-    : m_settings(settings), m_caster(&caster) {
+    : m_settings(settings), m_caster(&caster), m_rooms(scene.rooms) {
   const auto start = Clock::now();
   m_mesh = buildPatchMesh(scene, PatchMeshSettings{settings.patchSize, settings.minArea}, progress);
   m_hierarchy = std::make_unique<Hierarchy>(m_mesh);
@@ -104,6 +104,15 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
       if (room < 0 ? true : m_roomsMayInteract[a][static_cast<std::size_t>(room)]) m_regionsSeen[a + 1].push_back(r);
   }
   if (withLinks) buildLinks(progress);
+}
+
+std::int32_t RadiosityModel::roomAt(const Vec3& position) const {
+  for (std::size_t r = 0; r < m_rooms.size(); ++r) {
+    const Room& room = m_rooms[r];
+    if (position.z() >= room.floorZ && position.z() <= room.floorZ + room.height && contains(room.footprint, position.head<2>()))
+      return static_cast<std::int32_t>(r);
+  }
+  return -1;
 }
 
 void RadiosityModel::buildLinks(Progress& progress) {

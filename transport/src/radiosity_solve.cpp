@@ -166,16 +166,43 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
 std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,
                                           Progress& progress) {
   const auto samples = model.directSamplePoints();
-  std::vector<SamplePoint> points;
-  points.reserve(samples.size());
-  for (const auto& [p, n] : samples) points.push_back({p, n});
-  const std::vector<double> e = directIlluminance(luminaires, points, model.caster(), progress);
-  const std::size_t perPatch = samples.size() / std::max<std::size_t>(1, model.mesh().patchCount());
-  std::vector<double> patchDirect(model.mesh().patchCount(), 0.0);
-  for (std::size_t p = 0; p < patchDirect.size(); ++p) {
-    double sum = 0;
-    for (std::size_t k = 0; k < perPatch; ++k) sum += e[p * perPatch + k];
-    patchDirect[p] = sum / static_cast<double>(perPatch);
+  const std::size_t patches = model.mesh().patchCount();
+  const std::size_t perPatch = samples.size() / std::max<std::size_t>(1, patches);
+  // A patch is lit only by the luminaires of rooms that may exchange light with its own (as
+  // links, gathers and the operator's light links are culled), so each room's patches are lit
+  // by those alone: the work follows the rooms' neighbourhoods, not rooms × luminaires (a
+  // 99-room building's 1,031 luminaires took 74 s over all patches).
+  const auto& regions = model.mesh().regions;
+  std::int32_t rooms = 0;
+  for (const PatchRegion& r : regions) rooms = std::max(rooms, r.room + 1);
+  std::vector<std::vector<std::size_t>> patchesOf(static_cast<std::size_t>(rooms) + 1);  // [room + 1]
+  for (std::size_t p = 0; p < patches; ++p)
+    patchesOf[static_cast<std::size_t>(regions[model.mesh().patchRegion[p]].room + 1)].push_back(p);
+  std::vector<std::int32_t> luminaireRoom;
+  for (const Luminaire& l : luminaires) luminaireRoom.push_back(model.roomAt(l.position));
+  std::vector<double> patchDirect(patches, 0.0);
+  std::size_t done = 0;
+  for (std::size_t g = 0; g < patchesOf.size(); ++g) {
+    if (patchesOf[g].empty()) continue;
+    progress.check();
+    const auto room = static_cast<std::int32_t>(g) - 1;
+    std::vector<Luminaire> lighting;
+    for (std::size_t j = 0; j < luminaires.size(); ++j)
+      if (model.roomsMayInteract(luminaireRoom[j], room)) lighting.push_back(luminaires[j]);
+    if (!lighting.empty()) {
+      std::vector<SamplePoint> points;
+      points.reserve(patchesOf[g].size() * perPatch);
+      for (std::size_t p : patchesOf[g])
+        for (std::size_t k = 0; k < perPatch; ++k) points.push_back({samples[p * perPatch + k].first, samples[p * perPatch + k].second});
+      const std::vector<double> e = directIlluminance(lighting, points, model.caster(), Progress::none());
+      for (std::size_t i = 0; i < patchesOf[g].size(); ++i) {
+        double sum = 0;
+        for (std::size_t k = 0; k < perPatch; ++k) sum += e[i * perPatch + k];
+        patchDirect[patchesOf[g][i]] = sum / static_cast<double>(perPatch);
+      }
+    }
+    done += patchesOf[g].size();
+    progress.report("direct light", static_cast<double>(done) / static_cast<double>(patches));
   }
   return patchDirect;
 }

@@ -122,6 +122,9 @@ class RadiosityModel {
     return a < 0 || b < 0 || m_roomsMayInteract[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
   }
 
+  /// The room whose volume (footprint, floor to ceiling) holds `position`, −1 for none.
+  std::int32_t roomAt(const Vec3& position) const;
+
   /// The regions holding patches whose room may interact with `room` (every one for −1),
   /// ascending: what a point, a luminaire or a region of that room can exchange light with.
   const std::vector<std::uint32_t>& regionsSeenFrom(std::int32_t room) const {
@@ -152,6 +155,7 @@ class RadiosityModel {
   LinkGraph m_graph;
   std::vector<std::vector<char>> m_roomsMayInteract;
   std::vector<std::vector<std::uint32_t>> m_regionsSeen;  // [room + 1], see regionsSeenFrom()
+  std::vector<Room> m_rooms;  // the scene's, for roomAt()
   RadiosityStats m_stats;
   bool m_linked = false;
 };
