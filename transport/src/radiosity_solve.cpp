@@ -161,46 +161,6 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
   }
 }
 
-// The order of the Gauss–Seidel sweep: colours, each a list of rooms, each a list of its regions
-// (ascending). No link joins regions of two rooms that do not interact, so the rooms of one
-// colour, of which no two interact, are swept at the same time without touching each other's
-// values: the sweep stays a Gauss–Seidel sweep (each region gathers the latest values) and runs
-// on every core. Rooms are coloured greedily in room order (deterministic); regions of no room,
-// linked to every room, are one colour of their own, first.
-std::vector<std::vector<std::vector<std::uint32_t>>> sweepOrder(const RadiosityModel& model) {
-  const auto& regions = model.mesh().regions;
-  std::int32_t rooms = 0;
-  for (const PatchRegion& r : regions) rooms = std::max(rooms, r.room + 1);
-  std::vector<std::vector<std::uint32_t>> regionsOf(static_cast<std::size_t>(rooms));
-  std::vector<std::uint32_t> noRoom;
-  for (std::uint32_t r = 0; r < regions.size(); ++r) {
-    if (regions[r].patches.empty()) continue;
-    if (regions[r].room < 0)
-      noRoom.push_back(r);
-    else
-      regionsOf[static_cast<std::size_t>(regions[r].room)].push_back(r);
-  }
-  std::vector<int> colour(static_cast<std::size_t>(rooms), -1);
-  int colours = 0;
-  for (std::int32_t a = 0; a < rooms; ++a) {
-    std::vector<char> used(static_cast<std::size_t>(colours) + 1, 0);
-    for (std::int32_t b = 0; b < a; ++b)
-      if (model.roomsMayInteract(a, b)) used[static_cast<std::size_t>(colour[static_cast<std::size_t>(b)])] = 1;
-    int c = 0;
-    while (used[static_cast<std::size_t>(c)]) ++c;
-    colour[static_cast<std::size_t>(a)] = c;
-    colours = std::max(colours, c + 1);
-  }
-  std::vector<std::vector<std::vector<std::uint32_t>>> order;
-  if (!noRoom.empty()) order.push_back({noRoom});
-  const std::size_t first = order.size();
-  order.resize(first + static_cast<std::size_t>(colours));
-  for (std::int32_t a = 0; a < rooms; ++a)
-    if (!regionsOf[static_cast<std::size_t>(a)].empty())
-      order[first + static_cast<std::size_t>(colour[static_cast<std::size_t>(a)])].push_back(regionsOf[static_cast<std::size_t>(a)]);
-  return order;
-}
-
 }  // namespace
 
 std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,
@@ -248,7 +208,7 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
 }
 
 RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect, Progress& progress,
-                                 const LinkGraph* links) {
+                                 const LinkGraph* links, const std::vector<double>* startRadiosity) {
   const auto start = Clock::now();
   const Hierarchy& h = model.hierarchy();
   LUXPLAN_CHECK(patchDirect.size() == model.mesh().patchCount());
@@ -266,31 +226,33 @@ RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double
   std::vector<std::vector<std::uint32_t>> regionNodes(regions.size());
   for (std::uint32_t n = 0; n < nodes; ++n) regionNodes[h.node(n).region].push_back(n);
 
-  // Start from the direct light alone.
-  for (std::uint32_t r = 0; r < regions.size(); ++r)
-    if (!regions[r].patches.empty()) pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
+  // Start from the direct light alone, or from the given radiosities.
+  if (startRadiosity) {
+    LUXPLAN_CHECK(startRadiosity->size() == nodes);
+    solution.radiosity = *startRadiosity;
+  } else {
+    for (std::uint32_t r = 0; r < regions.size(); ++r)
+      if (!regions[r].patches.empty()) pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
+  }
   double power = totalPower(h, solution.radiosity);
 
   const RadiositySettings& s = model.settings();
-  const auto order = sweepOrder(model);
+  std::vector<double> previous;
   for (int it = 1; it <= s.maxIterations; ++it) {
     progress.check();
     if (s.gaussSeidel) {
-      for (const auto& colour : order)
-        tbb::parallel_for(std::size_t{0}, colour.size(), [&](std::size_t i) {
-          std::vector<double> previous;
-          for (std::uint32_t r : colour[i]) {
-            for (std::uint32_t n : regionNodes[r]) gathered[n] = gatherAt(graph, n, solution.radiosity);
-            previous.clear();
-            for (std::uint32_t n : regionNodes[r]) previous.push_back(solution.radiosity[n]);
-            pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
-            std::size_t k = 0;
-            for (std::uint32_t n : regionNodes[r]) {
-              solution.radiosity[n] = previous[k] + kOverRelaxation * (solution.radiosity[n] - previous[k]);
-              ++k;
-            }
-          }
-        });
+      for (std::uint32_t r = 0; r < regions.size(); ++r) {
+        if (regions[r].patches.empty()) continue;
+        for (std::uint32_t n : regionNodes[r]) gathered[n] = gatherAt(graph, n, solution.radiosity);
+        previous.clear();
+        for (std::uint32_t n : regionNodes[r]) previous.push_back(solution.radiosity[n]);
+        pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
+        std::size_t k = 0;
+        for (std::uint32_t n : regionNodes[r]) {
+          solution.radiosity[n] = previous[k] + kOverRelaxation * (solution.radiosity[n] - previous[k]);
+          ++k;
+        }
+      }
     } else {
       tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t n) { gathered[n] = gatherAt(graph, n, solution.radiosity); });
       for (std::uint32_t r = 0; r < regions.size(); ++r)
@@ -406,7 +368,10 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
     graph = model.refineForLight(graph, nodeShare, progress, result.refinement);
     if (result.refinement.splitLinks == before) break;
     ++result.refinement.passes;
-    result.solution = solveRadiosity(model, direct, progress, &graph);
+    // The refined links have the same nodes: the solution on the coarser links is close, and
+    // starts the sweeps (the office floor: 3 sweeps instead of 7).
+    const std::vector<double> coarse = std::move(result.solution.radiosity);
+    result.solution = solveRadiosity(model, direct, progress, &graph, &coarse);
   }
   result.refinement.links = graph.links.size();
   result.refinement.seconds = std::chrono::duration<double>(Clock::now() - start).count();

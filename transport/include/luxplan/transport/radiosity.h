@@ -176,8 +176,10 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
 
 /// Solves B = ρ (E_direct + Σ F B) by gather and push-pull over the model's links, or over
 /// `links` when given (a light-dependent refinement of them).
+/// `startRadiosity`, when given, is the radiosity of every node to start the sweeps from (a
+/// solution on other links of the same model): the same fixed point, in fewer sweeps.
 RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect, Progress& progress,
-                                 const LinkGraph* links = nullptr);
+                                 const LinkGraph* links = nullptr, const std::vector<double>* startRadiosity = nullptr);
 
 /// A point where the indirect irradiance is wanted.
 struct GatherPoint {
