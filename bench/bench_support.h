@@ -7,8 +7,12 @@
 #include <memory>
 #include <string>
 
+#include "luxplan/compliance/grid.h"
 #include "luxplan/core/scene.h"
+#include "luxplan/io/project.h"
 #include "luxplan/photometry/photometry.h"
+#include "luxplan/transport/radiosity.h"
+#include "luxplan/transport/solids.h"
 
 namespace luxplan::bench {
 
@@ -35,6 +39,19 @@ inline void ensureLuminaires(Scene& scene) {
         scene.luminaires.push_back(l);
       }
   }
+}
+
+// The work-plane grid points of every room (points inside furniture left out) as gather points,
+// sorted by room, as the transport operator takes them.
+inline std::vector<transport::GatherPoint> gridSamples(const io::Project& project, const transport::RayCaster& caster,
+                                                       Diagnostics& diagnostics) {
+  std::vector<transport::GatherPoint> samples;
+  for (std::size_t r = 0; r < project.scene.rooms.size(); ++r) {
+    compliance::CalcGrid grid = compliance::makeGrid(project.scene, static_cast<int>(r), project.settings, diagnostics);
+    grid.excludeInsideFurniture(transport::insideFurniture(project.scene, caster, grid.points));
+    for (const Vec3& p : grid.points) samples.push_back({p, Vec3(0, 0, 1), 1.0, grid.room});
+  }
+  return samples;
 }
 
 }  // namespace luxplan::bench

@@ -3,7 +3,8 @@
 // twice (ceiling candidates), once with every batch's importance solved on the whole building
 // (neighbourhood bound 0) and once room by room at the given bounds, and compares their T entry
 // by entry, relative to max(E, 1e-3 × the column's peak) as the operator tests do. Usage:
-// locality_bench [MODEL] [--bound B]... [--resolution N]. Prints a table and one JSON line.
+// locality_bench [MODEL] [--bound B]... [--resolution N] [--importance-tolerance τ] [--solid-angle sr]
+// [--tolerance t] (the radiosity solves' relative tolerance: both operators carry its error). Prints a table and one JSON line.
 #include <fmt/format.h>
 #include <sys/resource.h>
 
@@ -12,10 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "luxplan/compliance/grid.h"
 #include "luxplan/io/project.h"
 #include "luxplan/transport/operator.h"
-#include "luxplan/transport/solids.h"
 #include "bench_support.h"
 
 using namespace luxplan;
@@ -39,9 +38,14 @@ int main(int argc, char** argv) {
   std::string model = LUXPLAN_BENCH_DEFAULT_MODEL;
   std::vector<double> bounds;
   int resolution = 64;
+  transport::OperatorSettings base;
+  transport::RadiositySettings radiositySettings;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--bound" && i + 1 < argc) bounds.push_back(std::stod(argv[++i]));
+    else if (a == "--importance-tolerance" && i + 1 < argc) base.importanceTolerance = std::stod(argv[++i]);
+    else if (a == "--solid-angle" && i + 1 < argc) base.solidAngle = std::stod(argv[++i]);
+    else if (a == "--tolerance" && i + 1 < argc) radiositySettings.tolerance = std::stod(argv[++i]);
     else if (a == "--resolution" && i + 1 < argc) resolution = std::stoi(argv[++i]);
     else model = a;
   }
@@ -51,23 +55,18 @@ int main(int argc, char** argv) {
   bench::ensureLuminaires(project.scene);
   const Scene& scene = project.scene;
   const transport::RayCaster caster(scene);
-  std::vector<transport::GatherPoint> samples;
-  for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
-    compliance::CalcGrid grid = compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics);
-    grid.excludeInsideFurniture(transport::insideFurniture(scene, caster, grid.points));
-    for (const Vec3& p : grid.points) samples.push_back({p, Vec3(0, 0, 1), 1.0, grid.room});
-  }
+  const std::vector<transport::GatherPoint> samples = bench::gridSamples(project, caster, diagnostics);
   transport::CandidateLuminaire luminaire;
   luminaire.photometry = scene.luminaires.front().photometry;
   transport::CandidateSettings cs;
   cs.resolution = resolution;
   const transport::CandidateSet candidates = transport::makeCandidates(scene, caster, cs, Progress::none());
-  const transport::RadiosityModel radiosity(scene, caster, transport::RadiositySettings{}, Progress::none());
+  const transport::RadiosityModel radiosity(scene, caster, radiositySettings, Progress::none());
   fmt::print(stderr, "locality: {} rooms, {} samples, {} candidates; whole-model operator ...\n", scene.rooms.size(),
              samples.size(), candidates.size());
 
   auto build = [&](double bound) {
-    transport::OperatorSettings settings;
+    transport::OperatorSettings settings = base;
     settings.neighbourhoodBound = bound;
     return transport::TransportOperator(radiosity, samples, candidates, luminaire, settings, Progress::none());
   };

@@ -14,10 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "luxplan/compliance/grid.h"
 #include "luxplan/io/project.h"
 #include "luxplan/transport/operator.h"
-#include "luxplan/transport/solids.h"
 #include "bare_embree.h"
 #include "bench_support.h"
 
@@ -69,12 +67,7 @@ int main(int argc, char** argv) {
   bench::ensureLuminaires(project.scene);
   const Scene& scene = project.scene;
   const transport::RayCaster caster(scene);
-  std::vector<transport::GatherPoint> samples;
-  for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
-    compliance::CalcGrid grid = compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics);
-    grid.excludeInsideFurniture(transport::insideFurniture(scene, caster, grid.points));
-    for (const Vec3& p : grid.points) samples.push_back({p, Vec3(0, 0, 1), 1.0, grid.room});
-  }
+  const std::vector<transport::GatherPoint> samples = bench::gridSamples(project, caster, diagnostics);
   transport::CandidateLuminaire luminaire;
   luminaire.photometry = scene.luminaires.front().photometry;
   luminaire.source = scene.luminaires.front().photometrySource;
