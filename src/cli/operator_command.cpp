@@ -212,7 +212,7 @@ std::function<int()> addOperatorCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 0.5));
   cmd->add_option("--neighbourhood-bound", r.op.neighbourhoodBound,
                   "Importance of each room's samples solved on the rooms it reaches, grown until at most this share "
-                  "leaves a stored room; 0 solves on the whole building (default 1e-3)")
+                  "leaves a stored room; 0 solves on the whole building (default 3e-5)")
       ->check(CLI::Range(0.0, 0.5));
   cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");
   return [options, cmd]() { return cmd->parsed() ? run(*options) : -1; };

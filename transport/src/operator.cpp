@@ -407,7 +407,7 @@ void TransportOperator::buildImportance(Progress& progress) {
         if (parent >= 0)
           direct.row(static_cast<Eigen::Index>(row)) += direct.row(static_cast<Eigen::Index>(part->local(static_cast<std::uint32_t>(parent))));
       }
-      const NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, B, round > 0, progress);
+      const NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, B, false, progress);
       iterations += solution.iterations;
       leaving = measureLeaving(*part, B, m_interact[sampleGroup]);
       if (bound <= 0 || leaving.mostWatchedShare <= bound || round >= kNeighbourhoodRounds) break;
@@ -420,13 +420,10 @@ void TransportOperator::buildImportance(Progress& progress) {
       if (top == groups) break;
       for (std::size_t grp = 0; grp < groups; ++grp)
         if (!included[grp] && leaving.byGroup[grp] >= 0.25 * leaving.byGroup[top]) included[grp] = 1;
-      // The grown neighbourhood starts from this solution.
-      auto grown = std::make_unique<Neighbourhood>(neighbourhoods, included);
-      FloatRows start = FloatRows::Zero(static_cast<Eigen::Index>(grown->size()), m);
-      for (std::size_t row = 0; row < part->size(); ++row)
-        start.row(static_cast<Eigen::Index>(grown->local(part->global(row)))) = B.row(static_cast<Eigen::Index>(row));
-      B = std::move(start);
-      part = std::move(grown);
+      // The grown neighbourhood is solved from the start: started from this solution, the
+      // sweeps stopped while the added rooms were still filling (their power is a small part of
+      // the whole), and entries of the apartment's operator were 2 % off with every room added.
+      part = std::make_unique<Neighbourhood>(neighbourhoods, included);
     }
     int seen = mostIterations.load();
     while (iterations > seen && !mostIterations.compare_exchange_weak(seen, iterations)) {

@@ -128,7 +128,7 @@ struct OperatorSettings {
   /// bounce is at most this share of that room's own importance (Σ A|B'|, for every sample;
   /// a room of less than 1e-3 of the sample's importance counted as 1e-3); outside it is
   /// absorbed. 0 solves every batch on the whole model.
-  double neighbourhoodBound = 1e-3;
+  double neighbourhoodBound = 3e-5;
 };
 
 /// Sizes, work and time of an operator build.
