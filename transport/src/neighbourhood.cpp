@@ -56,7 +56,7 @@ std::size_t Neighbourhood::rooms() const {
   return n;
 }
 
-NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, const FloatRows& direct, FloatRows& B, bool warm,
+NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, const FloatRows& direct, FloatRows& B,
                                         Progress& progress) {
   const RadiosityModel& model = part.index().model();
   const Hierarchy& h = model.hierarchy();
@@ -67,7 +67,7 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, const FloatRo
   const auto& start = model.adjacencyStart();
   const auto& adj = model.adjacency();
   const std::size_t regions = part.regions().size();
-  if (!warm || B.rows() != rows || B.cols() != m) B = FloatRows::Zero(rows, m);
+  B = FloatRows::Zero(rows, m);
   FloatRows irradiance = FloatRows::Zero(rows, m);  // gathered, then pushed
 
   // Push the gathered irradiance down region k's tree (pre-order forward), set the leaves'
@@ -98,8 +98,7 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, const FloatRo
     }
     return p;
   };
-  if (!warm)
-    for (std::size_t k = 0; k < regions; ++k) pushPullRegion(k);
+  for (std::size_t k = 0; k < regions; ++k) pushPullRegion(k);
   Eigen::VectorXd previous = power();
   const RadiositySettings& s = model.settings();
   NeighbourhoodSolve solution;

@@ -79,10 +79,10 @@ struct NeighbourhoodSolve {
 
 /// Solves B = R (e + S K P B) on the neighbourhood for the m columns of `direct` (local rows ×
 /// m; only the leaves' rows are read: their direct irradiance, lx) with the Gauss–Seidel sweeps
-/// of solveRadiosity(), over-relaxed, in single precision; links to nodes outside contribute
-/// nothing. `B` (local rows × m, radiosity in lm/m²) is the start when `warm`, else it is
-/// reset. Converged when every column's power changes by less than the model's tolerance.
-NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, const FloatRows& direct, FloatRows& B, bool warm,
+/// of solveRadiosity(), over-relaxed, in single precision, from the direct light alone; links
+/// to nodes outside contribute nothing. `B` receives the radiosity (local rows × m, lm/m²).
+/// Converged when every column's power changes by less than the model's tolerance.
+NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, const FloatRows& direct, FloatRows& B,
                                         Progress& progress);
 
 /// What leaves a neighbourhood in one bounce from a solution B on it, in the measure of W = A B

@@ -367,9 +367,9 @@ void TransportOperator::buildImportance(Progress& progress) {
     for (std::size_t s = m_WT.rowStart()[grp]; s < m_WT.rowStart()[grp + 1]; s += batch)
       batches.emplace_back(s, std::min(s + batch, m_WT.rowStart()[grp + 1]));
   // Each batch's importance is solved on its room's neighbourhood (neighbourhood.h): the rooms
-  // whose nodes it is stored on, grown by the rooms that receive more than the bound of what
-  // leaves it, until at most that share of the importance of every sample leaves (there it is
-  // absorbed). A bound of 0 solves on the whole model.
+  // whose nodes it is stored on, grown by the rooms that receive most of what leaves them, until
+  // what leaves each stored room is at most the bound of that room's own importance (outside it
+  // is absorbed). A bound of 0 solves on the whole model.
   const NeighbourhoodIndex neighbourhoods(model, groups);
   const double bound = m_settings.neighbourhoodBound;
   tbb::combinable<double> dropped([] { return 0.0; }), total([] { return 0.0; }), leavingSum([] { return 0.0; });
@@ -407,7 +407,7 @@ void TransportOperator::buildImportance(Progress& progress) {
         if (parent >= 0)
           direct.row(static_cast<Eigen::Index>(row)) += direct.row(static_cast<Eigen::Index>(part->local(static_cast<std::uint32_t>(parent))));
       }
-      const NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, B, false, progress);
+      const NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, B, progress);
       iterations += solution.iterations;
       leaving = measureLeaving(*part, B, m_interact[sampleGroup]);
       if (bound <= 0 || leaving.mostWatchedShare <= bound || round >= kNeighbourhoodRounds) break;
