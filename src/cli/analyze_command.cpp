@@ -30,6 +30,7 @@ struct AnalyzeOptions {
   std::string json;
   std::string csv;
   ModelOptions model;
+  study::RoomSelection part;
   std::optional<double> maintenanceFactor;
   std::string gridRule;
   std::optional<double> border;
@@ -116,6 +117,8 @@ int run(const AnalyzeOptions& options) {
   checkReportTargets(options.report);
   Diagnostics diagnostics;
   io::Project project = io::loadProject(options.scene, loadOptionsOf(options.model), diagnostics);
+  const std::vector<std::int32_t> part = study::selectRooms(project.scene, options.part, options.scene);
+  const std::string partText = options.part.all() ? std::string() : study::describe(project.scene, options.part, part);
   if (!options.luminaires.empty()) project.scene.luminaires = io::readLuminaireFile(options.luminaires, diagnostics);
   if (options.maintenanceFactor) project.settings.maintenanceFactor = *options.maintenanceFactor;
   if (!options.gridRule.empty()) project.settings.gridRule = *compliance::parseGridRule(options.gridRule);
@@ -131,13 +134,14 @@ int run(const AnalyzeOptions& options) {
   study::AnalysisOptions analysisOptions;
   analysisOptions.interreflections = !options.directOnly;
   analysisOptions.radiosity = options.radiosity;
+  analysisOptions.rooms = part;
   study::AnalysisResult result = study::analyze(project, probes, analysisOptions, bar.progress(), diagnostics);
   bar.finish();
   for (const std::string& w : diagnostics.warnings) spdlog::warn("{}", w);
 
   const Scene& scene = project.scene;
   const report::Report report =
-      study::buildReport(project, result, {"analyze", !options.directOnly, options.radiosity}, diagnostics);
+      study::buildReport(project, result, {"analyze", !options.directOnly, options.radiosity, partText}, diagnostics);
   // Every output is staged before any is committed: an error leaves nothing half-written.
   io::AtomicOutputs outputs;
   if (!options.json.empty()) {
@@ -146,6 +150,16 @@ int run(const AnalyzeOptions& options) {
     doc["model"] = project.file.string();
     doc["transport"] = result.transport;
     doc["settings"] = settingsJson(project, result, options);
+    doc["part"] = nullptr;  // the whole building
+    if (!partText.empty()) {
+      nlohmann::json names = nlohmann::json::array();
+      for (std::int32_t r : part) names.push_back(scene.rooms[static_cast<std::size_t>(r)].name);
+      doc["part"] = {{"description", partText},
+                     {"storeys", options.part.storeys},
+                     {"rooms_named", options.part.rooms},
+                     {"rooms", names},
+                     {"light", "every luminaire of the model and the whole model's interreflections count"}};
+    }
     doc["rooms"] = nlohmann::json::array();
     // The rooms as the compliance report writes them, so both carry the same keys and numbers.
     for (const report::RoomResult& room : report.rooms) doc["rooms"].push_back(report::roomJson(room, options.gridPoints));
@@ -197,6 +211,8 @@ int run(const AnalyzeOptions& options) {
   if (!options.quiet) {
     std::cout << fmt::format("{} — {} rooms, {} luminaires, {} triangles\n", project.name, scene.rooms.size(),
                              scene.luminaires.size(), scene.triangleCount());
+    if (!partText.empty())
+      std::cout << fmt::format("Part: {}; the light of every luminaire and the whole model counts.\n", partText);
     std::cout << fmt::format("Light transport: {}. Maintained illuminance (maintenance factor {:.2f}) on the "
                              "work plane, {} grid.\n\n",
                              result.transport, project.settings.maintenanceFactor,
@@ -255,6 +271,7 @@ std::function<int()> addAnalyzeCommand(CLI::App& app) {
   cmd->add_option("--json", options->json, "Write results as JSON to this file");
   cmd->add_option("--csv", options->csv, "Write per-room results (and probes) as CSV to this file");
   addModelOptions(*cmd, options->model);
+  addPartOptions(*cmd, options->part);
   cmd->add_option("--maintenance-factor", options->maintenanceFactor, "Maintenance factor (default 0.80)")
       ->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--grid-rule", options->gridRule, "Grid point rule (default EN12464-1:2021)")

@@ -36,6 +36,8 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 struct DesignOptions {
   std::string scene;
   ModelOptions model;
+  study::RoomSelection part;
+  std::string luminaires;
   std::string lights = "auto";
   std::string goalFrom;
   std::string goalPaint;
@@ -55,20 +57,22 @@ struct DesignOptions {
   ReportRequest report;
 };
 
-std::string layoutJson(const std::vector<Luminaire>& layout, const std::filesystem::path& outFile,
-                       const std::string& photometrySource) {
+// The luminaire file of `layout` (the luminaires kept outside a designed part first, then the
+// designed ones), as `--luminaires` reads it.
+std::string layoutJson(const std::vector<Luminaire>& layout, const std::filesystem::path& outFile) {
   // Photometry paths are relative to the layout file, as `--luminaires` reads them.
-  std::string photometry = photometrySource;
-  if (!photometry::isBuiltIn(photometry)) {
-    const auto dir = std::filesystem::absolute(outFile).parent_path();
-    photometry = std::filesystem::relative(std::filesystem::absolute(photometrySource), dir).generic_string();
-  }
+  const auto dir = std::filesystem::absolute(outFile).parent_path();
+  auto relative = [&](const std::string& source) {
+    if (photometry::isBuiltIn(source)) return source;
+    return std::filesystem::relative(std::filesystem::absolute(source), dir).generic_string();
+  };
   nlohmann::json doc = {{"format", "luxplan-luminaires"}, {"luminaires", nlohmann::json::array()}};
   for (const Luminaire& l : layout)
     doc["luminaires"].push_back({{"id", l.id},
                                  {"position", {l.position.x(), l.position.y(), l.position.z()}},
-                                 {"photometry", photometry},
+                                 {"photometry", relative(l.photometrySource)},
                                  {"flux_lm", l.photometry->flux()},
+                                 {"power_w", l.powerW},
                                  {"aim", {l.aim.x(), l.aim.y(), l.aim.z()}},
                                  {"spin_deg", l.spinDeg}});
   return doc.dump(2) + "\n";
@@ -106,6 +110,9 @@ int run(const DesignOptions& options) {
 
   Diagnostics diagnostics;
   io::Project project = io::loadProject(options.scene, loadOptionsOf(options.model), diagnostics);
+  if (!options.luminaires.empty()) project.scene.luminaires = io::readLuminaireFile(options.luminaires, diagnostics);
+  const std::vector<std::int32_t> part = study::selectRooms(project.scene, options.part, options.scene);
+  const std::string partText = options.part.all() ? std::string() : study::describe(project.scene, options.part, part);
   study::DesignRequest request;
   if (!autoCount) request.lights = lights;
   if (!options.goalFrom.empty()) request.goalLayout = io::readLuminaireFile(options.goalFrom, diagnostics);
@@ -118,6 +125,7 @@ int run(const DesignOptions& options) {
   request.refine = !options.noRefine;
   request.hybridRefinement = options.refinement == "hybrid";
   request.request = options.request;
+  request.request.rooms = part;
   ProgressBar bar(!options.quiet);
   if (!options.quiet) request.log = [&bar](const std::string& line) { bar.note(line); };
   Progress& progress = bar.progress();
@@ -133,6 +141,7 @@ int run(const DesignOptions& options) {
   const optimize::DesignSettings& settings = outcome->settings;
   const optimize::DesignResult& result = outcome->result;
   const std::vector<Luminaire>& layout = outcome->layout;
+  const std::vector<Luminaire>& kept = outcome->kept;
   const io::Project& check = outcome->check;
   const study::AnalysisResult& analysis = outcome->analysis;
   const bool roomTargets = outcome->roomTargets;
@@ -151,7 +160,11 @@ int run(const DesignOptions& options) {
   }
 
   io::AtomicOutputs outputs;
-  if (!options.out.empty()) outputs.stage(options.out, layoutJson(layout, options.out, study.luminaire.source));
+  if (!options.out.empty()) {
+    std::vector<Luminaire> written = kept;
+    written.insert(written.end(), layout.begin(), layout.end());
+    outputs.stage(options.out, layoutJson(written, options.out));
+  }
   if (!options.curve.empty()) {
     std::string csv = "stage,step,best_normalized_error\n";
     for (std::size_t i = 0; i < result.curve.size(); ++i) csv += fmt::format("coarse,{},{:.6g}\n", i + 1, result.curve[i]);
@@ -193,6 +206,10 @@ int run(const DesignOptions& options) {
         {"rooms_passing", passing},
         {"rooms", rooms},
         {"luminaires", lum},
+        {"part", partText.empty() ? nlohmann::json(nullptr)
+                                  : nlohmann::json{{"description", partText},
+                                                   {"luminaires_kept", kept.size()},
+                                                   {"light", "the kept luminaires' light counts towards the goal"}}},
         {"candidates", {{"mount", transport::toString(study.candidateSettings)},
                         {"spacing_m", op.candidates().spacing},
                         {"count", op.candidates().size()}}},
@@ -214,7 +231,7 @@ int run(const DesignOptions& options) {
   }
   // The report of the layout as the forward analysis checked it.
   const report::Report report =
-      study::buildReport(check, analysis, {"design", true, options.request.radiosity}, diagnostics);
+      study::buildReport(check, analysis, {"design", true, options.request.radiosity, partText}, diagnostics);
   stageReports(outputs, options.report, report);
   outputs.commit();
 
@@ -223,6 +240,9 @@ int run(const DesignOptions& options) {
                              project.name, optimize::toString(method), layout.size(), autoCount ? ", auto" : "",
                              op.candidates().size(), transport::toString(study.candidateSettings),
                              op.candidates().spacing, study.luminaire.source);
+    if (!partText.empty())
+      std::cout << fmt::format("Part: {}; {} luminaires outside it kept as they are, their light counted.\n",
+                               partText, kept.size());
     std::cout << fmt::format("Goal: {}. Maintained illuminance (maintenance factor {:.2f}), checked by a forward "
                              "analysis of the layout ({}).\n\n",
                              roomTargets                   ? std::string("every room's target Em")
@@ -241,8 +261,9 @@ int run(const DesignOptions& options) {
                              result.coarseSeconds, result.refineSeconds, result.refineEvaluations, checkSeconds,
                              totalSeconds);
     if (!options.out.empty())
-      std::cout << fmt::format("Layout written to {}; re-check with: luxplan analyze {} --luminaires {}\n", options.out,
-                               options.scene, options.out);
+      std::cout << fmt::format("Layout written to {}{}; re-check with: luxplan analyze {} --luminaires {}\n",
+                               options.out, kept.empty() ? "" : " (with the kept luminaires)", options.scene,
+                               options.out);
   }
   return report.allPass ? kExitOk : kExitNonCompliant;
 }
@@ -279,6 +300,11 @@ std::function<int()> addDesignCommand(CLI::App& app) {
   cmd->add_option("--out", options->out, "Write the layout (luminaire file, as --luminaires reads)");
   cmd->add_option("--json", options->json, "Write the result as JSON");
   addModelOptions(*cmd, options->model);
+  addPartOptions(*cmd, options->part);
+  cmd->add_option("--luminaires,-l", options->luminaires,
+                  "Luminaire layout JSON (replaces the project's); with --storey or --rooms, those outside the part "
+                  "are kept and written to --out with the designed ones")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--curve", options->curve, "Write the convergence curve as CSV");
   study::OperatorRequest& r = options->request;
   cmd->add_option("--mount", r.mount, "Candidate cells: free, ceiling (default) or pendant:H");

@@ -10,6 +10,19 @@ void addModelOptions(CLI::App& command, ModelOptions& options) {
       ->check(CLI::IsMember({"open", "closed"}));
 }
 
+void addPartOptions(CLI::App& command, study::RoomSelection& selection) {
+  command
+      .add_option("--storey", selection.storeys,
+                  "Work on this storey's rooms only (names as `luxplan info` lists them; comma-separated or "
+                  "repeated); light from the rest of the building still counts")
+      ->delimiter(',');
+  command
+      .add_option("--rooms", selection.rooms,
+                  "Work on these rooms only: names, labels or IFC GlobalIds, comma-separated or repeated "
+                  "(with --storey: both); light from the rest of the building still counts")
+      ->delimiter(',');
+}
+
 io::LoadOptions loadOptionsOf(const ModelOptions& options) {
   io::LoadOptions load;
   if (!options.unit.empty()) load.unit = io::parseLengthUnit(options.unit, "--unit");

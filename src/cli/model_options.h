@@ -7,6 +7,7 @@
 #include <string>
 
 #include "luxplan/io/project.h"
+#include "luxplan/study/room_selection.h"
 
 namespace luxplan::cli {
 
@@ -20,5 +21,8 @@ struct ModelOptions {
 void addModelOptions(CLI::App& command, ModelOptions& options);
 /// The load options they give.
 io::LoadOptions loadOptionsOf(const ModelOptions& options);
+
+/// Adds --storey and --rooms (a part of the building; comma-separated or repeated) to `command`.
+void addPartOptions(CLI::App& command, study::RoomSelection& selection);
 
 }  // namespace luxplan::cli

@@ -27,6 +27,7 @@ using Clock = std::chrono::steady_clock;
 struct OperatorOptions {
   std::string scene;
   ModelOptions model;
+  study::RoomSelection part;
   study::OperatorRequest request;
   std::string json;
   bool quiet = false;
@@ -50,8 +51,11 @@ int run(const OperatorOptions& options) {
   Diagnostics diagnostics;
   const io::Project project = io::loadProject(options.scene, loadOptionsOf(options.model), diagnostics);
   const Scene& scene = project.scene;
+  study::OperatorRequest request = options.request;
+  request.rooms = study::selectRooms(scene, options.part, options.scene);
+  const std::vector<char> inPart = study::roomMask(scene, request.rooms);
   ProgressBar bar(!options.quiet);
-  const study::OperatorStudy study = study::buildOperatorStudy(project, options.scene, options.request, bar.progress(), diagnostics);
+  const study::OperatorStudy study = study::buildOperatorStudy(project, options.scene, request, bar.progress(), diagnostics);
   const transport::CandidateSet& candidates = study.op->candidates();
   const transport::CandidateSettings& candidateSettings = study.candidateSettings;
   const transport::CandidateLuminaire& luminaire = study.luminaire;
@@ -72,7 +76,8 @@ int run(const OperatorOptions& options) {
   if (!options.json.empty()) {
     nlohmann::json rooms = nlohmann::json::array();
     for (std::size_t r = 0; r < scene.rooms.size(); ++r)
-      rooms.push_back({{"name", scene.rooms[r].name},
+      if (inPart[r])
+        rooms.push_back({{"name", scene.rooms[r].name},
                        {"samples", samplesPerRoom[r]},
                        {"candidates", candidates.roomStart[r + 1] - candidates.roomStart[r]}});
     nlohmann::json doc = {
@@ -87,6 +92,8 @@ int run(const OperatorOptions& options) {
         {"luminaire", {{"photometry", luminaire.source}, {"flux_lm", luminaire.photometry->flux()},
                        {"aim", {luminaire.aim.x(), luminaire.aim.y(), luminaire.aim.z()}}}},
         {"rooms", rooms},
+        {"part", options.part.all() ? nlohmann::json(nullptr)
+                                    : nlohmann::json(study::describe(scene, options.part, request.rooms))},
         {"operator",
          {{"samples", st.samples},
           {"candidates", st.candidates},
@@ -140,8 +147,13 @@ int run(const OperatorOptions& options) {
                              candidates.spacing, candidateSettings.clearance, luminaire.source,
                              luminaire.photometry->flux());
     Table table({"room", "samples", "candidates"});
+    if (!options.part.all())
+      std::cout << fmt::format("Part: {}; samples and candidates in these rooms, light carried by the whole "
+                               "model.\n",
+                               study::describe(scene, options.part, request.rooms));
     for (std::size_t r = 0; r < scene.rooms.size(); ++r)
-      table.addRow({scene.rooms[r].name, std::to_string(samplesPerRoom[r]),
+      if (inPart[r])
+        table.addRow({scene.rooms[r].name, std::to_string(samplesPerRoom[r]),
                     std::to_string(candidates.roomStart[r + 1] - candidates.roomStart[r])});
     std::cout << table.render();
     std::cout << fmt::format(
@@ -199,6 +211,7 @@ std::function<int()> addOperatorCommand(CLI::App& app) {
   cmd->add_flag("--no-cache", r.noCache, "Neither read nor write the cache");
   cmd->add_option("--json", options->json, "Write sizes, rays and timings as JSON to this file");
   addModelOptions(*cmd, options->model);
+  addPartOptions(*cmd, options->part);
   cmd->add_option("--patch-size", r.radiosity.patchSize, "Radiosity patch edge length, m (default 0.3)")
       ->check(CLI::Range(0.02, 5.0));
   cmd->add_option("--epsilon", r.radiosity.epsilon, "Radiosity refinement threshold, m² (default 0.01)")

@@ -128,6 +128,16 @@ std::int32_t Scene::findRoom(const std::string& name) const {
   return -1;
 }
 
+std::int32_t Scene::roomAt(const Vec3& position) const {
+  for (std::size_t r = 0; r < rooms.size(); ++r) {
+    const Room& room = rooms[r];
+    if (position.z() >= room.floorZ && position.z() <= room.floorZ + room.height &&
+        contains(room.footprint, position.head<2>()))
+      return static_cast<std::int32_t>(r);
+  }
+  return -1;
+}
+
 Eigen::AlignedBox3d Scene::bounds() const {
   Eigen::AlignedBox3d box;
   for (const Vec3& v : m_vertices) box.extend(v);

@@ -9,6 +9,7 @@ add_library(luxplan_study
   src/report_builder.cpp
   src/project_writer.cpp
   src/study.cpp
+  src/room_selection.cpp
 )
 add_library(luxplan::study ALIAS luxplan_study)
 target_include_directories(luxplan_study PUBLIC

@@ -207,4 +207,83 @@ TEST(CliIfc, DesignAutoMeetsEveryRoomOfFzkHausAndAnalyzeAgrees) {
   for (const auto& l : lights["luminaires"]) EXPECT_EQ(l["photometry"], "default");
 }
 
+// A part of the building: `--storey` analyses and designs one storey while every luminaire and
+// the whole model carry the light; the rest's luminaires are kept as they are.
+TEST(CliIfc, StoreyOfFzkHausIsAnalysedAndDesignedWithTheRestsLight) {
+  if (!fs::exists(kFzk)) GTEST_SKIP() << "no shared data";
+  const fs::path dir = freshDir("ifc-storey");
+  const std::string cache = " --cache " + (dir / "cache").string();
+  const fs::path full = dir / "full.json";
+  const CliRun whole = luxplan("design " + kFzk + " --lights auto -q" + cache + " --out " + full.string());
+  ASSERT_EQ(whole.exitCode, 0) << whole.output;
+  ASSERT_EQ(luxplan("analyze " + kFzk + " -q --luminaires " + full.string() + " --json " +
+                    (dir / "whole.json").string())
+                .exitCode,
+            0);
+
+  // The attic analysed alone: the same rooms' numbers as in the whole analysis.
+  const CliRun attic = luxplan("analyze " + kFzk + " --storey Dachgeschoss --luminaires " + full.string() +
+                               " --json " + (dir / "attic.json").string());
+  ASSERT_EQ(attic.exitCode, 0) << attic.output;
+  EXPECT_THAT(attic.output, HasSubstr("Part: storey Dachgeschoss ("));
+  const nlohmann::json a = readJson(dir / "attic.json");
+  const nlohmann::json w = readJson(dir / "whole.json");
+  ASSERT_FALSE(a["rooms"].empty());
+  EXPECT_LT(a["rooms"].size(), w["rooms"].size());
+  EXPECT_EQ(a["part"]["rooms"].size(), a["rooms"].size());
+  for (const auto& room : a["rooms"]) {
+    EXPECT_EQ(room["storey"], "Dachgeschoss");
+    bool found = false;
+    for (const auto& other : w["rooms"])
+      if (other["name"] == room["name"]) {
+        found = true;
+        const double em = room["Em_lx"].get<double>(), whole = other["Em_lx"].get<double>();
+        std::cout << "  " << room["name"].get<std::string>() << ": Em " << em << " lx alone, " << whole
+                  << " lx in the whole analysis\n";
+        // The same light, but the link refinement for the layout's light follows the grids
+        // evaluated: a few tenths of a per mille apart.
+        EXPECT_NEAR(em, whole, 1e-3 * whole) << room["name"];
+        EXPECT_NEAR(room["U0"].get<double>(), other["U0"].get<double>(), 2e-3) << room["name"];
+      }
+    EXPECT_TRUE(found) << room["name"];
+  }
+
+  // The attic designed anew: the ground floor's luminaires stay exactly, the attic passes.
+  const fs::path redesigned = dir / "attic-layout.json";
+  const CliRun design = luxplan("design " + kFzk + " --storey Dachgeschoss --lights auto" + cache +
+                                " --luminaires " + full.string() + " --out " + redesigned.string() + " --json " +
+                                (dir / "attic-design.json").string());
+  ASSERT_EQ(design.exitCode, 0) << design.output;
+  EXPECT_THAT(design.output, HasSubstr("luminaires outside it kept as they are"));
+  const nlohmann::json before = readJson(full)["luminaires"];
+  const nlohmann::json after = readJson(redesigned)["luminaires"];
+  const nlohmann::json d = readJson(dir / "attic-design.json");
+  const std::size_t kept = d["part"]["luminaires_kept"].get<std::size_t>();
+  ASSERT_GT(kept, 0u);
+  ASSERT_LT(kept, before.size());
+  ASSERT_EQ(after.size(), kept + d["lights"].get<std::size_t>());
+  std::size_t same = 0;
+  for (const auto& l : before)
+    for (const auto& m : after)
+      if (l["id"] == m["id"] && l["position"] == m["position"] && l["flux_lm"] == m["flux_lm"]) ++same;
+  EXPECT_EQ(same, kept);
+  EXPECT_EQ(d["rooms_passing"].get<std::size_t>(), a["rooms"].size());
+  // Every room of the house, with the new attic lights: the report of the whole building.
+  const CliRun check = luxplan("analyze " + kFzk + " --luminaires " + redesigned.string());
+  EXPECT_EQ(check.exitCode, 0) << check.output;
+}
+
+TEST(CliIfc, UnknownStoreyOrRoomIsAnErrorListingTheModelsNames) {
+  if (!fs::exists(kFzk)) GTEST_SKIP() << "no shared data";
+  const CliRun storey = luxplan("analyze " + kFzk + " --storey Keller");
+  EXPECT_EQ(storey.exitCode, 2);
+  EXPECT_THAT(storey.output, HasSubstr(kFzk));
+  EXPECT_THAT(storey.output, HasSubstr("no storey \"Keller\" in the model; its storeys are \"Dachgeschoss\", \"Erdgeschoss\""));
+  const CliRun room = luxplan("design " + kFzk + " --rooms \"2 Buero,Keller\" --no-cache");
+  EXPECT_EQ(room.exitCode, 2);
+  EXPECT_THAT(room.output, HasSubstr("--rooms"));
+  EXPECT_THAT(room.output, HasSubstr("no room \"Keller\""));
+  EXPECT_THAT(room.output, HasSubstr("\"2 Buero\""));
+}
+
 }  // namespace

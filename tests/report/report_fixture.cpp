@@ -64,7 +64,8 @@ Report sampleReport() {
   report.project = {"Test building",   "test.luxplan.json",
                     "2026-01-02",      "EN 12464-1",
                     "EN 12464-1:2021", 0.8,
-                    "0.1.0",           "analyze"};
+                    "0.1.0",           "analyze",
+                    ""};
   report.rooms.push_back(room("Office A", 0, 400, 50, 500));
   report.rooms.push_back(room("Store B", 7, 150, 10, 500));
   for (const RoomResult& r : report.rooms) {

@@ -200,13 +200,15 @@ CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
   std::vector<RoomVolume> volumes;
   std::vector<RoomBlock> blocks;
   double cellCount = 0;  // in double until it is known to be within the limit
-  for (const Room& room : scene.rooms) {
+  for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
+    const Room& room = scene.rooms[r];
+    const bool excluded = r < settings.rooms.size() && !settings.rooms[r];
     Eigen::AlignedBox2d rectangle;
     for (const Vec2& v : room.footprint) rectangle.extend(v);
     volumes.push_back({&room.footprint, rectangle, room.floorZ, room.floorZ + room.height});
     RoomBlock block;
     block.layerZ = layerHeight(room, settings);
-    const bool skipped = settings.mode != MountMode::Free && !block.layerZ;
+    const bool skipped = excluded || (settings.mode != MountMode::Free && !block.layerZ);
     if (!rectangle.isEmpty() && !skipped) {
       block.axes[0] =
           centresIn(rectangle.min().x(), rectangle.max().x(), origin.x(), h, gridCells.x());

@@ -94,6 +94,7 @@ nlohmann::json reportJson(const Report& report) {
                     {"date", p.date},       {"standard", p.standard},
                     {"edition", p.edition}, {"maintenance_factor", p.maintenanceFactor},
                     {"command", p.command}};
+  doc["project"]["part"] = p.part.empty() ? nlohmann::json(nullptr) : nlohmann::json(p.part);
   doc["all_pass"] = report.allPass;
   nlohmann::json materials = nlohmann::json::array();
   for (const Material& m : s.materials)

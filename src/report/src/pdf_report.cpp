@@ -38,8 +38,7 @@ void cover(PageWriter& page, const Report& report) {
   page.y += 18;
   int failing = 0;
   for (const RoomResult& r : report.rooms) failing += r.pass ? 0 : 1;
-  page.keyValues(
-      {{"Project", q(p.name)},
+  std::vector<std::pair<QString, QString>> rows{{"Project", q(p.name)},
        {"Model file", q(p.modelFile)},
        {"Date", q(p.date)},
        {"Standard",
@@ -56,8 +55,11 @@ void cover(PageWriter& page, const Report& report) {
        {"Luminaires", QStringLiteral("%1, installed power %2 W")
                           .arg(report.luminaires.size())
                           .arg(power(report.installedPowerW))},
-       {"Software", QStringLiteral("luxplan %1 (%2)").arg(q(p.softwareVersion), q(p.command))}},
-      44, 10);
+       {"Software", QStringLiteral("luxplan %1 (%2)").arg(q(p.softwareVersion), q(p.command))}};
+  if (!p.part.empty())
+    rows.insert(rows.begin() + 2, {QStringLiteral("Part"), q(p.part) + QStringLiteral(
+                                                               "; light from the rest of the building counts")});
+  page.keyValues(rows, 44, 10);
   page.y += 6;
   page.text(PageWriter::kLeft, page.y, 174, 10,
             report.allPass

@@ -16,9 +16,10 @@
 namespace luxplan::study {
 
 std::vector<compliance::CalcGrid> roomGrids(const io::Project& project, const transport::RayCaster& caster,
-                                            Diagnostics& diagnostics) {
+                                            Diagnostics& diagnostics, const std::vector<std::int32_t>& rooms) {
   std::vector<compliance::CalcGrid> grids;
   for (std::size_t r = 0; r < project.scene.rooms.size(); ++r) {
+    if (!rooms.empty() && !std::binary_search(rooms.begin(), rooms.end(), static_cast<std::int32_t>(r))) continue;
     compliance::CalcGrid grid = compliance::makeGrid(project.scene, static_cast<int>(r), project.settings, diagnostics);
     // Grid points inside cupboards, counters or beds measure nothing a person sees: drop them.
     grid.excludeInsideFurniture(transport::insideFurniture(project.scene, caster, grid.points));
@@ -132,7 +133,7 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   result.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildStart).count();
 
   // All grid points and the probes go through one parallel direct-light pass.
-  result.grids = roomGrids(project, caster, diagnostics);
+  result.grids = roomGrids(project, caster, diagnostics, options.rooms);
   for (std::size_t r = 0; r < options.unlitPoints.size() && r < result.grids.size(); ++r)
     if (!options.unlitPoints[r].empty()) result.grids[r].excludeUnlit(options.unlitPoints[r]);
   std::vector<transport::SamplePoint> samples;

@@ -14,12 +14,14 @@
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <set>
 #include <tuple>
 #include <nlohmann/json.hpp>
 
 #include "luxplan/compliance/statistics.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/json_file.h"
+#include "luxplan/study/room_selection.h"
 #include "luxplan/transport/direct_light.h"
 
 namespace luxplan::study {
@@ -104,14 +106,20 @@ void paintGoal(const std::filesystem::path& file, const OperatorStudy& study, do
   if (painted == 0) throw Error(file.string(), "/regions: no grid point lies inside any region");
 }
 
-// The layout: the candidate luminaire at every designed position, at its designed output.
-std::vector<Luminaire> layoutOf(const OperatorStudy& study, const optimize::DesignResult& d) {
+// The layout: the candidate luminaire at every designed position, at its designed output, with
+// ids D01, D02, ... that none of `kept` has.
+std::vector<Luminaire> layoutOf(const OperatorStudy& study, const optimize::DesignResult& d,
+                                const std::vector<Luminaire>& kept) {
+  std::set<std::string> taken;
+  for (const Luminaire& l : kept) taken.insert(l.id);
+  int number = 0;
   std::vector<Luminaire> layout;
   for (std::size_t j = 0; j < d.positions.size(); ++j) {
     const double scale = d.emittance[static_cast<Eigen::Index>(j)];
     if (!(scale > 0)) continue;  // NNLS switched it off
     Luminaire l = study.luminaire.at(d.positions[j]);
-    l.id = fmt::format("D{:02}", layout.size() + 1);
+    do l.id = fmt::format("D{:02}", ++number);
+    while (taken.count(l.id) > 0);
     l.photometry =
         std::make_shared<const photometry::Photometry>(study.luminaire.photometry->scaled(scale));
     l.powerW = l.photometry->metadata().inputPowerW;
@@ -157,11 +165,19 @@ struct RoomSearch {
   RoomSearch(const transport::TransportOperator& o, const optimize::Goal& g, const optimize::DesignSettings& s,
              std::function<AnalysisResult(optimize::DesignResult&)> check, std::function<void(const std::string&)> l,
              std::vector<DesignAttempt>& t, Progress& p)
-      : op(o), goal(g), settings(s), forwardCheck(std::move(check)), log(std::move(l)), tried(t), progress(p) {}
+      : op(o),
+        goal(g),
+        settings(s),
+        fixed(Eigen::VectorXd::Zero(g.target.size())),
+        forwardCheck(std::move(check)),
+        log(std::move(l)),
+        tried(t),
+        progress(p) {}
 
   const transport::TransportOperator& op;
   const optimize::Goal& goal;
   const optimize::DesignSettings& settings;
+  Eigen::VectorXd fixed;  // light of the luminaires kept outside the designed rooms, per sample
   std::vector<int> start, most;    // per room: where the count search starts, the most lights it gives
   std::vector<std::string> names;  // per room, for the log
   std::function<AnalysisResult(optimize::DesignResult&)> forwardCheck;
@@ -190,9 +206,9 @@ struct RoomSearch {
     log(line);
   }
 
-  // The light every designed room's lights give, at every sample.
+  // The light every designed room's lights and the kept luminaires give, at every sample.
   Eigen::VectorXd total() const {
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(goal.target.size());
+    Eigen::VectorXd e = fixed;
     for (const Room& r : room)
       if (r.lights > 0) e += r.design.illuminance;
     return e;
@@ -274,7 +290,7 @@ struct RoomSearch {
   optimize::DesignResult assemble() const {
     optimize::DesignResult d;
     std::vector<double> emittance;
-    d.illuminance = total();
+    d.illuminance = total() - fixed;
     for (const Room& r : room) {
       if (r.lights == 0) continue;
       d.cells.insert(d.cells.end(), r.design.cells.begin(), r.design.cells.end());
@@ -283,7 +299,7 @@ struct RoomSearch {
       emittance.insert(emittance.end(), r.design.emittance.begin(), r.design.emittance.end());
     }
     d.emittance = Eigen::Map<const Eigen::VectorXd>(emittance.data(), static_cast<Eigen::Index>(emittance.size()));
-    d.error = d.coarseError = d.cost = optimize::normalizedError(d.illuminance, goal);
+    d.error = d.coarseError = d.cost = optimize::normalizedError(d.illuminance + fixed, goal);
     return d;
   }
 
@@ -303,10 +319,10 @@ struct RoomSearch {
   // they need less); which rooms pass, by the operator.
   optimize::RoomCompliance together(bool record) {
     optimize::DesignResult layout = assemble();
-    optimize::scaleToTargets(op, layout, settings);
+    optimize::scaleToTargets(op, layout, settings, fixed);
     takeOutputs(layout);
     layout = assemble();
-    const optimize::RoomCompliance c = optimize::roomCompliance(op, layout.illuminance, settings);
+    const optimize::RoomCompliance c = optimize::roomCompliance(op, layout.illuminance + fixed, settings);
     std::vector<int> perRoom;
     bool refinedAll = true;
     for (const Room& r : room) {
@@ -461,6 +477,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   goal.target.resize(goal.weight.size());
   optimize::DesignSettings& settings = out.settings;
   settings.maintenanceFactor = mf;
+  // Targets are indexed by room; rooms left out of a selection have no samples and none.
+  settings.rooms.assign(scene.rooms.size(), optimize::RoomTarget{});
   {
     std::size_t k = 0;
     for (const compliance::CalcGrid& grid : study.grids) {
@@ -469,7 +487,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
           compliance::evaluateRoom(scene, grid, none, project.settings);
       // The operator's U0 can be a little above the forward analysis's (its links are not
       // refined for the layout's light): designs aim a few per cent above the required U0.
-      settings.rooms.push_back({requirement.targetIlluminance, requirement.targetUniformity * kUniformityMargin});
+      settings.rooms[static_cast<std::size_t>(grid.room)] = {requirement.targetIlluminance,
+                                                              requirement.targetUniformity * kUniformityMargin};
       for (std::size_t p = 0; p < grid.points.size(); ++p, ++k) {
         goal.weight[static_cast<Eigen::Index>(k)] = grid.spacingU * grid.spacingV;
         goal.target[static_cast<Eigen::Index>(k)] = requirement.targetIlluminance / mf;
@@ -482,6 +501,19 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   if (!request.goalLayout.empty())
     goal.target = forwardIlluminance(study, request.goalLayout, progress);
   if (!request.goalPaint.empty()) paintGoal(request.goalPaint, study, mf, goal, diagnostics);
+
+  // A part of the building: the luminaires outside its rooms stay where they are, and their
+  // light on the designed rooms (through doors, stairs, open sides) counts towards the goal.
+  std::vector<Luminaire>& kept = out.kept;
+  if (!request.request.rooms.empty()) {
+    const std::vector<char> designed = roomMask(scene, request.request.rooms);
+    for (const Luminaire& l : scene.luminaires) {
+      const std::int32_t r = scene.roomAt(l.position);
+      if (r < 0 || !designed[static_cast<std::size_t>(r)]) kept.push_back(l);
+    }
+  }
+  Eigen::VectorXd fixed = Eigen::VectorXd::Zero(goal.target.size());
+  if (!kept.empty()) fixed = forwardIlluminance(study, kept, progress);
   out.goalSeconds = since(t);
 
   // Points out of every candidate's reach count in no statistics, here and in the forward
@@ -565,11 +597,18 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   analysisOptions.caster = study.caster.get();
   analysisOptions.model = study.model.get();
   analysisOptions.unlitPoints = unlitPoints;
+  analysisOptions.rooms = request.request.rooms;  // the study's grids, so unlitPoints line up
   double designSeconds = 0, checkSeconds = 0;
   auto forwardCheck = [&](optimize::DesignResult& r) {
     const auto started = Clock::now();
     study.model->buildLinks(progress);
-    check.scene.luminaires = layoutOf(study, r);
+    auto assembled = [&] {
+      std::vector<Luminaire> all = kept;
+      const std::vector<Luminaire> designed = layoutOf(study, r, kept);
+      all.insert(all.end(), designed.begin(), designed.end());
+      return all;
+    };
+    check.scene.luminaires = assembled();
     AnalysisResult analysis = analyze(check, {}, analysisOptions, progress, diagnostics);
     // The forward analysis refines the links for this layout's light, so a room's Em can differ
     // from the operator's estimate by a few per cent, and it checks walls and ceilings, which the
@@ -577,7 +616,7 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     // meets the room's requirement with no light to spare: by linearity a room needs its
     // operator Em × (what it needs / what the analysis gave); then checked again.
     for (int pass = 0; roomTargets && pass < 3; ++pass) {
-      const optimize::RoomCompliance estimate = optimize::roomCompliance(op, r.illuminance, settings);
+      const optimize::RoomCompliance estimate = optimize::roomCompliance(op, r.illuminance + fixed, settings);
       optimize::DesignSettings calibrated = settings;
       bool change = false;
       for (const compliance::RoomResult& room : analysis.rooms) {
@@ -602,8 +641,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
         }
       }
       if (!change) break;
-      optimize::scaleToTargets(op, r, calibrated);
-      check.scene.luminaires = layoutOf(study, r);
+      optimize::scaleToTargets(op, r, calibrated, fixed);
+      check.scene.luminaires = assembled();
       analysis = analyze(check, {}, analysisOptions, progress, diagnostics);
     }
     checkSeconds += since(started);
@@ -616,9 +655,12 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   if (!autoCount) {
     t = Clock::now();
     settings.lights = lights;
-    result = optimize::design(op, goal, settings, progress);
-    if (roomTargets) optimize::scaleToTargets(op, result, settings);
-    compliance = optimize::roomCompliance(op, result.illuminance, settings);
+    // The lights make up what the kept luminaires leave of the goal.
+    optimize::Goal rest = goal;
+    rest.target = (goal.target - fixed).cwiseMax(0.0);
+    result = optimize::design(op, rest, settings, progress);
+    if (roomTargets) optimize::scaleToTargets(op, result, settings, fixed);
+    compliance = optimize::roomCompliance(op, result.illuminance + fixed, settings);
     met = compliance.all;
     tried.push_back({lights, request.refine, result.error, met, {}});
     designSeconds += since(t);
@@ -628,6 +670,7 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     // candidates, and at most 4 × that + 8 (or the room's cells).
     const transport::CandidateSet& cs = op.candidates();
     RoomSearch search(op, goal, settings, forwardCheck, request.log, tried, progress);
+    search.fixed = fixed;
     search.start.assign(rooms, 0);
     search.most.assign(rooms, 0);
     for (std::size_t g = 0; g < study.grids.size(); ++g) {
@@ -663,7 +706,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
                                  "the search gives a room); the last one is kept",
                                  fmt::join(names, ", "), names.size() == 1 ? "is" : "are"));
   }
-  std::vector<Luminaire> layout = check.scene.luminaires;
+  std::vector<Luminaire> layout(check.scene.luminaires.begin() + static_cast<std::ptrdiff_t>(kept.size()),
+                                check.scene.luminaires.end());
 
   // The forward analysis's points are the study's less the unlit ones (weight 0 in the goal).
   Eigen::VectorXd forward = Eigen::VectorXd::Zero(goal.target.size());

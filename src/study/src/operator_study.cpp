@@ -35,6 +35,10 @@ OperatorStudy buildOperatorStudy(const io::Project& project, const std::string& 
   if (request.resolution) st.candidateSettings.resolution = *request.resolution;
   if (request.spacing) st.candidateSettings.spacing = *request.spacing;
   st.candidateSettings.clearance = request.clearance;
+  if (!request.rooms.empty()) {
+    st.candidateSettings.rooms.assign(scene.rooms.size(), 0);
+    for (std::int32_t r : request.rooms) st.candidateSettings.rooms.at(static_cast<std::size_t>(r)) = 1;
+  }
 
   // The luminaire every candidate stands for: the request's photometry, else the project's first.
   if (!request.photometry.empty()) {
@@ -61,7 +65,7 @@ OperatorStudy buildOperatorStudy(const io::Project& project, const std::string& 
 
   st.caster = std::make_unique<transport::RayCaster>(scene);
   auto t = Clock::now();
-  st.grids = roomGrids(project, *st.caster, diagnostics);
+  st.grids = roomGrids(project, *st.caster, diagnostics, request.rooms);
   st.samples = gridSamples(st.grids);
   transport::CandidateSet candidates = transport::makeCandidates(scene, *st.caster, st.candidateSettings, progress);
   st.candidateSeconds = since(t);

@@ -96,6 +96,7 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
   info.maintenanceFactor = settings.maintenanceFactor;
   info.softwareVersion = LUXPLAN_VERSION;
   info.command = context.command;
+  info.part = context.part;
 
   // Luminaires: their room, mounting and type (one per photometry and flux).
   std::map<std::tuple<std::string, std::string, long long>, std::size_t> typeIndex;

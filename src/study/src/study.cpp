@@ -172,7 +172,7 @@ report::Report Study::report() const {
   if (!result)
     throw Error(m_project.file.string(), "no analysis of the current layout: analyse it first");
   return buildReport(m_project, *result,
-                     {"analyze", m_interreflections, transport::RadiositySettings{}},
+                     {"analyze", m_interreflections, transport::RadiositySettings{}, {}},
                      m_diagnostics);
 }
 

@@ -133,6 +133,9 @@ class Scene {
 
   /// Index of the room named `name`, or −1.
   std::int32_t findRoom(const std::string& name) const;
+  /// Index of the first room (scene order) whose prism (footprint, floor to ceiling, bounds
+  /// included) holds `position`, or −1.
+  std::int32_t roomAt(const Vec3& position) const;
   /// Axis-aligned bounds of all vertices, m.
   Eigen::AlignedBox3d bounds() const;
 

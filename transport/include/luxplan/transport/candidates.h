@@ -30,6 +30,9 @@ struct CandidateSettings {
   double clearance = 0.1;      ///< least distance from any surface, m
   double ceilingOffset = 0.1;  ///< Ceiling mode: distance below the ceiling, m
   double pendantHeight = 2.2;  ///< Pendant mode: height above the room's floor, m
+  /// Per scene room, 0 where the room gets no candidates (a part of the building is designed);
+  /// empty: every room gets them.
+  std::vector<char> rooms;
 };
 
 /// Parses "free", "ceiling" or "pendant:<height in m>" into the mode fields of `settings`;

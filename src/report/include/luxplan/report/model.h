@@ -23,6 +23,9 @@ struct ProjectInfo {
   double maintenanceFactor = 0;  ///< maintained / initial illuminance
   std::string softwareVersion;   ///< LUXPLAN_VERSION
   std::string command;           ///< "analyze" or "design"
+  /// The part of the building the report covers ("storey Level 2 (12 of 36 rooms)"); empty:
+  /// the whole building. The light of the rest still counts where it reaches.
+  std::string part;
 };
 
 /// The requirement a room was checked against: the table row and the room's overrides.

@@ -64,11 +64,15 @@ struct AnalysisOptions {
   /// point is out of every light's reach and counts in no statistics (a design found it so).
   /// Empty: every point counts.
   std::vector<std::vector<std::uint8_t>> unlitPoints;
+  /// The rooms to evaluate (sorted scene indices, selectRooms()); empty: every room. Every
+  /// luminaire and surface of the model still carries light to them.
+  std::vector<std::int32_t> rooms;
 };
 
-/// The EN 12464-1 calculation grid of every room (in room order), points inside furniture left out.
+/// The EN 12464-1 calculation grid of every room in `rooms` (sorted scene indices; empty: every
+/// room), in room order, points inside furniture left out.
 std::vector<compliance::CalcGrid> roomGrids(const io::Project& project, const transport::RayCaster& caster,
-                                            Diagnostics& diagnostics);
+                                            Diagnostics& diagnostics, const std::vector<std::int32_t>& rooms = {});
 /// Sampling length on walls and ceilings for a room's grid, m: its work-plane spacing p, within
 /// [0.25, 1] m.
 double surfaceSpacing(const compliance::CalcGrid& grid);

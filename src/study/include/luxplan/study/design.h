@@ -61,11 +61,14 @@ struct DesignOutcome {
   bool autoCount = false;
   bool met = false;  ///< the operator says every room passes
   std::vector<DesignAttempt> tried;
-  std::vector<Luminaire> layout;  ///< the designed luminaires (ids D01, D02, ...)
-  io::Project check;              ///< the project with `layout` as its luminaires
+  std::vector<Luminaire> layout;  ///< the designed luminaires (ids D01, D02, ..., none of `kept`'s)
+  /// With a part of the building (OperatorRequest::rooms): the project's luminaires outside its
+  /// rooms, kept; their light counted towards the goal. Empty otherwise.
+  std::vector<Luminaire> kept;
+  io::Project check;              ///< the project with `kept` and `layout` as its luminaires
   AnalysisResult analysis;        ///< forward analysis of `check`
   double error = 0;               ///< normalised difference of the forward analysis from the goal
-  double installedW = 0;          ///< installed power of the layout, W
+  double installedW = 0;          ///< installed power of the layout (not of `kept`), W
   std::size_t roomsPassing = 0;   ///< by the forward analysis
   double goalSeconds = 0, designSeconds = 0, checkSeconds = 0, totalSeconds = 0;
 };

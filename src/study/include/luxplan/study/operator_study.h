@@ -25,6 +25,9 @@ struct OperatorRequest {
   bool noCache = false;
   transport::RadiositySettings radiosity;
   transport::OperatorSettings op;
+  /// The rooms whose grid points are samples and whose cells are candidates (sorted scene
+  /// indices, selectRooms()); empty: every room. The whole model carries the light.
+  std::vector<std::int32_t> rooms;
 };
 
 /// Everything built on the way to the operator; holds the references the operator keeps.

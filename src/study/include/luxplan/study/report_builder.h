@@ -16,6 +16,7 @@ struct ReportContext {
   std::string command;  ///< "analyze" or "design"
   bool interreflections = true;
   transport::RadiositySettings radiosity;
+  std::string part;  ///< the part of the building analysed (describe()); empty: the whole
 };
 
 /// The report of `result` for `project` (whose scene holds the luminaires analysed).
