@@ -75,7 +75,7 @@ luxplan_add_test_binary(optimize_tests
   LIBS luxplan::optimize)
 
 luxplan_add_test_binary(study_tests
-  SOURCES study/study_test.cpp study/room_selection_test.cpp
+  SOURCES study/study_test.cpp study/room_selection_test.cpp study/interreflection_reference_test.cpp
   LIBS luxplan::study nlohmann_json::nlohmann_json)
 add_dependencies(study_tests luxplan)
 

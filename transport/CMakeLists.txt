@@ -5,6 +5,7 @@ add_library(luxplan_transport
   src/direct_light.cpp
   src/solids.cpp
   src/patch_region.cpp
+  src/facing_rooms.cpp
   src/patch_mesh.cpp
   src/region_outline.cpp
   src/hierarchy.cpp

@@ -181,6 +181,16 @@ int run(const DesignOptions& options) {
                        {"target_Em_lx", r.targetIlluminance},
                        {"target_U0", r.targetUniformity},
                        {"pass", r.pass}});
+    // The rooms outside the part whose light the new layout changes, as analysed with it.
+    nlohmann::json outsideRooms = nlohmann::json::array();
+    for (const auto& r : outcome->outside.rooms)
+      outsideRooms.push_back({{"name", scene.rooms[static_cast<std::size_t>(r.room)].name},
+                              {"label", scene.rooms[static_cast<std::size_t>(r.room)].label()},
+                              {"Em_lx", r.average},
+                              {"U0", r.uniformity},
+                              {"target_Em_lx", r.targetIlluminance},
+                              {"target_U0", r.targetUniformity},
+                              {"pass", r.pass}});
     nlohmann::json lum = nlohmann::json::array();
     for (const Luminaire& l : layout)
       lum.push_back({{"id", l.id}, {"position", {l.position.x(), l.position.y(), l.position.z()}},
@@ -209,7 +219,8 @@ int run(const DesignOptions& options) {
         {"part", partText.empty() ? nlohmann::json(nullptr)
                                   : nlohmann::json{{"description", partText},
                                                    {"luminaires_kept", kept.size()},
-                                                   {"light", "the kept luminaires' light counts towards the goal"}}},
+                                                   {"light", "the kept luminaires' light counts towards the goal"},
+                                                   {"rooms_outside_exchanging_light", outsideRooms}}},
         {"candidates", {{"mount", transport::toString(study.candidateSettings)},
                         {"spacing_m", op.candidates().spacing},
                         {"count", op.candidates().size()}}},
@@ -240,9 +251,13 @@ int run(const DesignOptions& options) {
                              project.name, optimize::toString(method), layout.size(), autoCount ? ", auto" : "",
                              op.candidates().size(), transport::toString(study.candidateSettings),
                              op.candidates().spacing, study.luminaire.source);
-    if (!partText.empty())
-      std::cout << fmt::format("Part: {}; {} luminaires outside it kept as they are, their light counted.\n",
-                               partText, kept.size());
+    if (!partText.empty()) {
+      std::size_t outsidePassing = 0;
+      for (const auto& r : outcome->outside.rooms) outsidePassing += r.pass ? 1 : 0;
+      std::cout << fmt::format("Part: {}; {} luminaires outside it kept as they are, their light counted; "
+                               "{} of the {} rooms outside it that exchange light with it still pass.\n",
+                               partText, kept.size(), outsidePassing, outcome->outside.rooms.size());
+    }
     std::cout << fmt::format("Goal: {}. Maintained illuminance (maintenance factor {:.2f}), checked by a forward "
                              "analysis of the layout ({}).\n\n",
                              roomTargets                   ? std::string("every room's target Em")

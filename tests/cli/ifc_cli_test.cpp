@@ -237,12 +237,12 @@ TEST(CliIfc, StoreyOfFzkHausIsAnalysedAndDesignedWithTheRestsLight) {
     for (const auto& other : w["rooms"])
       if (other["name"] == room["name"]) {
         found = true;
-        const double em = room["Em_lx"].get<double>(), whole = other["Em_lx"].get<double>();
-        std::cout << "  " << room["name"].get<std::string>() << ": Em " << em << " lx alone, " << whole
+        const double em = room["Em_lx"].get<double>(), all = other["Em_lx"].get<double>();
+        std::cout << "  " << room["name"].get<std::string>() << ": Em " << em << " lx alone, " << all
                   << " lx in the whole analysis\n";
         // The same light, but the link refinement for the layout's light follows the grids
         // evaluated: a few tenths of a per mille apart.
-        EXPECT_NEAR(em, whole, 1e-3 * whole) << room["name"];
+        EXPECT_NEAR(em, all, 1e-3 * all) << room["name"];
         EXPECT_NEAR(room["U0"].get<double>(), other["U0"].get<double>(), 2e-3) << room["name"];
       }
     EXPECT_TRUE(found) << room["name"];
@@ -268,9 +268,38 @@ TEST(CliIfc, StoreyOfFzkHausIsAnalysedAndDesignedWithTheRestsLight) {
       if (l["id"] == m["id"] && l["position"] == m["position"] && l["flux_lm"] == m["flux_lm"]) ++same;
   EXPECT_EQ(same, kept);
   EXPECT_EQ(d["rooms_passing"].get<std::size_t>(), a["rooms"].size());
-  // Every room of the house, with the new attic lights: the report of the whole building.
-  const CliRun check = luxplan("analyze " + kFzk + " --luminaires " + redesigned.string());
-  EXPECT_EQ(check.exitCode, 0) << check.output;
+  // Every room of the house, with the new attic lights: the attic passes, and the rooms below
+  // that the attic's light reaches (down the stair) are those the design analysed outside its
+  // part, with the same numbers; any of them that fails was named by the design.
+  const CliRun check =
+      luxplan("analyze " + kFzk + " --luminaires " + redesigned.string() + " --json " + (dir / "check.json").string());
+  ASSERT_TRUE(check.exitCode == 0 || check.exitCode == 3) << check.output;
+  const nlohmann::json c = readJson(dir / "check.json");
+  const nlohmann::json& outside = d["part"]["rooms_outside_exchanging_light"];
+  ASSERT_FALSE(outside.empty());
+  std::size_t failing = 0;
+  for (const auto& room : c["rooms"]) {
+    const std::string name = room["name"].get<std::string>();
+    if (room["storey"] == "Dachgeschoss") {
+      EXPECT_TRUE(room["pass"].get<bool>()) << name;
+      continue;
+    }
+    std::string label;
+    for (const auto& o : outside)
+      if (o["name"] == name) {
+        label = o["label"].get<std::string>();
+        std::cout << "  " << name << " below the attic: Em " << o["Em_lx"] << " lx by the design, " << room["Em_lx"]
+                  << " lx by the analysis\n";
+        EXPECT_NEAR(o["Em_lx"].get<double>(), room["Em_lx"].get<double>(), 1e-3 * room["Em_lx"].get<double>()) << name;
+        EXPECT_EQ(o["pass"], room["pass"]) << name;
+      }
+    if (!room["pass"].get<bool>()) {
+      ++failing;
+      ASSERT_FALSE(label.empty()) << name << " fails but exchanges no light with the attic";
+      EXPECT_THAT(design.output, HasSubstr(label + " (Em ")) << "the design did not name a room it made fail";
+    }
+  }
+  EXPECT_EQ(check.exitCode == 0, failing == 0);
 }
 
 TEST(CliIfc, UnknownStoreyOrRoomIsAnErrorListingTheModelsNames) {

@@ -309,12 +309,14 @@ TEST_F(TwoRoomScene, HierarchicalMatchesTheDenseReference) {
   ASSERT_LE(e.patches, ReferenceRadiosity::kMaxPatches);
   // Issue 3 asks for HR within 2 % of the dense reference at every work-plane probe. Measured
   // at default settings (links and gather refined for this lighting, ε_light 0.0015 m²):
-  // median 0.40 %, worst 1.73 % at a probe 0.15 m from two walls of the room lit only through
-  // its door; 1.31 % at worst beyond EN 12464-1's 0.5 m border band. The reference's own error
-  // is below 0.1 % on average and 0.7 % at the worst probe (16 → 256 outer samples, 64 → 256
-  // gather samples).
+  // median 0.56 %, worst 1.91 % at (4.87, 0.75), 0.75 m into the room lit only through its
+  // door, so beyond EN 12464-1's 0.5 m border band too. The reference's own error is below
+  // 0.1 % on average and 0.7 % at the worst probe (16 → 256 outer samples, 64 → 256 gather
+  // samples). Until the node kernel gave no light to a point behind its node (FZK-Haus's
+  // rafters, see docs/radiosity.md) the worst was 1.73 % and 1.31 % beyond the band: that
+  // light, which the reference never gives, had offset an underestimate elsewhere.
   EXPECT_LT(e.totalMedian, 0.006);
-  EXPECT_LT(e.totalMaxInner, 0.016);
+  EXPECT_LT(e.totalMaxInner, 0.02);
   EXPECT_LT(e.totalMax, 0.02);
 }
 
@@ -338,7 +340,9 @@ TEST_F(TwoRoomScene, RefinementForTheLightReducesTheWorstError) {
 TEST_F(TwoRoomScene, ErrorSplitsIntoSolveAndGather) {
   // Where the error of the worst probes comes from: the solve (the reference's gather over HR's
   // patch radiosities) or the gather (HR's gather over the reference's radiosities, averaged up
-  // the hierarchy). Each stays within the 2 % the issue asks of the whole.
+  // the hierarchy). The gather stays within 1 %; the solve alone reaches 2.015 % at the worst
+  // probe (the whole: 1.91 %), measured since the node kernel gives no light to a point behind
+  // its node.
   RadiositySettings settings;
   settings.patchSize = kKeyPatchSize;
   const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
@@ -375,7 +379,7 @@ TEST_F(TwoRoomScene, ErrorSplitsIntoSolveAndGather) {
   record("gather_only_error_max", worstGather);
   record("solve_only_error_max", worstSolve);
   EXPECT_LT(worstGather, 0.01);
-  EXPECT_LT(worstSolve, 0.02);
+  EXPECT_LT(worstSolve, 0.021);
 }
 
 TEST_F(TwoRoomScene, ErrorShrinksWithEpsilon) {

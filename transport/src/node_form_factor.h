@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -30,6 +31,8 @@ constexpr double kPartialShare = 0.25;
 /// to another room's nodes (a probe seeing a room through its door). Two-room test, worst
 /// probe against the dense reference: 7.0 % at the within-room share, 3.6 % at this one.
 constexpr double kOpeningShare = 0.05;
+/// Heights above a plane up to this count as in it, m: coincident faces of two elements.
+constexpr double kCoplanar = 1e-6;
 /// Rays for an accepted, partly visible link: this many times RadiositySettings::visibilityRays.
 constexpr int kPartialRayFactor = 4;
 
@@ -87,6 +90,14 @@ class NodeKernel {
   double operator()(const Vec3& x, const Vec3& n) const {
     double f = 0;
     if (m_exact) {
+      // A node in the point's own plane or behind it, or a point behind the node, exchange no
+      // light. Without this test a node coplanar with the point and over it (a rafter's face
+      // flush with the roof's, two elements' coincident faces) took the contour integral's full
+      // turn, F = 1: on FZK-Haus the attic roof's rows summed to 1.2 and its light came out 8 %
+      // high against a path-traced reference.
+      double ahead = -std::numeric_limits<double>::infinity();
+      for (const Vec3& c : m_corners) ahead = std::max(ahead, n.dot(c - x));
+      if (ahead <= kCoplanar || m_normal.dot(x - m_corners.front()) <= kCoplanar) return 0;
       // Wholly in front of the point's plane: the contour integral over the outline. Else each
       // patch clipped to that plane.
       const bool inFront = std::all_of(m_corners.begin(), m_corners.end(),

@@ -19,6 +19,8 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <map>
+#include <tuple>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -650,6 +652,82 @@ RegionTriangles remeshRegion(const Scene& scene, const SourceRegion& source, dou
   return bisected;
 }
 
+
+// Two elements' faces that coincide, facing the same way (a rafter's underside flush with the
+// roof's, a lining drawn on a wall): the room sees one surface there, not two. The faces of the
+// smaller region (by area) whose centroid lies on a face of the larger one are dropped before
+// meshing; their number and area are returned. Without this both became patches, each
+// reflecting towards the room: on FZK-Haus the attic floor's form factors summed to 1.09.
+std::pair<std::size_t, double> dropCoincidentFaces(const Scene& scene, std::vector<SourceRegion>& sources) {
+  constexpr double kOffset = 1e-4;      // m: the cleaning's own merge distance
+  constexpr double kNormalDot = 1 - 1e-6;
+  struct Plane {
+    std::size_t region;
+    double offset, area;
+  };
+  std::map<std::array<long, 3>, std::vector<Plane>> byNormal;
+  for (std::size_t r = 0; r < sources.size(); ++r) {
+    const Vec3& n = sources[r].region.normal;
+    double area = 0;
+    for (std::uint32_t t : sources[r].faces) area += scene.faceArea(t);
+    byNormal[{std::lround(n.x() * 1e3), std::lround(n.y() * 1e3), std::lround(n.z() * 1e3)}].push_back(
+        {r, sources[r].region.offset, area});
+  }
+  const auto& vertices = scene.vertices();
+  const auto& triangles = scene.triangles();
+  auto centroid = [&](std::uint32_t t) {
+    return (vertices[triangles[t][0]] + vertices[triangles[t][1]] + vertices[triangles[t][2]]) / 3.0;
+  };
+  std::size_t dropped = 0;
+  double droppedArea = 0;
+  for (auto& [key, planes] : byNormal) {
+    if (planes.size() < 2) continue;
+    std::sort(planes.begin(), planes.end(), [](const Plane& a, const Plane& b) { return a.offset < b.offset; });
+    for (std::size_t i = 0; i < planes.size(); ++i)
+      for (std::size_t j = i + 1; j < planes.size() && planes[j].offset - planes[i].offset <= kOffset; ++j) {
+        SourceRegion& a = sources[planes[i].region];
+        SourceRegion& b = sources[planes[j].region];
+        if (a.region.normal.dot(b.region.normal) < kNormalDot || a.faces.empty() || b.faces.empty()) continue;
+        const bool aLarger = planes[i].area > planes[j].area ||
+                             (planes[i].area == planes[j].area && planes[i].region < planes[j].region);
+        SourceRegion& large = aLarger ? a : b;
+        SourceRegion& small = aLarger ? b : a;
+        // In the larger region's plane: a 2D frame, and its faces as triangles with bounds.
+        const Vec3 n = large.region.normal;
+        const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
+        auto flat = [&](const Vec3& p) { return Vec2(u.dot(p), v.dot(p)); };
+        std::vector<std::array<Vec2, 3>> cover;
+        Eigen::AlignedBox2d coverBounds;
+        for (std::uint32_t t : large.faces) {
+          cover.push_back({flat(vertices[triangles[t][0]]), flat(vertices[triangles[t][1]]), flat(vertices[triangles[t][2]])});
+          for (const Vec2& p : cover.back()) coverBounds.extend(p);
+        }
+        auto cross2 = [](const Vec2& e, const Vec2& f) { return e.x() * f.y() - e.y() * f.x(); };
+        auto covered = [&](const Vec2& c) {
+          if (!coverBounds.contains(c)) return false;
+          for (const auto& [p, q, w] : cover) {
+            const double d1 = cross2(q - p, c - p), d2 = cross2(w - q, c - q), d3 = cross2(p - w, c - w);
+            const double area2 = std::abs(cross2(q - p, w - p));
+            const double slack = -1e-9 * std::max(area2, 1e-12);
+            if ((d1 >= slack && d2 >= slack && d3 >= slack) || (d1 <= -slack && d2 <= -slack && d3 <= -slack))
+              return true;
+          }
+          return false;
+        };
+        std::vector<std::uint32_t> kept;
+        for (std::uint32_t t : small.faces) {
+          if (covered(flat(centroid(t)))) {
+            ++dropped;
+            droppedArea += scene.faceArea(t);
+          } else {
+            kept.push_back(t);
+          }
+        }
+        small.faces = std::move(kept);
+      }
+  }
+  return {dropped, droppedArea};
+}
 }  // namespace
 
 PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
@@ -659,19 +737,22 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
     throw std::invalid_argument("patch mesh: the target edge length must be a positive length");
   PatchMesh mesh;
   progress.check();
+  const std::vector<std::int32_t>& roomOf = settings.faceRooms ? *settings.faceRooms : scene.faceRooms();
   for (std::size_t t = 0; t < scene.triangleCount(); ++t)
-    if (!facesARoom(scene, t)) {
+    if (!scene.rooms.empty() && roomOf[t] < 0) {
       ++mesh.outsideFaces;
       mesh.outsideArea += scene.faceArea(t);
     }
-  std::vector<SourceRegion> sources = planarRegions(scene);
+  std::vector<SourceRegion> sources = planarRegions(scene, settings.faceRooms);
   if (sources.empty()) return mesh;
+  std::tie(mesh.coincidentFaces, mesh.coincidentArea) = dropCoincidentFaces(scene, sources);
   // Coincident vertices are welded within 1e-9 of the scene's size.
   const double weld = 1e-9 * std::max(1.0, scene.bounds().diagonal().norm());
   mesh.regions.reserve(sources.size());
   progress.report("patch mesh", 0);
   for (std::size_t r = 0; r < sources.size(); ++r) {
     progress.check();
+    if (sources[r].faces.empty()) continue;  // wholly coincident with a larger region
     double sourceArea = 0;
     for (const std::uint32_t t : sources[r].faces) sourceArea += scene.faceArea(t);
     if (sourceArea < settings.minPatchArea) {

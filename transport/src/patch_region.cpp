@@ -60,7 +60,8 @@ CellKey cellOf(const Vec3& n) {
 
 bool facesARoom(const Scene& scene, std::size_t face) { return scene.rooms.empty() || scene.faceRooms()[face] >= 0; }
 
-std::vector<SourceRegion> planarRegions(const Scene& scene) {
+std::vector<SourceRegion> planarRegions(const Scene& scene, const std::vector<std::int32_t>* faceRooms) {
+  const std::vector<std::int32_t>& roomOf = faceRooms ? *faceRooms : scene.faceRooms();
   std::vector<SourceRegion> regions;
   if (scene.triangleCount() == 0) return regions;
   const double size = std::max(1.0, scene.bounds().diagonal().norm());
@@ -75,11 +76,11 @@ std::vector<SourceRegion> planarRegions(const Scene& scene) {
     const double area = scene.faceArea(t);
     const Vec3 n = scene.faceNormal(t);
     if (!(area > 0) || n.isZero()) continue;
-    if (!facesARoom(scene, t)) continue;
+    if (!scene.rooms.empty() && roomOf[t] < 0) continue;
     const Vec3 c = (verts[tris[t][0]] + verts[tris[t][1]] + verts[tris[t][2]]) / 3.0;
     const double offset = n.dot(c);
     AttributeGroup& group = groups[{scene.faceElements()[t], scene.faceMaterials()[t],
-                                    scene.faceRoles()[t], scene.faceRooms()[t]}];
+                                    scene.faceRoles()[t], roomOf[t]}];
     const CellKey cell = cellOf(n);
     std::size_t found = regions.size();
     for (std::int64_t dx = -1; dx <= 1 && found == regions.size(); ++dx)
@@ -103,7 +104,7 @@ std::vector<SourceRegion> planarRegions(const Scene& scene) {
       region.region.material = scene.faceMaterials()[t];
       region.region.reflectance = scene.faceReflectance(t);
       region.region.role = scene.faceRoles()[t];
-      region.region.room = scene.faceRooms()[t];
+      region.region.room = roomOf[t];
       region.region.element = scene.faceElements()[t];
       regions.push_back(std::move(region));
       weightedNormal.push_back(Vec3::Zero());

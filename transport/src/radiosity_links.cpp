@@ -58,7 +58,14 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
                                const RadiositySettings& settings, Progress& progress, bool withLinks)
     : m_settings(settings), m_caster(&caster), m_rooms(scene.rooms) {
   const auto start = Clock::now();
-  m_mesh = buildPatchMesh(scene, PatchMeshSettings{settings.patchSize, settings.minArea}, progress);
+  const FacingRooms facing = facingRooms(scene, caster);
+  m_mesh = buildPatchMesh(scene, PatchMeshSettings{settings.patchSize, settings.minArea, &facing.rooms}, progress);
+  m_stats.joinedFaces = facing.joined;
+  m_stats.joinedArea = facing.joinedArea;
+  m_stats.exteriorFaces = facing.exterior;
+  m_stats.exteriorArea = facing.exteriorArea;
+  m_stats.coincidentFaces = m_mesh.coincidentFaces;
+  m_stats.coincidentArea = m_mesh.coincidentArea;
   m_hierarchy = std::make_unique<Hierarchy>(m_mesh);
   m_stats.meshSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   m_stats.patches = m_mesh.patchCount();

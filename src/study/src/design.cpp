@@ -724,6 +724,40 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     }
   }
   out.error = optimize::normalizedError(forward, goal);
+
+  // The rooms outside the part that exchange light with it: their light changes with the part's
+  // lights (down a stair, through a door), so they are analysed once more with the new layout and
+  // any that no longer meets its requirement is named.
+  if (!request.request.rooms.empty()) {
+    const std::vector<char> designed = roomMask(scene, request.request.rooms);
+    std::vector<std::int32_t> outside;
+    for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
+      if (designed[r]) continue;
+      const auto room = static_cast<std::int32_t>(r);
+      if (std::any_of(request.request.rooms.begin(), request.request.rooms.end(),
+                      [&](std::int32_t p) { return study.model->roomsMayInteract(room, p); }))
+        outside.push_back(room);
+    }
+    if (!outside.empty()) {
+      const auto started = Clock::now();
+      AnalysisOptions outsideOptions = analysisOptions;
+      outsideOptions.rooms = outside;
+      outsideOptions.unlitPoints.clear();
+      out.outside = analyze(check, {}, outsideOptions, progress, diagnostics);
+      out.checkSeconds += since(started);
+      std::vector<std::string> failing;
+      for (const compliance::RoomResult& room : out.outside.rooms)
+        if (!room.pass)
+          failing.push_back(fmt::format("{} (Em {:.0f} lx of {:.0f}, U0 {:.2f} of {:.2f})",
+                                        scene.rooms[static_cast<std::size_t>(room.room)].label(), room.average,
+                                        room.targetIlluminance, room.uniformity, room.targetUniformity));
+      if (!failing.empty())
+        diagnostics.warn(fmt::format("outside the designed part, {} of the {} rooms that exchange light with it "
+                                     "fail with the new layout: {}; design them with the part (--rooms) or "
+                                     "check them with analyze",
+                                     failing.size(), out.outside.rooms.size(), fmt::join(failing, "; ")));
+    }
+  }
   for (const Luminaire& l : layout) out.installedW += l.powerW;
   for (const auto& r : analysis.rooms) out.roomsPassing += r.pass ? 1 : 0;
   out.result = std::move(result);

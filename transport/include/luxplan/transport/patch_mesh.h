@@ -14,6 +14,8 @@ namespace luxplan::transport {
 struct PatchMeshSettings {
   double targetEdgeLength = 0.3;  ///< CGAL isotropic remeshing target, m (> 0)
   double minPatchArea = 0.005;    ///< regions smaller than this are no patches (PatchMesh::smallRegions), m²
+  /// The room each face belongs to (facingRooms()), instead of Scene::faceRooms(); null: the scene's.
+  const std::vector<std::int32_t>* faceRooms = nullptr;
 };
 
 /// A planar region: connected-or-not faces of one source element that share a plane and all
@@ -40,6 +42,10 @@ struct PatchMesh {
   /// block light but reflect none. Their number and area, m².
   std::size_t smallRegions = 0;
   double smallArea = 0;
+  /// Faces that coincide with a larger region's, facing the same way (two elements' surfaces in
+  /// one place): the room sees one surface, so these are no patches. Their number and area, m².
+  std::size_t coincidentFaces = 0;
+  double coincidentArea = 0;
   std::size_t fallbackRegions = 0;  ///< regions CGAL could not mesh within budget: faces bisected
   /// In a scene with rooms, faces that face none (the outside of the building, faces inside
   /// walls or openings) are not patches: they block light (the ray caster has them) but take
@@ -71,7 +77,31 @@ bool facesARoom(const Scene& scene, std::size_t face);
 /// normal is the area-weighted mean face normal (unit); its offset is the normal · the
 /// area-weighted centroid. Regions are ordered by their first face; buildPatchMesh() returns
 /// its regions in this order.
-std::vector<SourceRegion> planarRegions(const Scene& scene);
+/// `faceRooms`: the room of each face instead of Scene::faceRooms() (null: the scene's).
+std::vector<SourceRegion> planarRegions(const Scene& scene, const std::vector<std::int32_t>* faceRooms = nullptr);
+
+class RayCaster;
+
+/// The rooms faces belong to for light transport, corrected by what their fronts see.
+struct FacingRooms {
+  std::vector<std::int32_t> rooms;  ///< per face
+  std::size_t joined = 0;           ///< faces of no room that look into one
+  double joinedArea = 0;            ///< m²
+  std::size_t exterior = 0;         ///< faces of a room that see only the sky
+  double exteriorArea = 0;          ///< m²
+};
+
+/// Scene::faceRooms(), with two corrections an importer that looks up a face's room at its
+/// nudged centroid cannot make. A face of no room whose front looks into a room within 1 m
+/// (a closed door's leaf set in its frame, the reveals of windows and doors, the sides of a
+/// slab's opening) belongs to that room: it reflects light, which the patch mesh would
+/// otherwise drop (FZK-Haus: the ground floor's rooms 1 to 3 % dark against a path tracer).
+/// A face, not a floor, of a room whose front sees nothing in any of five directions (the
+/// top of a pitched roof inside the prism of the attic under it) belongs to none. Rays from
+/// the face's centroid along its normal and four directions tilted 50° from it; a room is
+/// entered where a point along such a ray, before the ray's first hit, lies in a room's prism.
+/// Parallel (TBB). Without rooms, the scene's own (all −1).
+FacingRooms facingRooms(const Scene& scene, const RayCaster& caster);
 
 /// Groups the scene's faces into planar regions (planarRegions()) and remeshes each with CGAL
 /// isotropic remeshing on OpenMesh to about `targetEdgeLength`, with the region borders and sharp

@@ -82,6 +82,12 @@ struct RadiosityStats {
   double outsideArea = 0;            ///< their area, m²
   std::size_t smallRegions = 0;      ///< planar regions under the minimum patch area, left out
   double smallArea = 0;              ///< their area, m²
+  std::size_t joinedFaces = 0;       ///< faces of no room that look into one: patches of it (facingRooms())
+  double joinedArea = 0;             ///< their area, m²
+  std::size_t exteriorFaces = 0;     ///< faces of a room that see only the sky, left out (facingRooms())
+  double exteriorArea = 0;           ///< their area, m²
+  std::size_t coincidentFaces = 0;   ///< faces coinciding with a larger region's, left out (PatchMesh::coincidentFaces)
+  double coincidentArea = 0;         ///< their area, m²
 };
 
 /// The light-independent part: patches, hierarchy and links. Built once per scene and

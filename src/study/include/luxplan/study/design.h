@@ -66,6 +66,9 @@ struct DesignOutcome {
   /// rooms, kept; their light counted towards the goal. Empty otherwise.
   std::vector<Luminaire> kept;
   io::Project check;              ///< the project with `kept` and `layout` as its luminaires
+  /// With a part: the rooms outside it that exchange light with it, analysed with `check`'s
+  /// luminaires (the part's new lights change their light too). Empty otherwise.
+  AnalysisResult outside;
   AnalysisResult analysis;        ///< forward analysis of `check`
   double error = 0;               ///< normalised difference of the forward analysis from the goal
   double installedW = 0;          ///< installed power of the layout (not of `kept`), W
