@@ -94,10 +94,13 @@ class NodeKernel {
       // light. Without this test a node coplanar with the point and over it (a rafter's face
       // flush with the roof's, two elements' coincident faces) took the contour integral's full
       // turn, F = 1: on FZK-Haus the attic roof's rows summed to 1.2 and its light came out 8 %
-      // high against a path-traced reference.
+      // high against a path-traced reference. And a point behind the node (a work-plane point
+      // beside a counter top above it) took |F| of the node's front, which no visibility ray
+      // then corrected: with no facing ray pair a link counts as unoccluded. A point on the
+      // node's plane, outside it, keeps the integral (its limit is right).
       double ahead = -std::numeric_limits<double>::infinity();
       for (const Vec3& c : m_corners) ahead = std::max(ahead, n.dot(c - x));
-      if (ahead <= kCoplanar || m_normal.dot(x - m_corners.front()) <= kCoplanar) return 0;
+      if (ahead <= kCoplanar || m_normal.dot(x - m_corners.front()) < -kCoplanar) return 0;
       // Wholly in front of the point's plane: the contour integral over the outline. Else each
       // patch clipped to that plane.
       const bool inFront = std::all_of(m_corners.begin(), m_corners.end(),
