@@ -149,7 +149,9 @@ TEST(FormFactor, ReciprocityHoldsForEveryLink) {
       for (std::uint32_t q = model.adjacencyStart()[other]; q < model.adjacencyStart()[other + 1]; ++q)
         if (model.adjacency()[q].first == n) back = model.adjacency()[q].second;
       ASSERT_GE(back, 0);
-      EXPECT_NEAR(h.node(n).area * f, h.node(other).area * back, 1e-12 * h.node(n).area * f);
+      // The adjacency holds each direction's F in single precision, rounded once (relative
+      // 2^-24 each): A_n F_n,other and A_other F_other,n agree to twice that.
+      EXPECT_NEAR(h.node(n).area * f, h.node(other).area * back, 2 * 0x1p-24 * h.node(n).area * f);
     }
 }
 

@@ -155,9 +155,9 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
 LowRankBlocks LowRankBuilder::finish() {
   std::vector<LowRankBlocks::Block> blocks;
   std::vector<float> basis, coefficients;
-  // Reserved at their final sizes: grown by doubling, the copies held the whole low-rank part
-  // of W two or three times over at once (99 rooms: 1.1 GB above the operator at the peak).
-  // Untouched reserved pages cost no memory, and each block's own arrays are freed once copied.
+  // Reserved at their final sizes: grown by doubling, the copies held parts of W twice (the
+  // 99-room operator's peak 3.77 GB before, 3.68 GB after). Untouched reserved pages cost no
+  // memory, and each block's own arrays are freed once copied.
   std::size_t basisSize = 0, coefficientSize = 0;
   for (const auto& state : m_states) {
     basisSize += state->nodes * state->rank;

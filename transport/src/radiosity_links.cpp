@@ -339,7 +339,7 @@ std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, Progres
         // not come in steps of an eighth.
         if (partial && castRays > 0) visibility = visibilityFrom(detail::kPartialRayFactor * rays, castRays);
         if (visibility == 0) continue;
-        w.links.push_back({i, j, unoccluded * visibility});
+        w.links.push_back({i, j, static_cast<float>(unoccluded * visibility)});
       }
     });
     progress.check();
@@ -351,9 +351,15 @@ std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, Progres
     progress.report("radiosity links", 1.0 - 1.0 / static_cast<double>(++round + 1));
   }
 
+  // Gathered into one array of the final size, each worker's freed once copied: grown by
+  // doubling, the copies held the links two or three times over at once.
+  std::size_t total = 0;
+  work.combine_each([&](const PairWork& w) { total += w.links.size(); });
   std::vector<Link> links;
+  links.reserve(total);
   work.combine_each([&](PairWork& w) {
     links.insert(links.end(), w.links.begin(), w.links.end());
+    std::vector<Link>().swap(w.links);
     rayCount += w.rays;
     pairCount += w.pairs;
   });
@@ -376,8 +382,8 @@ LinkGraph LinkGraph::build(std::vector<Link> links, const Hierarchy& h) {
   g.adjacency.assign(g.start.back(), {0, 0.0});
   std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
   for (const Link& l : g.links) {
-    g.adjacency[fill[l.a]++] = {l.b, l.transfer / h.node(l.a).area};
-    g.adjacency[fill[l.b]++] = {l.a, l.transfer / h.node(l.b).area};
+    g.adjacency[fill[l.a]++] = {l.b, static_cast<float>(l.transfer / h.node(l.a).area)};
+    g.adjacency[fill[l.b]++] = {l.a, static_cast<float>(l.transfer / h.node(l.b).area)};
   }
   return g;
 }
@@ -428,7 +434,9 @@ LinkGraph RadiosityModel::refineForLight(const LinkGraph& graph, std::span<const
   }
   if (split.empty()) return graph;
   std::vector<Link> added = walkPairs(std::move(split), progress, stats.visibilityRays, stats.candidatePairs);
+  kept.reserve(kept.size() + added.size());  // one move to the final size, not a doubling
   kept.insert(kept.end(), added.begin(), added.end());
+  std::vector<Link>().swap(added);
   return LinkGraph::build(std::move(kept), h);
 }
 

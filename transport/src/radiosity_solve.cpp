@@ -362,18 +362,23 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
     if (room >= 0 && roomShare[static_cast<std::size_t>(room)] >= 0) nodeShare[n] = roomShare[static_cast<std::size_t>(room)];
   }
 
-  LinkGraph graph = model.linkGraph();
+  // The first pass refines the model's own links, not a copy of them: the copy was a third
+  // graph beside the model's and the refined one, at the peak of a whole building's design.
+  LinkGraph graph;
+  const LinkGraph* current = &model.linkGraph();
   for (int pass = 0; pass < s.lightPasses; ++pass) {
     const std::size_t before = result.refinement.splitLinks;
-    graph = model.refineForLight(graph, nodeShare, progress, result.refinement);
+    LinkGraph refined = model.refineForLight(*current, nodeShare, progress, result.refinement);
     if (result.refinement.splitLinks == before) break;
+    graph = std::move(refined);
+    current = &graph;
     ++result.refinement.passes;
     // The refined links have the same nodes: the solution on the coarser links is close, and
     // starts the sweeps (the office floor: 3 sweeps instead of 7).
     const std::vector<double> coarse = std::move(result.solution.radiosity);
     result.solution = solveRadiosity(model, direct, progress, &graph, &coarse);
   }
-  result.refinement.links = graph.links.size();
+  result.refinement.links = current->links.size();
   result.refinement.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   // The gather's oracle refined the same way: A_s scaled by s ε / ε_light.
   std::vector<GatherPoint> refined(points.begin(), points.end());

@@ -41,11 +41,14 @@ struct RadiositySettings {
 };
 
 /// A link from node `a` to node `b`, both directions: `transfer` = A_a F_ab = A_b F_ba (m²),
-/// visibility folded in.
+/// visibility folded in. Single precision, as the adjacency: a form factor estimated with a
+/// few rays is good to a per cent, and links are most of a building's memory (12 bytes here
+/// and 2 × 8 in the adjacency instead of 16 and 2 × 16: a 99-room building's links 0.96 GB
+/// in double).
 struct Link {
   std::uint32_t a = 0;
   std::uint32_t b = 0;
-  double transfer = 0;
+  float transfer = 0;
 };
 
 struct RadiositySolution;
@@ -54,7 +57,7 @@ struct RadiositySolution;
 struct LinkGraph {
   std::vector<Link> links;
   std::vector<std::uint32_t> start;                             ///< per node, into adjacency
-  std::vector<std::pair<std::uint32_t, double>> adjacency;     ///< (other node, F from this node to it)
+  std::vector<std::pair<std::uint32_t, float>> adjacency;      ///< (other node, F from this node to it)
 
   /// Sorts the links (a deterministic order) and builds the adjacency.
   static LinkGraph build(std::vector<Link> links, const Hierarchy& hierarchy);
@@ -114,7 +117,7 @@ class RadiosityModel {
 
   /// Per node: the links touching it, as (other node, form factor from this node to it).
   const std::vector<std::uint32_t>& adjacencyStart() const { return m_graph.start; }
-  const std::vector<std::pair<std::uint32_t, double>>& adjacency() const { return m_graph.adjacency; }
+  const std::vector<std::pair<std::uint32_t, float>>& adjacency() const { return m_graph.adjacency; }
 
   /// `graph` with its links refined for one lighting: down to A_i F_ij ≤ lightEpsilon / s, s
   /// the larger `indirectShare` (per node: the share of interreflected light in the irradiance
