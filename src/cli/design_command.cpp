@@ -173,24 +173,23 @@ int run(const DesignOptions& options) {
     outputs.stage(options.curve, csv);
   }
   if (!options.json.empty()) {
+    auto roomEntry = [&](const compliance::RoomResult& r) {
+      return nlohmann::json{{"name", scene.rooms[static_cast<std::size_t>(r.room)].name},
+                            {"Em_lx", r.average},
+                            {"U0", r.uniformity},
+                            {"target_Em_lx", r.targetIlluminance},
+                            {"target_U0", r.targetUniformity},
+                            {"pass", r.pass}};
+    };
     nlohmann::json rooms = nlohmann::json::array();
-    for (const auto& r : analysis.rooms)
-      rooms.push_back({{"name", scene.rooms[static_cast<std::size_t>(r.room)].name},
-                       {"Em_lx", r.average},
-                       {"U0", r.uniformity},
-                       {"target_Em_lx", r.targetIlluminance},
-                       {"target_U0", r.targetUniformity},
-                       {"pass", r.pass}});
+    for (const auto& r : analysis.rooms) rooms.push_back(roomEntry(r));
     // The rooms outside the part whose light the new layout changes, as analysed with it.
     nlohmann::json outsideRooms = nlohmann::json::array();
-    for (const auto& r : outcome->outside.rooms)
-      outsideRooms.push_back({{"name", scene.rooms[static_cast<std::size_t>(r.room)].name},
-                              {"label", scene.rooms[static_cast<std::size_t>(r.room)].label()},
-                              {"Em_lx", r.average},
-                              {"U0", r.uniformity},
-                              {"target_Em_lx", r.targetIlluminance},
-                              {"target_U0", r.targetUniformity},
-                              {"pass", r.pass}});
+    for (const auto& r : outcome->outside.rooms) {
+      nlohmann::json entry = roomEntry(r);
+      entry["label"] = scene.rooms[static_cast<std::size_t>(r.room)].label();
+      outsideRooms.push_back(std::move(entry));
+    }
     nlohmann::json lum = nlohmann::json::array();
     for (const Luminaire& l : layout)
       lum.push_back({{"id", l.id}, {"position", {l.position.x(), l.position.y(), l.position.z()}},

@@ -652,7 +652,6 @@ RegionTriangles remeshRegion(const Scene& scene, const SourceRegion& source, dou
   return bisected;
 }
 
-
 // Two elements' faces that coincide, facing the same way (a rafter's underside flush with the
 // roof's, a lining drawn on a wall): the room sees one surface there, not two. The faces of the
 // smaller region (by area) whose centroid lies on a face of the larger one are dropped before
@@ -739,7 +738,7 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
   progress.check();
   const std::vector<std::int32_t>& roomOf = settings.faceRooms ? *settings.faceRooms : scene.faceRooms();
   for (std::size_t t = 0; t < scene.triangleCount(); ++t)
-    if (!scene.rooms.empty() && roomOf[t] < 0) {
+    if (!facesARoom(scene, roomOf, t)) {
       ++mesh.outsideFaces;
       mesh.outsideArea += scene.faceArea(t);
     }

@@ -58,7 +58,9 @@ CellKey cellOf(const Vec3& n) {
 
 }  // namespace
 
-bool facesARoom(const Scene& scene, std::size_t face) { return scene.rooms.empty() || scene.faceRooms()[face] >= 0; }
+bool facesARoom(const Scene& scene, const std::vector<std::int32_t>& faceRooms, std::size_t face) {
+  return scene.rooms.empty() || faceRooms[face] >= 0;
+}
 
 std::vector<SourceRegion> planarRegions(const Scene& scene, const std::vector<std::int32_t>* faceRooms) {
   const std::vector<std::int32_t>& roomOf = faceRooms ? *faceRooms : scene.faceRooms();
@@ -76,7 +78,7 @@ std::vector<SourceRegion> planarRegions(const Scene& scene, const std::vector<st
     const double area = scene.faceArea(t);
     const Vec3 n = scene.faceNormal(t);
     if (!(area > 0) || n.isZero()) continue;
-    if (!scene.rooms.empty() && roomOf[t] < 0) continue;
+    if (!facesARoom(scene, roomOf, t)) continue;
     const Vec3 c = (verts[tris[t][0]] + verts[tris[t][1]] + verts[tris[t][2]]) / 3.0;
     const double offset = n.dot(c);
     AttributeGroup& group = groups[{scene.faceElements()[t], scene.faceMaterials()[t],

@@ -392,8 +392,8 @@ std::size_t LinkGraph::memoryBytes() const {
   return links.size() * sizeof(Link) + adjacency.size() * sizeof(adjacency[0]) + start.size() * sizeof(start[0]);
 }
 
-LinkGraph RadiosityModel::refineForLight(const LinkGraph& graph, std::span<const double> indirectShare,
-                                         Progress& progress, LightRefinementStats& stats) const {
+std::optional<LinkGraph> RadiosityModel::refineForLight(const LinkGraph& graph, std::span<const double> indirectShare,
+                                                        Progress& progress, LightRefinementStats& stats) const {
   // The light-independent oracle bounds every link's A·F by ε, which keeps the error of a
   // node's irradiance a small share of its interreflected light. Where that light is all a
   // room gets (a room lit only through its door), it is a share of all its light; where direct
@@ -432,7 +432,7 @@ LinkGraph RadiosityModel::refineForLight(const LinkGraph& graph, std::span<const
     split.push_back({l.a, l.b, eps});
     ++stats.splitLinks;
   }
-  if (split.empty()) return graph;
+  if (split.empty()) return std::nullopt;
   std::vector<Link> added = walkPairs(std::move(split), progress, stats.visibilityRays, stats.candidatePairs);
   kept.reserve(kept.size() + added.size());  // one move to the final size, not a doubling
   kept.insert(kept.end(), added.begin(), added.end());

@@ -367,10 +367,9 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   LinkGraph graph;
   const LinkGraph* current = &model.linkGraph();
   for (int pass = 0; pass < s.lightPasses; ++pass) {
-    const std::size_t before = result.refinement.splitLinks;
-    LinkGraph refined = model.refineForLight(*current, nodeShare, progress, result.refinement);
-    if (result.refinement.splitLinks == before) break;
-    graph = std::move(refined);
+    std::optional<LinkGraph> refined = model.refineForLight(*current, nodeShare, progress, result.refinement);
+    if (!refined) break;
+    graph = std::move(*refined);
     current = &graph;
     ++result.refinement.passes;
     // The refined links have the same nodes: the solution on the coarser links is close, and

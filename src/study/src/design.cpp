@@ -505,11 +505,12 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   // A part of the building: the luminaires outside its rooms stay where they are, and their
   // light on the designed rooms (through doors, stairs, open sides) counts towards the goal.
   std::vector<Luminaire>& kept = out.kept;
-  if (!request.request.rooms.empty()) {
-    const std::vector<char> designed = roomMask(scene, request.request.rooms);
+  const bool part = !request.request.rooms.empty();
+  const std::vector<char> inPart = part ? roomMask(scene, request.request.rooms) : std::vector<char>();
+  if (part) {
     for (const Luminaire& l : scene.luminaires) {
       const std::int32_t r = scene.roomAt(l.position);
-      if (r < 0 || !designed[static_cast<std::size_t>(r)]) kept.push_back(l);
+      if (r < 0 || !inPart[static_cast<std::size_t>(r)]) kept.push_back(l);
     }
   }
   Eigen::VectorXd fixed = Eigen::VectorXd::Zero(goal.target.size());
@@ -728,11 +729,10 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   // The rooms outside the part that exchange light with it: their light changes with the part's
   // lights (down a stair, through a door), so they are analysed once more with the new layout and
   // any that no longer meets its requirement is named.
-  if (!request.request.rooms.empty()) {
-    const std::vector<char> designed = roomMask(scene, request.request.rooms);
+  if (part) {
     std::vector<std::int32_t> outside;
     for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
-      if (designed[r]) continue;
+      if (inPart[r]) continue;
       const auto room = static_cast<std::int32_t>(r);
       if (std::any_of(request.request.rooms.begin(), request.request.rooms.end(),
                       [&](std::int32_t p) { return study.model->roomsMayInteract(room, p); }))

@@ -66,9 +66,10 @@ struct SourceRegion {
   std::vector<std::uint32_t> faces;  ///< indices of the scene's triangles, ascending
 };
 
-/// Whether face `face` can be a patch: in a scene with rooms, only a face that faces one (see
+/// Whether face `face` can be a patch: in a scene with rooms, only a face that faces one by
+/// `faceRooms` (the room of each face, facingRooms().rooms or Scene::faceRooms(); see
 /// PatchMesh::outsideFaces); in a scene without rooms, every face.
-bool facesARoom(const Scene& scene, std::size_t face);
+bool facesARoom(const Scene& scene, const std::vector<std::int32_t>& faceRooms, std::size_t face);
 
 /// Groups the scene's non-degenerate faces that face a room (facesARoom()) by (element,
 /// material, role, room, plane). Faces

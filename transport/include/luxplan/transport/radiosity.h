@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -122,8 +123,9 @@ class RadiosityModel {
   /// `graph` with its links refined for one lighting: down to A_i F_ij ≤ lightEpsilon / s, s
   /// the larger `indirectShare` (per node: the share of interreflected light in the irradiance
   /// where the node is seen) of its two ends. The model itself stays light-independent.
-  LinkGraph refineForLight(const LinkGraph& graph, std::span<const double> indirectShare, Progress& progress,
-                           LightRefinementStats& stats) const;
+  /// Nothing when no link needed refining (`graph` serves as it is).
+  std::optional<LinkGraph> refineForLight(const LinkGraph& graph, std::span<const double> indirectShare, Progress& progress,
+                                          LightRefinementStats& stats) const;
 
   /// True when light may pass between the two rooms (same room, or neighbours on one storey);
   /// a room of −1 (none) may interact with all.
