@@ -753,9 +753,11 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
                                         room.targetIlluminance, room.uniformity, room.targetUniformity));
       if (!failing.empty())
         diagnostics.warn(fmt::format("outside the designed part, {} of the {} rooms that exchange light with it "
-                                     "fail with the new layout: {}; design them with the part (--rooms) or "
-                                     "check them with analyze",
-                                     failing.size(), out.outside.rooms.size(), fmt::join(failing, "; ")));
+                                     "{} with the new layout: {}; design {} with the part (--rooms) or "
+                                     "check {} with analyze",
+                                     failing.size(), out.outside.rooms.size(), failing.size() == 1 ? "fails" : "fail",
+                                     fmt::join(failing, "; "), failing.size() == 1 ? "it" : "them",
+                                     failing.size() == 1 ? "it" : "them"));
     }
   }
   for (const Luminaire& l : layout) out.installedW += l.powerW;
