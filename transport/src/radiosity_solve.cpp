@@ -144,8 +144,16 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
       double visibility = visibilityFrom(visibilityRays);
       // Nodes not fully visible (past furniture) and nodes of another room (seen through its
       // door) are refined, as links are; 0 of n rays is no proof of invisibility for a
-      // coarse node.
+      // coarse node. A node of another room that none of 4n rays reaches is hidden (behind
+      // the walls beside the door), as links between rooms are: refining it, most of the
+      // building's gather (87 % of the nodes walked at 25 rooms), found nothing.
       const bool otherRoom = pt.room >= 0 && region.room != pt.room;
+      bool confirmed = false;
+      if (otherRoom && cast > 0 && visible == 0) {
+        visibility = visibilityFrom(detail::kPartialRayFactor * visibilityRays);
+        if (visible == 0) continue;
+        confirmed = true;
+      }
       const bool partial = visible < cast || (otherRoom && cast > 0);
       const double share = otherRoom ? detail::kOpeningShare : detail::kPartialShare;
       if (splittable && partial && pt.oracleArea * formFactor > share * s.epsilon) {
@@ -155,7 +163,7 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
       }
       // An accepted node seen in part gets four times the rays: its fraction of light
       // through a door must not jump in steps of an eighth.
-      if (partial) visibility = visibilityFrom(detail::kPartialRayFactor * visibilityRays);
+      if (partial && !confirmed) visibility = visibilityFrom(detail::kPartialRayFactor * visibilityRays);
       visit(q, formFactor * visibility);
     }
   }
