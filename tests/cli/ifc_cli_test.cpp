@@ -192,6 +192,9 @@ TEST(CliIfc, DesignAutoMeetsEveryRoomOfFzkHausAndAnalyzeAgrees) {
   const nlohmann::json d = readJson(dir / "design.json");
   const nlohmann::json a = readJson(dir / "analyze.json");
   EXPECT_EQ(d["rooms_passing"], 7);
+  // The verdict is the forward analysis's: with every room passing there, no warning says one is
+  // short (the 99-room office's named a room the operator had failed and the analysis passed).
+  EXPECT_THAT(design.output, Not(HasSubstr("no design meets every room")));
   ASSERT_EQ(a["rooms"].size(), 7u);
   for (const auto& room : a["rooms"]) {
     EXPECT_TRUE(room["pass"].get<bool>()) << room["name"];

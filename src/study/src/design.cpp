@@ -195,7 +195,6 @@ struct RoomSearch {
     Eigen::MatrixXd columns;  // op.evaluate(design.positions)
   };
   std::vector<Room> room;
-  optimize::RoomCompliance compliance;  // of the layout by the operator, before the forward analysis calibrates it
   std::mutex mutex;  // of the log and the two totals trials add to from worker threads
   double indexSeconds = 0, coarseSeconds = 0, refineSeconds = 0;
   int refineEvaluations = 0;  // every refinement's, kept or not
@@ -426,7 +425,6 @@ struct RoomSearch {
       }
       // The forward analysis; a room that fails there gets one more light, and only those rooms
       // are searched again.
-      compliance = c;
       result = assemble();
       analysis = forwardCheck(result);
       takeOutputs(result);
@@ -650,8 +648,6 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     return analysis;
   };
 
-  bool met = false;
-  optimize::RoomCompliance compliance;
   AnalysisResult analysis;
   if (!autoCount) {
     t = Clock::now();
@@ -661,8 +657,7 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     rest.target = (goal.target - fixed).cwiseMax(0.0);
     result = optimize::design(op, rest, settings, progress);
     if (roomTargets) optimize::scaleToTargets(op, result, settings, fixed);
-    compliance = optimize::roomCompliance(op, result.illuminance + fixed, settings);
-    met = compliance.all;
+    const bool met = optimize::roomCompliance(op, result.illuminance + fixed, settings).all;
     tried.push_back({lights, request.refine, result.error, met, {}});
     designSeconds += since(t);
     analysis = forwardCheck(result);
@@ -692,21 +687,22 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     search.refine = request.refine && request.method != optimize::Method::Uniform;  // an array stays on its grid
     t = Clock::now();
     analysis = search.run(result);
-    compliance = search.compliance;
-    met = compliance.all;
     designSeconds = since(t) - checkSeconds;
   }
-  out.met = met;
+  // Whether the design meets every room is the forward analysis's verdict, which the report
+  // shows: the operator's, before the analysis calibrated the lights, named rooms the report
+  // then showed passing.
+  std::vector<std::string> failingRooms;
+  for (const compliance::RoomResult& room : analysis.rooms)
+    if (!room.pass) failingRooms.push_back(scene.rooms[static_cast<std::size_t>(room.room)].name);
+  out.met = failingRooms.empty();
   out.designSeconds = designSeconds;
   out.checkSeconds = checkSeconds;
-  if (autoCount && !met) {
-    std::vector<std::string> names;
-    for (std::size_t r = 0; r < compliance.pass.size() && r < scene.rooms.size(); ++r)
-      if (!compliance.pass[r]) names.push_back(scene.rooms[r].name);
-    diagnostics.warn(fmt::format("no design meets every room ({} {} short even with the most lights "
-                                 "the search gives a room); the last one is kept",
-                                 fmt::join(names, ", "), names.size() == 1 ? "is" : "are"));
-  }
+  if (autoCount && !out.met)
+    diagnostics.warn(fmt::format("no design meets every room: {} {} in the forward analysis with the lights the "
+                                 "search gives {}; the last design is kept",
+                                 fmt::join(failingRooms, ", "), failingRooms.size() == 1 ? "fails" : "fail",
+                                 failingRooms.size() == 1 ? "it" : "them"));
   std::vector<Luminaire> layout(check.scene.luminaires.begin() + static_cast<std::ptrdiff_t>(kept.size()),
                                 check.scene.luminaires.end());
 

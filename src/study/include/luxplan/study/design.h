@@ -59,7 +59,7 @@ struct DesignOutcome {
   optimize::DesignResult result;
   bool roomTargets = true;  ///< the goal is every room's target Em
   bool autoCount = false;
-  bool met = false;  ///< the operator says every room passes
+  bool met = false;  ///< every room passes the forward analysis (`analysis`)
   std::vector<DesignAttempt> tried;
   std::vector<Luminaire> layout;  ///< the designed luminaires (ids D01, D02, ..., none of `kept`'s)
   /// With a part of the building (OperatorRequest::rooms): the project's luminaires outside its
