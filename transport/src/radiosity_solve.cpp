@@ -303,7 +303,7 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
 
 LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vector<double> patchDirect,
                                            std::span<const GatherPoint> points, std::span<const double> pointDirect,
-                                           Progress& progress) {
+                                           Progress& progress, LightRefinementCache* cache) {
   LUXPLAN_CHECK(pointDirect.size() == points.size());
   LightAdaptiveResult result;
   const RadiositySettings& s = model.settings();
@@ -364,6 +364,11 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
     largest = std::max(largest, *q);
   }
   if (roomShare.back() < 0) roomShare.back() = largest;
+  // Rounded up to a quarter octave (at most 19 % finer than the share asks for): a lighting
+  // whose shares moved a little, as a design's calibration moves them, refines the same links.
+  const auto roundUp = [](double share) { return share > 0 ? std::min(1.0, std::exp2(std::ceil(4 * std::log2(share)) / 4)) : share; };
+  for (double& share : roomShare) share = roundUp(share);
+  largest = roundUp(largest);
   std::vector<double> nodeShare(h.nodes().size(), largest);
   for (std::uint32_t n = 0; n < nodeShare.size(); ++n) {
     const std::int32_t room = regions[h.node(n).region].room;
@@ -374,19 +379,39 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   // graph beside the model's and the refined one, at the peak of a whole building's design.
   LinkGraph graph;
   const LinkGraph* current = &model.linkGraph();
-  for (int pass = 0; pass < s.lightPasses; ++pass) {
-    std::optional<LinkGraph> refined = model.refineForLight(*current, nodeShare, progress, result.refinement);
-    if (!refined) break;
-    graph = std::move(*refined);
-    current = &graph;
-    ++result.refinement.passes;
+  // The shares of every room and the largest (nodes of rooms without points) decide the links.
+  std::vector<double> key = roomShare;
+  key.push_back(largest);
+  const bool cached = cache && cache->base == current && cache->passes == s.lightPasses && cache->shares == key;
+  if (cached) {
+    ++cache->hits;
+    result.refinement = cache->refinement;
+    if (cache->links) current = &*cache->links;
+  } else {
+    for (int pass = 0; pass < s.lightPasses; ++pass) {
+      std::optional<LinkGraph> refined = model.refineForLight(*current, nodeShare, progress, result.refinement);
+      if (!refined) break;
+      graph = std::move(*refined);
+      current = &graph;
+      ++result.refinement.passes;
+    }
+  }
+  if (current != &model.linkGraph()) {
     // The refined links have the same nodes: the solution on the coarser links is close, and
     // starts the sweeps (the office floor: 3 sweeps instead of 7).
     const std::vector<double> coarse = std::move(result.solution.radiosity);
-    result.solution = solveRadiosity(model, direct, progress, &graph, &coarse);
+    result.solution = solveRadiosity(model, direct, progress, current, &coarse);
   }
   result.refinement.links = current->links.size();
   result.refinement.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if (cache && !cached) {
+    cache->base = &model.linkGraph();
+    cache->shares = std::move(key);
+    cache->passes = s.lightPasses;
+    cache->refinement = result.refinement;
+    cache->links.reset();  // the old graph goes before the new one moves in
+    if (current != &model.linkGraph()) cache->links = std::move(graph);
+  }
   // The gather's oracle refined the same way: A_s scaled by s ε / ε_light.
   std::vector<GatherPoint> refined(points.begin(), points.end());
   for (std::size_t r = 0; r < pointsOf.size(); ++r)

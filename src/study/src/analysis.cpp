@@ -161,7 +161,8 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     std::vector<transport::GatherPoint> gather = gridSamples(result.grids);
     for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
     transport::LightAdaptiveResult adaptive = transport::solveAndGatherForLight(
-        model, transport::patchDirectIrradiance(model, scene.luminaires, progress), gather, direct, progress);
+        model, transport::patchDirectIrradiance(model, scene.luminaires, progress), gather, direct, progress,
+        options.lightCache);
     const transport::RadiositySolution& solution = adaptive.solution;
     result.lightRefinement = adaptive.refinement;
     result.solveIterations = solution.iterations;

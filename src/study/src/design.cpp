@@ -597,6 +597,10 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   analysisOptions.model = study.model.get();
   analysisOptions.unlitPoints = unlitPoints;
   analysisOptions.rooms = request.request.rooms;  // the study's grids, so unlitPoints line up
+  // The calibration passes scale the lights of a layout: the links refined for its first
+  // analysis serve the next ones while the rounded shares of interreflected light stay the same.
+  transport::LightRefinementCache lightCache;
+  analysisOptions.lightCache = &lightCache;
   double designSeconds = 0, checkSeconds = 0;
   auto forwardCheck = [&](optimize::DesignResult& r) {
     const auto started = Clock::now();

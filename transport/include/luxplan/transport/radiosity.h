@@ -220,13 +220,28 @@ struct LightAdaptiveResult {
   double gatherSeconds = 0;
 };
 
+/// The links of the last lighting solveAndGatherForLight refined them for, with the shares they
+/// were refined by. A lighting whose rounded shares are the same (the same luminaires, their
+/// outputs scaled by a design's calibration) reuses them: the same links a fresh refinement
+/// would make, without the walk. Holds one refined graph; belongs to one model.
+struct LightRefinementCache {
+  const LinkGraph* base = nullptr;  ///< the graph that was refined (the model's)
+  std::vector<double> shares;       ///< the rounded shares it was refined by: per room, then the largest
+  int passes = 0;
+  std::optional<LinkGraph> links;   ///< nullopt: the refinement split nothing
+  LightRefinementStats refinement;  ///< of the refinement that made `links`
+  int hits = 0;                     ///< refinements saved
+};
+
 /// Solves on the model's links; from a first gather at up to 64 points per room, the share s of
 /// interreflected light in each room (90th percentile; `pointDirect` is each point's direct
-/// irradiance, lx); refines the links (RadiosityModel::refineForLight), solves again and
-/// gathers at all points with their oracle area scaled by s ε / ε_light. What `analyze` reports.
+/// irradiance, lx), rounded up to a quarter octave; refines the links
+/// (RadiosityModel::refineForLight), solves again and gathers at all points with their oracle
+/// area scaled by s ε / ε_light. What `analyze` reports. With `cache`, a refinement by the same
+/// rounded shares is taken from it, and a new one stored in it.
 LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vector<double> patchDirect,
                                            std::span<const GatherPoint> points, std::span<const double> pointDirect,
-                                           Progress& progress);
+                                           Progress& progress, LightRefinementCache* cache = nullptr);
 
 /// The gather as a linear map: for point i, E_i = Σ_k weight[k] · B(node[k]) over
 /// k in [start[i], start[i+1]). Independent of the light, so the adjoint solve can use it.

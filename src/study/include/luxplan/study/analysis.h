@@ -67,6 +67,9 @@ struct AnalysisOptions {
   /// The rooms to evaluate (sorted scene indices, selectRooms()); empty: every room. Every
   /// luminaire and surface of the model still carries light to them.
   std::vector<std::int32_t> rooms;
+  /// Links refined for an earlier lighting of `model` (transport::LightRefinementCache), reused
+  /// where this lighting's rounded shares are the same and replaced otherwise; null: none.
+  transport::LightRefinementCache* lightCache = nullptr;
 };
 
 /// The EN 12464-1 calculation grid of every room in `rooms` (sorted scene indices; empty: every
