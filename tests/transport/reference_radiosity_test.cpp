@@ -337,6 +337,45 @@ TEST_F(TwoRoomScene, RefinementForTheLightReducesTheWorstError) {
   EXPECT_GT(refined.links, independent.links);
 }
 
+TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopy) {
+  RadiositySettings settings;
+  settings.patchSize = kKeyPatchSize;
+  const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
+  const std::vector<double> direct = patchDirectIrradiance(model, s_luminaires, Progress::none());
+  LightRefinementCache cache;
+  const LightAdaptiveResult first = solveAndGatherForLight(model, direct, s_probes, s_probeDirect, Progress::none(), &cache);
+  EXPECT_EQ(cache.hits, 0);
+  ASSERT_TRUE(cache.links.has_value());
+  EXPECT_EQ(cache.links->links.size(), first.refinement.links);
+
+  // The same lamps 5 % brighter, as a design's calibration makes them: the same rounded shares,
+  // so the links come from the cache; a fresh refinement makes the same ones, and the light is
+  // 5 % more at every probe (the solve is linear, its stop relative).
+  auto scaled = [](std::vector<double> v, double f) {
+    for (double& x : v) x *= f;
+    return v;
+  };
+  const std::vector<double> brighterProbes = scaled(s_probeDirect, 1.05);
+  const LightAdaptiveResult again =
+      solveAndGatherForLight(model, scaled(direct, 1.05), s_probes, brighterProbes, Progress::none(), &cache);
+  EXPECT_EQ(cache.hits, 1);
+  const LightAdaptiveResult fresh =
+      solveAndGatherForLight(model, scaled(direct, 1.05), s_probes, brighterProbes, Progress::none());
+  EXPECT_EQ(again.refinement.links, fresh.refinement.links);
+  EXPECT_EQ(again.refinement.splitLinks, fresh.refinement.splitLinks);
+  for (std::size_t k = 0; k < s_probes.size(); ++k) {
+    EXPECT_NEAR(again.irradiance[k], 1.05 * first.irradiance[k], 1e-9 * first.irradiance[k]) << k;
+    EXPECT_NEAR(again.irradiance[k], fresh.irradiance[k], 1e-5 * fresh.irradiance[k]) << k;
+  }
+
+  // Direct light 8 times stronger at the probes leaves under an eighth of the share of
+  // interreflected light: other rounded shares, refined anew and stored.
+  const std::vector<double> shares = cache.shares;
+  solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, 8.0), Progress::none(), &cache);
+  EXPECT_EQ(cache.hits, 1);
+  EXPECT_NE(cache.shares, shares);
+}
+
 TEST_F(TwoRoomScene, ErrorSplitsIntoSolveAndGather) {
   // Where the error of the worst probes comes from: the solve (the reference's gather over HR's
   // patch radiosities) or the gather (HR's gather over the reference's radiosities, averaged up
