@@ -63,6 +63,13 @@ constexpr std::size_t kDenseRoomSamples = 128;
 // Rounds of growth of a batch's neighbourhood before what still leaves it is accepted (and
 // reported in the stats).
 constexpr int kNeighbourhoodRounds = 8;
+// A neighbourhood that leaves too much grows by every room outside receiving at least this
+// share of what the most-receiving one receives. Each growth re-solves the batch from the
+// start, so growing by few rooms at a time cost more than it saved: at a quarter, 25-room
+// building, 97 batches took 5 rounds, 93 s of solves, and every batch needed a second round.
+// At 1e-3 the importance took 31.5 s against 65.2 s (the whole storey at once: 45.7 s), the
+// office floor's 25.3 s against 44.1 s, with the same bound met (bench/locality_bench).
+constexpr double kGrowShare = 1e-3;
 
 // Splits `nodes` (reordering them) into clusters; appends their sizes.
 void clusterNodes(const Hierarchy& h, std::span<std::uint32_t> nodes, std::vector<std::size_t>& sizes) {
@@ -412,14 +419,14 @@ void TransportOperator::buildImportance(Progress& progress) {
       leaving = measureLeaving(*part, B, m_interact[sampleGroup]);
       if (bound <= 0 || leaving.mostWatchedShare <= bound || round >= kNeighbourhoodRounds) break;
       // Grow by the rooms outside that receive the most from the stored rooms: every one that
-      // receives at least a quarter of what the first receives.
+      // receives at least kGrowShare of what the first receives.
       std::size_t top = groups;
       for (std::size_t grp = 0; grp < groups; ++grp)
         if (!included[grp] && leaving.byGroup[grp] > 0 && (top == groups || leaving.byGroup[grp] > leaving.byGroup[top]))
           top = grp;
       if (top == groups) break;
       for (std::size_t grp = 0; grp < groups; ++grp)
-        if (!included[grp] && leaving.byGroup[grp] >= 0.25 * leaving.byGroup[top]) included[grp] = 1;
+        if (!included[grp] && leaving.byGroup[grp] >= kGrowShare * leaving.byGroup[top]) included[grp] = 1;
       // The grown neighbourhood is solved from the start: started from this solution, the
       // sweeps stopped while the added rooms were still filling (their power is a small part of
       // the whole), and entries of the apartment's operator were 2 % off with every room added.
