@@ -126,17 +126,22 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
       fresh = true;
       continue;
     }
-    Eigen::VectorXf direction = y.col(worst);
-    direction /= direction.norm();
+    // Normalised in double: a sample's importance on a far block can be 1e-20 per node, whose
+    // squares underflow float (the duplex's norm came out 0, and its direction NaN).
+    auto normalised = [](const Eigen::VectorXf& v) {
+      const Eigen::VectorXd d = v.cast<double>();
+      return Eigen::VectorXf((d / d.norm()).cast<float>());
+    };
+    Eigen::VectorXf unit = normalised(y.col(worst));
     if (state.rank > 0) {
       const Eigen::Map<const Eigen::MatrixXf> u(state.basis.data(), n, static_cast<Eigen::Index>(state.rank));
-      direction -= u * (u.transpose() * direction);
-      direction /= direction.norm();
+      unit = normalised(unit - u * (u.transpose() * unit));
     }
-    state.basis.insert(state.basis.end(), direction.data(), direction.data() + n);
+    LUXPLAN_CHECK(unit.allFinite());
+    state.basis.insert(state.basis.end(), unit.data(), unit.data() + n);
     ++state.rank;
-    const Eigen::RowVectorXf d = direction.transpose() * y;
-    y.noalias() -= direction * d;
+    const Eigen::RowVectorXf d = unit.transpose() * y;
+    y.noalias() -= unit * d;
     fresh = false;
     for (Eigen::Index j = 0; j < m; ++j) {
       added[static_cast<std::size_t>(j)].push_back(d[j]);
