@@ -179,6 +179,49 @@ TEST(IfcReader, CutsTheOpeningAndReadsTheRoomInEveryLengthUnit) {
   }
 }
 
+// A suspended ceiling as Revit writes it (the duplex's): an IfcFaceBasedSurfaceModel box whose
+// top and bottom faces point into it while its sides point out. The reader turns the closed
+// shell outward, so the underside faces the room below (it faced up, and the duplex's six
+// ground-floor rooms got no ceiling luminaire and no light from their ceilings).
+TEST(IfcReader, InsideOutShellsOfASurfaceModelAreTurnedOutward) {
+  std::string box;
+  const char* corners[] = {"0.5,0.5,2.3", "1.5,0.5,2.3", "1.5,1.5,2.3", "0.5,1.5,2.3",
+                           "0.5,0.5,2.4", "1.5,0.5,2.4", "1.5,1.5,2.4", "0.5,1.5,2.4"};
+  for (int k = 0; k < 8; ++k) box += "#" + std::to_string(100 + k) + "=IFCCARTESIANPOINT((" + corners[k] + "));\n";
+  // Bottom and top reversed (pointing in); the four sides outward.
+  const char* loops[] = {"#100,#101,#102,#103", "#104,#107,#106,#105", "#100,#101,#105,#104",
+                         "#101,#102,#106,#105", "#102,#103,#107,#106", "#103,#100,#104,#107"};
+  std::string faces;
+  for (int k = 0; k < 6; ++k) {
+    const std::string loop = std::to_string(110 + 3 * k), bound = std::to_string(111 + 3 * k), face = std::to_string(112 + 3 * k);
+    box += "#" + loop + "=IFCPOLYLOOP((" + loops[k] + "));\n#" + bound + "=IFCFACEOUTERBOUND(#" + loop + ",.T.);\n#" +
+           face + "=IFCFACE((#" + bound + "));\n";
+    faces += (k ? ",#" : "#") + face;
+  }
+  box += "#130=IFCCONNECTEDFACESET((" + faces + "));\n#131=IFCFACEBASEDSURFACEMODEL((#130));\n"
+         "#132=IFCSHAPEREPRESENTATION($,'Body','SurfaceModel',(#131));\n#133=IFCPRODUCTDEFINITIONSHAPE($,$,(#132));\n"
+         "#134=IFCCOVERING('cover-guid',$,'C',$,$,#12,#133,$,.CEILING.);\n"
+         "#135=IFCRELCONTAINEDINSPATIALSTRUCTURE('c2',$,$,$,(#134),#20);\n";
+  const auto file = writeTemp("inside-out-ceiling.ifc", syntheticIfc(1.0, kMetre, box));
+  const ReadModel m = readModel(file);
+  const Vec3 centre(1.0, 1.0, 2.35);
+  int triangles = 0, underside = 0;
+  for (std::size_t t = 0; t < m.scene.triangleCount(); ++t) {
+    if (m.scene.elements()[m.scene.faceElements()[t]].id != "cover-guid") continue;
+    ++triangles;
+    const auto& tri = m.scene.triangles()[t];
+    const auto& v = m.scene.vertices();
+    const Vec3 c = (v[tri[0]] + v[tri[1]] + v[tri[2]]) / 3.0;
+    EXPECT_GT(m.scene.faceNormal(t).dot(c - centre), 0) << "triangle at " << c.transpose();
+    if (std::abs(c.z() - 2.3) < 1e-9) {
+      ++underside;
+      EXPECT_NEAR(m.scene.faceNormal(t).z(), -1.0, 1e-12);
+    }
+  }
+  EXPECT_EQ(triangles, 12);
+  EXPECT_EQ(underside, 2);
+}
+
 TEST(IfcReader, MappedItemScalesAndHalfSpacesClip) {
   // A 1 m block mapped with scale 2 (24 m²), and a 2 m block cut by the plane z = 1: with
   // AgreementFlag .F. the half space lies on the normal's side (above), with .T. below.

@@ -2,7 +2,9 @@
 #include "ifc_geometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 
 #include "luxplan/core/error.h"
@@ -91,6 +93,86 @@ std::vector<Vec2> threePointArc(const Vec2& a, const Vec2& b, const Vec2& c) {
   points.front() = a;
   points.back() = c;
   return points;
+}
+
+// Orients the triangles [first, end) of `mesh` outward where they are closed shells: each
+// connected part's faces made consistent with one another, then turned so that the part bounds
+// a positive volume. Exporters write shells with faces pointing every way (the duplex's Revit
+// ceilings, IfcFaceBasedSurfaceModel boxes whose top and bottom point in), and a ceiling's
+// underside that faces up lets no luminaire hang under it and reflects no light into the room.
+// A part that is open, or has an edge of more than two faces, is left as it is: its
+// orientation says nothing.
+void orientShellOutward(Mesh& mesh, std::size_t first) {
+  const std::size_t end = mesh.triangles.size();
+  if (end - first < 4) return;
+  Eigen::AlignedBox3d box;
+  for (std::size_t t = first; t < end; ++t)
+    for (std::uint32_t v : mesh.triangles[t]) box.extend(mesh.vertices[v]);
+  const double unit = std::max(box.diagonal().norm(), 1e-300) * 1e-9;
+  // Vertices welded by position (faces of a shell repeat their shared corners).
+  std::map<std::array<long long, 3>, std::uint32_t> weld;
+  auto id = [&](std::uint32_t v) {
+    const Vec3 q = (mesh.vertices[v] - box.min()) / unit;
+    const std::array<long long, 3> key{std::llround(q.x()), std::llround(q.y()), std::llround(q.z())};
+    return weld.emplace(key, static_cast<std::uint32_t>(weld.size())).first->second;
+  };
+  const std::size_t n = end - first;
+  std::vector<std::array<std::uint32_t, 3>> welded(n);
+  // Each undirected edge with the triangles along it and whether they run it from low to high.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<std::size_t, bool>>> edges;
+  for (std::size_t t = 0; t < n; ++t) {
+    for (int k = 0; k < 3; ++k) welded[t][static_cast<std::size_t>(k)] = id(mesh.triangles[first + t][static_cast<std::size_t>(k)]);
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = welded[t][static_cast<std::size_t>(k)], b = welded[t][static_cast<std::size_t>((k + 1) % 3)];
+      if (a == b) return;  // a degenerate triangle: not a clean shell
+      edges[{std::min(a, b), std::max(a, b)}].push_back({t, a < b});
+    }
+  }
+  for (const auto& [edge, along] : edges)
+    if (along.size() != 2) return;  // open, or an edge of three faces
+  std::vector<std::array<std::pair<std::uint32_t, std::uint32_t>, 3>> edgesOf(n);
+  for (std::size_t t = 0; t < n; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = welded[t][static_cast<std::size_t>(k)], b = welded[t][static_cast<std::size_t>((k + 1) % 3)];
+      edgesOf[t][static_cast<std::size_t>(k)] = {std::min(a, b), std::max(a, b)};
+    }
+  // Breadth first over each part: a neighbour must run the shared edge the other way.
+  std::vector<int> flip(n, -1);  // -1 unvisited, 0 kept, 1 reversed
+  std::vector<std::size_t> part, queue;
+  for (std::size_t seed = 0; seed < n; ++seed) {
+    if (flip[seed] >= 0) continue;
+    part.clear();
+    queue.assign(1, seed);
+    flip[seed] = 0;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::size_t t = queue[head];
+      part.push_back(t);
+      for (const auto& edge : edgesOf[t]) {
+        const auto& along = edges[edge];
+        const auto& mine = along[0].first == t ? along[0] : along[1];
+        const auto& other = along[0].first == t ? along[1] : along[0];
+        const bool mineForward = mine.second != (flip[t] == 1);
+        const int wanted = other.second == mineForward ? 1 : 0;  // the same direction: reverse it
+        if (flip[other.first] < 0) {
+          flip[other.first] = wanted;
+          queue.push_back(other.first);
+        } else if (flip[other.first] != wanted) {
+          return;  // not orientable (a Möbius-like soup): leave everything
+        }
+      }
+    }
+    const Vec3 origin = box.center();
+    double volume = 0;
+    for (std::size_t t : part) {
+      auto tri = mesh.triangles[first + t];
+      if (flip[t] == 1) std::swap(tri[1], tri[2]);
+      volume += (mesh.vertices[tri[0]] - origin).dot((mesh.vertices[tri[1]] - origin).cross(mesh.vertices[tri[2]] - origin));
+    }
+    if (volume < 0)
+      for (std::size_t t : part) flip[t] = 1 - flip[t];
+  }
+  for (std::size_t t = 0; t < n; ++t)
+    if (flip[t] == 1) std::swap(mesh.triangles[first + t][1], mesh.triangles[first + t][2]);
 }
 
 }  // namespace
@@ -272,13 +354,18 @@ Mesh Geometry::computeItem(const step::Instance& item) {
   if (type == "IFCFACETEDBREP" || type == "IFCFACETEDBREPWITHVOIDS") {
     Mesh mesh;
     faces(item.ref(0).refs(0), mesh);
+    orientShellOutward(mesh, 0);
     if (type == "IFCFACETEDBREPWITHVOIDS")
       for (const step::Instance& shell : item.refs(1)) faces(shell.refs(0), mesh);
     return mesh;
   }
   if (type == "IFCSHELLBASEDSURFACEMODEL" || type == "IFCFACEBASEDSURFACEMODEL") {
     Mesh mesh;
-    for (const step::Instance& shell : item.refs(0)) faces(shell.refs(0), mesh);
+    for (const step::Instance& shell : item.refs(0)) {
+      const std::size_t first = mesh.triangles.size();
+      faces(shell.refs(0), mesh);
+      orientShellOutward(mesh, first);
+    }
     return mesh;
   }
   if (type == "IFCTRIANGULATEDFACESET") return triangulatedFaceSet(item);
