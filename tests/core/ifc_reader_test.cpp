@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <vector>
 
@@ -710,6 +711,41 @@ TEST(IfcFiles, DuplexHasItsTwentyOneRoomsWithTheirAreas) {
   EXPECT_EQ(l.report.elementCounts.at("IfcWindow"), 24);
   EXPECT_EQ(l.report.elementCounts.at("IfcDoor"), 14);
   EXPECT_LT(l.report.loadSeconds, 5.0);
+}
+
+// The duplex's 13 ceilings (IfcCovering, Revit surface models with faces pointing every way):
+// every face at a covering's lowest level faces down into the room, every face at its highest
+// up; upside-down undersides had left the ground floor without ceiling luminaires.
+TEST(IfcFiles, DuplexCeilingUndersidesFaceDown) {
+  if (!std::filesystem::exists(sharedIfc("duplex.ifc"))) GTEST_SKIP() << "no shared data";
+  const Loaded l = load("duplex.ifc");
+  const Scene& scene = l.scene;
+  std::map<std::uint32_t, std::pair<double, double>> levels;  // element: lowest, highest z
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
+    if (scene.elements()[scene.faceElements()[t]].kind != "IfcCovering") continue;
+    auto [it, added] = levels.try_emplace(scene.faceElements()[t], INFINITY, -INFINITY);
+    for (std::uint32_t v : scene.triangles()[t]) {
+      it->second.first = std::min(it->second.first, scene.vertices()[v].z());
+      it->second.second = std::max(it->second.second, scene.vertices()[v].z());
+    }
+  }
+  EXPECT_EQ(levels.size(), 13u);
+  std::size_t down = 0, up = 0;
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
+    const auto it = levels.find(scene.faceElements()[t]);
+    if (it == levels.end() || std::abs(scene.faceNormal(t).z()) < 0.99) continue;
+    double z = 0;
+    for (std::uint32_t v : scene.triangles()[t]) z += scene.vertices()[v].z() / 3;
+    if (std::abs(z - it->second.first) < 1e-6) {
+      EXPECT_LT(scene.faceNormal(t).z(), 0) << scene.elements()[it->first].id;
+      ++down;
+    } else if (std::abs(z - it->second.second) < 1e-6) {
+      EXPECT_GT(scene.faceNormal(t).z(), 0) << scene.elements()[it->first].id;
+      ++up;
+    }
+  }
+  EXPECT_GT(down, 13u);
+  EXPECT_GT(up, 13u);
 }
 
 // FZK-Haus twice in one file (its DATA section repeated with every id offset): 5 MB, read
