@@ -126,7 +126,7 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
       fresh = true;
       continue;
     }
-    // Normalised in double: a sample's importance on a far block can be 1e-20 per node, whose
+    // Normalised in double: a sample's importance on a far block can be 1e-23 per node, whose
     // squares underflow float (the duplex's norm came out 0, and its direction NaN).
     auto normalised = [](const Eigen::VectorXf& v) {
       const Eigen::VectorXd d = v.cast<double>();

@@ -388,6 +388,11 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
     result.refinement = cache->refinement;
     if (cache->links) current = &*cache->links;
   } else {
+    // The cache's graph goes before the new one is walked: the miss holds no third graph.
+    if (cache) {
+      cache->base = nullptr;
+      cache->links.reset();
+    }
     for (int pass = 0; pass < s.lightPasses; ++pass) {
       std::optional<LinkGraph> refined = model.refineForLight(*current, nodeShare, progress, result.refinement);
       if (!refined) break;
@@ -409,7 +414,6 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
     cache->shares = std::move(key);
     cache->passes = s.lightPasses;
     cache->refinement = result.refinement;
-    cache->links.reset();  // the old graph goes before the new one moves in
     if (current != &model.linkGraph()) cache->links = std::move(graph);
   }
   // The gather's oracle refined the same way: A_s scaled by s ε / ε_light.

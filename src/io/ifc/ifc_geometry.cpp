@@ -117,38 +117,34 @@ void orientShellOutward(Mesh& mesh, std::size_t first) {
     return weld.emplace(key, static_cast<std::uint32_t>(weld.size())).first->second;
   };
   const std::size_t n = end - first;
-  std::vector<std::array<std::uint32_t, 3>> welded(n);
-  // Each undirected edge with the triangles along it and whether they run it from low to high.
+  // Each undirected edge with the triangles along it and whether they run it from low to high,
+  // and each triangle's three edges.
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<std::size_t, bool>>> edges;
+  std::vector<std::array<std::pair<std::uint32_t, std::uint32_t>, 3>> edgesOf(n);
   for (std::size_t t = 0; t < n; ++t) {
-    for (int k = 0; k < 3; ++k) welded[t][static_cast<std::size_t>(k)] = id(mesh.triangles[first + t][static_cast<std::size_t>(k)]);
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = welded[t][static_cast<std::size_t>(k)], b = welded[t][static_cast<std::size_t>((k + 1) % 3)];
+    const auto& tri = mesh.triangles[first + t];
+    const std::array<std::uint32_t, 3> w{id(tri[0]), id(tri[1]), id(tri[2])};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::uint32_t a = w[k], b = w[(k + 1) % 3];
       if (a == b) return;  // a degenerate triangle: not a clean shell
-      edges[{std::min(a, b), std::max(a, b)}].push_back({t, a < b});
+      edgesOf[t][k] = {std::min(a, b), std::max(a, b)};
+      edges[edgesOf[t][k]].push_back({t, a < b});
     }
   }
   for (const auto& [edge, along] : edges)
     if (along.size() != 2) return;  // open, or an edge of three faces
-  std::vector<std::array<std::pair<std::uint32_t, std::uint32_t>, 3>> edgesOf(n);
-  for (std::size_t t = 0; t < n; ++t)
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = welded[t][static_cast<std::size_t>(k)], b = welded[t][static_cast<std::size_t>((k + 1) % 3)];
-      edgesOf[t][static_cast<std::size_t>(k)] = {std::min(a, b), std::max(a, b)};
-    }
   // Breadth first over each part: a neighbour must run the shared edge the other way.
   std::vector<int> flip(n, -1);  // -1 unvisited, 0 kept, 1 reversed
-  std::vector<std::size_t> part, queue;
+  std::vector<std::size_t> queue;  // of one part; once walked, the part
+  const Vec3 origin = box.center();
   for (std::size_t seed = 0; seed < n; ++seed) {
     if (flip[seed] >= 0) continue;
-    part.clear();
     queue.assign(1, seed);
     flip[seed] = 0;
     for (std::size_t head = 0; head < queue.size(); ++head) {
       const std::size_t t = queue[head];
-      part.push_back(t);
       for (const auto& edge : edgesOf[t]) {
-        const auto& along = edges[edge];
+        const auto& along = edges.at(edge);
         const auto& mine = along[0].first == t ? along[0] : along[1];
         const auto& other = along[0].first == t ? along[1] : along[0];
         const bool mineForward = mine.second != (flip[t] == 1);
@@ -161,15 +157,14 @@ void orientShellOutward(Mesh& mesh, std::size_t first) {
         }
       }
     }
-    const Vec3 origin = box.center();
     double volume = 0;
-    for (std::size_t t : part) {
+    for (std::size_t t : queue) {
       auto tri = mesh.triangles[first + t];
       if (flip[t] == 1) std::swap(tri[1], tri[2]);
       volume += (mesh.vertices[tri[0]] - origin).dot((mesh.vertices[tri[1]] - origin).cross(mesh.vertices[tri[2]] - origin));
     }
     if (volume < 0)
-      for (std::size_t t : part) flip[t] = 1 - flip[t];
+      for (std::size_t t : queue) flip[t] = 1 - flip[t];
   }
   for (std::size_t t = 0; t < n; ++t)
     if (flip[t] == 1) std::swap(mesh.triangles[first + t][1], mesh.triangles[first + t][2]);
