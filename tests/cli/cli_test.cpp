@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cli_support.h"
+#include "../shared_data.h"
 
 namespace {
 
@@ -105,6 +106,7 @@ TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
 }
 
 TEST(Cli, LuminaireReportsTheFiguresAsJson) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const fs::path dir = freshDir("luminaire");
   const CliRun run = luxplan("luminaire " + std::string(LUXPLAN_SHARED_DATA_DIR) + "/ldt/sample_05.ldt --json " +
                           (dir / "l.json").string());

@@ -11,6 +11,7 @@
 #include "luxplan/core/error.h"
 #include "luxplan/photometry/photometry.h"
 #include "test_files.h"
+#include "../shared_data.h"
 
 namespace luxplan::photometry {
 namespace {
@@ -74,6 +75,7 @@ std::string syntheticLdt(int isym, const std::vector<double>& cAngles,
 }
 
 TEST(EulumdatReader, ParsesEveryFile) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kLdtDir)) {
     // reference/ beside the files holds other programs' tables of them (SOURCES.md).
@@ -88,6 +90,7 @@ TEST(EulumdatReader, ParsesEveryFile) {
 }
 
 TEST(EulumdatReader, AxialSample05) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const Photometry p = readEulumdat(kLdtDir + "/sample_05.ldt");
   const Metadata& m = p.metadata();
   EXPECT_EQ(p.symmetry(), Symmetry::Axial);
@@ -113,6 +116,7 @@ TEST(EulumdatReader, AxialSample05) {
 }
 
 TEST(EulumdatReader, QuadrantFluorescentAgreesWithItsLor) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const Photometry p = readEulumdat(kLdtDir + "/fluorescent_luminaire.ldt");
   const Metadata& m = p.metadata();
   EXPECT_EQ(p.symmetry(), Symmetry::Quadrant);
@@ -130,6 +134,7 @@ TEST(EulumdatReader, QuadrantFluorescentAgreesWithItsLor) {
 }
 
 TEST(EulumdatReader, QuadrantSample01AgreesWithItsLor) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const Photometry p = readEulumdat(kLdtDir + "/sample_01.ldt");
   EXPECT_EQ(p.symmetry(), Symmetry::Quadrant);
   EXPECT_DOUBLE_EQ(p.metadata().declaredFluxLm, 12334.0);
@@ -140,6 +145,7 @@ TEST(EulumdatReader, QuadrantSample01AgreesWithItsLor) {
 }
 
 TEST(EulumdatReader, AbsolutePhotometryDeclaresNoLampFlux) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   // symmetry_to_c0c180.ldt: −2 lamps, i.e. absolute photometry; the 1000 lm field is the
   // luminaire's flux and the values are cd/klm of it (× 1000 / 1000 here). We report no lamp
   // flux (declaredFluxLm = 0). This dummy file's table integrates to 3140.8 lm, so its 1000 lm
@@ -228,6 +234,7 @@ TEST(EulumdatReader, LampSetsAddUp) {
 }
 
 TEST(EulumdatReader, CrLfAndTrailingBlankLines) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   std::string crlf;
   for (char ch : readText(kLdtDir + "/sample_05.ldt")) {
     if (ch == '\n') crlf += '\r';
@@ -239,6 +246,7 @@ TEST(EulumdatReader, CrLfAndTrailingBlankLines) {
 }
 
 TEST(EulumdatReader, Errors) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   auto lines = splitLines(readText(kLdtDir + "/sample_05.ldt"));
   lines.resize(lines.size() - 10);
   const std::string truncated = joinLines(lines);

@@ -13,6 +13,7 @@
 #include "luxplan/core/error.h"
 #include "luxplan/photometry/photometry.h"
 #include "test_files.h"
+#include "../shared_data.h"
 
 namespace luxplan::photometry {
 namespace {
@@ -75,6 +76,7 @@ std::vector<double> range(double first, double last, double step) {
 }
 
 TEST(IesReader, ParsesEveryFile) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kIesDir)) {
     SCOPED_TRACE(entry.path().string());
@@ -88,6 +90,7 @@ TEST(IesReader, ParsesEveryFile) {
 }
 
 TEST(IesReader, Examp1HeaderAndTable) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const Photometry p = readIes(kIesDir + "/examp1.ies");
   const Metadata& m = p.metadata();
   EXPECT_EQ(m.sourceFormat, "IES LM-63-1995");  // first line "IESNA95"
@@ -114,6 +117,7 @@ TEST(IesReader, Examp1HeaderAndTable) {
 }
 
 TEST(IesReader, Examp1FluxAgreesWithZonalSumAndGivesItsEfficiency) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const Photometry p = readIes(kIesDir + "/examp1.ies");
   // The file declares 2 × 2900 lm of lamps but no efficiency; what it implies is its table.
   // The zonal-lumen sum of the same 2.5° table differs from the exact bilinear integral by
@@ -126,6 +130,7 @@ TEST(IesReader, Examp1FluxAgreesWithZonalSumAndGivesItsEfficiency) {
 }
 
 TEST(IesReader, AbsolutePhotometryMatchesTheLabsLumens) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   // 5.IES and 7.IES are absolute (lumens per lamp −1) and state the lab's integrated flux in
   // [_ABSOLUTELUMENS], rounded to 1 lm. Measured: 753.64 vs 754 (−0.05 %), 531.80 vs 532
   // (−0.04 %): the rounding (≤ 0.1 %) and the 2.5° discretisation (a few 0.01 %).
@@ -150,6 +155,7 @@ TEST(IesReader, AbsolutePhotometryMatchesTheLabsLumens) {
 }
 
 TEST(IesReader, MultiplierAndFullCircle) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const Photometry p = readIes(kIesDir + "/3.IES");
   EXPECT_EQ(p.symmetry(), Symmetry::None);
   EXPECT_EQ(p.metadata().declaredFluxLm, 0.0);
@@ -164,6 +170,7 @@ TEST(IesReader, MultiplierAndFullCircle) {
 }
 
 TEST(IesReader, LampLumensGiveTheEfficiency) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const Photometry p = readIes(kIesDir + "/ASA_15M_R2.ies");
   EXPECT_EQ(p.symmetry(), Symmetry::C0C180);
   EXPECT_DOUBLE_EQ(p.metadata().declaredFluxLm, 13000.0);
@@ -177,6 +184,7 @@ TEST(IesReader, LampLumensGiveTheEfficiency) {
 }
 
 TEST(IesReader, UnitsAndRoundOpenings) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const Photometry feet = readIes(kIesDir + "/imperial_units.ies");
   EXPECT_NEAR(feet.metadata().widthM, 0.12 * 0.3048, 1e-12);
   EXPECT_NEAR(feet.metadata().lengthM, 0.34 * 0.3048, 1e-12);
@@ -190,6 +198,7 @@ TEST(IesReader, UnitsAndRoundOpenings) {
 }
 
 TEST(IesReader, KeywordFallbacksForTheName) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const std::string text = readText(kIesDir + "/7.IES");
   const std::string noLumcat = replaced(text, "[LUMCAT]DLED6R8Y\r\n", "");
   EXPECT_EQ(readIes(writeTemp("no_lumcat.ies", noLumcat)).metadata().name.substr(0, 33),
@@ -199,6 +208,7 @@ TEST(IesReader, KeywordFallbacksForTheName) {
 }
 
 TEST(IesReader, TiltIncludeIsParsedAndSkipped) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const std::string text = readText(kIesDir + "/examp1.ies");
   const std::string included =
       replaced(text, "TILT=NONE\n", "TILT=INCLUDE\n1\n3\n0 45 90\n1.0 0.95, 0.9\n");
@@ -211,6 +221,7 @@ TEST(IesReader, TiltIncludeIsParsedAndSkipped) {
 }
 
 TEST(IesReader, TiltFileIsAClearError) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const std::string text =
       replaced(readText(kIesDir + "/examp1.ies"), "TILT=NONE", "TILT=lamp_tilt.dat");
   const Error error = iesError("tilt_file.ies", text);
@@ -221,6 +232,7 @@ TEST(IesReader, TiltFileIsAClearError) {
 }
 
 TEST(IesReader, TruncatedFileNamesWhatIsMissing) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   std::string text = readText(kIesDir + "/examp1.ies");
   // Drop the last three lines: 13 + 12 + 11 of the 73 × 5 values.
   for (int i = 0; i < 3; ++i) text.erase(text.rfind('\n', text.size() - 2) + 1);
@@ -237,6 +249,7 @@ TEST(IesReader, TruncatedFileNamesWhatIsMissing) {
 }
 
 TEST(IesReader, BadNumbersAndCounts) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const std::string text = readText(kIesDir + "/examp1.ies");
   const std::string counts = "2 2900 1.0 73 5 1 1 0.85 4.04 .292";
   struct Case {
@@ -282,6 +295,7 @@ TEST(IesReader, BadNumbersAndCounts) {
 }
 
 TEST(IesReader, CommasSeparateNumbersToo) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const std::string text = readText(kIesDir + "/examp1.ies");
   const std::string commas = replaced(text, "0 22.5 45 67.5 90", "0,22.5, 45 ,67.5,90");
   EXPECT_EQ(readIes(writeTemp("commas.ies", commas)).candela(),
@@ -289,6 +303,7 @@ TEST(IesReader, CommasSeparateNumbersToo) {
 }
 
 TEST(IesReader, BallastLampFactorOnlyBefore1995) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const std::string text = readText(kIesDir + "/imperial_units.ies");
   const std::string halved = replaced(text, "1.0 1.0 15", "1.0 0.5 15");
   const std::string body = halved.substr(halved.find('\n') + 1);

@@ -6,6 +6,7 @@
 
 #include "luxplan/core/error.h"
 #include "test_files.h"
+#include "../shared_data.h"
 
 namespace luxplan::io {
 namespace {
@@ -24,6 +25,7 @@ double areaWithRole(const Scene& s, SurfaceRole role) {
 }
 
 TEST(ObjReader, MeasuredCornellBoxInMillimetres) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   Diagnostics d;
   ObjOptions options;
   options.unit = LengthUnit::Millimetre;
@@ -60,6 +62,7 @@ TEST(ObjReader, MeasuredCornellBoxInMillimetres) {
 }
 
 TEST(ObjReader, EmissiveMaterialIsReportedAndCrlfIsRead) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   Diagnostics d;
   const Scene s = readObj(kShared + "/obj/CornellBox-Original.obj", ObjOptions{}, d);
   EXPECT_GT(s.triangleCount(), 0u);
@@ -69,6 +72,7 @@ TEST(ObjReader, EmissiveMaterialIsReportedAndCrlfIsRead) {
 }
 
 TEST(ObjReader, SphereModelTriangleCount) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   Diagnostics d;
   const Scene s = readObj(kShared + "/obj/CornellBox-Sphere.obj", ObjOptions{}, d);
   EXPECT_GE(s.triangleCount(), 2188u);  // every face is at least one triangle

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "luxplan/core/error.h"
+#include "../shared_data.h"
 
 namespace luxplan::photometry {
 namespace {
@@ -119,6 +120,7 @@ TEST(Photometry, FluxOfLinearTablesMatchesClosedForm) {
 }
 
 TEST(Photometry, FluxAgreesWithDirectionSampling) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const Photometry p = readIes(LUXPLAN_SHARED_DATA_DIR "/ies/examp1.ies");
   // 200k lattice directions; measured agreement 4e-9 at 100k and 8e-10 at 400k directions.
   EXPECT_NEAR(fibonacciFlux(p, 200000), p.flux(), 1e-7 * p.flux());
@@ -256,6 +258,7 @@ TEST(Summary, IsotropicKeepsItsDeclaredRatio) {
 }
 
 TEST(ReadFile, DispatchesOnExtensionCaseInsensitively) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   EXPECT_EQ(readFile(LUXPLAN_SHARED_DATA_DIR "/ies/3.IES").metadata().sourceFormat,
             "IES LM-63-2002");
   EXPECT_EQ(readFile(LUXPLAN_SHARED_DATA_DIR "/ldt/sample_05.ldt").metadata().sourceFormat,

@@ -8,6 +8,7 @@
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/io/luminaire_file.h"
 #include "test_files.h"
+#include "../shared_data.h"
 
 namespace luxplan::io {
 namespace {
@@ -136,6 +137,7 @@ TEST(Project, DefaultLuminaireIsTheShippedExamp1) {
 }
 
 TEST(Project, MeasuredPhotometryIsRescaledAndUnknownKeysWarn) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const auto dir = testDirectory();
   const auto file = writeFile(dir / "lum.json", std::string(R"({"luminaires": [
     {"id": "D1", "position": [0,0,2.6], "photometry": ")") + LUXPLAN_SHARED_DATA_DIR +

@@ -25,6 +25,7 @@
 #include "main_window.h"
 #include "rooms_panel.h"
 #include "scene_view.h"
+#include "../shared_data.h"
 
 namespace {
 
@@ -237,6 +238,7 @@ TEST(Gui, CancelStopsDesignWithinOneSecond) {
 
 // Every IFC model of the shared data opens; IfcOpenHouse has no IfcSpace, which the user is told.
 TEST(Gui, OpensEveryIfcFile) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const std::filesystem::path dir = std::filesystem::path(LUXPLAN_SHARED_DATA_DIR) / "ifc";
   ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
   int opened = 0;

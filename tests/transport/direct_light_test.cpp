@@ -9,6 +9,7 @@
 #include "luxplan/photometry/photometry.h"
 #include "luxplan/transport/solids.h"
 #include "scene_builders.h"
+#include "../shared_data.h"
 
 namespace luxplan::transport {
 namespace {
@@ -120,6 +121,7 @@ TEST(DirectLight, BlackRoomReceivesTheWholeFluxOfAnIsotropicSource) {
 }
 
 TEST(DirectLight, BlackRoomReceivesTheFluxOfAMeasuredDownlight) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   photometry::Photometry p = photometry::readFile(LUXPLAN_SHARED_DATA_DIR "/ldt/sample_05.ldt");
   const double flux = p.flux();
   // Off-centre, tilted and spun: what leaves the luminaire still all lands on the room.
