@@ -79,7 +79,10 @@ luxplan_add_test_binary(optimize_tests
 
 luxplan_add_test_binary(study_tests
   SOURCES study/study_test.cpp study/room_selection_test.cpp study/interreflection_reference_test.cpp
+          study/count_search_test.cpp
   LIBS luxplan::study nlohmann_json::nlohmann_json)
+# The count search's test reaches the study's private header (src/study/src/count_search.h).
+target_include_directories(study_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/study/src")
 add_dependencies(study_tests luxplan)
 
 # The GUI: driven under xvfb-run (QT_QPA_PLATFORM=offscreen cannot create a GL context). One

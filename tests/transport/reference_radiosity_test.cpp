@@ -16,6 +16,7 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <numeric>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -359,6 +360,8 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopy) {
   const LightAdaptiveResult again =
       solveAndGatherForLight(model, scaled(direct, 1.05), s_probes, brighterProbes, Progress::none(), &cache);
   EXPECT_EQ(cache.hits, 1);
+  EXPECT_EQ(cache.gather.hits, 1);  // the final gather's weights served too
+  EXPECT_LT(again.gatherRays, first.gatherRays);
   const LightAdaptiveResult fresh =
       solveAndGatherForLight(model, scaled(direct, 1.05), s_probes, brighterProbes, Progress::none());
   EXPECT_EQ(again.refinement.links, fresh.refinement.links);
@@ -374,6 +377,57 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopy) {
   solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, 8.0), Progress::none(), &cache);
   EXPECT_EQ(cache.hits, 1);
   EXPECT_NE(cache.shares, shares);
+}
+
+TEST_F(TwoRoomScene, AGatherKeptAsWeightsServesASolutionDarkWhereItWasDark) {
+  RadiositySettings settings;
+  settings.patchSize = kKeyPatchSize;
+  const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
+  const RadiositySolution lit = solveRadiosity(model, patchDirectIrradiance(model, s_luminaires, Progress::none()),
+                                               Progress::none());
+  const std::vector<GatherPoint> points(s_probes.begin(), s_probes.end());
+  const std::vector<double> walked = gatherIrradiance(model, lit, points, Progress::none());
+  GatherCache cache;
+  std::uint64_t rays = 0;
+  EXPECT_EQ(gatherIrradiance(model, lit, points, Progress::none(), &rays, &cache), walked);
+  EXPECT_GT(rays, 0u);
+  EXPECT_EQ(cache.hits, 0);
+
+  // 5 % brighter: from the weights, without a ray, bit for bit what the walk gives.
+  RadiositySolution brighter = lit;
+  for (double& b : brighter.radiosity) b *= 1.05;
+  EXPECT_EQ(gatherIrradiance(model, brighter, points, Progress::none(), &rays, &cache),
+            gatherIrradiance(model, brighter, points, Progress::none()));
+  EXPECT_EQ(rays, 0u);
+  EXPECT_EQ(cache.hits, 1);
+
+  // Every other surface dark (its nodes' radiosity 0): dark where the lit one was dark, so
+  // served, and the dark surfaces add nothing.
+  RadiositySolution half = lit;
+  const Hierarchy& h = model.hierarchy();
+  for (std::uint32_t n = 0; n < h.nodes().size(); ++n)
+    if (h.node(n).region % 2 == 0) half.radiosity[n] = 0;
+  const std::vector<double> halfWalked = gatherIrradiance(model, half, points, Progress::none());
+  EXPECT_EQ(gatherIrradiance(model, half, points, Progress::none(), &rays, &cache), halfWalked);
+  EXPECT_EQ(cache.hits, 2);
+  double lost = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) lost += walked[k] - halfWalked[k];
+  EXPECT_GT(lost, 0.1 * std::accumulate(walked.begin(), walked.end(), 0.0));
+
+  // Stored from the half-dark solution, the weights skip those surfaces: the lit one is walked.
+  GatherCache halfCache;
+  gatherIrradiance(model, half, points, Progress::none(), nullptr, &halfCache);
+  EXPECT_EQ(gatherIrradiance(model, lit, points, Progress::none(), &rays, &halfCache), walked);
+  EXPECT_GT(rays, 0u);
+  EXPECT_EQ(halfCache.hits, 0);
+
+  // Other points (one oracle area doubled) are walked too.
+  std::vector<GatherPoint> other = points;
+  other.front().oracleArea *= 2;
+  EXPECT_EQ(gatherIrradiance(model, lit, other, Progress::none(), &rays, &cache),
+            gatherIrradiance(model, lit, other, Progress::none()));
+  EXPECT_GT(rays, 0u);
+  EXPECT_EQ(cache.hits, 2);
 }
 
 TEST_F(TwoRoomScene, ErrorSplitsIntoSolveAndGather) {

@@ -280,8 +280,83 @@ RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double
   return solution;
 }
 
+namespace {
+
+bool samePoints(std::span<const GatherPoint> a, std::span<const GatherPoint> b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const GatherPoint& p, const GatherPoint& q) {
+    return p.position == q.position && p.normal == q.normal && p.oracleArea == q.oracleArea && p.room == q.room;
+  });
+}
+
+// The gather from the cache's weights where they were made at these points and every node they
+// skipped as dark is dark in `solution` too; else walked, its weights kept in the cache.
+std::vector<double> cachedGather(const RadiosityModel& model, const RadiositySolution& solution,
+                                 std::span<const GatherPoint> points, Progress& progress, GatherCache& cache,
+                                 std::uint64_t& rays) {
+  constexpr std::size_t kChunk = 256;
+  const std::vector<double>& b = solution.radiosity;
+  const std::size_t chunks = (points.size() + kChunk - 1) / kChunk;
+  std::vector<double> irradiance(points.size(), 0.0);
+  bool hit = cache.dark.size() == b.size() && cache.chunks.size() == chunks && samePoints(cache.points, points);
+  for (std::size_t q = 0; hit && q < b.size(); ++q) hit = !cache.dark[q] || b[q] <= 0;
+  if (hit) {
+    ++cache.hits;
+    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+      const GatherCache::Chunk& chunk = cache.chunks[c];
+      for (std::size_t i = 0; i + 1 < chunk.start.size(); ++i) {
+        double e = 0;
+        for (std::uint32_t k = chunk.start[i]; k < chunk.start[i + 1]; ++k) e += chunk.weight[k] * b[chunk.node[k]];
+        irradiance[c * kChunk + i] = e;
+      }
+    });
+    progress.check();
+    return irradiance;
+  }
+  cache.chunks.clear();
+  cache.points.clear();
+  std::vector<GatherCache::Chunk> gather(chunks);
+  tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+    progress.check();
+    GatherScratch scratch;
+    std::uint64_t& localRays = rayCount.local();
+    GatherCache::Chunk& chunk = gather[c];
+    chunk.start.push_back(0);
+    for (std::size_t i = c * kChunk; i < std::min(points.size(), (c + 1) * kChunk); ++i) {
+      double e = 0;
+      walkGatherPoint(
+          model, points[i], scratch, localRays, [&](std::uint32_t q) { return b[q] <= 0; },
+          [&](std::uint32_t q, double weight) {
+            e += weight * b[q];
+            chunk.node.push_back(q);
+            chunk.weight.push_back(weight);
+          });
+      irradiance[i] = e;
+      chunk.start.push_back(static_cast<std::uint32_t>(chunk.node.size()));
+    }
+    chunk.node.shrink_to_fit();
+    chunk.weight.shrink_to_fit();
+  });
+  progress.check();
+  rays += rayCount.combine(std::plus<>());
+  cache.chunks = std::move(gather);
+  cache.points.assign(points.begin(), points.end());
+  cache.dark.assign(b.size(), false);
+  for (std::size_t q = 0; q < b.size(); ++q) cache.dark[q] = b[q] <= 0;
+  return irradiance;
+}
+
+}  // namespace
+
 std::vector<double> gatherIrradiance(const RadiosityModel& model, const RadiositySolution& solution,
-                                     std::span<const GatherPoint> points, Progress& progress, std::uint64_t* rays) {
+                                     std::span<const GatherPoint> points, Progress& progress, std::uint64_t* rays,
+                                     GatherCache* cache) {
+  if (cache) {
+    std::uint64_t cast = 0;
+    std::vector<double> e = cachedGather(model, solution, points, progress, *cache, cast);
+    if (rays) *rays = cast;
+    return e;
+  }
   std::vector<double> irradiance(points.size(), 0.0);
   tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
@@ -310,10 +385,10 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   const std::vector<double> direct = patchDirect;
   result.solution = solveRadiosity(model, std::move(patchDirect), progress);
   result.refinement.links = model.links().size();
-  auto gather = [&](std::span<const GatherPoint> at) {
+  auto gather = [&](std::span<const GatherPoint> at, GatherCache* kept = nullptr) {
     const auto start = Clock::now();
     std::uint64_t rays = 0;
-    std::vector<double> e = gatherIrradiance(model, result.solution, at, progress, &rays);
+    std::vector<double> e = gatherIrradiance(model, result.solution, at, progress, &rays, kept);
     result.gatherRays += rays;
     result.gatherSeconds += std::chrono::duration<double>(Clock::now() - start).count();
     return e;
@@ -420,7 +495,7 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   std::vector<GatherPoint> refined(points.begin(), points.end());
   for (std::size_t r = 0; r < pointsOf.size(); ++r)
     for (std::size_t i : pointsOf[r]) refined[i].oracleArea *= std::max(1.0, roomShare[r] * s.epsilon / s.lightEpsilon);
-  result.irradiance = gather(refined);
+  result.irradiance = gather(refined, cache ? &cache->gather : nullptr);
   result.points = std::move(refined);
   return result;
 }

@@ -23,6 +23,7 @@
 #include "luxplan/io/json_file.h"
 #include "luxplan/study/room_selection.h"
 #include "luxplan/transport/direct_light.h"
+#include "count_search.h"
 
 namespace luxplan::study {
 namespace {
@@ -236,37 +237,22 @@ struct RoomSearch {
     return d;
   }
 
-  // The count search of room r against `background`: from `from` lights, 1, 2, 4, ... more while
-  // it fails (up to most[r]), then bisection between the most lights known to fail and the
-  // fewest known to pass, never below `lowest`: about 2 log2(most) designs, whatever the count.
+  // The count search of room r against `background` (detail::searchCount), never below
+  // `lowest` nor above most[r]. A 140-light open-plan room, short of its U0 and not its Em, takes
+  // 14 designs; a room short of its Em from the lumen method's count (a tall room, a dark one)
+  // goes to about the count it needs at once.
   Room searchRoom(std::size_t r, const Eigen::VectorXd& background, int from, int lowest) {
     const auto started = Clock::now();
-    int n = std::clamp(from, std::max(1, lowest), most[r]);
-    int failing = std::max(0, lowest - 1);  // the most lights known to fail (or not allowed)
-    std::vector<int> counts{n};
-    Room best = trial(r, n, background, false);
-    for (int step = 1; !best.pass && n < most[r]; step *= 2) {
-      failing = n;
-      n = std::min(most[r], n + step);
-      counts.push_back(n);
-      best = trial(r, n, background, false);
-    }
-    while (best.pass && n - 1 > failing) {
-      const int middle = failing + (n - failing) / 2;
-      counts.push_back(middle);
-      Room fewer = trial(r, middle, background, false);
-      if (fewer.pass) {
-        n = middle;
-        best = std::move(fewer);
-      } else {
-        failing = middle;
-      }
-    }
+    detail::CountSearch<Room> found = detail::searchCount<Room>(
+        from, lowest, most[r], settings.rooms[r].em, [&](int n) { return trial(r, n, background, false); });
+    Room& best = found.best;
+    const int n = found.lights;
+    const std::vector<int>& counts = found.counts;
     std::string verdict = best.pass ? "passes" : "fails";
     if (!best.pass) verdict += " at the most lights the search gives it: " + whyFails(r, best);
     say(fmt::format("  {}: {} light{} ({} by the operator: Em {:.0f} lx, U0 {:.2f}; tried {}) in {:.1f} s", names[r], n,
                     n == 1 ? "" : "s", verdict, best.em, best.u0, fmt::join(counts, ", "), since(started)));
-    return best;
+    return std::move(best);
   }
 
   // Why room r fails with the design `d` at its most lights.

@@ -203,11 +203,30 @@ struct GatherPoint {
   std::int32_t room = -1;      ///< room of the point for culling (−1: no culling)
 };
 
+/// A point gather kept as weights, E_i = Σ weight · B(node) in the walk's order, in chunks of
+/// consecutive points; with the points it was made at and the nodes it skipped as dark (B ≤ 0).
+/// The walk depends on the points and on which nodes are dark alone, not on the links or the
+/// light: a solution dark at least where this one was gathers the same sums from the weights,
+/// bit for bit, without a ray (a dark node's subtree adds 0 either way: B ≥ 0, and a node's B
+/// is its children's mean). 12 bytes a weight: the 99-room building's 11,113 grid points, 108 MB.
+struct GatherCache {
+  struct Chunk {
+    std::vector<std::uint32_t> start;  ///< per point of the chunk, into node and weight; one more
+    std::vector<std::uint32_t> node;
+    std::vector<double> weight;
+  };
+  std::vector<GatherPoint> points;
+  std::vector<Chunk> chunks;
+  std::vector<bool> dark;
+  int hits = 0;  ///< gathers served from the weights
+};
+
 /// Indirect irradiance in lx at each point from the solution, with point-to-node links refined by
 /// the same oracle and visibility rays. Points are transparent. `rays` counts the rays cast.
+/// With `cache`: from its weights where they serve (GatherCache), else walked and kept in it.
 std::vector<double> gatherIrradiance(const RadiosityModel& model, const RadiositySolution& solution,
                                      std::span<const GatherPoint> points, Progress& progress,
-                                     std::uint64_t* rays = nullptr);
+                                     std::uint64_t* rays = nullptr, GatherCache* cache = nullptr);
 
 /// Interreflected light at points for one lighting, with the links and the gather refined for
 /// it (RadiositySettings::lightEpsilon).
@@ -231,6 +250,8 @@ struct LightRefinementCache {
   std::optional<LinkGraph> links;   ///< nullopt: the refinement split nothing
   LightRefinementStats refinement;  ///< of the refinement that made `links`
   int hits = 0;                     ///< refinements saved
+
+  GatherCache gather;  ///< of the last final gather
 };
 
 /// Solves on the model's links; from a first gather at up to 64 points per room, the share s of
