@@ -721,10 +721,14 @@ int scaleToTargets(const transport::TransportOperator& op, DesignResult& result,
 
 namespace {
 
-// The refinement with the cost's room terms given (a room's problem adds its background).
+// The refinement with the cost's room terms given (a room's problem adds its background), on
+// the samples [first, last): `goal` and the terms' rows are those rows, the result's
+// illuminance is at every sample.
 DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
                         const RoomTerms& terms, const std::vector<Vec3>& start,
-                        const std::vector<std::int32_t>& rooms, bool hybrid) {
+                        const std::vector<std::int32_t>& rooms, bool hybrid, std::size_t first, std::size_t last) {
+  LUXPLAN_CHECK(first <= last && last <= op.samples().size() &&
+                static_cast<std::size_t>(goal.target.size()) == last - first);
   const auto t0 = Clock::now();
   const Eigen::VectorXd sqrtW = goal.weight.cwiseMax(0.0).cwiseSqrt();
   const Eigen::VectorXd b = sqrtW.cwiseProduct(goal.target);
@@ -756,7 +760,7 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
   // The emittances from the coarse fit start the non-hybrid variant.
   Eigen::VectorXd startEmittance;
   {
-    const Eigen::MatrixXd m = op.evaluate(start);
+    const Eigen::MatrixXd m = op.evaluate(start, first, last);
     const Eigen::MatrixXd a = sqrtW.asDiagonal() * m;
     startEmittance = nnls(a, b, upperBounds(static_cast<int>(k), s.maxEmittance)).x;
   }
@@ -765,7 +769,7 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
     if (s.allowed)
       for (std::size_t j = 0; j < k; ++j)
         if (!s.allowed(p[j], rooms[j])) return 10.0 + best;  // outside free space: much worse
-    const Eigen::MatrixXd a = sqrtW.asDiagonal() * op.evaluate(p);
+    const Eigen::MatrixXd a = sqrtW.asDiagonal() * op.evaluate(p, first, last);
     Eigen::VectorXd emittance;
     double error = 0;
     if (hybrid) {
@@ -819,7 +823,7 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
     // No evaluated layout was allowed (not even the start): the coarse one stands.
     bestPositions = start;
     bestEmittance = startEmittance;
-    const Eigen::MatrixXd a = sqrtW.asDiagonal() * op.evaluate(start);
+    const Eigen::MatrixXd a = sqrtW.asDiagonal() * op.evaluate(start, first, last);
     bestError = (a * startEmittance - b).norm() / bNorm;
     best = costOf(bestError, a, startEmittance);
   }
@@ -880,7 +884,7 @@ void adoptRefinement(DesignResult& result, DesignResult refined) {
 
 DesignResult refineLayout(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
                           const std::vector<Vec3>& start, const std::vector<std::int32_t>& rooms, bool hybrid) {
-  return refineWith(op, goal, s, costTerms(op, goal, s), start, rooms, hybrid);
+  return refineWith(op, goal, s, costTerms(op, goal, s), start, rooms, hybrid, 0, op.samples().size());
 }
 
 DesignResult design(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
@@ -1050,17 +1054,24 @@ DesignResult designPart(const transport::TransportOperator& op, const Goal& goal
   for (std::uint32_t c : local) result.cells.push_back(w.cell[c]);
   placeCells(cs, result);
   if (s.refine && s.method != Method::Uniform) {
-    // The same problem on every sample, for op.evaluate(): weight and goal outside the room 0.
-    Goal masked{Eigen::VectorXd::Zero(goal.target.size()), Eigen::VectorXd::Zero(goal.weight.size())};
-    RoomTerms full = terms;
-    full.samples[room].clear();
-    full.offset = background;
+    // The same problem on the room's samples (consecutive, as the operator orders them; those
+    // of weight 0 among them count 0): each step evaluates the room's rows alone, not the
+    // building's (the 99-room building's refinement took 64 s over every sample).
+    const auto lo = static_cast<std::size_t>(rows.front()), hi = static_cast<std::size_t>(rows.back()) + 1;
+    for (std::size_t k = lo; k < hi; ++k) LUXPLAN_CHECK(op.samples()[k].room == static_cast<std::int32_t>(room));
+    const auto span = static_cast<Eigen::Index>(hi - lo);
+    Goal masked{Eigen::VectorXd::Zero(span), Eigen::VectorXd::Zero(span)};
+    RoomTerms onRows = terms;
+    onRows.samples[room].clear();
+    onRows.offset = background.segment(static_cast<Eigen::Index>(lo), span);
     for (Eigen::Index i : rows) {
-      masked.weight[i] = goal.weight[i];
-      masked.target[i] = std::max(0.0, goal.target[i] - background[i]);
-      full.samples[room].push_back(i);
+      const Eigen::Index k = i - static_cast<Eigen::Index>(lo);
+      masked.weight[k] = goal.weight[i];
+      masked.target[k] = std::max(0.0, goal.target[i] - background[i]);
+      onRows.samples[room].push_back(k);
     }
-    adoptRefinement(result, refineWith(op, masked, rs, full, result.positions, result.rooms, s.hybridRefinement));
+    adoptRefinement(result,
+                    refineWith(op, masked, rs, onRows, result.positions, result.rooms, s.hybridRefinement, lo, hi));
   }
   if (!scale) return result;
   scaleToTargets(op, result, s, background);

@@ -187,6 +187,39 @@ TEST_F(OperatorScene, EvaluateAtCandidatesReproducesTheirColumns) {
   }
 }
 
+TEST_F(OperatorScene, EvaluateOnARangeOfSamplesIsThoseRowsOfTheWhole) {
+  // What a room's refinement evaluates at every step: its rows alone, equal to the same rows of
+  // the whole evaluation (dense and low-rank importance; a range inside room 1, one across the
+  // rooms, one empty). Off-grid positions, one in each room.
+  std::size_t firstOfRoom1 = 0;
+  while (s_samples[firstOfRoom1].room == 0) ++firstOfRoom1;
+  const std::vector<Vec3> positions{Vec3(1.17, 1.43, 2.4), Vec3(5.31, 0.87, 2.45)};
+  for (double tolerance : {0.0, OperatorSettings{}.importanceTolerance}) {
+    const TransportOperator op = build(0.02, tolerance);
+    if (tolerance > 0) {
+      ASSERT_GT(op.stats().lowRankBlocks, 0u);  // the clipped low-rank products too
+    }
+    const Eigen::MatrixXd whole = op.evaluate(positions);
+    ASSERT_GT(whole.minCoeff(), 0.0);  // each light reaches every sample, directly or not
+    for (const auto& [first, last] : std::vector<std::pair<std::size_t, std::size_t>>{
+             {firstOfRoom1 + 3, s_samples.size() - 2}, {firstOfRoom1 - 5, firstOfRoom1 + 7}, {4, 4}}) {
+      const Eigen::MatrixXd part = op.evaluate(positions, first, last);
+      ASSERT_EQ(part.rows(), static_cast<Eigen::Index>(last - first));
+      ASSERT_EQ(part.cols(), whole.cols());
+      if (part.size() == 0) continue;
+      const auto rows = static_cast<Eigen::Index>(last - first);
+      EXPECT_LE((part - whole.middleRows(static_cast<Eigen::Index>(first), rows)).cwiseAbs().maxCoeff(),
+                1e-12 * whole.maxCoeff())
+          << "tolerance " << tolerance << ", samples " << first << " to " << last;
+      EXPECT_LE((op.evaluateDirect(positions, first, last) -
+                 op.evaluateDirect(positions).middleRows(static_cast<Eigen::Index>(first), rows))
+                    .cwiseAbs()
+                    .maxCoeff(),
+                0.0);
+    }
+  }
+}
+
 TEST_F(OperatorScene, BlockedProductsEqualDenseProducts) {
   const TransportOperator op = build(0.02);
   const Eigen::MatrixXd dense = op.matrix().dense();

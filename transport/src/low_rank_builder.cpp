@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "luxplan/core/error.h"
 
@@ -157,6 +160,17 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
   }
 }
 
+namespace {
+
+// Returns the allocator's free memory to the system (glibc keeps it for reuse otherwise).
+void releaseFreedMemory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
+
+}  // namespace
+
 LowRankBlocks LowRankBuilder::finish() {
   std::vector<LowRankBlocks::Block> blocks;
   std::vector<float> basis, coefficients;
@@ -168,6 +182,8 @@ LowRankBlocks LowRankBuilder::finish() {
     basisSize += state->nodes * state->rank;
     coefficientSize += state->coefficients.size() * state->rank;
   }
+  constexpr std::size_t kTrimBytes = std::size_t{64} << 20;
+  std::size_t freed = 0;
   basis.reserve(basisSize);
   coefficients.reserve(coefficientSize);
   blocks.reserve(m_states.size());
@@ -184,15 +200,26 @@ LowRankBlocks LowRankBuilder::finish() {
     basis.resize(base + n * r);
     for (std::size_t k = 0; k < r; ++k)
       for (std::size_t i = 0; i < n; ++i) basis[base + i * r + k] = state.basis[k * n + i] * sqrtArea[i];
+    freed += state.basis.capacity() * sizeof(float);
     state.basis = {};
     for (std::vector<float>& c : state.coefficients) {
       LUXPLAN_CHECK(c.size() <= r);
       c.resize(r, 0.0f);  // directions added after its batch
       coefficients.insert(coefficients.end(), c.begin(), c.end());
+      freed += c.capacity() * sizeof(float);
       c = {};
+    }
+    m_states[b].reset();
+    // What is freed goes back to the system as the copy grows, not at the end: the allocator
+    // keeps freed blocks of this size for reuse, and the state and its copy each held ~0.6 GB
+    // at the 99-room building's peak.
+    if (freed > kTrimBytes) {
+      releaseFreedMemory();
+      freed = 0;
     }
   }
   m_states.clear();
+  releaseFreedMemory();
   return LowRankBlocks::fromParts(m_sampleStart, m_nodeStart, std::move(blocks), std::move(basis),
                                   std::move(coefficients));
 }

@@ -603,7 +603,13 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
 }
 
 void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links,
-                                    Eigen::Ref<Eigen::VectorXd> column) const {
+                                    Eigen::Ref<Eigen::VectorXd> column, std::size_t first) const {
+  // Rows [first, last) of the samples; a stored segment is clipped to them.
+  const std::size_t last = first + static_cast<std::size_t>(column.size());
+  auto clip = [&](std::size_t begin, std::size_t count, auto&& add) {
+    const std::size_t from = std::max(begin, first), to = std::min(begin + count, last);
+    if (from < to) add(from - begin, from - first, to - from);
+  };
   // Low-rank blocks: Σ_q W(q, s) L(q) = coefficients(s) · Σ_q basis(q) L(q), the sum over the
   // links first (z, per block), then one short dot product per sample.
   thread_local std::vector<double> z;
@@ -614,13 +620,16 @@ void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, d
   }
   for (const auto& [q, e] : links) {
     const std::size_t row = m_nodeRow[q];
-    m_WT.forEachSegment(row, [&, e = e](std::size_t first, const float* values, std::size_t count) {
-      column.segment(static_cast<Eigen::Index>(first), static_cast<Eigen::Index>(count)) +=
-          e * Eigen::Map<const Eigen::VectorXf>(values, static_cast<Eigen::Index>(count)).cast<double>();
+    m_WT.forEachSegment(row, [&, e = e](std::size_t begin, const float* values, std::size_t count) {
+      clip(begin, count, [&](std::size_t in, std::size_t out, std::size_t n) {
+        column.segment(static_cast<Eigen::Index>(out), static_cast<Eigen::Index>(n)) +=
+            e * Eigen::Map<const Eigen::VectorXf>(values + in, static_cast<Eigen::Index>(n)).cast<double>();
+      });
     });
     if (m_WL.empty()) continue;
     for (std::uint32_t b : m_WL.blocksOfRow(row)) {
       const LowRankBlocks::Block& block = m_WL.blocks()[b];
+      if (m_WL.sampleStart()[block.sampleGroup + 1] <= first || m_WL.sampleStart()[block.sampleGroup] >= last) continue;
       const float* u = m_WL.basisRow(b, row);
       double* zb = z.data() + block.rankOffset;
       for (std::size_t k = 0; k < block.rank; ++k) zb[k] += e * u[k];
@@ -632,10 +641,11 @@ void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, d
     const LowRankBlocks::Block& block = m_WL.blocks()[b];
     const auto r = static_cast<Eigen::Index>(block.rank);
     const std::size_t s0 = m_WL.sampleStart()[block.sampleGroup], s1 = m_WL.sampleStart()[block.sampleGroup + 1];
-    const Eigen::Map<const Eigen::MatrixXf> c(m_WL.coefficients(b, s0), r, static_cast<Eigen::Index>(s1 - s0));
     const Eigen::VectorXf zb = Eigen::Map<const Eigen::VectorXd>(z.data() + block.rankOffset, r).cast<float>();
-    column.segment(static_cast<Eigen::Index>(s0), static_cast<Eigen::Index>(s1 - s0)) +=
-        (c.transpose() * zb).cast<double>();
+    clip(s0, s1 - s0, [&](std::size_t in, std::size_t out, std::size_t n) {
+      const Eigen::Map<const Eigen::MatrixXf> c(m_WL.coefficients(b, s0 + in), r, static_cast<Eigen::Index>(n));
+      column.segment(static_cast<Eigen::Index>(out), static_cast<Eigen::Index>(n)) += (c.transpose() * zb).cast<double>();
+    });
   }
 }
 
@@ -653,36 +663,39 @@ std::int32_t TransportOperator::roomOf(const Vec3& position) const {
   return room;
 }
 
-Eigen::MatrixXd TransportOperator::evaluateDirect(std::span<const Vec3> positions) const {
-  Eigen::MatrixXd result = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m_samples.size()),
+Eigen::MatrixXd TransportOperator::evaluateDirect(std::span<const Vec3> positions, std::size_t first,
+                                                  std::size_t last) const {
+  LUXPLAN_CHECK(first <= last && last <= m_samples.size());
+  Eigen::MatrixXd result = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(last - first),
                                                  static_cast<Eigen::Index>(positions.size()));
   for (std::size_t j = 0; j < positions.size(); ++j) {
     const Luminaire lum = m_luminaire.at(positions[j]);
     const std::size_t group = groupOf(roomOf(positions[j]));
-    for (std::size_t s = 0; s < m_samples.size(); ++s) {
+    for (std::size_t s = first; s < last; ++s) {
       if (!m_interact[groupOf(m_samples[s].room)][group]) continue;
-      result(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(j)) =
+      result(static_cast<Eigen::Index>(s - first), static_cast<Eigen::Index>(j)) =
           directIlluminance(lum, SamplePoint{m_samples[s].position, m_samples[s].normal}, m_model->caster());
     }
   }
   return result;
 }
 
-Eigen::MatrixXd TransportOperator::evaluate(std::span<const Vec3> positions) const {
-  Eigen::MatrixXd result = evaluateDirect(positions);
+Eigen::MatrixXd TransportOperator::evaluate(std::span<const Vec3> positions, std::size_t first,
+                                            std::size_t last) const {
+  Eigen::MatrixXd result = evaluateDirect(positions, first, last);
   std::vector<std::pair<std::uint32_t, double>> links;
-  Eigen::VectorXd column(static_cast<Eigen::Index>(m_samples.size()));
+  Eigen::VectorXd column(static_cast<Eigen::Index>(last - first));
   for (std::size_t j = 0; j < positions.size(); ++j) {
     const std::int32_t room = roomOf(positions[j]);
     std::uint64_t rays = 0;
     links.clear();
     lightLinks(m_luminaire.at(positions[j]), room, links, rays);
     column.setZero();
-    addIndirect(links, column);
+    addIndirect(links, column, first);
     const std::size_t group = groupOf(room);
-    for (std::size_t s = 0; s < m_samples.size(); ++s)
+    for (std::size_t s = first; s < last; ++s)
       if (m_interact[groupOf(m_samples[s].room)][group])
-        result(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(j)) += column[static_cast<Eigen::Index>(s)];
+        result(static_cast<Eigen::Index>(s - first), static_cast<Eigen::Index>(j)) += column[static_cast<Eigen::Index>(s - first)];
   }
   return result;
 }

@@ -188,9 +188,15 @@ class TransportOperator {
   /// Columns for luminaires at arbitrary `positions` (not on the grid; their room is the one
   /// whose volume contains them, or the nearest candidate's): direct exact, indirect from
   /// their light-to-node links and W. samples × positions.
-  Eigen::MatrixXd evaluate(std::span<const Vec3> positions) const;
+  Eigen::MatrixXd evaluate(std::span<const Vec3> positions) const { return evaluate(positions, 0, m_samples.size()); }
+  /// The rows of samples [first, last) alone: (last − first) × positions, what a room's
+  /// refinement evaluates at every step (its samples are consecutive).
+  Eigen::MatrixXd evaluate(std::span<const Vec3> positions, std::size_t first, std::size_t last) const;
   /// The direct part alone, for tests.
-  Eigen::MatrixXd evaluateDirect(std::span<const Vec3> positions) const;
+  Eigen::MatrixXd evaluateDirect(std::span<const Vec3> positions) const {
+    return evaluateDirect(positions, 0, m_samples.size());
+  }
+  Eigen::MatrixXd evaluateDirect(std::span<const Vec3> positions, std::size_t first, std::size_t last) const;
 
   /// Importance W(q, s) of every node q for sample `s` (dense, zero outside stored blocks).
   Eigen::VectorXd importance(std::size_t s) const;
@@ -215,8 +221,9 @@ class TransportOperator {
   /// Light-to-node links of a luminaire: (node, mean direct irradiance on it in lx).
   void lightLinks(const Luminaire& luminaire, std::int32_t room, std::vector<std::pair<std::uint32_t, double>>& links,
                   std::uint64_t& rays) const;
-  /// Adds Σ_q W(q, ·) L(q) over `links` into `column` (dense over samples).
-  void addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links, Eigen::Ref<Eigen::VectorXd> column) const;
+  /// Adds Σ_q W(q, ·) L(q) over `links` into `column`: rows of samples [first, first + size).
+  void addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links, Eigen::Ref<Eigen::VectorXd> column,
+                   std::size_t first = 0) const;
   std::int32_t roomOf(const Vec3& position) const;
   void buildImportance(Progress& progress);
   void fillStats();
