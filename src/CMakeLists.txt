@@ -17,6 +17,7 @@ configure_file(photometry/default_luminaire.cpp.in
 add_library(luxplan_core
   core/error.cpp
   core/geometry.cpp
+  core/memory.cpp
   core/progress.cpp
   core/scene.cpp
   core/text.cpp

@@ -177,23 +177,29 @@ TEST_F(OperatorScene, ColumnsEqualAForwardAnalysisOfOneLuminaire) {
 }
 
 TEST_F(OperatorScene, EvaluateAtCandidatesReproducesTheirColumns) {
+  // At a candidate, evaluate() takes its stored column; a micrometre off one, it computes the
+  // column from the light's links and W, as T was computed: the same within float storage and
+  // the micrometre.
   const TransportOperator op = build(0.02);
-  const std::vector<Vec3> positions{s_candidates.positions[1], s_candidates.positions.back()};
-  const Eigen::MatrixXd columns = op.evaluate(positions);
-  for (std::size_t j = 0; j < positions.size(); ++j) {
+  const std::vector<Vec3> at{s_candidates.positions[1], s_candidates.positions.back()};
+  const std::vector<Vec3> off{at[0] + Vec3(1e-6, 0, 0), at[1] + Vec3(0, -1e-6, 0)};
+  const Eigen::MatrixXd stored = op.evaluate(at), computed = op.evaluate(off);
+  for (std::size_t j = 0; j < at.size(); ++j) {
     const std::size_t c = j == 0 ? 1 : s_candidates.size() - 1;
-    const Eigen::VectorXd stored = op.matrix().denseColumn(c);
-    EXPECT_LT((columns.col(static_cast<Eigen::Index>(j)) - stored).cwiseAbs().maxCoeff(), 1e-4 * stored.maxCoeff());
+    const Eigen::VectorXd column = op.matrix().denseColumn(c);
+    EXPECT_EQ(stored.col(static_cast<Eigen::Index>(j)), column);
+    EXPECT_LT((computed.col(static_cast<Eigen::Index>(j)) - column).cwiseAbs().maxCoeff(), 1e-4 * column.maxCoeff());
   }
 }
 
 TEST_F(OperatorScene, EvaluateOnARangeOfSamplesIsThoseRowsOfTheWhole) {
   // What a room's refinement evaluates at every step: its rows alone, equal to the same rows of
   // the whole evaluation (dense and low-rank importance; a range inside room 1, one across the
-  // rooms, one empty). Off-grid positions, one in each room.
+  // rooms, one empty). Off-grid positions, one in each room, and two candidates (stored columns).
   std::size_t firstOfRoom1 = 0;
   while (s_samples[firstOfRoom1].room == 0) ++firstOfRoom1;
-  const std::vector<Vec3> positions{Vec3(1.17, 1.43, 2.4), Vec3(5.31, 0.87, 2.45)};
+  const std::vector<Vec3> positions{Vec3(1.17, 1.43, 2.4), Vec3(5.31, 0.87, 2.45), s_candidates.positions[3],
+                                    s_candidates.positions.back()};
   for (double tolerance : {0.0, OperatorSettings{}.importanceTolerance}) {
     const TransportOperator op = build(0.02, tolerance);
     if (tolerance > 0) {

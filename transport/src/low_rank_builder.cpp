@@ -4,11 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#if defined(__GLIBC__)
-#include <malloc.h>
-#endif
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/memory.h"
 
 namespace luxplan::transport {
 
@@ -159,17 +157,6 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
     k.insert(k.end(), added[static_cast<std::size_t>(j)].begin(), added[static_cast<std::size_t>(j)].end());
   }
 }
-
-namespace {
-
-// Returns the allocator's free memory to the system (glibc keeps it for reuse otherwise).
-void releaseFreedMemory() {
-#if defined(__GLIBC__)
-  malloc_trim(0);
-#endif
-}
-
-}  // namespace
 
 LowRankBlocks LowRankBuilder::finish() {
   std::vector<LowRankBlocks::Block> blocks;

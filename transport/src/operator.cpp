@@ -11,6 +11,8 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <numeric>
+#include <tuple>
 
 #include "luxplan/core/error.h"
 #include "luxplan/transport/direct_light.h"
@@ -271,6 +273,7 @@ TransportOperator::TransportOperator(const RadiosityModel& model, std::vector<Ga
   m_stats.lightLinkSeconds = lightSeconds * share;
   m_stats.productSeconds = productSeconds * share;
   fillStats();
+  indexCandidates();
   m_stats.totalSeconds = secondsSince(start);
 }
 
@@ -680,22 +683,69 @@ Eigen::MatrixXd TransportOperator::evaluateDirect(std::span<const Vec3> position
   return result;
 }
 
+namespace {
+
+bool before(const Vec3& a, const Vec3& b) {
+  return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+}
+
+}  // namespace
+
+void TransportOperator::indexCandidates() {
+  m_candidateOrder.resize(m_candidates.size());
+  std::iota(m_candidateOrder.begin(), m_candidateOrder.end(), 0u);
+  std::stable_sort(m_candidateOrder.begin(), m_candidateOrder.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return before(m_candidates.positions[a], m_candidates.positions[b]);
+  });
+}
+
+std::optional<std::size_t> TransportOperator::candidateAt(const Vec3& position) const {
+  const auto it = std::lower_bound(m_candidateOrder.begin(), m_candidateOrder.end(), position,
+                                   [&](std::uint32_t c, const Vec3& p) { return before(m_candidates.positions[c], p); });
+  if (it == m_candidateOrder.end() || m_candidates.positions[*it] != position) return std::nullopt;
+  return *it;
+}
+
 Eigen::MatrixXd TransportOperator::evaluate(std::span<const Vec3> positions, std::size_t first,
                                             std::size_t last) const {
-  Eigen::MatrixXd result = evaluateDirect(positions, first, last);
+  LUXPLAN_CHECK(first <= last && last <= m_samples.size());
+  // Positions at candidates (a design before its refinement is all of them) take their columns
+  // of T; the others are computed, direct first.
+  std::vector<Vec3> computed;
+  std::vector<Eigen::Index> computedColumn;
+  Eigen::MatrixXd result = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(last - first),
+                                                 static_cast<Eigen::Index>(positions.size()));
+  for (std::size_t j = 0; j < positions.size(); ++j) {
+    const std::optional<std::size_t> c = candidateAt(positions[j]);
+    if (!c) {
+      computed.push_back(positions[j]);
+      computedColumn.push_back(static_cast<Eigen::Index>(j));
+      continue;
+    }
+    m_T.forEachSegment(*c, [&](std::size_t begin, const float* values, std::size_t count) {
+      const std::size_t from = std::max(begin, first), to = std::min(begin + count, last);
+      for (std::size_t s = from; s < to; ++s)
+        result(static_cast<Eigen::Index>(s - first), static_cast<Eigen::Index>(j)) = values[s - begin];
+    });
+  }
+  if (computed.empty()) return result;
+  const Eigen::MatrixXd direct = evaluateDirect(computed, first, last);
+  for (std::size_t k = 0; k < computed.size(); ++k) result.col(computedColumn[k]) = direct.col(static_cast<Eigen::Index>(k));
   std::vector<std::pair<std::uint32_t, double>> links;
   Eigen::VectorXd column(static_cast<Eigen::Index>(last - first));
-  for (std::size_t j = 0; j < positions.size(); ++j) {
-    const std::int32_t room = roomOf(positions[j]);
+  for (std::size_t k = 0; k < computed.size(); ++k) {
+    const Vec3& position = computed[k];
+    const Eigen::Index j = computedColumn[k];
+    const std::int32_t room = roomOf(position);
     std::uint64_t rays = 0;
     links.clear();
-    lightLinks(m_luminaire.at(positions[j]), room, links, rays);
+    lightLinks(m_luminaire.at(position), room, links, rays);
     column.setZero();
     addIndirect(links, column, first);
     const std::size_t group = groupOf(room);
     for (std::size_t s = first; s < last; ++s)
       if (m_interact[groupOf(m_samples[s].room)][group])
-        result(static_cast<Eigen::Index>(s - first), static_cast<Eigen::Index>(j)) += column[static_cast<Eigen::Index>(s - first)];
+        result(static_cast<Eigen::Index>(s - first), j) += column[static_cast<Eigen::Index>(s - first)];
   }
   return result;
 }
@@ -934,6 +984,7 @@ std::optional<TransportOperator> TransportOperator::load(const std::filesystem::
     return std::nullopt;
   }
   op.fillStats();
+  op.indexCandidates();
   return op;
 }
 

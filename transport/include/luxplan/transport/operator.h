@@ -187,7 +187,8 @@ class TransportOperator {
 
   /// Columns for luminaires at arbitrary `positions` (not on the grid; their room is the one
   /// whose volume contains them, or the nearest candidate's): direct exact, indirect from
-  /// their light-to-node links and W. samples × positions.
+  /// their light-to-node links and W. samples × positions. A position exactly at a candidate
+  /// takes its column of T, which was computed so (stored in single precision).
   Eigen::MatrixXd evaluate(std::span<const Vec3> positions) const { return evaluate(positions, 0, m_samples.size()); }
   /// The rows of samples [first, last) alone: (last − first) × positions, what a room's
   /// refinement evaluates at every step (its samples are consecutive).
@@ -227,6 +228,9 @@ class TransportOperator {
   std::int32_t roomOf(const Vec3& position) const;
   void buildImportance(Progress& progress);
   void fillStats();
+  void indexCandidates();
+  /// The candidate at exactly `position`, if one is there.
+  std::optional<std::size_t> candidateAt(const Vec3& position) const;
 
   const RadiosityModel* m_model = nullptr;
   std::vector<GatherPoint> m_samples;
@@ -239,6 +243,7 @@ class TransportOperator {
   BlockMatrix m_WT;  // Wᵀ: samples × nodes (in m_nodeOrder), so a node's importance is a column
   LowRankBlocks m_WL;  // W's blocks between two rooms (absent from m_WT) unless the tolerance is 0
   BlockMatrix m_T;  // samples × candidates, lx per candidate at its own output
+  std::vector<std::uint32_t> m_candidateOrder;  // candidates by position (x, then y, then z)
   OperatorStats m_stats;
 };
 
