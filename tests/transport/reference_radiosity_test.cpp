@@ -379,6 +379,52 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopy) {
   EXPECT_NE(cache.shares, shares);
 }
 
+TEST_F(TwoRoomScene, DirectLightOfScaledLuminairesComesFromTheKeptParts) {
+  RadiositySettings settings;
+  settings.patchSize = kKeyPatchSize;
+  const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
+  auto near = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double most = 0, worst = 0;
+    for (std::size_t p = 0; p < a.size(); ++p) {
+      most = std::max(most, std::abs(b[p]));
+      worst = std::max(worst, std::abs(a[p] - b[p]));
+    }
+    return a.size() == b.size() && most > 0 && worst <= 1e-12 * most;
+  };
+  auto scaled = [](std::vector<Luminaire> lamps, std::vector<double> f) {
+    for (std::size_t j = 0; j < lamps.size(); ++j)
+      lamps[j].photometry = std::make_shared<const photometry::Photometry>(lamps[j].photometry->scaled(f[j]));
+    return lamps;
+  };
+  DirectLightCache cache;
+  EXPECT_TRUE(near(patchDirectIrradiance(model, s_luminaires, Progress::none(), &cache),
+                   patchDirectIrradiance(model, s_luminaires, Progress::none())));
+  EXPECT_EQ(cache.hits, 0);
+  ASSERT_FALSE(cache.parts.empty());
+
+  // Both lamps 5 % brighter, as a design's calibration scales them: every part scaled, no ray.
+  const std::vector<Luminaire> brighter = scaled(s_luminaires, {1.05, 1.05});
+  const int parts = static_cast<int>(cache.parts.size());
+  EXPECT_TRUE(near(patchDirectIrradiance(model, brighter, Progress::none(), &cache),
+                   patchDirectIrradiance(model, brighter, Progress::none())));
+  EXPECT_EQ(cache.hits, parts);
+
+  // Each lamp by another factor, one lamp moved, one lamp turned: whatever is served, the light
+  // is a fresh computation's.
+  const std::vector<Luminaire> uneven = scaled(brighter, {1.1, 0.9});
+  EXPECT_TRUE(near(patchDirectIrradiance(model, uneven, Progress::none(), &cache),
+                   patchDirectIrradiance(model, uneven, Progress::none())));
+  std::vector<Luminaire> moved = uneven;
+  moved[0].position += Vec3(0.3, 0, 0);
+  EXPECT_TRUE(near(patchDirectIrradiance(model, moved, Progress::none(), &cache),
+                   patchDirectIrradiance(model, moved, Progress::none())));
+  std::vector<Luminaire> turned = moved;
+  turned[0].spinDeg += 30;
+  turned[0].aim = Vec3(0.3, 0, -1).normalized();
+  EXPECT_TRUE(near(patchDirectIrradiance(model, turned, Progress::none(), &cache),
+                   patchDirectIrradiance(model, turned, Progress::none())));
+}
+
 TEST_F(TwoRoomScene, AGatherKeptAsWeightsServesASolutionDarkWhereItWasDark) {
   RadiositySettings settings;
   settings.patchSize = kKeyPatchSize;

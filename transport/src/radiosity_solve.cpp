@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <numbers>
 
 #include "luxplan/core/error.h"
@@ -171,8 +173,32 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
 
 }  // namespace
 
+namespace {
+
+// The factor by which `now` is `before` scaled, or NaN: the same place, aim and spin, and a
+// photometry whose every intensity is the other's times one factor (Photometry::scaled).
+double scaleOf(const Luminaire& now, const Luminaire& before) {
+  constexpr double kNot = std::numeric_limits<double>::quiet_NaN();
+  if (now.position != before.position || now.aim != before.aim || now.spinDeg != before.spinDeg) return kNot;
+  if (now.photometry == before.photometry) return 1.0;
+  const photometry::Photometry& a = *now.photometry;
+  const photometry::Photometry& b = *before.photometry;
+  if (!(b.flux() > 0) || a.symmetry() != b.symmetry() || a.cAngles() != b.cAngles() ||
+      a.gammaAngles() != b.gammaAngles() || a.candela().size() != b.candela().size())
+    return kNot;
+  const double f = a.flux() / b.flux();
+  for (std::size_t c = 0; c < a.candela().size(); ++c) {
+    if (a.candela()[c].size() != b.candela()[c].size()) return kNot;
+    for (std::size_t g = 0; g < a.candela()[c].size(); ++g)
+      if (std::abs(a.candela()[c][g] - f * b.candela()[c][g]) > 1e-12 * std::abs(f * b.candela()[c][g])) return kNot;
+  }
+  return std::isfinite(f) ? f : kNot;
+}
+
+}  // namespace
+
 std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,
-                                          Progress& progress) {
+                                          Progress& progress, DirectLightCache* cache) {
   const auto samples = model.directSamplePoints();
   const std::size_t patches = model.mesh().patchCount();
   const std::size_t perPatch = samples.size() / std::max<std::size_t>(1, patches);
@@ -188,29 +214,69 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
     patchesOf[static_cast<std::size_t>(regions[model.mesh().patchRegion[p]].room + 1)].push_back(p);
   std::vector<std::int32_t> luminaireRoom;
   for (const Luminaire& l : luminaires) luminaireRoom.push_back(model.roomAt(l.position));
+  // With a cache: each luminaire's factor against the cached lighting's (NaN: not a scaled copy).
+  std::vector<double> factor(luminaires.size(), std::numeric_limits<double>::quiet_NaN());
+  if (cache && cache->luminaires.size() == luminaires.size())
+    for (std::size_t j = 0; j < luminaires.size(); ++j) factor[j] = scaleOf(luminaires[j], cache->luminaires[j]);
+  std::map<std::pair<std::int32_t, std::int32_t>, std::vector<double>> parts;
   std::vector<double> patchDirect(patches, 0.0);
   std::size_t done = 0;
+  // The direct light of `lighting` on the patches of group g, averaged per patch.
+  auto light = [&](std::size_t g, const std::vector<Luminaire>& lighting) {
+    std::vector<SamplePoint> points;
+    points.reserve(patchesOf[g].size() * perPatch);
+    for (std::size_t p : patchesOf[g])
+      for (std::size_t k = 0; k < perPatch; ++k) points.push_back({samples[p * perPatch + k].first, samples[p * perPatch + k].second});
+    const std::vector<double> e = directIlluminance(lighting, points, model.caster(), Progress::none());
+    std::vector<double> mean(patchesOf[g].size());
+    for (std::size_t i = 0; i < patchesOf[g].size(); ++i) {
+      double sum = 0;
+      for (std::size_t k = 0; k < perPatch; ++k) sum += e[i * perPatch + k];
+      mean[i] = sum / static_cast<double>(perPatch);
+    }
+    return mean;
+  };
   for (std::size_t g = 0; g < patchesOf.size(); ++g) {
     if (patchesOf[g].empty()) continue;
     progress.check();
     const auto room = static_cast<std::int32_t>(g) - 1;
-    std::vector<Luminaire> lighting;
+    std::map<std::int32_t, std::vector<std::size_t>> byRoom;  // the luminaires lighting it, by their room
     for (std::size_t j = 0; j < luminaires.size(); ++j)
-      if (model.roomsMayInteract(luminaireRoom[j], room)) lighting.push_back(luminaires[j]);
-    if (!lighting.empty()) {
-      std::vector<SamplePoint> points;
-      points.reserve(patchesOf[g].size() * perPatch);
-      for (std::size_t p : patchesOf[g])
-        for (std::size_t k = 0; k < perPatch; ++k) points.push_back({samples[p * perPatch + k].first, samples[p * perPatch + k].second});
-      const std::vector<double> e = directIlluminance(lighting, points, model.caster(), Progress::none());
-      for (std::size_t i = 0; i < patchesOf[g].size(); ++i) {
-        double sum = 0;
-        for (std::size_t k = 0; k < perPatch; ++k) sum += e[i * perPatch + k];
-        patchDirect[patchesOf[g][i]] = sum / static_cast<double>(perPatch);
+      if (model.roomsMayInteract(luminaireRoom[j], room)) byRoom[luminaireRoom[j]].push_back(j);
+    if (!byRoom.empty() && !cache) {
+      std::vector<Luminaire> lighting;
+      for (std::size_t j = 0; j < luminaires.size(); ++j)
+        if (model.roomsMayInteract(luminaireRoom[j], room)) lighting.push_back(luminaires[j]);
+      const std::vector<double> mean = light(g, lighting);
+      for (std::size_t i = 0; i < patchesOf[g].size(); ++i) patchDirect[patchesOf[g][i]] = mean[i];
+    } else if (!byRoom.empty()) {
+      // By the luminaires' room: a room's luminaires scaled by one factor scale its part.
+      for (const auto& [r, of] : byRoom) {
+        const std::pair<std::int32_t, std::int32_t> key{room, r};
+        const double f = factor[of.front()];
+        bool scaled = std::isfinite(f);
+        for (std::size_t j : of) scaled = scaled && std::abs(factor[j] - f) <= 1e-12 * std::abs(f);
+        const auto kept = cache->parts.find(key);
+        std::vector<double> part;
+        if (scaled && kept != cache->parts.end() && kept->second.size() == patchesOf[g].size()) {
+          part = kept->second;
+          for (double& e : part) e *= f;
+          ++cache->hits;
+        } else {
+          std::vector<Luminaire> lighting;
+          for (std::size_t j : of) lighting.push_back(luminaires[j]);
+          part = light(g, lighting);
+        }
+        for (std::size_t i = 0; i < patchesOf[g].size(); ++i) patchDirect[patchesOf[g][i]] += part[i];
+        parts[key] = std::move(part);
       }
     }
     done += patchesOf[g].size();
     progress.report("direct light", static_cast<double>(done) / static_cast<double>(patches));
+  }
+  if (cache) {
+    cache->luminaires.assign(luminaires.begin(), luminaires.end());
+    cache->parts = std::move(parts);
   }
   return patchDirect;
 }

@@ -161,8 +161,10 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     std::vector<transport::GatherPoint> gather = gridSamples(result.grids);
     for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
     transport::LightAdaptiveResult adaptive = transport::solveAndGatherForLight(
-        model, transport::patchDirectIrradiance(model, scene.luminaires, progress), gather, direct, progress,
-        options.lightCache);
+        model,
+        transport::patchDirectIrradiance(model, scene.luminaires, progress,
+                                         options.lightCache ? &options.lightCache->direct : nullptr),
+        gather, direct, progress, options.lightCache);
     const transport::RadiositySolution& solution = adaptive.solution;
     result.lightRefinement = adaptive.refinement;
     result.solveIterations = solution.iterations;

@@ -6,10 +6,12 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "luxplan/core/progress.h"
@@ -181,9 +183,19 @@ struct RadiositySolution {
   double seconds = 0;
 };
 
-/// Direct irradiance per patch in lx (average over its sample points) from the luminaires.
+/// The patches' direct light of the last lighting, per pair (room of the patches, room of the
+/// luminaires): a lighting of the same luminaires, each room's scaled by one factor (a design's
+/// calibration), sums those parts scaled instead of casting the rays again.
+struct DirectLightCache {
+  std::vector<Luminaire> luminaires;  ///< of the last lighting (their photometries shared)
+  std::map<std::pair<std::int32_t, std::int32_t>, std::vector<double>> parts;  ///< [patch room, luminaire room]
+  int hits = 0;  ///< parts served scaled
+};
+
+/// Direct irradiance per patch in lx (average over its sample points) from the luminaires. With
+/// `cache`, parts whose luminaires are the cached ones scaled by one factor are taken from it.
 std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,
-                                          Progress& progress);
+                                          Progress& progress, DirectLightCache* cache = nullptr);
 
 /// Solves B = ρ (E_direct + Σ F B) by gather and push-pull over the model's links, or over
 /// `links` when given (a light-dependent refinement of them).
@@ -252,6 +264,7 @@ struct LightRefinementCache {
   int hits = 0;                     ///< refinements saved
 
   GatherCache gather;  ///< of the last final gather
+  DirectLightCache direct;  ///< the patches' direct light of the last lighting
 };
 
 /// Solves on the model's links; from a first gather at up to 64 points per room, the share s of
