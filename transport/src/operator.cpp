@@ -605,14 +605,23 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
   }
 }
 
+namespace {
+
+// The part of the stored segment [begin, begin + count) of a column within the rows [first,
+// last): add(offset in the segment, offset in the rows, length), when not empty.
+template <class Add>
+void clipToRows(std::size_t begin, std::size_t count, std::size_t first, std::size_t last, Add&& add) {
+  const std::size_t from = std::max(begin, first), to = std::min(begin + count, last);
+  if (from < to) add(from - begin, from - first, to - from);
+}
+
+}  // namespace
+
 void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links,
                                     Eigen::Ref<Eigen::VectorXd> column, std::size_t first) const {
   // Rows [first, last) of the samples; a stored segment is clipped to them.
   const std::size_t last = first + static_cast<std::size_t>(column.size());
-  auto clip = [&](std::size_t begin, std::size_t count, auto&& add) {
-    const std::size_t from = std::max(begin, first), to = std::min(begin + count, last);
-    if (from < to) add(from - begin, from - first, to - from);
-  };
+  auto clip = [&](std::size_t begin, std::size_t count, auto&& add) { clipToRows(begin, count, first, last, add); };
   // Low-rank blocks: Σ_q W(q, s) L(q) = coefficients(s) · Σ_q basis(q) L(q), the sum over the
   // links first (z, per block), then one short dot product per sample.
   thread_local std::vector<double> z;
@@ -723,9 +732,10 @@ Eigen::MatrixXd TransportOperator::evaluate(std::span<const Vec3> positions, std
       continue;
     }
     m_T.forEachSegment(*c, [&](std::size_t begin, const float* values, std::size_t count) {
-      const std::size_t from = std::max(begin, first), to = std::min(begin + count, last);
-      for (std::size_t s = from; s < to; ++s)
-        result(static_cast<Eigen::Index>(s - first), static_cast<Eigen::Index>(j)) = values[s - begin];
+      clipToRows(begin, count, first, last, [&](std::size_t in, std::size_t out, std::size_t n) {
+        result.col(static_cast<Eigen::Index>(j)).segment(static_cast<Eigen::Index>(out), static_cast<Eigen::Index>(n)) =
+            Eigen::Map<const Eigen::VectorXf>(values + in, static_cast<Eigen::Index>(n)).cast<double>();
+      });
     });
   }
   if (computed.empty()) return result;

@@ -171,10 +171,6 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
   }
 }
 
-}  // namespace
-
-namespace {
-
 // The factor by which `now` is `before` scaled, or NaN: the same place, aim and spin, and a
 // photometry whose every intensity is the other's times one factor (Photometry::scaled).
 double scaleOf(const Luminaire& now, const Luminaire& before) {
@@ -221,8 +217,11 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
   std::map<std::pair<std::int32_t, std::int32_t>, std::vector<double>> parts;
   std::vector<double> patchDirect(patches, 0.0);
   std::size_t done = 0;
-  // The direct light of `lighting` on the patches of group g, averaged per patch.
-  auto light = [&](std::size_t g, const std::vector<Luminaire>& lighting) {
+  // The direct light of the luminaires `of` (indices, in order) on the patches of group g,
+  // averaged per patch.
+  auto light = [&](std::size_t g, const std::vector<std::size_t>& of) {
+    std::vector<Luminaire> lighting;
+    for (std::size_t j : of) lighting.push_back(luminaires[j]);
     std::vector<SamplePoint> points;
     points.reserve(patchesOf[g].size() * perPatch);
     for (std::size_t p : patchesOf[g])
@@ -240,17 +239,16 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
     if (patchesOf[g].empty()) continue;
     progress.check();
     const auto room = static_cast<std::int32_t>(g) - 1;
-    std::map<std::int32_t, std::vector<std::size_t>> byRoom;  // the luminaires lighting it, by their room
+    std::vector<std::size_t> lit;  // the luminaires lighting it
     for (std::size_t j = 0; j < luminaires.size(); ++j)
-      if (model.roomsMayInteract(luminaireRoom[j], room)) byRoom[luminaireRoom[j]].push_back(j);
-    if (!byRoom.empty() && !cache) {
-      std::vector<Luminaire> lighting;
-      for (std::size_t j = 0; j < luminaires.size(); ++j)
-        if (model.roomsMayInteract(luminaireRoom[j], room)) lighting.push_back(luminaires[j]);
-      const std::vector<double> mean = light(g, lighting);
+      if (model.roomsMayInteract(luminaireRoom[j], room)) lit.push_back(j);
+    if (!lit.empty() && !cache) {
+      const std::vector<double> mean = light(g, lit);
       for (std::size_t i = 0; i < patchesOf[g].size(); ++i) patchDirect[patchesOf[g][i]] = mean[i];
-    } else if (!byRoom.empty()) {
+    } else if (!lit.empty()) {
       // By the luminaires' room: a room's luminaires scaled by one factor scale its part.
+      std::map<std::int32_t, std::vector<std::size_t>> byRoom;
+      for (std::size_t j : lit) byRoom[luminaireRoom[j]].push_back(j);
       for (const auto& [r, of] : byRoom) {
         const std::pair<std::int32_t, std::int32_t> key{room, r};
         const double f = factor[of.front()];
@@ -263,9 +261,7 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
           for (double& e : part) e *= f;
           ++cache->hits;
         } else {
-          std::vector<Luminaire> lighting;
-          for (std::size_t j : of) lighting.push_back(luminaires[j]);
-          part = light(g, lighting);
+          part = light(g, of);
         }
         for (std::size_t i = 0; i < patchesOf[g].size(); ++i) patchDirect[patchesOf[g][i]] += part[i];
         parts[key] = std::move(part);
