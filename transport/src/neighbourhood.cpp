@@ -56,8 +56,17 @@ std::size_t Neighbourhood::rooms() const {
   return n;
 }
 
-NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, const FloatRows& direct, FloatRows& B,
-                                        Progress& progress) {
+Eigen::Map<FloatRows> RowsBuffer::zero(Eigen::Index rows, Eigen::Index cols) {
+  const auto n = static_cast<std::size_t>(rows * cols);
+  if (m_data.size() < n) m_data.resize(n);
+  std::fill_n(m_data.data(), n, 0.0f);
+  m_rows = rows;
+  m_cols = cols;
+  return {m_data.data(), rows, cols};
+}
+
+NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<const FloatRows> direct,
+                                        Eigen::Ref<FloatRows> B, NeighbourhoodBuffers& buffers, Progress& progress) {
   const RadiosityModel& model = part.index().model();
   const Hierarchy& h = model.hierarchy();
   LUXPLAN_CHECK(model.hasLinks());
@@ -67,8 +76,8 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, const FloatRo
   const auto& start = model.adjacencyStart();
   const auto& adj = model.adjacency();
   const std::size_t regions = part.regions().size();
-  B = FloatRows::Zero(rows, m);
-  FloatRows irradiance = FloatRows::Zero(rows, m);  // gathered, then pushed
+  LUXPLAN_CHECK(B.rows() == rows && B.cols() == m);  // every row is written before it is read
+  Eigen::Map<FloatRows> irradiance = buffers.irradiance.zero(rows, m);  // gathered, then pushed
 
   // Push the gathered irradiance down region k's tree (pre-order forward), set the leaves'
   // radiosity, pull area averages up (pre-order backward).
@@ -152,7 +161,7 @@ double Leaving::mostShare() const {
   return most;
 }
 
-Leaving measureLeaving(const Neighbourhood& part, const FloatRows& B, const std::vector<char>& watched) {
+Leaving measureLeaving(const Neighbourhood& part, Eigen::Ref<const FloatRows> B, const std::vector<char>& watched) {
   const NeighbourhoodIndex& index = part.index();
   const Hierarchy& h = index.model().hierarchy();
   const auto& start = index.model().adjacencyStart();

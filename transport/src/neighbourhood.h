@@ -70,6 +70,27 @@ class Neighbourhood {
   std::vector<std::uint32_t> m_globalOf;
 };
 
+/// Storage for rows × m matrices that one thread's solves reuse, batch after batch. A
+/// neighbourhood of half a storey is tens of MB a matrix: allocated afresh per batch, they came
+/// from mmap, and faulting their pages in was a ninth of the 33-room building's operator time,
+/// spent in the kernel.
+class RowsBuffer {
+ public:
+  /// A rows × cols matrix of zeros over the buffer, valid until the next call.
+  Eigen::Map<FloatRows> zero(Eigen::Index rows, Eigen::Index cols);
+  /// The matrix of the last zero() call, as it now is.
+  Eigen::Map<const FloatRows> matrix() const { return {m_data.data(), m_rows, m_cols}; }
+
+ private:
+  std::vector<float> m_data;
+  Eigen::Index m_rows = 0, m_cols = 0;
+};
+
+/// The buffers of one thread's neighbourhood solves.
+struct NeighbourhoodBuffers {
+  RowsBuffer direct, radiosity, irradiance;
+};
+
 /// A solve's outcome on a neighbourhood.
 struct NeighbourhoodSolve {
   int iterations = 0;
@@ -80,10 +101,11 @@ struct NeighbourhoodSolve {
 /// Solves B = R (e + S K P B) on the neighbourhood for the m columns of `direct` (local rows ×
 /// m; only the leaves' rows are read: their direct irradiance, lx) with the Gauss–Seidel sweeps
 /// of solveRadiosity(), over-relaxed, in single precision, from the direct light alone; links
-/// to nodes outside contribute nothing. `B` receives the radiosity (local rows × m, lm/m²).
+/// to nodes outside contribute nothing. `B` (local rows × m) receives the radiosity, lm/m².
 /// Converged when every column's power changes by less than the model's tolerance.
-NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, const FloatRows& direct, FloatRows& B,
-                                        Progress& progress);
+/// Its gathered irradiance is kept in `buffers.irradiance`.
+NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<const FloatRows> direct,
+                                        Eigen::Ref<FloatRows> B, NeighbourhoodBuffers& buffers, Progress& progress);
 
 /// What leaves a neighbourhood in one bounce from a solution B on it, in the measure of W = A B
 /// (what the nodes outside would receive and reflect): over links (q inside, o outside),
@@ -103,6 +125,6 @@ struct Leaving {
 inline constexpr double kLeavingFloor = 1e-3;
 /// `watched[g]`: the groups whose leaks count in mostWatchedShare and byGroup (those whose
 /// importance is stored: an error there is an error of the operator).
-Leaving measureLeaving(const Neighbourhood& part, const FloatRows& B, const std::vector<char>& watched);
+Leaving measureLeaving(const Neighbourhood& part, Eigen::Ref<const FloatRows> B, const std::vector<char>& watched);
 
 }  // namespace luxplan::transport

@@ -387,25 +387,27 @@ void TransportOperator::buildImportance(Progress& progress) {
   tbb::combinable<std::size_t> partRooms([] { return std::size_t{0}; }), mostRooms([] { return std::size_t{0}; });
   std::atomic<int> mostIterations{0};
   std::atomic<std::size_t> batchesDone{0};
-  // Batches are taken in order, so that the low-rank blocks, which apply a room's batches in
-  // sample order, seldom hold one back.
-  std::atomic<std::size_t> nextBatch{0};
-  auto solveBatch = [&](std::size_t b) {
+  // The neighbourhood each group's first batch grew to: its other batches start from it (a
+  // room's samples leak through the same doors, and the first round on the stored rooms alone
+  // was a third of the sweeps of a building whose every batch grew once).
+  std::vector<std::vector<char>> grownFor(groups);
+  auto solveBatch = [&](std::size_t b, NeighbourhoodBuffers& buffers) {
     progress.check();
     const auto [first, last] = batches[b];
     const auto m = static_cast<Eigen::Index>(last - first);
     const std::size_t sampleGroup = m_WT.rowGroupOf(first);
+    const bool firstOfGroup = first == m_WT.rowStart()[sampleGroup];
     std::vector<char> included(groups, 1);
-    if (bound > 0 && sampleGroup != 0) included = m_interact[sampleGroup];
+    if (bound > 0 && sampleGroup != 0) included = firstOfGroup ? m_interact[sampleGroup] : grownFor[sampleGroup];
     auto part = std::make_unique<Neighbourhood>(neighbourhoods, included);
-    FloatRows B;
     int iterations = 0;
     Leaving leaving;
     for (int round = 0;; ++round) {
       // The sample's gather weights over node area, pushed down to the leaves, as the "direct
       // light" of the adjoint (the samples gather only from nodes of interacting rooms, all in
       // the neighbourhood).
-      FloatRows direct = FloatRows::Zero(static_cast<Eigen::Index>(part->size()), m);
+      const auto rows = static_cast<Eigen::Index>(part->size());
+      Eigen::Map<FloatRows> direct = buffers.direct.zero(rows, m);
       for (std::size_t s = first; s < last; ++s)
         for (std::size_t k = g.start[s]; k < g.start[s + 1]; ++k) {
           LUXPLAN_CHECK(part->contains(g.node[k]));
@@ -417,9 +419,10 @@ void TransportOperator::buildImportance(Progress& progress) {
         if (parent >= 0)
           direct.row(static_cast<Eigen::Index>(row)) += direct.row(static_cast<Eigen::Index>(part->local(static_cast<std::uint32_t>(parent))));
       }
-      const NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, B, progress);
+      Eigen::Map<FloatRows> radiosity = buffers.radiosity.zero(rows, m);
+      const NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, radiosity, buffers, progress);
       iterations += solution.iterations;
-      leaving = measureLeaving(*part, B, m_interact[sampleGroup]);
+      leaving = measureLeaving(*part, radiosity, m_interact[sampleGroup]);
       if (bound <= 0 || leaving.mostWatchedShare <= bound || round >= kNeighbourhoodRounds) break;
       // Grow by the rooms outside that receive the most from the stored rooms: every one that
       // receives at least kGrowShare of what the first receives.
@@ -435,6 +438,9 @@ void TransportOperator::buildImportance(Progress& progress) {
       // the whole), and entries of the apartment's operator were 2 % off with every room added.
       part = std::make_unique<Neighbourhood>(neighbourhoods, included);
     }
+    if (firstOfGroup) grownFor[sampleGroup] = included;
+    // The radiosity of the last round's solve, on the final neighbourhood.
+    const Eigen::Map<const FloatRows> B = buffers.radiosity.matrix();
     int seen = mostIterations.load();
     while (iterations > seen && !mostIterations.compare_exchange_weak(seen, iterations)) {
     }
@@ -489,10 +495,20 @@ void TransportOperator::buildImportance(Progress& progress) {
     }
     progress.report("importance", static_cast<double>(++batchesDone) / static_cast<double>(batches.size()));
   };
+  // The groups' first batches, then the others (which need their group's grown neighbourhood),
+  // each phase taken in order, so that the low-rank blocks, which apply a room's batches in
+  // sample order, seldom hold one back.
+  std::vector<std::size_t> firsts, others;
+  for (std::size_t b = 0; b < batches.size(); ++b)
+    (batches[b].first == m_WT.rowStart()[m_WT.rowGroupOf(batches[b].first)] ? firsts : others).push_back(b);
   const int workers = std::max(1, tbb::this_task_arena::max_concurrency());
-  tbb::parallel_for(0, workers, [&](int) {
-    for (std::size_t b = nextBatch++; b < batches.size(); b = nextBatch++) solveBatch(b);
-  });
+  for (const std::vector<std::size_t>* phase : {&firsts, &others}) {
+    std::atomic<std::size_t> next{0};
+    tbb::parallel_for(0, workers, [&](int) {
+      NeighbourhoodBuffers buffers;
+      for (std::size_t k = next++; k < phase->size(); k = next++) solveBatch((*phase)[k], buffers);
+    });
+  }
   progress.check();
   if (lowRank) m_WL = lowRankBuilder.finish();
   const double all = total.combine(std::plus<>());
