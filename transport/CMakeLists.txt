@@ -18,6 +18,7 @@ add_library(luxplan_transport
   src/low_rank_blocks.cpp
   src/low_rank_builder.cpp
   src/neighbourhood.cpp
+  src/near_candidates.cpp
   src/operator.cpp
 )
 add_library(luxplan::transport ALIAS luxplan_transport)

@@ -645,6 +645,9 @@ RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eige
   return c;
 }
 
+// The most a room's lights go over its Em factor for its U0 (scaleToTargets).
+constexpr double kMostUniformityLift = 2;
+
 int scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings,
                    const Eigen::VectorXd& background) {
   const Eigen::Index k = result.emittance.size();
@@ -692,7 +695,7 @@ int scaleToTargets(const transport::TransportOperator& op, DesignResult& result,
           return mean > 0 ? v.minCoeff() / mean : 0.0;
         };
         if (uniformity(f) < u0) {
-          double most = 16 * f;  // the lift is bounded: a room 16× over its Em is no design
+          double most = kMostUniformityLift * f;
           for (Eigen::Index j : lightsOf[r])
             if (result.emittance[j] > 0) most = std::min(most, settings.maxEmittance / result.emittance[j]);
           if (most > f && uniformity(most) >= u0) {
@@ -764,12 +767,14 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
     const Eigen::MatrixXd a = sqrtW.asDiagonal() * m;
     startEmittance = nnls(a, b, upperBounds(static_cast<int>(k), s.maxEmittance)).x;
   }
+  transport::NearCandidateColumns near(op, first, last);
   auto objective = [&](const std::vector<double>& x) {
     const std::vector<Vec3> p = positionsOf(x);
     if (s.allowed)
       for (std::size_t j = 0; j < k; ++j)
         if (!s.allowed(p[j], rooms[j])) return 10.0 + best;  // outside free space: much worse
-    const Eigen::MatrixXd a = sqrtW.asDiagonal() * op.evaluate(p, first, last);
+    const Eigen::MatrixXd a =
+        sqrtW.asDiagonal() * (s.interpolatedRefinement ? near.evaluate(p) : op.evaluate(p, first, last));
     Eigen::VectorXd emittance;
     double error = 0;
     if (hybrid) {
@@ -826,6 +831,19 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
     const Eigen::MatrixXd a = sqrtW.asDiagonal() * op.evaluate(start, first, last);
     bestError = (a * startEmittance - b).norm() / bNorm;
     best = costOf(bestError, a, startEmittance);
+  }
+  if (s.interpolatedRefinement && bestEmittance.size() > 0) {
+    // The best layout's error and cost on its computed columns: the interpolated ones guided
+    // the search, and its result is compared with the coarse layout's (adoptRefinement).
+    const Eigen::MatrixXd a = sqrtW.asDiagonal() * op.evaluate(bestPositions, first, last);
+    if (hybrid) {
+      const NnlsResult fit = nnls(a, b, upperBounds(static_cast<int>(k), s.maxEmittance));
+      bestEmittance = fit.x;
+      bestError = fit.residual / bNorm;
+    } else {
+      bestError = (a * bestEmittance - b).norm() / bNorm;
+    }
+    best = costOf(bestError, a, bestEmittance);
   }
   result.positions = bestPositions;
   result.emittance = bestEmittance;

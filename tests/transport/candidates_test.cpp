@@ -464,5 +464,70 @@ TEST(CandidateApartment, EveryRoomGetsCandidatesInsideIt) {
   }
 }
 
+TEST(CandidateLattice, CornersAndWeightsOfACell) {
+  // Room 0: a 3 × 2 layer at z = 2.5 on a 0.5 m grid starting at (1.25, 0.25), with one cell
+  // missing and one candidate off the grid; room 1: two layers of 2 × 2 (a volume).
+  CandidateSet cs;
+  cs.spacing = 0.5;
+  cs.roomStart.push_back(0);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i) {
+      if (i == 2 && j == 1) continue;
+      cs.positions.emplace_back(1.25 + 0.5 * i, 0.25 + 0.5 * j, 2.5);
+      cs.room.push_back(0);
+    }
+  cs.positions.emplace_back(1.5, 0.5, 2.5);  // between cells: not on the grid
+  cs.room.push_back(0);
+  cs.roomStart.push_back(cs.size());
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) {
+        cs.positions.emplace_back(4.25 + 0.5 * i, 0.25 + 0.5 * j, 1.25 + 0.5 * k);
+        cs.room.push_back(1);
+      }
+  cs.roomStart.push_back(cs.size());
+  const CandidateLattice lattice(cs);
+  std::vector<CandidateLattice::Corner> corners;
+  auto weightOf = [&](std::size_t candidate) {
+    double w = 0;
+    for (const auto& c : corners)
+      if (c.candidate == candidate) w += c.weight;
+    return w;
+  };
+  // At a candidate: that candidate alone.
+  ASSERT_TRUE(lattice.corners(cs.positions[1], 0, corners));
+  ASSERT_EQ(corners.size(), 1u);
+  EXPECT_EQ(corners[0].candidate, 1u);
+  EXPECT_DOUBLE_EQ(corners[0].weight, 1.0);
+  // Inside the first cell, bilinear: x a fifth of the way, y three quarters.
+  ASSERT_TRUE(lattice.corners(Vec3(1.35, 0.625, 2.5), 0, corners));
+  ASSERT_EQ(corners.size(), 4u);
+  EXPECT_NEAR(weightOf(0), 0.8 * 0.25, 1e-12);
+  EXPECT_NEAR(weightOf(1), 0.2 * 0.25, 1e-12);
+  EXPECT_NEAR(weightOf(3), 0.8 * 0.75, 1e-12);
+  EXPECT_NEAR(weightOf(4), 0.2 * 0.75, 1e-12);
+  // On the edge between two candidates: those two.
+  ASSERT_TRUE(lattice.corners(Vec3(1.5, 0.25, 2.5), 0, corners));
+  EXPECT_EQ(corners.size(), 2u);
+  EXPECT_NEAR(weightOf(0) + weightOf(1), 1.0, 1e-12);
+  // The cell with the missing corner, a position beyond the grid, a room without the cell.
+  EXPECT_FALSE(lattice.corners(Vec3(2.0, 0.5, 2.5), 0, corners));
+  EXPECT_TRUE(corners.empty());
+  EXPECT_FALSE(lattice.corners(Vec3(1.0, 0.5, 2.5), 0, corners));
+  EXPECT_FALSE(lattice.corners(Vec3(1.35, 0.625, 2.5), 1, corners));
+  EXPECT_FALSE(lattice.corners(Vec3(1.35, 0.625, 2.5), 2, corners));
+  // Room 1's volume, trilinear: the eight weights are the products and sum to 1.
+  ASSERT_TRUE(lattice.corners(Vec3(4.35, 0.5, 1.6), 1, corners));
+  ASSERT_EQ(corners.size(), 8u);
+  double sum = 0;
+  for (const auto& c : corners) sum += c.weight;
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  const std::size_t first = cs.roomStart[1];
+  EXPECT_NEAR(weightOf(first + 0), 0.8 * 0.5 * 0.3, 1e-12);      // (0, 0, 0)
+  EXPECT_NEAR(weightOf(first + 7), 0.2 * 0.5 * 0.7, 1e-12);      // (1, 1, 1)
+  // Not a number: no cell.
+  EXPECT_FALSE(lattice.corners(Vec3(std::nan(""), 0.5, 2.5), 0, corners));
+}
+
 }  // namespace
 }  // namespace luxplan::transport

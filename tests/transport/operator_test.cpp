@@ -226,6 +226,83 @@ TEST_F(OperatorScene, EvaluateOnARangeOfSamplesIsThoseRowsOfTheWhole) {
   }
 }
 
+TEST_F(OperatorScene, RoomOfIsTheNearestCandidatesRoom) {
+  // The sweep outward through the candidates sorted by x against every candidate tried: the
+  // nearest's room, the first in candidate order among equally near ones (a position halfway
+  // between two candidates of different rooms, one over the doorway wall).
+  const TransportOperator op = build(0.02);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> x(-1, 8.5), y(-1, 4), z(0, 3.5);
+  std::vector<Vec3> positions{s_candidates.positions[0], s_candidates.positions.back(),
+                              0.5 * (s_candidates.positions[s_candidates.roomStart[1] - 2] +
+                                     s_candidates.positions[s_candidates.roomStart[1]])};
+  for (int k = 0; k < 500; ++k) positions.emplace_back(x(random), y(random), z(random));
+  for (const Vec3& p : positions) {
+    std::size_t nearest = 0;
+    for (std::size_t c = 1; c < s_candidates.size(); ++c)
+      if ((s_candidates.positions[c] - p).squaredNorm() < (s_candidates.positions[nearest] - p).squaredNorm())
+        nearest = c;
+    EXPECT_EQ(op.roomOf(p), s_candidates.room[nearest]) << p.transpose();
+  }
+}
+
+TEST_F(OperatorScene, NearCandidateColumnsInterpolateOnlyTheInterreflectedLight) {
+  // What a room's refinement evaluates: at a candidate its column of T; inside a cell of the
+  // ceiling layer the direct light exactly as evaluate() computes it and the interreflected
+  // light within a few per cent of it; beside the layer's edge (a corner missing) the column
+  // in full, as evaluate() gives it.
+  const TransportOperator op = build(0.02);
+  std::size_t firstOfRoom1 = 0;
+  while (s_samples[firstOfRoom1].room == 0) ++firstOfRoom1;
+  // All samples with lights in both rooms, and room 1's samples with its lights (a room's
+  // refinement).
+  for (const auto& [first, last] : std::vector<std::pair<std::size_t, std::size_t>>{
+           {0, s_samples.size()}, {firstOfRoom1, s_samples.size()}}) {
+    NearCandidateColumns near(op, first, last);
+    const bool both = first == 0;
+    const std::vector<Vec3> at{s_candidates.positions[2], s_candidates.positions[s_candidates.roomStart[1] + 3]};
+    EXPECT_LE((near.evaluate(at) - op.evaluate(at, first, last)).cwiseAbs().maxCoeff(), 1e-12 * op.evaluate(at).maxCoeff());
+    EXPECT_EQ(near.interpolated(), 2u);
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> unit(0, 1);
+    std::vector<Vec3> inside;
+    for (std::int32_t r = both ? 0 : 1; r < 2; ++r)
+      for (int k = 0; k < 12; ++k) {
+        // Within the room's ceiling layer: x0 + [0, 6 or 4) cells, y 0.3 + [0, 4) cells.
+        const double x0 = r == 0 ? 0.3 : 4.42, cells = r == 0 ? 6 : 4;
+        inside.emplace_back(x0 + 0.6 * cells * unit(random), 0.3 + 0.6 * 4 * unit(random), 2.5);
+      }
+    const Eigen::MatrixXd interpolated = near.evaluate(inside), exact = op.evaluate(inside, first, last);
+    const Eigen::MatrixXd direct = op.evaluateDirect(inside, first, last);
+    EXPECT_EQ(near.interpolated(), 2u + inside.size());
+    EXPECT_EQ(near.computed(), 0u);
+    double worstIndirect = 0, worstColumn = 0;
+    std::vector<double> columnErrors;
+    for (Eigen::Index j = 0; j < exact.cols(); ++j) {
+      const Eigen::VectorXd indirect = exact.col(j) - direct.col(j);
+      const double difference = (interpolated.col(j) - exact.col(j)).cwiseAbs().maxCoeff();
+      worstIndirect = std::max(worstIndirect, difference / indirect.maxCoeff());
+      worstColumn = std::max(worstColumn, difference / exact.col(j).maxCoeff());
+      columnErrors.push_back(difference / exact.col(j).maxCoeff());
+    }
+    std::nth_element(columnErrors.begin(), columnErrors.begin() + columnErrors.size() / 2, columnErrors.end());
+    const double median = columnErrors[columnErrors.size() / 2];
+    std::cout << "  near-candidate columns, samples " << first << " to " << last
+              << ": interreflected light within " << worstIndirect << " of its largest, columns within "
+              << worstColumn << " of their peak (median " << median << ")\n";
+    // Measured: columns within 0.87 % of their peak (median 0.16 %) with all samples, within
+    // 3.7 % (median 0.19 %) on room 1's: the worst a light over the cupboard, whose column
+    // peaks at 55 lx. The largest errors are where a light by a wall lights it brightly: the
+    // corners, at other distances from the wall, give up to 22 % more or less of that part.
+    EXPECT_LT(worstIndirect, 0.3);
+    EXPECT_LT(worstColumn, 0.045);
+    EXPECT_LT(median, 0.004);
+    const std::vector<Vec3> edge{Vec3(0.2, 1.1, 2.5), Vec3(4.42 + 0.6 * 4 + 0.1, 1.5, 2.5)};
+    EXPECT_LE((near.evaluate(edge) - op.evaluate(edge, first, last)).cwiseAbs().maxCoeff(), 0.0);
+    EXPECT_EQ(near.computed(), 2u);
+  }
+}
+
 TEST_F(OperatorScene, BlockedProductsEqualDenseProducts) {
   const TransportOperator op = build(0.02);
   const Eigen::MatrixXd dense = op.matrix().dense();

@@ -340,4 +340,67 @@ CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
   return set;
 }
 
+CandidateLattice::CandidateLattice(const CandidateSet& candidates) : m_spacing(candidates.spacing) {
+  if (!(m_spacing > 0)) return;
+  for (std::size_t r = 0; r + 1 < candidates.roomStart.size(); ++r) {
+    if (candidates.roomStart[r] == candidates.roomStart[r + 1]) {
+      m_origin.emplace_back(0, 0, 0);
+      continue;
+    }
+    const Vec3 origin = candidates.positions[candidates.roomStart[r]];
+    m_origin.push_back(origin);
+    for (std::size_t c = candidates.roomStart[r]; c < candidates.roomStart[r + 1]; ++c) {
+      const Vec3 steps = (candidates.positions[c] - origin) / m_spacing;
+      const Vec3 rounded(std::round(steps.x()), std::round(steps.y()), std::round(steps.z()));
+      if ((steps - rounded).cwiseAbs().maxCoeff() > 1e-6) continue;  // off the grid
+      m_cells.push_back({Cell{static_cast<std::int64_t>(r), static_cast<std::int64_t>(rounded.z()),
+                              static_cast<std::int64_t>(rounded.y()), static_cast<std::int64_t>(rounded.x())},
+                         c});
+    }
+  }
+  std::sort(m_cells.begin(), m_cells.end());
+}
+
+bool CandidateLattice::corners(const Vec3& position, std::int32_t room, std::vector<Corner>& corners) const {
+  corners.clear();
+  if (room < 0 || static_cast<std::size_t>(room) >= m_origin.size()) return false;
+  const Vec3 steps = (position - m_origin[static_cast<std::size_t>(room)]) / m_spacing;
+  // Per axis: the lower index and the weight of the upper one; at (within 1e-9 of a cell) a
+  // grid plane, that plane alone.
+  std::array<std::int64_t, 3> low{};
+  std::array<double, 3> upper{};
+  for (int a = 0; a < 3; ++a) {
+    const double v = steps[a];
+    if (!std::isfinite(v) || std::abs(v) > 1e9) return false;
+    double floor = std::floor(v), t = v - floor;
+    if (t > 1 - 1e-9) {
+      floor += 1;
+      t = 0;
+    } else if (t < 1e-9) {
+      t = 0;
+    }
+    low[static_cast<std::size_t>(a)] = static_cast<std::int64_t>(floor);
+    upper[static_cast<std::size_t>(a)] = t;
+  }
+  for (int corner = 0; corner < 8; ++corner) {
+    double weight = 1;
+    std::array<std::int64_t, 3> index = low;
+    for (std::size_t a = 0; a < 3; ++a) {
+      const bool up = (corner >> a) & 1;
+      weight *= up ? upper[a] : 1 - upper[a];
+      if (up) ++index[a];
+    }
+    if (weight == 0) continue;
+    const Cell cell{room, index[2], index[1], index[0]};
+    const auto it = std::lower_bound(m_cells.begin(), m_cells.end(), cell,
+                                     [](const auto& entry, const Cell& c) { return entry.first < c; });
+    if (it == m_cells.end() || it->first != cell) {
+      corners.clear();
+      return false;
+    }
+    corners.push_back({it->second, weight});
+  }
+  return true;
+}
+
 }  // namespace luxplan::transport

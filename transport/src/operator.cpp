@@ -678,17 +678,31 @@ void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, d
 }
 
 std::int32_t TransportOperator::roomOf(const Vec3& position) const {
-  // The nearest candidate's room: candidates cover every room's free volume.
-  std::int32_t room = -1;
+  // Outward from the position's x through the candidates sorted by x, until the distance in x
+  // alone is more than the nearest's (a refinement asks this of every light at every step).
+  std::size_t nearest = m_candidates.size();
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t c = 0; c < m_candidates.size(); ++c) {
+  auto consider = [&](std::uint32_t c) {
     const double d = (m_candidates.positions[c] - position).squaredNorm();
-    if (d < best) {
+    if (d < best || (d == best && c < nearest)) {
       best = d;
-      room = m_candidates.room[c];
+      nearest = c;
     }
+  };
+  const auto at = std::lower_bound(m_candidateOrder.begin(), m_candidateOrder.end(), position.x(),
+                                   [&](std::uint32_t c, double x) { return m_candidates.positions[c].x() < x; });
+  for (auto it = at; it != m_candidateOrder.end(); ++it) {
+    const double dx = m_candidates.positions[*it].x() - position.x();
+    if (dx * dx > best) break;
+    consider(*it);
   }
-  return room;
+  for (auto it = at; it != m_candidateOrder.begin();) {
+    --it;
+    const double dx = position.x() - m_candidates.positions[*it].x();
+    if (dx * dx > best) break;
+    consider(*it);
+  }
+  return nearest < m_candidates.size() ? m_candidates.room[nearest] : -1;
 }
 
 Eigen::MatrixXd TransportOperator::evaluateDirect(std::span<const Vec3> positions, std::size_t first,

@@ -73,6 +73,10 @@ struct DesignSettings {
   /// Refinement: Nelder–Mead over positions with NNLS emittances inside (the paper's hybrid);
   /// false: Nelder–Mead over positions and emittances together (the paper's Fig. 5 baseline).
   bool hybridRefinement = true;
+  /// Refinement: the interreflected light of a moved light interpolated between the
+  /// candidates around it (transport::NearCandidateColumns), its direct light computed; false:
+  /// both computed at every step (TransportOperator::evaluate).
+  bool interpolatedRefinement = true;
   double maxEmittance = std::numeric_limits<double>::infinity();  ///< per light, × its rated output
   /// Whether a refined position is allowed (in the light's room, clear of surfaces); refinement
   /// treats a disallowed position as much worse than any allowed one. Empty: all allowed.
@@ -144,7 +148,10 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
 /// crosses rooms, each light within maxEmittance. A room whose U0 falls short at that factor
 /// (its neighbours' light is uneven, and its own lights dimmed to its Em do not even it out) gets
 /// the smallest higher factor that meets its U0, if its lights reach that within their rating
-/// and 16× the Em factor; otherwise it stays at its Em. A room without lights of its own keeps what
+/// and twice the Em factor; otherwise it stays at its Em (and fails, so that a count search gives
+/// it another light rather than twice its light: a layout whose U0 needs more is a poor one, and
+/// with a bound of 16× the office floor's design lit an office to 1,475 lx of its 500 for a U0 of
+/// 0.60 instead of 0.59 in the forward analysis). A room without lights of its own keeps what
 /// its neighbours give it. `background` (computed lx per sample, or empty) is light from
 /// luminaires outside `result` that the rooms also receive; result.illuminance stays that of
 /// `result`'s lights alone. Returns the number of rounds.

@@ -4,6 +4,7 @@
 // a mounting mode.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -48,6 +49,32 @@ struct CandidateSet {
   double spacing = 0;                 ///< cell size used, m
   std::size_t cellsVisited = 0;       ///< grid cells examined
   std::size_t size() const { return positions.size(); }
+};
+
+/// Each room's candidates as a grid, for interpolating between them: the cell holding a
+/// position and the candidates at its corners. The grid of a room has the set's spacing and
+/// the room's first candidate as its origin (makeCandidates() puts every room on one grid);
+/// a candidate more than 1e-6 of a cell off its room's grid (a hand-made set) is not on it.
+class CandidateLattice {
+ public:
+  explicit CandidateLattice(const CandidateSet& candidates);
+
+  struct Corner {
+    std::size_t candidate;
+    double weight;
+  };
+  /// The candidates of `room` at the corners of the cell that holds `position`, with their
+  /// bilinear weights within a layer of candidates (trilinear between layers), corners of
+  /// weight 0 left out: one corner at a candidate, two on an edge between two. False (and
+  /// `corners` empty) when a corner of non-zero weight is not a candidate of the room's grid:
+  /// the cell lies across a wall, furniture or the room's edge.
+  bool corners(const Vec3& position, std::int32_t room, std::vector<Corner>& corners) const;
+
+ private:
+  using Cell = std::array<std::int64_t, 4>;  // room, z, y, x index
+  double m_spacing = 0;
+  std::vector<Vec3> m_origin;  // per room: its first candidate
+  std::vector<std::pair<Cell, std::size_t>> m_cells;  // sorted by cell
 };
 
 /// The grid has cubic cells of `spacing` (or longest bounding-box side / resolution) aligned with

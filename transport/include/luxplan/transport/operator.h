@@ -199,6 +199,10 @@ class TransportOperator {
   }
   Eigen::MatrixXd evaluateDirect(std::span<const Vec3> positions, std::size_t first, std::size_t last) const;
 
+  /// The room of a luminaire at `position`: that of the nearest candidate (candidates cover
+  /// every room's free volume), the first in candidate order among equally near ones.
+  std::int32_t roomOf(const Vec3& position) const;
+
   /// Importance W(q, s) of every node q for sample `s` (dense, zero outside stored blocks).
   Eigen::VectorXd importance(std::size_t s) const;
 
@@ -225,7 +229,6 @@ class TransportOperator {
   /// Adds Σ_q W(q, ·) L(q) over `links` into `column`: rows of samples [first, first + size).
   void addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links, Eigen::Ref<Eigen::VectorXd> column,
                    std::size_t first = 0) const;
-  std::int32_t roomOf(const Vec3& position) const;
   void buildImportance(Progress& progress);
   void fillStats();
   void indexCandidates();
@@ -245,6 +248,36 @@ class TransportOperator {
   BlockMatrix m_T;  // samples × candidates, lx per candidate at its own output
   std::vector<std::uint32_t> m_candidateOrder;  // candidates by position (x, then y, then z)
   OperatorStats m_stats;
+};
+
+/// Columns at positions near candidates, over the samples [first, last), for a search that
+/// evaluates many layouts around candidate cells (a room's Nelder–Mead refinement, which moves
+/// each light within a cell of where the annealing put it). The direct light is computed as
+/// TransportOperator::evaluate() does; the interreflected light is interpolated between the
+/// interreflected parts (the column of T less its direct light) of the candidates at the
+/// corners of the position's cell (CandidateLattice), each computed once and kept. A
+/// position whose corners are not all candidates of its room, beside a wall or furniture, is
+/// evaluated in full. The interreflected light varies slowly with a light's position: its
+/// light-to-node links, which evaluate() casts for it, were nine tenths of the refinement's
+/// time (docs/operator.md, "Evaluating a layout"). One per search: not thread-safe.
+class NearCandidateColumns {
+ public:
+  NearCandidateColumns(const TransportOperator& op, std::size_t first, std::size_t last);
+
+  /// (last − first) × positions.
+  Eigen::MatrixXd evaluate(std::span<const Vec3> positions);
+  std::size_t interpolated() const { return m_interpolated; }  ///< columns interpolated so far
+  std::size_t computed() const { return m_computed; }          ///< columns evaluated in full
+
+ private:
+  const Eigen::VectorXd& indirectOf(std::size_t candidate);
+
+  const TransportOperator* m_op;
+  std::size_t m_first, m_last;
+  CandidateLattice m_lattice;
+  std::vector<std::optional<Eigen::VectorXd>> m_indirect;  // per candidate, once computed
+  std::vector<CandidateLattice::Corner> m_corners;
+  std::size_t m_interpolated = 0, m_computed = 0;
 };
 
 }  // namespace luxplan::transport
