@@ -1002,7 +1002,7 @@ double roomError(const DesignResult& result, const std::vector<Eigen::Index>& ro
 DesignResult designPart(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
                         std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress,
                         const std::vector<Eigen::Index>* zoneRows, const std::vector<std::uint32_t>* zoneCells,
-                        bool scale) {
+                        bool scale, const std::vector<std::uint32_t>* startCells = nullptr) {
   std::vector<Eigen::Index> rows;
   const Weighted w = roomProblem(op, goal, room, background, rows, zoneRows, zoneCells);
   const transport::CandidateSet& cs = op.candidates();
@@ -1038,7 +1038,21 @@ DesignResult designPart(const transport::TransportOperator& op, const Goal& goal
   DesignResult result;
   auto t = Clock::now();
   std::vector<std::uint32_t> local;  // columns of w
-  if (s.method == Method::Uniform) {
+  if (startCells) {
+    // An earlier design's cells (designRoom's `start`), their outputs fitted to this problem.
+    std::map<std::uint32_t, std::uint32_t> column;
+    for (std::size_t c = 0; c < w.cell.size(); ++c) column.emplace(w.cell[c], static_cast<std::uint32_t>(c));
+    for (std::uint32_t cell : *startCells) {
+      const auto it = column.find(cell);
+      if (it == column.end())
+        throw Error("inverse design", "room " + std::to_string(room) + ": the design to start from has a cell outside the room");
+      local.push_back(it->second);
+    }
+    const Evaluated fit = evaluateCells(w, local, s.maxEmittance, &terms);
+    result.emittance = fit.emittance;
+    result.coarseError = fit.error;
+    result.cost = fit.cost;
+  } else if (s.method == Method::Uniform) {
     LUXPLAN_CHECK(zoneCells == nullptr);  // an array covers the whole room
     const std::size_t first = cs.roomStart[room];
     for (std::uint32_t c : arrayCells(cs, room, lights)) local.push_back(static_cast<std::uint32_t>(c - first));
@@ -1128,11 +1142,16 @@ void splitZones(const transport::TransportOperator& op, std::vector<Eigen::Index
 }  // namespace
 
 DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
-                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress) {
+                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress,
+                        const DesignResult* start) {
   if (lights < 1) throw Error("inverse design", "the number of lights must be at least 1");
+  if (start && start->cells.size() != static_cast<std::size_t>(lights))
+    throw Error("inverse design", "the design to start from has " + std::to_string(start->cells.size()) + " lights, not " +
+                                      std::to_string(lights));
   const bool annealing = s.method == Method::CoverageSA || s.method == Method::RandomSA;
   if (!annealing || lights <= kZoneLightsMost)
-    return designPart(op, goal, s, room, lights, background, progress, nullptr, nullptr, true);
+    return designPart(op, goal, s, room, lights, background, progress, nullptr, nullptr, true,
+                      start ? &start->cells : nullptr);
 
   // A large room in zones: each zone's lights annealed on its own samples and cells (in
   // parallel, against the other rooms' light), then the outputs of all of them fitted together
@@ -1194,15 +1213,22 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
     given += given < lights ? 1 : -1;
   }
   std::vector<DesignResult> parts(zones);
-  tbb::parallel_for(std::size_t{0}, zones, [&](std::size_t z) {
-    if (count[z] == 0) return;
-    DesignSettings zs = s;
-    zs.seed = s.seed * 7919 + z;  // each zone its own random sequence
-    // No position refinement in zones: Nelder–Mead moves each light within a cell, and a
-    // 140-light room's 12 zones took 3.8 min of it for what a 0.75 m cell grid already places.
-    zs.refine = false;
-    parts[z] = designPart(op, goal, zs, room, count[z], background, progress, &zoneRows[z], &zoneCells[z], false);
-  });
+  if (start) {
+    // The earlier design's cells stand (zones are not refined); the outputs are fitted below.
+    parts.assign(1, DesignResult{});
+    parts[0].cells = start->cells;
+    placeCells(op.candidates(), parts[0]);
+  } else {
+    tbb::parallel_for(std::size_t{0}, zones, [&](std::size_t z) {
+      if (count[z] == 0) return;
+      DesignSettings zs = s;
+      zs.seed = s.seed * 7919 + z;  // each zone its own random sequence
+      // No position refinement in zones: Nelder–Mead moves each light within a cell, and a
+      // 140-light room's 12 zones took 3.8 min of it for what a 0.75 m cell grid already places.
+      zs.refine = false;
+      parts[z] = designPart(op, goal, zs, room, count[z], background, progress, &zoneRows[z], &zoneCells[z], false);
+    });
+  }
   progress.check();
   DesignResult result;
   for (const DesignResult& part : parts) {

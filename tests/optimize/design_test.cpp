@@ -280,6 +280,39 @@ TEST_F(DesignScene, PowerTermFindsALayoutThatNeedsLessLight) {
 // One room's design against the light of the other room's lights: each room of the three-light
 // goal is recovered from its own samples alone, with the other room's true lights as its
 // background; the outputs are scaled so the room meets its Em with that background.
+// A room's design started from an earlier one keeps its cells and fits their outputs to the
+// new background (what a count search's refinement stage does with the design it chose):
+// against no background the outputs of the design it starts from, against the other room's
+// light less; refined, the positions move from those cells and the cost does not rise.
+TEST_F(DesignScene, RoomDesignFromAnEarlierDesignKeepsItsCells) {
+  const std::vector<std::uint32_t> truth = threeLights();
+  const Goal goal = threeLightGoal();
+  const auto& room = s_op->candidates().room;
+  DesignSettings settings;
+  settings.iterations = 300;
+  settings.refine = false;
+  const RoomCompliance goalRooms = roomCompliance(*s_op, goal.target, settings);
+  settings.rooms = {{goalRooms.em[0], 0.0}, {goalRooms.em[1], 0.0}};
+  const Eigen::VectorXd none = Eigen::VectorXd::Zero(goal.target.size());
+  const DesignResult chosen = designRoom(*s_op, goal, settings, 1, 2, none, Progress::none());
+  const DesignResult again = designRoom(*s_op, goal, settings, 1, 2, none, Progress::none(), &chosen);
+  EXPECT_EQ(again.cells, chosen.cells);
+  EXPECT_EQ(again.positions, chosen.positions);
+  EXPECT_LE((again.emittance - chosen.emittance).cwiseAbs().maxCoeff(), 1e-9 * chosen.emittance.maxCoeff());
+  Eigen::VectorXd background = none;
+  for (std::uint32_t c : truth)
+    if (room[c] == 0) background += s_op->matrix().denseColumn(c);
+  const DesignResult lit = designRoom(*s_op, goal, settings, 1, 2, background, Progress::none(), &chosen);
+  EXPECT_EQ(lit.cells, chosen.cells);
+  EXPECT_LT(lit.emittance.sum(), chosen.emittance.sum());
+  settings.refine = true;
+  const DesignResult refined = designRoom(*s_op, goal, settings, 1, 2, none, Progress::none(), &chosen);
+  EXPECT_EQ(refined.cells, chosen.cells);
+  EXPECT_LE(refined.cost, again.cost + 1e-12);
+  EXPECT_GT(refined.refineEvaluations, 0);
+  EXPECT_THROW(designRoom(*s_op, goal, settings, 1, 3, none, Progress::none(), &chosen), Error);
+}
+
 TEST_F(DesignScene, RoomDesignRecoversEachRoomAgainstItsNeighboursLight) {
   const std::vector<std::uint32_t> truth = threeLights();
   const std::vector<double> scale{1.0, 0.6, 1.5};

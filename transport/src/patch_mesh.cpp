@@ -16,7 +16,11 @@
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <map>
@@ -749,19 +753,36 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
   const double weld = 1e-9 * std::max(1.0, scene.bounds().diagonal().norm());
   mesh.regions.reserve(sources.size());
   progress.report("patch mesh", 0);
-  for (std::size_t r = 0; r < sources.size(); ++r) {
-    progress.check();
-    if (sources[r].faces.empty()) continue;  // wholly coincident with a larger region
+  // The regions are meshed independently, in parallel, and put together in their order: the
+  // mesh is the same whichever thread meshed what.
+  struct Meshed {
     double sourceArea = 0;
-    for (const std::uint32_t t : sources[r].faces) sourceArea += scene.faceArea(t);
+    RegionMeshing how = RegionMeshing::Remeshed;
+    RegionTriangles patches;
+  };
+  std::vector<Meshed> meshed(sources.size());
+  std::atomic<std::size_t> done{0};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sources.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t r = range.begin(); r != range.end(); ++r) {
+      progress.check();
+      Meshed& m = meshed[r];
+      for (const std::uint32_t t : sources[r].faces) m.sourceArea += scene.faceArea(t);
+      if (!sources[r].faces.empty() && m.sourceArea >= settings.minPatchArea)
+        m.patches = remeshRegion(scene, sources[r], m.sourceArea, target, weld, m.how);
+      progress.report("patch mesh", static_cast<double>(++done) / static_cast<double>(sources.size()));
+    }
+  });
+  progress.check();
+  for (std::size_t r = 0; r < sources.size(); ++r) {
+    if (sources[r].faces.empty()) continue;  // wholly coincident with a larger region
+    const double sourceArea = meshed[r].sourceArea;
     if (sourceArea < settings.minPatchArea) {
       ++mesh.smallRegions;
       mesh.smallArea += sourceArea;
       continue;
     }
-    RegionMeshing how = RegionMeshing::Remeshed;
-    RegionTriangles patches =
-        remeshRegion(scene, sources[r], sourceArea, target, weld, how);
+    const RegionMeshing how = meshed[r].how;
+    RegionTriangles patches = std::move(meshed[r].patches);
     if (how == RegionMeshing::Kept) ++mesh.keptRegions;
     if (how == RegionMeshing::Fallback) ++mesh.fallbackRegions;
     PatchRegion& region = mesh.regions.emplace_back(std::move(sources[r].region));
@@ -773,7 +794,6 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
       mesh.triangles.push_back({base + tri[0], base + tri[1], base + tri[2]});
       mesh.patchRegion.push_back(static_cast<std::uint32_t>(mesh.regions.size() - 1));
     }
-    progress.report("patch mesh", static_cast<double>(r + 1) / static_cast<double>(sources.size()));
   }
   return mesh;
 }

@@ -216,14 +216,16 @@ struct RoomSearch {
 
   // One design of room r with n lights against `background`; whether the room passes, by the
   // operator, with that background.
-  Room trial(std::size_t r, int n, const Eigen::VectorXd& background, bool refined) {
+  // `chosen`: the design to refine instead of annealing one (optimize::designRoom's start).
+  Room trial(std::size_t r, int n, const Eigen::VectorXd& background, bool refined,
+             const optimize::DesignResult* chosen = nullptr) {
     optimize::DesignSettings s = settings;
     s.refine = refined;
     s.seed = settings.seed * 1000 + r;  // each room its own random sequence, whatever the others do
     Room d;
     d.lights = n;
     d.refined = refined;
-    d.design = optimize::designRoom(op, goal, s, r, n, background, progress);
+    d.design = optimize::designRoom(op, goal, s, r, n, background, progress, chosen);
     {
       std::lock_guard lock(mutex);
       indexSeconds += d.design.indexSeconds;
@@ -394,7 +396,7 @@ struct RoomSearch {
         std::vector<Room> previous = room;
         const Eigen::VectorXd now = total();
         forRooms(todo, "design: refinement", [&](std::size_t r) {
-          Room refined = trial(r, room[r].lights, now - room[r].design.illuminance, true);
+          Room refined = trial(r, room[r].lights, now - room[r].design.illuminance, true, &room[r].design);
           if (refined.pass || !room[r].pass) room[r] = std::move(refined);
         });
         c = together(true);

@@ -140,8 +140,14 @@ RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eige
 /// sample, `error` the room's normalised difference from its goal with the background, `cells`
 /// candidate indices. settings.lights and perRoom are not used. Throws luxplan::Error when the
 /// room has no candidate cell, fewer cells than lights or no weighted sample; Cancelled.
+///
+/// `start`: an earlier design of the room with `lights` lights (its `cells`), kept instead of
+/// annealing a new one, its outputs fitted against `background`, then refined when
+/// settings.refine (a search refines the design it chose against the light its neighbours'
+/// designs now give, and need not anneal it again).
 DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& settings,
-                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress);
+                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress,
+                        const DesignResult* start = nullptr);
 
 /// Scales the emittances so that every room reaches its Em with as little light as the layout
 /// allows: the lights of each room by one factor (its target over its Em), repeated since light
