@@ -767,6 +767,14 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
     const Eigen::MatrixXd a = sqrtW.asDiagonal() * m;
     startEmittance = nnls(a, b, upperBounds(static_cast<int>(k), s.maxEmittance)).x;
   }
+  // The normalised error of columns `a` (weighted) with `emittance`: the hybrid variant fits
+  // the emittances by NNLS first, the joint one takes them as given.
+  auto fitError = [&](const Eigen::MatrixXd& a, Eigen::VectorXd& emittance) {
+    if (!hybrid) return (a * emittance - b).norm() / bNorm;
+    const NnlsResult fit = nnls(a, b, upperBounds(static_cast<int>(k), s.maxEmittance));
+    emittance = fit.x;
+    return fit.residual / bNorm;
+  };
   transport::NearCandidateColumns near(op, first, last);
   auto objective = [&](const std::vector<double>& x) {
     const std::vector<Vec3> p = positionsOf(x);
@@ -776,16 +784,11 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
     const Eigen::MatrixXd a =
         sqrtW.asDiagonal() * (s.interpolatedRefinement ? near.evaluate(p) : op.evaluate(p, first, last));
     Eigen::VectorXd emittance;
-    double error = 0;
-    if (hybrid) {
-      const NnlsResult fit = nnls(a, b, upperBounds(static_cast<int>(k), s.maxEmittance));
-      emittance = fit.x;
-      error = fit.residual / bNorm;
-    } else {
+    if (!hybrid) {
       emittance.resize(static_cast<Eigen::Index>(k));
       for (std::size_t j = 0; j < k; ++j) emittance[static_cast<Eigen::Index>(j)] = x[k * perLight + j];
-      error = (a * emittance - b).norm() / bNorm;
     }
+    const double error = fitError(a, emittance);
     ++result.refineEvaluations;
     const double cost = costOf(error, a, emittance);
     if (cost < best) {
@@ -836,13 +839,7 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
     // The best layout's error and cost on its computed columns: the interpolated ones guided
     // the search, and its result is compared with the coarse layout's (adoptRefinement).
     const Eigen::MatrixXd a = sqrtW.asDiagonal() * op.evaluate(bestPositions, first, last);
-    if (hybrid) {
-      const NnlsResult fit = nnls(a, b, upperBounds(static_cast<int>(k), s.maxEmittance));
-      bestEmittance = fit.x;
-      bestError = fit.residual / bNorm;
-    } else {
-      bestError = (a * bestEmittance - b).norm() / bNorm;
-    }
+    bestError = fitError(a, bestEmittance);
     best = costOf(bestError, a, bestEmittance);
   }
   result.positions = bestPositions;
