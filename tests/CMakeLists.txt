@@ -31,6 +31,7 @@ luxplan_add_test_binary(core_tests
     core/surfaces_test.cpp
     core/ifc_step_test.cpp
     core/ifc_reader_test.cpp
+    core/memory_test.cpp
   LIBS luxplan::core)
 # The IFC tests reach the reader's private layers (src/io/ifc/*.h).
 target_include_directories(core_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/io")

@@ -15,6 +15,7 @@
 #include <tuple>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/memory.h"
 #include "luxplan/transport/direct_light.h"
 #include "luxplan/transport/operator_file.h"
 #include "low_rank_builder.h"
@@ -274,6 +275,10 @@ TransportOperator::TransportOperator(const RadiosityModel& model, std::vector<Ga
   m_stats.productSeconds = productSeconds * share;
   fillStats();
   indexCandidates();
+  // What the importance's batches and the low-rank builder freed, handed back: the 99-room
+  // building's operator was resident at 2.0 GB in some runs and 3.1 GB in others (1.3 GB free
+  // in the allocator either way), which the design's search then started from.
+  releaseFreedMemory();
   m_stats.totalSeconds = secondsSince(start);
 }
 

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -19,6 +20,9 @@ namespace luxplan::transport {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// The progress stage of the walks from points to the nodes they see (a whole building's grid
+// points took 20 s, reported as the radiosity solve before them).
+constexpr const char* kGatherStage = "gather at grid points";
 // Gauss–Seidel sweeps over regions with successive over-relaxation (kOverRelaxation): each
 // region's new radiosities are taken 1.3 times as far from the old ones as the sweep moved them.
 // Radiosity is a diagonally dominant system whose sweep error decays by about the mean
@@ -71,7 +75,17 @@ struct GatherScratch {
   std::vector<std::uint8_t> blocked;
   detail::NodeKernel kernel;
   std::vector<std::uint32_t> stack;
+  std::vector<std::uint32_t> nodes;  // a cached gather's chunk as it is walked
+  std::vector<double> weights;
 };
+
+// One per worker thread, kept: made per task, the scratch's arrays were allocated and freed
+// between the allocations of the gather's lasting results (a cached gather's chunks), which
+// leaves holes the allocator holds.
+GatherScratch& threadScratch() {
+  thread_local GatherScratch scratch;
+  return scratch;
+}
 
 // The point-to-node links of one gather point, refined by the oracle with visibility: calls
 // visit(node, F·V) for each accepted node, so that E = Σ F·V·B(node). Subtrees for which
@@ -378,26 +392,32 @@ std::vector<double> cachedGather(const RadiosityModel& model, const RadiositySol
   cache.points.clear();
   std::vector<GatherCache::Chunk> gather(chunks);
   tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
+  std::atomic<std::size_t> walked{0};
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
     progress.check();
-    GatherScratch scratch;
+    GatherScratch& scratch = threadScratch();
     std::uint64_t& localRays = rayCount.local();
     GatherCache::Chunk& chunk = gather[c];
+    chunk.start.reserve(kChunk + 1);
     chunk.start.push_back(0);
+    scratch.nodes.clear();
+    scratch.weights.clear();
     for (std::size_t i = c * kChunk; i < std::min(points.size(), (c + 1) * kChunk); ++i) {
       double e = 0;
       walkGatherPoint(
           model, points[i], scratch, localRays, [&](std::uint32_t q) { return b[q] <= 0; },
           [&](std::uint32_t q, double weight) {
             e += weight * b[q];
-            chunk.node.push_back(q);
-            chunk.weight.push_back(weight);
+            scratch.nodes.push_back(q);
+            scratch.weights.push_back(weight);
           });
       irradiance[i] = e;
-      chunk.start.push_back(static_cast<std::uint32_t>(chunk.node.size()));
+      chunk.start.push_back(static_cast<std::uint32_t>(scratch.nodes.size()));
     }
-    chunk.node.shrink_to_fit();
-    chunk.weight.shrink_to_fit();
+    // Allocated once at their sizes.
+    chunk.node.assign(scratch.nodes.begin(), scratch.nodes.end());
+    chunk.weight.assign(scratch.weights.begin(), scratch.weights.end());
+    progress.report(kGatherStage, static_cast<double>(++walked) / static_cast<double>(chunks));
   });
   progress.check();
   rays += rayCount.combine(std::plus<>());
@@ -421,9 +441,10 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
   }
   std::vector<double> irradiance(points.size(), 0.0);
   tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
+  std::atomic<std::size_t> walked{0};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
     progress.check();
-    GatherScratch scratch;
+    GatherScratch& scratch = threadScratch();
     std::uint64_t& localRays = rayCount.local();
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       double e = 0;
@@ -432,6 +453,7 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
           [&](std::uint32_t q, double weight) { e += weight * solution.radiosity[q]; });
       irradiance[i] = e;
     }
+    progress.report(kGatherStage, static_cast<double>(walked += range.size()) / static_cast<double>(points.size()));
   });
   progress.check();
   if (rays) *rays = rayCount.combine(std::plus<>());
@@ -566,14 +588,16 @@ GatherWeights gatherWeights(const RadiosityModel& model, std::span<const GatherP
                             std::uint64_t* rays) {
   std::vector<std::vector<std::pair<std::uint32_t, double>>> perPoint(points.size());
   tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
+  std::atomic<std::size_t> walked{0};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
     progress.check();
-    GatherScratch scratch;
+    GatherScratch& scratch = threadScratch();
     std::uint64_t& localRays = rayCount.local();
     for (std::size_t i = range.begin(); i != range.end(); ++i)
       walkGatherPoint(
           model, points[i], scratch, localRays, [](std::uint32_t) { return false; },
           [&](std::uint32_t q, double weight) { perPoint[i].emplace_back(q, weight); });
+    progress.report(kGatherStage, static_cast<double>(walked += range.size()) / static_cast<double>(points.size()));
   });
   progress.check();
   GatherWeights w;

@@ -20,6 +20,7 @@
 
 #include "luxplan/compliance/statistics.h"
 #include "luxplan/core/error.h"
+#include "luxplan/core/memory.h"
 #include "luxplan/io/json_file.h"
 #include "luxplan/study/room_selection.h"
 #include "luxplan/transport/direct_light.h"
@@ -591,6 +592,10 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   analysisOptions.lightCache = &lightCache;
   double designSeconds = 0, checkSeconds = 0;
   auto forwardCheck = [&](optimize::DesignResult& r) {
+    // The search leaves the allocator holding what its many small designs freed (0.5 GB of the
+    // 99-room building's 2.5 GB resident as the check began), which the check's large arrays
+    // cannot reuse: handed back, the check's peak is what it needs on top of what is live.
+    releaseFreedMemory();
     const auto started = Clock::now();
     study.model->buildLinks(progress);
     auto assembled = [&] {
