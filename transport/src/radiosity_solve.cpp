@@ -500,7 +500,9 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   std::vector<std::size_t> probeRoom, probeIndex;
   for (std::size_t r = 0; r < pointsOf.size(); ++r) {
     const std::size_t n = pointsOf[r].size();
-    const std::size_t stride = std::max<std::size_t>(1, n / kSharePoints);
+    // Rounded up, so at most kSharePoints (rounded down, a room of 127 points probed every one:
+    // 6,433 probes of the 99-room building's 11,113 points, now 4,252).
+    const std::size_t stride = std::max<std::size_t>(1, (n + kSharePoints - 1) / kSharePoints);
     for (std::size_t k = 0; k < n; k += stride) {
       probe.push_back(points[pointsOf[r][k]]);
       probeRoom.push_back(r);
