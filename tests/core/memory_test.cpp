@@ -5,7 +5,6 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <numeric>
 #include <vector>
 
 #include <unistd.h>
@@ -35,9 +34,8 @@ TEST(Memory, FreedBlocksUnderALiveOneGoBackToTheSystem) {
   blocks.reserve(kBlocks);
   for (std::size_t b = 0; b < kBlocks; ++b) blocks.emplace_back(kBlock, static_cast<char>(b));
   std::vector<char> live(kBlock, 1);
-  long sum = 0;
-  for (const auto& b : blocks) sum += b[kBlock / 2];
-  EXPECT_EQ(sum, std::accumulate(blocks.begin(), blocks.end(), 0L, [](long s, const auto& b) { return s + b.back(); }));
+  // Written, so resident, and read back, so not optimised away.
+  for (std::size_t b = 0; b < kBlocks; ++b) ASSERT_EQ(blocks[b][kBlock / 2], static_cast<char>(b));
   blocks.clear();
   blocks.shrink_to_fit();
   const long freed = residentBytes();
