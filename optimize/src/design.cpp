@@ -1037,13 +1037,12 @@ DesignResult designPart(const transport::TransportOperator& op, const Goal& goal
   std::vector<std::uint32_t> local;  // columns of w
   if (startCells) {
     // An earlier design's cells (designRoom's `start`), their outputs fitted to this problem.
-    std::map<std::uint32_t, std::uint32_t> column;
-    for (std::size_t c = 0; c < w.cell.size(); ++c) column.emplace(w.cell[c], static_cast<std::uint32_t>(c));
+    LUXPLAN_CHECK(zoneCells == nullptr);  // a room's design covers the whole room
+    const std::size_t first = cs.roomStart[room];
     for (std::uint32_t cell : *startCells) {
-      const auto it = column.find(cell);
-      if (it == column.end())
+      if (cell < first || cell >= cs.roomStart[room + 1])
         throw Error("inverse design", "room " + std::to_string(room) + ": the design to start from has a cell outside the room");
-      local.push_back(it->second);
+      local.push_back(static_cast<std::uint32_t>(cell - first));
     }
     const Evaluated fit = evaluateCells(w, local, s.maxEmittance, &terms);
     result.emittance = fit.emittance;
@@ -1136,28 +1135,12 @@ void splitZones(const transport::TransportOperator& op, std::vector<Eigen::Index
   splitZones(op, std::vector<Eigen::Index>(rows.begin() + cut, rows.end()), zones - left, out);
 }
 
-}  // namespace
-
-DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
-                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress,
-                        const DesignResult* start) {
-  if (lights < 1) throw Error("inverse design", "the number of lights must be at least 1");
-  if (start && start->cells.size() != static_cast<std::size_t>(lights))
-    throw Error("inverse design", "the design to start from has " + std::to_string(start->cells.size()) + " lights, not " +
-                                      std::to_string(lights));
-  const bool annealing = s.method == Method::CoverageSA || s.method == Method::RandomSA;
-  if (!annealing || lights <= kZoneLightsMost)
-    return designPart(op, goal, s, room, lights, background, progress, nullptr, nullptr, true,
-                      start ? &start->cells : nullptr);
-
-  // A large room in zones: each zone's lights annealed on its own samples and cells (in
-  // parallel, against the other rooms' light), then the outputs of all of them fitted together
-  // on the room's samples (light crosses the zones' borders) and scaled to the room's targets.
-  std::vector<Eigen::Index> rows;
-  const Weighted w = roomProblem(op, goal, room, background, rows);
-  if (w.a.cols() < lights)
-    throw Error("inverse design", "room " + std::to_string(room) + " has " + std::to_string(w.a.cols()) +
-                                      " candidate cells, too few for " + std::to_string(lights) + " lights");
+// The lights of a large room annealed in zones of about kZoneLights (designRoom), each zone's
+// lights on its own samples and cells, in parallel, against `background`: the zones' designs,
+// their outputs not yet fitted together. `rows`, `w`: the room's problem.
+std::vector<DesignResult> annealInZones(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
+                                        std::size_t room, int lights, const Eigen::VectorXd& background,
+                                        Progress& progress, const std::vector<Eigen::Index>& rows, const Weighted& w) {
   const int zoneCount = (lights + kZoneLights - 1) / kZoneLights;
   std::vector<std::vector<Eigen::Index>> zoneRows;
   splitZones(op, rows, zoneCount, zoneRows);
@@ -1210,21 +1193,48 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
     given += given < lights ? 1 : -1;
   }
   std::vector<DesignResult> parts(zones);
+  tbb::parallel_for(std::size_t{0}, zones, [&](std::size_t z) {
+    if (count[z] == 0) return;
+    DesignSettings zs = s;
+    zs.seed = s.seed * 7919 + z;  // each zone its own random sequence
+    // No position refinement in zones: Nelder–Mead moves each light within a cell, and a
+    // 140-light room's 12 zones took 3.8 min of it for what a 0.75 m cell grid already places.
+    zs.refine = false;
+    parts[z] = designPart(op, goal, zs, room, count[z], background, progress, &zoneRows[z], &zoneCells[z], false);
+  });
+  return parts;
+}
+
+}  // namespace
+
+DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
+                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress,
+                        const DesignResult* start) {
+  if (lights < 1) throw Error("inverse design", "the number of lights must be at least 1");
+  if (start && start->cells.size() != static_cast<std::size_t>(lights))
+    throw Error("inverse design", "the design to start from has " + std::to_string(start->cells.size()) + " lights, not " +
+                                      std::to_string(lights));
+  const bool annealing = s.method == Method::CoverageSA || s.method == Method::RandomSA;
+  if (!annealing || lights <= kZoneLightsMost)
+    return designPart(op, goal, s, room, lights, background, progress, nullptr, nullptr, true,
+                      start ? &start->cells : nullptr);
+
+  // A large room in zones: each zone's lights annealed on its own samples and cells (in
+  // parallel, against the other rooms' light), then the outputs of all of them fitted together
+  // on the room's samples (light crosses the zones' borders) and scaled to the room's targets.
+  std::vector<Eigen::Index> rows;
+  const Weighted w = roomProblem(op, goal, room, background, rows);
+  if (w.a.cols() < lights)
+    throw Error("inverse design", "room " + std::to_string(room) + " has " + std::to_string(w.a.cols()) +
+                                      " candidate cells, too few for " + std::to_string(lights) + " lights");
+  std::vector<DesignResult> parts;
   if (start) {
     // The earlier design's cells stand (zones are not refined); the outputs are fitted below.
     parts.assign(1, DesignResult{});
     parts[0].cells = start->cells;
     placeCells(op.candidates(), parts[0]);
   } else {
-    tbb::parallel_for(std::size_t{0}, zones, [&](std::size_t z) {
-      if (count[z] == 0) return;
-      DesignSettings zs = s;
-      zs.seed = s.seed * 7919 + z;  // each zone its own random sequence
-      // No position refinement in zones: Nelder–Mead moves each light within a cell, and a
-      // 140-light room's 12 zones took 3.8 min of it for what a 0.75 m cell grid already places.
-      zs.refine = false;
-      parts[z] = designPart(op, goal, zs, room, count[z], background, progress, &zoneRows[z], &zoneCells[z], false);
-    });
+    parts = annealInZones(op, goal, s, room, lights, background, progress, rows, w);
   }
   progress.check();
   DesignResult result;

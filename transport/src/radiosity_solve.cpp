@@ -87,6 +87,22 @@ GatherScratch& threadScratch() {
   return scratch;
 }
 
+// The frame of a parallel gather: walk(begin, end, scratch, rays) over ranges of about `grain`
+// of `count` items (points, or a cached gather's chunks), each worker with its scratch, the
+// items done reported as the gather stage. Returns the rays cast.
+template <class Walk>
+std::uint64_t parallelGather(std::size_t count, std::size_t grain, Progress& progress, Walk&& walk) {
+  tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
+  std::atomic<std::size_t> walked{0};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, grain), [&](const tbb::blocked_range<std::size_t>& range) {
+    progress.check();
+    walk(range.begin(), range.end(), threadScratch(), rayCount.local());
+    progress.report(kGatherStage, static_cast<double>(walked += range.size()) / static_cast<double>(count));
+  });
+  progress.check();
+  return rayCount.combine(std::plus<>());
+}
+
 // The point-to-node links of one gather point, refined by the oracle with visibility: calls
 // visit(node, F·V) for each accepted node, so that E = Σ F·V·B(node). Subtrees for which
 // prune(node) holds are skipped (nodes of zero radiosity, whose children are zero too).
@@ -391,36 +407,31 @@ std::vector<double> cachedGather(const RadiosityModel& model, const RadiositySol
   cache.chunks.clear();
   cache.points.clear();
   std::vector<GatherCache::Chunk> gather(chunks);
-  tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
-  std::atomic<std::size_t> walked{0};
-  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-    progress.check();
-    GatherScratch& scratch = threadScratch();
-    std::uint64_t& localRays = rayCount.local();
-    GatherCache::Chunk& chunk = gather[c];
-    chunk.start.reserve(kChunk + 1);
-    chunk.start.push_back(0);
-    scratch.nodes.clear();
-    scratch.weights.clear();
-    for (std::size_t i = c * kChunk; i < std::min(points.size(), (c + 1) * kChunk); ++i) {
-      double e = 0;
-      walkGatherPoint(
-          model, points[i], scratch, localRays, [&](std::uint32_t q) { return b[q] <= 0; },
-          [&](std::uint32_t q, double weight) {
-            e += weight * b[q];
-            scratch.nodes.push_back(q);
-            scratch.weights.push_back(weight);
-          });
-      irradiance[i] = e;
-      chunk.start.push_back(static_cast<std::uint32_t>(scratch.nodes.size()));
+  rays += parallelGather(chunks, 1, progress, [&](std::size_t begin, std::size_t end, GatherScratch& scratch,
+                                                  std::uint64_t& localRays) {
+    for (std::size_t c = begin; c != end; ++c) {
+      GatherCache::Chunk& chunk = gather[c];
+      chunk.start.reserve(kChunk + 1);
+      chunk.start.push_back(0);
+      scratch.nodes.clear();
+      scratch.weights.clear();
+      for (std::size_t i = c * kChunk; i < std::min(points.size(), (c + 1) * kChunk); ++i) {
+        double e = 0;
+        walkGatherPoint(
+            model, points[i], scratch, localRays, [&](std::uint32_t q) { return b[q] <= 0; },
+            [&](std::uint32_t q, double weight) {
+              e += weight * b[q];
+              scratch.nodes.push_back(q);
+              scratch.weights.push_back(weight);
+            });
+        irradiance[i] = e;
+        chunk.start.push_back(static_cast<std::uint32_t>(scratch.nodes.size()));
+      }
+      // Allocated once at their sizes.
+      chunk.node.assign(scratch.nodes.begin(), scratch.nodes.end());
+      chunk.weight.assign(scratch.weights.begin(), scratch.weights.end());
     }
-    // Allocated once at their sizes.
-    chunk.node.assign(scratch.nodes.begin(), scratch.nodes.end());
-    chunk.weight.assign(scratch.weights.begin(), scratch.weights.end());
-    progress.report(kGatherStage, static_cast<double>(++walked) / static_cast<double>(chunks));
   });
-  progress.check();
-  rays += rayCount.combine(std::plus<>());
   cache.chunks = std::move(gather);
   cache.points.assign(points.begin(), points.end());
   cache.dark.assign(b.size(), false);
@@ -440,23 +451,17 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
     return e;
   }
   std::vector<double> irradiance(points.size(), 0.0);
-  tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
-  std::atomic<std::size_t> walked{0};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
-    progress.check();
-    GatherScratch& scratch = threadScratch();
-    std::uint64_t& localRays = rayCount.local();
-    for (std::size_t i = range.begin(); i != range.end(); ++i) {
+  const std::uint64_t cast = parallelGather(points.size(), 16, progress, [&](std::size_t begin, std::size_t end,
+                                                                            GatherScratch& scratch, std::uint64_t& localRays) {
+    for (std::size_t i = begin; i != end; ++i) {
       double e = 0;
       walkGatherPoint(
           model, points[i], scratch, localRays, [&](std::uint32_t q) { return solution.radiosity[q] <= 0; },
           [&](std::uint32_t q, double weight) { e += weight * solution.radiosity[q]; });
       irradiance[i] = e;
     }
-    progress.report(kGatherStage, static_cast<double>(walked += range.size()) / static_cast<double>(points.size()));
   });
-  progress.check();
-  if (rays) *rays = rayCount.combine(std::plus<>());
+  if (rays) *rays = cast;
   return irradiance;
 }
 
@@ -589,19 +594,13 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
 GatherWeights gatherWeights(const RadiosityModel& model, std::span<const GatherPoint> points, Progress& progress,
                             std::uint64_t* rays) {
   std::vector<std::vector<std::pair<std::uint32_t, double>>> perPoint(points.size());
-  tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
-  std::atomic<std::size_t> walked{0};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 16), [&](const tbb::blocked_range<std::size_t>& range) {
-    progress.check();
-    GatherScratch& scratch = threadScratch();
-    std::uint64_t& localRays = rayCount.local();
-    for (std::size_t i = range.begin(); i != range.end(); ++i)
+  const std::uint64_t cast = parallelGather(points.size(), 16, progress, [&](std::size_t begin, std::size_t end,
+                                                                            GatherScratch& scratch, std::uint64_t& localRays) {
+    for (std::size_t i = begin; i != end; ++i)
       walkGatherPoint(
           model, points[i], scratch, localRays, [](std::uint32_t) { return false; },
           [&](std::uint32_t q, double weight) { perPoint[i].emplace_back(q, weight); });
-    progress.report(kGatherStage, static_cast<double>(walked += range.size()) / static_cast<double>(points.size()));
   });
-  progress.check();
   GatherWeights w;
   w.start.reserve(points.size() + 1);
   w.start.push_back(0);
@@ -612,7 +611,7 @@ GatherWeights gatherWeights(const RadiosityModel& model, std::span<const GatherP
     }
     w.start.push_back(w.node.size());
   }
-  if (rays) *rays = rayCount.combine(std::plus<>());
+  if (rays) *rays = cast;
   return w;
 }
 
