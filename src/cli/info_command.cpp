@@ -58,6 +58,7 @@ std::unique_ptr<LoadedModel> loadModel(const std::string& file, const ModelOptio
     io::IfcOptions ifc;
     ifc.openDoors = options.openDoors;
     model->scene = io::readIfc(file, ifc, model->diagnostics, &model->ifc);
+    io::checkModelSize(model->scene, file);
     model->isIfc = true;
   } else {
     model->scene = io::loadProject(file, options, model->diagnostics).scene;

@@ -5,9 +5,38 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "luxplan/core/error.h"
+#include "luxplan/core/limits.h"
 
 namespace luxplan::io {
+
+namespace {
+
+// Larger than any quantity a luxplan file holds (limits.h), smaller than a 300-digit typo.
+constexpr double kLargestNumber = 1e15;
+
+// The DOM parser, keeping the byte offset of the error it reports: nlohmann reports a number
+// that overflows a double (1e999, -1e400) as out_of_range.406, which carries no offset.
+class LocatingParser : public nlohmann::detail::json_sax_dom_parser<nlohmann::json> {
+ public:
+  explicit LocatingParser(nlohmann::json& result) : json_sax_dom_parser(result, true) {}
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& token, const Exception& e) {
+    m_position = position;
+    m_token = token;
+    return json_sax_dom_parser::parse_error(position, token, e);
+  }
+  std::size_t position() const { return m_position; }
+  const std::string& token() const { return m_token; }
+
+ private:
+  std::size_t m_position = 0;
+  std::string m_token;
+};
+
+}  // namespace
 
 nlohmann::json readJsonFile(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -15,11 +44,9 @@ nlohmann::json readJsonFile(const std::filesystem::path& file) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // Convert the byte offset to line and column for the message.
-    const std::size_t offset = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+  // The 1-based line and column of a byte offset.
+  auto fail = [&](std::size_t byte, const std::string& message) -> Error {
+    const std::size_t offset = std::min<std::size_t>(byte > 0 ? byte - 1 : 0, text.size());
     int line = 1;
     std::size_t lineStart = 0;
     for (std::size_t i = 0; i < offset; ++i)
@@ -27,12 +54,22 @@ nlohmann::json readJsonFile(const std::filesystem::path& file) {
         ++line;
         lineStart = i + 1;
       }
+    return Error(file.string(), line, "column " + std::to_string(offset - lineStart + 1) + ": " + message);
+  };
+  nlohmann::json root;
+  LocatingParser parser(root);
+  try {
+    nlohmann::json::sax_parse(text, &parser);
+  } catch (const nlohmann::json::parse_error& e) {
     std::string what = e.what();
     if (auto pos = what.find("syntax error"); pos != std::string::npos) what = what.substr(pos);
-    throw Error(file.string(), line,
-                "column " + std::to_string(offset - lineStart + 1) + ": invalid JSON (" + what +
-                    "; NaN and Infinity are not allowed)");
+    throw fail(e.byte, "invalid JSON (" + what + "; NaN and Infinity are not allowed)");
+  } catch (const nlohmann::json::out_of_range&) {
+    // The offset is that of the character after the number.
+    throw fail(parser.position() > parser.token().size() ? parser.position() - parser.token().size() + 1 : 1,
+               "number " + parser.token() + " is out of range (larger than 1.8e308)");
   }
+  return root;
 }
 
 JsonObject::JsonObject(const nlohmann::json& node, std::string file, std::string pointer)
@@ -68,7 +105,23 @@ double JsonObject::toNumber(const nlohmann::json& value, const std::string& key)
   if (!value.is_number()) fail("expected a number", key);
   const double x = value.get<double>();
   if (!std::isfinite(x)) fail("number is not finite", key);
+  // No quantity luxplan reads comes near; a 300-digit figure is a typing or export error.
+  if (std::abs(x) > kLargestNumber) fail("number " + value.dump() + " is implausibly large", key);
   return x;
+}
+
+Vec3 JsonObject::position(const std::string& key) const {
+  const Vec3 p = vec3(key);
+  if (p.cwiseAbs().maxCoeff() > limits::kCoordinateM)
+    fail("position is more than " + fmt::format("{:g}", limits::kCoordinateM) + " m from the origin", key);
+  return p;
+}
+
+std::filesystem::path JsonObject::path(const std::string& key, const std::filesystem::path& base) const {
+  const std::string name = string(key);
+  if (name.empty()) fail("file name is empty", key);
+  if (name.find('\0') != std::string::npos) fail("file name contains a NUL character", key);
+  return (base / name).lexically_normal();
 }
 
 double JsonObject::number(const std::string& key) const { return toNumber(at(key), key); }
@@ -126,6 +179,8 @@ Polygon2 JsonObject::polygon(const std::string& key) const {
     const std::string where = key + "/" + std::to_string(i);
     if (!v[i].is_array() || v[i].size() != 2) fail("expected a point [x, y]", where);
     points.emplace_back(toNumber(v[i][0], where + "/0"), toNumber(v[i][1], where + "/1"));
+    if (points.back().cwiseAbs().maxCoeff() > limits::kCoordinateM)
+      fail("point is more than " + fmt::format("{:g}", limits::kCoordinateM) + " m from the origin", where);
   }
   return points;
 }

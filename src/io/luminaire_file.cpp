@@ -4,7 +4,10 @@
 #include <map>
 #include <set>
 
+#include <fmt/format.h>
+
 #include "luxplan/core/error.h"
+#include "luxplan/core/limits.h"
 
 namespace luxplan::io {
 
@@ -17,7 +20,7 @@ std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::stri
     Luminaire lum;
     lum.id = entry.string("id");
     if (!ids.insert(lum.id).second) entry.fail("duplicate luminaire id \"" + lum.id + "\"", "id");
-    lum.position = entry.vec3("position");
+    lum.position = entry.position("position");
     if (auto aim = entry.optionalVec3("aim")) {
       if (aim->norm() < 1e-9) entry.fail("aim must not be the zero vector", "aim");
       lum.aim = aim->normalized();
@@ -25,7 +28,8 @@ std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::stri
     lum.spinDeg = entry.optionalNumber("spin_deg").value_or(0.0);
     const std::string source = entry.string("photometry");
     const std::optional<double> flux = entry.optionalNumber("flux_lm");
-    if (flux && *flux <= 0) entry.fail("flux_lm must be positive", "flux_lm");
+    if (flux && (*flux <= 0 || *flux > limits::kFluxLm))
+      entry.fail(fmt::format("flux_lm must be positive and at most {:g} lm", limits::kFluxLm), "flux_lm");
     photometry::Photometry base;
     if (source == photometry::kDefaultLuminaire) {
       base = photometry::defaultLuminaire();
@@ -37,12 +41,12 @@ std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::stri
                                    : photometry::Photometry::lambertian(*flux);
       lum.photometrySource = source;
     } else {
-      const std::filesystem::path path = (baseDir / source).lexically_normal();
+      const std::filesystem::path path = entry.path("photometry", baseDir);
       auto it = loaded.find(path.string());
       if (it == loaded.end())
-        it = loaded.emplace(path.string(), std::make_shared<const photometry::Photometry>(
-                                               photometry::readFile(path)))
-                 .first;
+        it = loaded.emplace(path.string(), entry.loading("photometry", [&] {
+                 return std::make_shared<const photometry::Photometry>(photometry::readFile(path));
+               })).first;
       base = *it->second;
       lum.photometrySource = path.string();
       if (flux) {
@@ -51,7 +55,8 @@ std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::stri
       }
     }
     lum.powerW = entry.optionalNumber("power_w").value_or(base.metadata().inputPowerW);
-    if (lum.powerW < 0) entry.fail("power_w must not be negative", "power_w");
+    if (lum.powerW < 0 || lum.powerW > limits::kPowerW)
+      entry.fail(fmt::format("power_w must lie within 0..{:g} W", limits::kPowerW), "power_w");
     lum.photometry = std::make_shared<const photometry::Photometry>(std::move(base));
     entry.finish(diagnostics);
     luminaires.push_back(std::move(lum));

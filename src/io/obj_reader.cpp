@@ -81,13 +81,17 @@ double parseNumber(const std::string& token, const std::string& file, int line) 
 
 double luminanceOf(double r, double g, double b) { return 0.2126 * r + 0.7152 * g + 0.0722 * b; }
 
-std::map<std::string, MtlMaterial> readMtl(const std::filesystem::path& file, Diagnostics& diagnostics) {
+// The library an OBJ file's `mtllib` line (`where`: file:line) names.
+std::map<std::string, MtlMaterial> readMtl(const std::filesystem::path& file, const std::string& where,
+                                           Diagnostics& diagnostics) {
   std::map<std::string, MtlMaterial> materials;
-  std::ifstream in(file);
-  if (!in) {
-    diagnostics.warn(file.string() + ": material library not found; default reflectances by role are used");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    diagnostics.warn(where + ": material library " + file.string() +
+                     " not found; default reflectances by role are used");
     return materials;
   }
+  std::istringstream in(readTextFile(file));
   LineReader reader(in);
   std::string text;
   int line = 0;
@@ -165,8 +169,7 @@ struct PendingFace {
 
 Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diagnostics& diagnostics) {
   const std::string name = file.string();
-  std::ifstream in(file);
-  if (!in) throw Error(name, "cannot open file");
+  std::istringstream in(readTextFile(file));
   const double scale = metresPer(options.unit);
 
   Scene scene;
@@ -271,7 +274,7 @@ Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diag
     } else if (keyword == "mtllib") {
       std::string rest;
       std::getline(ss, rest);
-      auto loaded = readMtl(file.parent_path() / trim(rest), diagnostics);
+      auto loaded = readMtl(file.parent_path() / trim(rest), name + ":" + std::to_string(line), diagnostics);
       library.insert(loaded.begin(), loaded.end());
     }
     // vn, vt, s, l, p and others carry nothing the lighting calculation uses.

@@ -2,8 +2,12 @@
 #include "luxplan/io/project.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/limits.h"
 #include "luxplan/io/ifc_reader.h"
 #include "luxplan/io/json_file.h"
 #include "luxplan/io/luminaire_file.h"
@@ -79,7 +83,7 @@ Project readProjectFile(const std::filesystem::path& file, const LoadOptions& op
   project.file = file;
   project.name = object.optionalString("name").value_or(file.stem().stem().string());
   const JsonObject geometry = object.object("geometry");
-  project.geometry = (file.parent_path() / geometry.string("file")).lexically_normal();
+  project.geometry = geometry.path("file", file.parent_path());
   LoadOptions geometryOptions = options;
   if (!geometryOptions.unit)
     if (auto unit = geometry.optionalString("unit"))
@@ -91,20 +95,20 @@ Project readProjectFile(const std::filesystem::path& file, const LoadOptions& op
     }
   geometry.finish(diagnostics);
 
-  const InputKind kind = inputKind(project.geometry);
+  const InputKind kind = geometry.loading("file", [&] { return inputKind(project.geometry); });
   if (kind == InputKind::Project) geometry.fail("a project cannot use another project as geometry", "file");
-  if (kind == InputKind::Plan) {
-    project.scene = readPlan(project.geometry, diagnostics);
-  } else if (kind == InputKind::Ifc) {
-    IfcOptions ifc;
-    ifc.openDoors = options.openDoors;
-    project.scene = readIfc(project.geometry, ifc, diagnostics);
-  } else {
+  project.scene = geometry.loading("file", [&] {
+    if (kind == InputKind::Plan) return readPlan(project.geometry, diagnostics);
+    if (kind == InputKind::Ifc) {
+      IfcOptions ifc;
+      ifc.openDoors = options.openDoors;
+      return readIfc(project.geometry, ifc, diagnostics);
+    }
     ObjOptions obj;
     if (geometryOptions.unit) obj.unit = *geometryOptions.unit;
     if (geometryOptions.yUp) obj.yUp = *geometryOptions.yUp;
-    project.scene = readObj(project.geometry, obj, diagnostics);
-  }
+    return readObj(project.geometry, obj, diagnostics);
+  });
 
   // Rooms: overrides of imported rooms by name, or new rooms with a footprint.
   Scene& scene = project.scene;
@@ -148,7 +152,8 @@ Project readProjectFile(const std::filesystem::path& file, const LoadOptions& op
   if (object.has("luminaires")) {
     const auto& value = object.raw("luminaires");
     if (value.is_string()) {
-      scene.luminaires = readLuminaireFile(file.parent_path() / value.get<std::string>(), diagnostics);
+      const std::filesystem::path layout = object.path("luminaires", file.parent_path());
+      scene.luminaires = object.loading("luminaires", [&] { return readLuminaireFile(layout, diagnostics); });
     } else {
       scene.luminaires = parseLuminaires(object, "luminaires", file.parent_path(), diagnostics);
     }
@@ -190,8 +195,33 @@ void addDefaultRoom(Scene& scene, const std::string& name) {
     if (r < 0) r = index;
 }
 
-Project loadProject(const std::filesystem::path& file, const LoadOptions& options,
-                    Diagnostics& diagnostics) {
+void checkModelSize(const Scene& scene, const std::filesystem::path& model) {
+  const std::string file = model.string();
+  const Eigen::AlignedBox3d box = scene.bounds();
+  if (box.isEmpty()) return;
+  const double farthest = std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
+  if (!std::isfinite(farthest) || farthest > limits::kCoordinateM)
+    throw Error(file, fmt::format("the model reaches {:.4g} m from the origin (at most {:g} m): is its length unit right?",
+                                  farthest, limits::kCoordinateM));
+  const Vec3 size = box.sizes();
+  if (size.maxCoeff() > limits::kModelExtentM)
+    throw Error(file, fmt::format("the model is {:.0f} × {:.0f} × {:.0f} m (at most {:g} m along any axis): is its length "
+                                  "unit right?",
+                                  size.x(), size.y(), size.z(), limits::kModelExtentM));
+  double area = 0;
+  for (std::size_t t = 0; t < scene.triangleCount(); ++t) area += scene.faceArea(t);
+  if (area > limits::kSurfaceAreaM2)
+    throw Error(file, fmt::format("the model's surfaces measure {:.3g} m² (at most {:g} m²): is its length unit right?",
+                                  area, limits::kSurfaceAreaM2));
+  for (const Luminaire& l : scene.luminaires)
+    if (!(l.position.cwiseAbs().maxCoeff() <= limits::kCoordinateM))
+      throw Error(file, fmt::format("luminaire \"{}\" is more than {:g} m from the origin", l.id,
+                                                     limits::kCoordinateM));
+}
+
+namespace {
+
+Project readModel(const std::filesystem::path& file, const LoadOptions& options, Diagnostics& diagnostics) {
   switch (inputKind(file)) {
     case InputKind::Project:
       return readProjectFile(file, options, diagnostics);
@@ -233,6 +263,15 @@ Project loadProject(const std::filesystem::path& file, const LoadOptions& option
     }
   }
   throw Error(file.string(), "unknown model format");
+}
+
+}  // namespace
+
+Project loadProject(const std::filesystem::path& file, const LoadOptions& options,
+                    Diagnostics& diagnostics) {
+  Project project = readModel(file, options, diagnostics);
+  checkModelSize(project.scene, project.geometry);
+  return project;
 }
 
 }  // namespace luxplan::io

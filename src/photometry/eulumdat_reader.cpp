@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/limits.h"
 #include "luxplan/core/text.h"
 #include "luxplan/photometry/photometry.h"
 
@@ -139,17 +140,26 @@ Photometry readEulumdat(const std::filesystem::path& file) {
   reader.number("length/diameter of luminaire");                           // lines 13-15, mm
   reader.number("width of luminaire");
   reader.number("height of luminaire");
-  metadata.lengthM = reader.number("length/diameter of luminous area") / 1000.0;  // lines 16-21
-  metadata.widthM = reader.number("width of luminous area") / 1000.0;  // 0: round, see length
-  metadata.heightM = reader.number("height of luminous area C0") / 1000.0;
+  // mm, checked in m after the conversion.
+  auto size = [&](const std::string& what) {
+    const double metres = reader.number(what) / 1000.0;
+    if (std::abs(metres) > limits::kLuminaireSizeM)
+      throw Error(fileName, reader.lastLine(),
+                  what + " is " + formatNumber(metres * 1000.0) + " mm (at most " +
+                      formatNumber(limits::kLuminaireSizeM * 1000.0) + " mm)");
+    return metres;
+  };
+  metadata.lengthM = size("length/diameter of luminous area");  // lines 16-21
+  metadata.widthM = size("width of luminous area");             // 0: round, see length
+  metadata.heightM = size("height of luminous area C0");
   reader.number("height of luminous area C90");
   reader.number("height of luminous area C180");
   reader.number("height of luminous area C270");
   reader.number("downward flux fraction DFF");                   // line 22
   const double lorl = reader.number("light output ratio LORL");  // line 23
-  if (lorl < 0.0)
+  if (lorl < 0.0 || lorl > 1000.0)
     throw Error(fileName, reader.lastLine(),
-                "light output ratio LORL is " + formatNumber(lorl) + " % (expected >= 0)");
+                "light output ratio LORL is " + formatNumber(lorl) + " % (expected 0..1000)");
   const double conversion = reader.number("conversion factor for luminous intensities");
   if (conversion <= 0.0)
     throw Error(fileName, reader.lastLine(),
@@ -169,16 +179,18 @@ Photometry readEulumdat(const std::filesystem::path& file) {
     if (lamps < 0) absolute = true;
     reader.text("type of lamps" + label);
     const double flux = reader.number("total luminous flux" + label);
-    if (flux < 0.0)
+    if (flux < 0.0 || setFlux + flux > limits::kFluxLm)
       throw Error(fileName, reader.lastLine(),
-                  "total luminous flux" + label + " is " + formatNumber(flux) + " lm");
+                  "total luminous flux" + label + " is " + formatNumber(flux) + " lm (expected 0.." +
+                      formatNumber(limits::kFluxLm) + " lm in all)");
     setFlux += flux;
     reader.text("colour appearance" + label);
     reader.text("colour rendering group" + label);
     const double watts = reader.number("wattage including ballast" + label, true);
-    if (watts < 0.0)
+    if (watts < 0.0 || metadata.inputPowerW + watts > limits::kPowerW)
       throw Error(fileName, reader.lastLine(),
-                  "wattage" + label + " is " + formatNumber(watts) + " W");
+                  "wattage" + label + " is " + formatNumber(watts) + " W (expected 0.." +
+                      formatNumber(limits::kPowerW) + " W in all)");
     metadata.inputPowerW += watts;
   }
   if (setFlux <= 0.0)
@@ -266,6 +278,12 @@ Photometry readEulumdat(const std::filesystem::path& file) {
       if (value < 0.0)
         throw Error(fileName, reader.lastLine(),
                     "negative luminous intensity " + formatNumber(value) + " cd/klm");
+      // Checked after the conversion to cd: each factor may be plausible and their product not.
+      if (!(value * scale <= limits::kIntensityCd))
+        throw Error(fileName, reader.lastLine(),
+                    "luminous intensity " + formatNumber(value) + " cd/klm × " + formatNumber(scale) +
+                        " klm (lamp flux × conversion factor) = " + formatNumber(value * scale) + " cd (at most " +
+                        formatNumber(limits::kIntensityCd) + " cd)");
       plane.push_back(value * scale);
     }
   }

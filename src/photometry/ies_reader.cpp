@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/limits.h"
 #include "luxplan/core/text.h"
 #include "luxplan/photometry/photometry.h"
 
@@ -287,10 +288,10 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
 
   const int lampCount = numbers.count("number of lamps", 1);
   const double lumensPerLamp = numbers.number("lumens per lamp");
-  if (lumensPerLamp != -1.0 && lumensPerLamp <= 0.0)
+  if ((lumensPerLamp != -1.0 && lumensPerLamp <= 0.0) || lumensPerLamp * lampCount > limits::kFluxLm)
     throw Error(fileName, numbers.lastTokenLine(),
-                "lumens per lamp is " + formatNumber(lumensPerLamp) +
-                    " (expected a positive value, or -1 for absolute photometry)");
+                "lumens per lamp is " + formatNumber(lumensPerLamp) + " (expected a positive value up to " +
+                    formatNumber(limits::kFluxLm / lampCount) + ", or -1 for absolute photometry)");
   const double multiplier = numbers.number("candela multiplier");
   if (multiplier <= 0.0)
     throw Error(fileName, numbers.lastTokenLine(),
@@ -311,9 +312,17 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
                 "units type is " + std::to_string(unitsType) + " (expected 1 = feet, 2 = metres)");
   const double toMetres = unitsType == 1 ? kFootInMetres : 1.0;
   // Negative width or length mark a round opening (LM-63-2019); kept as given.
-  const double width = numbers.number("luminous width") * toMetres;
-  const double length = numbers.number("luminous length") * toMetres;
-  const double height = numbers.number("luminous height") * toMetres;
+  auto dimension = [&](const std::string& what) {
+    const double metres = numbers.number(what) * toMetres;
+    if (std::abs(metres) > limits::kLuminaireSizeM)
+      throw Error(fileName, numbers.lastTokenLine(),
+                  what + " is " + formatNumber(metres) + " m (at most " + formatNumber(limits::kLuminaireSizeM) +
+                      " m: is the units type right?)");
+    return metres;
+  };
+  const double width = dimension("luminous width");
+  const double length = dimension("luminous length");
+  const double height = dimension("luminous height");
 
   const double ballastFactor = numbers.number("ballast factor");
   if (ballastFactor <= 0.0)
@@ -330,9 +339,9 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
     ballastLampFactor = secondFactor;
   }
   const double inputWatts = numbers.number("input watts");
-  if (inputWatts < 0.0)
+  if (inputWatts < 0.0 || inputWatts > limits::kPowerW)
     throw Error(fileName, numbers.lastTokenLine(),
-                "input watts is " + formatNumber(inputWatts) + " (expected >= 0)");
+                "input watts is " + formatNumber(inputWatts) + " (expected 0.." + formatNumber(limits::kPowerW) + ")");
 
   const std::size_t verticalStart = numbers.position();
   const std::vector<double> vertical = numbers.ascendingAngles(verticalCount, "vertical angles");
@@ -358,6 +367,11 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
       if (value < 0.0)
         throw Error(fileName, numbers.lastTokenLine(),
                     "negative candela value " + formatNumber(value));
+      // Checked after the multipliers: each may be plausible and their product not.
+      if (!(value * scale <= limits::kIntensityCd))
+        throw Error(fileName, numbers.lastTokenLine(),
+                    "candela value " + formatNumber(value) + " × multiplier and ballast factors " + formatNumber(scale) +
+                        " = " + formatNumber(value * scale) + " cd (at most " + formatNumber(limits::kIntensityCd) + " cd)");
       plane.push_back(value * scale);
     }
   }

@@ -72,7 +72,8 @@ TEST(Cli, ProbesMatchTheInverseSquareLaw) {
   const fs::path dir = freshDir("probes");
   std::ofstream(dir / "lum.json") << R"({"luminaires": [{"id": "P", "position": [2, 2, 2.5],
       "photometry": "isotropic", "flux_lm": 12566.370614359172}]})";  // I = 1000 cd
-  std::ofstream(dir / "probes.csv") << "x,y,z,nx,ny,nz\n2,2,0.5,0,0,1\n4,2,0.5,0,0,1\n";
+  // The third's normal is the first's, at a length whose norm overflows (it became (0, 0, 0)).
+  std::ofstream(dir / "probes.csv") << "x,y,z,nx,ny,nz\n2,2,0.5,0,0,1\n4,2,0.5,0,0,1\n2,2,0.5,0,1e-300,1e300\n";
   std::ofstream(dir / "room.obj") << "v 0 0 0\nv 6 0 0\nv 6 6 0\nv 0 6 0\nf 1 2 3 4\n";
   const CliRun run = luxplan("analyze " + (dir / "room.obj").string() + " --up z --direct-only --maintenance-factor 1 -l " +
                           (dir / "lum.json").string() + " --probes " + (dir / "probes.csv").string() +
@@ -80,8 +81,9 @@ TEST(Cli, ProbesMatchTheInverseSquareLaw) {
   ASSERT_TRUE(finished(run.exitCode)) << run.output;
   const nlohmann::json doc = readJson(dir / "out.json");
   EXPECT_EQ(run.exitCode, verdictCode(doc));
-  ASSERT_EQ(doc["probes"].size(), 2u);
+  ASSERT_EQ(doc["probes"].size(), 3u);
   EXPECT_NEAR(doc["probes"][0]["E_lx"].get<double>(), 1000.0 / 4.0, 1e-9);  // r = 2 m, cos 1
+  EXPECT_EQ(doc["probes"][2]["E_lx"].get<double>(), doc["probes"][0]["E_lx"].get<double>());
   const double r = std::sqrt(8.0);
   EXPECT_NEAR(doc["probes"][1]["E_lx"].get<double>(), 1000.0 * (2 / r) / (r * r), 1e-9);
   EXPECT_DOUBLE_EQ(doc["probes"][1]["E_indirect_lx"].get<double>(), 0.0);
@@ -102,7 +104,37 @@ TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
   EXPECT_EQ(probes.exitCode, 2);
   EXPECT_THAT(probes.output, HasSubstr("probes.csv:2"));
 
+  // A probe Embree cannot trace.
+  std::ofstream(dir / "probes.csv") << "x,y,z,nx,ny,nz\n2e6,2,3,0,0,1\n";
+  const CliRun farProbe = luxplan("analyze " + kApartment + " --direct-only --probes " + (dir / "probes.csv").string() +
+                                  " --json " + (dir / "out.json").string());
+  EXPECT_EQ(farProbe.exitCode, 2) << farProbe.output;
+  EXPECT_THAT(farProbe.output, HasSubstr("probes.csv:2: the point is more than 1e+06 m from the origin"));
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
+  // A luminaire at 1e20 m: it aborted in Embree's ray check.
+  std::ofstream(dir / "lum.json") << R"({"luminaires": [{"id": "L", "position": [1e20, 2, 2], "photometry": "isotropic", "flux_lm": 100}]})";
+  const CliRun far = luxplan("analyze " + kApartment + " --direct-only -l " + (dir / "lum.json").string() + " --json " +
+                             (dir / "out.json").string());
+  EXPECT_EQ(far.exitCode, 2) << far.output;
+  EXPECT_THAT(far.output, HasSubstr("lum.json: /luminaires/0/position/0: number 1e+20 is implausibly large"));
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
+
   EXPECT_EQ(luxplan("analyze /nonexistent.obj").exitCode, 2);
+}
+
+// A manufacturer's Windows-1252 bytes ("Müller", "µ") killed the JSON writer (type_error.316):
+// decoded on reading, they are written as UTF-8.
+TEST(Cli, Windows1252PhotometryIsWrittenAsUtf8) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
+  const fs::path dir = freshDir("latin1");
+  std::ifstream in(std::string(LUXPLAN_SHARED_DATA_DIR) + "/ies/examp1.ies", std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("Ledalite"), 8, "M\xfcller \xb5");
+  std::ofstream(dir / "latin.ies", std::ios::binary) << text;
+  const CliRun run = luxplan("luminaire " + (dir / "latin.ies").string() + " --json " + (dir / "l.json").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("M\u00fcller \u00b5 Architectural Products"));
+  EXPECT_EQ(readJson(dir / "l.json")["manufacturer"], "M\u00fcller \u00b5 Architectural Products  604-888-6811");
 }
 
 TEST(Cli, LuminaireReportsTheFiguresAsJson) {

@@ -273,6 +273,13 @@ TEST(EulumdatReader, Errors) {
       {"no_flux.ldt", sample05With(29, "0"), 32, "no luminous flux"},
       {"isym4_counts.ldt", sample05With(3, "4"), 140, "expected 259 intensity values, found 37"},
       {"isym2_angles.ldt", sample05With({{3, "2"}, {55, "181"}}), 55, "needs C angle 180"},
+      // Each factor finite, their product not (it aborted in the Photometry constructor).
+      {"conversion_overflow.ldt", sample05With(24, "1e306"), 104, "= inf cd"},
+      {"conversion_absurd.ldt", sample05With(24, "1e6"), 104, "cd (at most 1e+09 cd)"},
+      {"flux_absurd.ldt", sample05With(29, "2e8"), 29, "total luminous flux of lamp set 1 is 2e+08 lm"},
+      {"watts_absurd.ldt", sample05With(32, "2e6"), 32, "wattage of lamp set 1 is 2e+06 W"},
+      {"area_absurd.ldt", sample05With(16, "2e5"), 16, "length/diameter of luminous area is 200000 mm"},
+      {"lorl_absurd.ldt", sample05With(23, "1e5"), 23, "LORL is 100000 %"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -280,6 +287,17 @@ TEST(EulumdatReader, Errors) {
     EXPECT_EQ(error.line(), c.line) << error.what();
     EXPECT_NE(error.message().find(c.message), std::string::npos) << error.what();
   }
+}
+
+// Manufacturers' files are Windows-1252 more often than UTF-8: the names come out as UTF-8.
+TEST(EulumdatReader, Windows1252TextBecomesUtf8) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
+  const Photometry latin = readEulumdat(writeTemp("latin.ldt", sample05With({{1, "J\xe4ger & S\xf6hne \x80"}, {9, "Stra\xdf" "e 30\xb0"}})));
+  EXPECT_EQ(latin.metadata().manufacturer, "J\u00e4ger & S\u00f6hne \u20ac");
+  EXPECT_EQ(latin.metadata().name, "Stra\u00dfe 30\u00b0");
+  // Already UTF-8: unchanged.
+  const Photometry utf8 = readEulumdat(writeTemp("utf8.ldt", sample05With(1, "J\u00e4ger \u00b5")));
+  EXPECT_EQ(utf8.metadata().manufacturer, "J\u00e4ger \u00b5");
 }
 
 }  // namespace

@@ -284,6 +284,14 @@ TEST(IesReader, BadNumbersAndCounts) {
        "match no LM-63 symmetry"},
       {"leftover.ies", text + "1 2 3\n", 54, "3 numbers left over"},
       {"no_tilt.ies", replaced(text, "TILT=NONE", "TILTED"), 53, "no TILT= line"},
+      // Each factor finite, their product not (it aborted in the Photometry constructor).
+      {"multiplier_overflow.ies", replaced(text, counts, "2 2900 1e306 73 5 1 1 0.85 4.04 .292"), 24, "= inf cd"},
+      {"multiplier_absurd.ies", replaced(text, counts, "2 2900 1e7 73 5 1 1 0.85 4.04 .292"), 24,
+       "cd (at most 1e+09 cd)"},
+      {"lumens_absurd.ies", replaced(text, counts, "2 2e8 1.0 73 5 1 1 0.85 4.04 .292"), 16, "lumens per lamp is 2e+08"},
+      {"width_absurd.ies", replaced(text, counts, "2 2900 1.0 73 5 1 1 850 4.04 .292"), 16,
+       "luminous width is 259.08 m"},
+      {"watts_absurd.ies", replaced(text, "1.0 1.0 63.7", "1.0 1.0 6.37e7"), 17, "input watts is 6.37e+07"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -292,6 +300,19 @@ TEST(IesReader, BadNumbersAndCounts) {
     EXPECT_NE(error.message().find(c.message), std::string::npos) << error.what();
     EXPECT_NE(error.file().find(c.name), std::string::npos);
   }
+}
+
+// Manufacturers' files are Windows-1252 more often than UTF-8: the names come out as UTF-8.
+TEST(IesReader, Windows1252TextBecomesUtf8) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
+  const std::string text = readText(kIesDir + "/examp1.ies");
+  const Photometry latin = readIes(writeTemp(
+      "latin.ies", replaced(replaced(text, "Ledalite Architectural Products", "Leuchten M\xfcller \xb5 \x93GmbH\x94"),
+                            "251602SN-12EO", "Caf\xe9 30\xb0")));
+  EXPECT_EQ(latin.metadata().manufacturer, "Leuchten M\u00fcller \u00b5 \u201cGmbH\u201d  604-888-6811");
+  EXPECT_EQ(latin.metadata().name, "Caf\u00e9 30\u00b0");
+  const Photometry utf8 = readIes(writeTemp("utf8.ies", replaced(text, "Ledalite", "M\u00fcller")));
+  EXPECT_EQ(utf8.metadata().manufacturer, "M\u00fcller Architectural Products  604-888-6811");
 }
 
 TEST(IesReader, CommasSeparateNumbersToo) {

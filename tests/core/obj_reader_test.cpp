@@ -132,9 +132,23 @@ TEST(ObjReader, MissingMtlAndDegenerateFacesAreWarnings) {
   const Scene s = readObj(file, ObjOptions{}, d);
   EXPECT_EQ(s.triangleCount(), 1u);
   ASSERT_EQ(d.warnings.size(), 3u);
-  EXPECT_THAT(d.warnings[0], HasSubstr("nowhere.mtl"));
+  EXPECT_THAT(d.warnings[0], HasSubstr("warn.obj:1: material library "));  // the line that names it
+  EXPECT_THAT(d.warnings[0], HasSubstr("nowhere.mtl not found"));
   EXPECT_THAT(d.warnings[1], HasSubstr("warn.obj:6"));
   EXPECT_THAT(d.warnings[2], HasSubstr("degenerate"));
+}
+
+// A group name in Windows-1252 (an exporter's "Küche") reaches the scene, and every message and
+// JSON file after it, as UTF-8.
+TEST(ObjReader, Windows1252NamesBecomeUtf8) {
+  const auto dir = testDirectory();
+  const auto file = writeFile(dir / "latin.obj", "mtllib Stra\xdf" "e.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\ng K\xfc" "che\nf 1 2 3\n");
+  Diagnostics d;
+  const Scene s = readObj(file, ObjOptions{}, d);
+  ASSERT_EQ(s.elements().size(), 1u);
+  EXPECT_EQ(s.elements()[0].id, "K\u00fcche");
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_THAT(d.warnings[0], HasSubstr("Stra\u00dfe.mtl not found"));
 }
 
 TEST(ObjReader, LengthUnits) {

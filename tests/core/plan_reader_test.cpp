@@ -476,6 +476,44 @@ TEST(PlanReaderErrors, NaNNamesFileAndLine) {
   }
 }
 
+// nlohmann reports a number beyond a double as out_of_range.406, with no offset: it came out as
+// an internal error naming neither file nor line.
+TEST(PlanReaderErrors, NumberBeyondADoubleNamesFileLineAndColumn) {
+  for (const char* number : {"1e999", "-1e400"}) {
+    SCOPED_TRACE(number);
+    const std::filesystem::path path =
+        writeFile("overflow.plan.json", std::string("{\n  \"format\": \"luxplan-plan\",\n  \"version\": 1,\n"
+                                                    "  \"defaults\": {\"room_height\": ") + number + "}\n}\n");
+    Diagnostics d;
+    try {
+      readPlan(path, d);
+      ADD_FAILURE() << "accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.line(), 4);
+      EXPECT_EQ(e.message(), std::string("column 31: number ") + number + " is out of range (larger than 1.8e308)");
+    }
+  }
+}
+
+// Finite, but no length, reflectance or illuminance is 10¹⁵: a 300-digit figure or a 21-digit
+// integer is a typing or export error, not a value to compute with.
+TEST(PlanReaderErrors, ImplausiblyLargeNumbers) {
+  json p = plan();
+  p["defaults"]["room_height"] = 1e300;
+  expectError("tall.plan.json", p, "/defaults/room_height", "implausibly large");
+  const std::filesystem::path path =
+      writeFile("digits.plan.json", "{\"format\": \"luxplan-plan\", \"version\": 1, \"defaults\": "
+                                    "{\"wall_thickness\": 123456789012345678901}}");
+  Diagnostics d;
+  try {
+    readPlan(path, d);
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.place(), "/defaults/wall_thickness") << e.what();
+    EXPECT_NE(e.message().find("implausibly large"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PlanReaderErrors, UnknownRoomInDoor) {
   json door = {{"type", "door"}, {"rooms", {"A", "Kitchen"}}, {"at", {4.06, 1.5}}};
   expectError("unknown_room.plan.json", plan(twoRooms(), {door}), "/storeys/0/openings/0/rooms/1",

@@ -4,6 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/io/luminaire_file.h"
@@ -111,6 +114,119 @@ TEST(Project, LuminaireFileErrorsNameThePointer) {
   EXPECT_THROW(readLuminaireFile(dup, d), Error);
   const auto missing = writeFile(dir / "d.json", R"({"luminaires": [{"id": "L1", "position": [0,0,2], "photometry": "nowhere.ies"}]})");
   EXPECT_THROW(readLuminaireFile(missing, d), Error);
+}
+
+// Positions Embree cannot trace (it aborted on 1e20), and fluxes and powers past any luminaire's.
+TEST(Project, LuminaireFileRefusesImplausibleValues) {
+  const auto dir = testDirectory();
+  Diagnostics d;
+  struct Case {
+    const char* entry;
+    const char* pointer;
+    const char* words;
+  };
+  for (const Case& c : std::vector<Case>{
+           {R"("position": [1e20, 0, 2], "photometry": "isotropic", "flux_lm": 5)", "/luminaires/0/position/0",
+            "implausibly large"},
+           {R"("position": [2e6, 0, 2], "photometry": "isotropic", "flux_lm": 5)", "/luminaires/0/position",
+            "more than 1e+06 m from the origin"},
+           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 1e300)", "/luminaires/0/flux_lm",
+            "implausibly large"},
+           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 2e8)", "/luminaires/0/flux_lm",
+            "at most 1e+08 lm"},
+           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 5, "power_w": 2e6)", "/luminaires/0/power_w",
+            "0..1e+06 W"},
+       }) {
+    SCOPED_TRACE(c.entry);
+    const auto file = writeFile(dir / "l.json", std::string(R"({"luminaires": [{"id": "L1", )") + c.entry + "}]}");
+    try {
+      readLuminaireFile(file, d);
+      ADD_FAILURE() << "accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.file(), file.string());
+      EXPECT_EQ(e.place(), c.pointer) << e.what();
+      EXPECT_THAT(e.message(), HasSubstr(c.words));
+    }
+  }
+}
+
+// An error in a file a JSON file names is found from the JSON: its file and key, then the
+// named file's own message.
+TEST(Project, ErrorsOfReferencedFilesNameTheJsonKey) {
+  const auto dir = testDirectory();
+  Diagnostics d;
+  writeFile(dir / "bad.ies", "IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 2 1 1 2 0 0 0\n1 1 10\n0 180\n0\n5\n");
+  struct Case {
+    std::string photometry;
+    std::string words;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"lamp.txt", "in the file it names: " + (dir / "lamp.txt").string() + ": unknown photometry file type '.txt'"},
+           {"nowhere.ies", "in the file it names: " + (dir / "nowhere.ies").string() + ": cannot open file"},
+           {"bad.ies", "in the file it names: " + (dir / "bad.ies").string() + ":7: expected 2 candela values, found 1"},
+           {std::string("x\0.ies", 6), "file name contains a NUL character"},
+           {"", "file name is empty"},
+       }) {
+    SCOPED_TRACE(c.photometry);
+    nlohmann::json doc = {{"luminaires", {{{"id", "L1"}, {"position", {0, 0, 2}}, {"photometry", c.photometry}}}}};
+    const auto file = writeFile(dir / "l.json", doc.dump());
+    try {
+      readLuminaireFile(file, d);
+      ADD_FAILURE() << "accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.file(), file.string());
+      EXPECT_EQ(e.place(), "/luminaires/0/photometry") << e.what();
+      EXPECT_THAT(e.message(), HasSubstr(c.words));
+    }
+  }
+  // A project's geometry file the same way.
+  const auto project = writeFile(dir / "p.luxplan.json", R"({"geometry": {"file": "house.dwg"}})");
+  try {
+    loadProject(project, LoadOptions{}, d);
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.file(), project.string());
+    EXPECT_EQ(e.place(), "/geometry/file") << e.what();
+    EXPECT_THAT(e.message(), HasSubstr("house.dwg: unknown model format"));
+  }
+}
+
+// A model larger than any building is a unit or coordinate error: refused when loaded, before
+// meshing and sampling asked for gigabytes (an OBJ with one vertex at 4 km, a 100 km room) or
+// Embree aborted (a vertex at 1e20 m).
+TEST(Project, ModelsLargerThanABuildingAreRefused) {
+  const auto dir = testDirectory();
+  Diagnostics d;
+  struct Case {
+    const char* name;
+    std::string text;
+    const char* words;
+  };
+  const std::string box = kBoxObj;
+  for (const Case& c : std::vector<Case>{
+           {"far.obj", "v 4000 0 0\n" + box, "the model is 4000 × 2 × 3 m (at most 2000 m along any axis)"},
+           {"huge.obj", "v 1e20 0 0\n" + box, "the model reaches 1e+20 m from the origin (at most 1e+06 m)"},
+           {"wide.plan.json",
+            R"({"format": "luxplan-plan", "version": 1, "storeys": [{"name": "G", "elevation": 0, "height": 3,
+                "rooms": [{"name": "R", "polygon": [[0, 0], [100000, 0], [100000, 100000], [0, 100000]]}]}]})",
+            "the model is 100000 × 100000 × 3 m"},
+           {"hall.plan.json",
+            R"({"format": "luxplan-plan", "version": 1, "storeys": [{"name": "G", "elevation": 0, "height": 3,
+                "rooms": [{"name": "R", "polygon": [[0, 0], [1500, 0], [1500, 1500], [0, 1500]]}]}]})",
+            "the model's surfaces measure 4.52e+06 m² (at most 1e+06 m²)"},
+       }) {
+    SCOPED_TRACE(c.name);
+    const auto file = writeFile(dir / c.name, c.text);
+    try {
+      loadProject(file, LoadOptions{}, d);
+      ADD_FAILURE() << "accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.file(), file.string());
+      EXPECT_THAT(e.message(), HasSubstr(c.words));
+    }
+  }
+  // The same numbers 1,000 times smaller load.
+  EXPECT_NO_THROW(loadProject(writeFile(dir / "near.obj", "v 4 0 0\n" + box), LoadOptions{}, d));
 }
 
 // "default" is the luminaire the program carries: the shipped examp1.ies, bit for bit, at its

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "luxplan/core/diagnostics.h"
+#include "luxplan/core/error.h"
 #include "luxplan/io/plan_reader.h"
 
 namespace luxplan::transport {
@@ -194,6 +195,22 @@ TEST(PatchMesh, BoxRoomIsRemeshedIntoSixRegions) {
   EXPECT_EQ(mesh.regions[5].role, SurfaceRole::Door);
   EXPECT_EQ(mesh.regions[5].room, 1);
   EXPECT_DOUBLE_EQ(mesh.regions[3].reflectance, 0.51);
+}
+
+// A model that would make more patches than a workstation holds is refused before remeshing
+// allocates them (limits::kPatches), with what to change.
+TEST(PatchMesh, MoreThanTheLimitsPatchesIsRefusedBeforeMeshing) {
+  // 2·(400·400) + 4·400·3 = 324,800 m² of surfaces: 8.3 million 0.3 m patches, 2.1 million of 0.6 m.
+  const Scene scene = boxRoom(400, 400, 3);
+  try {
+    buildPatchMesh(scene, {0.3}, Progress::none());
+    ADD_FAILURE() << "meshed";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.message(),
+              "the model's 324800 m² of room surfaces would make about 8.33e+06 patches of 0.3 m (at most 2e+06): "
+              "give a larger patch size, or work on a part of the building");
+  }
+  EXPECT_THROW(buildPatchMesh(scene, {0.6}, Progress::none()), Error);
 }
 
 TEST(PatchMesh, CoarseAndFineTargetsKeepAreaAndShape) {

@@ -25,6 +25,8 @@
 #include <exception>
 #include <map>
 #include <tuple>
+
+#include <fmt/format.h>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -32,6 +34,8 @@
 #include <unordered_set>
 #include <utility>
 
+#include "luxplan/core/error.h"
+#include "luxplan/core/limits.h"
 #include "region_outline.h"
 
 namespace luxplan::transport {
@@ -741,11 +745,21 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
   PatchMesh mesh;
   progress.check();
   const std::vector<std::int32_t>& roomOf = settings.faceRooms ? *settings.faceRooms : scene.faceRooms();
+  double roomArea = 0;
   for (std::size_t t = 0; t < scene.triangleCount(); ++t)
     if (!facesARoom(scene, roomOf, t)) {
       ++mesh.outsideFaces;
       mesh.outsideArea += scene.faceArea(t);
+    } else {
+      roomArea += scene.faceArea(t);
     }
+  // Refused before meshing: each patch costs about 5 kB once linked (the 99-room office, 620,000
+  // patches, peaks at 3 GB), and remeshing would allocate that much before anything reports.
+  const double expected = roomArea / (std::sqrt(3.0) / 4 * target * target);
+  if (expected > limits::kPatches)
+    throw Error("", fmt::format("the model's {:.0f} m² of room surfaces would make about {:.3g} patches of {:g} m "
+                                "(at most {:g}): give a larger patch size, or work on a part of the building",
+                                roomArea, expected, target, limits::kPatches));
   std::vector<SourceRegion> sources = planarRegions(scene, settings.faceRooms);
   if (sources.empty()) return mesh;
   std::tie(mesh.coincidentFaces, mesh.coincidentArea) = dropCoincidentFaces(scene, sources);

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/limits.h"
 #include "luxplan/transport/solids.h"
 
 namespace luxplan::study {
@@ -256,9 +257,14 @@ std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file
                     "value " + std::to_string(k + 1) + " (\"" + fields[static_cast<std::size_t>(k)] +
                         "\") is not a finite number");
     }
-    const Vec3 normal(v[3], v[4], v[5]);
-    if (normal.norm() < 1e-12) throw Error(file.string(), lineNumber, "the normal is the zero vector");
-    probes.push_back({Vec3(v[0], v[1], v[2]), normal.normalized()});
+    const Vec3 position(v[0], v[1], v[2]);
+    if (position.cwiseAbs().maxCoeff() > limits::kCoordinateM)
+      throw Error(file.string(), lineNumber,
+                  fmt::format("the point is more than {:g} m from the origin", limits::kCoordinateM));
+    // Scaled first: the norm of (1e200, 1e200, 1e200) overflows.
+    const Vec3 normal = Vec3(v[3], v[4], v[5]).stableNormalized();
+    if (!(normal.squaredNorm() > 0.5)) throw Error(file.string(), lineNumber, "the normal is the zero vector");
+    probes.push_back({position, normal});
   }
   if (!header) throw Error(file.string(), "empty file: expected the header x,y,z,nx,ny,nz");
   return probes;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Text helpers shared by the line-based readers (IES, EULUMDAT, OBJ).
+// Text helpers shared by the text readers (IES, EULUMDAT, OBJ, STEP).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -9,9 +10,18 @@
 
 namespace luxplan {
 
-/// The whole file as bytes, without a leading UTF-8 byte-order mark; throws luxplan::Error
-/// naming the file when it cannot be read.
+/// The whole file as UTF-8 text (toUtf8()), without a leading UTF-8 byte-order mark; throws
+/// luxplan::Error naming the file when it cannot be read.
 std::string readTextFile(const std::filesystem::path& file);
+/// Whether `text` is well-formed UTF-8 (no overlong forms, surrogates or code points above
+/// U+10FFFF).
+bool isValidUtf8(std::string_view text);
+/// `bytes` as UTF-8: unchanged when they already are, else read as Windows-1252 (the code page of
+/// most manufacturers' photometry files; ISO 8859-1 is the same in its printable range), the five
+/// bytes that code page leaves undefined as U+FFFD.
+std::string toUtf8(std::string bytes);
+/// Appends code point `cp` in UTF-8; a surrogate or a value above U+10FFFF as U+FFFD.
+void appendUtf8(std::string& out, std::uint32_t cp);
 /// Splits text into lines; CRLF, LF and a lone CR all end a line. A last line without a line
 /// end is kept; the line ends are not.
 std::vector<std::string> splitLines(std::string_view text);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Strict reading of luxplan's JSON inputs: errors name the file and the JSON pointer, unknown
-// keys are reported, numbers must be finite.
+// keys are reported, numbers must be finite and of plausible magnitude (core/limits.h).
 #pragma once
 
 #include <filesystem>
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "luxplan/core/diagnostics.h"
+#include "luxplan/core/error.h"
 #include "luxplan/core/geometry.h"
 
 namespace luxplan::io {
@@ -37,8 +38,22 @@ class JsonObject {
   /// A required array of exactly three finite numbers.
   Vec3 vec3(const std::string& key) const;
   std::optional<Vec3> optionalVec3(const std::string& key) const;
-  /// A required array of two-number arrays.
+  /// A required position, m: vec3() within limits::kCoordinateM of the origin.
+  Vec3 position(const std::string& key) const;
+  /// A required array of [x, y] points, m, each within limits::kCoordinateM of the origin.
   Polygon2 polygon(const std::string& key) const;
+  /// A required file name, resolved against `base`: not empty, no NUL character.
+  std::filesystem::path path(const std::string& key, const std::filesystem::path& base) const;
+  /// Runs `load` (the reading of a file this object names at `key`) and rethrows its
+  /// luxplan::Error as one at `key` too, so a bad file is found from the JSON that named it.
+  template <class Load>
+  auto loading(const std::string& key, Load&& load) const {
+    try {
+      return load();
+    } catch (const Error& e) {
+      fail(std::string("in the file it names: ") + e.what(), key);
+    }
+  }
   JsonObject object(const std::string& key) const;
   /// Calls `visit` for every element of the array at `key` (absent: nothing); elements must be
   /// objects.

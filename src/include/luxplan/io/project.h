@@ -40,6 +40,12 @@ struct Project {
 Project loadProject(const std::filesystem::path& file, const LoadOptions& options,
                     Diagnostics& diagnostics);
 
+/// Refuses (luxplan::Error naming `model`) a scene larger than any building or far from the
+/// origin (limits::kModelExtentM, limits::kCoordinateM): a unit or coordinate error in its file,
+/// which meshing and ray casting would otherwise turn into an out-of-memory or an Embree abort.
+/// loadProject() checks every model it opens.
+void checkModelSize(const Scene& scene, const std::filesystem::path& model);
+
 /// Adds one room covering the floor faces' bounding rectangle to a scene that has none, and
 /// assigns every face to it.
 void addDefaultRoom(Scene& scene, const std::string& name);
