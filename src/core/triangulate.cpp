@@ -7,6 +7,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <queue>
+#include <set>
 
 #include "luxplan/core/geometry.h"
 
@@ -55,13 +56,14 @@ void markDomains(Cdt& cdt) {
   }
 }
 
-void insertRing(Cdt& cdt, const Polygon2& ring, std::uint32_t firstIndex) {
+void insertRing(Cdt& cdt, const Polygon2& ring, std::uint32_t firstIndex, std::set<Cdt::Vertex_handle>& inserted) {
   std::vector<Cdt::Vertex_handle> handles;
   handles.reserve(ring.size());
   for (std::size_t i = 0; i < ring.size(); ++i) {
     auto v = cdt.insert(Kernel::Point_2(ring[i].x(), ring[i].y()));
     v->info() = firstIndex + static_cast<std::uint32_t>(i);
     handles.push_back(v);
+    inserted.insert(v);
   }
   for (std::size_t i = 0; i < handles.size(); ++i) {
     auto a = handles[i];
@@ -74,13 +76,19 @@ void insertRing(Cdt& cdt, const Polygon2& ring, std::uint32_t firstIndex) {
 std::vector<std::array<std::uint32_t, 3>> triangulate(const Polygon2& outer,
                                                      const std::vector<Polygon2>& holes) {
   Cdt cdt;
+  std::set<Cdt::Vertex_handle> inserted;
   std::uint32_t next = 0;
-  insertRing(cdt, outer, next);
+  insertRing(cdt, outer, next, inserted);
   next += static_cast<std::uint32_t>(outer.size());
   for (const Polygon2& hole : holes) {
-    insertRing(cdt, hole, next);
+    insertRing(cdt, hole, next, inserted);
     next += static_cast<std::uint32_t>(hole.size());
   }
+  // Constraints that cross make vertices of their own, at the crossings, which index no input
+  // point (their info is uninitialised: an IFC profile that crossed itself after one coordinate
+  // changed made triangles that indexed past the mesh's vertices).
+  for (auto v : cdt.finite_vertex_handles())
+    if (!inserted.contains(v)) return {};
   markDomains(cdt);
   std::vector<std::array<std::uint32_t, 3>> triangles;
   for (auto f : cdt.finite_face_handles()) {

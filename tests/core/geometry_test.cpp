@@ -58,5 +58,20 @@ TEST(Geometry, TriangulationCoversThePolygonExactly) {
   EXPECT_NEAR(triangulatedArea(wall, {window}), 13.0 - 1.2 * 1.2, 1e-12);
 }
 
+// Crossing constraints make CGAL vertices of their own, which index no input point: they came
+// back as triangles with uninitialised indices (an IFC wall profile crossed by one changed
+// coordinate crashed the import). Such rings give no triangles.
+TEST(Geometry, RingsThatCrossGiveNoTriangles) {
+  EXPECT_TRUE(triangulate({{0, 0}, {4, 3}, {4, 0}, {0, 3}}).empty());  // bow tie
+  // A hole through the outer ring.
+  EXPECT_TRUE(triangulate({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{3, 1}, {5, 1}, {5, 2}, {3, 2}}}).empty());
+  // Two holes that cross each other.
+  EXPECT_TRUE(
+      triangulate({{0, 0}, {6, 0}, {6, 6}, {0, 6}}, {{{1, 1}, {3, 1}, {3, 3}, {1, 3}}, {{2, 2}, {4, 2}, {4, 4}, {2, 4}}})
+          .empty());
+  // A hole wholly inside still triangulates: 4 + 4 triangles around it.
+  EXPECT_EQ(triangulate({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {2, 1}, {2, 2}, {1, 2}}}).size(), 8u);
+}
+
 }  // namespace
 }  // namespace luxplan

@@ -621,6 +621,25 @@ TEST(IfcFiles, FzkHausHasItsSevenRoomsWithTheirAreas) {
 // among them, each room getting the floor under its footprint. Triangles across a room's
 // outline are split down to 0.3 m edges, so the assigned floor may be off by at most a strip of
 // half that width along the outline.
+// One coordinate of a wall's profile changed (found by mutating FZK-Haus: one run in eight of
+// 150 crashed) makes the profile cross itself: its triangulation indexed past the mesh's
+// vertices and the opening's subtraction crashed (SIGSEGV). The wall is kept without the opening,
+// with a warning naming both.
+TEST(IfcFiles, FzkHausWallWhoseProfileCrossesItselfIsAWarning) {
+  if (!std::filesystem::exists(sharedIfc("AC20-FZK-Haus.ifc"))) GTEST_SKIP() << "no shared data";
+  std::string text = luxplan::testing::readText(sharedIfc("AC20-FZK-Haus.ifc"));
+  const std::string point = "#16998= IFCCARTESIANPOINT((5.75,0.24));";
+  ASSERT_NE(text.find(point), std::string::npos);
+  text.replace(text.find(point), point.size(), "#16998= IFCCARTESIANPOINT((-5.75,0.24));");
+  const ReadModel m = readModel(writeTemp("crossing-profile.ifc", text));
+  EXPECT_EQ(m.scene.rooms.size(), 7u);
+  bool warned = false;
+  for (const std::string& w : m.diagnostics.warnings)
+    warned = warned || (w.find("#17040 IFCWALLSTANDARDCASE") != std::string::npos &&
+                        w.find("opening #17106 could not be cut") != std::string::npos);
+  EXPECT_TRUE(warned);
+}
+
 TEST(IfcFiles, FzkHausFloorFacesGoToTheRoomAbove) {
   if (!std::filesystem::exists(sharedIfc("AC20-FZK-Haus.ifc"))) GTEST_SKIP() << "no shared data";
   Diagnostics d;

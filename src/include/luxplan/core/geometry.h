@@ -29,7 +29,8 @@ bool isSimple(const Polygon2& polygon);
 
 /// Triangulates a simple polygon with optional holes (CGAL constrained Delaunay triangulation).
 /// Returns triangles as indices into the concatenation [outer, holes[0], holes[1], ...], each
-/// counter-clockwise. The outer boundary may have either orientation.
+/// counter-clockwise. The outer boundary may have either orientation. Rings that cross
+/// themselves or each other give no triangles.
 std::vector<std::array<std::uint32_t, 3>> triangulate(const Polygon2& outer,
                                                      const std::vector<Polygon2>& holes = {});
 
