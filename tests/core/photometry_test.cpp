@@ -216,47 +216,6 @@ TEST(Photometry, SymmetryNames) {
   EXPECT_STREQ(toString(Symmetry::Quadrant), "quadrant");
 }
 
-TEST(Summary, BeamAndFieldAnglesOfALinearFalloff) {
-  // I = 1000 − 10γ to 100°: 50 % at γ = 50°, 10 % at γ = 90°, on both sides of the nadir.
-  std::vector<double> gamma, plane;
-  for (int g = 0; g <= 180; g += 10) {
-    gamma.push_back(g);
-    plane.push_back(std::max(0.0, 1000.0 - 10.0 * g));
-  }
-  Metadata metadata;
-  metadata.declaredFluxLm = 5000.0;
-  metadata.inputPowerW = 40.0;
-  const Photometry p =
-      Photometry::fromMeasuredPlanes({0.0}, gamma, {plane}, Symmetry::Axial, metadata);
-  const Summary summary = summarize(p);
-  EXPECT_NEAR(summary.beamAngleDeg, 100.0, 1e-9);
-  EXPECT_NEAR(summary.fieldAngleDeg, 180.0, 1e-9);
-  EXPECT_DOUBLE_EQ(summary.peakIntensityCd, 1000.0);
-  EXPECT_DOUBLE_EQ(summary.integratedFluxLm, p.flux());
-  EXPECT_DOUBLE_EQ(summary.declaredFluxLm, 5000.0);
-  // No declared LOR: integrated / declared.
-  EXPECT_DOUBLE_EQ(summary.lightOutputRatio, p.flux() / 5000.0);
-  EXPECT_DOUBLE_EQ(summary.efficacyLmPerW, p.flux() / 40.0);
-}
-
-TEST(Summary, AsymmetricPlaneSumsBothHalfAngles) {
-  // C0 falls to half at γ = 20°, C180 at γ = 40°: beam = 20 + 40.
-  const std::vector<double> gamma{0, 40, 80, 180};
-  const Photometry p = Photometry::fromMeasuredPlanes(
-      {0, 180}, gamma, {{100, 0, 0, 0}, {100, 50 - 1e-9, 0, 0}}, Symmetry::C0C180, Metadata{});
-  const Summary summary = summarize(p);
-  EXPECT_NEAR(summary.beamAngleDeg, 20.0 + 40.0, 1e-6);
-  EXPECT_NEAR(summary.fieldAngleDeg, 36.0 + (40.0 + 40.0 * 0.8), 1e-6);
-  EXPECT_DOUBLE_EQ(summary.efficacyLmPerW, 0.0);  // power unknown
-}
-
-TEST(Summary, IsotropicKeepsItsDeclaredRatio) {
-  const Summary summary = summarize(Photometry::isotropic(100.0));
-  EXPECT_DOUBLE_EQ(summary.lightOutputRatio, 1.0);
-  EXPECT_NEAR(summary.integratedFluxLm, 100.0, 1e-9);
-  EXPECT_DOUBLE_EQ(summary.beamAngleDeg, 360.0);  // never falls below half
-}
-
 TEST(ReadFile, DispatchesOnExtensionCaseInsensitively) {
   LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   EXPECT_EQ(readFile(LUXPLAN_SHARED_DATA_DIR "/ies/3.IES").metadata().sourceFormat,

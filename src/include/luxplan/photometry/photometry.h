@@ -108,23 +108,38 @@ Photometry readFile(const std::filesystem::path& file);
 /// The name a luminaire file gives the luminaire placed when a design names none.
 inline constexpr const char* kDefaultLuminaire = "default";
 /// That luminaire, carried in the program: data/photometry/examp1.ies, the Ledalite 251602SN-12EO
-/// direct/indirect pendant (5,297 lm, 63.7 W, 78.5° beam), a general-lighting luminaire.
+/// direct/indirect pendant (5,297 lm, 63.7 W; 1,065 cd peak at C90 γ 25°, 92.8° beam in
+/// C90-C270), a general-lighting luminaire.
 Photometry defaultLuminaire();
 /// Whether a luminaire file's photometry is one luxplan carries rather than a file:
 /// "isotropic", "lambertian" (both need a flux) and kDefaultLuminaire.
 bool isBuiltIn(const std::string& name);
 
 /// Figures a lighting designer reads off a photometry (see `luxplan luminaire`).
+///
+/// Beam and field angles are full angles (both sides of the peak added) in degrees, as DIALux
+/// and Relux quote them (issue 17): from the peak direction (C_peak, γ_peak), along a great
+/// circle through it, to where the interpolated intensity first falls below 50 % (beam) or
+/// 10 % (field) of the peak, clamped to 0..180. The "peak plane" is the C-plane C_peak with its
+/// opposite C_peak + 180 (a downlight's C0-C180 when its peak is at the nadir, as before); the
+/// "cross plane" is the great circle through the peak direction perpendicular to the peak plane
+/// (C90-C270 when the peak is at the nadir or zenith). A peak at a pole is reported at C0.
 struct Summary {
   double integratedFluxLm = 0;   ///< flux from integrating the distribution, lm
   double declaredFluxLm = 0;     ///< lamp flux declared in the file, lm (0: none)
   double lightOutputRatio = 0;   ///< declared LOR (0..1), or integrated / declared when not given
   double inputPowerW = 0;        ///< W (0: unknown)
   double efficacyLmPerW = 0;     ///< integrated flux / input power, lm/W (0 when power unknown)
-  double peakIntensityCd = 0;    ///< cd
-  double beamAngleDeg = 0;       ///< full angle where I falls to 50 % of the peak, in C0-C180
-  double fieldAngleDeg = 0;      ///< full angle where I falls to 10 % of the peak, in C0-C180
+  double peakIntensityCd = 0;    ///< largest tabulated intensity, cd
+  double peakCDeg = 0;           ///< C-plane of the peak, degrees in [0, 360) (0 at a pole)
+  double peakGammaDeg = 0;       ///< γ of the peak from the nadir, degrees in [0, 180]
+  double beamAngleDeg = 0;       ///< full angle to 50 % of the peak in the peak plane, 0..180°
+  double fieldAngleDeg = 0;      ///< full angle to 10 % of the peak in the peak plane, 0..180°
+  double beamAngleCrossDeg = 0;  ///< full angle to 50 % of the peak in the cross plane, 0..180°
+  double fieldAngleCrossDeg = 0;  ///< full angle to 10 % of the peak in the cross plane, 0..180°
+  Symmetry symmetry = Symmetry::Axial;  ///< the symmetry the file declares
 };
+/// The summary of `photometry`; finite for every valid table (a dark one has all angles 0).
 Summary summarize(const Photometry& photometry);
 
 }  // namespace luxplan::photometry
