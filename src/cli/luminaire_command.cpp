@@ -2,6 +2,7 @@
 // `luxplan luminaire`: what a photometry file says and what its distribution integrates to.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -33,9 +34,13 @@ int run(const LuminaireOptions& options) {
                                 {"input_power_w", s.inputPowerW},
                                 {"efficacy_lm_per_w", s.efficacyLmPerW},
                                 {"peak_intensity_cd", s.peakIntensityCd},
-                                {"symmetry", photometry::toString(p.symmetry())},
+                                {"peak_c_deg", s.peakCDeg},
+                                {"peak_gamma_deg", s.peakGammaDeg},
+                                {"symmetry", photometry::toString(s.symmetry)},
                                 {"beam_angle_deg", s.beamAngleDeg},
                                 {"field_angle_deg", s.fieldAngleDeg},
+                                {"beam_angle_cross_deg", s.beamAngleCrossDeg},
+                                {"field_angle_cross_deg", s.fieldAngleCrossDeg},
                                 {"c_planes", p.cAngles().size()},
                                 {"gamma_angles", p.gammaAngles().size()}};
     if (options.json == "-") {
@@ -54,10 +59,19 @@ int run(const LuminaireOptions& options) {
   std::cout << fmt::format("  light output ratio {}\n", orDash(s.lightOutputRatio * 100, "{:.1f} %"));
   std::cout << fmt::format("  input power        {}\n", orDash(s.inputPowerW, "{:.1f} W"));
   std::cout << fmt::format("  efficacy           {}\n", orDash(s.efficacyLmPerW, "{:.1f} lm/W"));
-  std::cout << fmt::format("  peak intensity     {:.1f} cd\n", s.peakIntensityCd);
-  std::cout << fmt::format("  symmetry           {}\n", photometry::toString(p.symmetry()));
-  std::cout << fmt::format("  beam angle (50 %)  {:.1f}°\n", s.beamAngleDeg);
-  std::cout << fmt::format("  field angle (10 %) {:.1f}°\n", s.fieldAngleDeg);
+  // The angles are measured from the peak, in its C-plane pair and across it (Summary); with the
+  // peak at a pole, across is C90-C270.
+  const std::string peakPlane =
+      fmt::format("in C{:g}-C{:g}", s.peakCDeg, std::fmod(s.peakCDeg + 180.0, 360.0));
+  const bool atPole = s.peakGammaDeg == 0.0 || s.peakGammaDeg == 180.0;
+  const std::string crossPlane = atPole ? "in C90-C270" : "across";
+  std::cout << fmt::format("  peak intensity     {:.1f} cd at C{:g}°, γ {:g}°\n", s.peakIntensityCd,
+                           s.peakCDeg, s.peakGammaDeg);
+  std::cout << fmt::format("  symmetry           {}\n", photometry::toString(s.symmetry));
+  std::cout << fmt::format("  beam angle (50 %)  {:.1f}° {}, {:.1f}° {}\n", s.beamAngleDeg,
+                           peakPlane, s.beamAngleCrossDeg, crossPlane);
+  std::cout << fmt::format("  field angle (10 %) {:.1f}° {}, {:.1f}° {}\n", s.fieldAngleDeg,
+                           peakPlane, s.fieldAngleCrossDeg, crossPlane);
   return kExitOk;
 }
 
