@@ -213,6 +213,10 @@ void checkModelSize(const Scene& scene, const std::filesystem::path& model) {
   if (area > limits::kSurfaceAreaM2)
     throw Error(file, fmt::format("the model's surfaces measure {:.3g} m² (at most {:g} m²): is its length unit right?",
                                   area, limits::kSurfaceAreaM2));
+  for (const Room& room : scene.rooms)
+    if (!(std::abs(room.floorZ) <= limits::kCoordinateM && room.height >= 0 && room.height <= limits::kModelExtentM))
+      throw Error(file, fmt::format("room \"{}\": floor at {:.4g} m, {:.4g} m high: is the length unit right?", room.name,
+                                    room.floorZ, room.height));
   for (const Luminaire& l : scene.luminaires)
     if (!(l.position.cwiseAbs().maxCoeff() <= limits::kCoordinateM))
       throw Error(file, fmt::format("luminaire \"{}\" is more than {:g} m from the origin", l.id,

@@ -187,13 +187,13 @@ Photometry readEulumdat(const std::filesystem::path& file) {
     reader.text("colour appearance" + label);
     reader.text("colour rendering group" + label);
     const double watts = reader.number("wattage including ballast" + label, true);
-    if (watts < 0.0 || metadata.inputPowerW + watts > limits::kPowerW)
+    if (watts < 0.0 || (watts > 0.0 && watts < limits::kLeastPowerW) || metadata.inputPowerW + watts > limits::kPowerW)
       throw Error(fileName, reader.lastLine(),
-                  "wattage" + label + " is " + formatNumber(watts) + " W (expected 0.." +
-                      formatNumber(limits::kPowerW) + " W in all)");
+                  "wattage" + label + " is " + formatNumber(watts) + " W (expected " + formatNumber(limits::kLeastPowerW) +
+                      ".." + formatNumber(limits::kPowerW) + " W in all, or 0 when not known)");
     metadata.inputPowerW += watts;
   }
-  if (setFlux <= 0.0)
+  if (setFlux < limits::kLeastFluxLm)
     throw Error(fileName, reader.lastLine(),
                 "the lamp sets declare no luminous flux, so cd/klm cannot be converted to cd");
 

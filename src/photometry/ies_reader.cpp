@@ -288,10 +288,10 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
 
   const int lampCount = numbers.count("number of lamps", 1);
   const double lumensPerLamp = numbers.number("lumens per lamp");
-  if ((lumensPerLamp != -1.0 && lumensPerLamp <= 0.0) || lumensPerLamp * lampCount > limits::kFluxLm)
+  if ((lumensPerLamp != -1.0 && lumensPerLamp < limits::kLeastFluxLm) || lumensPerLamp * lampCount > limits::kFluxLm)
     throw Error(fileName, numbers.lastTokenLine(),
-                "lumens per lamp is " + formatNumber(lumensPerLamp) + " (expected a positive value up to " +
-                    formatNumber(limits::kFluxLm / lampCount) + ", or -1 for absolute photometry)");
+                "lumens per lamp is " + formatNumber(lumensPerLamp) + " (expected " + formatNumber(limits::kLeastFluxLm) +
+                    ".." + formatNumber(limits::kFluxLm / lampCount) + ", or -1 for absolute photometry)");
   const double multiplier = numbers.number("candela multiplier");
   if (multiplier <= 0.0)
     throw Error(fileName, numbers.lastTokenLine(),
@@ -339,9 +339,10 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
     ballastLampFactor = secondFactor;
   }
   const double inputWatts = numbers.number("input watts");
-  if (inputWatts < 0.0 || inputWatts > limits::kPowerW)
+  if (inputWatts < 0.0 || (inputWatts > 0.0 && inputWatts < limits::kLeastPowerW) || inputWatts > limits::kPowerW)
     throw Error(fileName, numbers.lastTokenLine(),
-                "input watts is " + formatNumber(inputWatts) + " (expected 0.." + formatNumber(limits::kPowerW) + ")");
+                "input watts is " + formatNumber(inputWatts) + " (expected " + formatNumber(limits::kLeastPowerW) + ".." +
+                    formatNumber(limits::kPowerW) + ", or 0 when not known)");
 
   const std::size_t verticalStart = numbers.position();
   const std::vector<double> vertical = numbers.ascendingAngles(verticalCount, "vertical angles");

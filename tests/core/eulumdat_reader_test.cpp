@@ -280,6 +280,7 @@ TEST(EulumdatReader, Errors) {
       {"watts_absurd.ldt", sample05With(32, "2e6"), 32, "wattage of lamp set 1 is 2e+06 W"},
       {"area_absurd.ldt", sample05With(16, "2e5"), 16, "length/diameter of luminous area is 200000 mm"},
       {"lorl_absurd.ldt", sample05With(23, "1e5"), 23, "LORL is 100000 %"},
+      {"watts_tiny.ldt", sample05With(32, "1e-300"), 32, "wattage of lamp set 1 is 1e-300 W"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

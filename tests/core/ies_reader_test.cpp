@@ -292,6 +292,9 @@ TEST(IesReader, BadNumbersAndCounts) {
       {"width_absurd.ies", replaced(text, counts, "2 2900 1.0 73 5 1 1 850 4.04 .292"), 16,
        "luminous width is 259.08 m"},
       {"watts_absurd.ies", replaced(text, "1.0 1.0 63.7", "1.0 1.0 6.37e7"), 17, "input watts is 6.37e+07"},
+      // Finite, and an efficacy or light output ratio of 1e300 from them.
+      {"watts_tiny.ies", replaced(text, "1.0 1.0 63.7", "1.0 1.0 1e-300"), 17, "input watts is 1e-300"},
+      {"lumens_tiny.ies", replaced(text, counts, "2 1e-300 1.0 73 5 1 1 0.85 4.04 .292"), 16, "lumens per lamp is 1e-300"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

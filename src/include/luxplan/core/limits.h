@@ -19,8 +19,12 @@ inline constexpr double kModelExtentM = 2000;
 inline constexpr double kIntensityCd = 1e9;
 /// Largest luminous flux of a luminaire or lamp, lm.
 inline constexpr double kFluxLm = 1e8;
+/// Least declared lamp flux, lm: below it an efficacy or light output ratio is a 300-digit figure.
+inline constexpr double kLeastFluxLm = 1e-3;
 /// Largest electrical power of a luminaire, W.
 inline constexpr double kPowerW = 1e6;
+/// Least electrical power of a luminaire that declares one, W (0 is "not known").
+inline constexpr double kLeastPowerW = 1e-3;
 /// Largest luminous dimension of a luminaire, m.
 inline constexpr double kLuminaireSizeM = 100;
 /// Largest area of a model's surfaces, m² (the 99-room, three-storey office of the scale
