@@ -546,7 +546,7 @@ class PlanReader {
   void readObjFurniture(const JsonObject& o, const PlanStorey& storey,
                         const std::map<std::string, std::size_t>& rooms, double angle,
                         std::uint32_t element) {
-    const std::filesystem::path file = m_path.parent_path() / o.string("file");
+    const std::filesystem::path file = o.path("file", m_path.parent_path());
     ObjOptions options;
     const UnitName& unit = o.has("unit") ? unitNamed(o, "unit") : kUnits[0];
     options.unit = unit.unit;
@@ -561,7 +561,7 @@ class PlanReader {
     const std::string key = file.string() + "|" + unit.name + (options.yUp ? "|y-up" : "|z-up");
     auto it = m_objCache.find(key);
     if (it == m_objCache.end())
-      it = m_objCache.emplace(key, readObj(file, options, m_diagnostics)).first;
+      it = m_objCache.emplace(key, o.loading("file", [&] { return readObj(file, options, m_diagnostics); })).first;
     const Scene* obj = &it->second;
     std::vector<std::uint32_t> materialMap;
     for (const Material& m : obj->materials()) {

@@ -446,6 +446,14 @@ TEST(PlanReader, ObjFurnitureIsPlacedRotatedAndRoled) {
 
 // ---- errors --------------------------------------------------------------------------------
 
+// A bad OBJ a plan places is found from the plan: its pointer, then the OBJ's own line.
+TEST(PlanReaderErrors, BadFurnitureObjNamesThePlanKeyAndItsLine) {
+  writeFile("broken.obj", "v 0 0 0\nv 1 0 0\nv 0 x 1\nf 1 2 3\n");
+  json chair = {{"type", "obj"}, {"name", "Chair"}, {"file", "broken.obj"}, {"position", {2, 1, 0}}};
+  const json p = plan(json::array({room("Room", 0, 0, 4, 3)}), json::array(), {chair});
+  expectError("broken-furniture.plan.json", p, "/storeys/0/furniture/0/file", "broken.obj:3: expected a finite number");
+}
+
 TEST(PlanReaderErrors, SelfIntersectingPolygon) {
   json rooms = json::array(
       {{{"name", "Bowtie"}, {"type", "office"}, {"polygon", {{0, 0}, {4, 3}, {4, 0}, {0, 3}}}}});
