@@ -4,8 +4,10 @@ include(GoogleTest)
 # Real third-party files live beside the repository (../shared/data); CI lays them out the same way.
 get_filename_component(LUXPLAN_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
+# LABELS: ctest labels of every test the binary holds ("reader": the fast reader tests that
+# tools/setup-and-test.sh also runs under ASan and UBSan).
 function(luxplan_add_test_binary name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
                                         luxplan::warnings)
@@ -13,7 +15,11 @@ function(luxplan_add_test_binary name)
     LUXPLAN_SHARED_DATA_DIR="${LUXPLAN_SHARED_DATA_DIR}"
     LUXPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LUXPLAN_CLI_PATH="$<TARGET_FILE:luxplan>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 luxplan_add_test_binary(core_tests
@@ -32,9 +38,13 @@ luxplan_add_test_binary(core_tests
     core/ifc_step_test.cpp
     core/ifc_reader_test.cpp
     core/memory_test.cpp
-  LIBS luxplan::core)
+  LIBS luxplan::core
+  LABELS reader)
 # The IFC tests reach the reader's private layers (src/io/ifc/*.h).
 target_include_directories(core_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/io")
+
+# The readers' fuzz entries, replayed over their corpora (and libFuzzer binaries with LUXPLAN_FUZZ).
+add_subdirectory(fuzz)
 
 # The report library: exports, drawing helpers, and the PDF's text layer (read with pdftotext).
 find_program(LUXPLAN_PDFTOTEXT pdftotext)
