@@ -1,0 +1,163 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Fuzzes one reader with libFuzzer (ASan + UBSan) in build/fuzz (clang-14, ccache when present).
+#   tools/fuzz.sh TARGET SECONDS   build fuzz_TARGET, fuzz for SECONDS, print one summary line
+#   tools/fuzz.sh list             the targets
+#   tools/fuzz.sh triage TARGET    reproduce each saved finding: kind and top frames, grouped
+# The working corpus (build/fuzz/work/TARGET) starts from tests/fuzz/corpus/TARGET plus the
+# ../shared/data files of that format and grows from run to run; crash, timeout, OOM and leak
+# inputs go to build/fuzz/findings/TARGET, libFuzzer's log to build/fuzz/logs/TARGET.log.
+# LUXPLAN_JOBS (default 2) bounds the build; LUXPLAN_FUZZ_FORK=0 stops at the first finding
+# instead of carrying on past crashes (libFuzzer's -fork=1 -ignore_crashes=1 ...).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root="$PWD"
+
+# target  max_len (bytes; the largest seed that should fit whole)
+targets=(
+  "ies 20000"
+  "ldt 8192"
+  "obj 8192"
+  "plan 16384"
+  "project 4096"
+  "luminaires 4096"
+  "step 16384"
+  "ifc 131072"
+  "probes 4096"
+)
+
+usage() {
+  echo "usage: tools/fuzz.sh TARGET SECONDS | list | triage TARGET" >&2
+  exit 2
+}
+
+maxLenOf() {
+  local entry
+  for entry in "${targets[@]}"; do
+    if [ "${entry%% *}" = "$1" ]; then
+      echo "${entry#* }"
+      return 0
+    fi
+  done
+  echo "tools/fuzz.sh: unknown target '$1' (tools/fuzz.sh list)" >&2
+  exit 2
+}
+
+[ $# -ge 1 ] || usage
+if [ "$1" = "list" ]; then
+  for entry in "${targets[@]}"; do echo "${entry%% *}"; done
+  exit 0
+fi
+
+build="$root/build/fuzz"
+shared="$root/../shared/data"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_leaks=1:symbolize=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+if command -v llvm-symbolizer-14 >/dev/null; then
+  export ASAN_SYMBOLIZER_PATH="${ASAN_SYMBOLIZER_PATH:-$(command -v llvm-symbolizer-14)}"
+fi
+
+configureAndBuild() {
+  local target="$1"
+  # Paths relative to the checkout in ccache's keys, so a fresh clone elsewhere hits the cache.
+  export CCACHE_BASEDIR="$root"
+  if [ ! -f "$build/build.ninja" ]; then
+    command -v clang++-14 >/dev/null || {
+      echo "tools/fuzz.sh: clang++-14 not found (Debian: apt-get install clang-14 libclang-rt-14-dev)" >&2
+      exit 1
+    }
+    mkdir -p "$root/build"
+    # The "fuzz" preset: -O1 -g with assertions on, so Eigen's and CGAL's checks stay armed.
+    cmake --preset fuzz \
+      >"$build.configure.log" 2>&1 || { cat "$build.configure.log" >&2; exit 1; }
+  fi
+  cmake --build "$build" -j"${LUXPLAN_JOBS:-2}" --target "fuzz_$target" >"$build/build-$target.log" 2>&1 ||
+    { tail -50 "$build/build-$target.log" >&2; exit 1; }
+}
+
+# The shared files of a target's format; an OBJ gets its MTL after the harness's separator line.
+addSharedFiles() {
+  local target="$1" work="$2" file
+  case "$target" in
+    ies) for file in "$shared"/ies/*; do cp -n "$file" "$work/shared-$(basename "$file")"; done ;;
+    ldt) for file in "$shared"/ldt/*.ldt; do cp -n "$file" "$work/shared-$(basename "$file")"; done ;;
+    step | ifc) for file in "$shared"/ifc/*.ifc; do cp -n "$file" "$work/shared-$(basename "$file")"; done ;;
+    obj)
+      for file in "$shared"/obj/*.obj; do
+        local mtl="${file%.obj}.mtl" out="$work/shared-$(basename "$file")"
+        [ -e "$out" ] && continue
+        { sed -E 's/^mtllib .*/mtllib fuzz.mtl/' "$file"
+          if [ -f "$mtl" ]; then printf '\n#luxplan-fuzz-mtl\n'; cat "$mtl"; fi; } >"$out"
+      done
+      ;;
+  esac
+  chmod u+w "$work"/* 2>/dev/null || true
+}
+
+countFindings() {
+  find "$1" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'timeout-*' -o -name 'oom-*' -o -name 'leak-*' \) |
+    wc -l
+}
+
+if [ "$1" = "triage" ]; then
+  [ $# -eq 2 ] || usage
+  target="$2"
+  maxLenOf "$target" >/dev/null
+  configureAndBuild "$target"
+  findings="$build/findings/$target"
+  shopt -s nullglob
+  for file in "$findings"/crash-* "$findings"/timeout-* "$findings"/oom-* "$findings"/leak-*; do
+    report=$(TMPDIR="$build/tmp" timeout 60 "$build/tests/fuzz/fuzz_$target" -timeout=10 \
+      -rss_limit_mb=4096 "$file" 2>&1 || true)
+    kind=$(grep -m1 -oE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer): [a-zA-Z-]+|runtime error: .*|terminate called after throwing an instance of .*|LUXPLAN_CHECK.*|Assertion .* failed' <<<"$report" || echo "no failure reproduced")
+    frames=$(grep -E '^ +#[0-9]+ 0x' <<<"$report" | grep -vE 'libclang_rt|compiler-rt|/usr/include/c\+\+|libstdc\+\+|libc\.so|__sanitizer|__asan|__ubsan|fuzzer::|abort|raise|__cxa|std::terminate|__gnu_cxx' |
+      head -5 | sed -E 's/^ +#[0-9]+ 0x[0-9a-f]+ in //; s/\(\/[^)]*\)//' | tr '\n' '|')
+    printf '%s\t%s\t%s\n' "$(basename "$file")" "$kind" "$frames"
+  done | sort -t$'\t' -k3,3 -k2,2 | awk -F'\t' '{ key = $2 "\t" $3; if (!(key in seen)) { seen[key] = 1; n++; print "== " n ": " $2; print "   files: " $1; gsub(/\|/, "\n     ", $3); print "   frames:\n     " $3 } else print "   also:  " $1 }'
+  exit 0
+fi
+
+[ $# -eq 2 ] || usage
+target="$1"
+seconds="$2"
+maxLen=$(maxLenOf "$target")
+[[ "$seconds" =~ ^[0-9]+$ ]] || usage
+
+configureAndBuild "$target"
+
+work="$build/work/$target"
+findings="$build/findings/$target"
+logs="$build/logs"
+mkdir -p "$work" "$findings" "$logs" "$build/tmp"
+cp -n "$root/tests/fuzz/corpus/$target"/* "$work"/ 2>/dev/null || true
+addSharedFiles "$target" "$work"
+before=$(countFindings "$findings")
+
+dict=()
+[ -f "$root/tests/fuzz/$target.dict" ] && dict=(-dict="$root/tests/fuzz/$target.dict")
+keepGoing=()
+if [ "${LUXPLAN_FUZZ_FORK:-1}" != "0" ]; then
+  keepGoing=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
+fi
+
+log="$logs/$target.log"
+# Each input's scratch directory lies under build/fuzz/tmp (a crashed run cannot remove its own).
+set +e
+TMPDIR="$build/tmp" "$build/tests/fuzz/fuzz_$target" "$work" "${dict[@]}" "${keepGoing[@]}" \
+  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -max_len="$maxLen" \
+  -artifact_prefix="$findings/" -print_final_stats=1 </dev/null >"$log" 2>&1
+status=$?
+set -e
+rm -rf "$build/tmp"/luxplan-fuzz-*
+
+# The last status line: "#N: cov: C ft: F ... exec/s: E" (fork) or "#N ... cov: C ft: F ... exec/s: E".
+stats=$(grep -E '^#[0-9]+:?[[:space:]].*cov: ' "$log" | tail -1 || true)
+execs=$(sed -nE 's/^#([0-9]+).*/\1/p' <<<"$stats")
+cov=$(sed -nE 's/.*cov: ([0-9]+).*/\1/p' <<<"$stats")
+ft=$(sed -nE 's/.*ft: ([0-9]+).*/\1/p' <<<"$stats")
+rate=$(sed -nE 's/.*exec\/s:? ([0-9]+).*/\1/p' <<<"$stats")
+final=$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+)/\1/p' "$log" | tail -1)
+[ -n "$final" ] && execs="$final"
+after=$(countFindings "$findings")
+echo "fuzz $target: ${seconds} s, ${execs:-?} execs, ${rate:-?} exec/s, cov ${cov:-?}, ft ${ft:-?}," \
+  "findings $((after - before)) new ($after in build/fuzz/findings/$target), libFuzzer exit $status, log build/fuzz/logs/$target.log"
