@@ -9,6 +9,8 @@
 
 #include <unistd.h>
 
+#include "test_files.h"
+
 namespace luxplan {
 namespace {
 
@@ -24,6 +26,7 @@ TEST(Memory, FreedBlocksUnderALiveOneGoBackToTheSystem) {
 #if !defined(__GLIBC__)
   GTEST_SKIP() << "glibc's allocator only; elsewhere releaseFreedMemory() does nothing";
 #else
+  if (luxplan::testing::kAddressSanitizer) GTEST_SKIP() << "ASan's allocator is not glibc's";
   // 128 MiB in 64 KiB blocks (under the allocator's mapping threshold: from its heap), and one
   // block after them that stays: freed, they are a hole the heap's top cannot shrink past,
   // resident until handed back. (releaseFreedMemory() was once compiled to nothing: its C

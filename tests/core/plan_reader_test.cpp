@@ -310,7 +310,7 @@ TEST(PlanReader, UnknownKeyIsAWarning) {
 TEST(PlanReader, WindowCutsTheWallAndRevealAndGlazingCloseIt) {
   json window = {{"type", "window"}, {"room", "Room"}, {"at", {2.0, -0.15}},
                  {"width", 1.2},     {"sill", 0.9},    {"height", 1.3}};
-  const Scene s = load("window.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), {window}));
+  const Scene s = load("window.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({window})));
   const double opening = 1.2 * 1.3;
   EXPECT_NEAR(areaWhere(s, [&](std::size_t t) { return kindOf(s, t) == "plan-wall"; }),
               14.0 * 2.6 - opening, 1e-12);
@@ -339,7 +339,7 @@ TEST(PlanReader, WindowCutsTheWallAndRevealAndGlazingCloseIt) {
 TEST(PlanReader, FrenchWindowReachesTheFloor) {
   json window = {{"type", "window"}, {"room", "Room"}, {"at", {2.0, 0.0}},
                  {"width", 1.8},     {"sill", 0.0},    {"height", 2.2}};
-  const Scene s = load("french.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), {window}));
+  const Scene s = load("french.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({window})));
   EXPECT_NEAR(areaWhere(s, [&](std::size_t t) { return kindOf(s, t) == "plan-wall"; }),
               36.4 - 1.8 * 2.2, 1e-12);
   EXPECT_NEAR(areaWhere(s, [&](std::size_t t) { return kindOf(s, t) == "plan-floor"; }), 12.0,
@@ -355,7 +355,7 @@ TEST(PlanReader, DoorBetweenRoomsIsWatertight) {
                {"at", {4.06, 1.5}},
                {"width", 0.9},
                {"height", 2.1}};
-  const Scene s = load("door.plan.json", plan(twoRooms(), {door}));
+  const Scene s = load("door.plan.json", plan(twoRooms(), json::array({door})));
   const double hole = 0.9 * 2.1;
   const double perimeter[] = {14.0, 12.0};  // A is 4 × 3 m, B 3 × 3 m
   for (int r = 0; r < 2; ++r)
@@ -384,7 +384,7 @@ TEST(PlanReader, DoorBetweenRoomsIsWatertight) {
 
 TEST(PlanReader, ClosedDoorLeafIsDoubleSided) {
   json door = {{"type", "door"}, {"rooms", {"A", "B"}}, {"at", {4.0, 1.5}}, {"leaf", "closed"}};
-  const Scene s = load("leaf.plan.json", plan(twoRooms(), {door}));
+  const Scene s = load("leaf.plan.json", plan(twoRooms(), json::array({door})));
   int towardsA = 0, towardsB = 0;
   for (std::size_t t = 0; t < s.triangleCount(); ++t) {
     if (s.faceRoles()[t] != SurfaceRole::Door) continue;
@@ -405,7 +405,7 @@ TEST(PlanReader, FurnitureBoxHasFiveOutwardFaces) {
               {"center", {2, 1.5}}, {"size", {1.6, 0.8, 0.75}},
               {"rotation_deg", 30}, {"elevation", 0.1}};
   const Scene s =
-      load("box.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array(), {box}));
+      load("box.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array(), json::array({box})));
   const Vec3 centre(2, 1.5, 0.1 + 0.375);
   int faces = 0;
   for (std::size_t t = 0; t < s.triangleCount(); ++t) {
@@ -427,7 +427,7 @@ TEST(PlanReader, ObjFurnitureIsPlacedRotatedAndRoled) {
   json chair = {{"type", "obj"},        {"name", "Chair"},       {"file", "chair.obj"},
                 {"unit", "cm"},         {"position", {2, 1, 0}}, {"rotation_deg", 90},
                 {"material", "plastic"}};
-  json p = plan(json::array({room("Room", 0, 0, 4, 3)}), json::array(), {chair});
+  json p = plan(json::array({room("Room", 0, 0, 4, 3)}), json::array(), json::array({chair}));
   p["materials"] = {{"plastic", {{"reflectance", 0.3}}}};
   const Scene s = load("obj.plan.json", p);
   std::vector<std::size_t> faces;
@@ -478,7 +478,7 @@ TEST(PlanReaderErrors, NaNNamesFileAndLine) {
 
 TEST(PlanReaderErrors, UnknownRoomInDoor) {
   json door = {{"type", "door"}, {"rooms", {"A", "Kitchen"}}, {"at", {4.06, 1.5}}};
-  expectError("unknown_room.plan.json", plan(twoRooms(), {door}), "/storeys/0/openings/0/rooms/1",
+  expectError("unknown_room.plan.json", plan(twoRooms(), json::array({door})), "/storeys/0/openings/0/rooms/1",
               "unknown room \"Kitchen\"");
 }
 
@@ -498,22 +498,22 @@ TEST(PlanReaderErrors, UnknownMaterial) {
 TEST(PlanReaderErrors, WindowOutsideItsWall) {
   // A 1.2 m window centred 3.8 m along a 4 m wall.
   json window = {{"type", "window"}, {"room", "Room"}, {"at", {3.8, -0.15}}, {"width", 1.2}};
-  expectError("window_outside.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), {window}),
+  expectError("window_outside.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({window})),
               "/storeys/0/openings/0", "does not lie within its wall");
   // Above the ceiling.
   json tall = {
       {"type", "window"}, {"room", "Room"}, {"at", {2, -0.15}}, {"sill", 1.5}, {"height", 1.5}};
-  expectError("window_tall.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), {tall}),
+  expectError("window_tall.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({tall})),
               "/storeys/0/openings/0", "above the ceiling");
   // Far from every wall.
   json lost = {{"type", "window"}, {"room", "Room"}, {"at", {2, 1.5}}};
-  expectError("window_lost.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), {lost}),
+  expectError("window_lost.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({lost})),
               "/storeys/0/openings/0", "from the nearest wall");
 }
 
 TEST(PlanReaderErrors, WindowInAnInteriorWall) {
   json window = {{"type", "window"}, {"room", "A"}, {"at", {4.06, 1.5}}};
-  expectError("window_interior.plan.json", plan(twoRooms(), {window}), "/storeys/0/openings/0",
+  expectError("window_interior.plan.json", plan(twoRooms(), json::array({window})), "/storeys/0/openings/0",
               "not in an exterior wall");
 }
 
@@ -528,7 +528,7 @@ TEST(PlanReaderErrors, DoorWithoutFacingWalls) {
   // The rooms are 1 m apart: no wall between them is thin enough.
   json rooms = json::array({room("A", 0, 0, 4, 3), room("B", 5, 0, 8, 3)});
   json door = {{"type", "door"}, {"rooms", {"A", "B"}}, {"at", {4.5, 1.5}}};
-  expectError("no_wall.plan.json", plan(rooms, {door}), "/storeys/0/openings/0", "faces a wall");
+  expectError("no_wall.plan.json", plan(rooms, json::array({door})), "/storeys/0/openings/0", "faces a wall");
 }
 
 TEST(PlanReaderErrors, DuplicateAndOverlappingRooms) {

@@ -11,7 +11,23 @@
 
 #include "luxplan/core/error.h"
 
+// Whether AddressSanitizer instruments this build (GCC says so with a macro, clang with a feature).
+#if defined(__SANITIZE_ADDRESS__)
+#define LUXPLAN_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define LUXPLAN_TEST_ASAN 1
+#endif
+#endif
+#ifndef LUXPLAN_TEST_ASAN
+#define LUXPLAN_TEST_ASAN 0
+#endif
+
 namespace luxplan::testing {
+
+/// True under AddressSanitizer (the dev-asan preset): wall times there say nothing about the
+/// program's, and memory comes from ASan's allocator instead of glibc's.
+inline constexpr bool kAddressSanitizer = LUXPLAN_TEST_ASAN != 0;
 
 /// The running test's own directory under the test temp dir, so tests run in parallel
 /// (ctest -j) never share a file.
