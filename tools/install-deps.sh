@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Installs every Debian 12 package luxplan needs (build, tests, GUI, reports); a no-op when present.
+# Installs every Debian 12 package luxplan needs (build, tests, GUI, reports, the clang-14
+# sanitizer and fuzzing builds); a no-op when present.
 set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config git
+  clang-14 libclang-rt-14-dev llvm-14
   libeigen3-dev libcgal-dev libopenmesh-dev libgmp-dev libmpfr-dev libboost-dev
   libembree-dev libtbb-dev
   libflann-dev liblz4-dev libnlopt-dev libnlopt-cxx-dev
