@@ -99,21 +99,40 @@ countFindings() {
     wc -l
 }
 
+# One line per frame of a report's stack, without the sanitizer, libFuzzer and C++ runtime frames:
+# "function file:line", template and argument lists dropped.
+topFrames() {
+  grep -E '^ +#[0-9]+ 0x' |
+    grep -vE ' in (__sanitizer|__asan|__ubsan|__lsan|fuzzer::|__cxa|std::terminate|abort|raise|__pthread|__GI_|__libc|malloc|calloc|realloc|free|operator new|operator delete)| \(/lib/x86_64' |
+    perl -pe 's/^ +#\d+ 0x[0-9a-f]+ in //; s/\(anonymous namespace\)/{anon}/g; s/(<(?:[^<>]++|(?1))*>)//g;
+              s/(\((?:[^()]++|(?1))*\))//g; s/ \(BuildId: [0-9a-f]+\)//; s#\S*/(src|tests|transport|optimize)/#$1/#; s#/usr/include/##' |
+    head -"${1:-5}"
+}
+
 if [ "$1" = "triage" ]; then
   [ $# -eq 2 ] || usage
   target="$2"
   maxLenOf "$target" >/dev/null
   configureAndBuild "$target"
   findings="$build/findings/$target"
+  mkdir -p "$build/tmp"
   shopt -s nullglob
+  # kind <TAB> frames <TAB> file <TAB> example message; grouped by kind and frames.
   for file in "$findings"/crash-* "$findings"/timeout-* "$findings"/oom-* "$findings"/leak-*; do
-    report=$(TMPDIR="$build/tmp" timeout 60 "$build/tests/fuzz/fuzz_$target" -timeout=10 \
+    report=$(TMPDIR="$build/tmp" timeout 120 "$build/tests/fuzz/fuzz_$target" -timeout=10 \
       -rss_limit_mb=4096 "$file" 2>&1 || true)
-    kind=$(grep -m1 -oE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer): [a-zA-Z-]+|runtime error: .*|terminate called after throwing an instance of .*|LUXPLAN_CHECK.*|Assertion .* failed' <<<"$report" || echo "no failure reproduced")
-    frames=$(grep -E '^ +#[0-9]+ 0x' <<<"$report" | grep -vE 'libclang_rt|compiler-rt|/usr/include/c\+\+|libstdc\+\+|libc\.so|__sanitizer|__asan|__ubsan|fuzzer::|abort|raise|__cxa|std::terminate|__gnu_cxx' |
-      head -5 | sed -E 's/^ +#[0-9]+ 0x[0-9a-f]+ in //; s/\(\/[^)]*\)//' | tr '\n' '|')
-    printf '%s\t%s\t%s\n' "$(basename "$file")" "$kind" "$frames"
-  done | sort -t$'\t' -k3,3 -k2,2 | awk -F'\t' '{ key = $2 "\t" $3; if (!(key in seen)) { seen[key] = 1; n++; print "== " n ": " $2; print "   files: " $1; gsub(/\|/, "\n     ", $3); print "   frames:\n     " $3 } else print "   also:  " $1 }'
+    kind=$(grep -m1 -oE "terminate called after throwing an instance of '[^']+'|ERROR: AddressSanitizer: [a-z-]+|ERROR: LeakSanitizer: [a-z ]+|runtime error: [a-z ]+|ERROR: libFuzzer: (timeout|out-of-memory)|[A-Za-z_./]+:[0-9]+: check failed|Assertion .* failed" <<<"$report" ||
+      echo "did not reproduce")
+    kind=${kind#terminate called after throwing an instance of }
+    message=$(grep -m1 -E "what\(\):|runtime error:|check failed|Assertion" <<<"$report" | cut -c1-160 || true)
+    frames=$(topFrames 5 <<<"$report" | paste -sd'|')
+    printf '%s\t%s\t%s\t%s\n' "$kind" "$frames" "$(basename "$file")" "$message"
+  done | sort -t$'\t' -k1,2 | awk -F'\t' '
+    { key = $1 FS $2
+      if (key != last) { n++; printf "== %d: %s\n   example: %s\n   %s\n   frames:\n", n, $1, $3, $4
+                         f = $2; gsub(/\|/, "\n     ", f); printf "     %s\n", f; last = key }
+      else printf "   also: %s\n", $3 }'
+  rm -rf "$build/tmp"/luxplan-fuzz-*
   exit 0
 fi
 
@@ -150,14 +169,22 @@ status=$?
 set -e
 rm -rf "$build/tmp"/luxplan-fuzz-*
 
-# The last status line: "#N: cov: C ft: F ... exec/s: E" (fork) or "#N ... cov: C ft: F ... exec/s: E".
+# The last status line: "#N: cov: C ft: F ... time: Ts" (fork) or "#N DONE cov: C ft: F ...".
 stats=$(grep -E '^#[0-9]+:?[[:space:]].*cov: ' "$log" | tail -1 || true)
 execs=$(sed -nE 's/^#([0-9]+).*/\1/p' <<<"$stats")
 cov=$(sed -nE 's/.*cov: ([0-9]+).*/\1/p' <<<"$stats")
 ft=$(sed -nE 's/.*ft: ([0-9]+).*/\1/p' <<<"$stats")
-rate=$(sed -nE 's/.*exec\/s:? ([0-9]+).*/\1/p' <<<"$stats")
-final=$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+)/\1/p' "$log" | tail -1)
-[ -n "$final" ] && execs="$final"
+elapsed=$(sed -nE 's/.* time: ([0-9]+)s.*/\1/p' <<<"$stats")
+if [ ${#keepGoing[@]} -eq 0 ]; then  # (in fork mode the stat:: lines are the inner runs')
+  final=$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+)/\1/p' "$log" | tail -1)
+  [ -n "$final" ] && execs="$final"
+fi
+# Fork mode's exec/s is its last job's; the whole run's rate is executions over its time.
+if [ -n "$execs" ] && [ -n "$elapsed" ] && [ "$elapsed" -gt 0 ]; then
+  rate=$((execs / elapsed))
+else
+  rate=$(sed -nE 's/^stat::average_exec_per_sec: *([0-9]+)/\1/p' "$log" | tail -1)
+fi
 after=$(countFindings "$findings")
 echo "fuzz $target: ${seconds} s, ${execs:-?} execs, ${rate:-?} exec/s, cov ${cov:-?}, ft ${ft:-?}," \
   "findings $((after - before)) new ($after in build/fuzz/findings/$target), libFuzzer exit $status, log build/fuzz/logs/$target.log"
