@@ -44,8 +44,8 @@ nlohmann::json readJsonFile(const std::filesystem::path& file) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
-  // The 1-based line and column of a byte offset.
-  auto fail = [&](std::size_t byte, const std::string& message) -> Error {
+  // An error at the 1-based line and column of a byte offset.
+  auto errorAt = [&](std::size_t byte, const std::string& message) {
     const std::size_t offset = std::min<std::size_t>(byte > 0 ? byte - 1 : 0, text.size());
     int line = 1;
     std::size_t lineStart = 0;
@@ -63,10 +63,10 @@ nlohmann::json readJsonFile(const std::filesystem::path& file) {
   } catch (const nlohmann::json::parse_error& e) {
     std::string what = e.what();
     if (auto pos = what.find("syntax error"); pos != std::string::npos) what = what.substr(pos);
-    throw fail(e.byte, "invalid JSON (" + what + "; NaN and Infinity are not allowed)");
+    throw errorAt(e.byte, "invalid JSON (" + what + "; NaN and Infinity are not allowed)");
   } catch (const nlohmann::json::out_of_range&) {
     // The offset is that of the character after the number.
-    throw fail(parser.position() > parser.token().size() ? parser.position() - parser.token().size() + 1 : 1,
+    throw errorAt(parser.position() > parser.token().size() ? parser.position() - parser.token().size() + 1 : 1,
                "number " + parser.token() + " is out of range (larger than 1.8e308)");
   }
   return root;
