@@ -51,21 +51,6 @@ void usePhotometry(const photometry::Photometry& p) {
   (void)p.scaled(0.5);
 }
 
-// LUXPLAN_FUZZ_SKIP_JSON_OVERFLOW=1 leaves out JSON inputs holding a number beyond a double's
-// range: readJsonFile() lets nlohmann's out_of_range (406) escape for them (a known finding), and
-// without the switch nearly every crash of the JSON targets is that one, hiding what lies behind.
-bool isKnownJsonOverflow(std::string_view bytes) {
-  static const bool skip = std::getenv("LUXPLAN_FUZZ_SKIP_JSON_OVERFLOW") != nullptr;
-  if (!skip) return false;
-  try {
-    [[maybe_unused]] const nlohmann::json parsed = nlohmann::json::parse(bytes);
-  } catch (const nlohmann::json::out_of_range&) {
-    return true;
-  } catch (const nlohmann::json::exception&) {
-  }
-  return false;
-}
-
 }  // namespace
 
 int fuzzIes(const std::uint8_t* data, std::size_t size) {
@@ -91,7 +76,6 @@ int fuzzObj(const std::uint8_t* data, std::size_t size) {
 }
 
 int fuzzPlan(const std::uint8_t* data, std::size_t size) {
-  if (isKnownJsonOverflow(bytesOf(data, size))) return 0;
   provideExampleFiles();
   const auto path = writeScratch("fuzz.plan.json", bytesOf(data, size));
   return guarded([&] {
@@ -101,7 +85,6 @@ int fuzzPlan(const std::uint8_t* data, std::size_t size) {
 }
 
 int fuzzProject(const std::uint8_t* data, std::size_t size) {
-  if (isKnownJsonOverflow(bytesOf(data, size))) return 0;
   provideExampleFiles();
   const auto path = writeScratch("fuzz.luxplan.json", bytesOf(data, size));
   return guarded([&] {
@@ -111,7 +94,6 @@ int fuzzProject(const std::uint8_t* data, std::size_t size) {
 }
 
 int fuzzLuminaires(const std::uint8_t* data, std::size_t size) {
-  if (isKnownJsonOverflow(bytesOf(data, size))) return 0;
   provideExampleFiles();
   const auto path = writeScratch("fuzz.luminaires.json", bytesOf(data, size));
   return guarded([&] {
