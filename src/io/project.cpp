@@ -219,8 +219,7 @@ void checkModelSize(const Scene& scene, const std::filesystem::path& model) {
                                     room.floorZ, room.height));
   for (const Luminaire& l : scene.luminaires)
     if (!(l.position.cwiseAbs().maxCoeff() <= limits::kCoordinateM))
-      throw Error(file, fmt::format("luminaire \"{}\" is more than {:g} m from the origin", l.id,
-                                                     limits::kCoordinateM));
+      throw Error(file, fmt::format("luminaire \"{}\" is more than {:g} m from the origin", l.id, limits::kCoordinateM));
 }
 
 namespace {
