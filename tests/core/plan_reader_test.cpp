@@ -450,7 +450,7 @@ TEST(PlanReader, ObjFurnitureIsPlacedRotatedAndRoled) {
 TEST(PlanReaderErrors, BadFurnitureObjNamesThePlanKeyAndItsLine) {
   writeFile("broken.obj", "v 0 0 0\nv 1 0 0\nv 0 x 1\nf 1 2 3\n");
   json chair = {{"type", "obj"}, {"name", "Chair"}, {"file", "broken.obj"}, {"position", {2, 1, 0}}};
-  const json p = plan(json::array({room("Room", 0, 0, 4, 3)}), json::array(), {chair});
+  const json p = plan(json::array({room("Room", 0, 0, 4, 3)}), json::array(), json::array({chair}));
   expectError("broken-furniture.plan.json", p, "/storeys/0/furniture/0/file", "broken.obj:3: expected a finite number");
 }
 
