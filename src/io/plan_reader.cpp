@@ -7,7 +7,10 @@
 #include <numbers>
 #include <set>
 
+#include <fmt/format.h>
+
 #include "luxplan/core/error.h"
+#include "luxplan/core/limits.h"
 #include "luxplan/io/json_file.h"
 #include "luxplan/io/obj_reader.h"
 #include "plan_geometry.h"
@@ -122,6 +125,7 @@ class PlanReader {
   std::set<std::string> m_usedMaterials;
   std::map<std::string, std::string> m_roomPointers;    // every room of the plan, by name
   std::map<std::string, std::string> m_storeyPointers;  // by name
+  std::size_t m_roomCount = 0;                           // over all storeys, against limits::kRooms
   std::map<std::string, Scene> m_objCache;              // OBJ furniture by file, unit, axes
 
   void warn(const std::string& pointer, const std::string& message) {
@@ -278,6 +282,11 @@ class PlanReader {
     storey.elevation = length(o, "elevation", defaultElevation);
 
     std::map<std::string, std::size_t> roomIndex;
+    // Counted before any room is read, so a plan of 10⁷ rooms is refused at once.
+    if (o.has("rooms") && o.raw("rooms").is_array() &&
+        (m_roomCount += o.raw("rooms").size()) > limits::kRooms)
+      o.fail(fmt::format("the plan has more than {} rooms, more than any building luxplan models", limits::kRooms),
+             "rooms");
     o.forEachObject("rooms", [&](const JsonObject& r) {
       storey.rooms.push_back(readRoom(r, storey));
       roomIndex[storey.rooms.back().name] = storey.rooms.size() - 1;

@@ -213,6 +213,8 @@ void checkModelSize(const Scene& scene, const std::filesystem::path& model) {
   if (area > limits::kSurfaceAreaM2)
     throw Error(file, fmt::format("the model's surfaces measure {:.3g} m² (at most {:g} m²): is its length unit right?",
                                   area, limits::kSurfaceAreaM2));
+  if (scene.rooms.size() > limits::kRooms)
+    throw Error(file, fmt::format("the model has {} rooms (at most {})", scene.rooms.size(), limits::kRooms));
   for (const Room& room : scene.rooms)
     if (!(std::abs(room.floorZ) <= limits::kCoordinateM && room.height >= 0 && room.height <= limits::kModelExtentM))
       throw Error(file, fmt::format("room \"{}\": floor at {:.4g} m, {:.4g} m high: is the length unit right?", room.name,

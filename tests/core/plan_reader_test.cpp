@@ -13,6 +13,7 @@
 #include <set>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/limits.h"
 #include "luxplan/io/json_file.h"
 #include "test_files.h"
 
@@ -520,6 +521,14 @@ TEST(PlanReaderErrors, ImplausiblyLargeNumbers) {
     EXPECT_EQ(e.place(), "/defaults/wall_thickness") << e.what();
     EXPECT_NE(e.message().find("implausibly large"), std::string::npos) << e.what();
   }
+}
+
+// A plan declaring more rooms than any building has is refused before one of them is read (the
+// rooms here are empty objects: reading any would fail differently).
+TEST(PlanReaderErrors, MoreRoomsThanAnyBuildingAreRefusedBeforeReading) {
+  json rooms = json::array();
+  for (std::size_t i = 0; i <= limits::kRooms; ++i) rooms.push_back(json::object());
+  expectError("many_rooms.plan.json", plan(rooms), "/storeys/0/rooms", "more than 100000 rooms");
 }
 
 TEST(PlanReaderErrors, UnknownRoomInDoor) {

@@ -236,8 +236,12 @@ std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, Progres
           left.insert(left.end(), stack.begin(), stack.end());
           break;
         }
-        const auto [i, j, eps] = stack.back();
+        // Named copies, not a structured binding: the lambdas below capture them, which C++17
+        // (and clang before 16) does not allow for structured bindings.
+        const NodePair top = stack.back();
         stack.pop_back();
+        const std::uint32_t i = top.a, j = top.b;
+        const double eps = top.epsilon;
         ++w.pairs;
         const HierarchyNode& ni = h.node(i);
         const HierarchyNode& nj = h.node(j);
