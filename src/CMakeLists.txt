@@ -41,6 +41,8 @@ add_library(luxplan_core
   photometry/ies_reader.cpp
   photometry/eulumdat_reader.cpp
   photometry/summary.cpp
+  photometry/luminous_area.cpp
+  photometry/ugr.cpp
   compliance/grid.cpp
   compliance/requirements.cpp
   compliance/statistics.cpp

@@ -30,6 +30,7 @@ luxplan_add_test_binary(core_tests
     core/project_test.cpp
     core/photometry_test.cpp
     core/photometry_summary_test.cpp
+    core/ugr_test.cpp
     core/ies_reader_test.cpp
     core/eulumdat_reader_test.cpp
     core/grid_test.cpp

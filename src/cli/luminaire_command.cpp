@@ -5,11 +5,14 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/photometry/photometry.h"
+#include "luxplan/photometry/ugr.h"
 
 namespace luxplan::cli {
 namespace {
@@ -17,14 +20,65 @@ namespace {
 struct LuminaireOptions {
   std::string file;
   std::string json;
+  bool ugrTable = false;
+  double ugrSpacing = 0.25;
 };
+
+nlohmann::json toJson(const photometry::UgrTable& t) {
+  auto rows = [](const photometry::UgrTable::Rows& rows) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& row : rows) out.push_back(std::vector<double>(row.begin(), row.end()));
+    return out;
+  };
+  nlohmann::json rooms = nlohmann::json::array(), reflectances = nlohmann::json::array();
+  for (const auto& size : photometry::UgrTable::kRoomSizes) rooms.push_back(fmt::format("{}Hx{}H", size[0], size[1]));
+  for (const auto& set : photometry::UgrTable::kReflectances) reflectances.push_back({set[0], set[1], set[2]});
+  return {{"crosswise", rows(t.crosswise)},
+          {"endwise", rows(t.endwise)},
+          {"spacing_to_height", t.spacingToHeight},
+          {"flux_lm", t.fluxLm},
+          {"rooms", rooms},
+          {"reflectances_ceiling_walls_work_plane", reflectances},
+          {"reference_4Hx8H", {{"crosswise", t.referenceCrosswise()}, {"endwise", t.referenceEndwise()}}}};
+}
+
+// The table as DIALux and Relux print it: reflectances on top, room sizes down the side,
+// crosswise then endwise; values under 10 as "<10".
+void printUgrTable(const photometry::UgrTable& t) {
+  using photometry::UgrTable;
+  auto cell = [](double v) { return v < 10 ? std::string("  <10") : fmt::format("{:5.1f}", v); };
+  std::cout << fmt::format("\nUGR table (CIE 190), spacing {:g} H, for {:.0f} lm of lamps (for Φ lm add 8·log10(Φ / {:.0f}))\n",
+                           t.spacingToHeight, t.fluxLm, t.fluxLm);
+  const char* surfaces[] = {"ceiling %", "walls %", "work plane %"};
+  for (int k = 0; k < 3; ++k) {
+    std::cout << fmt::format("  {:<12}", surfaces[k]);
+    for (int view = 0; view < 2; ++view) {
+      for (const auto& set : UgrTable::kReflectances) std::cout << fmt::format("{:5d}", set[k]);
+      std::cout << (view == 0 ? "   " : "\n");
+    }
+  }
+  std::cout << fmt::format("  {:<12}{:<28}{}\n", "room X × Y", "viewed crosswise", "viewed endwise");
+  for (int r = 0; r < UgrTable::kRooms; ++r) {
+    const auto& size = UgrTable::kRoomSizes[r];
+    const bool first = r == 0 || UgrTable::kRoomSizes[r - 1][0] != size[0];
+    std::cout << fmt::format("  {:>4} {:>4}   ", first ? fmt::format("{}H", size[0]) : "", fmt::format("{}H", size[1]));
+    for (double v : t.crosswise[r]) std::cout << cell(v);
+    std::cout << "   ";
+    for (double v : t.endwise[r]) std::cout << cell(v);
+    std::cout << "\n";
+  }
+  std::cout << fmt::format("  reference 4H × 8H, 70/50/20: crosswise {:.1f}, endwise {:.1f}\n", t.referenceCrosswise(),
+                           t.referenceEndwise());
+}
 
 int run(const LuminaireOptions& options) {
   const photometry::Photometry p = photometry::readFile(options.file);
   const photometry::Summary s = photometry::summarize(p);
   const photometry::Metadata& m = p.metadata();
+  std::optional<photometry::UgrTable> ugr;
+  if (options.ugrTable) ugr = photometry::ugrTable(p, options.file, options.ugrSpacing);
   if (!options.json.empty()) {
-    const nlohmann::json doc = {{"file", options.file},
+    nlohmann::json doc = {{"file", options.file},
                                 {"format", m.sourceFormat},
                                 {"name", m.name},
                                 {"manufacturer", m.manufacturer},
@@ -43,6 +97,7 @@ int run(const LuminaireOptions& options) {
                                 {"field_angle_cross_deg", s.fieldAngleCrossDeg},
                                 {"c_planes", p.cAngles().size()},
                                 {"gamma_angles", p.gammaAngles().size()}};
+    if (ugr) doc["ugr_table"] = toJson(*ugr);
     if (options.json == "-") {
       std::cout << doc.dump(2) << "\n";
       return kExitOk;
@@ -72,6 +127,13 @@ int run(const LuminaireOptions& options) {
                            peakPlane, s.beamAngleCrossDeg, crossPlane);
   std::cout << fmt::format("  field angle (10 %) {:.1f}° {}, {:.1f}° {}\n", s.fieldAngleDeg,
                            peakPlane, s.fieldAngleCrossDeg, crossPlane);
+  const photometry::LuminousArea& area = m.luminousArea;
+  if (area.empty())
+    std::cout << "  luminous area      — (a point)\n";
+  else
+    std::cout << fmt::format("  luminous area      {}, {:.0f} × {:.0f} mm (C0-C180 × C90-C270)\n",
+                             photometry::toString(area.shape), area.sizeX * 1000, area.sizeY * 1000);
+  if (ugr) printUgrTable(*ugr);
   return kExitOk;
 }
 
@@ -82,6 +144,11 @@ std::function<int()> addLuminaireCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("luminaire", "Describe a photometry file (IES LM-63 or EULUMDAT)");
   cmd->add_option("file", options->file, "An .ies or .ldt file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--json", options->json, "Also write the figures as JSON to this file ('-': stdout only)");
+  cmd->add_flag("--ugr-table", options->ugrTable,
+                "Also compute the luminaire's UGR table (CIE 190: 19 rooms × 5 reflectance sets, crosswise and endwise)");
+  cmd->add_option("--ugr-spacing", options->ugrSpacing,
+                  "Spacing-to-height ratio of the UGR table's luminaires (0.25 as catalogues print; CIE 190's examples use 1)")
+      ->check(CLI::Range(0.25, 4.0));
   return [options, cmd]() { return cmd->parsed() ? run(*options) : -1; };
 }
 

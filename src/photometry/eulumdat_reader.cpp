@@ -152,9 +152,11 @@ Photometry readEulumdat(const std::filesystem::path& file) {
   metadata.lengthM = size("length/diameter of luminous area");  // lines 16-21
   metadata.widthM = size("width of luminous area");             // 0: round, see length
   metadata.heightM = size("height of luminous area C0");
-  reader.number("height of luminous area C90");
-  reader.number("height of luminous area C180");
-  reader.number("height of luminous area C270");
+  const double heightC90 = size("height of luminous area C90");
+  const double heightC180 = size("height of luminous area C180");
+  const double heightC270 = size("height of luminous area C270");
+  metadata.luminousArea = LuminousArea::fromEulumdat(metadata.lengthM, metadata.widthM, metadata.heightM, heightC90,
+                                                     heightC180, heightC270);
   reader.number("downward flux fraction DFF");                   // line 22
   const double lorl = reader.number("light output ratio LORL");  // line 23
   if (lorl < 0.0 || lorl > 1000.0)

@@ -399,6 +399,7 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
   metadata.widthM = width;
   metadata.lengthM = length;
   metadata.heightM = height;
+  metadata.luminousArea = LuminousArea::fromIes(width, length, height);
 
   if (photometricType == 2) {
     if (vertical.front() < -180.0 || vertical.back() > 180.0)

@@ -18,6 +18,7 @@
 #include "luxplan/io/plan_reader.h"
 #include "luxplan/io/project.h"
 #include "luxplan/photometry/photometry.h"
+#include "luxplan/photometry/ugr.h"
 #include "scratch.h"
 
 namespace luxplan::fuzz {
@@ -42,13 +43,16 @@ int guarded(Read&& read) {
 }
 
 // What a caller does with a photometry the reader accepted: the flux (computed on
-// construction), the summary and intensities in a few directions, all of which must work.
+// construction), the summary, intensities in a few directions and the UGR table (at spacing 1,
+// a sixteenth of the luminaires of 0.25 and the same arithmetic), all of which must work or
+// throw luxplan::Error.
 void usePhotometry(const photometry::Photometry& p) {
   (void)photometry::summarize(p);
   for (double c : {0.0, 45.0, 90.0, 180.0, 270.0, 359.0})
     for (double gamma : {0.0, 30.0, 90.0, 150.0, 180.0}) (void)p.intensity(c, gamma);
   (void)p.intensity(Vec3(0.3, -0.2, -0.93).normalized());
   (void)p.scaled(0.5);
+  (void)photometry::ugrTable(p, "fuzz", 1.0);  // last: it refuses a file with no luminous area
 }
 
 }  // namespace

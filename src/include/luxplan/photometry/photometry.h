@@ -21,6 +21,44 @@ enum class Symmetry {
 };
 const char* toString(Symmetry symmetry);
 
+/// The luminous opening a file declares: the surface whose luminance a glare rating sees. In the
+/// luminaire's frame (C0 = local +x, C90 = +y, aim −z), in m. IES LM-63 gives the length along
+/// 0–180° and the width along 90–270° (North American practice: 0° along a linear luminaire);
+/// EULUMDAT gives the length along C90–C270 and the width along C0–C180 (CIE practice: C0
+/// across a linear luminaire, which CIE 190's crosswise and endwise views assume).
+struct LuminousArea {
+  enum class Shape {
+    None,                 ///< the file gives no opening (an IES "point": 0 0 0)
+    Box,                  ///< flat rectangle sizeX × sizeY with side faces of the four heights
+    Disc,                 ///< round, diameter sizeX, with a cylindrical side of height heightC0
+    Ellipse,              ///< elliptical sizeX × sizeY with an elliptical side of height heightC0
+    Sphere,               ///< diameter sizeX
+    Ellipsoid,            ///< axes sizeX, sizeY and heightC0
+    CylinderAlongX,       ///< horizontal cylinder: length sizeX, diameter sizeY
+    CylinderAlongY,       ///< horizontal cylinder: length sizeY, diameter sizeX
+  };
+  Shape shape = Shape::None;
+  double sizeX = 0, sizeY = 0;  ///< extents along C0–C180 and C90–C270, m
+  /// Heights of the luminous side faces seen from C0, C90, C180 and C270, m (one value for the
+  /// round shapes, in heightC0).
+  double heightC0 = 0, heightC90 = 0, heightC180 = 0, heightC270 = 0;
+
+  /// From LM-63's width, length and height (m, as the file gives them: negative values and
+  /// zeros mark the shapes of LM-63-2002 Table 1; a combination it does not list is a box of the
+  /// absolute values).
+  static LuminousArea fromIes(double width, double length, double height);
+  /// From EULUMDAT's length (or diameter), width (0: round) and the four heights, m.
+  static LuminousArea fromEulumdat(double length, double width, double heightC0, double heightC90,
+                                   double heightC180, double heightC270);
+
+  /// Area in m² of the opening projected on a plane perpendicular to the direction (C, γ) from
+  /// the luminaire (γ from the nadir): what an observer there sees, for luminance L = I / A and
+  /// solid angle ω = A / r².
+  double projectedArea(double cDeg, double gammaDeg) const;
+  bool empty() const { return shape == Shape::None; }
+};
+const char* toString(LuminousArea::Shape shape);
+
 /// Descriptive data a luminaire file carries besides its intensity table.
 struct Metadata {
   std::string name;          ///< luminaire name or catalogue number
@@ -30,7 +68,8 @@ struct Metadata {
                               ///< (absolute photometry)
   double lightOutputRatio = 0;  ///< luminaire flux / lamp flux declared by the file (0..1); 0 if unknown
   double inputPowerW = 0;       ///< input power in W; 0 when the file gives none
-  double widthM = 0, lengthM = 0, heightM = 0;  ///< luminous opening in m (informative)
+  double widthM = 0, lengthM = 0, heightM = 0;  ///< luminous opening in m, as the file gives it
+  LuminousArea luminousArea;                    ///< the same as a shape in the luminaire's frame
 };
 
 /// Intensity I(C, γ) in cd over the full sphere, Type C convention: γ is measured from the
