@@ -30,15 +30,6 @@ endif()
 
 if(LUXPLAN_FUZZ)
   foreach(target IN LISTS LUXPLAN_FUZZ_TARGETS)
-    # luxplan::study needs luxplan::transport, whose radiosity_links.cpp captures structured
-    # bindings in a lambda (C++20, P1091R3), which clang implements from version 16 on.
-    if(target STREQUAL "probes" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 16)
-      set(reason "fuzz_probes needs clang >= 16 (luxplan::transport captures structured bindings in lambdas); this is clang ${CMAKE_CXX_COMPILER_VERSION}")
-      message(STATUS "${reason}")
-      add_custom_target(fuzz_probes COMMAND "${CMAKE_COMMAND}" -E echo "${reason}"
-                                    COMMAND "${CMAKE_COMMAND}" -E false VERBATIM)
-      continue()
-    endif()
     # The entry function's name: "ies" -> fuzzIes.
     string(SUBSTRING "${target}" 0 1 first)
     string(SUBSTRING "${target}" 1 -1 rest)
