@@ -154,6 +154,37 @@ TEST(Cli, LuminaireReportsTheFiguresAsJson) {
               doc["integrated_flux_lm"].get<double>() / 12.1, 1e-9);
 }
 
+// The UGR table in the terminal as the programs lay it out, and in the JSON as numbers in the
+// order of the reference CSVs; a file with no luminous area is refused with exit 2, naming it.
+TEST(Cli, LuminaireUgrTableInTheTerminalAndTheJson) {
+  const fs::path dir = freshDir("luminaire-ugr");
+  const std::string file = std::string(LUXPLAN_SOURCE_DIR) + "/data/photometry/sample_01.ldt";
+  const CliRun run = luxplan("luminaire " + file + " --ugr-table --json " + (dir / "l.json").string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("UGR table (CIE 190), spacing 0.25 H, for 12334 lm"));
+  EXPECT_THAT(run.output, HasSubstr("    2H   2H    17.2 18.2 17.5 18.5 18.8    20.0 21.0 20.3 21.3 21.6"));
+  EXPECT_THAT(run.output, HasSubstr("reference 4H × 8H, 70/50/20: crosswise 17.9, endwise 20.0"));
+  const nlohmann::json table = readJson(dir / "l.json")["ugr_table"];
+  ASSERT_EQ(table["crosswise"].size(), 19u);
+  ASSERT_EQ(table["endwise"].size(), 19u);
+  for (const auto& row : table["crosswise"]) {
+    ASSERT_EQ(row.size(), 5u);
+    for (const auto& v : row) EXPECT_TRUE(v.is_number()) << v;
+  }
+  EXPECT_DOUBLE_EQ(table["spacing_to_height"].get<double>(), 0.25);
+  EXPECT_DOUBLE_EQ(table["flux_lm"].get<double>(), 12334);
+  EXPECT_EQ(table["rooms"][10].get<std::string>(), "4Hx8H");
+  EXPECT_EQ(table["reflectances_ceiling_walls_work_plane"][1], nlohmann::json::array({70, 30, 20}));
+  EXPECT_DOUBLE_EQ(table["reference_4Hx8H"]["crosswise"].get<double>(), table["crosswise"][10][0].get<double>());
+
+  const fs::path point = dir / "point.ies";
+  std::ofstream(point) << "IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 3 1 1 2 0 0 0\n1 1 10\n0 90 180\n0\n100 50 0\n";
+  const CliRun refused = luxplan("luminaire " + point.string() + " --ugr-table --json " + (dir / "p.json").string());
+  EXPECT_EQ(refused.exitCode, 2) << refused.output;
+  EXPECT_THAT(refused.output, HasSubstr(point.string() + ": the file gives no luminous area"));
+  EXPECT_FALSE(fs::exists(dir / "p.json"));
+}
+
 TEST(Cli, HelpDocumentsExitCodes) {
   const CliRun run = luxplan("--help");
   EXPECT_EQ(run.exitCode, 0);

@@ -81,6 +81,18 @@ TEST(Exports, JsonRoomsHaveTheKeysOfAnalyzeAndThePoints) {
                    report.rooms[0].grid.points[0].illuminance);
 }
 
+// Each type carries its CIE 190 reference UGR as numbers, or a note where the table does not
+// apply: never a null.
+TEST(Exports, LuminaireTypesCarryTheirReferenceUgr) {
+  const nlohmann::json types = reportJson(testing::sampleReport())["luminaire_types"];
+  ASSERT_EQ(types.size(), 2u);
+  EXPECT_DOUBLE_EQ(types[0]["ugr_4Hx8H"]["crosswise"].get<double>(), 22.4);
+  EXPECT_DOUBLE_EQ(types[0]["ugr_4Hx8H"]["endwise"].get<double>(), 22.4);
+  EXPECT_FALSE(types[0].contains("ugr_note"));
+  EXPECT_FALSE(types[1].contains("ugr_4Hx8H"));
+  EXPECT_EQ(types[1]["ugr_note"].get<std::string>(), "the file gives no luminous area");
+}
+
 TEST(Exports, PointsCsvHasOneRowPerGridPoint) {
   const Report report = testing::sampleReport();
   const std::string csv = pointsCsv(report);

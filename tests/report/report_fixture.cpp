@@ -80,7 +80,9 @@ Report sampleReport() {
     l.powerW = 38.5;
     report.luminaires.push_back(l);
   }
-  report.luminaireTypes.push_back({"A", "Downlight", "../photometry/sample_05.ldt", 3200, 38.5, 2});
+  report.luminaireTypes.push_back({"A", "Downlight", "../photometry/sample_05.ldt", 3200, 38.5, 2, 22.4, 22.4, ""});
+  report.luminaireTypes.push_back(
+      {"B", "Point source", "point.ies", 1000, 0, 0, std::nullopt, std::nullopt, "the file gives no luminous area"});
   report.installedPowerW = 77;
   report.settings.gridRule = "EN12464-1:2021";
   report.settings.transport = "direct only";

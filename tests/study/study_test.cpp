@@ -7,11 +7,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "luxplan/core/error.h"
+#include "luxplan/photometry/ugr.h"
 
 namespace {
 
@@ -136,6 +138,27 @@ TEST(Study, DirectOnlyAnalysisIsTheClis) {
   study->setInterreflections(true);
   EXPECT_EQ(study->analysis(), nullptr) << "a direct-only analysis must not stand for one with interreflections";
   EXPECT_FALSE(study->modified()) << "the transport is not part of the project file";
+}
+
+// The report's schedule gives each type the reference UGR of its CIE 190 table at the flux it
+// emits in the calculation: the file's table moved by the flux correction 8 log10(Φ / Φ_file).
+TEST(Study, LuminaireTypesCarryTheirReferenceUgrAtTheirFlux) {
+  auto study = Study::open(kApartment);
+  study->setInterreflections(false);
+  (void)study->analyze(luxplan::Progress::none());
+  const auto file = luxplan::photometry::readEulumdat(std::filesystem::path(LUXPLAN_SOURCE_DIR) /
+                                                      "data/photometry/sample_01.ldt");
+  const auto table = luxplan::photometry::ugrTable(file, "sample_01.ldt");
+  int checked = 0;
+  for (const auto& t : study->report().luminaireTypes) {
+    ASSERT_TRUE(t.ugrCrosswise && t.ugrEndwise) << t.type << ": " << t.ugrNote;
+    if (t.name != "sample_01") continue;
+    const double correction = 8 * std::log10(t.fluxLm / file.flux());
+    EXPECT_NEAR(*t.ugrCrosswise, table.referenceCrosswise() + correction, 1e-9) << t.type;
+    EXPECT_NEAR(*t.ugrEndwise, table.referenceEndwise() + correction, 1e-9) << t.type;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2) << "the apartment has sample_01 at 4,000 and 3,000 lm";
 }
 
 TEST(Study, PolarCurveFollowsThePhotometry) {

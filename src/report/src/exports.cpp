@@ -140,13 +140,16 @@ nlohmann::json reportJson(const Report& report) {
                                  {"flux_lm", l.fluxLm},
                                  {"power_w", l.powerW}});
   doc["luminaire_types"] = nlohmann::json::array();
-  for (const LuminaireType& t : report.luminaireTypes)
-    doc["luminaire_types"].push_back({{"type", t.type},
-                                      {"name", t.name},
-                                      {"photometry", t.photometryFile},
-                                      {"flux_lm", t.fluxLm},
-                                      {"power_w", t.powerW},
-                                      {"count", t.count}});
+  for (const LuminaireType& t : report.luminaireTypes) {
+    nlohmann::json type = {{"type", t.type},         {"name", t.name},         {"photometry", t.photometryFile},
+                           {"flux_lm", t.fluxLm},    {"power_w", t.powerW},    {"count", t.count}};
+    // The CIE 190 reference UGR (4H × 8H, 70/50/20, S = 0.25 H); absent where it does not apply.
+    if (t.ugrCrosswise && t.ugrEndwise)
+      type["ugr_4Hx8H"] = {{"crosswise", *t.ugrCrosswise}, {"endwise", *t.ugrEndwise}};
+    else
+      type["ugr_note"] = t.ugrNote;
+    doc["luminaire_types"].push_back(type);
+  }
   doc["installed_power_w"] = report.installedPowerW;
   doc["warnings"] = report.warnings;
   return doc;

@@ -223,6 +223,9 @@ void roomSection(PageWriter& page, const Report& report, const RoomResult& r) {
       40, 8.5);
 }
 
+// A UGR as the programs print it: one decimal, "<10" below 10.
+QString ugrText(double ugr) { return ugr < 10 ? QStringLiteral("<10") : QString::number(ugr, 'f', 1); }
+
 void luminaireSchedule(PageWriter& page, const Report& report) {
   page.newPage();
   page.heading(QStringLiteral("Luminaire schedule"));
@@ -234,14 +237,22 @@ void luminaireSchedule(PageWriter& page, const Report& report) {
   std::vector<std::vector<Cell>> types;
   for (const LuminaireType& t : report.luminaireTypes)
     types.push_back({q(t.type), q(t.name), q(t.photometryFile), QString::number(t.fluxLm, 'f', 0),
-                     power(t.powerW), QString::number(t.count)});
+                     power(t.powerW), QString::number(t.count),
+                     t.ugrCrosswise && t.ugrEndwise
+                         ? QStringLiteral("%1 / %2").arg(ugrText(*t.ugrCrosswise), ugrText(*t.ugrEndwise))
+                         : QStringLiteral("–")});
   page.table({{"Type", 10},
-              {"Luminaire", 32},
-              {"Photometry file", 84},
-              {"Flux lm", 17, Qt::AlignRight},
-              {"Power W", 17, Qt::AlignRight},
-              {"Count", 14, Qt::AlignRight}},
+              {"Luminaire", 30},
+              {"Photometry file", 66},
+              {"Flux lm", 16, Qt::AlignRight},
+              {"Power W", 16, Qt::AlignRight},
+              {"Count", 12, Qt::AlignRight},
+              {"UGR 4H×8H\ncross / end", 24, Qt::AlignRight}},
              types);
+  page.paragraph(QStringLiteral("UGR: the type's reference value from its CIE 190 table (room 4H × 8H, reflectances "
+                                "70/50/20, spacing 0.25 H, at the flux above), viewed crosswise and endwise; – where "
+                                "the photometry gives no luminous area."),
+                 8, 174, kGrey);
   std::vector<std::vector<Cell>> rows;
   for (const Luminaire& l : report.luminaires)
     rows.push_back(

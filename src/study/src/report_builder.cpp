@@ -11,6 +11,9 @@
 #include <map>
 #include <set>
 
+#include "luxplan/core/error.h"
+#include "luxplan/photometry/ugr.h"
+
 namespace luxplan::study {
 namespace {
 
@@ -114,6 +117,13 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
       t.photometryFile = l.photometrySource;
       t.fluxLm = l.photometry->flux();
       t.powerW = l.powerW;
+      try {
+        const photometry::UgrTable ugr = photometry::ugrTable(*l.photometry, l.photometrySource);
+        t.ugrCrosswise = ugr.referenceCrosswise();
+        t.ugrEndwise = ugr.referenceEndwise();
+      } catch (const Error& e) {
+        t.ugrNote = e.message();
+      }
       out.luminaireTypes.push_back(t);
     }
     ++out.luminaireTypes[it->second].count;

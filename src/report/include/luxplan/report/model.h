@@ -135,6 +135,11 @@ struct LuminaireType {
   double fluxLm = 0;
   double powerW = 0;
   int count = 0;
+  /// The type's reference UGR from its CIE 190 table (4H × 8H, 70/50/20, spacing 0.25 H, at this
+  /// flux), viewed crosswise and endwise; absent when the table does not apply (no luminous
+  /// area, or an up-light), with the reason in ugrNote.
+  std::optional<double> ugrCrosswise, ugrEndwise;
+  std::string ugrNote;
 };
 
 /// A material and what it covers.
