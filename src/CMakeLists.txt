@@ -43,6 +43,7 @@ add_library(luxplan_core
   photometry/summary.cpp
   photometry/luminous_area.cpp
   photometry/ugr.cpp
+  photometry/colour_rendering.cpp
   compliance/grid.cpp
   compliance/requirements.cpp
   compliance/statistics.cpp

@@ -77,8 +77,8 @@ nlohmann::json settingsJson(const io::Project& project, const study::AnalysisRes
 
 std::string csvText(const Scene& scene, const study::AnalysisResult& result, double maintenanceFactor) {
   std::string out =
-      "room,storey,type,area_m2,points,Em_lx,Emin_lx,Emax_lx,U0,target_Em_lx,target_U0,pass,maintenance_factor,"
-      "transport\n";
+      "room,storey,type,area_m2,points,Em_lx,Emin_lx,Emax_lx,U0,target_Em_lx,target_U0,target_Ra,Ra_min,Ra_verdict,"
+      "pass,maintenance_factor,transport\n";
   auto quote = [](const std::string& s) {
     std::string q = "\"";
     for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -86,10 +86,13 @@ std::string csvText(const Scene& scene, const study::AnalysisResult& result, dou
   };
   for (const auto& r : result.rooms) {
     const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
-    out += fmt::format("{},{},{},{:.3f},{},{:.2f},{:.2f},{:.2f},{:.4f},{:.1f},{:.2f},{},{:.3f},{}\n",
+    const compliance::ColourRendering& ra = r.colourRendering;
+    out += fmt::format("{},{},{},{:.3f},{},{:.2f},{:.2f},{:.2f},{:.4f},{:.1f},{:.2f},{},{},{},{},{:.3f},{}\n",
                        quote(room.name), quote(room.storey), quote(room.type), r.areaM2, r.pointCount,
                        r.average, r.minimum, r.maximum, r.uniformity, r.targetIlluminance, r.targetUniformity,
-                       r.pass ? "true" : "false", maintenanceFactor, quote(result.transport));
+                       ra.required ? fmt::format("{:g}", *ra.required) : "", ra.lowest ? fmt::format("{:g}", *ra.lowest) : "",
+                       compliance::toString(ra.verdict), r.pass ? "true" : "false", maintenanceFactor,
+                       quote(result.transport));
   }
   if (!result.probes.empty()) {
     out += "\nprobe,x,y,z,nx,ny,nz,E_lx,E_direct_lx,E_indirect_lx\n";

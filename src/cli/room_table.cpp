@@ -18,14 +18,21 @@ std::string roomTableText(const Scene& scene, const study::AnalysisResult& resul
     return one(r.walls, r.wallsChecked, r.passWalls) + "/" +
            one(r.ceiling, r.ceilingChecked, r.passCeiling);
   };
+  // Ra: lowest / required, "?" for a luminaire that gives none, "-" where none is required.
+  auto colourRendering = [](const compliance::ColourRendering& c) -> std::string {
+    if (!c.required) return "-";
+    const std::string lowest = c.unknown > 0 || !c.lowest ? "?" : fmt::format("{:.0f}", *c.lowest);
+    if (c.verdict == compliance::Verdict::Fail) return fmt::format("{:.0f}/{:.0f}!", *c.lowest, *c.required);
+    return fmt::format("{}/{:.0f}", lowest, *c.required);
+  };
   Table table({"room", "area m²", "Em lx", "Emin lx", "Emax lx", "U0", "target Em", "target U0",
-               "walls/ceiling lx", "verdict"});
+               "walls/ceiling lx", "Ra", "verdict"});
   for (const auto& r : result.rooms) {
     const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
     table.addRow({room.label(), fmt::format("{:.1f}", r.areaM2), fmt::format("{:.0f}", r.average),
                   fmt::format("{:.0f}", r.minimum), fmt::format("{:.0f}", r.maximum),
                   fmt::format("{:.2f}", r.uniformity), fmt::format("{:.0f}", r.targetIlluminance),
-                  fmt::format("{:.2f}", r.targetUniformity), surfaces(r),
+                  fmt::format("{:.2f}", r.targetUniformity), surfaces(r), colourRendering(r.colourRendering),
                   r.pass ? "pass" : "FAIL"});
   }
   return table.render();

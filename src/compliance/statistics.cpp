@@ -24,7 +24,46 @@ RoomResult requirementFor(const Room& room) {
   result.targetCeilingIlluminance =
       room.calculation.targetCeilingIlluminance.value_or(result.requirement.ceilingIlluminance.value_or(0));
   result.targetWallCeilingUniformity = result.requirement.wallCeilingUniformity.value_or(0);
+  result.colourRendering.required = room.calculation.targetColourRendering ? room.calculation.targetColourRendering
+                                                                           : result.requirement.colourRendering;
+  if (result.colourRendering.required && *result.colourRendering.required <= 0) result.colourRendering.required.reset();
   return result;
+}
+
+const char* toString(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::Pass: return "pass";
+    case Verdict::Fail: return "fail";
+    case Verdict::Unknown: return "unknown";
+    case Verdict::NotRequired: return "not required";
+  }
+  return "unknown";
+}
+
+namespace {
+
+Verdict judge(const ColourRendering& c) {
+  if (!c.required) return Verdict::NotRequired;
+  if (c.lowest && *c.lowest < *c.required) return Verdict::Fail;
+  if (c.luminaires == 0 || c.unknown > 0) return Verdict::Unknown;
+  return Verdict::Pass;
+}
+
+}  // namespace
+
+ColourRendering colourRenderingOf(const Scene& scene, int room, std::optional<double> required) {
+  ColourRendering c;
+  c.required = required;
+  for (const Luminaire& l : scene.luminaires) {
+    if (scene.roomHolding(l.position) != room) continue;
+    ++c.luminaires;
+    if (const std::optional<double> ra = l.colourRendering())
+      c.lowest = c.lowest ? std::min(*c.lowest, *ra) : *ra;
+    else
+      ++c.unknown;
+  }
+  c.verdict = judge(c);
+  return c;
 }
 
 namespace {
@@ -55,7 +94,8 @@ RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<cons
     result.uniformity = result.average > 0 ? result.minimum / result.average : 0;
   }
   result.passWorkPlane = workPlanePasses(result);
-  result.pass = result.passWorkPlane;
+  result.colourRendering = colourRenderingOf(scene, grid.room, result.colourRendering.required);
+  result.pass = result.passWorkPlane && result.colourRendering.verdict != Verdict::Fail;
   return result;
 }
 
@@ -69,7 +109,12 @@ void rejudgeRoom(RoomResult& result, const Room& room, const Settings& settings)
   judged.maximum = result.maximum;
   judged.uniformity = result.uniformity;
   judged.passWorkPlane = workPlanePasses(judged);
-  judged.pass = judged.passWorkPlane;
+  // The luminaires' Ra stays; the requirement may have changed.
+  const std::optional<double> required = judged.colourRendering.required;
+  judged.colourRendering = result.colourRendering;
+  judged.colourRendering.required = required;
+  judged.colourRendering.verdict = judge(judged.colourRendering);
+  judged.pass = judged.passWorkPlane && judged.colourRendering.verdict != Verdict::Fail;
   if (result.walls.computed || result.ceiling.computed)
     applySurfaceResults(judged, result.walls, result.ceiling, settings);
   result = std::move(judged);
@@ -86,7 +131,8 @@ void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const S
   // the surfaces are sampled (0.3 m patches see the strips that desks and shelves shade).
   result.passWalls = !result.wallsChecked || walls.average >= result.targetWallIlluminance;
   result.passCeiling = !result.ceilingChecked || ceiling.average >= result.targetCeilingIlluminance;
-  result.pass = result.passWorkPlane && result.passWalls && result.passCeiling;
+  result.pass = result.passWorkPlane && result.passWalls && result.passCeiling &&
+                result.colourRendering.verdict != Verdict::Fail;
 }
 
 }  // namespace luxplan::compliance

@@ -138,6 +138,22 @@ std::int32_t Scene::roomAt(const Vec3& position) const {
   return -1;
 }
 
+std::int32_t Scene::roomHolding(const Vec3& position) const {
+  constexpr double kAboveCeilingM = 0.05;
+  for (std::size_t r = 0; r < rooms.size(); ++r) {
+    const Room& room = rooms[r];
+    if (position.z() >= room.floorZ && position.z() <= room.floorZ + room.height + kAboveCeilingM &&
+        contains(room.footprint, position.head<2>()))
+      return static_cast<std::int32_t>(r);
+  }
+  return -1;
+}
+
+std::optional<double> Luminaire::colourRendering() const {
+  if (colourRenderingOverride) return colourRenderingOverride;
+  return photometry ? photometry->metadata().colourRendering : std::nullopt;
+}
+
 Eigen::AlignedBox3d Scene::bounds() const {
   Eigen::AlignedBox3d box;
   for (const Vec3& v : m_vertices) box.extend(v);

@@ -57,6 +57,10 @@ std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::stri
     lum.powerW = entry.optionalNumber("power_w").value_or(base.metadata().inputPowerW);
     if (lum.powerW < 0 || lum.powerW > limits::kPowerW)
       entry.fail(fmt::format("power_w must lie within 0..{:g} W", limits::kPowerW), "power_w");
+    if (const std::optional<double> ra = entry.optionalNumber("ra")) {
+      if (*ra < 0 || *ra > 100) entry.fail("ra (colour rendering index) must lie within 0..100", "ra");
+      lum.colourRenderingOverride = *ra;
+    }
     lum.photometry = std::make_shared<const photometry::Photometry>(std::move(base));
     entry.finish(diagnostics);
     luminaires.push_back(std::move(lum));

@@ -380,6 +380,7 @@ class PlanReader {
     if (o.has("target_U0")) c.targetUniformity = o.numberIn("target_U0", 0, 1);
     if (o.has("target_E_wall")) c.targetWallIlluminance = o.numberIn("target_E_wall", 0, 1e5);
     if (o.has("target_E_ceiling")) c.targetCeilingIlluminance = o.numberIn("target_E_ceiling", 0, 1e5);
+    if (o.has("target_Ra")) c.targetColourRendering = o.numberIn("target_Ra", 0, 100);
 
     sceneRoom.footprint = room.polygon;
     sceneRoom.floorZ = room.floorZ;

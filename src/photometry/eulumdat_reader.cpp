@@ -187,7 +187,9 @@ Photometry readEulumdat(const std::filesystem::path& file) {
                       formatNumber(limits::kFluxLm) + " lm in all)");
     setFlux += flux;
     reader.text("colour appearance" + label);
-    reader.text("colour rendering group" + label);
+    // The lowest Ra over the sets that give one (EN 12464-1 asks it of every lamp).
+    if (const auto ra = parseColourRendering(reader.text("colour rendering group" + label)))
+      metadata.colourRendering = metadata.colourRendering ? std::min(*metadata.colourRendering, *ra) : *ra;
     const double watts = reader.number("wattage including ballast" + label, true);
     if (watts < 0.0 || (watts > 0.0 && watts < limits::kLeastPowerW) || metadata.inputPowerW + watts > limits::kPowerW)
       throw Error(fileName, reader.lastLine(),

@@ -20,6 +20,34 @@
 namespace luxplan::photometry {
 namespace {
 
+// Ra from the keywords: LM-63 defines none, so a CRI keyword some makers add ([_CRI], [CRI],
+// [_RA], [COLORRENDERING]), else "CRI 80" / "Ra 90" in the lamp or description text.
+std::optional<double> colourRenderingOf(const std::map<std::string, std::string>& keywords) {
+  for (const char* key : {"_CRI", "CRI", "_RA", "RA", "COLORRENDERING", "_COLORRENDERING", "_COLOR_RENDERING"})
+    if (const auto it = keywords.find(key); it != keywords.end())
+      if (const auto ra = parseColourRendering(it->second)) return ra;
+  for (const char* key : {"LAMP", "LAMPCAT", "LUMINAIRE", "LUMCAT", "OTHER"}) {  // [MORE] joins its keyword
+    const auto it = keywords.find(key);
+    if (it == keywords.end()) continue;
+    std::string text = it->second;
+    for (char& ch : text) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    for (const std::string tag : {"CRI", "RA"}) {
+      for (std::size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) {
+        // A word of its own ("TRACK" holds no "RA" tag), followed within a few characters by
+        // the number: "CRI80", "Ra > 90", "CRI: 95", "Ra≥80".
+        if (at > 0 && std::isalpha(static_cast<unsigned char>(text[at - 1]))) continue;
+        std::size_t p = at + tag.size();
+        if (p < text.size() && std::isalpha(static_cast<unsigned char>(text[p]))) continue;
+        const std::size_t limit = std::min(text.size(), p + 6);
+        while (p < limit && !std::isdigit(static_cast<unsigned char>(text[p]))) ++p;
+        if (p < limit)
+          if (const auto ra = parseColourRendering(text.substr(p, 3))) return ra;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 constexpr double kFootInMetres = 0.3048;
 // More angles or lamps than this is a corrupt count, not a measurement.
 constexpr int kMaxCount = 10000;
@@ -391,6 +419,7 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
     metadata.name = std::filesystem::path(fileName).stem().string();
   std::replace(metadata.name.begin(), metadata.name.end(), '\n', ' ');
   if (keywords.contains("MANUFAC")) metadata.manufacturer = keywords["MANUFAC"];
+  metadata.colourRendering = colourRenderingOf(keywords);
   std::replace(metadata.manufacturer.begin(), metadata.manufacturer.end(), '\n', ' ');
   metadata.sourceFormat = format.name;
   metadata.declaredFluxLm = lumensPerLamp == -1.0 ? 0.0 : lampCount * lumensPerLamp;

@@ -301,5 +301,35 @@ TEST(EulumdatReader, Windows1252TextBecomesUtf8) {
   EXPECT_EQ(utf8.metadata().manufacturer, "J\u00e4ger \u00b5");
 }
 
+// Ra from the colour rendering field of the lamp sets (a number or a CIE group); "0", as the
+// shared files write it, gives none. The luminous area is a disc with a cylindrical side.
+TEST(EulumdatReader, ColourRenderingAndLuminousArea) {
+  LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
+  const Photometry plain = readEulumdat(kLdtDir + "/sample_05.ldt");
+  EXPECT_FALSE(plain.metadata().colourRendering);
+  const LuminousArea& area = plain.metadata().luminousArea;
+  EXPECT_EQ(area.shape, LuminousArea::Shape::Disc);
+  EXPECT_DOUBLE_EQ(area.sizeX, 0.075);
+  EXPECT_DOUBLE_EQ(area.heightC0, 0.083);
+  const auto group = writeTemp("group.ldt", sample05With(31, "1A"));
+  EXPECT_DOUBLE_EQ(*readEulumdat(group).metadata().colourRendering, 90);
+  const auto number = writeTemp("number.ldt", sample05With(31, "Ra 83"));
+  EXPECT_DOUBLE_EQ(*readEulumdat(number).metadata().colourRendering, 83);
+  const auto synthetic = writeTemp("synthetic.ldt", syntheticLdt(1, {0}, {0, 90, 180}, {{100, 50, 0}}));
+  EXPECT_DOUBLE_EQ(*readEulumdat(synthetic).metadata().colourRendering, 80);
+}
+
+TEST(ColourRendering, NumbersAndGroupsAsFilesWriteThem) {
+  EXPECT_DOUBLE_EQ(*parseColourRendering("80"), 80);
+  EXPECT_DOUBLE_EQ(*parseColourRendering(" Ra>=90 "), 90);
+  EXPECT_DOUBLE_EQ(*parseColourRendering("CRI95"), 95);
+  EXPECT_DOUBLE_EQ(*parseColourRendering("80-89"), 80);
+  EXPECT_DOUBLE_EQ(*parseColourRendering("\u2265 80"), 80);
+  EXPECT_DOUBLE_EQ(*parseColourRendering("1b"), 80);
+  EXPECT_DOUBLE_EQ(*parseColourRendering("2A"), 70);
+  EXPECT_DOUBLE_EQ(*parseColourRendering("3"), 40);
+  for (const char* none : {"", "0", "-", "n/a", "2025", "5"}) EXPECT_FALSE(parseColourRendering(none)) << none;
+}
+
 }  // namespace
 }  // namespace luxplan::photometry

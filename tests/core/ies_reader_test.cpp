@@ -407,5 +407,22 @@ TEST(IesReader, TypeBAxisConvention) {
   EXPECT_NEAR(lateral.intensity(270.0, 30.0), 1060.0, 1e-9);
 }
 
+// LM-63 has no Ra field: a CRI keyword some makers add, else "CRI 80" in the lamp text; a file
+// with neither gives none.
+TEST(IesReader, ColourRenderingFromKeywordsOrLampText) {
+  auto withKeyword = [](const std::string& line) {
+    return parseIes("IESNA:LM-63-2002\n" + line + "\nTILT=NONE\n1 1000 1 3 1 1 2 0.3 0.6 0\n1 1 10\n0 90 180\n0\n100 50 0\n",
+                    "k.ies");
+  };
+  EXPECT_DOUBLE_EQ(*withKeyword("[_CRI] 92").metadata().colourRendering, 92);
+  EXPECT_DOUBLE_EQ(*withKeyword("[LAMP] LED module 4000K CRI80").metadata().colourRendering, 80);
+  EXPECT_DOUBLE_EQ(*withKeyword("[OTHER] Ra > 90, UGR < 19").metadata().colourRendering, 90);
+  EXPECT_FALSE(withKeyword("[LAMP] LED 4000K track light").metadata().colourRendering);
+  const Photometry p = withKeyword("[LUMCAT] X");
+  EXPECT_FALSE(p.metadata().colourRendering);
+  EXPECT_EQ(p.metadata().luminousArea.shape, LuminousArea::Shape::Box);
+  EXPECT_DOUBLE_EQ(p.metadata().luminousArea.sizeX, 0.6);  // the length, along 0–180
+}
+
 }  // namespace
 }  // namespace luxplan::photometry

@@ -117,6 +117,19 @@ TEST(Project, LuminaireFileErrorsNameThePointer) {
 }
 
 // Positions Embree cannot trace (it aborted on 1e20), and fluxes and powers past any luminaire's.
+// "ra" gives a luminaire's colour rendering where its photometry file does not (or overrides it).
+TEST(Project, LuminaireFileGivesColourRendering) {
+  const auto dir = testDirectory();
+  Diagnostics d;
+  const auto file = writeFile(dir / "l.json", R"({"luminaires": [
+      {"id": "L1", "position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 5, "ra": 85},
+      {"id": "L2", "position": [1, 0, 2], "photometry": "isotropic", "flux_lm": 5}]})");
+  const std::vector<Luminaire> l = readLuminaireFile(file, d);
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_DOUBLE_EQ(*l[0].colourRendering(), 85);
+  EXPECT_FALSE(l[1].colourRendering());
+}
+
 TEST(Project, LuminaireFileRefusesImplausibleValues) {
   const auto dir = testDirectory();
   Diagnostics d;
@@ -136,6 +149,8 @@ TEST(Project, LuminaireFileRefusesImplausibleValues) {
             "at most 1e+08 lm"},
            {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 5, "power_w": 2e6)", "/luminaires/0/power_w",
             "0..1e+06 W"},
+           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 5, "ra": 120)", "/luminaires/0/ra",
+            "within 0..100"},
        }) {
     SCOPED_TRACE(c.entry);
     const auto file = writeFile(dir / "l.json", std::string(R"({"luminaires": [{"id": "L1", )") + c.entry + "}]}");

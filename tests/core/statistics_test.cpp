@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <optional>
+
 namespace luxplan::compliance {
 namespace {
 
@@ -47,6 +50,63 @@ TEST(Statistics, MaintainedValuesUniformityAndVerdict) {
   EXPECT_TRUE(r.pass);  // 600 lx, U0 0.75
   scene.rooms[0].calculation.targetUniformity = 0.8;
   EXPECT_FALSE(evaluateRoom(scene, grid, computed, settings).pass);
+}
+
+// Ra: a luminaire below the minimum fails the room; one that gives no Ra makes the verdict
+// "unknown", which is shown and does not pass silently, but does not fail the room either.
+TEST(Statistics, ColourRenderingPassesFailsOrIsUnknown) {
+  Scene scene;
+  Room room;
+  room.name = "Office";
+  room.type = "office";  // Ra ≥ 80
+  room.height = 3;
+  room.footprint = {{0, 0}, {6, 0}, {6, 5}, {0, 5}};
+  scene.rooms.push_back(room);
+  auto photometry = std::make_shared<const photometry::Photometry>(photometry::Photometry::isotropic(1000));
+  auto luminaire = [&](double x, std::optional<double> ra) {
+    Luminaire l;
+    l.id = "L" + std::to_string(scene.luminaires.size());
+    l.position = Vec3(x, 2.5, 3.02);  // a surface-mounted centre, 2 cm above the ceiling
+    l.photometry = photometry;
+    l.colourRenderingOverride = ra;
+    scene.luminaires.push_back(l);
+  };
+  CalcGrid grid;
+  grid.room = 0;
+  grid.points.assign(4, Vec3::Zero());
+  Settings settings;
+  settings.maintenanceFactor = 1.0;
+  const std::vector<double> computed{700, 650, 600, 450};  // passes Em and U0
+
+  RoomResult r = evaluateRoom(scene, grid, computed, settings);
+  EXPECT_EQ(r.colourRendering.verdict, Verdict::Unknown) << "a room with no luminaire of its own";
+  luminaire(1, 90);
+  luminaire(2, 82);
+  r = evaluateRoom(scene, grid, computed, settings);
+  EXPECT_EQ(r.colourRendering.luminaires, 2);
+  EXPECT_DOUBLE_EQ(*r.colourRendering.lowest, 82);
+  EXPECT_DOUBLE_EQ(*r.colourRendering.required, 80);
+  EXPECT_EQ(r.colourRendering.verdict, Verdict::Pass);
+  EXPECT_TRUE(r.pass);
+  luminaire(3, std::nullopt);  // the isotropic photometry gives no Ra
+  r = evaluateRoom(scene, grid, computed, settings);
+  EXPECT_EQ(r.colourRendering.unknown, 1);
+  EXPECT_EQ(r.colourRendering.verdict, Verdict::Unknown);
+  EXPECT_STREQ(toString(r.colourRendering.verdict), "unknown");
+  EXPECT_TRUE(r.pass);
+  luminaire(4, 70);
+  r = evaluateRoom(scene, grid, computed, settings);
+  EXPECT_EQ(r.colourRendering.verdict, Verdict::Fail) << "a known failure outweighs an unknown";
+  EXPECT_FALSE(r.pass);
+  // The room's own minimum (target_Ra) replaces the row's, also when judged again.
+  scene.rooms[0].calculation.targetColourRendering = 60;
+  rejudgeRoom(r, scene.rooms[0], settings);
+  EXPECT_DOUBLE_EQ(*r.colourRendering.required, 60);
+  EXPECT_EQ(r.colourRendering.verdict, Verdict::Unknown);
+  EXPECT_TRUE(r.pass);
+  // A luminaire outside the room does not count.
+  scene.luminaires.back().position.x() = 7;
+  EXPECT_EQ(colourRenderingOf(scene, 0, 80.0).luminaires, 3);
 }
 
 TEST(Statistics, UnknownTypeFallsBack) {

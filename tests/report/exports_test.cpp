@@ -93,6 +93,28 @@ TEST(Exports, LuminaireTypesCarryTheirReferenceUgr) {
   EXPECT_EQ(types[1]["ugr_note"].get<std::string>(), "the file gives no luminous area");
 }
 
+// Ra in the JSON (the verdict always, the numbers where known) and in the CSV.
+TEST(Exports, RoomsCarryTheirColourRendering) {
+  Report report = testing::sampleReport();
+  report.rooms[0].colourRenderingRequired = 80;
+  report.rooms[0].colourRenderingLowest = 82;
+  report.rooms[0].colourRenderingVerdict = "pass";
+  report.rooms[1].colourRenderingRequired = 80;
+  report.rooms[1].colourRenderingUnknown = 2;
+  report.rooms[1].colourRenderingVerdict = "unknown";
+  const nlohmann::json rooms = reportJson(report)["rooms"];
+  EXPECT_EQ(rooms[0]["Ra_verdict"], "pass");
+  EXPECT_DOUBLE_EQ(rooms[0]["Ra_min"].get<double>(), 82);
+  EXPECT_DOUBLE_EQ(rooms[0]["Ra_required"].get<double>(), 80);
+  EXPECT_EQ(rooms[1]["Ra_verdict"], "unknown");
+  EXPECT_FALSE(rooms[1].contains("Ra_min"));
+  EXPECT_EQ(rooms[1]["Ra_unknown_luminaires"], 2);
+  const std::string csv = roomsCsv(report);
+  EXPECT_NE(csv.find(",target_Ra,Ra_min,Ra_verdict,pass,"), std::string::npos);
+  EXPECT_NE(csv.find(",80,82,pass,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",80,,unknown,"), std::string::npos) << csv;
+}
+
 TEST(Exports, PointsCsvHasOneRowPerGridPoint) {
   const Report report = testing::sampleReport();
   const std::string csv = pointsCsv(report);

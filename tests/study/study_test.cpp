@@ -17,6 +17,7 @@
 
 namespace {
 
+using luxplan::Luminaire;
 using luxplan::Vec3;
 using luxplan::study::Study;
 
@@ -38,8 +39,9 @@ TEST(Study, SavedProjectReadsBackToTheSameStudy) {
   ASSERT_EQ(study->scene().luminaires.size(), 10u);
   EXPECT_FALSE(study->modified());
   study->moveLuminaire(0, Vec3(3.1, 2.4, 10.95));
-  study->insertLuminaire(
-      10, Study::luminaireFromFile(kPhotometry, Vec3(9.0, 7.0, 11.27), study->freeLuminaireId()));
+  Luminaire added = Study::luminaireFromFile(kPhotometry, Vec3(9.0, 7.0, 11.27), study->freeLuminaireId());
+  added.colourRenderingOverride = 83;  // the luminaire file's "ra"
+  study->insertLuminaire(10, added);
   study->removeLuminaire(3);
   study->setRoomTarget(5, 750.0, 0.7);
   EXPECT_TRUE(study->modified());
@@ -62,10 +64,12 @@ TEST(Study, SavedProjectReadsBackToTheSameStudy) {
     EXPECT_DOUBLE_EQ(b[j].spinDeg, a[j].spinDeg);
     EXPECT_NEAR(b[j].photometry->flux(), a[j].photometry->flux(), 1e-9 * a[j].photometry->flux());
     EXPECT_DOUBLE_EQ(b[j].powerW, a[j].powerW);
+    EXPECT_EQ(b[j].colourRenderingOverride, a[j].colourRenderingOverride);
     EXPECT_EQ(std::filesystem::weakly_canonical(b[j].photometrySource),
               std::filesystem::weakly_canonical(a[j].photometrySource));
   }
   EXPECT_EQ(b[9].id, "L11");
+  EXPECT_EQ(b[9].colourRenderingOverride, 83.0);
   EXPECT_EQ(reopened->scene().rooms[5].calculation.targetIlluminance, 750.0);
   EXPECT_EQ(reopened->scene().rooms[5].calculation.targetUniformity, 0.7);
   EXPECT_FALSE(reopened->scene().rooms[4].calculation.targetIlluminance.has_value());

@@ -75,6 +75,11 @@ nlohmann::json roomJson(const RoomResult& r, bool withPoints) {
                            {"spacing_m", {r.grid.spacingU, r.grid.spacingV}},
                            {"count", {r.grid.countU, r.grid.countV}},
                            {"excluded_inside_furniture", r.grid.excludedInsideFurniture}}}};
+  // Ra: the verdict always, the numbers where they are known (never a null).
+  room["Ra_verdict"] = r.colourRenderingVerdict;
+  if (r.colourRenderingRequired) room["Ra_required"] = *r.colourRenderingRequired;
+  if (r.colourRenderingLowest) room["Ra_min"] = *r.colourRenderingLowest;
+  room["Ra_unknown_luminaires"] = r.colourRenderingUnknown;
   if (withPoints) {
     nlohmann::json points = nlohmann::json::array();
     for (const GridPoint& p : r.grid.points)
@@ -160,7 +165,7 @@ std::string roomsCsv(const Report& report) {
       "room,storey,type,area_m2,points,target_Em_lx,target_U0,Em_lx,Emin_lx,Emax_lx,U0,target_E_"
       "wall_lx,"
       "E_wall_lx,U0_wall,target_E_ceiling_lx,E_ceiling_lx,U0_ceiling,installed_power_w,power_"
-      "density_w_m2,pass,"
+      "density_w_m2,target_Ra,Ra_min,Ra_verdict,pass,"
       "requirement,requirement_source\n";
   auto surface = [](const SurfaceResult& s, double v) {
     return s.computed ? number(v) : std::string();
@@ -168,13 +173,16 @@ std::string roomsCsv(const Report& report) {
   for (const RoomResult& r : report.rooms) {
     const Requirement& q = r.requirement;
     out += fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quote(r.name),
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quote(r.name),
         quote(r.storey), quote(r.type), number(r.areaM2), r.pointCount, number(q.illuminance),
         number(q.uniformity), number(r.average), number(r.minimum), number(r.maximum),
         number(r.uniformity), number(q.wallIlluminance), surface(r.walls, r.walls.average),
         surface(r.walls, r.walls.uniformity), number(q.ceilingIlluminance),
         surface(r.ceiling, r.ceiling.average), surface(r.ceiling, r.ceiling.uniformity),
-        number(r.installedPowerW), number(r.powerDensityWm2), r.pass ? "true" : "false",
+        number(r.installedPowerW), number(r.powerDensityWm2),
+        r.colourRenderingRequired ? number(*r.colourRenderingRequired) : std::string(),
+        r.colourRenderingLowest ? number(*r.colourRenderingLowest) : std::string(), r.colourRenderingVerdict,
+        r.pass ? "true" : "false",
         quote(q.type), quote(q.source));
   }
   return out;

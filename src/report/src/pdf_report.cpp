@@ -90,25 +90,42 @@ void cover(PageWriter& page, const Report& report) {
   }
 }
 
+// Ra as the summary shows it: "lowest / required", "? / 80" where a luminaire gives none, "–"
+// where nothing is required; red when it fails, grey when unknown.
+Cell colourRenderingCell(const RoomResult& r) {
+  if (!r.colourRenderingRequired) return Cell(QStringLiteral("–"));
+  const QString required = QString::number(*r.colourRenderingRequired, 'f', 0);
+  const QString lowest = r.colourRenderingUnknown > 0 || !r.colourRenderingLowest
+                             ? QStringLiteral("?")
+                             : QString::number(*r.colourRenderingLowest, 'f', 0);
+  if (r.colourRenderingVerdict == "fail")
+    return Cell(QString::number(*r.colourRenderingLowest, 'f', 0) + " / " + required, kFail, true);
+  if (r.colourRenderingVerdict == "unknown") return Cell(lowest + " / " + required, kGrey, false);
+  return Cell(lowest + " / " + required);
+}
+
 void summary(PageWriter& page, const Report& report) {
   page.newPage();
   page.heading(QStringLiteral("Summary"));
   page.paragraph(
       QStringLiteral(
           "Maintained illuminance on the work plane, lx; area in m². Walls / ceiling: mean "
-          "maintained illuminance, lx (– where not required). A room fails when any checked "
-          "value is below its requirement."),
+          "maintained illuminance, lx (– where not required). Ra: the lowest colour rendering "
+          "index of the room's luminaires / the minimum required; ? where a photometry file gives "
+          "none (unknown, shown grey: not a pass). A room fails when any checked value is below "
+          "its requirement."),
       8.5, 174, kGrey);
-  const std::vector<Column> columns = {{"Room", 28},
-                                       {"Storey", 19},
-                                       {"Type", 33},
+  const std::vector<Column> columns = {{"Room", 26},
+                                       {"Storey", 17},
+                                       {"Type", 28},
                                        {"Area\nm²", 11, Qt::AlignRight},
                                        {"Req.\nEm lx", 12, Qt::AlignRight},
                                        {"Req.\nU0", 10, Qt::AlignRight},
                                        {"Em\nlx", 10, Qt::AlignRight},
-                                       {"Emin\nlx", 11, Qt::AlignRight},
+                                       {"Emin\nlx", 10, Qt::AlignRight},
                                        {"U0", 10, Qt::AlignRight},
-                                       {"Walls /\nceiling lx", 18, Qt::AlignRight},
+                                       {"Walls /\nceiling lx", 16, Qt::AlignRight},
+                                       {"Ra\nmin/req.", 12, Qt::AlignRight},
                                        {"Verdict", 12, Qt::AlignRight}};
   std::vector<std::vector<Cell>> rows;
   for (const RoomResult& r : report.rooms) {
@@ -128,7 +145,7 @@ void summary(PageWriter& page, const Report& report) {
                                           surface(r.ceiling, r.requirement.ceilingIlluminance)
                                     : QStringLiteral("–"),
                          surfaces, !(r.walls.pass && r.ceiling.pass)),
-                    verdict(r.pass)});
+                    colourRenderingCell(r), verdict(r.pass)});
   }
   page.table(columns, rows, 7, 5.2);
 }

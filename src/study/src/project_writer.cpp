@@ -51,6 +51,7 @@ std::string projectJson(const io::Project& project, const std::filesystem::path&
       if (c.targetUniformity) entry["target_U0"] = *c.targetUniformity;
       if (c.targetWallIlluminance) entry["target_E_wall"] = *c.targetWallIlluminance;
       if (c.targetCeilingIlluminance) entry["target_E_ceiling"] = *c.targetCeilingIlluminance;
+      if (c.targetColourRendering) entry["target_Ra"] = *c.targetColourRendering;
     }
     if (entry.size() > 1) rooms.push_back(entry);
   }
@@ -59,14 +60,16 @@ std::string projectJson(const io::Project& project, const std::filesystem::path&
   nlohmann::ordered_json luminaires = nlohmann::ordered_json::array();
   for (const Luminaire& l : project.scene.luminaires) {
     const bool builtIn = photometry::isBuiltIn(l.photometrySource);
-    luminaires.push_back(
-        {{"id", l.id},
-         {"position", vec3(l.position)},
-         {"photometry", builtIn ? l.photometrySource : relativeTo(l.photometrySource, directory)},
-         {"flux_lm", l.photometry->flux()},
-         {"aim", vec3(l.aim)},
-         {"spin_deg", l.spinDeg},
-         {"power_w", l.powerW}});
+    nlohmann::ordered_json entry = {
+        {"id", l.id},
+        {"position", vec3(l.position)},
+        {"photometry", builtIn ? l.photometrySource : relativeTo(l.photometrySource, directory)},
+        {"flux_lm", l.photometry->flux()},
+        {"aim", vec3(l.aim)},
+        {"spin_deg", l.spinDeg},
+        {"power_w", l.powerW}};
+    if (l.colourRenderingOverride) entry["ra"] = *l.colourRenderingOverride;
+    luminaires.push_back(entry);
   }
   doc["luminaires"] = luminaires;
 

@@ -17,18 +17,6 @@
 namespace luxplan::study {
 namespace {
 
-// A luminaire belongs to the room whose footprint holds it and whose height range (a little
-// above the ceiling, for surface-mounted photometric centres) contains it.
-int roomOf(const Scene& scene, const Vec3& p) {
-  for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
-    const Room& room = scene.rooms[r];
-    if (p.z() >= room.floorZ && p.z() <= room.floorZ + room.height + 0.05 &&
-        contains(room.footprint, p.head<2>()))
-      return static_cast<int>(r);
-  }
-  return -1;
-}
-
 std::string mounting(const Scene& scene, const Luminaire& l, int room) {
   if (room < 0) return "outside every room";
   const Room& r = scene.rooms[static_cast<std::size_t>(room)];
@@ -105,7 +93,7 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
   std::map<std::tuple<std::string, std::string, long long>, std::size_t> typeIndex;
   std::vector<int> luminaireRoom;
   for (const Luminaire& l : scene.luminaires) {
-    const int room = roomOf(scene, l.position);
+    const int room = scene.roomHolding(l.position);
     luminaireRoom.push_back(room);
     const auto key =
         std::make_tuple(luminaireName(l), l.photometrySource, std::llround(l.photometry->flux()));
@@ -182,6 +170,10 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
     rr.walls = surface(r.walls, r.wallsChecked, r.passWalls);
     rr.ceiling = surface(r.ceiling, r.ceilingChecked, r.passCeiling);
     rr.surfaceSpacing = i < result.surfaces.size() ? result.surfaces[i].spacing : 0;
+    rr.colourRenderingRequired = r.colourRendering.required;
+    rr.colourRenderingLowest = r.colourRendering.lowest;
+    rr.colourRenderingUnknown = r.colourRendering.unknown;
+    rr.colourRenderingVerdict = compliance::toString(r.colourRendering.verdict);
     rr.pass = r.pass;
     out.allPass = out.allPass && r.pass;
 
@@ -221,7 +213,7 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
     const auto& tri = scene.triangles()[t];
     const Vec3 a = scene.vertices()[tri[0]], b = scene.vertices()[tri[1]],
                c = scene.vertices()[tri[2]];
-    const int room = roomOf(scene, (a + b + c) / 3);
+    const int room = scene.roomHolding((a + b + c) / 3);
     if (room < 0) continue;
     for (std::size_t i = 0; i < result.rooms.size(); ++i)
       if (result.rooms[i].room == room)

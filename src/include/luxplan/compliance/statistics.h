@@ -2,6 +2,7 @@
 // Per-room illuminance statistics against the room's requirement.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 
@@ -10,6 +11,30 @@
 #include "luxplan/compliance/surfaces.h"
 
 namespace luxplan::compliance {
+
+/// A verdict on one requirement.
+enum class Verdict {
+  Pass,
+  Fail,
+  Unknown,      ///< the inputs do not determine it (a file gives no Ra): shown, never a pass
+  NotRequired,  ///< the requirement has no value for it
+};
+const char* toString(Verdict verdict);
+
+/// Colour rendering of a room's luminaires against the required minimum Ra.
+struct ColourRendering {
+  std::optional<double> required;  ///< minimum Ra (the table row or the room's override)
+  std::optional<double> lowest;    ///< the lowest Ra of the room's luminaires that give one
+  int luminaires = 0;              ///< luminaires in the room
+  int unknown = 0;                 ///< of them, how many give no Ra
+  /// Fail when any luminaire is below the minimum; Unknown when none is below but one gives
+  /// no Ra, or the room has no luminaire of its own; Pass otherwise.
+  Verdict verdict = Verdict::NotRequired;
+};
+
+/// The Ra facts of the luminaires `scene` holds in `room` (Scene::roomHolding), judged against
+/// `required`.
+ColourRendering colourRenderingOf(const Scene& scene, int room, std::optional<double> required);
 
 /// A room's result; all illuminances are maintained values (computed × maintenance factor), lx.
 struct RoomResult {
@@ -34,7 +59,8 @@ struct RoomResult {
   bool passWorkPlane = false;   ///< Em ≥ target Em and U0 ≥ target U0 on the work plane
   bool passWalls = true;        ///< walls meet their requirement (true when not checked)
   bool passCeiling = true;      ///< ceiling meets its requirement (true when not checked)
-  bool pass = false;             ///< passWorkPlane and passWalls and passCeiling
+  ColourRendering colourRendering;  ///< Ra; its verdict Fail fails the room, Unknown does not
+  bool pass = false;  ///< passWorkPlane, passWalls, passCeiling and Ra not failing
 };
 
 /// The requirement of a room: its type's row (or the fallback), with the room's overrides.

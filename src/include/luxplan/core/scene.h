@@ -44,6 +44,7 @@ struct RoomCalculation {
   std::optional<double> targetUniformity;   ///< required U0 = Emin / Eavg
   std::optional<double> targetWallIlluminance;     ///< required mean on the walls, lx (0: not checked)
   std::optional<double> targetCeilingIlluminance;  ///< required mean on the ceiling, lx (0: not checked)
+  std::optional<double> targetColourRendering;     ///< required minimum Ra (0: not checked)
 };
 
 /// A room: the space the standard's requirements apply to.
@@ -81,7 +82,11 @@ struct Luminaire {
   std::shared_ptr<const photometry::Photometry> photometry;  ///< at the flux to emit, cd
   std::string photometrySource;     ///< "isotropic", "lambertian" or the file path
   double powerW = 0;                ///< electrical input power, W (0: unknown)
+  /// Ra given for this luminaire (the luminaire file's "ra"), overriding the photometry's.
+  std::optional<double> colourRenderingOverride;
 
+  /// Ra: the override, else what the photometry file gives; nullopt when neither says.
+  std::optional<double> colourRendering() const;
   /// Rotation from the luminaire frame (aim = −z, C0 = +x) to the world frame.
   Mat3 localToWorld() const;
   /// Intensity in cd emitted towards the unit world direction `direction`.
@@ -136,6 +141,9 @@ class Scene {
   /// Index of the first room (scene order) whose prism (footprint, floor to ceiling, bounds
   /// included) holds `position`, or −1.
   std::int32_t roomAt(const Vec3& position) const;
+  /// The room that holds a luminaire or a piece of furniture at `position`: as roomAt, with 5 cm
+  /// above the ceiling for the photometric centre of a surface-mounted luminaire; −1 when none.
+  std::int32_t roomHolding(const Vec3& position) const;
   /// Axis-aligned bounds of all vertices, m.
   Eigen::AlignedBox3d bounds() const;
 

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -70,7 +72,15 @@ struct Metadata {
   double inputPowerW = 0;       ///< input power in W; 0 when the file gives none
   double widthM = 0, lengthM = 0, heightM = 0;  ///< luminous opening in m, as the file gives it
   LuminousArea luminousArea;                    ///< the same as a shape in the luminaire's frame
+  /// Colour rendering index Ra the file gives (EULUMDAT: the lowest of its lamp sets; IES: a CRI
+  /// keyword); nullopt when it gives none, which is not a pass.
+  std::optional<double> colourRendering;
 };
+
+/// Ra from a colour-rendering field as files write it: a number ("80", "Ra 80", ">= 90",
+/// "CRI95", "80-89": the lowest), or a CIE group (1A ≥ 90, 1B ≥ 80, 2A ≥ 70, 2B ≥ 60, 3 ≥ 40,
+/// 4 ≥ 20; 1 ≥ 80 and 2 ≥ 60 without the letter). nullopt for "", "0", "-" and anything else.
+std::optional<double> parseColourRendering(std::string_view text);
 
 /// Intensity I(C, γ) in cd over the full sphere, Type C convention: γ is measured from the
 /// nadir (the luminaire's aim, local −z), C from local +x towards local +y.

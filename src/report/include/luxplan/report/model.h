@@ -38,7 +38,7 @@ struct Requirement {
   double tableIlluminance = 0;     ///< the row's Em, lx
   double tableUniformity = 0;      ///< the row's U0
   std::optional<double> ugrLimit;  ///< the row's UGR_L (informative)
-  std::optional<double> colourRendering;          ///< the row's minimum Ra (informative)
+  std::optional<double> colourRendering;          ///< the row's minimum Ra
   std::optional<double> tableWallIlluminance;     ///< the row's wall Em, lx
   std::optional<double> tableCeilingIlluminance;  ///< the row's ceiling Em, lx
   std::optional<double> tableWallCeilingUniformity;
@@ -104,7 +104,11 @@ struct RoomResult {
   SurfaceResult walls;
   SurfaceResult ceiling;
   double surfaceSpacing = 0;  ///< sampling length on walls and ceiling, m
-  bool pass = false;          ///< every checked requirement met
+  std::optional<double> colourRenderingRequired;  ///< minimum Ra (row or room override)
+  std::optional<double> colourRenderingLowest;    ///< lowest Ra of the room's luminaires that give one
+  int colourRenderingUnknown = 0;                 ///< the room's luminaires that give no Ra
+  std::string colourRenderingVerdict;             ///< "pass", "fail", "unknown", "not required"
+  bool pass = false;          ///< every checked requirement met (an unknown Ra is not a fail)
   Grid grid;
   Polygon2 outline;                            ///< footprint, m
   std::vector<std::array<Vec2, 3>> furniture;  ///< upward furniture faces in plan, m
