@@ -48,6 +48,7 @@ add_library(luxplan_core
   compliance/requirements.cpp
   compliance/statistics.cpp
   compliance/surfaces.cpp
+  compliance/glare.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/requirements_data.cpp"
   "${CMAKE_CURRENT_BINARY_DIR}/default_luminaire.cpp"
 )

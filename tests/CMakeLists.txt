@@ -35,6 +35,7 @@ luxplan_add_test_binary(core_tests
     core/eulumdat_reader_test.cpp
     core/grid_test.cpp
     core/statistics_test.cpp
+    core/glare_test.cpp
     core/requirements_test.cpp
     core/surfaces_test.cpp
     core/ifc_step_test.cpp

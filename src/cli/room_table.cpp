@@ -25,15 +25,22 @@ std::string roomTableText(const Scene& scene, const study::AnalysisResult& resul
     if (c.verdict == compliance::Verdict::Fail) return fmt::format("{:.0f}/{:.0f}!", *c.lowest, *c.required);
     return fmt::format("{}/{:.0f}", lowest, *c.required);
   };
+  // UGR: max / limit, "<10" under 10, "?" where it cannot be rated, "-" where none is required.
+  auto glare = [](const compliance::RoomGlare& g) -> std::string {
+    if (!g.limit) return "-";
+    if (!g.maximum) return fmt::format("?/{:.0f}", *g.limit);
+    const std::string value = *g.maximum < 10 ? std::string("<10") : fmt::format("{:.1f}", *g.maximum);
+    return fmt::format("{}/{:.0f}{}", value, *g.limit, g.verdict == compliance::Verdict::Fail ? "!" : "");
+  };
   Table table({"room", "area m²", "Em lx", "Emin lx", "Emax lx", "U0", "target Em", "target U0",
-               "walls/ceiling lx", "Ra", "verdict"});
+               "walls/ceiling lx", "Ra", "UGR", "verdict"});
   for (const auto& r : result.rooms) {
     const Room& room = scene.rooms[static_cast<std::size_t>(r.room)];
     table.addRow({room.label(), fmt::format("{:.1f}", r.areaM2), fmt::format("{:.0f}", r.average),
                   fmt::format("{:.0f}", r.minimum), fmt::format("{:.0f}", r.maximum),
                   fmt::format("{:.2f}", r.uniformity), fmt::format("{:.0f}", r.targetIlluminance),
                   fmt::format("{:.2f}", r.targetUniformity), surfaces(r), colourRendering(r.colourRendering),
-                  r.pass ? "pass" : "FAIL"});
+                  glare(r.glare), r.pass ? "pass" : "FAIL"});
   }
   return table.render();
 }

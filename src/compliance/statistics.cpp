@@ -27,6 +27,8 @@ RoomResult requirementFor(const Room& room) {
   result.colourRendering.required = room.calculation.targetColourRendering ? room.calculation.targetColourRendering
                                                                            : result.requirement.colourRendering;
   if (result.colourRendering.required && *result.colourRendering.required <= 0) result.colourRendering.required.reset();
+  result.targetUgrLimit = room.calculation.targetUgrLimit ? room.calculation.targetUgrLimit : result.requirement.ugrLimit;
+  if (result.targetUgrLimit && *result.targetUgrLimit <= 0) result.targetUgrLimit.reset();
   return result;
 }
 
@@ -68,6 +70,13 @@ ColourRendering colourRenderingOf(const Scene& scene, int room, std::optional<do
 
 namespace {
 
+// Every checked requirement: the work plane, walls and ceiling, and Ra and UGR unless they fail
+// (an unknown one is shown as such, and does not fail the room).
+bool passes(const RoomResult& r) {
+  return r.passWorkPlane && r.passWalls && r.passCeiling && r.colourRendering.verdict != Verdict::Fail &&
+         r.glare.verdict != Verdict::Fail;
+}
+
 // Em and U0 on the work plane against the targets.
 bool workPlanePasses(const RoomResult& r) {
   return r.pointCount > 0 && r.average >= r.targetIlluminance && r.uniformity >= r.targetUniformity;
@@ -95,7 +104,7 @@ RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<cons
   }
   result.passWorkPlane = workPlanePasses(result);
   result.colourRendering = colourRenderingOf(scene, grid.room, result.colourRendering.required);
-  result.pass = result.passWorkPlane && result.colourRendering.verdict != Verdict::Fail;
+  result.pass = passes(result);
   return result;
 }
 
@@ -114,7 +123,16 @@ void rejudgeRoom(RoomResult& result, const Room& room, const Settings& settings)
   judged.colourRendering = result.colourRendering;
   judged.colourRendering.required = required;
   judged.colourRendering.verdict = judge(judged.colourRendering);
-  judged.pass = judged.passWorkPlane && judged.colourRendering.verdict != Verdict::Fail;
+  RoomGlare glare = result.glare;
+  if (glare.limit != judged.targetUgrLimit) {
+    // Judged again against the new limit; the observers' values stay.
+    glare.limit = judged.targetUgrLimit;
+    if (!glare.limit) glare.verdict = Verdict::NotRequired;
+    else if (glare.maximum) glare.verdict = *glare.maximum <= *glare.limit ? Verdict::Pass : Verdict::Fail;
+    else if (glare.verdict == Verdict::NotRequired) glare.verdict = Verdict::Unknown;
+  }
+  judged.glare = glare;
+  judged.pass = passes(judged);
   if (result.walls.computed || result.ceiling.computed)
     applySurfaceResults(judged, result.walls, result.ceiling, settings);
   result = std::move(judged);
@@ -131,8 +149,12 @@ void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const S
   // the surfaces are sampled (0.3 m patches see the strips that desks and shelves shade).
   result.passWalls = !result.wallsChecked || walls.average >= result.targetWallIlluminance;
   result.passCeiling = !result.ceilingChecked || ceiling.average >= result.targetCeilingIlluminance;
-  result.pass = result.passWorkPlane && result.passWalls && result.passCeiling &&
-                result.colourRendering.verdict != Verdict::Fail;
+  result.pass = passes(result);
+}
+
+void applyGlare(RoomResult& result, RoomGlare glare) {
+  result.glare = std::move(glare);
+  result.pass = passes(result);
 }
 
 }  // namespace luxplan::compliance

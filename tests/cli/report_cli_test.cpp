@@ -72,7 +72,7 @@ fs::path apartmentProject(const fs::path& dir, const std::string& failing) {
   nlohmann::json rooms = nlohmann::json::array();
   for (const char* name : kApartmentRooms)
     rooms.push_back(
-        {{"name", name}, {"target_Em", name == failing ? 50000.0 : 1.0}, {"target_U0", 0.0}});
+        {{"name", name}, {"target_Em", name == failing ? 50000.0 : 1.0}, {"target_U0", 0.0}, {"target_UGR", 40.0}});
   const nlohmann::json project = {{"format", "luxplan-project"},
                                   {"version", 1},
                                   {"name", "Apartment (overrides)"},
@@ -174,6 +174,27 @@ TEST(ReportCli, PdfCsvAndJsonAgreeAndAPassingProjectExitsZero) {
       EXPECT_EQ(std::stod(field[key]), room[key].get<double>()) << key << " of " << room["name"];
     EXPECT_EQ(field["pass"], "true");
   }
+  // UGR by the observer method: every room rated (L_b from the interreflections), within the
+  // 40 the project asks for, its worst observer at eye height (1.2 m above the room's floor,
+  // which lies the work-plane height below the work plane) inside the room's grid.
+  for (const auto& room : rooms) {
+    SCOPED_TRACE(room["name"].get<std::string>());
+    EXPECT_EQ(room["UGR_verdict"], "pass");
+    EXPECT_DOUBLE_EQ(room["UGR_limit"].get<double>(), 40);
+    const double ugr = room["UGR_max"].get<double>();
+    EXPECT_TRUE(std::isfinite(ugr) && ugr >= 0 && ugr < 40) << ugr;
+    EXPECT_GE(room["UGR_observers"].get<int>(), 4);
+    const auto& eye = room["UGR_observer"]["eye_m"];
+    const double floor = room["grid"]["workplane_z_m"].get<double>() - room["grid"]["workplane_height_m"].get<double>();
+    EXPECT_NEAR(eye[2].get<double>() - floor, 1.2, 1e-9);
+    double xMin = 1e9, xMax = -1e9, yMin = 1e9, yMax = -1e9;
+    for (const auto& p : room["grid"]["points_xyz_E"]) {
+      xMin = std::min(xMin, p[0].get<double>()), xMax = std::max(xMax, p[0].get<double>());
+      yMin = std::min(yMin, p[1].get<double>()), yMax = std::max(yMax, p[1].get<double>());
+    }
+    EXPECT_TRUE(eye[0].get<double>() >= xMin && eye[0].get<double>() <= xMax && eye[1].get<double>() >= yMin &&
+                eye[1].get<double>() <= yMax);
+  }
   // One row per grid point in --report-points.
   std::size_t points = 0;
   for (const auto& room : rooms) points += room["points"].get<std::size_t>();
@@ -194,8 +215,13 @@ TEST(ReportCli, AFailingRoomExitsThreeAndIsMarkedFail) {
   ASSERT_EQ(run.exitCode, 3) << run.output;
   const nlohmann::json doc = readJson(dir / "r.json");
   EXPECT_FALSE(doc["all_pass"].get<bool>());
-  for (const auto& room : doc["rooms"])
+  for (const auto& room : doc["rooms"]) {
     EXPECT_EQ(room["pass"].get<bool>(), room["name"] != "Kitchen") << room["name"];
+    // Direct light only: no L_b, so no rating; unknown, with the reason, and not a failure.
+    EXPECT_EQ(room["UGR_verdict"], "unknown");
+    EXPECT_FALSE(room.contains("UGR_max"));
+    EXPECT_NE(room["UGR_note"].get<std::string>().find("without --direct-only"), std::string::npos);
+  }
   const CliRun text =
       shell(std::string(LUXPLAN_PDFTOTEXT) + " -layout " + (dir / "r.pdf").string() + " -");
   const auto rows = summaryRows(text.output, doc["rooms"]);

@@ -69,6 +69,7 @@ nlohmann::json roomJson(const RoomResult& r, bool withPoints) {
                            {"source_wall_ceiling", q.wallCeilingSource}}},
                          {"grid",
                           {{"workplane_z_m", r.grid.workPlaneZ},
+                           {"workplane_height_m", r.grid.workPlaneHeight},
                            {"border_m", r.grid.borderZone},
                            {"dimension_m", r.grid.dimension},
                            {"max_spacing_m", r.grid.maxSpacing},
@@ -80,6 +81,16 @@ nlohmann::json roomJson(const RoomResult& r, bool withPoints) {
   if (r.colourRenderingRequired) room["Ra_required"] = *r.colourRenderingRequired;
   if (r.colourRenderingLowest) room["Ra_min"] = *r.colourRenderingLowest;
   room["Ra_unknown_luminaires"] = r.colourRenderingUnknown;
+  // UGR by the observer method: the verdict always, the numbers where they are known.
+  room["UGR_verdict"] = r.ugrVerdict;
+  if (r.ugrLimit) room["UGR_limit"] = *r.ugrLimit;
+  if (r.ugrMaximum) {
+    room["UGR_max"] = *r.ugrMaximum;
+    room["UGR_observer"] = {{"eye_m", {r.ugrObserver.x(), r.ugrObserver.y(), r.ugrObserver.z()}},
+                            {"direction", {r.ugrDirection.x(), r.ugrDirection.y(), r.ugrDirection.z()}}};
+  }
+  room["UGR_observers"] = r.ugrObservers;
+  if (!r.ugrNote.empty()) room["UGR_note"] = r.ugrNote;
   if (withPoints) {
     nlohmann::json points = nlohmann::json::array();
     for (const GridPoint& p : r.grid.points)
@@ -165,7 +176,7 @@ std::string roomsCsv(const Report& report) {
       "room,storey,type,area_m2,points,target_Em_lx,target_U0,Em_lx,Emin_lx,Emax_lx,U0,target_E_"
       "wall_lx,"
       "E_wall_lx,U0_wall,target_E_ceiling_lx,E_ceiling_lx,U0_ceiling,installed_power_w,power_"
-      "density_w_m2,target_Ra,Ra_min,Ra_verdict,pass,"
+      "density_w_m2,target_Ra,Ra_min,Ra_verdict,UGR_limit,UGR_max,UGR_verdict,pass,"
       "requirement,requirement_source\n";
   auto surface = [](const SurfaceResult& s, double v) {
     return s.computed ? number(v) : std::string();
@@ -173,7 +184,7 @@ std::string roomsCsv(const Report& report) {
   for (const RoomResult& r : report.rooms) {
     const Requirement& q = r.requirement;
     out += fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quote(r.name),
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quote(r.name),
         quote(r.storey), quote(r.type), number(r.areaM2), r.pointCount, number(q.illuminance),
         number(q.uniformity), number(r.average), number(r.minimum), number(r.maximum),
         number(r.uniformity), number(q.wallIlluminance), surface(r.walls, r.walls.average),
@@ -182,6 +193,8 @@ std::string roomsCsv(const Report& report) {
         number(r.installedPowerW), number(r.powerDensityWm2),
         r.colourRenderingRequired ? number(*r.colourRenderingRequired) : std::string(),
         r.colourRenderingLowest ? number(*r.colourRenderingLowest) : std::string(), r.colourRenderingVerdict,
+        r.ugrLimit ? number(*r.ugrLimit) : std::string(), r.ugrMaximum ? number(*r.ugrMaximum) : std::string(),
+        r.ugrVerdict,
         r.pass ? "true" : "false",
         quote(q.type), quote(q.source));
   }

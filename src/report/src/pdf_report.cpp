@@ -90,6 +90,19 @@ void cover(PageWriter& page, const Report& report) {
   }
 }
 
+// A UGR as the programs print it: one decimal, "<10" below 10.
+QString ugrText(double ugr) { return ugr < 10 ? QStringLiteral("<10") : QString::number(ugr, 'f', 1); }
+
+// UGR as the summary shows it: "max / limit", "? / 19" where it cannot be rated, "–" where none
+// is required; red when it fails.
+Cell glareCell(const RoomResult& r) {
+  if (!r.ugrLimit) return Cell(QStringLiteral("–"));
+  const QString limit = QString::number(*r.ugrLimit, 'f', 0);
+  if (!r.ugrMaximum) return Cell(QStringLiteral("? / ") + limit, kGrey, false);
+  const QString text = ugrText(*r.ugrMaximum) + " / " + limit;
+  return r.ugrVerdict == "fail" ? Cell(text, kFail, true) : Cell(text);
+}
+
 // Ra as the summary shows it: "lowest / required", "? / 80" where a luminaire gives none, "–"
 // where nothing is required; red when it fails, grey when unknown.
 Cell colourRenderingCell(const RoomResult& r) {
@@ -112,20 +125,22 @@ void summary(PageWriter& page, const Report& report) {
           "Maintained illuminance on the work plane, lx; area in m². Walls / ceiling: mean "
           "maintained illuminance, lx (– where not required). Ra: the lowest colour rendering "
           "index of the room's luminaires / the minimum required; ? where a photometry file gives "
-          "none (unknown, shown grey: not a pass). A room fails when any checked value is below "
-          "its requirement."),
+          "none (unknown, shown grey: not a pass). UGR: the largest over the room's observers "
+          "(CIE 117, seated, on a 1 m grid, four directions) / UGR_L. A room fails when any "
+          "checked value misses its requirement."),
       8.5, 174, kGrey);
-  const std::vector<Column> columns = {{"Room", 26},
-                                       {"Storey", 17},
+  const std::vector<Column> columns = {{"Room", 22},
+                                       {"Storey", 15},
                                        {"Type", 28},
-                                       {"Area\nm²", 11, Qt::AlignRight},
-                                       {"Req.\nEm lx", 12, Qt::AlignRight},
-                                       {"Req.\nU0", 10, Qt::AlignRight},
-                                       {"Em\nlx", 10, Qt::AlignRight},
-                                       {"Emin\nlx", 10, Qt::AlignRight},
-                                       {"U0", 10, Qt::AlignRight},
-                                       {"Walls /\nceiling lx", 16, Qt::AlignRight},
-                                       {"Ra\nmin/req.", 12, Qt::AlignRight},
+                                       {"Area\nm²", 10, Qt::AlignRight},
+                                       {"Req.\nEm lx", 10, Qt::AlignRight},
+                                       {"Req.\nU0", 9, Qt::AlignRight},
+                                       {"Em\nlx", 9, Qt::AlignRight},
+                                       {"Emin\nlx", 9, Qt::AlignRight},
+                                       {"U0", 9, Qt::AlignRight},
+                                       {"Walls /\nceiling lx", 14, Qt::AlignRight},
+                                       {"Ra\nmin/req.", 13, Qt::AlignRight},
+                                       {"UGR\nmax/lim.", 14, Qt::AlignRight},
                                        {"Verdict", 12, Qt::AlignRight}};
   std::vector<std::vector<Cell>> rows;
   for (const RoomResult& r : report.rooms) {
@@ -145,7 +160,7 @@ void summary(PageWriter& page, const Report& report) {
                                           surface(r.ceiling, r.requirement.ceilingIlluminance)
                                     : QStringLiteral("–"),
                          surfaces, !(r.walls.pass && r.ceiling.pass)),
-                    colourRenderingCell(r), verdict(r.pass)});
+                    colourRenderingCell(r), glareCell(r), verdict(r.pass)});
   }
   page.table(columns, rows, 7, 5.2);
 }
@@ -194,11 +209,28 @@ void roomSection(PageWriter& page, const Report& report, const RoomResult& r) {
   if (req.fallback) row += QStringLiteral(" (room type unknown: fallback row)");
   if (!req.withinStandard)
     row += QStringLiteral(" (guidance value, outside the scope of EN 12464-1)");
-  QString informative;
-  if (req.ugrLimit) informative += QStringLiteral("UGR_L %1").arg(*req.ugrLimit);
-  if (req.colourRendering)
-    informative +=
-        (informative.isEmpty() ? "" : ", ") + QStringLiteral("Ra ≥ %1").arg(*req.colourRendering);
+  // Glare (CIE 117 observers) and colour rendering, with their verdicts.
+  QString glare = QStringLiteral("–");
+  if (r.ugrLimit) {
+    glare = r.ugrMaximum
+                ? QStringLiteral("UGR %1 ≤ UGR_L %2 (%3): the worst of %4 observer views at (%5, %6) m, eye at z %7 m, "
+                                 "looking %8")
+                      .arg(ugrText(*r.ugrMaximum), QString::number(*r.ugrLimit, 'f', 0), q(r.ugrVerdict))
+                      .arg(r.ugrObservers)
+                      .arg(metres(r.ugrObserver.x()), metres(r.ugrObserver.y()), metres(r.ugrObserver.z()))
+                      .arg(QStringLiteral("(%1, %2)").arg(ratio(r.ugrDirection.x()), ratio(r.ugrDirection.y())))
+                : QStringLiteral("UGR_L %1: unknown (%2)").arg(QString::number(*r.ugrLimit, 'f', 0), q(r.ugrNote));
+    if (r.ugrMaximum && r.ugrVerdict == "fail") glare.replace(QStringLiteral(" ≤ "), QStringLiteral(" > "));
+  }
+  QString colour = QStringLiteral("–");
+  if (r.colourRenderingRequired)
+    colour = QStringLiteral("Ra ≥ %1: lowest of the room's luminaires %2 (%3)")
+                 .arg(QString::number(*r.colourRenderingRequired, 'f', 0),
+                      r.colourRenderingLowest ? QString::number(*r.colourRenderingLowest, 'f', 0) : QStringLiteral("–"),
+                      q(r.colourRenderingVerdict)) +
+             (r.colourRenderingUnknown > 0
+                  ? QStringLiteral("; %1 luminaire(s) whose photometry gives no Ra").arg(r.colourRenderingUnknown)
+                  : QString());
   const bool overridden =
       req.illuminance != req.tableIlluminance || req.uniformity != req.tableUniformity;
   page.keyValues(
@@ -214,8 +246,8 @@ void roomSection(PageWriter& page, const Report& report, const RoomResult& r) {
         QStringLiteral("Em %1 lx (%2), Emin %3 lx, Emax %4 lx, U0 %5 (%6)")
             .arg(lx(r.average), r.passIlluminance ? "pass" : "FAIL", lx(r.minimum), lx(r.maximum),
                  ratio(r.uniformity), r.passUniformity ? "pass" : "FAIL")},
-       {"Informative", informative.isEmpty() ? QStringLiteral("–")
-                                             : informative + QStringLiteral(" (not computed)")},
+       {"Glare", glare},
+       {"Colour rendering", colour},
        {"Walls", surfaceLine(r.walls, req.wallIlluminance, req.wallCeilingUniformity)},
        {"Ceiling", surfaceLine(r.ceiling, req.ceilingIlluminance, req.wallCeilingUniformity)},
        {"Grid",
@@ -239,9 +271,6 @@ void roomSection(PageWriter& page, const Report& report, const RoomResult& r) {
         QStringLiteral("%1 W, %2 W/m²").arg(power(r.installedPowerW), power(r.powerDensityWm2))}},
       40, 8.5);
 }
-
-// A UGR as the programs print it: one decimal, "<10" below 10.
-QString ugrText(double ugr) { return ugr < 10 ? QStringLiteral("<10") : QString::number(ugr, 'f', 1); }
 
 void luminaireSchedule(PageWriter& page, const Report& report) {
   page.newPage();

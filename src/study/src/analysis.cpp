@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "luxplan/study/analysis.h"
 
+#include "luxplan/compliance/glare.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -8,6 +10,8 @@
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <numbers>
+#include <span>
 #include <sstream>
 
 #include "luxplan/core/error.h"
@@ -118,6 +122,41 @@ std::vector<RoomSurfaces> surfacesFromPoints(const Scene& scene, const std::vect
   return surfaces;
 }
 
+// A room's glare by the CIE 117 observer method: each observer's luminaires in view (one
+// occlusion ray from the eye to each luminaire's photometric centre, as its direct light), their
+// luminance and solid angle, and L_b = E_indirect / π at the eye facing the view. Computed
+// (initial) values, as L: the maintenance factor would lower both.
+compliance::RoomGlare roomGlare(const Scene& scene, const transport::RayCaster& caster,
+                                const std::vector<compliance::GlareObserver>& observers, std::optional<double> limit,
+                                std::span<const double> indirect, bool interreflections) {
+  std::vector<double> sums(observers.size(), 0.0), backgrounds(observers.size(), 0.0);
+  if (!interreflections)
+    return compliance::judgeGlare(limit, observers, sums, backgrounds,
+                                  "UGR needs the interreflected light for its background luminance: analyse "
+                                  "without --direct-only");
+  const std::size_t n = scene.luminaires.size();
+  std::vector<transport::Segment> segments;
+  segments.reserve(observers.size() / 4 * n + n);
+  // The four directions of an observer share the eye: one ray per eye and luminaire.
+  for (std::size_t o = 0; o < observers.size(); o += 4)
+    for (const Luminaire& l : scene.luminaires) segments.push_back({l.position, observers[o].eye});
+  std::vector<std::uint8_t> blocked(segments.size(), 0);
+  caster.occluded(segments, blocked);
+  std::string unrated;
+  for (std::size_t o = 0; o < observers.size(); ++o) {
+    std::vector<std::uint8_t> visible(n);
+    for (std::size_t i = 0; i < n; ++i) visible[i] = !blocked[(o / 4) * n + i];
+    const compliance::ObserverGlare seen = compliance::observerGlare(scene.luminaires, observers[o], visible);
+    if (!seen.withoutArea.empty() && unrated.empty())
+      unrated = fmt::format("luminaire {} is in view but its photometry ({}) gives no luminous area",
+                            scene.luminaires[seen.withoutArea.front()].id,
+                            scene.luminaires[seen.withoutArea.front()].photometrySource);
+    sums[o] = seen.ugrSum;
+    backgrounds[o] = indirect[o] / std::numbers::pi;
+  }
+  return compliance::judgeGlare(limit, observers, sums, backgrounds, unrated);
+}
+
 }  // namespace
 
 AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
@@ -142,6 +181,14 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     for (const Vec3& p : grid.points) samples.push_back({p, Vec3(0, 0, 1)});
   const std::size_t gridSampleCount = samples.size();
   samples.insert(samples.end(), probes.begin(), probes.end());
+  // The glare observers of each room, after the probes: their eyes, facing the view, receive
+  // the indirect vertical illuminance that gives L_b (CIE 117).
+  std::vector<std::vector<compliance::GlareObserver>> observers;
+  for (const compliance::CalcGrid& grid : result.grids) {
+    observers.push_back(compliance::glareObservers(scene, grid, project.settings.glare));
+    for (const auto& o : observers.back()) samples.push_back({o.eye, o.direction});
+  }
+  std::size_t observerOffset = gridSampleCount + probes.size();
 
   const std::vector<double> direct =
       transport::directIlluminance(scene.luminaires, samples, caster, progress, &result.direct);
@@ -161,6 +208,8 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
                                    model.mesh().fallbackRegions, model.mesh().regions.size()));
     std::vector<transport::GatherPoint> gather = gridSamples(result.grids);
     for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
+    for (std::size_t r = 0; r < observers.size(); ++r)
+      for (const auto& o : observers[r]) gather.push_back({o.eye, o.direction, 1.0, result.grids[r].room});
     transport::LightAdaptiveResult adaptive = transport::solveAndGatherForLight(
         model,
         transport::patchDirectIrradiance(model, scene.luminaires, progress,
@@ -199,6 +248,10 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
       for (double& e : wall) e *= mf;
       for (double& e : ceiling) e *= mf;
     }
+    compliance::applyGlare(room, roomGlare(scene, caster, observers[r], room.targetUgrLimit,
+                                           std::span(indirect).subspan(observerOffset, observers[r].size()),
+                                           options.interreflections));
+    observerOffset += observers[r].size();
     result.rooms.push_back(std::move(room));
     std::vector<double> maintained = values;
     for (double& e : maintained) e *= mf;

@@ -174,6 +174,13 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
     rr.colourRenderingLowest = r.colourRendering.lowest;
     rr.colourRenderingUnknown = r.colourRendering.unknown;
     rr.colourRenderingVerdict = compliance::toString(r.colourRendering.verdict);
+    rr.ugrLimit = r.glare.limit;
+    rr.ugrMaximum = r.glare.maximum;
+    rr.ugrObserver = r.glare.worst.eye;
+    rr.ugrDirection = r.glare.worst.direction;
+    rr.ugrObservers = r.glare.observers;
+    rr.ugrVerdict = compliance::toString(r.glare.verdict);
+    rr.ugrNote = r.glare.note;
     rr.pass = r.pass;
     out.allPass = out.allPass && r.pass;
 

@@ -16,12 +16,19 @@ const char* toString(GridRule rule);
 std::optional<GridRule> parseGridRule(const std::string& text);
 
 /// Project-wide defaults; rooms override them through Room::calculation.
+/// Where the glare observers of a room sit and look (compliance/glare.h).
+struct GlareSettings {
+  double eyeHeight = 1.2;  ///< above the floor, m (seated; 1.6 standing)
+  double spacing = 1.0;    ///< between observers, m (on the room's grid, inside its border zone)
+};
+
 struct Settings {
   GridRule gridRule = GridRule::En12464_2021;
   double borderZone = 0.5;         ///< band along the walls excluded from the grid, m
   double workPlaneHeight = 0.80;   ///< above the floor, m
   double maintenanceFactor = 0.80; ///< maintained / initial illuminance (0, 1]
   std::optional<double> gridSpacing;  ///< forced grid spacing for every room, m (unset: the rule)
+  GlareSettings glare;                ///< UGR observers
 };
 
 }  // namespace luxplan::compliance

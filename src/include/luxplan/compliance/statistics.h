@@ -6,20 +6,13 @@
 #include <span>
 #include <string>
 
+#include "luxplan/compliance/glare.h"
 #include "luxplan/compliance/grid.h"
 #include "luxplan/compliance/requirements.h"
 #include "luxplan/compliance/surfaces.h"
+#include "luxplan/compliance/verdict.h"
 
 namespace luxplan::compliance {
-
-/// A verdict on one requirement.
-enum class Verdict {
-  Pass,
-  Fail,
-  Unknown,      ///< the inputs do not determine it (a file gives no Ra): shown, never a pass
-  NotRequired,  ///< the requirement has no value for it
-};
-const char* toString(Verdict verdict);
 
 /// Colour rendering of a room's luminaires against the required minimum Ra.
 struct ColourRendering {
@@ -60,6 +53,8 @@ struct RoomResult {
   bool passWalls = true;        ///< walls meet their requirement (true when not checked)
   bool passCeiling = true;      ///< ceiling meets its requirement (true when not checked)
   ColourRendering colourRendering;  ///< Ra; its verdict Fail fails the room, Unknown does not
+  std::optional<double> targetUgrLimit;  ///< UGR_L (the row's, or the room's override)
+  RoomGlare glare;  ///< UGR by the observer method (set by the analysis); Fail fails the room
   bool pass = false;  ///< passWorkPlane, passWalls, passCeiling and Ra not failing
 };
 
@@ -76,6 +71,9 @@ RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<cons
 /// Its uniformity is reported, not checked.
 void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const SurfaceResult& ceiling,
                          const Settings& settings);
+
+/// Sets the room's glare result (compliance/glare.h) and updates the verdict.
+void applyGlare(RoomResult& result, RoomGlare glare);
 
 /// `result` judged again against `room`'s requirement as it is now (after its target was
 /// edited): the targets, the table row and every verdict are set again; the statistics (Em,

@@ -45,6 +45,7 @@ struct RoomCalculation {
   std::optional<double> targetWallIlluminance;     ///< required mean on the walls, lx (0: not checked)
   std::optional<double> targetCeilingIlluminance;  ///< required mean on the ceiling, lx (0: not checked)
   std::optional<double> targetColourRendering;     ///< required minimum Ra (0: not checked)
+  std::optional<double> targetUgrLimit;            ///< UGR_L (0: not checked)
 };
 
 /// A room: the space the standard's requirements apply to.

@@ -108,6 +108,13 @@ struct RoomResult {
   std::optional<double> colourRenderingLowest;    ///< lowest Ra of the room's luminaires that give one
   int colourRenderingUnknown = 0;                 ///< the room's luminaires that give no Ra
   std::string colourRenderingVerdict;             ///< "pass", "fail", "unknown", "not required"
+  std::optional<double> ugrLimit;     ///< UGR_L (row or room override)
+  std::optional<double> ugrMaximum;   ///< the largest UGR over the room's observers (CIE 117)
+  Vec3 ugrObserver = Vec3::Zero();    ///< the eye of the worst observer, m
+  Vec3 ugrDirection = Vec3::Zero();   ///< its (horizontal) direction of view
+  std::size_t ugrObservers = 0;       ///< observer positions × directions rated
+  std::string ugrVerdict;             ///< "pass", "fail", "unknown", "not required"
+  std::string ugrNote;                ///< why it is unknown
   bool pass = false;          ///< every checked requirement met (an unknown Ra is not a fail)
   Grid grid;
   Polygon2 outline;                            ///< footprint, m

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+// Discomfort glare in a room by the CIE 117 observer method.
+#include "luxplan/compliance/glare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "luxplan/core/error.h"
+#include "luxplan/photometry/ugr.h"
+
+namespace luxplan::compliance {
+
+std::vector<GlareObserver> glareObservers(const Scene& scene, const CalcGrid& grid, const GlareSettings& settings) {
+  LUXPLAN_CHECK(settings.spacing > 0);
+  std::vector<GlareObserver> observers;
+  if (grid.points.empty()) return observers;
+  const Room& room = scene.rooms.at(static_cast<std::size_t>(grid.room));
+  const double eyeZ = room.floorZ + settings.eyeHeight;
+  // Every k-th cell along each axis, centred in the grid, so small rooms keep their middle.
+  const int stepU = std::max(1, static_cast<int>(std::lround(settings.spacing / std::max(grid.spacingU, 1e-9))));
+  const int stepV = std::max(1, static_cast<int>(std::lround(settings.spacing / std::max(grid.spacingV, 1e-9))));
+  const int firstU = ((grid.countU - 1) % stepU) / 2, firstV = ((grid.countV - 1) % stepV) / 2;
+  const Vec3 u(grid.axisU.x(), grid.axisU.y(), 0), v(grid.axisV.x(), grid.axisV.y(), 0);
+  for (std::size_t k = 0; k < grid.points.size(); ++k) {
+    const auto [iu, iv] = grid.cells[k];
+    if ((iu - firstU) % stepU != 0 || (iv - firstV) % stepV != 0) continue;
+    const Vec3 eye(grid.points[k].x(), grid.points[k].y(), eyeZ);
+    for (const Vec3& d : {u, Vec3(-u), v, Vec3(-v)}) observers.push_back({eye, d.normalized()});
+  }
+  // A room too narrow for the lattice still gets its middle point.
+  if (observers.empty()) {
+    const Vec3& p = grid.points[grid.points.size() / 2];
+    for (const Vec3& d : {u, Vec3(-u), v, Vec3(-v)}) observers.push_back({Vec3(p.x(), p.y(), eyeZ), d.normalized()});
+  }
+  return observers;
+}
+
+ObserverGlare observerGlare(std::span<const Luminaire> luminaires, const GlareObserver& observer,
+                            std::span<const std::uint8_t> visible) {
+  LUXPLAN_CHECK(visible.size() == luminaires.size());
+  constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+  const Vec3 up(0, 0, 1);
+  const Vec3 side = observer.direction.cross(up).normalized();
+  ObserverGlare out;
+  for (std::size_t i = 0; i < luminaires.size(); ++i) {
+    if (!visible[i]) continue;
+    const Luminaire& l = luminaires[i];
+    const Vec3 toLuminaire = l.position - observer.eye;
+    const double ahead = toLuminaire.dot(observer.direction), height = toLuminaire.dot(up);
+    if (ahead <= 0 || height < 0) continue;  // behind the eye, or below its horizon
+    const std::optional<double> index =
+        photometry::guthPositionIndex(height / ahead, std::abs(toLuminaire.dot(side)) / ahead);
+    if (!index) continue;  // out of the field the position index covers
+    const double distance = toLuminaire.norm();
+    const Vec3 local = l.localToWorld().transpose() * (-toLuminaire / distance);
+    const double intensity = l.photometry->intensity(local);
+    if (intensity <= 0) continue;
+    const photometry::LuminousArea& area = l.photometry->metadata().luminousArea;
+    if (area.empty()) {
+      out.withoutArea.push_back(i);
+      continue;
+    }
+    const double gammaDeg = std::acos(std::clamp(-local.z(), -1.0, 1.0)) * kRadToDeg;
+    const double cDeg = std::atan2(local.y(), local.x()) * kRadToDeg;
+    const double projected = area.projectedArea(cDeg, gammaDeg);
+    if (projected <= 0) continue;
+    out.ugrSum += photometry::ugrTerm(intensity, projected, distance, *index);
+  }
+  return out;
+}
+
+double observerUgr(double ugrSum, double backgroundLuminance) {
+  if (!(ugrSum > 0) || !(backgroundLuminance > 0)) return 0;
+  return std::max(0.0, photometry::unifiedGlareRating(ugrSum, backgroundLuminance));
+}
+
+RoomGlare judgeGlare(std::optional<double> limit, std::span<const GlareObserver> observers, std::span<const double> sums,
+                     std::span<const double> backgrounds, const std::string& unrated) {
+  LUXPLAN_CHECK(sums.size() == observers.size() && backgrounds.size() == observers.size());
+  RoomGlare glare;
+  glare.limit = limit;
+  glare.observers = observers.size();
+  if (!unrated.empty() || observers.empty()) {
+    glare.note = unrated.empty() ? "the room has no observer position" : unrated;
+    glare.verdict = limit ? Verdict::Unknown : Verdict::NotRequired;
+    return glare;
+  }
+  for (std::size_t i = 0; i < observers.size(); ++i) {
+    if (sums[i] > 0 && !(backgrounds[i] > 0)) {
+      glare.maximum.reset();
+      glare.note = "an observer sees a luminaire but no light from the room's surfaces (L_b = 0)";
+      glare.verdict = limit ? Verdict::Unknown : Verdict::NotRequired;
+      return glare;
+    }
+    const double ugr = observerUgr(sums[i], backgrounds[i]);
+    if (!glare.maximum || ugr > *glare.maximum) {
+      glare.maximum = ugr;
+      glare.worst = observers[i];
+    }
+  }
+  if (!limit) glare.verdict = Verdict::NotRequired;
+  else glare.verdict = *glare.maximum <= *limit ? Verdict::Pass : Verdict::Fail;
+  return glare;
+}
+
+}  // namespace luxplan::compliance

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+// Discomfort glare in a room from its real layout: the CIE 117 observer method (docs/glare.md).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "luxplan/compliance/grid.h"
+#include "luxplan/compliance/verdict.h"
+#include "luxplan/core/scene.h"
+
+namespace luxplan::compliance {
+
+/// One observer: an eye and a horizontal unit direction of view.
+struct GlareObserver {
+  Vec3 eye = Vec3::Zero();
+  Vec3 direction = Vec3(1, 0, 0);
+};
+
+/// The observers of a room: the grid's points closest to a lattice of `settings.spacing` along
+/// its axes (so inside the border zone and outside furniture), raised to the eye height, each
+/// looking along +u, −u, +v and −v (the room's main axes).
+std::vector<GlareObserver> glareObservers(const Scene& scene, const CalcGrid& grid, const GlareSettings& settings);
+
+/// What one observer sees: Σ L²ω/p² (CIE 117) over the luminaires with visible[i] != 0 that are
+/// ahead of the eye and above it, within the Guth table's field; each luminaire's luminance and
+/// solid angle from its photometry towards the eye and its luminous area seen from there.
+struct ObserverGlare {
+  double ugrSum = 0;
+  /// Luminaires in view whose photometry gives no luminous area (their luminance is unknown).
+  std::vector<std::size_t> withoutArea;
+};
+ObserverGlare observerGlare(std::span<const Luminaire> luminaires, const GlareObserver& observer,
+                            std::span<const std::uint8_t> visible);
+
+/// The UGR a sum and a background luminance L_b (cd/m²) give, never below 0 (an observer who
+/// sees no luminaire rates 0; values under 10 are reported as "< 10").
+double observerUgr(double ugrSum, double backgroundLuminance);
+
+/// A room's glare verdict: the largest UGR over its observers against UGR_L.
+struct RoomGlare {
+  std::optional<double> limit;    ///< UGR_L of the room's requirement row
+  std::optional<double> maximum;  ///< the largest UGR over the observers; nullopt when not rated
+  GlareObserver worst;            ///< where and in which direction the maximum is
+  std::size_t observers = 0;      ///< observer positions × directions rated
+  /// Fail above UGR_L; Unknown when not rated (no interreflections, so no L_b; a luminaire in
+  /// view with no luminous area; no observer), with the reason in `note`.
+  Verdict verdict = Verdict::NotRequired;
+  std::string note;
+};
+
+/// Judges the observers of one room: `sums[i]` and `backgrounds[i]` (L_b, cd/m²) belong to
+/// `observers[i]`. `unrated` non-empty marks the room Unknown with that reason.
+RoomGlare judgeGlare(std::optional<double> limit, std::span<const GlareObserver> observers,
+                     std::span<const double> sums, std::span<const double> backgrounds, const std::string& unrated);
+
+}  // namespace luxplan::compliance

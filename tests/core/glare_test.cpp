@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: MIT
+// UGR in a room by the CIE 117 observer method: one luminaire against the formula written out,
+// what counts as in view, occlusion, and the room verdict.
+#include "luxplan/compliance/glare.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "luxplan/compliance/statistics.h"
+#include "luxplan/photometry/ugr.h"
+
+namespace luxplan::compliance {
+namespace {
+
+// An isotropic 1000 cd source behind a flat 0.6 × 0.6 m opening, aimed down.
+Luminaire panel(const Vec3& position) {
+  photometry::Metadata m;
+  m.luminousArea = photometry::LuminousArea::fromEulumdat(0.6, 0.6, 0, 0, 0, 0);
+  std::vector<std::vector<double>> table(2, std::vector<double>{1000, 1000});
+  Luminaire l;
+  l.id = "P";
+  l.position = position;
+  l.photometry = std::make_shared<const photometry::Photometry>(
+      std::vector<double>{0, 360}, std::vector<double>{0, 180}, table, photometry::Symmetry::Axial, m);
+  return l;
+}
+
+// 4 m ahead and 2 m above the eye: H/R = 0.5, T/R = 0, a node of the Guth table (p = 2.86). The
+// luminance is I / (A cos γ), the solid angle A cos γ / r².
+TEST(ObserverGlare, OneLuminaireClosedForm) {
+  const GlareObserver eye{Vec3(0, 0, 1.2), Vec3(1, 0, 0)};
+  const std::vector<Luminaire> l = {panel(Vec3(4, 0, 3.2))};
+  const std::vector<std::uint8_t> visible = {1};
+  const double r2 = 16 + 4, cosGamma = 2 / std::sqrt(r2), p = 2.86;
+  const double luminance = 1000 / (0.36 * cosGamma), omega = 0.36 * cosGamma / r2;
+  const ObserverGlare seen = observerGlare(l, eye, visible);
+  EXPECT_NEAR(seen.ugrSum, luminance * luminance * omega / (p * p), 1e-9 * seen.ugrSum);
+  const double lb = 20;
+  EXPECT_NEAR(observerUgr(seen.ugrSum, lb), 8 * std::log10(0.25 / lb * luminance * luminance * omega / (p * p)), 1e-12);
+}
+
+TEST(ObserverGlare, OnlyLuminairesAheadAboveTheEyeAndInViewCount) {
+  const GlareObserver eye{Vec3(0, 0, 1.2), Vec3(1, 0, 0)};
+  const std::vector<Luminaire> l = {panel(Vec3(-4, 0, 3.2)),   // behind
+                                    panel(Vec3(4, 0, 1.0)),    // below the eye
+                                    panel(Vec3(0.5, 0, 3.2)),  // nearly overhead: H/R 4
+                                    panel(Vec3(1, 4, 3.2))};   // T/R 4, far to the side
+  EXPECT_EQ(observerGlare(l, eye, std::vector<std::uint8_t>(4, 1)).ugrSum, 0.0);
+  EXPECT_EQ(observerUgr(0.0, 20), 0.0) << "no luminaire in view rates 0 (reported as < 10)";
+}
+
+// A partition between the eye and one of two luminaires: the occluded one leaves the sum, and the
+// room's rating drops by 8 log10 of the share the other one keeps.
+TEST(ObserverGlare, AnOccludedLuminaireLowersTheRating) {
+  const GlareObserver eye{Vec3(0, 0, 1.2), Vec3(1, 0, 0)};
+  const std::vector<Luminaire> l = {panel(Vec3(4, 0, 3.2)), panel(Vec3(4, 1, 3.2))};
+  const double both = observerGlare(l, eye, std::vector<std::uint8_t>{1, 1}).ugrSum;
+  const double one = observerGlare(l, eye, std::vector<std::uint8_t>{1, 0}).ugrSum;
+  EXPECT_GT(both, one);
+  const std::vector<GlareObserver> observers = {eye};
+  const RoomGlare open = judgeGlare(19.0, observers, std::vector<double>{both}, std::vector<double>{5.0}, "");
+  const RoomGlare partitioned = judgeGlare(19.0, observers, std::vector<double>{one}, std::vector<double>{5.0}, "");
+  EXPECT_NEAR(*open.maximum - *partitioned.maximum, 8 * std::log10(both / one), 1e-12);
+  EXPECT_LT(*partitioned.maximum, *open.maximum);
+}
+
+TEST(RoomGlare, VerdictAgainstTheLimitAndWhenItCannotBeRated) {
+  const std::vector<GlareObserver> observers = {{Vec3(1, 1, 1.2), Vec3(1, 0, 0)}, {Vec3(2, 1, 1.2), Vec3(0, 1, 0)}};
+  // UGR = 8 log10(0.25 / L_b Σ): Σ 4e5, L_b 10 gives 8 log10(1e4) = 32.
+  const RoomGlare high = judgeGlare(19.0, observers, std::vector<double>{4e5, 40}, std::vector<double>{10, 10}, "");
+  EXPECT_NEAR(*high.maximum, 32, 1e-12);
+  EXPECT_EQ(high.worst.eye, observers[0].eye);
+  EXPECT_EQ(high.verdict, Verdict::Fail);
+  const RoomGlare low = judgeGlare(19.0, observers, std::vector<double>{40, 400}, std::vector<double>{10, 10}, "");
+  EXPECT_NEAR(*low.maximum, 8 * std::log10(10.0), 1e-12);
+  EXPECT_EQ(low.worst.direction, observers[1].direction);
+  EXPECT_EQ(low.verdict, Verdict::Pass);
+  const RoomGlare unrated = judgeGlare(19.0, observers, std::vector<double>{40, 40}, std::vector<double>{0, 0}, "");
+  EXPECT_EQ(unrated.verdict, Verdict::Unknown);
+  EXPECT_FALSE(unrated.maximum);
+  const RoomGlare noArea = judgeGlare(19.0, observers, std::vector<double>{0, 0}, std::vector<double>{1, 1}, "no area");
+  EXPECT_EQ(noArea.verdict, Verdict::Unknown);
+  EXPECT_EQ(noArea.note, "no area");
+  EXPECT_EQ(judgeGlare(std::nullopt, observers, std::vector<double>{0, 0}, std::vector<double>{1, 1}, "").verdict,
+            Verdict::NotRequired);
+}
+
+// Observers on a 1 m lattice of the room's grid at eye height, four directions each.
+TEST(GlareObservers, LatticeOnTheGridAtEyeHeight) {
+  Scene scene;
+  Room room;
+  room.footprint = {{0, 0}, {6, 0}, {6, 4}, {0, 4}};
+  room.floorZ = 3;
+  room.height = 2.8;
+  scene.rooms.push_back(room);
+  CalcGrid grid;
+  grid.room = 0;
+  grid.countU = 10;
+  grid.countV = 6;
+  grid.spacingU = 0.5;
+  grid.spacingV = 0.5;
+  for (int v = 0; v < grid.countV; ++v)
+    for (int u = 0; u < grid.countU; ++u) {
+      grid.points.push_back(Vec3(0.75 + 0.5 * u, 0.75 + 0.5 * v, 3.8));
+      grid.cells.push_back({u, v});
+    }
+  const std::vector<GlareObserver> o = glareObservers(scene, grid, GlareSettings{});
+  ASSERT_EQ(o.size(), 5u * 3u * 4u);  // every second cell: u 0, 2, 4, 6, 8; v 0, 2, 4
+  for (const GlareObserver& g : o) {
+    EXPECT_DOUBLE_EQ(g.eye.z(), 4.2);
+    EXPECT_DOUBLE_EQ(g.direction.norm(), 1.0);
+    EXPECT_DOUBLE_EQ(g.direction.z(), 0.0);
+  }
+  EXPECT_DOUBLE_EQ(o[0].eye.y(), 0.75);
+  EXPECT_DOUBLE_EQ(o.back().eye.x(), 4.75);
+}
+
+}  // namespace
+}  // namespace luxplan::compliance
