@@ -104,4 +104,40 @@ RoomGlare judgeGlare(std::optional<double> limit, std::span<const GlareObserver>
   return glare;
 }
 
+double directCylindricalIlluminance(std::span<const Luminaire> luminaires, const Vec3& point,
+                                    std::span<const std::uint8_t> visible) {
+  LUXPLAN_CHECK(visible.size() == luminaires.size());
+  double sum = 0;
+  for (std::size_t i = 0; i < luminaires.size(); ++i) {
+    if (!visible[i]) continue;
+    const Luminaire& l = luminaires[i];
+    const Vec3 toPoint = point - l.position;
+    const double d2 = toPoint.squaredNorm();
+    if (d2 <= 0) continue;
+    const double d = std::sqrt(d2);
+    const double sinEpsilon = toPoint.head<2>().norm() / d;
+    sum += l.intensityTowards(toPoint / d) * sinEpsilon / (std::numbers::pi * d2);
+  }
+  return sum;
+}
+
+CylindricalIlluminance cylindricalStatistics(std::span<const double> cylindrical, std::span<const double> horizontal,
+                                             std::optional<double> target) {
+  LUXPLAN_CHECK(cylindrical.size() == horizontal.size());
+  CylindricalIlluminance c;
+  c.target = target;
+  c.points = cylindrical.size();
+  if (c.points > 0) {
+    double sumZ = 0, sumH = 0;
+    for (std::size_t i = 0; i < c.points; ++i) sumZ += cylindrical[i], sumH += horizontal[i];
+    c.mean = sumZ / static_cast<double>(c.points);
+    c.minimum = *std::min_element(cylindrical.begin(), cylindrical.end());
+    c.uniformity = c.mean > 0 ? c.minimum / c.mean : 0;
+    c.horizontal = sumH / static_cast<double>(c.points);
+    c.modelling = c.horizontal > 0 ? c.mean / c.horizontal : 0;
+  }
+  if (target) c.verdict = c.points == 0 ? Verdict::Unknown : (c.mean >= *target ? Verdict::Pass : Verdict::Fail);
+  return c;
+}
+
 }  // namespace luxplan::compliance

@@ -74,7 +74,7 @@ namespace {
 // (an unknown one is shown as such, and does not fail the room).
 bool passes(const RoomResult& r) {
   return r.passWorkPlane && r.passWalls && r.passCeiling && r.colourRendering.verdict != Verdict::Fail &&
-         r.glare.verdict != Verdict::Fail;
+         r.glare.verdict != Verdict::Fail && r.cylindrical.verdict != Verdict::Fail;
 }
 
 // Em and U0 on the work plane against the targets.
@@ -132,6 +132,12 @@ void rejudgeRoom(RoomResult& result, const Room& room, const Settings& settings)
     else if (glare.verdict == Verdict::NotRequired) glare.verdict = Verdict::Unknown;
   }
   judged.glare = glare;
+  judged.cylindrical = result.cylindrical;
+  judged.cylindrical.target = room.calculation.targetCylindrical;
+  const CylindricalIlluminance& z = judged.cylindrical;
+  judged.cylindrical.verdict = !z.target ? Verdict::NotRequired
+                               : z.points == 0 ? Verdict::Unknown
+                               : z.mean >= *z.target ? Verdict::Pass : Verdict::Fail;
   judged.pass = passes(judged);
   if (result.walls.computed || result.ceiling.computed)
     applySurfaceResults(judged, result.walls, result.ceiling, settings);
@@ -152,8 +158,9 @@ void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const S
   result.pass = passes(result);
 }
 
-void applyGlare(RoomResult& result, RoomGlare glare) {
+void applyGlare(RoomResult& result, RoomGlare glare, CylindricalIlluminance cylindrical) {
   result.glare = std::move(glare);
+  result.cylindrical = cylindrical;
   result.pass = passes(result);
 }
 

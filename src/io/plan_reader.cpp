@@ -382,6 +382,7 @@ class PlanReader {
     if (o.has("target_E_ceiling")) c.targetCeilingIlluminance = o.numberIn("target_E_ceiling", 0, 1e5);
     if (o.has("target_Ra")) c.targetColourRendering = o.numberIn("target_Ra", 0, 100);
     if (o.has("target_UGR")) c.targetUgrLimit = o.numberIn("target_UGR", 0, 40);
+    if (o.has("target_Ez")) c.targetCylindrical = o.numberIn("target_Ez", 0, 1e5);
 
     sceneRoom.footprint = room.polygon;
     sceneRoom.floorZ = room.floorZ;

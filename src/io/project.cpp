@@ -51,6 +51,7 @@ void applyRoomOverrides(const JsonObject& entry, Room& room) {
   if (entry.has("target_E_ceiling")) calc.targetCeilingIlluminance = entry.numberIn("target_E_ceiling", 0, 1e5);
   if (entry.has("target_Ra")) calc.targetColourRendering = entry.numberIn("target_Ra", 0, 100);
   if (entry.has("target_UGR")) calc.targetUgrLimit = entry.numberIn("target_UGR", 0, 40);
+  if (entry.has("target_Ez")) calc.targetCylindrical = entry.numberIn("target_Ez", 0, 1e5);
 }
 
 // Faces the importer left without a room go to the declared room that contains them.

@@ -194,6 +194,12 @@ TEST(ReportCli, PdfCsvAndJsonAgreeAndAPassingProjectExitsZero) {
     }
     EXPECT_TRUE(eye[0].get<double>() >= xMin && eye[0].get<double>() <= xMax && eye[1].get<double>() >= yMin &&
                 eye[1].get<double>() <= yMax);
+    // Cylindrical illuminance at the same eyes (one per four views), lit, with its ratio to the
+    // horizontal illuminance there; no room asks for an Ēz, so none is judged.
+    EXPECT_EQ(room["Ez_points"].get<std::size_t>() * 4, room["UGR_observers"].get<std::size_t>());
+    EXPECT_GT(room["Ez_lx"].get<double>(), 0);
+    EXPECT_NEAR(room["modelling"].get<double>(), room["Ez_lx"].get<double>() / room["Eh_eye_lx"].get<double>(), 1e-12);
+    EXPECT_EQ(room["Ez_verdict"], "not required");
   }
   // One row per grid point in --report-points.
   std::size_t points = 0;

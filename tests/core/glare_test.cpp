@@ -89,6 +89,40 @@ TEST(RoomGlare, VerdictAgainstTheLimitAndWhenItCannotBeRated) {
             Verdict::NotRequired);
 }
 
+// Ez of one isotropic source: I sin ε / (π d²), which is the mean over all horizontal directions
+// of the vertical illuminance it gives (checked numerically over 3,600 of them).
+TEST(CylindricalIlluminance, IsotropicSourceClosedFormAndMeanOfVerticalIlluminance) {
+  Luminaire l;
+  l.position = Vec3(0, 0, 3);
+  l.photometry = std::make_shared<const photometry::Photometry>(photometry::Photometry::isotropic(4000 * std::numbers::pi));
+  const double intensity = 1000;
+  const Vec3 point(2, 0, 1.2);
+  const Vec3 toSource = l.position - point;
+  const double d2 = toSource.squaredNorm(), sinEpsilon = toSource.head<2>().norm() / std::sqrt(d2);
+  const std::vector<Luminaire> one = {l};
+  const double ez = directCylindricalIlluminance(one, point, std::vector<std::uint8_t>{1});
+  EXPECT_NEAR(ez, intensity * sinEpsilon / (std::numbers::pi * d2), 1e-9);
+  double mean = 0;
+  const int n = 3600;
+  for (int k = 0; k < n; ++k) {
+    const double phi = 2 * std::numbers::pi * (k + 0.5) / n;
+    const Vec3 normal(std::cos(phi), std::sin(phi), 0);
+    mean += intensity * std::max(0.0, normal.dot(toSource.normalized())) / d2 / n;
+  }
+  EXPECT_NEAR(ez, mean, 1e-6 * ez);
+  EXPECT_EQ(directCylindricalIlluminance(one, point, std::vector<std::uint8_t>{0}), 0.0) << "occluded";
+  // Statistics and the modelling ratio.
+  const CylindricalIlluminance c =
+      cylindricalStatistics(std::vector<double>{100, 150, 200}, std::vector<double>{300, 300, 300}, 120.0);
+  EXPECT_DOUBLE_EQ(c.mean, 150);
+  EXPECT_DOUBLE_EQ(c.uniformity, 100.0 / 150);
+  EXPECT_DOUBLE_EQ(c.modelling, 0.5);
+  EXPECT_EQ(c.verdict, Verdict::Pass);
+  EXPECT_EQ(cylindricalStatistics(std::vector<double>{100}, std::vector<double>{300}, 120.0).verdict, Verdict::Fail);
+  EXPECT_EQ(cylindricalStatistics(std::vector<double>{100}, std::vector<double>{300}, std::nullopt).verdict,
+            Verdict::NotRequired);
+}
+
 // Observers on a 1 m lattice of the room's grid at eye height, four directions each.
 TEST(GlareObservers, LatticeOnTheGridAtEyeHeight) {
   Scene scene;

@@ -91,6 +91,14 @@ nlohmann::json roomJson(const RoomResult& r, bool withPoints) {
   }
   room["UGR_observers"] = r.ugrObservers;
   if (!r.ugrNote.empty()) room["UGR_note"] = r.ugrNote;
+  // Cylindrical illuminance and modelling at the observers' eyes (EN 12464-1:2021).
+  room["Ez_lx"] = r.cylindricalMean;
+  room["Ez_U0"] = r.cylindricalUniformity;
+  room["Eh_eye_lx"] = r.eyeHorizontal;
+  room["modelling"] = r.modelling;
+  room["Ez_points"] = r.cylindricalPoints;
+  room["Ez_verdict"] = r.cylindricalVerdict;
+  if (r.cylindricalTarget) room["target_Ez_lx"] = *r.cylindricalTarget;
   if (withPoints) {
     nlohmann::json points = nlohmann::json::array();
     for (const GridPoint& p : r.grid.points)
@@ -176,7 +184,7 @@ std::string roomsCsv(const Report& report) {
       "room,storey,type,area_m2,points,target_Em_lx,target_U0,Em_lx,Emin_lx,Emax_lx,U0,target_E_"
       "wall_lx,"
       "E_wall_lx,U0_wall,target_E_ceiling_lx,E_ceiling_lx,U0_ceiling,installed_power_w,power_"
-      "density_w_m2,target_Ra,Ra_min,Ra_verdict,UGR_limit,UGR_max,UGR_verdict,pass,"
+      "density_w_m2,target_Ra,Ra_min,Ra_verdict,UGR_limit,UGR_max,UGR_verdict,Ez_lx,Ez_U0,modelling,pass,"
       "requirement,requirement_source\n";
   auto surface = [](const SurfaceResult& s, double v) {
     return s.computed ? number(v) : std::string();
@@ -184,7 +192,7 @@ std::string roomsCsv(const Report& report) {
   for (const RoomResult& r : report.rooms) {
     const Requirement& q = r.requirement;
     out += fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quote(r.name),
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quote(r.name),
         quote(r.storey), quote(r.type), number(r.areaM2), r.pointCount, number(q.illuminance),
         number(q.uniformity), number(r.average), number(r.minimum), number(r.maximum),
         number(r.uniformity), number(q.wallIlluminance), surface(r.walls, r.walls.average),
@@ -194,7 +202,7 @@ std::string roomsCsv(const Report& report) {
         r.colourRenderingRequired ? number(*r.colourRenderingRequired) : std::string(),
         r.colourRenderingLowest ? number(*r.colourRenderingLowest) : std::string(), r.colourRenderingVerdict,
         r.ugrLimit ? number(*r.ugrLimit) : std::string(), r.ugrMaximum ? number(*r.ugrMaximum) : std::string(),
-        r.ugrVerdict,
+        r.ugrVerdict, number(r.cylindricalMean), number(r.cylindricalUniformity), number(r.modelling),
         r.pass ? "true" : "false",
         quote(q.type), quote(q.source));
   }

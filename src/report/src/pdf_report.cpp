@@ -248,6 +248,13 @@ void roomSection(PageWriter& page, const Report& report, const RoomResult& r) {
                  ratio(r.uniformity), r.passUniformity ? "pass" : "FAIL")},
        {"Glare", glare},
        {"Colour rendering", colour},
+       {"Cylindrical",
+        QStringLiteral("Ēz %1 lx, U0,z %2, modelling Ēz/Ēh %3 (0.30–0.60 advised) at %4 eyes%5")
+            .arg(lx(r.cylindricalMean), ratio(r.cylindricalUniformity), ratio(r.modelling))
+            .arg(r.cylindricalPoints)
+            .arg(r.cylindricalTarget ? QStringLiteral("; required Ēz ≥ %1 lx (%2)")
+                                           .arg(lx(*r.cylindricalTarget), q(r.cylindricalVerdict))
+                                     : QString())},
        {"Walls", surfaceLine(r.walls, req.wallIlluminance, req.wallCeilingUniformity)},
        {"Ceiling", surfaceLine(r.ceiling, req.ceilingIlluminance, req.wallCeilingUniformity)},
        {"Grid",

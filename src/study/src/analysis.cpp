@@ -122,39 +122,66 @@ std::vector<RoomSurfaces> surfacesFromPoints(const Scene& scene, const std::vect
   return surfaces;
 }
 
-// A room's glare by the CIE 117 observer method: each observer's luminaires in view (one
-// occlusion ray from the eye to each luminaire's photometric centre, as its direct light), their
-// luminance and solid angle, and L_b = E_indirect / π at the eye facing the view. Computed
-// (initial) values, as L: the maintenance factor would lower both.
-compliance::RoomGlare roomGlare(const Scene& scene, const transport::RayCaster& caster,
-                                const std::vector<compliance::GlareObserver>& observers, std::optional<double> limit,
-                                std::span<const double> indirect, bool interreflections) {
-  std::vector<double> sums(observers.size(), 0.0), backgrounds(observers.size(), 0.0);
-  if (!interreflections)
-    return compliance::judgeGlare(limit, observers, sums, backgrounds,
-                                  "UGR needs the interreflected light for its background luminance: analyse "
-                                  "without --direct-only");
-  const std::size_t n = scene.luminaires.size();
+// What a room's observers see. Glare by the CIE 117 observer method: each observer's luminaires
+// in view (one occlusion ray from the eye to each luminaire's photometric centre, as its direct
+// light), their luminance and solid angle, and L_b = E_indirect / π at the eye facing the view;
+// computed (initial) values, as L: the maintenance factor would lower both. Cylindrical
+// illuminance at the same eyes: the direct part exact, the interreflected part the mean of the
+// four vertical illuminances gathered there; maintained, as every illuminance reported.
+struct RoomViews {
+  compliance::RoomGlare glare;
+  compliance::CylindricalIlluminance cylindrical;
+};
+RoomViews roomViews(const Scene& scene, const transport::RayCaster& caster,
+                    const std::vector<compliance::GlareObserver>& observers, const compliance::RoomResult& room,
+                    std::span<const double> observerIndirect, std::span<const double> eyeDirect,
+                    std::span<const double> eyeIndirect, double maintenanceFactor, bool interreflections) {
+  const std::size_t n = scene.luminaires.size(), eyes = eyeDirect.size();
   std::vector<transport::Segment> segments;
-  segments.reserve(observers.size() / 4 * n + n);
+  segments.reserve(eyes * n);
   // The four directions of an observer share the eye: one ray per eye and luminaire.
   for (std::size_t o = 0; o < observers.size(); o += 4)
     for (const Luminaire& l : scene.luminaires) segments.push_back({l.position, observers[o].eye});
   std::vector<std::uint8_t> blocked(segments.size(), 0);
   caster.occluded(segments, blocked);
+  auto visibleFrom = [&](std::size_t eye) {
+    std::vector<std::uint8_t> visible(n);
+    for (std::size_t i = 0; i < n; ++i) visible[i] = !blocked[eye * n + i];
+    return visible;
+  };
+
+  RoomViews views;
+  std::vector<double> cylindrical(eyes), horizontal(eyes);
+  for (std::size_t e = 0; e < eyes; ++e) {
+    double indirect = 0;
+    for (std::size_t k = 0; k < 4 && 4 * e + k < observers.size(); ++k) indirect += observerIndirect[4 * e + k] / 4;
+    cylindrical[e] = maintenanceFactor * (compliance::directCylindricalIlluminance(scene.luminaires, observers[4 * e].eye,
+                                                                                    visibleFrom(e)) +
+                                          indirect);
+    horizontal[e] = maintenanceFactor * (eyeDirect[e] + eyeIndirect[e]);
+  }
+  views.cylindrical = compliance::cylindricalStatistics(cylindrical, horizontal,
+                                                        scene.rooms[static_cast<std::size_t>(room.room)].calculation.targetCylindrical);
+
+  std::vector<double> sums(observers.size(), 0.0), backgrounds(observers.size(), 0.0);
+  if (!interreflections) {
+    views.glare = compliance::judgeGlare(room.targetUgrLimit, observers, sums, backgrounds,
+                                         "UGR needs the interreflected light for its background luminance: analyse "
+                                         "without --direct-only");
+    return views;
+  }
   std::string unrated;
   for (std::size_t o = 0; o < observers.size(); ++o) {
-    std::vector<std::uint8_t> visible(n);
-    for (std::size_t i = 0; i < n; ++i) visible[i] = !blocked[(o / 4) * n + i];
-    const compliance::ObserverGlare seen = compliance::observerGlare(scene.luminaires, observers[o], visible);
+    const compliance::ObserverGlare seen = compliance::observerGlare(scene.luminaires, observers[o], visibleFrom(o / 4));
     if (!seen.withoutArea.empty() && unrated.empty())
       unrated = fmt::format("luminaire {} is in view but its photometry ({}) gives no luminous area",
                             scene.luminaires[seen.withoutArea.front()].id,
                             scene.luminaires[seen.withoutArea.front()].photometrySource);
     sums[o] = seen.ugrSum;
-    backgrounds[o] = indirect[o] / std::numbers::pi;
+    backgrounds[o] = observerIndirect[o] / std::numbers::pi;
   }
-  return compliance::judgeGlare(limit, observers, sums, backgrounds, unrated);
+  views.glare = compliance::judgeGlare(room.targetUgrLimit, observers, sums, backgrounds, unrated);
+  return views;
 }
 
 }  // namespace
@@ -183,12 +210,16 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   samples.insert(samples.end(), probes.begin(), probes.end());
   // The glare observers of each room, after the probes: their eyes, facing the view, receive
   // the indirect vertical illuminance that gives L_b (CIE 117).
+  // Then each eye once more, facing up: the horizontal illuminance of the modelling ratio.
   std::vector<std::vector<compliance::GlareObserver>> observers;
   for (const compliance::CalcGrid& grid : result.grids) {
     observers.push_back(compliance::glareObservers(scene, grid, project.settings.glare));
     for (const auto& o : observers.back()) samples.push_back({o.eye, o.direction});
   }
   std::size_t observerOffset = gridSampleCount + probes.size();
+  std::size_t eyeOffset = samples.size();
+  for (const auto& room : observers)
+    for (std::size_t o = 0; o < room.size(); o += 4) samples.push_back({room[o].eye, Vec3(0, 0, 1)});
 
   const std::vector<double> direct =
       transport::directIlluminance(scene.luminaires, samples, caster, progress, &result.direct);
@@ -210,6 +241,9 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
     for (std::size_t r = 0; r < observers.size(); ++r)
       for (const auto& o : observers[r]) gather.push_back({o.eye, o.direction, 1.0, result.grids[r].room});
+    for (std::size_t r = 0; r < observers.size(); ++r)
+      for (std::size_t o = 0; o < observers[r].size(); o += 4)
+        gather.push_back({observers[r][o].eye, Vec3(0, 0, 1), 1.0, result.grids[r].room});
     transport::LightAdaptiveResult adaptive = transport::solveAndGatherForLight(
         model,
         transport::patchDirectIrradiance(model, scene.luminaires, progress,
@@ -248,10 +282,14 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
       for (double& e : wall) e *= mf;
       for (double& e : ceiling) e *= mf;
     }
-    compliance::applyGlare(room, roomGlare(scene, caster, observers[r], room.targetUgrLimit,
-                                           std::span(indirect).subspan(observerOffset, observers[r].size()),
-                                           options.interreflections));
+    const std::size_t eyes = (observers[r].size() + 3) / 4;
+    const RoomViews views = roomViews(scene, caster, observers[r], room,
+                                      std::span(indirect).subspan(observerOffset, observers[r].size()),
+                                      std::span(direct).subspan(eyeOffset, eyes), std::span(indirect).subspan(eyeOffset, eyes),
+                                      mf, options.interreflections);
+    compliance::applyGlare(room, views.glare, views.cylindrical);
     observerOffset += observers[r].size();
+    eyeOffset += eyes;
     result.rooms.push_back(std::move(room));
     std::vector<double> maintained = values;
     for (double& e : maintained) e *= mf;

@@ -53,6 +53,7 @@ std::string projectJson(const io::Project& project, const std::filesystem::path&
       if (c.targetCeilingIlluminance) entry["target_E_ceiling"] = *c.targetCeilingIlluminance;
       if (c.targetColourRendering) entry["target_Ra"] = *c.targetColourRendering;
       if (c.targetUgrLimit) entry["target_UGR"] = *c.targetUgrLimit;
+      if (c.targetCylindrical) entry["target_Ez"] = *c.targetCylindrical;
     }
     if (entry.size() > 1) rooms.push_back(entry);
   }

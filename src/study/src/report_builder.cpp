@@ -181,6 +181,13 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
     rr.ugrObservers = r.glare.observers;
     rr.ugrVerdict = compliance::toString(r.glare.verdict);
     rr.ugrNote = r.glare.note;
+    rr.cylindricalPoints = r.cylindrical.points;
+    rr.cylindricalMean = r.cylindrical.mean;
+    rr.cylindricalUniformity = r.cylindrical.uniformity;
+    rr.eyeHorizontal = r.cylindrical.horizontal;
+    rr.modelling = r.cylindrical.modelling;
+    rr.cylindricalTarget = r.cylindrical.target;
+    rr.cylindricalVerdict = compliance::toString(r.cylindrical.verdict);
     rr.pass = r.pass;
     out.allPass = out.allPass && r.pass;
 

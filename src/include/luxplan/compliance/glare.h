@@ -57,4 +57,27 @@ struct RoomGlare {
 RoomGlare judgeGlare(std::optional<double> limit, std::span<const GlareObserver> observers,
                      std::span<const double> sums, std::span<const double> backgrounds, const std::string& unrated);
 
+/// Direct cylindrical illuminance at `point` (lx): for each luminaire with visible[i] != 0,
+/// I sin ε / (π d²), with d its distance and ε the angle of its light from the vertical (the
+/// mean over all horizontal directions of the vertical illuminance it gives).
+double directCylindricalIlluminance(std::span<const Luminaire> luminaires, const Vec3& point,
+                                    std::span<const std::uint8_t> visible);
+
+/// Cylindrical illuminance Ēz and modelling (EN 12464-1:2021) on a room's observer eyes,
+/// maintained lx.
+struct CylindricalIlluminance {
+  std::size_t points = 0;
+  double mean = 0;         ///< Ēz, lx
+  double minimum = 0;      ///< lowest Ez, lx
+  double uniformity = 0;   ///< U0,z = min / mean
+  double horizontal = 0;   ///< Ēh at the same points and height, lx
+  double modelling = 0;    ///< Ēz / Ēh (0.30–0.60 is advised)
+  std::optional<double> target;  ///< required Ēz (the room's target_Ez), lx
+  Verdict verdict = Verdict::NotRequired;
+};
+
+/// Statistics of Ez and Eh at a room's points (already maintained), judged against `target`.
+CylindricalIlluminance cylindricalStatistics(std::span<const double> cylindrical, std::span<const double> horizontal,
+                                             std::optional<double> target);
+
 }  // namespace luxplan::compliance

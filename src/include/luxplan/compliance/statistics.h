@@ -55,6 +55,7 @@ struct RoomResult {
   ColourRendering colourRendering;  ///< Ra; its verdict Fail fails the room, Unknown does not
   std::optional<double> targetUgrLimit;  ///< UGR_L (the row's, or the room's override)
   RoomGlare glare;  ///< UGR by the observer method (set by the analysis); Fail fails the room
+  CylindricalIlluminance cylindrical;  ///< Ēz and modelling at the observers' eyes (set by the analysis)
   bool pass = false;  ///< passWorkPlane, passWalls, passCeiling and Ra not failing
 };
 
@@ -72,8 +73,8 @@ RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<cons
 void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const SurfaceResult& ceiling,
                          const Settings& settings);
 
-/// Sets the room's glare result (compliance/glare.h) and updates the verdict.
-void applyGlare(RoomResult& result, RoomGlare glare);
+/// Sets the room's glare and cylindrical illuminance (compliance/glare.h) and updates the verdict.
+void applyGlare(RoomResult& result, RoomGlare glare, CylindricalIlluminance cylindrical);
 
 /// `result` judged again against `room`'s requirement as it is now (after its target was
 /// edited): the targets, the table row and every verdict are set again; the statistics (Em,

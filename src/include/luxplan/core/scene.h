@@ -46,6 +46,7 @@ struct RoomCalculation {
   std::optional<double> targetCeilingIlluminance;  ///< required mean on the ceiling, lx (0: not checked)
   std::optional<double> targetColourRendering;     ///< required minimum Ra (0: not checked)
   std::optional<double> targetUgrLimit;            ///< UGR_L (0: not checked)
+  std::optional<double> targetCylindrical;         ///< required mean cylindrical illuminance Ēz, lx
 };
 
 /// A room: the space the standard's requirements apply to.

@@ -115,6 +115,13 @@ struct RoomResult {
   std::size_t ugrObservers = 0;       ///< observer positions × directions rated
   std::string ugrVerdict;             ///< "pass", "fail", "unknown", "not required"
   std::string ugrNote;                ///< why it is unknown
+  std::size_t cylindricalPoints = 0;  ///< the observers' eyes Ez is computed at
+  double cylindricalMean = 0;         ///< Ēz, maintained lx
+  double cylindricalUniformity = 0;   ///< U0,z
+  double eyeHorizontal = 0;           ///< Ēh at the same eyes, lx
+  double modelling = 0;               ///< Ēz / Ēh
+  std::optional<double> cylindricalTarget;  ///< required Ēz (target_Ez), lx
+  std::string cylindricalVerdict;           ///< "pass", "fail", "unknown", "not required"
   bool pass = false;          ///< every checked requirement met (an unknown Ra is not a fail)
   Grid grid;
   Polygon2 outline;                            ///< footprint, m
