@@ -200,7 +200,8 @@ void roomSection(PageWriter& page, const Report& report, const RoomResult& r) {
       QStringLiteral(
           "Work plane at %1 m above the floor, border zone %2 m left out; each grid point "
           "colours its cell by maintained illuminance; black lines: isolux (lx); grey: "
-          "furniture seen from above; circles: luminaires.")
+          "furniture seen from above; circles: luminaires; small rings: glare observers, the red one "
+          "with its arrow the worst view (the room's UGR).")
           .arg(metres(r.grid.workPlaneHeight), metres(r.grid.borderZone)),
       7, 174, kGrey);
   page.y += 2;

@@ -163,6 +163,29 @@ double drawRoomPlan(PageWriter& page, const RoomResult& room,
     p.setBrush(Qt::NoBrush);
     p.drawPolygon(outline);
 
+    // Glare observers: small grey rings; the worst view (the room's UGR) as a red ring with an
+    // arrow along its direction of view.
+    if (!room.ugrEyes.empty()) {
+      const double ring = page.u(0.7);
+      p.setBrush(Qt::NoBrush);
+      p.setPen(QPen(QColor(110, 110, 110), page.u(0.2)));
+      for (const Vec2& e : room.ugrEyes) p.drawEllipse(toPage(e), ring, ring);
+      if (room.ugrMaximum) {
+        const QPointF eye = toPage(room.ugrObserver.head<2>());
+        const QPointF tip = toPage(room.ugrObserver.head<2>() + 0.8 * room.ugrDirection.head<2>());
+        p.setPen(QPen(QColor(200, 30, 30), page.u(0.45)));
+        p.drawEllipse(eye, 1.6 * ring, 1.6 * ring);
+        p.drawLine(eye, tip);
+        const QPointF back = eye - tip;
+        const double length = std::hypot(back.x(), back.y());
+        if (length > 0) {
+          const QPointF unit = back / length, normal(-unit.y(), unit.x());
+          p.drawLine(tip, tip + page.u(1.2) * unit + page.u(0.7) * normal);
+          p.drawLine(tip, tip + page.u(1.2) * unit - page.u(0.7) * normal);
+        }
+      }
+    }
+
     // Luminaires: a white disc with a cross, and the id where it finds room (beside the disc, not
     // over another disc or id; every id is listed under the plan anyway).
     const double r = page.u(1.6);

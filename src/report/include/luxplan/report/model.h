@@ -113,6 +113,7 @@ struct RoomResult {
   Vec3 ugrObserver = Vec3::Zero();    ///< the eye of the worst observer, m
   Vec3 ugrDirection = Vec3::Zero();   ///< its (horizontal) direction of view
   std::size_t ugrObservers = 0;       ///< observer positions × directions rated
+  std::vector<Vec2> ugrEyes;          ///< the observers' positions in plan, m (each looks four ways)
   std::string ugrVerdict;             ///< "pass", "fail", "unknown", "not required"
   std::string ugrNote;                ///< why it is unknown
   std::size_t cylindricalPoints = 0;  ///< the observers' eyes Ez is computed at
