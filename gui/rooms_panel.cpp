@@ -26,6 +26,44 @@ QTableWidgetItem* number(double value, int decimals) {
 
 const QColor kPass(198, 239, 206), kFail(255, 199, 206), kStale(235, 235, 235);
 
+QColor verdictColour(compliance::Verdict v) {
+  return v == compliance::Verdict::Pass ? kPass : v == compliance::Verdict::Fail ? kFail : kStale;
+}
+
+// Ra: lowest / required; "?" where a luminaire's file gives none (unknown, grey: not a pass).
+QTableWidgetItem* colourRenderingItem(const compliance::ColourRendering& c) {
+  if (!c.required) return readOnly(QStringLiteral("–"));
+  const QString lowest = c.unknown > 0 || !c.lowest ? QStringLiteral("?") : QString::number(*c.lowest, 'f', 0);
+  auto* item = readOnly(QStringLiteral("%1 / %2").arg(c.verdict == compliance::Verdict::Fail
+                                                           ? QString::number(*c.lowest, 'f', 0)
+                                                           : lowest,
+                                                       QString::number(*c.required, 'f', 0)));
+  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  item->setBackground(verdictColour(c.verdict));
+  item->setToolTip(c.unknown > 0 ? QObject::tr("%1 luminaire(s) whose photometry gives no Ra: unknown, not a pass")
+                                       .arg(c.unknown)
+                                 : QObject::tr("Lowest colour rendering index of the room's luminaires / required"));
+  return item;
+}
+
+// UGR: the worst observer view / UGR_L (CIE 117), "<10" under 10, "?" where it cannot be rated.
+QTableWidgetItem* glareItem(const compliance::RoomGlare& g) {
+  if (!g.limit) return readOnly(QStringLiteral("–"));
+  const QString value = !g.maximum ? QStringLiteral("?")
+                        : *g.maximum < 10 ? QStringLiteral("<10")
+                                          : QString::number(*g.maximum, 'f', 1);
+  auto* item = readOnly(QStringLiteral("%1 / %2").arg(value, QString::number(*g.limit, 'f', 0)));
+  item->setData(Qt::UserRole, g.maximum ? *g.maximum : -1.0);
+  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  item->setBackground(verdictColour(g.verdict));
+  item->setToolTip(g.maximum ? QObject::tr("Worst of %1 observer views at (%2, %3) m")
+                                   .arg(g.observers)
+                                   .arg(g.worst.eye.x(), 0, 'f', 2)
+                                   .arg(g.worst.eye.y(), 0, 'f', 2)
+                             : QString::fromStdString(g.note));
+  return item;
+}
+
 }  // namespace
 
 RoomsPanel::RoomsPanel(QWidget* parent) : QWidget(parent), m_table(new QTableWidget(this)) {
@@ -40,7 +78,7 @@ RoomsPanel::RoomsPanel(QWidget* parent) : QWidget(parent), m_table(new QTableWid
   m_table->setColumnCount(kColumnCount);
   m_table->setHorizontalHeaderLabels({tr("Room"), tr("Storey"), tr("Type"), tr("Target Em\nlx"),
                                       tr("Target\nU0"), tr("Em\nlx"), tr("Emin\nlx"), tr("U0"),
-                                      tr("Verdict")});
+                                      tr("Ra\nmin/req."), tr("UGR\nmax/limit"), tr("Verdict")});
   m_table->verticalHeader()->hide();
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_table->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -104,8 +142,10 @@ void RoomsPanel::refresh() {
         if (!result->passWalls || !result->passCeiling)
           verdict->setToolTip(tr("Walls or ceiling below their required mean illuminance"));
         m_table->setItem(row, kVerdict, verdict);
+        m_table->setItem(row, kRa, colourRenderingItem(result->colourRendering));
+        m_table->setItem(row, kUgr, glareItem(result->glare));
       } else {
-        for (int c : {kEm, kEmin, kU0}) m_table->setItem(row, c, readOnly(QStringLiteral("–")));
+        for (int c : {kEm, kEmin, kU0, kRa, kUgr}) m_table->setItem(row, c, readOnly(QStringLiteral("–")));
         auto* verdict = readOnly(analysis ? QString() : tr("not analysed"));
         verdict->setBackground(kStale);
         m_table->setItem(row, kVerdict, verdict);

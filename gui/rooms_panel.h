@@ -26,6 +26,8 @@ class RoomsPanel : public QWidget {
     kEm,
     kEmin,
     kU0,
+    kRa,
+    kUgr,
     kVerdict,
     kColumnCount
   };

@@ -119,6 +119,14 @@ TEST(Gui, RoomsPanelMatchesCliAnalyzeJson) {
               QString::number(room["Em_lx"].get<double>(), 'f', 0));
     EXPECT_EQ(panel->table()->item(row, RoomsPanel::kVerdict)->text(),
               room["pass"].get<bool>() ? "pass" : "FAIL");
+    // UGR and Ra as the CLI judges them: the apartment's dwellings have no UGR_L and no Ra
+    // requirement (guidance rows), so both columns say so.
+    if (room.contains("UGR_limit"))
+      EXPECT_DOUBLE_EQ(cell(panel, row, RoomsPanel::kUgr), room["UGR_max"].get<double>());
+    else
+      EXPECT_EQ(panel->table()->item(row, RoomsPanel::kUgr)->text(), QStringLiteral("–"));
+    EXPECT_EQ(panel->table()->item(row, RoomsPanel::kRa)->text() == QStringLiteral("–"),
+              room["Ra_verdict"] == "not required");
   }
 }
 
