@@ -25,16 +25,27 @@ TEST(Requirements, TableRowsOfTheStandard) {
   for (const Requirement& r : requirementsTable()) EXPECT_FALSE(r.reference.empty()) << r.type;
 }
 
-TEST(Statistics, MaintainedValuesUniformityAndVerdict) {
+// A 6 × 5 m office (Em 500 lx, U0 0.60, Ra 80), 3 m high, and a grid of four points in it.
+Scene officeScene() {
   Scene scene;
   Room room;
   room.name = "Office";
   room.type = "office";
+  room.height = 3;
   room.footprint = {{0, 0}, {6, 0}, {6, 5}, {0, 5}};
   scene.rooms.push_back(room);
+  return scene;
+}
+CalcGrid fourPoints() {
   CalcGrid grid;
   grid.room = 0;
   grid.points.assign(4, Vec3::Zero());
+  return grid;
+}
+
+TEST(Statistics, MaintainedValuesUniformityAndVerdict) {
+  Scene scene = officeScene();
+  const CalcGrid grid = fourPoints();
   Settings settings;
   settings.maintenanceFactor = 0.8;
   const std::vector<double> computed{700, 650, 600, 450};  // mean 600
@@ -55,13 +66,7 @@ TEST(Statistics, MaintainedValuesUniformityAndVerdict) {
 // Ra: a luminaire below the minimum fails the room; one that gives no Ra makes the verdict
 // "unknown", which is shown and does not pass silently, but does not fail the room either.
 TEST(Statistics, ColourRenderingPassesFailsOrIsUnknown) {
-  Scene scene;
-  Room room;
-  room.name = "Office";
-  room.type = "office";  // Ra ≥ 80
-  room.height = 3;
-  room.footprint = {{0, 0}, {6, 0}, {6, 5}, {0, 5}};
-  scene.rooms.push_back(room);
+  Scene scene = officeScene();  // Ra ≥ 80
   auto photometry = std::make_shared<const photometry::Photometry>(photometry::Photometry::isotropic(1000));
   auto luminaire = [&](double x, std::optional<double> ra) {
     Luminaire l;
@@ -71,9 +76,7 @@ TEST(Statistics, ColourRenderingPassesFailsOrIsUnknown) {
     l.colourRenderingOverride = ra;
     scene.luminaires.push_back(l);
   };
-  CalcGrid grid;
-  grid.room = 0;
-  grid.points.assign(4, Vec3::Zero());
+  const CalcGrid grid = fourPoints();
   Settings settings;
   settings.maintenanceFactor = 1.0;
   const std::vector<double> computed{700, 650, 600, 450};  // passes Em and U0
