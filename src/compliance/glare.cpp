@@ -13,6 +13,7 @@ namespace luxplan::compliance {
 
 std::vector<GlareObserver> glareObservers(const Scene& scene, const CalcGrid& grid, const GlareSettings& settings) {
   LUXPLAN_CHECK(settings.spacing > 0);
+  LUXPLAN_CHECK(grid.cells.size() == grid.points.size());
   std::vector<GlareObserver> observers;
   if (grid.points.empty()) return observers;
   const Room& room = scene.rooms.at(static_cast<std::size_t>(grid.room));

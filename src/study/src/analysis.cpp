@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "luxplan/study/analysis.h"
 
-#include "luxplan/compliance/glare.h"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -14,6 +12,7 @@
 #include <span>
 #include <sstream>
 
+#include "luxplan/compliance/glare.h"
 #include "luxplan/core/error.h"
 #include "luxplan/core/limits.h"
 #include "luxplan/transport/solids.h"
@@ -209,8 +208,8 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   const std::size_t gridSampleCount = samples.size();
   samples.insert(samples.end(), probes.begin(), probes.end());
   // The glare observers of each room, after the probes: their eyes, facing the view, receive
-  // the indirect vertical illuminance that gives L_b (CIE 117).
-  // Then each eye once more, facing up: the horizontal illuminance of the modelling ratio.
+  // the indirect vertical illuminance that gives L_b (CIE 117). Then each eye once more, facing
+  // up: the horizontal illuminance of the modelling ratio.
   std::vector<std::vector<compliance::GlareObserver>> observers;
   for (const compliance::CalcGrid& grid : result.grids) {
     observers.push_back(compliance::glareObservers(scene, grid, project.settings.glare));
