@@ -115,11 +115,13 @@ if [ "$1" = "triage" ]; then
   maxLenOf "$target" >/dev/null
   configureAndBuild "$target"
   findings="$build/findings/$target"
-  mkdir -p "$build/tmp"
+  # A scratch directory of this run's own: another run of tools/fuzz.sh may be going on beside it.
+  tmp="$build/tmp/triage-$target-$$"
+  mkdir -p "$tmp"
   shopt -s nullglob
   # kind <TAB> frames <TAB> file <TAB> example message; grouped by kind and frames.
   for file in "$findings"/crash-* "$findings"/timeout-* "$findings"/oom-* "$findings"/leak-*; do
-    report=$(TMPDIR="$build/tmp" timeout 120 "$build/tests/fuzz/fuzz_$target" -timeout=10 \
+    report=$(TMPDIR="$tmp" timeout 120 "$build/tests/fuzz/fuzz_$target" -timeout=10 \
       -rss_limit_mb=4096 "$file" 2>&1 || true)
     kind=$(grep -m1 -oE "terminate called after throwing an instance of '[^']+'|ERROR: AddressSanitizer: [a-z-]+|ERROR: LeakSanitizer: [a-z ]+|runtime error: [a-z ]+|ERROR: libFuzzer: (timeout|out-of-memory)|[A-Za-z_./]+:[0-9]+: check failed|Assertion .* failed" <<<"$report" ||
       echo "did not reproduce")
@@ -132,7 +134,7 @@ if [ "$1" = "triage" ]; then
       if (key != last) { n++; printf "== %d: %s\n   example: %s\n   %s\n   frames:\n", n, $1, $3, $4
                          f = $2; gsub(/\|/, "\n     ", f); printf "     %s\n", f; last = key }
       else printf "   also: %s\n", $3 }'
-  rm -rf "$build/tmp"/luxplan-fuzz-*
+  rm -rf "$tmp"
   exit 0
 fi
 
@@ -147,7 +149,11 @@ configureAndBuild "$target"
 work="$build/work/$target"
 findings="$build/findings/$target"
 logs="$build/logs"
-mkdir -p "$work" "$findings" "$logs" "$build/tmp"
+# This run's own scratch directory: a second tools/fuzz.sh running beside this one (another
+# target) must not lose its scratch files when this one cleans up. Sharing build/fuzz/tmp did
+# exactly that, and each loss showed as a "deadly signal" finding that never reproduced.
+tmp="$build/tmp/$target-$$"
+mkdir -p "$work" "$findings" "$logs" "$tmp"
 cp -n "$root/tests/fuzz/corpus/$target"/* "$work"/ 2>/dev/null || true
 addSharedFiles "$target" "$work"
 before=$(countFindings "$findings")
@@ -160,14 +166,14 @@ if [ "${LUXPLAN_FUZZ_FORK:-1}" != "0" ]; then
 fi
 
 log="$logs/$target.log"
-# Each input's scratch directory lies under build/fuzz/tmp (a crashed run cannot remove its own).
+# Each input's scratch directory lies under $tmp (a crashed run cannot remove its own).
 set +e
-TMPDIR="$build/tmp" "$build/tests/fuzz/fuzz_$target" "$work" "${dict[@]}" "${keepGoing[@]}" \
+TMPDIR="$tmp" "$build/tests/fuzz/fuzz_$target" "$work" "${dict[@]}" "${keepGoing[@]}" \
   -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -max_len="$maxLen" \
   -artifact_prefix="$findings/" -print_final_stats=1 </dev/null >"$log" 2>&1
 status=$?
 set -e
-rm -rf "$build/tmp"/luxplan-fuzz-*
+rm -rf "$tmp"
 
 # The last status line: "#N: cov: C ft: F ... time: Ts" (fork) or "#N DONE cov: C ft: F ...".
 stats=$(grep -E '^#[0-9]+:?[[:space:]].*cov: ' "$log" | tail -1 || true)
