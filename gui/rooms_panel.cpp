@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 
 #include "luxplan/compliance/statistics.h"
+#include "luxplan/photometry/ugr.h"
 
 namespace luxplan::gui {
 namespace {
@@ -49,9 +50,7 @@ QTableWidgetItem* colourRenderingItem(const compliance::ColourRendering& c) {
 // UGR: the worst observer view / UGR_L (CIE 117), "<10" under 10, "?" where it cannot be rated.
 QTableWidgetItem* glareItem(const compliance::RoomGlare& g) {
   if (!g.limit) return readOnly(QStringLiteral("–"));
-  const QString value = !g.maximum ? QStringLiteral("?")
-                        : *g.maximum < 10 ? QStringLiteral("<10")
-                                          : QString::number(*g.maximum, 'f', 1);
+  const QString value = g.maximum ? QString::fromStdString(photometry::formatUgr(*g.maximum)) : QStringLiteral("?");
   auto* item = readOnly(QStringLiteral("%1 / %2").arg(value, QString::number(*g.limit, 'f', 0)));
   item->setData(Qt::UserRole, g.maximum ? *g.maximum : -1.0);
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);

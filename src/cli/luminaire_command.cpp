@@ -46,7 +46,7 @@ nlohmann::json toJson(const photometry::UgrTable& t) {
 // crosswise then endwise; values under 10 as "<10".
 void printUgrTable(const photometry::UgrTable& t) {
   using photometry::UgrTable;
-  auto cell = [](double v) { return v < 10 ? std::string("  <10") : fmt::format("{:5.1f}", v); };
+  auto cell = [](double v) { return fmt::format("{:>5}", photometry::formatUgr(v)); };
   std::cout << fmt::format("\nUGR table (CIE 190), spacing {:g} H, for {:.0f} lm of lamps (for Φ lm add 8·log10(Φ / {:.0f}))\n",
                            t.spacingToHeight, t.fluxLm, t.fluxLm);
   const char* surfaces[] = {"ceiling %", "walls %", "work plane %"};

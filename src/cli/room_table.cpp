@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include "luxplan/photometry/ugr.h"
 #include "terminal.h"
 
 namespace luxplan::cli {
@@ -29,8 +30,7 @@ std::string roomTableText(const Scene& scene, const study::AnalysisResult& resul
   auto glare = [](const compliance::RoomGlare& g) -> std::string {
     if (!g.limit) return "-";
     if (!g.maximum) return fmt::format("?/{:.0f}", *g.limit);
-    const std::string value = *g.maximum < 10 ? std::string("<10") : fmt::format("{:.1f}", *g.maximum);
-    return fmt::format("{}/{:.0f}{}", value, *g.limit, g.verdict == compliance::Verdict::Fail ? "!" : "");
+    return fmt::format("{}/{:.0f}{}", photometry::formatUgr(*g.maximum), *g.limit, g.verdict == compliance::Verdict::Fail ? "!" : "");
   };
   Table table({"room", "area m²", "Em lx", "Emin lx", "Emax lx", "U0", "target Em", "target U0",
                "walls/ceiling lx", "Ra", "UGR", "verdict"});

@@ -76,32 +76,36 @@ double observerUgr(double ugrSum, double backgroundLuminance) {
   return std::max(0.0, photometry::unifiedGlareRating(ugrSum, backgroundLuminance));
 }
 
+Verdict glareVerdict(const RoomGlare& glare) {
+  if (!glare.limit) return Verdict::NotRequired;
+  if (!glare.maximum) return Verdict::Unknown;
+  return *glare.maximum <= *glare.limit ? Verdict::Pass : Verdict::Fail;
+}
+
 RoomGlare judgeGlare(std::optional<double> limit, std::span<const GlareObserver> observers, std::span<const double> sums,
                      std::span<const double> backgrounds, const std::string& unrated) {
   LUXPLAN_CHECK(sums.size() == observers.size() && backgrounds.size() == observers.size());
   RoomGlare glare;
   glare.limit = limit;
   glare.observers = observers.size();
+  for (std::size_t i = 0; i < observers.size(); i += 4) glare.eyes.push_back(observers[i].eye);
   if (!unrated.empty() || observers.empty()) {
     glare.note = unrated.empty() ? "the room has no observer position" : unrated;
-    glare.verdict = limit ? Verdict::Unknown : Verdict::NotRequired;
-    return glare;
-  }
-  for (std::size_t i = 0; i < observers.size(); ++i) {
-    if (sums[i] > 0 && !(backgrounds[i] > 0)) {
-      glare.maximum.reset();
-      glare.note = "an observer sees a luminaire but no light from the room's surfaces (L_b = 0)";
-      glare.verdict = limit ? Verdict::Unknown : Verdict::NotRequired;
-      return glare;
-    }
-    const double ugr = observerUgr(sums[i], backgrounds[i]);
-    if (!glare.maximum || ugr > *glare.maximum) {
-      glare.maximum = ugr;
-      glare.worst = observers[i];
+  } else {
+    for (std::size_t i = 0; i < observers.size(); ++i) {
+      if (sums[i] > 0 && !(backgrounds[i] > 0)) {
+        glare.maximum.reset();
+        glare.note = "an observer sees a luminaire but no light from the room's surfaces (L_b = 0)";
+        break;
+      }
+      const double ugr = observerUgr(sums[i], backgrounds[i]);
+      if (!glare.maximum || ugr > *glare.maximum) {
+        glare.maximum = ugr;
+        glare.worst = observers[i];
+      }
     }
   }
-  if (!limit) glare.verdict = Verdict::NotRequired;
-  else glare.verdict = *glare.maximum <= *limit ? Verdict::Pass : Verdict::Fail;
+  glare.verdict = glareVerdict(glare);
   return glare;
 }
 
@@ -137,8 +141,14 @@ CylindricalIlluminance cylindricalStatistics(std::span<const double> cylindrical
     c.horizontal = sumH / static_cast<double>(c.points);
     c.modelling = c.horizontal > 0 ? c.mean / c.horizontal : 0;
   }
-  if (target) c.verdict = c.points == 0 ? Verdict::Unknown : (c.mean >= *target ? Verdict::Pass : Verdict::Fail);
+  c.verdict = cylindricalVerdict(c);
   return c;
+}
+
+Verdict cylindricalVerdict(const CylindricalIlluminance& c) {
+  if (!c.target) return Verdict::NotRequired;
+  if (c.points == 0) return Verdict::Unknown;
+  return c.mean >= *c.target ? Verdict::Pass : Verdict::Fail;
 }
 
 }  // namespace luxplan::compliance

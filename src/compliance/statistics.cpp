@@ -123,21 +123,13 @@ void rejudgeRoom(RoomResult& result, const Room& room, const Settings& settings)
   judged.colourRendering = result.colourRendering;
   judged.colourRendering.required = required;
   judged.colourRendering.verdict = judge(judged.colourRendering);
-  RoomGlare glare = result.glare;
-  if (glare.limit != judged.targetUgrLimit) {
-    // Judged again against the new limit; the observers' values stay.
-    glare.limit = judged.targetUgrLimit;
-    if (!glare.limit) glare.verdict = Verdict::NotRequired;
-    else if (glare.maximum) glare.verdict = *glare.maximum <= *glare.limit ? Verdict::Pass : Verdict::Fail;
-    else if (glare.verdict == Verdict::NotRequired) glare.verdict = Verdict::Unknown;
-  }
-  judged.glare = glare;
+  // The observers' values stay; the limit and the Ēz target may have changed.
+  judged.glare = result.glare;
+  judged.glare.limit = judged.targetUgrLimit;
+  judged.glare.verdict = glareVerdict(judged.glare);
   judged.cylindrical = result.cylindrical;
   judged.cylindrical.target = room.calculation.targetCylindrical;
-  const CylindricalIlluminance& z = judged.cylindrical;
-  judged.cylindrical.verdict = !z.target ? Verdict::NotRequired
-                               : z.points == 0 ? Verdict::Unknown
-                               : z.mean >= *z.target ? Verdict::Pass : Verdict::Fail;
+  judged.cylindrical.verdict = cylindricalVerdict(judged.cylindrical);
   judged.pass = passes(judged);
   if (result.walls.computed || result.ceiling.computed)
     applySurfaceResults(judged, result.walls, result.ceiling, settings);

@@ -263,6 +263,8 @@ double unifiedGlareRating(double ugrSum, double backgroundLuminance) {
   return 8.0 * std::log10(0.25 / backgroundLuminance * ugrSum);
 }
 
+std::string formatUgr(double ugr) { return ugr < 10 ? std::string("<10") : fmt::format("{:.1f}", ugr); }
+
 double ugrFluxCorrection(double fluxLm, double tableFluxLm) {
   LUXPLAN_CHECK(fluxLm > 0 && tableFluxLm > 0);
   return 8.0 * std::log10(fluxLm / tableFluxLm);

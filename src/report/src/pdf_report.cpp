@@ -7,6 +7,7 @@
 #include <QPdfWriter>
 
 #include "headless.h"
+#include "luxplan/photometry/ugr.h"
 #include "page_writer.h"
 #include "plan_drawing.h"
 
@@ -90,8 +91,7 @@ void cover(PageWriter& page, const Report& report) {
   }
 }
 
-// A UGR as the programs print it: one decimal, "<10" below 10.
-QString ugrText(double ugr) { return ugr < 10 ? QStringLiteral("<10") : QString::number(ugr, 'f', 1); }
+QString ugrText(double ugr) { return q(photometry::formatUgr(ugr)); }
 
 // UGR as the summary shows it: "max / limit", "? / 19" where it cannot be rated, "–" where none
 // is required; red when it fails.

@@ -11,7 +11,6 @@
 #include <map>
 #include <set>
 
-#include "luxplan/compliance/glare.h"
 #include "luxplan/core/error.h"
 #include "luxplan/photometry/ugr.h"
 
@@ -180,8 +179,7 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
     rr.ugrObserver = r.glare.worst.eye;
     rr.ugrDirection = r.glare.worst.direction;
     rr.ugrObservers = r.glare.observers;
-    for (const auto& o : compliance::glareObservers(scene, g, settings.glare))
-      if (rr.ugrEyes.empty() || (rr.ugrEyes.back() - o.eye.head<2>()).norm() > 1e-9) rr.ugrEyes.push_back(o.eye.head<2>());
+    for (const Vec3& eye : r.glare.eyes) rr.ugrEyes.push_back(eye.head<2>());
     rr.ugrVerdict = compliance::toString(r.glare.verdict);
     rr.ugrNote = r.glare.note;
     rr.cylindricalPoints = r.cylindrical.points;

@@ -46,11 +46,16 @@ struct RoomGlare {
   std::optional<double> maximum;  ///< the largest UGR over the observers; nullopt when not rated
   GlareObserver worst;            ///< where and in which direction the maximum is
   std::size_t observers = 0;      ///< observer positions × directions rated
+  std::vector<Vec3> eyes;         ///< the observers' eyes, one per four directions
   /// Fail above UGR_L; Unknown when not rated (no interreflections, so no L_b; a luminaire in
   /// view with no luminous area; no observer), with the reason in `note`.
   Verdict verdict = Verdict::NotRequired;
   std::string note;
 };
+
+/// The verdict of `glare` against its limit: NotRequired without one, Unknown when not rated,
+/// else Pass when the maximum is at most the limit.
+Verdict glareVerdict(const RoomGlare& glare);
 
 /// Judges the observers of one room: `sums[i]` and `backgrounds[i]` (L_b, cd/m²) belong to
 /// `observers[i]`. `unrated` non-empty marks the room Unknown with that reason.
@@ -75,6 +80,9 @@ struct CylindricalIlluminance {
   std::optional<double> target;  ///< required Ēz (the room's target_Ez), lx
   Verdict verdict = Verdict::NotRequired;
 };
+
+/// The verdict of `c` against its target: NotRequired without one, Unknown with no point.
+Verdict cylindricalVerdict(const CylindricalIlluminance& c);
 
 /// Statistics of Ez and Eh at a room's points (already maintained), judged against `target`.
 CylindricalIlluminance cylindricalStatistics(std::span<const double> cylindrical, std::span<const double> horizontal,

@@ -31,6 +31,10 @@ inline double ugrTerm(double intensityCd, double projectedAreaM2, double distanc
 /// (cd/m²). Both must be positive.
 double unifiedGlareRating(double ugrSum, double backgroundLuminance);
 
+/// A UGR as the lighting programs print it: one decimal, "<10" below 10 (the UGR scale of
+/// EN 12464-1 starts at 10).
+std::string formatUgr(double ugr);
+
 /// The correction CIE 190 (eq. 2) adds to a table's values for lamps of flux Φ instead of the
 /// flux Φ_table it was computed for: 8 log10(Φ / Φ_table). Exact: L² scales with Φ², L_b with Φ.
 double ugrFluxCorrection(double fluxLm, double tableFluxLm);
