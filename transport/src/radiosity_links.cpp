@@ -194,7 +194,7 @@ void RadiosityModel::link(Progress& progress) {
   }
 
   std::uint64_t rays = 0, pairs = 0;
-  std::vector<Link> links = walkPairs(std::move(rootPairs), progress, rays, pairs);
+  std::vector<Link> links = walkPairs(std::move(rootPairs), "radiosity links", progress, rays, pairs);
   m_stats.visibilityRays += rays;
   m_stats.candidatePairs += pairs;
   m_graph = LinkGraph::build(std::move(links), h);
@@ -209,8 +209,11 @@ void RadiosityModel::link(Progress& progress) {
                         h.memoryBytes() + m_graph.memoryBytes();
 }
 
-std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, Progress& progress, std::uint64_t& rayCount,
-                                            std::uint64_t& pairCount) const {
+std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, std::string_view stage, Progress& progress,
+                                            std::uint64_t& rayCount, std::uint64_t& pairCount) const {
+  // Started here: the first round is most of the walk (a whole building's refinement for its
+  // light, half a minute, was shown as the gather before it).
+  progress.report(stage, 0);
   const Hierarchy& h = *m_hierarchy;
   const auto& regions = m_mesh.regions;
   const double minArea = m_settings.minArea;
@@ -352,7 +355,7 @@ std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, Progres
       current.insert(current.end(), left.begin(), left.end());
     });
     // The number of rounds is not known beforehand; report a fraction that approaches 1.
-    progress.report("radiosity links", 1.0 - 1.0 / static_cast<double>(++round + 1));
+    progress.report(stage, 1.0 - 1.0 / static_cast<double>(++round + 1));
   }
 
   // Gathered into one array of the final size, each worker's freed once copied: grown by
@@ -437,7 +440,7 @@ std::optional<LinkGraph> RadiosityModel::refineForLight(const LinkGraph& graph, 
     ++stats.splitLinks;
   }
   if (split.empty()) return std::nullopt;
-  std::vector<Link> added = walkPairs(std::move(split), progress, stats.visibilityRays, stats.candidatePairs);
+  std::vector<Link> added = walkPairs(std::move(split), "radiosity links for this light", progress, stats.visibilityRays, stats.candidatePairs);
   kept.reserve(kept.size() + added.size());  // one move to the final size, not a doubling
   kept.insert(kept.end(), added.begin(), added.end());
   std::vector<Link>().swap(added);

@@ -376,7 +376,8 @@ namespace {
 
 bool samePoints(std::span<const GatherPoint> a, std::span<const GatherPoint> b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const GatherPoint& p, const GatherPoint& q) {
-    return p.position == q.position && p.normal == q.normal && p.oracleArea == q.oracleArea && p.room == q.room;
+    return p.position == q.position && p.normal == q.normal && p.oracleArea == q.oracleArea && p.room == q.room &&
+           p.workPlane == q.workPlane;
   });
 }
 
@@ -500,7 +501,8 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   for (const GatherPoint& p : points) rooms = std::max(rooms, p.room + 1);
   std::vector<std::vector<std::size_t>> pointsOf(static_cast<std::size_t>(rooms) + 1);  // last: no room
   for (std::size_t i = 0; i < points.size(); ++i)
-    pointsOf[points[i].room >= 0 ? static_cast<std::size_t>(points[i].room) : static_cast<std::size_t>(rooms)].push_back(i);
+    if (points[i].workPlane)
+      pointsOf[points[i].room >= 0 ? static_cast<std::size_t>(points[i].room) : static_cast<std::size_t>(rooms)].push_back(i);
   std::vector<GatherPoint> probe;
   std::vector<std::size_t> probeRoom, probeIndex;
   for (std::size_t r = 0; r < pointsOf.size(); ++r) {

@@ -244,11 +244,13 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
                                    model.mesh().fallbackRegions, model.mesh().regions.size()));
     std::vector<transport::GatherPoint> gather = gridSamples(result.grids);
     for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
+    // The eyes are no work-plane points: gathered at the base oracle (1-2 % of the reference),
+    // which their background luminance and Ez need, and left out of the light's share probe.
     for (std::size_t r = 0; r < observers.size(); ++r)
-      for (const auto& o : observers[r]) gather.push_back({o.eye, o.direction, 1.0, result.grids[r].room});
+      for (const auto& o : observers[r]) gather.push_back({o.eye, o.direction, 1.0, result.grids[r].room, false});
     for (std::size_t r = 0; r < observers.size(); ++r)
       for (const Vec3& eye : compliance::eyesOf(observers[r]))
-        gather.push_back({eye, Vec3(0, 0, 1), 1.0, result.grids[r].room});
+        gather.push_back({eye, Vec3(0, 0, 1), 1.0, result.grids[r].room, false});
     transport::LightAdaptiveResult adaptive = transport::solveAndGatherForLight(
         model,
         transport::patchDirectIrradiance(model, scene.luminaires, progress,

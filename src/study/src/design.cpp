@@ -496,7 +496,11 @@ struct RoomSearch {
       }
       say(fmt::format("Forward analysis: {} of {} rooms pass{}{}", forwardPassing, analysis.rooms.size(),
                       failed.empty() ? "" : "; failing: ", fmt::join(failed, "; ")));
-      if (todo.empty() || !c.all || round == 2) break;
+      // A room the operator fails after the refinement is searched again in the next round's
+      // sweeps: it does not end the search for the rooms the forward analysis failed (the
+      // 99-room building's three open-plan offices over their UGR_L were left so when one
+      // office's refinement failed by its neighbours' refined light).
+      if (todo.empty() || round == 2) break;
     }
     result = assemble();
     result.indexSeconds = indexSeconds;

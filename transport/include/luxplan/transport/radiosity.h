@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -157,9 +158,9 @@ class RadiosityModel {
     double epsilon;
   };
   void link(Progress& progress);
-  /// Refines the node pairs by the light-independent oracle into links.
-  std::vector<Link> walkPairs(std::vector<NodePair> pairs, Progress& progress, std::uint64_t& rays,
-                              std::uint64_t& candidatePairs) const;
+  /// Refines the node pairs by the light-independent oracle into links, reporting `stage`.
+  std::vector<Link> walkPairs(std::vector<NodePair> pairs, std::string_view stage, Progress& progress,
+                              std::uint64_t& rays, std::uint64_t& candidatePairs) const;
 
   RadiositySettings m_settings;
   const RayCaster* m_caster;
@@ -213,6 +214,12 @@ struct GatherPoint {
   /// which keeps the gather within 1–2 % of the reference (see radiosity tests).
   double oracleArea = 1.0;
   std::int32_t room = -1;      ///< room of the point for culling (−1: no culling)
+  /// A point of the work plane, where the standard judges Em and U0: solveAndGatherForLight
+  /// probes these for the share of interreflected light and gathers them finer. Other points
+  /// (a glare observer's eye, whose indirect light gives a background luminance) are gathered
+  /// at oracleArea as given and do not move the refinement: the work plane's numbers do not
+  /// depend on where the observers stand.
+  bool workPlane = true;
 };
 
 /// A point gather kept as weights, E_i = Σ weight · B(node) in the walk's order, in chunks of
@@ -267,11 +274,11 @@ struct LightRefinementCache {
   DirectLightCache direct;  ///< the patches' direct light of the last lighting
 };
 
-/// Solves on the model's links; from a first gather at up to 64 points per room, the share s of
-/// interreflected light in each room (90th percentile; `pointDirect` is each point's direct
-/// irradiance, lx), rounded up to a quarter octave; refines the links
-/// (RadiosityModel::refineForLight), solves again and gathers at all points with their oracle
-/// area scaled by s ε / ε_light. What `analyze` reports. With `cache`, a refinement by the same
+/// Solves on the model's links; from a first gather at up to 64 work-plane points per room, the
+/// share s of interreflected light in each room (90th percentile; `pointDirect` is each point's
+/// direct irradiance, lx), rounded up to a quarter octave; refines the links
+/// (RadiosityModel::refineForLight), solves again and gathers at all points, the work plane's
+/// with their oracle area scaled by s ε / ε_light. What `analyze` reports. With `cache`, a refinement by the same
 /// rounded shares is taken from it, and a new one stored in it.
 LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vector<double> patchDirect,
                                            std::span<const GatherPoint> points, std::span<const double> pointDirect,
