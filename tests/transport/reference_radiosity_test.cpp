@@ -379,6 +379,60 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopy) {
   EXPECT_NE(cache.shares, shares);
 }
 
+TEST_F(TwoRoomScene, KeptLinksServeALightingAtMostHalfAnOctaveCoarser) {
+  RadiositySettings settings;
+  settings.patchSize = kKeyPatchSize;
+  const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
+  const std::vector<double> direct = patchDirectIrradiance(model, s_luminaires, Progress::none());
+  LightRefinementCache cache;
+  const LightAdaptiveResult first = solveAndGatherForLight(model, direct, s_probes, s_probeDirect, Progress::none(), &cache);
+  const std::vector<double> shares = cache.shares;
+  auto scaled = [](std::vector<double> v, double f) {
+    for (double& x : v) x *= f;
+    return v;
+  };
+  // More direct light at the probes lowers their share of interreflected light. The first factor
+  // whose own refinement rounds a share down, by at most half an octave in every room:
+  double factor = 0;
+  for (double f : {1.1, 1.2, 1.3, 1.4, 1.5, 1.6}) {
+    LightRefinementCache own;
+    solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, f), Progress::none(), &own);
+    bool within = own.shares.size() == shares.size() && own.shares != shares;
+    for (std::size_t k = 0; within && k < shares.size(); ++k)
+      within = own.shares[k] <= shares[k] && shares[k] <= std::sqrt(2.0) * own.shares[k];
+    if (within) {
+      factor = f;
+      break;
+    }
+  }
+  ASSERT_GT(factor, 0);
+  // Served by the kept links, and by the gather's weights at the kept shares' oracle: the first
+  // lighting's interreflected light, bit for bit (the same solution gathered the same way).
+  const LightAdaptiveResult served =
+      solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, factor), Progress::none(), &cache);
+  EXPECT_EQ(cache.hits, 1);
+  EXPECT_EQ(cache.shares, shares);
+  EXPECT_EQ(cache.gather.hits, 1);
+  EXPECT_EQ(served.refinement.links, first.refinement.links);
+  EXPECT_EQ(served.irradiance, first.irradiance);
+  // A fresh refinement for it is coarser where the share fell: the light differs by what the
+  // finer links resolve.
+  const LightAdaptiveResult fresh =
+      solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, factor), Progress::none());
+  EXPECT_LT(fresh.refinement.links, served.refinement.links);
+  double worst = 0;
+  for (std::size_t k = 0; k < s_probes.size(); ++k)
+    worst = std::max(worst, std::abs(served.irradiance[k] - fresh.irradiance[k]) / fresh.irradiance[k]);
+  record("kept_links_coarser_lighting_difference_max", worst);
+  record("kept_links_coarser_lighting_factor", factor);
+  EXPECT_LT(worst, 0.01);
+
+  // Four times the direct light lowers the shares by more than half an octave: refined anew.
+  solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, 4.0), Progress::none(), &cache);
+  EXPECT_EQ(cache.hits, 1);
+  EXPECT_NE(cache.shares, shares);
+}
+
 TEST_F(TwoRoomScene, DirectLightOfScaledLuminairesComesFromTheKeptParts) {
   RadiositySettings settings;
   settings.patchSize = kKeyPatchSize;
@@ -474,6 +528,36 @@ TEST_F(TwoRoomScene, AGatherKeptAsWeightsServesASolutionDarkWhereItWasDark) {
             gatherIrradiance(model, lit, other, Progress::none()));
   EXPECT_GT(rays, 0u);
   EXPECT_EQ(cache.hits, 2);
+}
+
+TEST_F(TwoRoomScene, AGatherKeptAsWeightsWalksOnlyTheChunksWhosePointsChanged) {
+  RadiositySettings settings;
+  settings.patchSize = kKeyPatchSize;
+  const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
+  const RadiositySolution lit = solveRadiosity(model, patchDirectIrradiance(model, s_luminaires, Progress::none()),
+                                               Progress::none());
+  // The probes four times over: more than three chunks of 256 points.
+  std::vector<GatherPoint> points;
+  for (int copy = 0; copy < 4; ++copy) points.insert(points.end(), s_probes.begin(), s_probes.end());
+  ASSERT_GT(points.size(), 3 * 256u);
+  GatherCache cache;
+  std::uint64_t all = 0, rays = 0;
+  gatherIrradiance(model, lit, points, Progress::none(), &all, &cache);
+
+  // The last point's oracle doubled: its chunk is walked, the others summed from their weights;
+  // every point as a plain walk gives it.
+  std::vector<GatherPoint> other = points;
+  other.back().oracleArea *= 2;
+  EXPECT_EQ(gatherIrradiance(model, lit, other, Progress::none(), &rays, &cache),
+            gatherIrradiance(model, lit, other, Progress::none()));
+  EXPECT_GT(rays, 0u);
+  EXPECT_LT(rays, all / 2);
+  EXPECT_EQ(cache.hits, 0);
+  // Kept with the changed chunk: served whole.
+  EXPECT_EQ(gatherIrradiance(model, lit, other, Progress::none(), &rays, &cache),
+            gatherIrradiance(model, lit, other, Progress::none()));
+  EXPECT_EQ(rays, 0u);
+  EXPECT_EQ(cache.hits, 1);
 }
 
 TEST_F(TwoRoomScene, ErrorSplitsIntoSolveAndGather) {

@@ -77,21 +77,27 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<co
   const auto& adj = model.adjacency();
   const std::size_t regions = part.regions().size();
   LUXPLAN_CHECK(B.rows() == rows && B.cols() == m);  // every row is written before it is read
-  Eigen::Map<FloatRows> irradiance = buffers.irradiance.zero(rows, m);  // gathered, then pushed
+  // The gathered irradiance of one region at a time (a region's tree is its own rows): a
+  // region's worth of rows, not the neighbourhood's.
+  std::size_t largestRegion = 0;
+  for (std::size_t k = 0; k < regions; ++k)
+    largestRegion = std::max(largestRegion, part.regionBegin(k + 1) - part.regionBegin(k));
+  Eigen::Map<FloatRows> irradiance = buffers.irradiance.zero(static_cast<Eigen::Index>(largestRegion), m);
 
-  // Push the gathered irradiance down region k's tree (pre-order forward), set the leaves'
-  // radiosity, pull area averages up (pre-order backward).
+  // Push region k's gathered irradiance (its rows of `irradiance`, from row 0) down its tree
+  // (pre-order forward), set the leaves' radiosity, pull area averages up (pre-order backward).
   auto pushPullRegion = [&](std::size_t k) {
     const std::size_t begin = part.regionBegin(k), end = part.regionBegin(k + 1);
+    const auto at = [&](std::size_t row) { return irradiance.row(static_cast<Eigen::Index>(row - begin)); };
     for (std::size_t row = begin; row < end; ++row) {
       const HierarchyNode& node = h.node(part.global(row));
-      if (node.parent >= 0) irradiance.row(static_cast<Eigen::Index>(row)) += irradiance.row(static_cast<Eigen::Index>(part.local(static_cast<std::uint32_t>(node.parent))));
+      if (node.parent >= 0) at(row) += at(part.local(static_cast<std::uint32_t>(node.parent)));
     }
     for (std::size_t row = end; row-- > begin;) {
       const HierarchyNode& node = h.node(part.global(row));
       const auto r = static_cast<Eigen::Index>(row);
       if (node.isLeaf()) {
-        B.row(r) = static_cast<float>(node.reflectance) * (direct.row(r) + irradiance.row(r));
+        B.row(r) = static_cast<float>(node.reflectance) * (direct.row(r) + at(row));
       } else {
         const auto c0 = static_cast<std::uint32_t>(node.children[0]), c1 = static_cast<std::uint32_t>(node.children[1]);
         B.row(r) = static_cast<float>(h.node(c0).area / node.area) * B.row(static_cast<Eigen::Index>(part.local(c0))) +
@@ -107,7 +113,7 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<co
     }
     return p;
   };
-  for (std::size_t k = 0; k < regions; ++k) pushPullRegion(k);
+  for (std::size_t k = 0; k < regions; ++k) pushPullRegion(k);  // the irradiance still zero: B from the direct light
   Eigen::VectorXd previous = power();
   const RadiositySettings& s = model.settings();
   NeighbourhoodSolve solution;
@@ -123,7 +129,7 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<co
       for (std::size_t row = begin; row < end; ++row) {
         // Plain loops over the m columns: the compiler vectorises them, Eigen's dynamic-size
         // row expressions cost more than the arithmetic here.
-        float* out = irradiance.row(static_cast<Eigen::Index>(row)).data();
+        float* out = irradiance.row(static_cast<Eigen::Index>(row - begin)).data();
         std::fill(out, out + m, 0.0f);
         const std::uint32_t n = part.global(row);
         for (std::uint32_t a = start[n]; a < start[n + 1]; ++a) {

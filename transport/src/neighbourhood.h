@@ -103,7 +103,7 @@ struct NeighbourhoodSolve {
 /// of solveRadiosity(), over-relaxed, in single precision, from the direct light alone; links
 /// to nodes outside contribute nothing. `B` (local rows × m) receives the radiosity, lm/m².
 /// Converged when every column's power changes by less than the model's tolerance.
-/// Its gathered irradiance is kept in `buffers.irradiance`.
+/// `buffers.irradiance` holds one region's gathered irradiance at a time.
 NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<const FloatRows> direct,
                                         Eigen::Ref<FloatRows> B, NeighbourhoodBuffers& buffers, Progress& progress);
 

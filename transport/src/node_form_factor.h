@@ -36,6 +36,15 @@ constexpr double kCoplanar = 1e-6;
 /// Rays for an accepted, partly visible link: this many times RadiositySettings::visibilityRays.
 constexpr int kPartialRayFactor = 4;
 
+/// True when some corner of `box` lies strictly in front of the plane through `point` with
+/// `normal`. A node whose box is not gives a point of that plane no light, nor does any node
+/// under it.
+inline bool inFront(const Eigen::AlignedBox3d& box, const Vec3& normal, const Vec3& point) {
+  for (int c = 0; c < 8; ++c)
+    if (normal.dot(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)) - point) > 1e-9) return true;
+  return false;
+}
+
 /// Unoccluded form factor from differential areas to node q: Lambert's closed form per patch
 /// for small nodes; for large (far) nodes a quadrature over kKernelPoints points with the
 /// disk-regularised kernel cos cos A/(π r² + A), A the area a point stands for. Prepared once

@@ -19,14 +19,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kPi = std::numbers::pi;
 
-// True when some corner of `box` lies strictly in front of the plane through `point` with `normal`.
-bool inFront(const Eigen::AlignedBox3d& box, const Vec3& normal, const Vec3& point) {
-  for (int c = 0; c < 8; ++c)
-    if (normal.dot(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)) - point) > 1e-9)
-      return true;
-  return false;
-}
-
 // Rays per facing region pair when looking for an opening between neighbouring rooms.
 constexpr int kNeighbourRays = 128;
 
@@ -151,8 +143,8 @@ void RadiosityModel::cullHiddenNeighbours() {
     for (std::uint32_t ra : regionsOf[a]) {
       for (std::uint32_t rb : regionsOf[b]) {
         const std::uint32_t na = h.roots()[ra], nb = h.roots()[rb];
-        if (!inFront(h.node(nb).bounds, regions[ra].normal, h.node(na).centroid) ||
-            !inFront(h.node(na).bounds, regions[rb].normal, h.node(nb).centroid))
+        if (!detail::inFront(h.node(nb).bounds, regions[ra].normal, h.node(na).centroid) ||
+            !detail::inFront(h.node(na).bounds, regions[rb].normal, h.node(nb).centroid))
           continue;
         h.samplePoints(na, kNeighbourRays, xs);
         h.samplePoints(nb, kNeighbourRays, ys);
@@ -186,8 +178,8 @@ void RadiosityModel::link(Progress& progress) {
       const std::uint32_t rb = *it;
       const HierarchyNode& a = h.node(h.roots()[ra]);
       const HierarchyNode& b = h.node(h.roots()[rb]);
-      if (!inFront(b.bounds, regions[ra].normal, a.centroid) ||
-          !inFront(a.bounds, regions[rb].normal, b.centroid))
+      if (!detail::inFront(b.bounds, regions[ra].normal, a.centroid) ||
+          !detail::inFront(a.bounds, regions[rb].normal, b.centroid))
         continue;
       rootPairs.push_back({h.roots()[ra], h.roots()[rb], m_settings.epsilon});
     }
@@ -251,7 +243,7 @@ std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, std::st
         const Vec3& normalI = h.normal(i);
         const Vec3& normalJ = h.normal(j);
         // Planar nodes: no light passes unless each has a part in front of the other.
-        if (!inFront(nj.bounds, normalI, ni.centroid) || !inFront(ni.bounds, normalJ, nj.centroid))
+        if (!detail::inFront(nj.bounds, normalI, ni.centroid) || !detail::inFront(ni.bounds, normalJ, nj.centroid))
           continue;
         const bool splitI = !ni.isLeaf() && ni.area > minArea;
         const bool splitJ = !nj.isLeaf() && nj.area > minArea;

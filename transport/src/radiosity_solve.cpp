@@ -126,6 +126,10 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
       stack.pop_back();
       const HierarchyNode& node = h.node(q);
       if (prune(q)) continue;
+      // Wholly behind the point's plane: no light from it or its subtree, whose nodes the
+      // straddle test below split down to the leaves (a work-plane point walked the floor under
+      // it patch by patch, each kernel giving 0).
+      if (!detail::inFront(node.bounds, pt.normal, pt.position)) continue;
       const Vec3& nq = region.normal;
       const Vec3 d = node.centroid - pt.position;
       const double r2 = d.squaredNorm();
@@ -390,28 +394,39 @@ std::vector<double> cachedGather(const RadiosityModel& model, const RadiositySol
   const std::vector<double>& b = solution.radiosity;
   const std::size_t chunks = (points.size() + kChunk - 1) / kChunk;
   std::vector<double> irradiance(points.size(), 0.0);
-  bool hit = cache.dark.size() == b.size() && cache.chunks.size() == chunks && samePoints(cache.points, points);
-  for (std::size_t q = 0; hit && q < b.size(); ++q) hit = !cache.dark[q] || b[q] <= 0;
-  if (hit) {
+  // Chunk by chunk: a chunk whose points are the kept ones (the same places, normals, rooms and
+  // oracle) is summed from its weights, the others are walked. A lighting whose share of
+  // interreflected light moved in some rooms re-gathers only the chunks of those rooms.
+  bool usable = cache.dark.size() == b.size() && cache.chunks.size() == chunks && cache.points.size() == points.size();
+  for (std::size_t q = 0; usable && q < b.size(); ++q) usable = !cache.dark[q] || b[q] <= 0;
+  const auto chunkOf = [&](std::span<const GatherPoint> all, std::size_t c) {
+    return all.subspan(c * kChunk, std::min(kChunk, all.size() - c * kChunk));
+  };
+  std::vector<char> kept(chunks, 0);
+  for (std::size_t c = 0; usable && c < chunks; ++c) kept[c] = samePoints(chunkOf(cache.points, c), chunkOf(points, c));
+  const auto sum = [&](std::size_t c) {
+    const GatherCache::Chunk& chunk = cache.chunks[c];
+    for (std::size_t i = 0; i + 1 < chunk.start.size(); ++i) {
+      double e = 0;
+      for (std::uint32_t k = chunk.start[i]; k < chunk.start[i + 1]; ++k) e += chunk.weight[k] * b[chunk.node[k]];
+      irradiance[c * kChunk + i] = e;
+    }
+  };
+  if (std::all_of(kept.begin(), kept.end(), [](char k) { return k != 0; })) {
     ++cache.hits;
-    tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-      const GatherCache::Chunk& chunk = cache.chunks[c];
-      for (std::size_t i = 0; i + 1 < chunk.start.size(); ++i) {
-        double e = 0;
-        for (std::uint32_t k = chunk.start[i]; k < chunk.start[i + 1]; ++k) e += chunk.weight[k] * b[chunk.node[k]];
-        irradiance[c * kChunk + i] = e;
-      }
-    });
+    tbb::parallel_for(std::size_t{0}, chunks, sum);
     progress.check();
     return irradiance;
   }
-  cache.chunks.clear();
-  cache.points.clear();
-  std::vector<GatherCache::Chunk> gather(chunks);
-  rays += parallelGather(chunks, 1, progress, [&](std::size_t begin, std::size_t end, GatherScratch& scratch,
-                                                  std::uint64_t& localRays) {
-    for (std::size_t c = begin; c != end; ++c) {
-      GatherCache::Chunk& chunk = gather[c];
+  if (!usable) cache.chunks.assign(chunks, {});
+  std::vector<std::size_t> summed, walk;
+  for (std::size_t c = 0; c < chunks; ++c) (kept[c] ? summed : walk).push_back(c);
+  tbb::parallel_for(std::size_t{0}, summed.size(), [&](std::size_t k) { sum(summed[k]); });
+  rays += parallelGather(walk.size(), 1, progress, [&](std::size_t begin, std::size_t end, GatherScratch& scratch,
+                                                       std::uint64_t& localRays) {
+    for (std::size_t w = begin; w != end; ++w) {
+      const std::size_t c = walk[w];
+      GatherCache::Chunk chunk;
       chunk.start.reserve(kChunk + 1);
       chunk.start.push_back(0);
       scratch.nodes.clear();
@@ -431,10 +446,12 @@ std::vector<double> cachedGather(const RadiosityModel& model, const RadiositySol
       // Allocated once at their sizes.
       chunk.node.assign(scratch.nodes.begin(), scratch.nodes.end());
       chunk.weight.assign(scratch.weights.begin(), scratch.weights.end());
+      cache.chunks[c] = std::move(chunk);
     }
   });
-  cache.chunks = std::move(gather);
   cache.points.assign(points.begin(), points.end());
+  // Dark where this solution is dark: the kept chunks skipped nodes dark before, all of them dark
+  // now, so a solution dark at least here serves every chunk.
   cache.dark.assign(b.size(), false);
   for (std::size_t q = 0; q < b.size(); ++q) cache.dark[q] = b[q] <= 0;
   return irradiance;
@@ -493,6 +510,7 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   // kSharePoints of the room's points: their 90th percentile (a dark corner counts, one outlier
   // does not). Nodes of rooms without points, and points of no room, take the largest.
   constexpr std::size_t kSharePoints = 64;
+  const double kReuseSpan = std::sqrt(2.0);  // how much finer a kept refinement may be
   const auto start = Clock::now();
   const Hierarchy& h = model.hierarchy();
   const auto& regions = h.mesh().regions;
@@ -550,9 +568,18 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   // The shares of every room and the largest (nodes of rooms without points) decide the links.
   std::vector<double> key = roomShare;
   key.push_back(largest);
-  const bool cached = cache && cache->base == current && cache->passes == s.lightPasses && cache->shares == key;
+  // A kept refinement serves a lighting for which it is at least as fine in every room, and at
+  // most half an octave finer: a design's calibration scales its lights by a few per cent, and
+  // one room's share rounding up a quarter octave less walked the links and every point's
+  // gather again (two minutes at 99 rooms). Its shares then set the gather's oracle too, so the
+  // gather's weights serve as well.
+  bool cached = cache && cache->base == current && cache->passes == s.lightPasses && cache->shares.size() == key.size();
+  for (std::size_t k = 0; cached && k < key.size(); ++k)  // −1: a room without points, on both sides
+    cached = key[k] < 0 ? cache->shares[k] == key[k] : key[k] <= cache->shares[k] && cache->shares[k] <= kReuseSpan * key[k];
   if (cached) {
     ++cache->hits;
+    key = cache->shares;
+    std::copy(key.begin(), key.end() - 1, roomShare.begin());
     result.refinement = cache->refinement;
     if (cache->links) current = &*cache->links;
   } else {
@@ -584,10 +611,14 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
     cache->refinement = result.refinement;
     if (current != &model.linkGraph()) cache->links = std::move(graph);
   }
-  // The gather's oracle refined the same way: A_s scaled by s ε / ε_light.
+  // The gather's oracle refined the same way: A_s scaled by s ε / ε_light, for every point by
+  // its room's share (a glare observer's too: at the base oracle a bedroom's L_b came out 14 %
+  // low, its UGR 0.5 high).
   std::vector<GatherPoint> refined(points.begin(), points.end());
-  for (std::size_t r = 0; r < pointsOf.size(); ++r)
-    for (std::size_t i : pointsOf[r]) refined[i].oracleArea *= std::max(1.0, roomShare[r] * s.epsilon / s.lightEpsilon);
+  for (GatherPoint& p : refined) {
+    const std::size_t r = p.room >= 0 && p.room < rooms ? static_cast<std::size_t>(p.room) : static_cast<std::size_t>(rooms);
+    p.oracleArea *= std::max(1.0, roomShare[r] * s.epsilon / s.lightEpsilon);
+  }
   result.irradiance = gather(refined, cache ? &cache->gather : nullptr);
   result.points = std::move(refined);
   return result;

@@ -244,8 +244,8 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
                                    model.mesh().fallbackRegions, model.mesh().regions.size()));
     std::vector<transport::GatherPoint> gather = gridSamples(result.grids);
     for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
-    // The eyes are no work-plane points: gathered at the base oracle (1-2 % of the reference),
-    // which their background luminance and Ez need, and left out of the light's share probe.
+    // The eyes are no work-plane points: left out of the light's share probe, so that the work
+    // plane's numbers do not depend on where observers stand.
     for (std::size_t r = 0; r < observers.size(); ++r)
       for (const auto& o : observers[r]) gather.push_back({o.eye, o.direction, 1.0, result.grids[r].room, false});
     for (std::size_t r = 0; r < observers.size(); ++r)

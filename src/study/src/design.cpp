@@ -206,6 +206,15 @@ struct RoomSearch {
   // and the UGR of a design of it by that rating, given the design's flux (lightFlux).
   std::vector<detail::GlareModel> glare;
   std::function<double(const detail::GlareModel&, const optimize::DesignResult&, double)> rateGlare;
+  // Per room: whether a forward analysis failed it on glare. Its designs are then rated against
+  // UGR_L less kGlareMargin: the rating was 0.17-0.46 off the next analysis's UGR (docs/glare.md),
+  // and a 99-room building's open-plan office rated 18.8 came out 19.1, which cost the whole
+  // building one more round of search and forward analysis.
+  std::vector<char> failedGlare;
+  static constexpr double kGlareMargin = 0.5;
+  double glareLimit(std::size_t r) const {
+    return glare[r].limit - (r < failedGlare.size() && failedGlare[r] ? kGlareMargin : 0.0);
+  }
 
   // The flux of a design's lights, lm.
   double lightFlux(const optimize::DesignResult& d) const { return flux * d.emittance.cwiseMax(0.0).sum(); }
@@ -287,7 +296,7 @@ struct RoomSearch {
     d.pass = d.lit;
     if (r < glare.size() && !glare[r].observers.empty() && rateGlare) {
       d.ugr = rateGlare(glare[r], d.design, lightFlux(d.design));
-      d.pass = d.lit && *d.ugr <= glare[r].limit;
+      d.pass = d.lit && *d.ugr <= glareLimit(r);
     }
     return d;
   }
@@ -324,9 +333,9 @@ struct RoomSearch {
     } else if (d.u0 < target.u0) {
       why = fmt::format("U0 {:.2f} of {:.2f} (grid points its candidate cells light poorly)", d.u0, target.u0);
     } else if (d.ugr) {
-      why = fmt::format("UGR {:.1f} over {:.0f} by the last analysis's observers (a luminaire of lower luminance "
+      why = fmt::format("UGR {:.1f} over {:.1f} by the last analysis's observers (a luminaire of lower luminance "
                         "is needed)",
-                        *d.ugr, glare[r].limit);
+                        *d.ugr, glareLimit(r));
     }
     if (static_cast<std::size_t>(d.lights) >= cells) why += fmt::format("; all {} candidate cells used", cells);
     return why;
@@ -413,6 +422,7 @@ struct RoomSearch {
   AnalysisResult run(optimize::DesignResult& result) {
     room.assign(start.size(), Room{});
     glare.assign(start.size(), detail::GlareModel{});
+    failedGlare.assign(start.size(), 0);
     std::vector<std::size_t> all;
     for (std::size_t r = 0; r < start.size(); ++r)
       if (start[r] > 0) all.push_back(r);
@@ -484,6 +494,7 @@ struct RoomSearch {
         const auto r = static_cast<std::size_t>(a.room);
         if (r >= room.size() || room[r].lights == 0) continue;
         glare[r] = detail::glareModel(a.glare, lightFlux(room[r].design));
+        if (a.glare.verdict == compliance::Verdict::Fail) failedGlare[r] = 1;
         if (a.pass) continue;
         // Ra is the luminaire's: no count of lights mends it.
         const bool again = compliance::failsOnLight(a) && room[r].lights < most[r];

@@ -215,10 +215,9 @@ struct GatherPoint {
   double oracleArea = 1.0;
   std::int32_t room = -1;      ///< room of the point for culling (−1: no culling)
   /// A point of the work plane, where the standard judges Em and U0: solveAndGatherForLight
-  /// probes these for the share of interreflected light and gathers them finer. Other points
-  /// (a glare observer's eye, whose indirect light gives a background luminance) are gathered
-  /// at oracleArea as given and do not move the refinement: the work plane's numbers do not
-  /// depend on where the observers stand.
+  /// probes these for the share of interreflected light that decides the refinement. Other
+  /// points (a glare observer's eye) are gathered with the refinement of their room and do not
+  /// move it: the work plane's numbers do not depend on where the observers stand.
   bool workPlane = true;
 };
 
@@ -227,7 +226,9 @@ struct GatherPoint {
 /// The walk depends on the points and on which nodes are dark alone, not on the links or the
 /// light: a solution dark at least where this one was gathers the same sums from the weights,
 /// bit for bit, without a ray (a dark node's subtree adds 0 either way: B ≥ 0, and a node's B
-/// is its children's mean). 12 bytes a weight: the 99-room building's 11,113 grid points, 108 MB.
+/// is its children's mean), chunk by chunk: a chunk whose points changed (their oracle, when a
+/// room's share of interreflected light moved) is walked again, the others are summed. 12 bytes
+/// a weight: the 99-room building's 11,113 grid points, 108 MB.
 struct GatherCache {
   struct Chunk {
     std::vector<std::uint32_t> start;  ///< per point of the chunk, into node and weight; one more
@@ -259,9 +260,10 @@ struct LightAdaptiveResult {
 };
 
 /// The links of the last lighting solveAndGatherForLight refined them for, with the shares they
-/// were refined by. A lighting whose rounded shares are the same (the same luminaires, their
-/// outputs scaled by a design's calibration) reuses them: the same links a fresh refinement
-/// would make, without the walk. Holds one refined graph; belongs to one model.
+/// were refined by. A lighting whose rounded shares are each at most these and at least these
+/// over √2 (the same luminaires, their outputs scaled by a design's calibration) reuses them,
+/// and their shares for the gather's oracle: links at least as fine as a fresh refinement would
+/// make, without the walk. Holds one refined graph; belongs to one model.
 struct LightRefinementCache {
   const LinkGraph* base = nullptr;  ///< the graph that was refined (the model's)
   std::vector<double> shares;       ///< the rounded shares it was refined by: per room, then the largest
@@ -277,9 +279,10 @@ struct LightRefinementCache {
 /// Solves on the model's links; from a first gather at up to 64 work-plane points per room, the
 /// share s of interreflected light in each room (90th percentile; `pointDirect` is each point's
 /// direct irradiance, lx), rounded up to a quarter octave; refines the links
-/// (RadiosityModel::refineForLight), solves again and gathers at all points, the work plane's
-/// with their oracle area scaled by s ε / ε_light. What `analyze` reports. With `cache`, a refinement by the same
-/// rounded shares is taken from it, and a new one stored in it.
+/// (RadiosityModel::refineForLight), solves again and gathers at all points with their oracle
+/// area scaled by their room's s ε / ε_light. What `analyze` reports. With `cache`, a
+/// refinement that serves these shares (LightRefinementCache) is taken from it, else a new one
+/// is stored in it.
 LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vector<double> patchDirect,
                                            std::span<const GatherPoint> points, std::span<const double> pointDirect,
                                            Progress& progress, LightRefinementCache* cache = nullptr);
