@@ -477,6 +477,20 @@ TEST_F(TwoRoomScene, DirectLightOfScaledLuminairesComesFromTheKeptParts) {
   turned[0].aim = Vec3(0.3, 0, -1).normalized();
   EXPECT_TRUE(near(patchDirectIrradiance(model, turned, Progress::none(), &cache),
                    patchDirectIrradiance(model, turned, Progress::none())));
+
+  // A lamp added in the archive, first in the list, as a design gives a room more lights: the
+  // office lamps' parts are served (matched by place, not index), the new lamp's are cast.
+  std::vector<Luminaire> added = turned;
+  added.insert(added.begin(), makeLuminaire(photometry::Photometry::isotropic(1500), {5.6, 1.5, 2.2}));
+  const int before = cache.hits;
+  EXPECT_TRUE(near(patchDirectIrradiance(model, added, Progress::none(), &cache),
+                   patchDirectIrradiance(model, added, Progress::none())));
+  EXPECT_GT(cache.hits, before);
+  // The archive's lamp taken out again: the office lamps alone, served.
+  const int withAdded = cache.hits;
+  EXPECT_TRUE(near(patchDirectIrradiance(model, turned, Progress::none(), &cache),
+                   patchDirectIrradiance(model, turned, Progress::none())));
+  EXPECT_GT(cache.hits, withAdded);
 }
 
 TEST_F(TwoRoomScene, AGatherKeptAsWeightsServesASolutionDarkWhereItWasDark) {

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -244,10 +245,27 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
     patchesOf[static_cast<std::size_t>(regions[model.mesh().patchRegion[p]].room + 1)].push_back(p);
   std::vector<std::int32_t> luminaireRoom;
   for (const Luminaire& l : luminaires) luminaireRoom.push_back(model.roomAt(l.position));
-  // With a cache: each luminaire's factor against the cached lighting's (NaN: not a scaled copy).
+  // With a cache: each luminaire's factor against the cached luminaire at its place (NaN: none,
+  // or not a scaled copy), and how many of the cached ones each room had. Matched by place,
+  // not by index: a design that gave one room more lights shifted every later room's, and its
+  // next analysis cast all the direct light anew (16 s at 99 rooms).
   std::vector<double> factor(luminaires.size(), std::numeric_limits<double>::quiet_NaN());
-  if (cache && cache->luminaires.size() == luminaires.size())
-    for (std::size_t j = 0; j < luminaires.size(); ++j) factor[j] = scaleOf(luminaires[j], cache->luminaires[j]);
+  std::map<std::int32_t, std::size_t> cachedIn;
+  if (cache) {
+    std::map<std::array<double, 3>, std::vector<std::size_t>> at;  // place → cached luminaires there, last first
+    for (std::size_t k = cache->luminaires.size(); k-- > 0;) {
+      const Vec3& p = cache->luminaires[k].position;
+      at[{p.x(), p.y(), p.z()}].push_back(k);
+    }
+    for (std::size_t j = 0; j < luminaires.size(); ++j) {
+      const Vec3& p = luminaires[j].position;
+      const auto found = at.find({p.x(), p.y(), p.z()});
+      if (found == at.end() || found->second.empty()) continue;
+      factor[j] = scaleOf(luminaires[j], cache->luminaires[found->second.back()]);
+      found->second.pop_back();  // each cached luminaire matches one
+    }
+    for (std::int32_t r : cache->rooms) ++cachedIn[r];
+  }
   std::map<std::pair<std::int32_t, std::int32_t>, std::vector<double>> parts;
   std::vector<double> patchDirect(patches, 0.0);
   std::size_t done = 0;
@@ -286,7 +304,9 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
       for (const auto& [r, of] : byRoom) {
         const std::pair<std::int32_t, std::int32_t> key{room, r};
         const double f = factor[of.front()];
-        bool scaled = std::isfinite(f);
+        // The same luminaires: as many as the cached lighting had in that room, each a match.
+        const auto had = cachedIn.find(r);
+        bool scaled = std::isfinite(f) && had != cachedIn.end() && had->second == of.size();
         for (std::size_t j : of) scaled = scaled && std::abs(factor[j] - f) <= 1e-12 * std::abs(f);
         const auto kept = cache->parts.find(key);
         std::vector<double> part;
@@ -306,6 +326,7 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
   }
   if (cache) {
     cache->luminaires.assign(luminaires.begin(), luminaires.end());
+    cache->rooms = std::move(luminaireRoom);
     cache->parts = std::move(parts);
   }
   return patchDirect;

@@ -189,12 +189,14 @@ struct RadiositySolution {
 /// calibration), sums those parts scaled instead of casting the rays again.
 struct DirectLightCache {
   std::vector<Luminaire> luminaires;  ///< of the last lighting (their photometries shared)
+  std::vector<std::int32_t> rooms;    ///< the room of each (RadiosityModel::roomAt)
   std::map<std::pair<std::int32_t, std::int32_t>, std::vector<double>> parts;  ///< [patch room, luminaire room]
   int hits = 0;  ///< parts served scaled
 };
 
 /// Direct irradiance per patch in lx (average over its sample points) from the luminaires. With
-/// `cache`, parts whose luminaires are the cached ones scaled by one factor are taken from it.
+/// `cache`, parts whose luminaires are the cached ones (matched by place, in any order) scaled by
+/// one factor are taken from it.
 std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,
                                           Progress& progress, DirectLightCache* cache = nullptr);
 
