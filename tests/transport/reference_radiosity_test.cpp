@@ -46,6 +46,11 @@ double median(std::vector<double> v) {
 
 double maximum(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
 
+std::vector<double> scaled(std::vector<double> v, double f) {
+  for (double& x : v) x *= f;
+  return v;
+}
+
 void record(const std::string& key, double value) {
   ::testing::Test::RecordProperty(key, std::to_string(value));
   std::cout << "  " << key << " = " << value << "\n";
@@ -352,10 +357,6 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopy) {
   // The same lamps 5 % brighter, as a design's calibration makes them: the same rounded shares,
   // so the links come from the cache; a fresh refinement makes the same ones, and the light is
   // 5 % more at every probe (the solve is linear, its stop relative).
-  auto scaled = [](std::vector<double> v, double f) {
-    for (double& x : v) x *= f;
-    return v;
-  };
   const std::vector<double> brighterProbes = scaled(s_probeDirect, 1.05);
   const LightAdaptiveResult again =
       solveAndGatherForLight(model, scaled(direct, 1.05), s_probes, brighterProbes, Progress::none(), &cache);
@@ -387,10 +388,6 @@ TEST_F(TwoRoomScene, KeptLinksServeALightingAtMostHalfAnOctaveCoarser) {
   LightRefinementCache cache;
   const LightAdaptiveResult first = solveAndGatherForLight(model, direct, s_probes, s_probeDirect, Progress::none(), &cache);
   const std::vector<double> shares = cache.shares;
-  auto scaled = [](std::vector<double> v, double f) {
-    for (double& x : v) x *= f;
-    return v;
-  };
   // More direct light at the probes lowers their share of interreflected light. The first factor
   // whose own refinement rounds a share down, by at most half an octave in every room:
   double factor = 0;

@@ -509,8 +509,8 @@ struct RoomSearch {
                       failed.empty() ? "" : "; failing: ", fmt::join(failed, "; ")));
       // A room the operator fails after the refinement is searched again in the next round's
       // sweeps: it does not end the search for the rooms the forward analysis failed (the
-      // 99-room building's three open-plan offices over their UGR_L were left so when one
-      // office's refinement failed by its neighbours' refined light).
+      // 99-room building's three open-plan offices over their UGR_L were left failing because
+      // one room failed by the operator after the refinement, 98 of 99).
       if (todo.empty() || round == 2) break;
     }
     result = assemble();
