@@ -343,7 +343,7 @@ TEST_F(TwoRoomScene, RefinementForTheLightReducesTheWorstError) {
   EXPECT_GT(refined.links, independent.links);
 }
 
-TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopy) {
+TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopyAndLightingsHalfAnOctaveCoarser) {
   RadiositySettings settings;
   settings.patchSize = kKeyPatchSize;
   const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
@@ -372,24 +372,9 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopy) {
     EXPECT_NEAR(again.irradiance[k], fresh.irradiance[k], 1e-5 * fresh.irradiance[k]) << k;
   }
 
-  // Direct light 8 times stronger at the probes leaves under an eighth of the share of
-  // interreflected light: other rounded shares, refined anew and stored.
-  const std::vector<double> shares = cache.shares;
-  solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, 8.0), Progress::none(), &cache);
-  EXPECT_EQ(cache.hits, 1);
-  EXPECT_NE(cache.shares, shares);
-}
-
-TEST_F(TwoRoomScene, KeptLinksServeALightingAtMostHalfAnOctaveCoarser) {
-  RadiositySettings settings;
-  settings.patchSize = kKeyPatchSize;
-  const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
-  const std::vector<double> direct = patchDirectIrradiance(model, s_luminaires, Progress::none());
-  LightRefinementCache cache;
-  const LightAdaptiveResult first = solveAndGatherForLight(model, direct, s_probes, s_probeDirect, Progress::none(), &cache);
-  const std::vector<double> shares = cache.shares;
   // More direct light at the probes lowers their share of interreflected light. The first factor
   // whose own refinement rounds a share down, by at most half an octave in every room:
+  const std::vector<double> shares = cache.shares;
   double factor = 0;
   for (double f : {1.1, 1.2, 1.3, 1.4, 1.5, 1.6}) {
     LightRefinementCache own;
@@ -407,26 +392,28 @@ TEST_F(TwoRoomScene, KeptLinksServeALightingAtMostHalfAnOctaveCoarser) {
   // lighting's interreflected light, bit for bit (the same solution gathered the same way).
   const LightAdaptiveResult served =
       solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, factor), Progress::none(), &cache);
-  EXPECT_EQ(cache.hits, 1);
+  EXPECT_EQ(cache.hits, 2);
   EXPECT_EQ(cache.shares, shares);
-  EXPECT_EQ(cache.gather.hits, 1);
+  EXPECT_EQ(cache.gather.hits, 2);
   EXPECT_EQ(served.refinement.links, first.refinement.links);
   EXPECT_EQ(served.irradiance, first.irradiance);
   // A fresh refinement for it is coarser where the share fell: the light differs by what the
   // finer links resolve.
-  const LightAdaptiveResult fresh =
+  const LightAdaptiveResult coarser =
       solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, factor), Progress::none());
-  EXPECT_LT(fresh.refinement.links, served.refinement.links);
+  EXPECT_LT(coarser.refinement.links, served.refinement.links);
   double worst = 0;
   for (std::size_t k = 0; k < s_probes.size(); ++k)
-    worst = std::max(worst, std::abs(served.irradiance[k] - fresh.irradiance[k]) / fresh.irradiance[k]);
-  record("kept_links_coarser_lighting_difference_max", worst);
+    worst = std::max(worst, std::abs(served.irradiance[k] - coarser.irradiance[k]) / coarser.irradiance[k]);
   record("kept_links_coarser_lighting_factor", factor);
+  record("kept_links_coarser_lighting_difference_max", worst);
   EXPECT_LT(worst, 0.01);
 
-  // Four times the direct light lowers the shares by more than half an octave: refined anew.
-  solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, 4.0), Progress::none(), &cache);
-  EXPECT_EQ(cache.hits, 1);
+  // Direct light 8 times stronger at the probes leaves under an eighth of the share of
+  // interreflected light, more than half an octave less: other rounded shares, refined anew and
+  // stored.
+  solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, 8.0), Progress::none(), &cache);
+  EXPECT_EQ(cache.hits, 2);
   EXPECT_NE(cache.shares, shares);
 }
 
