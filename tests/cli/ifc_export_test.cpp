@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -67,8 +68,16 @@ nlohmann::json layoutFor(const std::string& model, const fs::path& dir, std::siz
   return {{"format", "luxplan-luminaires"}, {"luminaires", luminaires}};
 }
 
-// web-ifc's verdict on an export (tests/ifc_check/check.js), as JSON.
-nlohmann::json webIfc(const fs::path& exported, const std::string& layout, const std::string& original) {
+bool haveWebIfc() { return fs::exists(kChecker / "node_modules/web-ifc") && shell("node --version").exitCode == 0; }
+
+// web-ifc's verdict on an export (tests/ifc_check/check.js), as JSON; none where web-ifc is not
+// installed, which fails the test under CI.
+std::optional<nlohmann::json> webIfc(const fs::path& exported, const std::string& layout, const std::string& original) {
+  if (!haveWebIfc()) {
+    if (std::getenv("CI"))
+      ADD_FAILURE() << "web-ifc is not installed in tests/ifc_check (tools/install-deps.sh installs it)";
+    return std::nullopt;
+  }
   const CliRun run = shell("node " + (kChecker / "check.js").string() + " " + exported.string() + " " +
                            layout + " " + original);
   EXPECT_EQ(run.exitCode, 0) << run.output;
@@ -77,7 +86,18 @@ nlohmann::json webIfc(const fs::path& exported, const std::string& layout, const
   return nlohmann::json::parse(run.output.substr(line, run.output.find('\n', line) - line));
 }
 
-bool haveWebIfc() { return fs::exists(kChecker / "node_modules/web-ifc") && shell("node --version").exitCode == 0; }
+// web-ifc reads the export as `schema` with each of the layout's `fixtures` typed, contained in a
+// storey and placed within 1 mm.
+void expectWebIfcFixtures(const fs::path& exported, const fs::path& layout, const std::string& original,
+                          const std::string& schema, int fixtures) {
+  const std::optional<nlohmann::json> seen = webIfc(exported, layout.string(), original);
+  if (!seen) return;
+  EXPECT_EQ((*seen)["schema"], schema);
+  EXPECT_EQ((*seen)["fixtures"], fixtures);
+  EXPECT_EQ((*seen)["typed"], fixtures);
+  EXPECT_EQ((*seen)["contained"], fixtures);
+  EXPECT_LE((*seen)["max_position_error_mm"].get<double>(), 1.0);
+}
 
 // The exported file analysed alone gives the table the model gives with the layout, and its
 // luminaires come back where they were, aimed and spun as they were, at their flux.
@@ -127,16 +147,7 @@ TEST(IfcExport, FzkHausFixturesAreReadBackByWebIfcAndAnalyseAsTheLayout) {
   EXPECT_EQ(count(exported, "=IFCLIGHTFIXTURETYPE("), 2u);
   EXPECT_TRUE(fs::exists(dir / "sample_05.ldt") && fs::exists(dir / "sample_01.ldt")) << "photometry beside it";
 
-  if (haveWebIfc()) {
-    const nlohmann::json seen = webIfc(dir / "fzk.ifc", (dir / "layout.json").string(), model);
-    EXPECT_EQ(seen["schema"], "IFC4");
-    EXPECT_EQ(seen["fixtures"], 5);
-    EXPECT_EQ(seen["typed"], 5);
-    EXPECT_EQ(seen["contained"], 5);
-    EXPECT_LE(seen["max_position_error_mm"].get<double>(), 1.0);
-  } else if (std::getenv("CI")) {
-    ADD_FAILURE() << "web-ifc is not installed in tests/ifc_check (tools/install-deps.sh installs it)";
-  }
+  expectWebIfcFixtures(dir / "fzk.ifc", dir / "layout.json", model, "IFC4", 5);
   expectRoundTrip(model, dir / "fzk.ifc", dir / "layout.json", dir);
 
   // Exported again onto its own output: the same file; with another layout, its fixtures only.
@@ -195,16 +206,7 @@ TEST(IfcExport, DuplexIfc2x3FixturesAreFlowTerminalsThatRoundTrip) {
   const std::string exported = readText(dir / "duplex.ifc");
   EXPECT_EQ(count(exported, "=IFCLIGHTFIXTURE("), 0u) << "IFC2X3 has no IfcLightFixture";
   EXPECT_EQ(count(exported, "IFCLABEL('RECESSED')"), 2u);
-  if (haveWebIfc()) {
-    const nlohmann::json seen = webIfc(dir / "duplex.ifc", (dir / "layout.json").string(), model);
-    EXPECT_EQ(seen["schema"], "IFC2X3");
-    EXPECT_EQ(seen["fixtures"], 4);
-    EXPECT_EQ(seen["typed"], 4);
-    EXPECT_EQ(seen["contained"], 4);
-    EXPECT_LE(seen["max_position_error_mm"].get<double>(), 1.0);
-  } else if (std::getenv("CI")) {
-    ADD_FAILURE() << "web-ifc is not installed in tests/ifc_check (tools/install-deps.sh installs it)";
-  }
+  expectWebIfcFixtures(dir / "duplex.ifc", dir / "layout.json", model, "IFC2X3", 4);
   expectRoundTrip(model, dir / "duplex.ifc", dir / "layout.json", dir);
 }
 
@@ -217,14 +219,11 @@ TEST(IfcExport, APlanConvertsToIfc4AndReadsBack) {
   const CliRun run = luxplan("convert " + plan + " " + (dir / "apartment.ifc").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("IFC4, 9 rooms, 1 storeys"));
-  if (haveWebIfc()) {
-    const nlohmann::json seen = webIfc(dir / "apartment.ifc", "-", "-");
-    EXPECT_EQ(seen["schema"], "IFC4");
-    EXPECT_EQ(seen["spaces"], 9);
-    EXPECT_EQ(seen["storeys"], 1);
-    EXPECT_GT(seen["entities_written"].get<int>(), 500);
-  } else if (std::getenv("CI")) {
-    ADD_FAILURE() << "web-ifc is not installed in tests/ifc_check (tools/install-deps.sh installs it)";
+  if (const std::optional<nlohmann::json> seen = webIfc(dir / "apartment.ifc", "-", "-")) {
+    EXPECT_EQ((*seen)["schema"], "IFC4");
+    EXPECT_EQ((*seen)["spaces"], 9);
+    EXPECT_EQ((*seen)["storeys"], 1);
+    EXPECT_GT((*seen)["entities_written"].get<int>(), 500);
   }
   ASSERT_EQ(luxplan("info " + plan + " --json " + (dir / "plan.json").string()).exitCode, 0);
   const CliRun info = luxplan("info " + (dir / "apartment.ifc").string() + " --json " + (dir / "ifc.json").string());
