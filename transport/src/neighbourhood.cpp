@@ -65,6 +65,22 @@ Eigen::Map<FloatRows> RowsBuffer::zero(Eigen::Index rows, Eigen::Index cols) {
   return {m_data.data(), rows, cols};
 }
 
+void LocalLinks::build(const Neighbourhood& part) {
+  const RadiosityModel& model = part.index().model();
+  const auto& start = model.adjacencyStart();
+  const auto& adj = model.adjacency();
+  this->start.resize(part.size() + 1);
+  links.clear();
+  for (std::size_t row = 0; row < part.size(); ++row) {
+    this->start[row] = static_cast<std::uint32_t>(links.size());
+    const std::uint32_t n = part.global(row);
+    for (std::uint32_t a = start[n]; a < start[n + 1]; ++a)
+      if (part.contains(adj[a].first))
+        links.emplace_back(static_cast<std::uint32_t>(part.local(adj[a].first)), static_cast<float>(adj[a].second));
+  }
+  this->start[part.size()] = static_cast<std::uint32_t>(links.size());
+}
+
 NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<const FloatRows> direct,
                                         Eigen::Ref<FloatRows> B, NeighbourhoodBuffers& buffers, Progress& progress) {
   const RadiosityModel& model = part.index().model();
@@ -73,8 +89,9 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<co
   LUXPLAN_CHECK(static_cast<std::size_t>(direct.rows()) == part.size());
   const Eigen::Index m = direct.cols();
   const auto rows = static_cast<Eigen::Index>(part.size());
-  const auto& start = model.adjacencyStart();
-  const auto& adj = model.adjacency();
+  buffers.links.build(part);
+  const auto& start = buffers.links.start;
+  const auto& adj = buffers.links.links;
   const std::size_t regions = part.regions().size();
   LUXPLAN_CHECK(B.rows() == rows && B.cols() == m);  // every row is written before it is read
   // The gathered irradiance of one region at a time (a region's tree is its own rows): a
@@ -131,12 +148,9 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<co
         // row expressions cost more than the arithmetic here.
         float* out = irradiance.row(static_cast<Eigen::Index>(row - begin)).data();
         std::fill(out, out + m, 0.0f);
-        const std::uint32_t n = part.global(row);
-        for (std::uint32_t a = start[n]; a < start[n + 1]; ++a) {
-          const std::uint32_t other = adj[a].first;
-          if (!part.contains(other)) continue;  // absorbed: it leaves the neighbourhood
-          const auto w = static_cast<float>(adj[a].second);
-          const float* in = B.row(static_cast<Eigen::Index>(part.local(other))).data();
+        for (std::uint32_t a = start[row]; a < start[row + 1]; ++a) {
+          const float w = adj[a].second;
+          const float* in = B.row(static_cast<Eigen::Index>(adj[a].first)).data();
           for (Eigen::Index c = 0; c < m; ++c) out[c] += w * in[c];
         }
       }

@@ -86,9 +86,19 @@ class RowsBuffer {
   Eigen::Index m_rows = 0, m_cols = 0;
 };
 
+/// The links of a neighbourhood between the nodes it holds, by local row (compressed rows):
+/// what a sweep walks, without the region lookup and the test per link of the whole model's
+/// adjacency.
+struct LocalLinks {
+  std::vector<std::uint32_t> start;                    ///< per local row, then the end
+  std::vector<std::pair<std::uint32_t, float>> links;  ///< (local row, form factor)
+  void build(const Neighbourhood& part);
+};
+
 /// The buffers of one thread's neighbourhood solves.
 struct NeighbourhoodBuffers {
   RowsBuffer direct, radiosity, irradiance;
+  LocalLinks links;
 };
 
 /// A solve's outcome on a neighbourhood.
