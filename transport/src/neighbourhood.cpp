@@ -67,18 +67,18 @@ Eigen::Map<FloatRows> RowsBuffer::zero(Eigen::Index rows, Eigen::Index cols) {
 
 void LocalLinks::build(const Neighbourhood& part) {
   const RadiosityModel& model = part.index().model();
-  const auto& start = model.adjacencyStart();
-  const auto& adj = model.adjacency();
-  this->start.resize(part.size() + 1);
+  const auto& adjacencyStart = model.adjacencyStart();
+  const auto& adjacency = model.adjacency();
+  start.resize(part.size() + 1);
   links.clear();
   for (std::size_t row = 0; row < part.size(); ++row) {
-    this->start[row] = static_cast<std::uint32_t>(links.size());
+    start[row] = static_cast<std::uint32_t>(links.size());
     const std::uint32_t n = part.global(row);
-    for (std::uint32_t a = start[n]; a < start[n + 1]; ++a)
-      if (part.contains(adj[a].first))
-        links.emplace_back(static_cast<std::uint32_t>(part.local(adj[a].first)), static_cast<float>(adj[a].second));
+    for (std::uint32_t a = adjacencyStart[n]; a < adjacencyStart[n + 1]; ++a)
+      if (part.contains(adjacency[a].first))
+        links.emplace_back(static_cast<std::uint32_t>(part.local(adjacency[a].first)), adjacency[a].second);
   }
-  this->start[part.size()] = static_cast<std::uint32_t>(links.size());
+  start[part.size()] = static_cast<std::uint32_t>(links.size());
 }
 
 NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<const FloatRows> direct,
