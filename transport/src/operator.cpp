@@ -226,6 +226,18 @@ TransportOperator::TransportOperator(const RadiosityModel& model, std::vector<Ga
   tbb::combinable<Work> work;
   std::atomic<std::size_t> done{0};
   const std::size_t n = m_candidates.size();
+  // The nodes' sample points for the light links, once for all candidates (stratified anew per
+  // visit, they were a ninth of the apartment's free-mount operator). Held while T is built.
+  const Hierarchy& h = model.hierarchy();
+  const auto perNode = static_cast<std::size_t>(std::max(1, m_settings.nodePoints));
+  std::vector<Vec3> nodePoints(h.nodes().size() * perNode);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, h.nodes().size(), 4096), [&](const tbb::blocked_range<std::size_t>& range) {
+    std::vector<Vec3> points;
+    for (std::size_t q = range.begin(); q != range.end(); ++q) {
+      h.samplePoints(q, static_cast<int>(perNode), points);
+      std::copy(points.begin(), points.end(), nodePoints.begin() + static_cast<std::ptrdiff_t>(q * perNode));
+    }
+  });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8), [&](const tbb::blocked_range<std::size_t>& range) {
     progress.check();
     Work& w = work.local();
@@ -234,7 +246,7 @@ TransportOperator::TransportOperator(const RadiosityModel& model, std::vector<Ga
       const Luminaire lum = m_luminaire.at(m_candidates.positions[c]);
       auto t0 = Clock::now();
       w.lightLinks.clear();
-      lightLinks(lum, m_candidates.room[c], w.lightLinks, w.lightRays);
+      lightLinks(lum, m_candidates.room[c], w.lightLinks, w.lightRays, nodePoints);
       w.links += w.lightLinks.size();
       auto t1 = Clock::now();
       w.lightSeconds += std::chrono::duration<double>(t1 - t0).count();
@@ -530,7 +542,8 @@ void TransportOperator::buildImportance(Progress& progress) {
 }
 
 void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room,
-                                   std::vector<std::pair<std::uint32_t, double>>& links, std::uint64_t& rays) const {
+                                   std::vector<std::pair<std::uint32_t, double>>& links, std::uint64_t& rays,
+                                   std::span<const Vec3> nodePoints) const {
   const RadiosityModel& model = *m_model;
   const Hierarchy& h = model.hierarchy();
   const auto& regions = h.mesh().regions;
@@ -543,22 +556,42 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
   const double omegaMax = m_settings.solidAngle;
   thread_local std::vector<Vec3> points;
   thread_local std::vector<std::uint32_t> stack;
+  thread_local std::vector<Segment> segments;
+  thread_local std::vector<std::uint8_t> blocked;
+  thread_local std::vector<double> falloff;  // per segment: cos θ / r² at its point
   const auto directSamples = std::max(1, model.settings().directSamples);
+  const auto perNode = static_cast<std::size_t>(std::max(1, m_settings.nodePoints));
+  LUXPLAN_CHECK(nodePoints.empty() || nodePoints.size() == h.nodes().size() * perNode);
 
-  // Direct irradiance at surface point y (normal n) lifted off its surface, with visibility.
-  auto irradianceAt = [&](const Vec3& y, const Vec3& n, bool& lit) {
-    const Vec3 d = y - p;
-    const double r2 = d.squaredNorm();
-    lit = false;
-    if (r2 <= 0) return 0.0;
-    const double r = std::sqrt(r2);
-    const Vec3 omega = d / r;
-    const double cosine = -n.dot(omega);
-    if (cosine <= 0 || aim.dot(omega) < cosCutoff) return 0.0;
-    ++rays;
-    if (model.caster().occluded(p, omega, r)) return 0.0;
-    lit = true;
-    return luminaire.photometry->intensity(worldToLocal * omega) * cosine / r2;
+  // Direct irradiance at the points (normal n) lifted off their surface, with visibility: the
+  // sum over them, and how many are lit. Their rays leave the luminaire together (one packet:
+  // they share the traversal).
+  auto irradianceAt = [&](std::span<const Vec3> at, const Vec3& n, int& litCount) {
+    segments.clear();
+    falloff.clear();
+    for (const Vec3& point : at) {
+      const Vec3 y = point + detail::kSurfaceLift * n;
+      const Vec3 d = y - p;
+      const double r2 = d.squaredNorm();
+      if (r2 <= 0) continue;
+      const Vec3 omega = d / std::sqrt(r2);
+      const double cosine = -n.dot(omega);
+      if (cosine <= 0 || aim.dot(omega) < cosCutoff) continue;
+      segments.push_back({p, y});
+      falloff.push_back(cosine / r2);
+    }
+    rays += segments.size();
+    blocked.resize(segments.size());
+    model.caster().occludedBatch(segments, blocked);
+    double sum = 0;
+    litCount = 0;
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      if (blocked[k]) continue;
+      ++litCount;
+      const Vec3 omega = (segments[k].to - p).normalized();
+      sum += luminaire.photometry->intensity(worldToLocal * omega) * falloff[k];
+    }
+    return sum;
   };
 
   for (std::uint32_t r : model.regionsSeenFrom(room)) {
@@ -576,7 +609,9 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
       // lies beyond the cut-off cone: angle(aim, d) > cutoff + α, compared by cosines.
       if (dist > radius) {
         const double sinAlpha = radius / dist, cosAlpha = std::sqrt(1 - sinAlpha * sinAlpha);
-        const bool coneCoversAll = cutoff + std::asin(sinAlpha) >= std::numbers::pi;
+        // cutoff + α ≥ π, with α = asin(sinAlpha) ≤ π/2: only a cut-off past π/2 can, where it
+        // is sin α ≥ sin(π − cutoff).
+        const bool coneCoversAll = cutoff >= std::numbers::pi / 2 && sinAlpha >= sinCutoff;
         if (!coneCoversAll && aim.dot(d) / dist < cosCutoff * cosAlpha - sinCutoff * sinAlpha) continue;
       }
       const bool splittable = !node.isLeaf();
@@ -588,8 +623,7 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
         stack.push_back(static_cast<std::uint32_t>(node.children[1]));
         continue;
       }
-      double sum = 0;
-      int count = 0, litCount = 0;
+      std::span<const Vec3> at;
       if (node.isLeaf()) {
         // The points patchDirectIrradiance() uses, so that a column at solid angle 0 is a
         // forward solve.
@@ -604,15 +638,16 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
           const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
           points.insert(points.end(), {(a + ab + ca) / 3, (ab + b + bc) / 3, (ca + bc + c) / 3, (ab + bc + ca) / 3});
         }
+        at = points;
+      } else if (!nodePoints.empty()) {
+        at = nodePoints.subspan(q * perNode, perNode);
       } else {
         h.samplePoints(q, m_settings.nodePoints, points);
+        at = points;
       }
-      for (const Vec3& y : points) {
-        bool lit = false;
-        sum += irradianceAt(y + detail::kSurfaceLift * region.normal, region.normal, lit);
-        ++count;
-        litCount += lit ? 1 : 0;
-      }
+      const auto count = static_cast<int>(at.size());
+      int litCount = 0;
+      const double sum = irradianceAt(at, region.normal, litCount);
       // A shadow or beam edge across the node: refine while it subtends more than a quarter of
       // the accepted solid angle (an eighth or a sixteenth changed no column by more than
       // 0.01 % on average in the two-room test, at 13 % more rays).

@@ -224,8 +224,10 @@ class TransportOperator {
   /// Room group of a node, sample or candidate: room + 1, 0 for none.
   std::size_t nodeGroup(std::uint32_t node) const;
   /// Light-to-node links of a luminaire: (node, mean direct irradiance on it in lx).
+  /// `nodePoints`, when given: every node's OperatorSettings::nodePoints sample points, node by
+  /// node (what Hierarchy::samplePoints gives; T's columns ask for them millions of times).
   void lightLinks(const Luminaire& luminaire, std::int32_t room, std::vector<std::pair<std::uint32_t, double>>& links,
-                  std::uint64_t& rays) const;
+                  std::uint64_t& rays, std::span<const Vec3> nodePoints = {}) const;
   /// Adds Σ_q W(q, ·) L(q) over `links` into `column`: rows of samples [first, first + size).
   void addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links, Eigen::Ref<Eigen::VectorXd> column,
                    std::size_t first = 0) const;
