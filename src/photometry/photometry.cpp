@@ -27,10 +27,33 @@ bool strictlyAscending(const std::vector<double>& angles) {
 }
 
 // Index i of the interval [angles[i], angles[i+1]] holding `angle` and the fraction within it;
-// `angle` must lie in [angles.front(), angles.back()].
+// `angle` must lie in [angles.front(), angles.back()]. The last i with angles[i] ≤ angle, at
+// most the last interval's.
 std::pair<std::size_t, double> locate(const std::vector<double>& angles, double angle) {
   const auto upper = std::upper_bound(angles.begin() + 1, angles.end() - 1, angle);
   const auto i = static_cast<std::size_t>(upper - angles.begin()) - 1;
+  const double width = angles[i + 1] - angles[i];
+  const double t = std::clamp((angle - angles[i]) / width, 0.0, 1.0);
+  return {i, t};
+}
+
+// Bins per degree of the interval starts (Photometry::m_cStart, m_gammaStart).
+constexpr double kStartBins = 4.0;
+
+// For each bin b of [0, angles.back()], the interval locate() gives at its lower edge b / kStartBins.
+std::vector<std::uint32_t> intervalStarts(const std::vector<double>& angles) {
+  std::vector<std::uint32_t> start(static_cast<std::size_t>(angles.back() * kStartBins) + 1);
+  for (std::size_t b = 0; b < start.size(); ++b)
+    start[b] = static_cast<std::uint32_t>(locate(angles, static_cast<double>(b) / kStartBins).first);
+  return start;
+}
+
+// locate() from the interval of the angle's bin: a step or two forward instead of a search.
+std::pair<std::size_t, double> locateFrom(const std::vector<double>& angles, const std::vector<std::uint32_t>& start,
+                                          double angle) {
+  const auto bin = std::min(start.size() - 1, static_cast<std::size_t>(angle * kStartBins));
+  std::size_t i = start[bin];
+  while (i + 2 < angles.size() && angles[i + 1] <= angle) ++i;
   const double width = angles[i + 1] - angles[i];
   const double t = std::clamp((angle - angles[i]) / width, 0.0, 1.0);
   return {i, t};
@@ -143,6 +166,9 @@ Photometry::Photometry(std::vector<double> cAnglesDeg, std::vector<double> gamma
   }
   m_flux = integrateFlux(m_c, m_gamma, m_candela);
   m_cutoffGamma = computeCutoffGamma();
+  m_cStart = intervalStarts(m_c);
+  m_gammaStart = intervalStarts(m_gamma);
+  m_axial = std::all_of(m_candela.begin(), m_candela.end(), [&](const auto& plane) { return plane == m_candela.front(); });
 }
 
 Photometry Photometry::isotropic(double fluxLm) {
@@ -276,8 +302,8 @@ double Photometry::intensity(double cDeg, double gammaDeg) const {
   if (m_c.empty()) return 0.0;
   const double c = wrapDegrees(cDeg);
   const double gamma = std::clamp(gammaDeg, 0.0, 180.0);
-  const auto [i, u] = locate(m_c, c);
-  const auto [g, v] = locate(m_gamma, gamma);
+  const auto [i, u] = locateFrom(m_c, m_cStart, c);
+  const auto [g, v] = locateFrom(m_gamma, m_gammaStart, gamma);
   const double lower = (1.0 - u) * m_candela[i][g] + u * m_candela[i + 1][g];
   const double upper = (1.0 - u) * m_candela[i][g + 1] + u * m_candela[i + 1][g + 1];
   return (1.0 - v) * lower + v * upper;
@@ -287,6 +313,10 @@ double Photometry::intensity(const Vec3& localDirection) const {
   const double length = localDirection.norm();
   LUXPLAN_CHECK(length > 0.0);
   const double gamma = std::acos(std::clamp(-localDirection.z() / length, -1.0, 1.0)) / kDegToRad;
+  if (m_axial && !m_c.empty()) {  // no C to find: the first plane's γ interpolation
+    const auto [g, v] = locateFrom(m_gamma, m_gammaStart, std::clamp(gamma, 0.0, 180.0));
+    return (1.0 - v) * m_candela.front()[g] + v * m_candela.front()[g + 1];
+  }
   const double c = std::atan2(localDirection.y(), localDirection.x()) / kDegToRad;
   return intensity(c, gamma);
 }

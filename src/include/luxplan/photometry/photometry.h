@@ -147,6 +147,10 @@ class Photometry {
   std::vector<double> m_c;
   std::vector<double> m_gamma;
   std::vector<std::vector<double>> m_candela;
+  // Per quarter degree, the interval of m_c and of m_gamma that holds it (the search for an
+  // angle starts there): intensity() is asked once per lit ray.
+  std::vector<std::uint32_t> m_cStart, m_gammaStart;
+  bool m_axial = false;  ///< every C-plane the same: the intensity depends on γ alone
   Symmetry m_symmetry = Symmetry::Axial;
   Metadata m_metadata;
   double m_flux = 0;
