@@ -82,12 +82,36 @@ std::vector<double> directIlluminance(std::span<const Luminaire> luminaires,
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), kGrain),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       progress.check();
+                      // Luminaire-major inside the block: the rays of one luminaire share an
+                      // origin and head to neighbouring points, traced as packets that walk the
+                      // same part of the BVH together.
+                      struct Pair {
+                        std::size_t point;
+                        Vec3 omega;
+                        double cosine, r2;
+                      };
+                      thread_local std::vector<Pair> pairs;
+                      thread_local std::vector<Segment> segments;
+                      thread_local std::vector<std::uint8_t> blocked;
                       std::uint64_t localRays = 0;
-                      // Luminaire-major inside the block: consecutive rays share an origin and
-                      // head to neighbouring points, so they walk the same part of the BVH.
-                      for (const Emitter& e : emitters)
-                        for (std::size_t i = range.begin(); i != range.end(); ++i)
-                          illuminance[i] += contribution(e, points[i], caster, localRays);
+                      for (const Emitter& e : emitters) {
+                        pairs.clear();
+                        segments.clear();
+                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                          Vec3 omega;
+                          double cosine = 0, r2 = 0;
+                          if (!needsRay(e, points[i], omega, cosine, r2)) continue;
+                          pairs.push_back({i, omega, cosine, r2});
+                          segments.push_back({e.luminaire->position, points[i].position});
+                        }
+                        blocked.resize(segments.size());
+                        caster.occludedBatch(segments, blocked);
+                        localRays += segments.size();
+                        for (std::size_t k = 0; k < pairs.size(); ++k)
+                          if (!blocked[k])
+                            illuminance[pairs[k].point] += e.luminaire->photometry->intensity(e.worldToLocal * pairs[k].omega) *
+                                                           pairs[k].cosine / pairs[k].r2;
+                      }
                       rays += localRays;
                       const std::size_t finished = done += range.size();
                       progress.report("direct light", static_cast<double>(finished) / points.size());
