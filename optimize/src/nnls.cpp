@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -129,8 +130,7 @@ class BoundedLeastSquares {
       : m_cols(A.cols()),
         m_y(VectorXd::Zero(A.cols())),
         m_upper(VectorXd::Constant(A.cols(), std::numeric_limits<double>::infinity())),
-        m_bound(static_cast<std::size_t>(A.cols()), Bound::Lower),
-        m_factor(std::min(A.rows(), A.cols()), A.cols()) {
+        m_bound(static_cast<std::size_t>(A.cols()), Bound::Lower) {
     const Index reducedRows = std::min(A.rows(), A.cols());
     const Eigen::HouseholderQR<MatrixXd> qr(A);
     m_R = qr.matrixQR().topRows(reducedRows).triangularView<Eigen::Upper>();
@@ -148,9 +148,28 @@ class BoundedLeastSquares {
     }
   }
 
+  // The least-squares solution R y = d when it lies inside the box, every variable free: then it
+  // is the bounded problem's solution too (the problem is convex), and the active-set steps that
+  // free the variables one at a time are not needed. A design's lights, each dimmed below its
+  // rated output, are mostly such a problem: the annealing solves two per mutation. False, and
+  // nothing changed, when a variable is pinned, the columns are dependent by kRankTolerance (the
+  // test append() makes, in column order) or the solution leaves the box.
+  bool solveInside() {
+    if (m_R.rows() < m_cols) return false;
+    for (Index j = 0; j < m_cols; ++j)
+      if (m_bound[idx(j)] == Bound::Pinned || !(std::abs(m_R(j, j)) > kRankTolerance)) return false;
+    const VectorXd y = m_R.triangularView<Eigen::Upper>().solve(m_d);
+    for (Index j = 0; j < m_cols; ++j)
+      if (!(y[j] > 0 && y[j] < m_upper[j])) return false;
+    m_y = y;
+    std::fill(m_bound.begin(), m_bound.end(), Bound::Free);
+    return true;
+  }
+
   // Runs the active-set iteration; returns the number of variables freed. `tolerance` is on the
   // unscaled gradient w = Aᵀ(b − A x).
   int solve(double tolerance, int maxIterations) {
+    m_factor.emplace(m_R.rows(), m_cols);
     int iterations = 0;
     // Variables whose freeing made no progress (dependent on the free columns, or rounding);
     // skipped until the next successful step changes the free set.
@@ -209,7 +228,7 @@ class BoundedLeastSquares {
     VectorXd rhs = m_d;
     for (Index j = 0; j < m_cols; ++j)
       if (m_bound[idx(j)] == Bound::Upper) rhs -= m_upper[j] * m_R.col(j);
-    return m_factor.solve(rhs);
+    return m_factor->solve(rhs);
   }
 
   // Frees `entering` and runs Lawson–Hanson's inner loop: solve on the free set; if the solution
@@ -219,7 +238,7 @@ class BoundedLeastSquares {
   // exact arithmetic rules both out (a positive gradient is a correlation of the residual with the
   // part of its column outside the free columns' span).
   bool freeAndStep(Index entering) {
-    if (!m_factor.append(m_R.col(entering))) return false;
+    if (!m_factor->append(m_R.col(entering))) return false;
     const Bound origin = m_bound[idx(entering)];
     m_bound[idx(entering)] = Bound::Free;
     m_free.push_back(entering);
@@ -229,7 +248,7 @@ class BoundedLeastSquares {
         const double moved = z[z.size() - 1];
         const bool intoBox = origin == Bound::Lower ? moved > 0 : moved < m_upper[entering];
         if (!intoBox) {
-          m_factor.remove(m_factor.size() - 1);
+          m_factor->remove(m_factor->size() - 1);
           m_free.pop_back();
           m_bound[idx(entering)] = origin;
           return false;
@@ -279,7 +298,7 @@ class BoundedLeastSquares {
         if (state == Bound::Free && m_y[j] >= m_upper[j]) state = Bound::Upper;
         if (state == Bound::Free) continue;
         m_y[j] = state == Bound::Lower ? 0 : m_upper[j];
-        m_factor.remove(static_cast<Index>(i));
+        m_factor->remove(static_cast<Index>(i));
         m_free.erase(m_free.begin() + static_cast<std::ptrdiff_t>(i));
       }
       if (m_free.empty()) return true;
@@ -294,7 +313,7 @@ class BoundedLeastSquares {
   VectorXd m_upper;       // scaled upper bounds
   std::vector<Bound> m_bound;
   std::vector<Index> m_free;  // the free variables, in the column order of m_factor
-  FreeColumnsQr m_factor;
+  std::optional<FreeColumnsQr> m_factor;  // made by solve(): solveInside() needs none
 };
 
 }  // namespace
@@ -322,7 +341,9 @@ NnlsResult nnls(const MatrixXd& A, const VectorXd& b, const std::optional<Vector
       options.maxIterations > 0 ? options.maxIterations : 3 * static_cast<int>(A.cols());
 
   BoundedLeastSquares problem(A, b, upper);
-  result.iterations = problem.solve(tolerance, maxIterations);
+  // The interior solution frees every variable: only where the cap allows that many.
+  result.iterations = maxIterations >= A.cols() && problem.solveInside() ? static_cast<int>(A.cols())
+                                                                         : problem.solve(tolerance, maxIterations);
   result.x = problem.solution(upper);
 
   // Residual and KKT conditions on A itself, not on the reduced problem.
