@@ -66,6 +66,8 @@ Eigen::Map<FloatRows> RowsBuffer::zero(Eigen::Index rows, Eigen::Index cols) {
 }
 
 void LocalLinks::build(const Neighbourhood& part) {
+  if (part.included() == m_builtFor) return;  // the same rooms number their nodes the same
+  m_builtFor = part.included();
   const RadiosityModel& model = part.index().model();
   const auto& adjacencyStart = model.adjacencyStart();
   const auto& adjacency = model.adjacency();

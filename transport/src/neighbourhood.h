@@ -92,7 +92,12 @@ class RowsBuffer {
 struct LocalLinks {
   std::vector<std::uint32_t> start;                    ///< per local row, then the end
   std::vector<std::pair<std::uint32_t, float>> links;  ///< (local row, form factor)
+  /// Builds them for `part`; kept as they are when they were built for the same rooms (a
+  /// room's later batches mostly solve on the neighbourhood its first batch grew to).
   void build(const Neighbourhood& part);
+
+ private:
+  std::vector<char> m_builtFor;  // Neighbourhood::included() of the last build
 };
 
 /// The buffers of one thread's neighbourhood solves.
