@@ -66,7 +66,9 @@ Eigen::Map<FloatRows> RowsBuffer::zero(Eigen::Index rows, Eigen::Index cols) {
 }
 
 void LocalLinks::build(const Neighbourhood& part) {
-  if (part.included() == m_builtFor) return;  // the same rooms number their nodes the same
+  // The same rooms of the same model number their nodes the same.
+  if (&part.index() == m_builtIndex && part.included() == m_builtFor) return;
+  m_builtIndex = &part.index();
   m_builtFor = part.included();
   const RadiosityModel& model = part.index().model();
   const auto& adjacencyStart = model.adjacencyStart();

@@ -97,7 +97,8 @@ struct LocalLinks {
   void build(const Neighbourhood& part);
 
  private:
-  std::vector<char> m_builtFor;  // Neighbourhood::included() of the last build
+  const NeighbourhoodIndex* m_builtIndex = nullptr;  // the index and Neighbourhood::included()
+  std::vector<char> m_builtFor;                      // of the last build
 };
 
 /// The buffers of one thread's neighbourhood solves.

@@ -7,6 +7,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -558,7 +559,7 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
   thread_local std::vector<std::uint32_t> stack;
   thread_local std::vector<Segment> segments;
   thread_local std::vector<std::uint8_t> blocked;
-  thread_local std::vector<double> falloff;  // per segment: cos θ / r² at its point
+  thread_local std::vector<std::array<double, 2>> falloff;  // per segment: cos θ and r² at its point
   const auto directSamples = std::max(1, model.settings().directSamples);
   const auto perNode = static_cast<std::size_t>(std::max(1, m_settings.nodePoints));
   LUXPLAN_CHECK(nodePoints.empty() || nodePoints.size() == h.nodes().size() * perNode);
@@ -578,7 +579,7 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
       const double cosine = -n.dot(omega);
       if (cosine <= 0 || aim.dot(omega) < cosCutoff) continue;
       segments.push_back({p, y});
-      falloff.push_back(cosine / r2);
+      falloff.push_back({cosine, r2});
     }
     rays += segments.size();
     blocked.resize(segments.size());
@@ -589,7 +590,9 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
       if (blocked[k]) continue;
       ++litCount;
       const Vec3 omega = (segments[k].to - p).normalized();
-      sum += luminaire.photometry->intensity(worldToLocal * omega) * falloff[k];
+      // I cos θ / r², in the order directIlluminance() takes it (a leaf's link is the patch's
+      // direct light of a forward analysis).
+      sum += luminaire.photometry->intensity(worldToLocal * omega) * falloff[k][0] / falloff[k][1];
     }
     return sum;
   };
