@@ -362,6 +362,34 @@ TEST(NnlsClosedForm, RightHandSideInThePositiveConeIsFitExactly) {
   }
 }
 
+// The plain least-squares solution, when it lies strictly inside the box, is the bounded
+// problem's answer (the problem is convex); one just past a bound is not, and the active set
+// must move that variable onto its bound.
+TEST(NnlsClosedForm, LeastSquaresSolutionInsideTheBoxIsTheAnswer) {
+  Random random(21);
+  for (int trial = 0; trial < 50; ++trial) {
+    const MatrixXd A = random.gaussian(60, 10);
+    VectorXd x0(10);
+    for (Index j = 0; j < 10; ++j) x0[j] = random.uniform(0.3, 0.7);
+    const VectorXd b = A * x0 + 0.05 * random.gaussian(60, 1).col(0);  // not in A's range
+    const VectorXd leastSquares = A.colPivHouseholderQr().solve(b);
+    const VectorXd upper = VectorXd::Constant(10, 1.0);
+    ASSERT_TRUE((leastSquares.array() > 0).all() && (leastSquares.array() < 1).all());
+    const NnlsResult inside = nnls(A, b, upper);
+    EXPECT_TRUE(inside.converged);
+    EXPECT_LE((inside.x - leastSquares).norm(), 1e-12 * leastSquares.norm());
+    EXPECT_LE(std::abs(inside.residual - (b - A * leastSquares).norm()), 1e-12 * b.norm());
+    // An upper bound below one variable's least-squares value: that variable ends on it.
+    VectorXd lower = upper;
+    lower[3] = 0.9 * leastSquares[3];
+    const NnlsResult bounded = nnls(A, b, lower);
+    EXPECT_TRUE(bounded.converged);
+    EXPECT_TRUE(satisfiesKkt(A, b, lower, bounded.x));
+    EXPECT_EQ(bounded.x[3], lower[3]);
+    EXPECT_GT(bounded.residual, inside.residual);
+  }
+}
+
 TEST(NnlsClosedForm, UnderdeterminedPositiveConeIsFitExactly) {
   Random random(8);
   for (int trial = 0; trial < 50; ++trial) {
