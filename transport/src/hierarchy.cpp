@@ -29,20 +29,29 @@ Hierarchy::Hierarchy(const PatchMesh& mesh) : m_mesh(&mesh) {
   m_cumulativeArea.assign(m_order.size() + 1, 0.0);
   for (std::size_t k = 0; k < m_order.size(); ++k) m_cumulativeArea[k + 1] = m_cumulativeArea[k] + m_patchArea[m_order[k]];
   // Sample points at the cached counts: link building asks for them a few million times (the
-  // apartment: 15 % of its time went to the search and the triangle lookups).
-  m_cachedOffsets.reserve(m_nodes.size() * kCachedPerNode);
-  std::vector<Vec3> points;
+  // apartment: 15 % of its time went to the search and the triangle lookups). Only for nodes
+  // of several patches: a leaf's points are three vertices and the pattern, as cheap to make as
+  // to copy, and leaves are half the nodes (the 99-room building's cache 358 → 179 MB).
+  m_cacheSlot.assign(m_nodes.size(), kNoSlot);
+  std::uint32_t slots = 0;
   for (std::size_t n = 0; n < m_nodes.size(); ++n)
+    if (!m_nodes[n].isLeaf()) m_cacheSlot[n] = slots++;
+  m_cachedOffsets.reserve(std::size_t{slots} * kCachedPerNode);
+  std::vector<Vec3> points;
+  for (std::size_t n = 0; n < m_nodes.size(); ++n) {
+    if (m_cacheSlot[n] == kNoSlot) continue;
     for (int count : kCachedCounts) {
       stratifiedPoints(n, count, points);
       for (const Vec3& p : points) m_cachedOffsets.push_back((p - m_nodes[n].centroid).cast<float>());
     }
+  }
 }
 
 std::size_t Hierarchy::memoryBytes() const {
   return m_nodes.size() * sizeof(HierarchyNode) + (m_order.size() + m_leafOfPatch.size() + m_roots.size()) * 4 +
          (m_patchArea.size() + m_cumulativeArea.size()) * sizeof(double) +
-         m_patchCentroid.size() * sizeof(Vec3) + m_cachedOffsets.size() * sizeof(Eigen::Vector3f);
+         m_patchCentroid.size() * sizeof(Vec3) + m_cachedOffsets.size() * sizeof(Eigen::Vector3f) +
+         m_cacheSlot.size() * sizeof(std::uint32_t);
 }
 
 std::uint32_t Hierarchy::build(std::uint32_t region, std::uint32_t first, std::uint32_t count, std::int32_t parent) {
@@ -87,10 +96,18 @@ std::uint32_t Hierarchy::build(std::uint32_t region, std::uint32_t first, std::u
 }
 
 void Hierarchy::samplePoints(std::size_t node, int count, std::vector<Vec3>& points) const {
-  std::size_t offset = node * kCachedPerNode;
+  const bool cachedCount = std::find(kCachedCounts.begin(), kCachedCounts.end(), count) != kCachedCounts.end();
+  const Vec3& centroid = m_nodes[node].centroid;
+  if (cachedCount && m_cacheSlot[node] == kNoSlot) {
+    // A leaf: its points made afresh, rounded as the cache rounds them (the same points, to
+    // the bit, as when leaves were cached).
+    stratifiedPoints(node, count, points);
+    for (Vec3& p : points) p = centroid + (p - centroid).cast<float>().cast<double>();
+    return;
+  }
+  std::size_t offset = std::size_t{m_cacheSlot[node]} * kCachedPerNode;
   for (int cached : kCachedCounts) {
     if (count == cached) {
-      const Vec3& centroid = m_nodes[node].centroid;
       points.resize(static_cast<std::size_t>(cached));
       for (std::size_t k = 0; k < points.size(); ++k) points[k] = centroid + m_cachedOffsets[offset + k].cast<double>();
       return;

@@ -47,7 +47,7 @@ class Hierarchy {
 
   /// `count` points spread over the node's patches in proportion to area (stratified, fixed
   /// pattern, so results are reproducible), m. The counts links and gathers ask for most
-  /// (kCachedCounts) are computed once per node and copied.
+  /// (kCachedCounts) are computed once per node of several patches and copied.
   void samplePoints(std::size_t node, int count, std::vector<Vec3>& points) const;
   static constexpr std::array<int, 2> kCachedCounts{8, 16};
 
@@ -65,9 +65,12 @@ class Hierarchy {
   std::vector<double> m_patchArea;
   std::vector<Vec3> m_patchCentroid;
   std::vector<double> m_cumulativeArea;  // over m_order, one longer
-  // Per node, the points of samplePoints for each of kCachedCounts, one after the other, as
-  // single-precision offsets from the node's centroid (exact to 1e-7 of the node's size).
+  // Per node of several patches, the points of samplePoints for each of kCachedCounts, one
+  // after the other, as single-precision offsets from the node's centroid (exact to 1e-7 of
+  // the node's size); m_cacheSlot[node] is the node's place among them, kNoSlot for a leaf.
   std::vector<Eigen::Vector3f> m_cachedOffsets;
+  std::vector<std::uint32_t> m_cacheSlot;
+  static constexpr std::uint32_t kNoSlot = ~std::uint32_t{0};
   static constexpr int kCachedPerNode = [] {
     int n = 0;
     for (int count : kCachedCounts) n += count;
