@@ -75,12 +75,15 @@ void LocalLinks::build(const Neighbourhood& part) {
   const auto& adjacency = model.adjacency();
   start.resize(part.size() + 1);
   links.clear();
+  outside.clear();
   for (std::size_t row = 0; row < part.size(); ++row) {
     start[row] = static_cast<std::uint32_t>(links.size());
     const std::uint32_t n = part.global(row);
     for (std::uint32_t a = adjacencyStart[n]; a < adjacencyStart[n + 1]; ++a)
       if (part.contains(adjacency[a].first))
         links.emplace_back(static_cast<std::uint32_t>(part.local(adjacency[a].first)), adjacency[a].second);
+      else
+        outside.emplace_back(static_cast<std::uint32_t>(row), a);
   }
   start[part.size()] = static_cast<std::uint32_t>(links.size());
 }
@@ -185,10 +188,10 @@ double Leaving::mostShare() const {
   return most;
 }
 
-Leaving measureLeaving(const Neighbourhood& part, Eigen::Ref<const FloatRows> B, const std::vector<char>& watched) {
+Leaving measureLeaving(const Neighbourhood& part, const LocalLinks& links, Eigen::Ref<const FloatRows> B,
+                       const std::vector<char>& watched) {
   const NeighbourhoodIndex& index = part.index();
   const Hierarchy& h = index.model().hierarchy();
-  const auto& start = index.model().adjacencyStart();
   const auto& adj = index.model().adjacency();
   const auto m = static_cast<std::size_t>(B.cols());
   const std::size_t groups = index.groups();
@@ -210,23 +213,22 @@ Leaving measureLeaving(const Neighbourhood& part, Eigen::Ref<const FloatRows> B,
     }
   }
   auto denominator = [&](std::size_t g, std::size_t j) { return std::max(own[g * m + j], kLeavingFloor * out.inside[j]); };
-  for (std::size_t row = 0; row < part.size(); ++row) {
+  // Only the links that leave, in the order of rows and adjacency as the model holds them.
+  LUXPLAN_CHECK(links.start.size() == part.size() + 1);
+  for (const auto& [row, a] : links.outside) {
     const std::uint32_t n = part.global(row);
     const std::size_t g = index.groupOfNode(n);
     const double area = h.node(n).area;
-    for (std::uint32_t a = start[n]; a < start[n + 1]; ++a) {
-      const std::uint32_t other = adj[a].first;
-      if (part.contains(other)) continue;
-      const double weight = area * adj[a].second * h.node(other).reflectance;
-      double share = 0;
-      for (std::size_t j = 0; j < m; ++j) {
-        const double w = weight * std::abs(B(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(j)));
-        out.leaving[j] += w;
-        leaked[g * m + j] += w;
-        if (watched[g] && denominator(g, j) > 0) share += w / denominator(g, j);
-      }
-      out.byGroup[index.groupOfNode(other)] += share;
+    const std::uint32_t other = adj[a].first;
+    const double weight = area * adj[a].second * h.node(other).reflectance;
+    double share = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      const double w = weight * std::abs(B(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(j)));
+      out.leaving[j] += w;
+      leaked[g * m + j] += w;
+      if (watched[g] && denominator(g, j) > 0) share += w / denominator(g, j);
     }
+    out.byGroup[index.groupOfNode(other)] += share;
   }
   for (std::size_t g = 0; g < groups; ++g)
     if (watched[g])

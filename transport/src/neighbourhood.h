@@ -92,6 +92,9 @@ class RowsBuffer {
 struct LocalLinks {
   std::vector<std::uint32_t> start;                    ///< per local row, then the end
   std::vector<std::pair<std::uint32_t, float>> links;  ///< (local row, form factor)
+  /// The links from a node inside to a node outside, (local row, index into the model's
+  /// adjacency), by row: what measureLeaving() walks.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> outside;
   /// Builds them for `part`; kept as they are when they were built for the same rooms (a
   /// room's later batches mostly solve on the neighbourhood its first batch grew to).
   void build(const Neighbourhood& part);
@@ -141,6 +144,8 @@ struct Leaving {
 inline constexpr double kLeavingFloor = 1e-3;
 /// `watched[g]`: the groups whose leaks count in mostWatchedShare and byGroup (those whose
 /// importance is stored: an error there is an error of the operator).
-Leaving measureLeaving(const Neighbourhood& part, Eigen::Ref<const FloatRows> B, const std::vector<char>& watched);
+/// `links` are the neighbourhood's (LocalLinks::build(part)).
+Leaving measureLeaving(const Neighbourhood& part, const LocalLinks& links, Eigen::Ref<const FloatRows> B,
+                       const std::vector<char>& watched);
 
 }  // namespace luxplan::transport

@@ -440,7 +440,7 @@ void TransportOperator::buildImportance(Progress& progress) {
       Eigen::Map<FloatRows> radiosity = buffers.radiosity.zero(rows, m);
       const NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, radiosity, buffers, progress);
       iterations += solution.iterations;
-      leaving = measureLeaving(*part, radiosity, m_interact[sampleGroup]);
+      leaving = measureLeaving(*part, buffers.links, radiosity, m_interact[sampleGroup]);
       if (bound <= 0 || leaving.mostWatchedShare <= bound || round >= kNeighbourhoodRounds) break;
       // Grow by the rooms outside that receive the most from the stored rooms: every one that
       // receives at least kGrowShare of what the first receives.
