@@ -89,7 +89,8 @@ void LocalLinks::build(const Neighbourhood& part) {
 }
 
 NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<const FloatRows> direct,
-                                        Eigen::Ref<FloatRows> B, NeighbourhoodBuffers& buffers, Progress& progress) {
+                                        Eigen::Ref<FloatRows> B, NeighbourhoodBuffers& buffers, Progress& progress,
+                                        const SweepOptions& options) {
   const RadiosityModel& model = part.index().model();
   const Hierarchy& h = model.hierarchy();
   LUXPLAN_CHECK(model.hasLinks());
@@ -137,9 +138,12 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<co
     }
     return p;
   };
-  for (std::size_t k = 0; k < regions; ++k) pushPullRegion(k);  // the irradiance still zero: B from the direct light
+  // The irradiance still zero: B from the direct light, unless the sweeps go on from B.
+  if (!options.fromB)
+    for (std::size_t k = 0; k < regions; ++k) pushPullRegion(k);
   Eigen::VectorXd previous = power();
   const RadiositySettings& s = model.settings();
+  const double tolerance = options.tolerance > 0 ? options.tolerance : s.tolerance;
   NeighbourhoodSolve solution;
   FloatRows previousRows;
   constexpr auto kOmega = static_cast<float>(kOverRelaxation);
@@ -171,7 +175,7 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<co
       if (next[j] > 0) solution.residual = std::max(solution.residual, std::abs(next[j] - previous[j]) / next[j]);
     solution.iterations = it;
     previous = next;
-    if (solution.residual < s.tolerance) {
+    if (solution.residual < tolerance) {
       solution.converged = true;
       break;
     }

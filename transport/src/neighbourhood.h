@@ -123,8 +123,17 @@ struct NeighbourhoodSolve {
 /// to nodes outside contribute nothing. `B` (local rows × m) receives the radiosity, lm/m².
 /// Converged when every column's power changes by less than the model's tolerance.
 /// `buffers.irradiance` holds one region's gathered irradiance at a time.
+///
+/// `options.tolerance` > 0 stops at that relative change instead of the model's;
+/// `options.fromB` sweeps on from the radiosity `B` holds (a solve on the same neighbourhood
+/// stopped earlier) instead of starting from the direct light.
+struct SweepOptions {
+  double tolerance = 0;
+  bool fromB = false;
+};
 NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<const FloatRows> direct,
-                                        Eigen::Ref<FloatRows> B, NeighbourhoodBuffers& buffers, Progress& progress);
+                                        Eigen::Ref<FloatRows> B, NeighbourhoodBuffers& buffers, Progress& progress,
+                                        const SweepOptions& options = {});
 
 /// What leaves a neighbourhood in one bounce from a solution B on it, in the measure of W = A B
 /// (what the nodes outside would receive and reflect): over links (q inside, o outside),

@@ -74,6 +74,9 @@ constexpr int kNeighbourhoodRounds = 8;
 // At 1e-3 the importance took 31.5 s against 65.2 s (the whole storey at once: 45.7 s), the
 // office floor's 25.3 s against 44.1 s, with the same bound met (bench/locality_bench).
 constexpr double kGrowShare = 1e-3;
+// The relative change of power at which a batch's first sweeps stop to test whether its
+// neighbourhood must grow (the sweeps go on to the model's tolerance if it need not).
+constexpr double kGrowthTolerance = 3e-3;
 
 // Splits `nodes` (reordering them) into clusters; appends their sizes.
 void clusterNodes(const Hierarchy& h, std::span<std::uint32_t> nodes, std::vector<std::size_t>& sizes) {
@@ -438,9 +441,22 @@ void TransportOperator::buildImportance(Progress& progress) {
           direct.row(static_cast<Eigen::Index>(row)) += direct.row(static_cast<Eigen::Index>(part->local(static_cast<std::uint32_t>(parent))));
       }
       Eigen::Map<FloatRows> radiosity = buffers.radiosity.zero(rows, m);
-      const NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, radiosity, buffers, progress);
+      // First to a loose tolerance: enough to see whether the neighbourhood must grow (most
+      // first batches of a room do, and the sweeps to full tolerance on the rooms they then
+      // leave behind were lost). If it need not, the sweeps go on to the model's tolerance and
+      // the test is made again on the converged importance, so a neighbourhood stops growing
+      // only on that test, as before.
+      const bool loose = bound > 0 && round < kNeighbourhoodRounds;
+      SweepOptions sweep;
+      if (loose) sweep.tolerance = kGrowthTolerance;
+      NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, radiosity, buffers, progress, sweep);
       iterations += solution.iterations;
       leaving = measureLeaving(*part, buffers.links, radiosity, m_interact[sampleGroup]);
+      if (loose && leaving.mostWatchedShare <= bound) {
+        solution = solveOnNeighbourhood(*part, direct, radiosity, buffers, progress, SweepOptions{0, true});
+        iterations += solution.iterations;
+        leaving = measureLeaving(*part, buffers.links, radiosity, m_interact[sampleGroup]);
+      }
       if (bound <= 0 || leaving.mostWatchedShare <= bound || round >= kNeighbourhoodRounds) break;
       // Grow by the rooms outside that receive the most from the stored rooms: every one that
       // receives at least kGrowShare of what the first receives.
