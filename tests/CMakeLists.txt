@@ -71,8 +71,10 @@ luxplan_add_test_binary(transport_tests
     transport/operator_file_test.cpp
     transport/operator_test.cpp
     transport/low_rank_builder_test.cpp
+    transport/neighbourhood_test.cpp
   LIBS luxplan::transport)
-# The low-rank builder's test reaches the transport's private headers (transport/src/*.h).
+# The low-rank builder's and the neighbourhood's tests reach the transport's private headers
+# (transport/src/*.h).
 target_include_directories(transport_tests PRIVATE "${PROJECT_SOURCE_DIR}/transport/src")
 
 luxplan_add_test_binary(cli_tests

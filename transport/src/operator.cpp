@@ -452,11 +452,16 @@ void TransportOperator::buildImportance(Progress& progress) {
       NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, radiosity, buffers, progress, sweep);
       iterations += solution.iterations;
       leaving = measureLeaving(*part, buffers.links, radiosity, m_interact[sampleGroup]);
-      if (loose && leaving.mostWatchedShare <= bound) {
+      // To the model's tolerance, from the loose solution: before it is kept.
+      bool converged = !loose;
+      auto converge = [&] {
+        if (converged) return;
+        converged = true;
         solution = solveOnNeighbourhood(*part, direct, radiosity, buffers, progress, SweepOptions{0, true});
         iterations += solution.iterations;
         leaving = measureLeaving(*part, buffers.links, radiosity, m_interact[sampleGroup]);
-      }
+      };
+      if (leaving.mostWatchedShare <= bound) converge();
       if (bound <= 0 || leaving.mostWatchedShare <= bound || round >= kNeighbourhoodRounds) break;
       // Grow by the rooms outside that receive the most from the stored rooms: every one that
       // receives at least kGrowShare of what the first receives.
@@ -464,7 +469,10 @@ void TransportOperator::buildImportance(Progress& progress) {
       for (std::size_t grp = 0; grp < groups; ++grp)
         if (!included[grp] && leaving.byGroup[grp] > 0 && (top == groups || leaving.byGroup[grp] > leaving.byGroup[top]))
           top = grp;
-      if (top == groups) break;
+      if (top == groups) {
+        converge();
+        break;
+      }
       for (std::size_t grp = 0; grp < groups; ++grp)
         if (!included[grp] && leaving.byGroup[grp] >= kGrowShare * leaving.byGroup[top]) included[grp] = 1;
       // The grown neighbourhood is solved from the start: started from this solution, the
