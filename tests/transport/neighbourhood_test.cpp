@@ -25,10 +25,12 @@ class ApartmentNeighbourhood : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     Diagnostics diagnostics;
-    s_scene = std::make_unique<Scene>(
-        io::readPlan(std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/apartment/apartment.plan.json", diagnostics));
+    s_scene = std::make_unique<Scene>(io::readPlan(
+        std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/apartment/apartment.plan.json",
+        diagnostics));
     s_caster = std::make_unique<RayCaster>(*s_scene);
-    s_model = std::make_unique<RadiosityModel>(*s_scene, *s_caster, RadiositySettings{}, Progress::none());
+    s_model = std::make_unique<RadiosityModel>(*s_scene, *s_caster, RadiositySettings{},
+                                               Progress::none());
     std::int32_t rooms = 0;
     for (const PatchRegion& r : s_model->mesh().regions) rooms = std::max(rooms, r.room + 1);
     s_index = std::make_unique<NeighbourhoodIndex>(*s_model, static_cast<std::size_t>(rooms) + 1);
@@ -47,7 +49,8 @@ class ApartmentNeighbourhood : public ::testing::Test {
     FloatRows direct = FloatRows::Zero(static_cast<Eigen::Index>(part.size()), 4);
     for (std::size_t k = 0; k < 4 && k < part.regions().size(); ++k)
       for (std::size_t row = part.regionBegin(k); row < part.regionBegin(k + 1); ++row)
-        if (h.node(part.global(row)).isLeaf()) direct(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(k)) = 100;
+        if (h.node(part.global(row)).isLeaf())
+          direct(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(k)) = 100;
     return direct;
   }
 
@@ -57,20 +60,16 @@ class ApartmentNeighbourhood : public ::testing::Test {
     Eigen::VectorXd p = Eigen::VectorXd::Zero(B.cols());
     for (std::size_t row = 0; row < part.size(); ++row)
       if (h.node(part.global(row)).isLeaf())
-        p += h.node(part.global(row)).area * B.row(static_cast<Eigen::Index>(row)).transpose().cast<double>();
+        p += h.node(part.global(row)).area *
+             B.row(static_cast<Eigen::Index>(row)).transpose().cast<double>();
     return p;
   }
 
-  static std::unique_ptr<Scene> s_scene;
-  static std::unique_ptr<RayCaster> s_caster;
-  static std::unique_ptr<RadiosityModel> s_model;
-  static std::unique_ptr<NeighbourhoodIndex> s_index;
+  inline static std::unique_ptr<Scene> s_scene;
+  inline static std::unique_ptr<RayCaster> s_caster;
+  inline static std::unique_ptr<RadiosityModel> s_model;
+  inline static std::unique_ptr<NeighbourhoodIndex> s_index;
 };
-
-std::unique_ptr<Scene> ApartmentNeighbourhood::s_scene;
-std::unique_ptr<RayCaster> ApartmentNeighbourhood::s_caster;
-std::unique_ptr<RadiosityModel> ApartmentNeighbourhood::s_model;
-std::unique_ptr<NeighbourhoodIndex> ApartmentNeighbourhood::s_index;
 
 TEST_F(ApartmentNeighbourhood, SweepsTakenUpFromALooseSolveReachTheConvergedSolution) {
   const Neighbourhood part(*s_index, std::vector<char>(s_index->groups(), 1));
@@ -79,14 +78,18 @@ TEST_F(ApartmentNeighbourhood, SweepsTakenUpFromALooseSolveReachTheConvergedSolu
   NeighbourhoodBuffers buffers;
   // The reference: swept far past the model's tolerance.
   FloatRows exact(rows, 4);
-  const NeighbourhoodSolve tight = solveOnNeighbourhood(part, direct, exact, buffers, Progress::none(), {1e-7, false});
+  const NeighbourhoodSolve tight =
+      solveOnNeighbourhood(part, direct, exact, buffers, Progress::none(), {1e-7, false});
   ASSERT_TRUE(tight.converged);
   FloatRows full(rows, 4);
-  const NeighbourhoodSolve once = solveOnNeighbourhood(part, direct, full, buffers, Progress::none());
+  const NeighbourhoodSolve once =
+      solveOnNeighbourhood(part, direct, full, buffers, Progress::none());
   FloatRows taken(rows, 4);
-  const NeighbourhoodSolve loose = solveOnNeighbourhood(part, direct, taken, buffers, Progress::none(), {3e-3, false});
+  const NeighbourhoodSolve loose =
+      solveOnNeighbourhood(part, direct, taken, buffers, Progress::none(), {3e-3, false});
   const FloatRows looseOnly = taken;
-  const NeighbourhoodSolve rest = solveOnNeighbourhood(part, direct, taken, buffers, Progress::none(), {0, true});
+  const NeighbourhoodSolve rest =
+      solveOnNeighbourhood(part, direct, taken, buffers, Progress::none(), {0, true});
   ASSERT_TRUE(once.converged && loose.converged && rest.converged);
   EXPECT_LT(loose.iterations, once.iterations);
   EXPECT_GE(rest.iterations, 1);
