@@ -38,6 +38,11 @@ bool needsRay(const Emitter& e, const SamplePoint& point, Vec3& omega, double& c
   return cosine > 0 && e.aim.dot(omega) >= e.cutoffCosine;
 }
 
+// I cos θ / r² of a pair that needsRay() accepted and a ray found unblocked.
+double litIlluminance(const Emitter& e, const Vec3& omega, double cosine, double r2) {
+  return e.luminaire->photometry->intensity(e.worldToLocal * omega) * cosine / r2;
+}
+
 // Direct illuminance at one point from one emitter; counts the ray it casts. The cheap tests
 // come first, then visibility; the intensity table is read only for visible pairs.
 double contribution(const Emitter& e, const SamplePoint& point, const RayCaster& caster, std::uint64_t& rays) {
@@ -46,7 +51,7 @@ double contribution(const Emitter& e, const SamplePoint& point, const RayCaster&
   if (!needsRay(e, point, omega, cosine, r2)) return 0;
   ++rays;
   if (caster.occluded(e.luminaire->position, omega, std::sqrt(r2))) return 0;
-  return e.luminaire->photometry->intensity(e.worldToLocal * omega) * cosine / r2;
+  return litIlluminance(e, omega, cosine, r2);
 }
 
 }  // namespace
@@ -109,8 +114,7 @@ std::vector<double> directIlluminance(std::span<const Luminaire> luminaires,
                         localRays += segments.size();
                         for (std::size_t k = 0; k < pairs.size(); ++k)
                           if (!blocked[k])
-                            illuminance[pairs[k].point] += e.luminaire->photometry->intensity(e.worldToLocal * pairs[k].omega) *
-                                                           pairs[k].cosine / pairs[k].r2;
+                            illuminance[pairs[k].point] += litIlluminance(e, pairs[k].omega, pairs[k].cosine, pairs[k].r2);
                       }
                       rays += localRays;
                       const std::size_t finished = done += range.size();

@@ -7,7 +7,6 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -583,7 +582,12 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
   thread_local std::vector<std::uint32_t> stack;
   thread_local std::vector<Segment> segments;
   thread_local std::vector<std::uint8_t> blocked;
-  thread_local std::vector<std::array<double, 2>> falloff;  // per segment: cos θ and r² at its point
+  // Per segment: the unit direction from the luminaire, cos θ and r² at its point.
+  struct Falloff {
+    Vec3 omega;
+    double cosine, r2;
+  };
+  thread_local std::vector<Falloff> falloff;
   const auto directSamples = std::max(1, model.settings().directSamples);
   const auto perNode = static_cast<std::size_t>(std::max(1, m_settings.nodePoints));
   LUXPLAN_CHECK(nodePoints.empty() || nodePoints.size() == h.nodes().size() * perNode);
@@ -603,7 +607,7 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
       const double cosine = -n.dot(omega);
       if (cosine <= 0 || aim.dot(omega) < cosCutoff) continue;
       segments.push_back({p, y});
-      falloff.push_back({cosine, r2});
+      falloff.push_back({omega, cosine, r2});
     }
     rays += segments.size();
     blocked.resize(segments.size());
@@ -613,10 +617,10 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
     for (std::size_t k = 0; k < segments.size(); ++k) {
       if (blocked[k]) continue;
       ++litCount;
-      const Vec3 omega = (segments[k].to - p).normalized();
       // I cos θ / r², in the order directIlluminance() takes it (a leaf's link is the patch's
       // direct light of a forward analysis).
-      sum += luminaire.photometry->intensity(worldToLocal * omega) * falloff[k][0] / falloff[k][1];
+      const Falloff& f = falloff[k];
+      sum += luminaire.photometry->intensity(worldToLocal * f.omega) * f.cosine / f.r2;
     }
     return sum;
   };
