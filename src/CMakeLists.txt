@@ -18,6 +18,7 @@ add_library(luxplan_core
   core/error.cpp
   core/geometry.cpp
   core/memory.cpp
+  core/aside_file.cpp
   core/progress.cpp
   core/scene.cpp
   core/text.cpp

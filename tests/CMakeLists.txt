@@ -41,6 +41,7 @@ luxplan_add_test_binary(core_tests
     core/ifc_step_test.cpp
     core/ifc_reader_test.cpp
     core/memory_test.cpp
+    core/aside_file_test.cpp
   LIBS luxplan::core
   LABELS reader)
 # The IFC tests reach the reader's private layers (src/io/ifc/*.h).

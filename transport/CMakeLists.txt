@@ -20,6 +20,8 @@ add_library(luxplan_transport
   src/neighbourhood.cpp
   src/near_candidates.cpp
   src/operator.cpp
+  src/operator_aside.cpp
+  src/light_cache_aside.cpp
 )
 add_library(luxplan::transport ALIAS luxplan_transport)
 target_include_directories(luxplan_transport PUBLIC

@@ -650,12 +650,18 @@ constexpr double kMostUniformityLift = 2;
 
 int scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings,
                    const Eigen::VectorXd& background) {
+  if (result.emittance.size() == 0) return 0;
+  return scaleToTargets(op, op.evaluate(result.positions), result, settings, background);
+}
+
+int scaleToTargets(const transport::TransportOperator& op, const Eigen::MatrixXd& columns, DesignResult& result,
+                   const DesignSettings& settings, const Eigen::VectorXd& background) {
   const Eigen::Index k = result.emittance.size();
   if (k == 0) return 0;
   if (background.size() != 0 && static_cast<std::size_t>(background.size()) != op.samples().size())
     throw Error("inverse design", "the background has " + std::to_string(background.size()) + " values for " +
                                       std::to_string(op.samples().size()) + " samples");
-  const Eigen::MatrixXd columns = op.evaluate(result.positions);
+  LUXPLAN_CHECK(columns.cols() == k && static_cast<std::size_t>(columns.rows()) == op.samples().size());
   auto total = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
     return background.size() != 0 ? Eigen::VectorXd(columns * x + background) : Eigen::VectorXd(columns * x);
   };

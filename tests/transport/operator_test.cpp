@@ -380,6 +380,56 @@ TEST_F(OperatorScene, LowRankImportanceStaysWithinItsTolerance) {
 namespace luxplan::transport {
 namespace {
 
+TEST_F(OperatorScene, ImportanceSetAsideComesBackBitForBit) {
+  // W (dense blocks and low-rank bases and coefficients: the default tolerance keeps both) goes
+  // to an unnamed file and its memory is freed; T stays; read back, evaluate() and importance()
+  // give exactly what they gave before.
+  TransportOperator op = build(0.02);
+  ASSERT_GE(op.stats().lowRankBlocks, 1u);
+  const std::vector<Vec3> positions{Vec3(1.13, 1.41, 2.5), Vec3(5.02, 1.77, 2.5), Vec3(0.9, 1.0, 2.5)};
+  const Eigen::MatrixXd before = op.evaluate(positions);
+  const Eigen::VectorXd importanceBefore = op.importance(s_samples.size() - 1);
+  const std::size_t bytes = op.importanceBytes();
+  EXPECT_EQ(bytes, sizeof(float) * op.stats().importanceEntries);
+  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(s_candidates.size()), 0.5, 1.5);
+  const Eigen::VectorXd product = op.apply(x);
+
+  // Where no file can be made (the directory would be below a file), W stays and says why.
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "luxplan" /
+                                    ("ImportanceAside-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "a-file") << "x";
+  const std::filesystem::path nowhere = dir / "a-file" / "below";
+  std::string reason;
+  EXPECT_FALSE(op.setImportanceAside(nowhere, reason));
+  EXPECT_NE(reason.find("a-file"), std::string::npos) << reason;
+  EXPECT_FALSE(op.importanceAside());
+  EXPECT_EQ(op.importanceBytes(), bytes);
+  EXPECT_EQ(op.evaluate(positions), before);
+
+  const std::filesystem::path place = dir / "aside";
+  ASSERT_TRUE(op.setImportanceAside(place, reason)) << reason;
+  EXPECT_TRUE(op.importanceAside());
+  EXPECT_EQ(op.importanceBytes(), 0u);
+  EXPECT_TRUE(std::filesystem::is_empty(place));  // unnamed: nothing is left if the process dies
+  EXPECT_EQ(op.apply(x), product);                // T needs no W
+  op.bringImportanceBack();
+  EXPECT_FALSE(op.importanceAside());
+  EXPECT_EQ(op.importanceBytes(), bytes);
+  EXPECT_EQ(op.evaluate(positions), before);
+  EXPECT_EQ(op.importance(s_samples.size() - 1), importanceBefore);
+
+  // W does not change: the second time it is only freed, the file written the first time holds
+  // it (so no directory is needed).
+  ASSERT_TRUE(op.setImportanceAside(nowhere, reason)) << reason;
+  EXPECT_EQ(op.importanceBytes(), 0u);
+  op.bringImportanceBack();
+  EXPECT_EQ(op.evaluate(positions), before);
+  EXPECT_EQ(op.importance(s_samples.size() - 1), importanceBefore);
+  std::filesystem::remove_all(dir);
+}
+
 TEST_F(OperatorScene, CacheHitInvalidationAndCorruption) {
   const TransportOperator op = build(0.02);
   const std::filesystem::path file = std::filesystem::path(::testing::TempDir()) / "luxplan" /

@@ -417,6 +417,60 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopyAndLightingsHalfA
   EXPECT_NE(cache.shares, shares);
 }
 
+TEST_F(TwoRoomScene, LightCacheSetAsideComesBackBitForBit) {
+  // Two caches of the same lighting (the refined links, the final gather's weights and the
+  // patches' direct light); one is set aside in a file and read back, as a design does around
+  // its search. Both then serve the lighting 5 % brighter, with the same light to the bit.
+  RadiositySettings settings;
+  settings.patchSize = kKeyPatchSize;
+  const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
+  LightRefinementCache kept, aside;
+  for (LightRefinementCache* cache : {&kept, &aside})
+    solveAndGatherForLight(model, patchDirectIrradiance(model, s_luminaires, Progress::none(), &cache->direct),
+                           s_probes, s_probeDirect, Progress::none(), cache);
+  ASSERT_TRUE(aside.links.has_value());
+  ASSERT_FALSE(aside.gather.chunks.empty());
+  ASSERT_FALSE(aside.direct.parts.empty());
+  const std::size_t bytes = aside.largeBytes();
+  EXPECT_GT(bytes, aside.links->links.size() * sizeof(Link));
+
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "luxplan" /
+                                    ("LightCacheAside-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::string reason;
+  ASSERT_TRUE(aside.setAside(dir, reason)) << reason;
+  EXPECT_TRUE(aside.isAside());
+  EXPECT_EQ(aside.largeBytes(), 0u);
+  EXPECT_TRUE(std::filesystem::is_empty(dir));  // an unnamed file
+  aside.bringBack();
+  EXPECT_FALSE(aside.isAside());
+  EXPECT_EQ(aside.largeBytes(), bytes);
+
+  std::vector<Luminaire> brighter = s_luminaires;
+  for (Luminaire& l : brighter) l.photometry = std::make_shared<const photometry::Photometry>(l.photometry->scaled(1.05));
+  std::vector<std::vector<double>> light;
+  for (LightRefinementCache* cache : {&kept, &aside}) {
+    const std::vector<double> direct = patchDirectIrradiance(model, brighter, Progress::none(), &cache->direct);
+    light.push_back(direct);
+    light.push_back(
+        solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, 1.05), Progress::none(), cache).irradiance);
+  }
+  EXPECT_EQ(aside.hits, 1);
+  EXPECT_EQ(aside.gather.hits, 1);
+  EXPECT_EQ(aside.direct.hits, kept.direct.hits);
+  EXPECT_GT(aside.direct.hits, 0);
+  EXPECT_EQ(light[2], light[0]);  // the patches' direct light
+  EXPECT_EQ(light[3], light[1]);  // the probes' interreflected light
+
+  // Where no file can be made, everything stays and says why.
+  std::ofstream(dir / "a-file") << "x";
+  EXPECT_FALSE(aside.setAside(dir / "a-file" / "below", reason));
+  EXPECT_NE(reason.find("a-file"), std::string::npos) << reason;
+  EXPECT_FALSE(aside.isAside());
+  EXPECT_EQ(aside.largeBytes(), bytes);
+  std::filesystem::remove_all(dir);
+}
+
 TEST_F(TwoRoomScene, DirectLightOfScaledLuminairesComesFromTheKeptParts) {
   RadiositySettings settings;
   settings.patchSize = kKeyPatchSize;

@@ -706,6 +706,7 @@ void clipToRows(std::size_t begin, std::size_t count, std::size_t first, std::si
 
 void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links,
                                     Eigen::Ref<Eigen::VectorXd> column, std::size_t first) const {
+  LUXPLAN_CHECK(!importanceAside());
   // Rows [first, last) of the samples; a stored segment is clipped to them.
   const std::size_t last = first + static_cast<std::size_t>(column.size());
   auto clip = [&](std::size_t begin, std::size_t count, auto&& add) { clipToRows(begin, count, first, last, add); };
@@ -862,6 +863,7 @@ Eigen::MatrixXd TransportOperator::evaluate(std::span<const Vec3> positions, std
 }
 
 Eigen::VectorXd TransportOperator::importance(std::size_t s) const {
+  LUXPLAN_CHECK(!importanceAside());
   Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m_nodeOrder.size()));
   for (std::uint32_t q = 0; q < m_nodeOrder.size(); ++q)
     m_WT.forEachSegment(m_nodeRow[q], [&](std::size_t first, const float* values, std::size_t count) {
@@ -974,6 +976,7 @@ std::uint64_t TransportOperator::key(const RadiosityModel& model, std::span<cons
 }
 
 void TransportOperator::save(const std::filesystem::path& path) const {
+  LUXPLAN_CHECK(!importanceAside());
   const std::uint64_t k = key(*m_model, m_samples, m_candidates, m_luminaire, m_settings);
   const BlockParts t = partsOf(m_T), w = partsOf(m_WT);
   const std::vector<double> stats{static_cast<double>(m_stats.lightLinks),

@@ -508,6 +508,7 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
                                            std::span<const GatherPoint> points, std::span<const double> pointDirect,
                                            Progress& progress, LightRefinementCache* cache) {
   LUXPLAN_CHECK(pointDirect.size() == points.size());
+  LUXPLAN_CHECK(!cache || !cache->isAside());
   LightAdaptiveResult result;
   const RadiositySettings& s = model.settings();
   const std::vector<double> direct = patchDirect;

@@ -251,6 +251,7 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     for (std::size_t r = 0; r < observers.size(); ++r)
       for (const Vec3& eye : compliance::eyesOf(observers[r]))
         gather.push_back({eye, Vec3(0, 0, 1), 1.0, result.grids[r].room, false});
+    LUXPLAN_CHECK(!options.lightCache || !options.lightCache->isAside());
     transport::LightAdaptiveResult adaptive = transport::solveAndGatherForLight(
         model,
         transport::patchDirectIrradiance(model, scene.luminaires, progress,

@@ -16,6 +16,7 @@
 #include <numeric>
 #include <set>
 #include <tuple>
+#include <Eigen/SparseCore>
 #include <nlohmann/json.hpp>
 
 #include "luxplan/compliance/statistics.h"
@@ -142,6 +143,53 @@ std::vector<Luminaire> layoutOf(const OperatorStudy& study, const optimize::Desi
 // of the median of their room's points' largest entries (through reflections every point of an
 // open room gets some per cent of the light that reaches it directly).
 constexpr double kUnlitShare = 1e-4;
+
+// A forward check's memory against the search's. The check's analyses need the operator's T
+// alone, so its importance W is set aside (TransportOperator::setImportanceAside) while they
+// run; the search needs W and not the light cache the analyses keep between lightings, which
+// is set aside until the next check (LightRefinementCache::setAside). `warn` is told once
+// when either stays in memory, and why. Leaving by an exception (a cancelled analysis) brings
+// both back as far as it can.
+class CheckMemory {
+ public:
+  CheckMemory(transport::TransportOperator& op, transport::LightRefinementCache& cache,
+              std::filesystem::path directory, std::function<void(const std::string&)> warn)
+      : m_op(op), m_cache(cache), m_directory(std::move(directory)), m_warn(std::move(warn)) {}
+
+  // The check begins: W aside, the light cache back.
+  void enter() {
+    std::string reason;
+    if (!m_op.setImportanceAside(m_directory, reason))
+      m_warn("the operator's importance stays in memory during the forward analyses: " + reason);
+    if (m_cache.isAside()) m_cache.bringBack();
+    m_inside = true;
+  }
+  // The check is done: the light cache aside, W back.
+  void leave() {
+    std::string reason;
+    if (!m_cache.setAside(m_directory, reason))
+      m_warn("the forward analyses' light cache stays in memory during the search: " + reason);
+    if (m_op.importanceAside()) m_op.bringImportanceBack();
+    m_inside = false;
+  }
+  ~CheckMemory() {
+    try {
+      if (m_inside && m_op.importanceAside()) m_op.bringImportanceBack();
+      if (m_cache.isAside()) m_cache.bringBack();
+    } catch (const Error&) {
+      // Unwinding already: what could not be read stays out, and its users check.
+    }
+  }
+  CheckMemory(const CheckMemory&) = delete;
+  CheckMemory& operator=(const CheckMemory&) = delete;
+
+ private:
+  transport::TransportOperator& m_op;
+  transport::LightRefinementCache& m_cache;
+  std::filesystem::path m_directory;
+  std::function<void(const std::string&)> m_warn;
+  bool m_inside = false;
+};
 
 std::vector<char> unlitSamples(const transport::TransportOperator& op) {
   const auto& samples = op.samples();
@@ -673,8 +721,21 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   // analysis serve the next ones while the rounded shares of interreflected light stay the same.
   transport::LightRefinementCache lightCache;
   analysisOptions.lightCache = &lightCache;
+  // The operator's importance and the light cache take turns in memory, through a temporary
+  // file in the cache directory: the 100-room building's peak was in its second round's search
+  // with both alive (W 1.12 GB, the cache about 1 GB, of 2.9 GB).
+  std::set<std::string> warned;
+  CheckMemory checkMemory(*study.op, lightCache, cacheDirectory(request.request.cache), [&](const std::string& w) {
+    if (warned.insert(w).second) diagnostics.warn(w);
+  });
   double designSeconds = 0, checkSeconds = 0;
   auto forwardCheck = [&](optimize::DesignResult& r) {
+    // The calibration scales the lights in place: their columns, taken before W goes, serve
+    // every pass. Kept sparse (a light's column is zero outside the rooms it lights), made dense
+    // again for each scaling, so that the scaling is the same.
+    const Eigen::SparseMatrix<double> columns =
+        roomTargets && r.emittance.size() > 0 ? op.evaluate(r.positions).sparseView() : Eigen::SparseMatrix<double>();
+    checkMemory.enter();
     // The search leaves the allocator holding what its many small designs freed (0.5 GB of the
     // 99-room building's 2.5 GB resident as the check began), which the check's large arrays
     // cannot reuse: handed back, the check's peak is what it needs on top of what is live.
@@ -720,10 +781,11 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
         }
       }
       if (!change) break;
-      optimize::scaleToTargets(op, r, calibrated, fixed);
+      optimize::scaleToTargets(op, Eigen::MatrixXd(columns), r, calibrated, fixed);
       check.scene.luminaires = assembled();
       analysis = analyze(check, {}, analysisOptions, progress, diagnostics);
     }
+    checkMemory.leave();
     checkSeconds += since(started);
     return analysis;
   };

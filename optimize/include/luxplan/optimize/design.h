@@ -163,5 +163,9 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
 /// `result`'s lights alone. Returns the number of rounds.
 int scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings,
                    const Eigen::VectorXd& background = Eigen::VectorXd());
+/// The same with the layout's columns given (op.evaluate(result.positions), which the scaling
+/// does not change): op's samples and rooms alone are read, so its importance may be set aside.
+int scaleToTargets(const transport::TransportOperator& op, const Eigen::MatrixXd& columns, DesignResult& result,
+                   const DesignSettings& settings, const Eigen::VectorXd& background = Eigen::VectorXd());
 
 }  // namespace luxplan::optimize

@@ -62,6 +62,9 @@ class LowRankBlocks {
   /// Raw storage for the cache file.
   const std::vector<float>& basis() const { return m_basis; }
   const std::vector<float>& coefficients() const { return m_coefficients; }
+  /// The same, writable: for setting them aside (TransportOperator::setImportanceAside).
+  std::vector<float>& basisStorage() { return m_basis; }
+  std::vector<float>& coefficientStorage() { return m_coefficients; }
 
  private:
   std::vector<std::size_t> m_sampleStart, m_nodeStart;

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "luxplan/core/aside_file.h"
 #include "luxplan/core/progress.h"
 #include "luxplan/core/scene.h"
 #include "luxplan/transport/candidates.h"
@@ -206,6 +207,20 @@ class TransportOperator {
   /// Importance W(q, s) of every node q for sample `s` (dense, zero outside stored blocks).
   Eigen::VectorXd importance(std::size_t s) const;
 
+  /// Sets W aside: writes it to an unnamed temporary file in `directory` (kept while the
+  /// operator lives, so that it is written once; gone when the process ends, however it ends)
+  /// and frees its memory, for work that needs T alone while it needs much memory of its own
+  /// (a design's forward analyses: W is most of the operator, 1.12 GB of the 100-room
+  /// building's). bringImportanceBack() reads it again, bit for bit. Meanwhile evaluate(),
+  /// importance() and save() must not be called (they check). Returns false and keeps W,
+  /// saying why in `reason`, when the file cannot be written.
+  bool setImportanceAside(const std::filesystem::path& directory, std::string& reason);
+  /// Throws luxplan::Error when what was set aside cannot be read back.
+  void bringImportanceBack();
+  bool importanceAside() const { return m_aside.out; }
+  /// Bytes of W (dense blocks, bases and coefficients) in memory.
+  std::size_t importanceBytes() const;
+
   /// Writes T, W and the inputs' key to `path` (atomically); loads them back. load() returns
   /// nullopt with `reason` when the file is absent, corrupt or for other inputs.
   void save(const std::filesystem::path& path) const;
@@ -250,6 +265,14 @@ class TransportOperator {
   BlockMatrix m_T;  // samples × candidates, lx per candidate at its own output
   std::vector<std::uint32_t> m_candidateOrder;  // candidates by position (x, then y, then z)
   OperatorStats m_stats;
+  // W once set aside: the file (kept, W does not change), the lengths of the arrays it holds in
+  // the order written, and whether W is out of memory now.
+  struct Aside {
+    AsideFile file;
+    std::size_t dense = 0, basis = 0, coefficients = 0;
+    bool out = false;
+  };
+  Aside m_aside;
 };
 
 /// Columns at positions near candidates, over the samples [first, last), for a search that

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -15,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "luxplan/core/aside_file.h"
 #include "luxplan/core/progress.h"
 #include "luxplan/core/scene.h"
 #include "luxplan/transport/hierarchy.h"
@@ -276,6 +278,21 @@ struct LightRefinementCache {
 
   GatherCache gather;  ///< of the last final gather
   DirectLightCache direct;  ///< the patches' direct light of the last lighting
+
+  /// Sets the refined links, the gather's weights and the direct light's parts aside in an
+  /// unnamed temporary file in `directory` and frees them, for work between lightings that
+  /// needs the memory (a design's search between its forward analyses: about 1 GB of the 100-room
+  /// building's). False, keeping them, with why in `reason`, when the file cannot be written.
+  /// Meanwhile solveAndGatherForLight() must not be given the cache (it checks).
+  bool setAside(const std::filesystem::path& directory, std::string& reason);
+  /// Reads them back, bit for bit; throws luxplan::Error when they cannot be.
+  void bringBack();
+  bool isAside() const { return asideFile.isOpen(); }
+  /// Bytes of what setAside() writes, while in memory.
+  std::size_t largeBytes() const;
+
+  AsideFile asideFile;                   ///< while set aside
+  std::vector<std::size_t> asideCounts;  ///< the arrays' lengths, in the order written
 };
 
 /// Solves on the model's links; from a first gather at up to 64 work-plane points per room, the
