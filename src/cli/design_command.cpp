@@ -341,7 +341,9 @@ std::function<int()> addDesignCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 5.0));
   cmd->add_option("--photometry", r.photometry, "The luminaire to place: .ies or .ldt (default: the project's first)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--cache", r.cache, "Operator cache directory");
+  cmd->add_option("--cache", r.cache,
+                  "Operator cache directory, also where the design sets large arrays aside while it runs "
+                  "(default $XDG_CACHE_HOME/luxplan or ~/.cache/luxplan)");
   cmd->add_flag("--no-cache", r.noCache, "Neither read nor write the operator cache");
   addReportOptions(cmd, options->report);
   cmd->add_flag("--quiet,-q", options->quiet, "Print nothing but warnings and errors");

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -18,6 +19,7 @@
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 namespace fs = std::filesystem;
 
 using namespace cli_support;
@@ -321,6 +323,36 @@ TEST(Cli, DesignSearchesAgainARoomThatFailsOnGlare) {
   EXPECT_THAT(unmet.output, HasSubstr("over 13; at the most lights"));
   EXPECT_THAT(unmet.output, HasSubstr("no design meets every room: Office (UGR"));
   EXPECT_EQ(readJson(dir / "office-13.json")["rooms"][0]["UGR_verdict"], "fail");
+}
+
+// A design sets its large arrays aside in the cache directory while it runs (the operator's
+// importance during the forward analyses, their light cache during the search). Where it cannot
+// make a file there it keeps them in memory, says so once for each, and designs the same layout.
+TEST(Cli, DesignWithNowhereToSetArraysAsideWarnsAndDesignsTheSame) {
+  const fs::path dir = freshDir("design-aside");
+  const std::string studio = std::string(LUXPLAN_SOURCE_DIR) + "/data/studio/studio.luxplan.json";
+  std::ofstream(dir / "a-file") << "x";
+  auto designWith = [&](const fs::path& cache, const std::string& name) {
+    return luxplan("design " + studio + " --lights auto --no-cache --cache " + cache.string() + " --out " +
+                   (dir / (name + ".layout.json")).string());
+  };
+  const CliRun usual = designWith(dir / "cache", "usual");
+  ASSERT_EQ(usual.exitCode, 0) << usual.output;
+  EXPECT_THAT(usual.output, Not(HasSubstr("stays in memory")));
+  EXPECT_TRUE(fs::is_empty(dir / "cache")) << "the files set aside have no names";
+  const CliRun nowhere = designWith(dir / "a-file" / "below", "nowhere");
+  ASSERT_EQ(nowhere.exitCode, 0) << nowhere.output;
+  for (const char* what : {"the operator's importance stays in memory during the forward analyses: cannot create a file in",
+                           "the forward analyses' light cache stays in memory during the search: cannot create a file in"}) {
+    const std::size_t at = nowhere.output.find(what);
+    EXPECT_NE(at, std::string::npos) << nowhere.output;
+    EXPECT_EQ(nowhere.output.find(what, at + 1), std::string::npos) << "said once";
+  }
+  std::ifstream a(dir / "usual.layout.json"), b(dir / "nowhere.layout.json");
+  const std::string usualLayout((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+  const std::string nowhereLayout((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>());
+  EXPECT_FALSE(usualLayout.empty());
+  EXPECT_EQ(nowhereLayout, usualLayout);
 }
 
 TEST(Cli, DesignRejectsBadCountsAndMethodsWithExitTwo) {

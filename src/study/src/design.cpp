@@ -891,6 +891,7 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
       AnalysisOptions outsideOptions = analysisOptions;
       outsideOptions.rooms = outside;
       outsideOptions.unlitPoints.clear();
+      if (lightCache.isAside()) lightCache.bringBack();  // set aside after the last check
       out.outside = analyze(check, {}, outsideOptions, progress, diagnostics);
       out.checkSeconds += since(started);
       std::vector<std::string> failing;
