@@ -148,8 +148,8 @@ constexpr double kUnlitShare = 1e-4;
 // alone, so its importance W is set aside (TransportOperator::setImportanceAside) while they
 // run; the search needs W and not the light cache the analyses keep between lightings, which
 // is set aside until the next check (LightRefinementCache::setAside). `warn` is told once
-// when either stays in memory, and why. Leaving by an exception (a cancelled analysis) brings
-// both back as far as it can.
+// when either stays in memory, and why. Leaving a check by an exception (a cancelled analysis)
+// brings W back as far as it can; the light cache lives no longer than the design.
 class CheckMemory {
  public:
   CheckMemory(transport::TransportOperator& op, transport::LightRefinementCache& cache,
@@ -158,11 +158,11 @@ class CheckMemory {
 
   // The check begins: W aside, the light cache back.
   void enter() {
+    m_inside = true;
     std::string reason;
     if (!m_op.setImportanceAside(m_directory, reason))
       m_warn("the operator's importance stays in memory during the forward analyses: " + reason);
     if (m_cache.isAside()) m_cache.bringBack();
-    m_inside = true;
   }
   // The check is done: the light cache aside, W back.
   void leave() {
@@ -175,9 +175,8 @@ class CheckMemory {
   ~CheckMemory() {
     try {
       if (m_inside && m_op.importanceAside()) m_op.bringImportanceBack();
-      if (m_cache.isAside()) m_cache.bringBack();
-    } catch (const Error&) {
-      // Unwinding already: what could not be read stays out, and its users check.
+    } catch (...) {
+      // Unwinding already: W stays out, and the operator checks that it is not used so.
     }
   }
   CheckMemory(const CheckMemory&) = delete;
