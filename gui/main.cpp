@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "main_window.h"
+#include "luxplan/core/version.h"
 
 namespace {
 
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("luxplan"));
   QApplication::setApplicationName(QStringLiteral("luxplan-gui"));
-  QApplication::setApplicationVersion(QStringLiteral(LUXPLAN_VERSION));
+  QApplication::setApplicationVersion(QString::fromLatin1(luxplan::version()));
 
   QCommandLineParser parser;
   parser.setApplicationDescription(

@@ -19,6 +19,7 @@ add_library(luxplan_core
   core/geometry.cpp
   core/memory.cpp
   core/aside_file.cpp
+  core/version.cpp
   core/progress.cpp
   core/scene.cpp
   core/text.cpp
@@ -60,7 +61,9 @@ add_library(luxplan::core ALIAS luxplan_core)
 target_include_directories(luxplan_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_definitions(luxplan_core PUBLIC LUXPLAN_VERSION="${PROJECT_VERSION}")
+# The version reaches one source file only (luxplan/core/version.h): a bump rebuilds it alone,
+# and nothing that links luxplan::core sees the macro.
+set_source_files_properties(core/version.cpp PROPERTIES COMPILE_DEFINITIONS LUXPLAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(luxplan_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL fmt::fmt spdlog::spdlog luxplan::warnings)

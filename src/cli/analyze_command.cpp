@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "model_options.h"
 #include "luxplan/core/error.h"
+#include "luxplan/core/version.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/io/luminaire_file.h"
 #include "luxplan/report/exports.h"
@@ -141,7 +142,7 @@ int run(const AnalyzeOptions& options) {
   io::AtomicOutputs outputs;
   if (!options.json.empty()) {
     nlohmann::json doc;
-    doc["luxplan_version"] = LUXPLAN_VERSION;
+    doc["luxplan_version"] = luxplan::version();
     doc["model"] = project.file.string();
     doc["transport"] = result.transport;
     doc["settings"] = settingsJson(project, result, options);

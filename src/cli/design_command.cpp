@@ -16,6 +16,7 @@
 #include "model_options.h"
 #include "luxplan/compliance/statistics.h"
 #include "luxplan/core/error.h"
+#include "luxplan/core/version.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/io/json_file.h"
 #include "luxplan/io/luminaire_file.h"
@@ -206,7 +207,7 @@ int run(const DesignOptions& options) {
       lum.push_back({{"id", l.id}, {"position", {l.position.x(), l.position.y(), l.position.z()}},
                      {"flux_lm", l.photometry->flux()}, {"power_w", l.powerW}});
     const nlohmann::json doc = {
-        {"luxplan_version", LUXPLAN_VERSION},
+        {"luxplan_version", luxplan::version()},
         {"model", project.file.string()},
         {"method", optimize::toString(method)},
         {"goal", roomTargets ? std::string("room targets (EN 12464-1 Em per room)")

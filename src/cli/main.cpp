@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "luxplan/core/error.h"
 #include "luxplan/core/progress.h"
+#include "luxplan/core/version.h"
 
 int main(int argc, char** argv) {
   using namespace luxplan::cli;
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(logger);
 
   CLI::App app{"luxplan — lighting analysis and inverse lighting design for buildings"};
-  app.set_version_flag("--version", std::string("luxplan ") + LUXPLAN_VERSION);
+  app.set_version_flag("--version", std::string("luxplan ") + luxplan::version());
   app.require_subcommand(1);
   app.footer(
       "Exit codes: 0 success (analyze, design: every room meets its requirements); 1 internal error;\n"

@@ -15,6 +15,7 @@
 #include "model_options.h"
 #include "report_outputs.h"
 #include "luxplan/core/error.h"
+#include "luxplan/core/version.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/transport/operator.h"
 #include "luxplan/study/operator_study.h"
@@ -78,7 +79,7 @@ int run(const OperatorOptions& options) {
                        {"samples", samplesPerRoom[r]},
                        {"candidates", candidates.roomStart[r + 1] - candidates.roomStart[r]}});
     nlohmann::json doc = {
-        {"luxplan_version", LUXPLAN_VERSION},
+        {"luxplan_version", luxplan::version()},
         {"model", project.file.string()},
         {"candidates",
          {{"mount", transport::toString(candidateSettings)},

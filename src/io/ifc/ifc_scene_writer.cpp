@@ -10,6 +10,7 @@
 #include <map>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/version.h"
 #include "step_writer.h"
 
 namespace luxplan::io {
@@ -169,7 +170,7 @@ std::string sceneIfc(const Scene& scene, const std::string& name, const std::str
   const std::string header = fmt::format(
       "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION(('ViewDefinition [ReferenceView]'),'2;1');\n"
       "FILE_NAME({},{},('luxplan'),(''),'luxplan {}','luxplan','');\nFILE_SCHEMA(('IFC4'));\nENDSEC;\nDATA;\n",
-      text(fileName), text(date), LUXPLAN_VERSION);
+      text(fileName), text(date), luxplan::version());
   return header + w.text() + "ENDSEC;\nEND-ISO-10303-21;\n";
 }
 

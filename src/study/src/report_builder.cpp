@@ -12,6 +12,7 @@
 #include <set>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/version.h"
 #include "luxplan/photometry/ugr.h"
 
 namespace luxplan::study {
@@ -85,7 +86,7 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
   info.date = reportDate();
   info.edition = edition(settings.gridRule);
   info.maintenanceFactor = settings.maintenanceFactor;
-  info.softwareVersion = LUXPLAN_VERSION;
+  info.softwareVersion = luxplan::version();
   info.command = context.command;
   info.part = context.part;
 
