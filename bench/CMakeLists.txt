@@ -25,3 +25,8 @@ add_executable(locality_bench locality_bench.cpp)
 target_link_libraries(locality_bench PRIVATE luxplan::core luxplan::transport fmt::fmt luxplan::warnings)
 target_compile_definitions(locality_bench PRIVATE
   LUXPLAN_BENCH_DEFAULT_MODEL="${PROJECT_SOURCE_DIR}/data/office_floor/office_floor.luxplan.json")
+
+add_executable(ifc_read_bench ifc_read_bench.cpp)
+target_link_libraries(ifc_read_bench PRIVATE luxplan::core fmt::fmt luxplan::warnings)
+get_filename_component(LUXPLAN_BENCH_IFC_DIR "${PROJECT_SOURCE_DIR}/../shared/data/ifc" ABSOLUTE)
+target_compile_definitions(ifc_read_bench PRIVATE LUXPLAN_BENCH_IFC_DIR="${LUXPLAN_BENCH_IFC_DIR}")
