@@ -73,11 +73,12 @@ endif()
 
 # Install and export so another CMake project can find_package(luxplan).
 include(CMakePackageConfigHelpers)
-install(TARGETS luxplan_warnings luxplan_core luxplan_report luxplan_transport luxplan_optimize luxplan_study luxplan_flann EXPORT luxplanTargets
+install(TARGETS luxplan_warnings luxplan_core luxplan_photometry luxplan_compliance luxplan_io luxplan_report luxplan_transport luxplan_optimize luxplan_study EXPORT luxplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY src/include/luxplan src/report/include/luxplan transport/include/luxplan optimize/include/luxplan src/study/include/luxplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY src/core/include/luxplan src/photometry/include/luxplan src/compliance/include/luxplan
+                  src/io/include/luxplan src/report/include/luxplan transport/include/luxplan optimize/include/luxplan src/study/include/luxplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT luxplanTargets NAMESPACE luxplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/luxplan)
 configure_package_config_file(cmake/luxplanConfig.cmake.in
   "${CMAKE_CURRENT_BINARY_DIR}/luxplanConfig.cmake"

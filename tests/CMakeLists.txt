@@ -42,7 +42,7 @@ luxplan_add_test_binary(core_tests
     core/ifc_reader_test.cpp
     core/memory_test.cpp
     core/aside_file_test.cpp
-  LIBS luxplan::core
+  LIBS luxplan::io
   LABELS reader)
 # The IFC tests reach the reader's private layers (src/io/ifc/*.h).
 target_include_directories(core_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/io")
@@ -73,7 +73,7 @@ luxplan_add_test_binary(transport_tests
     transport/operator_test.cpp
     transport/low_rank_builder_test.cpp
     transport/neighbourhood_test.cpp
-  LIBS luxplan::transport)
+  LIBS luxplan::transport luxplan::io)
 # The low-rank builder's and the neighbourhood's tests reach the transport's private headers
 # (transport/src/*.h).
 target_include_directories(transport_tests PRIVATE "${PROJECT_SOURCE_DIR}/transport/src")
@@ -84,7 +84,7 @@ luxplan_add_test_binary(cli_tests
     cli/report_cli_test.cpp
     cli/ifc_cli_test.cpp
     cli/ifc_export_test.cpp
-  LIBS luxplan::core nlohmann_json::nlohmann_json)
+  LIBS luxplan::io nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests luxplan)
 target_compile_definitions(cli_tests PRIVATE LUXPLAN_PDFTOTEXT="${LUXPLAN_PDFTOTEXT}")
 
@@ -93,7 +93,7 @@ luxplan_add_test_binary(optimize_tests
     optimize/nnls_test.cpp
     optimize/coverage_index_test.cpp
     optimize/design_test.cpp
-  LIBS luxplan::optimize)
+  LIBS luxplan::optimize luxplan::io)
 
 luxplan_add_test_binary(study_tests
   SOURCES study/study_test.cpp study/room_selection_test.cpp study/interreflection_reference_test.cpp

@@ -28,6 +28,6 @@ target_include_directories(luxplan_transport PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(luxplan_transport
-  PUBLIC luxplan::core
+  PUBLIC luxplan::core luxplan::photometry
   PRIVATE embree TBB::tbb CGAL::CGAL OpenMeshCore luxplan::warnings)
 set_target_properties(luxplan_transport PROPERTIES EXPORT_NAME transport POSITION_INDEPENDENT_CODE ON)

@@ -21,6 +21,7 @@
 #include "luxplan/io/json_file.h"
 #include "luxplan/io/luminaire_file.h"
 #include "luxplan/optimize/design.h"
+#include "luxplan/photometry/photometry.h"
 #include "luxplan/report/exports.h"
 #include "luxplan/transport/direct_light.h"
 #include "luxplan/study/design.h"

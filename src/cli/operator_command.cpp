@@ -10,6 +10,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "luxplan/photometry/photometry.h"
 #include "luxplan/study/analysis.h"
 #include "commands.h"
 #include "model_options.h"

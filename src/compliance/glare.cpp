@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "luxplan/core/error.h"
+#include "luxplan/photometry/luminaire.h"
 #include "luxplan/photometry/ugr.h"
 
 namespace luxplan::compliance {
@@ -150,7 +151,7 @@ double directCylindricalIlluminance(std::span<const Luminaire> luminaires, const
     if (d2 <= 0) continue;
     const double d = std::sqrt(d2);
     const double sinEpsilon = toPoint.head<2>().norm() / d;
-    sum += l.intensityTowards(toPoint / d) * sinEpsilon / (std::numbers::pi * d2);
+    sum += photometry::intensityTowards(l, toPoint / d) * sinEpsilon / (std::numbers::pi * d2);
   }
   return sum;
 }

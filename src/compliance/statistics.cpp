@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "luxplan/core/error.h"
+#include "luxplan/photometry/luminaire.h"
 
 namespace luxplan::compliance {
 
@@ -61,7 +62,7 @@ ColourRendering colourRenderingOf(const Scene& scene, int room, std::optional<do
   for (const Luminaire& l : scene.luminaires) {
     if (scene.roomHolding(l.position) != room) continue;
     ++c.luminaires;
-    if (const std::optional<double> ra = l.colourRendering())
+    if (const std::optional<double> ra = photometry::colourRendering(l))
       c.lowest = c.lowest ? std::min(*c.lowest, *ra) : *ra;
     else
       ++c.unknown;

@@ -52,11 +52,6 @@ Mat3 Luminaire::localToWorld() const {
   return tilt * spin;
 }
 
-double Luminaire::intensityTowards(const Vec3& direction) const {
-  LUXPLAN_CHECK(photometry != nullptr);
-  return photometry->intensity(localToWorld().transpose() * direction);
-}
-
 std::uint32_t Scene::addMaterial(Material material) {
   m_materials.push_back(std::move(material));
   return static_cast<std::uint32_t>(m_materials.size() - 1);
@@ -147,11 +142,6 @@ std::int32_t Scene::roomHolding(const Vec3& position) const {
       return static_cast<std::int32_t>(r);
   }
   return -1;
-}
-
-std::optional<double> Luminaire::colourRendering() const {
-  if (colourRenderingOverride) return colourRenderingOverride;
-  return photometry ? photometry->metadata().colourRendering : std::nullopt;
 }
 
 Eigen::AlignedBox3d Scene::bounds() const {

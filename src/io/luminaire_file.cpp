@@ -8,6 +8,7 @@
 
 #include "luxplan/core/error.h"
 #include "luxplan/core/limits.h"
+#include "luxplan/photometry/photometry.h"
 
 namespace luxplan::io {
 

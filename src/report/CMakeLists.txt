@@ -17,5 +17,5 @@ target_include_directories(luxplan_report PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(luxplan_report
   PUBLIC luxplan::core
-  PRIVATE Qt5::Gui fmt::fmt luxplan::warnings)
+  PRIVATE luxplan::photometry Qt5::Gui fmt::fmt luxplan::warnings)
 set_target_properties(luxplan_report PROPERTIES EXPORT_NAME report POSITION_INDEPENDENT_CODE ON)

@@ -17,6 +17,6 @@ target_include_directories(luxplan_study PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(luxplan_study
-  PUBLIC luxplan::core luxplan::transport luxplan::optimize luxplan::report
+  PUBLIC luxplan::core luxplan::photometry luxplan::compliance luxplan::io luxplan::transport luxplan::optimize luxplan::report
   PRIVATE fmt::fmt TBB::tbb luxplan::warnings)
 set_target_properties(luxplan_study PROPERTIES EXPORT_NAME study POSITION_INDEPENDENT_CODE ON)

@@ -20,6 +20,7 @@
 #include "ifc/wall_boundary.h"
 #include "luxplan/core/error.h"
 #include "luxplan/core/text.h"
+#include "luxplan/photometry/luminaire.h"
 #include "luxplan/io/ifc_writer.h"
 #include "luxplan/io/project.h"
 #include "luxplan/photometry/photometry.h"
@@ -309,7 +310,7 @@ TEST(IfcReader, LightFixturesBecomeLuminaires) {
   EXPECT_EQ(l.id, "lamp-guid");
   EXPECT_NEAR((l.position - Vec3(2.0, 1.7, 2.39)).norm(), 0.0, 1e-12);
   // Isotropic 1000 lm: I = 1000 / 4π cd everywhere.
-  EXPECT_NEAR(l.intensityTowards(Vec3(0, 0, -1)), 1000 / (4 * std::numbers::pi), 1e-6);
+  EXPECT_NEAR(photometry::intensityTowards(l, Vec3(0, 0, -1)), 1000 / (4 * std::numbers::pi), 1e-6);
   ASSERT_EQ(d.warnings.size(), 1u);
   EXPECT_THAT(d.warnings[0], HasSubstr("#105 IFCLIGHTFIXTURE \"Lamp\""));
 }
@@ -411,7 +412,7 @@ TEST(IfcReader, AnInlineDistributionToPiIsWholeAndAnAbsurdFluxIsRefused) {
   const Scene scene = readIfc(writeTemp("globe.ifc", syntheticIfc(1.0, kMetre, lamp("800."))), IfcOptions{}, d);
   ASSERT_EQ(scene.luminaires.size(), 1u);
   for (const Vec3& dir : {Vec3(0, 0, -1), Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0.6, 0, 0.8)})
-    EXPECT_NEAR(scene.luminaires[0].intensityTowards(dir), 800 / (4 * std::numbers::pi), 1e-9);
+    EXPECT_NEAR(photometry::intensityTowards(scene.luminaires[0], dir), 800 / (4 * std::numbers::pi), 1e-9);
   try {
     readIfc(writeTemp("sun.ifc", syntheticIfc(1.0, kMetre, lamp("1.E20"))), IfcOptions{}, d);
     FAIL() << "a flux of 1e20 lm was read";

@@ -9,7 +9,9 @@
 
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
+#include "luxplan/photometry/luminaire.h"
 #include "luxplan/io/luminaire_file.h"
+#include "luxplan/photometry/photometry.h"
 #include "test_files.h"
 #include "../shared_data.h"
 
@@ -126,8 +128,8 @@ TEST(Project, LuminaireFileGivesColourRendering) {
       {"id": "L2", "position": [1, 0, 2], "photometry": "isotropic", "flux_lm": 5}]})");
   const std::vector<Luminaire> l = readLuminaireFile(file, d);
   ASSERT_EQ(l.size(), 2u);
-  EXPECT_DOUBLE_EQ(*l[0].colourRendering(), 85);
-  EXPECT_FALSE(l[1].colourRendering());
+  EXPECT_DOUBLE_EQ(*photometry::colourRendering(l[0]), 85);
+  EXPECT_FALSE(photometry::colourRendering(l[1]));
 }
 
 TEST(Project, LuminaireFileRefusesImplausibleValues) {

@@ -6,6 +6,8 @@
 #include <memory>
 #include <optional>
 
+#include "luxplan/photometry/photometry.h"
+
 namespace luxplan::compliance {
 namespace {
 

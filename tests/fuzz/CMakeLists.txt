@@ -7,7 +7,7 @@ add_library(luxplan_fuzz_targets STATIC fuzz_targets.cpp scratch.cpp)
 target_include_directories(luxplan_fuzz_targets
   PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
   PRIVATE "${PROJECT_SOURCE_DIR}/src/io")  # the STEP parser's private header (ifc/step.h)
-target_link_libraries(luxplan_fuzz_targets PUBLIC luxplan::core PRIVATE luxplan::warnings)
+target_link_libraries(luxplan_fuzz_targets PUBLIC luxplan::io PRIVATE luxplan::warnings)
 # The project and luminaire entries lay the shipped examples beside their input.
 target_compile_definitions(luxplan_fuzz_targets PRIVATE
   LUXPLAN_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

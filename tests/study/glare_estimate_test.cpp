@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "luxplan/photometry/photometry.h"
 #include "luxplan/study/study.h"
 
 namespace luxplan::study::detail {

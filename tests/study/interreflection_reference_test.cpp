@@ -16,6 +16,8 @@
 #include <random>
 
 #include "luxplan/core/geometry.h"
+#include "luxplan/photometry/luminaire.h"
+#include "luxplan/photometry/photometry.h"
 #include "luxplan/study/analysis.h"
 #include "luxplan/transport/ray_caster.h"
 
@@ -82,7 +84,7 @@ class PathTracer {
       const double r2 = d.squaredNorm(), r = std::sqrt(r2);
       const double cosine = n.dot(d) / r;
       if (cosine <= 0 || m_caster.occluded(x, l.position)) continue;
-      e += l.intensityTowards(-d / r) * cosine / r2;
+      e += photometry::intensityTowards(l, -d / r) * cosine / r2;
     }
     return e;
   }

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "luxplan/photometry/photometry.h"
+
 namespace luxplan::transport {
 namespace {
 

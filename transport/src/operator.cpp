@@ -16,6 +16,7 @@
 
 #include "luxplan/core/error.h"
 #include "luxplan/core/memory.h"
+#include "luxplan/photometry/photometry.h"
 #include "luxplan/transport/direct_light.h"
 #include "luxplan/transport/operator_file.h"
 #include "low_rank_builder.h"

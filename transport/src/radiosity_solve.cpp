@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "luxplan/core/error.h"
+#include "luxplan/photometry/photometry.h"
 #include "luxplan/transport/direct_light.h"
 #include "luxplan/transport/radiosity.h"
 #include "node_form_factor.h"

@@ -20,6 +20,7 @@
 #include "luxplan/compliance/requirements.h"
 #include "luxplan/core/error.h"
 #include "luxplan/core/limits.h"
+#include "luxplan/photometry/photometry.h"
 #include "step.h"
 #include "wall_boundary.h"
 

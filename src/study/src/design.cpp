@@ -23,6 +23,7 @@
 #include "luxplan/core/error.h"
 #include "luxplan/core/memory.h"
 #include "luxplan/io/json_file.h"
+#include "luxplan/photometry/photometry.h"
 #include "luxplan/study/room_selection.h"
 #include "luxplan/transport/direct_light.h"
 #include "count_search.h"

@@ -10,9 +10,12 @@
 #include <vector>
 
 #include "luxplan/core/geometry.h"
-#include "luxplan/photometry/photometry.h"
 
 namespace luxplan {
+
+namespace photometry {
+class Photometry;  // luxplan/photometry/photometry.h: the photometry module builds on core
+}
 
 /// What a surface is to the lighting calculation.
 enum class SurfaceRole : std::uint8_t { Floor, Wall, Ceiling, Furniture, Door, Glazing, Other };
@@ -96,14 +99,11 @@ struct Luminaire {
   std::string photometrySource;     ///< "isotropic", "lambertian" or the file path
   double powerW = 0;                ///< electrical input power, W (0: unknown)
   /// Ra given for this luminaire (the luminaire file's "ra"), overriding the photometry's.
+  /// Its intensity towards a direction and its Ra are in luxplan/photometry/luminaire.h.
   std::optional<double> colourRenderingOverride;
 
-  /// Ra: the override, else what the photometry file gives; nullopt when neither says.
-  std::optional<double> colourRendering() const;
   /// Rotation from the luminaire frame (aim = −z, C0 = +x) to the world frame.
   Mat3 localToWorld() const;
-  /// Intensity in cd emitted towards the unit world direction `direction`.
-  double intensityTowards(const Vec3& direction) const;
 };
 
 /// The whole model. Faces are parallel arrays indexed by triangle.
