@@ -11,6 +11,8 @@
 #include <QPushButton>
 #include <QSpinBox>
 
+#include "luxplan/photometry/formats.h"
+
 namespace luxplan::gui {
 
 DesignDialog::DesignDialog(QWidget* parent)
@@ -44,7 +46,7 @@ DesignDialog::DesignDialog(QWidget* parent)
   auto* browse = new QPushButton(tr("Browse…"), this);
   connect(browse, &QPushButton::clicked, this, [this] {
     const QString file = QFileDialog::getOpenFileName(this, tr("Luminaire photometry"), QString(),
-                                                      tr("Photometry (*.ies *.IES *.ldt *.LDT)"));
+                                                      QString::fromStdString(photometry::fileDialogFilter()));
     if (!file.isEmpty()) m_photometry->setText(file);
   });
   row->addWidget(m_photometry, 1);

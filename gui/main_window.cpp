@@ -29,6 +29,7 @@
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/io/ifc_writer.h"
 #include "luxplan/io/project.h"
+#include "luxplan/photometry/formats.h"
 #include "luxplan/report/exports.h"
 #include "luxplan/report/pdf_report.h"
 #include "rooms_panel.h"
@@ -404,7 +405,7 @@ void MainWindow::moveLuminaire(int index, double x, double y, double z) {
 void MainWindow::onAddLuminaire() {
   if (!m_study) return;
   const QString file = QFileDialog::getOpenFileName(this, tr("Add luminaire"), QString(),
-                                                    tr("Photometry (*.ies *.IES *.ldt *.LDT)"));
+                                                    QString::fromStdString(photometry::fileDialogFilter()));
   if (file.isEmpty()) return;
   // At the ceiling of the selected room (the first room when none is), in its middle.
   const auto& rooms = m_study->scene().rooms;

@@ -3,6 +3,12 @@ add_library(luxplan_optimize
   src/nnls.cpp
   src/coverage_index.cpp
   src/design.cpp
+  src/weighted_problem.cpp
+  src/annealing.cpp
+  src/baselines.cpp
+  src/refinement.cpp
+  src/room_targets.cpp
+  src/room_design.cpp
 )
 add_library(luxplan::optimize ALIAS luxplan_optimize)
 target_include_directories(luxplan_optimize PUBLIC

@@ -4,8 +4,9 @@ include(GoogleTest)
 # Real third-party files live beside the repository (../shared/data); CI lays them out the same way.
 get_filename_component(LUXPLAN_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
-# LABELS: ctest labels of every test the binary holds ("reader": the fast reader tests that
-# tools/setup-and-test.sh also runs under ASan and UBSan).
+# LABELS: ctest labels of every test the binary holds: its module ("core", "transport", ...),
+# and "reader" for the reader tests that tools/setup-and-test.sh also runs under ASan and UBSan.
+# Tests of 2 s or more also get "slow" (slow_tests.cmake); the GUI's are "gui;slow".
 function(luxplan_add_test_binary name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -42,8 +43,9 @@ luxplan_add_test_binary(core_tests
     core/ifc_reader_test.cpp
     core/memory_test.cpp
     core/aside_file_test.cpp
+    core/error_test.cpp
   LIBS luxplan::io
-  LABELS reader)
+  LABELS core reader)
 # The IFC tests reach the reader's private layers (src/io/ifc/*.h).
 target_include_directories(core_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/io")
 
@@ -58,7 +60,8 @@ luxplan_add_test_binary(report_tests
     report/contours_test.cpp
     report/pdf_report_test.cpp
     report/report_fixture.cpp
-  LIBS luxplan::report nlohmann_json::nlohmann_json)
+  LIBS luxplan::report nlohmann_json::nlohmann_json
+  LABELS report)
 target_include_directories(report_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/report/src")
 target_compile_definitions(report_tests PRIVATE LUXPLAN_PDFTOTEXT="${LUXPLAN_PDFTOTEXT}")
 
@@ -73,7 +76,8 @@ luxplan_add_test_binary(transport_tests
     transport/operator_test.cpp
     transport/low_rank_builder_test.cpp
     transport/neighbourhood_test.cpp
-  LIBS luxplan::transport luxplan::io)
+  LIBS luxplan::transport luxplan::io
+  LABELS transport)
 # The low-rank builder's and the neighbourhood's tests reach the transport's private headers
 # (transport/src/*.h).
 target_include_directories(transport_tests PRIVATE "${PROJECT_SOURCE_DIR}/transport/src")
@@ -84,7 +88,9 @@ luxplan_add_test_binary(cli_tests
     cli/report_cli_test.cpp
     cli/ifc_cli_test.cpp
     cli/ifc_export_test.cpp
-  LIBS luxplan::io nlohmann_json::nlohmann_json)
+    cli/design_goal_test.cpp
+  LIBS luxplan::io nlohmann_json::nlohmann_json
+  LABELS cli)
 add_dependencies(cli_tests luxplan)
 target_compile_definitions(cli_tests PRIVATE LUXPLAN_PDFTOTEXT="${LUXPLAN_PDFTOTEXT}")
 
@@ -93,12 +99,14 @@ luxplan_add_test_binary(optimize_tests
     optimize/nnls_test.cpp
     optimize/coverage_index_test.cpp
     optimize/design_test.cpp
-  LIBS luxplan::optimize luxplan::io)
+  LIBS luxplan::optimize luxplan::io
+  LABELS optimize)
 
 luxplan_add_test_binary(study_tests
   SOURCES study/study_test.cpp study/room_selection_test.cpp study/interreflection_reference_test.cpp
           study/count_search_test.cpp study/glare_estimate_test.cpp
-  LIBS luxplan::study nlohmann_json::nlohmann_json)
+  LIBS luxplan::study nlohmann_json::nlohmann_json
+  LABELS study)
 # The count search's and the glare estimate's tests reach the study's private headers (src/study/src).
 target_include_directories(study_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/study/src")
 add_dependencies(study_tests luxplan)
@@ -119,6 +127,15 @@ if(LUXPLAN_BUILD_GUI)
                OpensEveryIfcFile ApartmentViewMatchesBaseline)
     add_test(NAME Gui.${test}
              COMMAND ${LUXPLAN_XVFB_RUN} -a -s "-screen 0 1920x1200x24" $<TARGET_FILE:gui_tests> --gtest_filter=Gui.${test})
-    set_tests_properties(Gui.${test} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 300)
+    set_tests_properties(Gui.${test} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 300 LABELS "gui;slow")
   endforeach()
 endif()
+
+# The libraries name settings, never CLI flags (luxplan/core/setting.h).
+add_test(NAME Lint.NoCliFlagInTheLibraries
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/lint/no_flags_in_libraries.cmake)
+set_tests_properties(Lint.NoCliFlagInTheLibraries PROPERTIES LABELS lint)
+
+# After the discovered tests' own include files (appended above, in order), so the labels of the
+# slow ones are set on tests that exist.
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/slow_tests.cmake")

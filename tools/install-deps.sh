@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build ccache pkg-config git
-  clang-14 libclang-rt-14-dev llvm-14
+  clang-14 libclang-rt-14-dev llvm-14 clang-format-14
   libeigen3-dev libcgal-dev libopenmesh-dev libgmp-dev libmpfr-dev libboost-dev
   libembree-dev libtbb-dev
   libflann-dev liblz4-dev libnlopt-dev libnlopt-cxx-dev

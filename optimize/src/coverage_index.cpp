@@ -12,9 +12,10 @@
 #include <limits>
 #include <mutex>
 #include <numeric>
-#include <stdexcept>
 #include <string>
 #include <unordered_set>
+
+#include "luxplan/core/check.h"
 
 namespace luxplan::optimize {
 
@@ -50,13 +51,11 @@ struct CoverageIndex::Impl {
 CoverageIndex::CoverageIndex(const Eigen::MatrixXf& columns, const IndexSettings& settings)
     : m_impl(std::make_unique<Impl>()) {
   const auto start = std::chrono::steady_clock::now();
-  if (settings.trees < 1) throw std::invalid_argument("CoverageIndex: trees must be at least 1");
-  if (settings.checks < 1) throw std::invalid_argument("CoverageIndex: checks must be at least 1");
-  if (settings.kmeans && settings.branching < 2) throw std::invalid_argument("CoverageIndex: branching must be at least 2");
-  if (columns.cols() > std::numeric_limits<std::uint32_t>::max())
-    throw std::invalid_argument("CoverageIndex: more candidates than 32-bit indices hold");
-  if (!columns.allFinite())
-    throw std::invalid_argument("CoverageIndex: the operator has a non-finite entry");
+  LUXPLAN_CHECK_GE(settings.trees, 1);
+  LUXPLAN_CHECK_GE(settings.checks, 1);
+  if (settings.kmeans) LUXPLAN_CHECK_GE(settings.branching, 2);
+  LUXPLAN_CHECK_LE(columns.cols(), Eigen::Index{std::numeric_limits<std::uint32_t>::max()});
+  LUXPLAN_CHECK_MSG(columns.allFinite(), "CoverageIndex: the operator has a non-finite entry");
 
   Impl& impl = *m_impl;
   impl.settings = settings;
@@ -154,14 +153,10 @@ std::vector<std::uint32_t> CoverageIndex::Impl::flannNearest(Eigen::VectorXf& qu
 
 std::vector<std::uint32_t> CoverageIndex::nearest(const Eigen::VectorXf& residual, int k) const {
   const Impl& impl = *m_impl;
-  if (static_cast<std::size_t>(residual.size()) != impl.samples)
-    throw std::invalid_argument("CoverageIndex::nearest: residual has " +
-                                std::to_string(residual.size()) + " entries, the index " +
-                                std::to_string(impl.samples));
-  if (k < 0) throw std::invalid_argument("CoverageIndex::nearest: negative k");
+  LUXPLAN_CHECK_EQ(static_cast<std::size_t>(residual.size()), impl.samples);
+  LUXPLAN_CHECK_GE(k, 0);
   const double norm = residual.cast<double>().norm();
-  if (!std::isfinite(norm))
-    throw std::invalid_argument("CoverageIndex::nearest: residual has a non-finite entry");
+  LUXPLAN_CHECK_MSG(std::isfinite(norm), "CoverageIndex::nearest: the residual has a non-finite entry");
   const std::size_t count = std::min(static_cast<std::size_t>(k), impl.candidateOf.size());
   if (norm == 0 || count == 0) return {};
   Eigen::VectorXf query = (residual.cast<double>() / norm).cast<float>();
@@ -175,8 +170,8 @@ double CoverageIndex::buildSeconds() const { return m_impl->buildSeconds; }
 
 double recallAt(const CoverageIndex& approximate, const CoverageIndex& exact,
                 const std::vector<Eigen::VectorXf>& queries, int k) {
-  if (approximate.size() != exact.size() || approximate.dimension() != exact.dimension())
-    throw std::invalid_argument("recallAt: the two indices hold different operators");
+  LUXPLAN_CHECK_EQ(approximate.size(), exact.size());
+  LUXPLAN_CHECK_EQ(approximate.dimension(), exact.dimension());
   double sum = 0;
   int counted = 0;
   for (const Eigen::VectorXf& query : queries) {

@@ -10,9 +10,10 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "luxplan/core/check.h"
 
 namespace luxplan::optimize {
 namespace {
@@ -38,24 +39,18 @@ constexpr double kRankTolerance = 1e-12;
 // Sizes, bounds and options; the entries of A and b are checked through Aᵀ b (see nnls()).
 void validate(const MatrixXd& A, const VectorXd& b, const std::optional<VectorXd>& upper,
               const NnlsOptions& options) {
-  if (b.size() != A.rows())
-    throw std::invalid_argument("nnls: A has " + std::to_string(A.rows()) + " rows but b has " +
-                                std::to_string(b.size()) + " entries");
-  if (upper && upper->size() != A.cols())
-    throw std::invalid_argument("nnls: A has " + std::to_string(A.cols()) +
-                                " columns but the upper bounds have " +
-                                std::to_string(upper->size()) + " entries");
+  LUXPLAN_CHECK_EQ(b.size(), A.rows());
   if (upper) {
+    LUXPLAN_CHECK_EQ(upper->size(), A.cols());
     for (Index j = 0; j < upper->size(); ++j) {
       const double u = (*upper)[j];
-      if (std::isnan(u) || u < 0)
-        throw std::invalid_argument("nnls: upper bound " + std::to_string(j) + " is " +
-                                    std::to_string(u) + " (must be ≥ 0 or +inf)");
+      LUXPLAN_CHECK_MSG(!std::isnan(u) && u >= 0, "nnls: upper bound " + std::to_string(j) + " is " +
+                                                      std::to_string(u) + " (must be ≥ 0 or +inf)");
     }
   }
-  if (options.maxIterations < 0) throw std::invalid_argument("nnls: maxIterations must be ≥ 0");
-  if (!(options.tolerance >= 0) || !std::isfinite(options.tolerance))
-    throw std::invalid_argument("nnls: tolerance must be finite and ≥ 0");
+  LUXPLAN_CHECK_GE(options.maxIterations, 0);
+  LUXPLAN_CHECK_MSG(options.tolerance >= 0 && std::isfinite(options.tolerance),
+                    "nnls: tolerance must be finite and ≥ 0");
 }
 
 // QR factorisation of the free columns, [r_F1 … r_Ff] = Q [T; 0] with Q square and T upper
@@ -325,9 +320,9 @@ NnlsResult nnls(const MatrixXd& A, const VectorXd& b, const std::optional<Vector
   // non-finite (∞ · 0 is NaN too), so a full scan of A runs only to name the culprit.
   const VectorXd correlation = A.transpose() * b;
   if (!correlation.allFinite() || (A.cols() == 0 && !b.allFinite())) {
-    if (!A.allFinite()) throw std::invalid_argument("nnls: A has a non-finite entry");
-    if (!b.allFinite()) throw std::invalid_argument("nnls: b has a non-finite entry");
-    throw std::invalid_argument("nnls: Aᵀ b overflows");
+    LUXPLAN_CHECK_MSG(A.allFinite(), "nnls: A has a non-finite entry");
+    LUXPLAN_CHECK_MSG(b.allFinite(), "nnls: b has a non-finite entry");
+    LUXPLAN_CHECK_MSG(false, "nnls: Aᵀ b overflows");
   }
   NnlsResult result;
   result.x = VectorXd::Zero(A.cols());

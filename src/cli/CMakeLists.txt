@@ -11,6 +11,7 @@ add_executable(luxplan
   terminal.cpp
   model_options.cpp
   export_ifc_command.cpp
+  flags.cpp
 )
 target_link_libraries(luxplan PRIVATE luxplan::study CLI11::CLI11 fmt::fmt
                                       spdlog::spdlog luxplan::warnings)

@@ -13,6 +13,7 @@ enum ExitCode : int {
   kExitInternal = 1,
   kExitBadInput = 2,
   kExitNonCompliant = 3,  ///< analyze/design finished, but at least one room fails its requirements
+  kExitIo = 4,            ///< a read or a write failed (luxplan::IoError: permission, disk full)
 };
 
 /// Registers `analyze`; the returned function runs it and returns the exit code.

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +22,7 @@
 #include "luxplan/io/json_file.h"
 #include "luxplan/io/luminaire_file.h"
 #include "luxplan/optimize/design.h"
+#include "luxplan/photometry/formats.h"
 #include "luxplan/photometry/photometry.h"
 #include "luxplan/report/exports.h"
 #include "luxplan/transport/direct_light.h"
@@ -95,13 +97,10 @@ int run(const DesignOptions& options) {
   const bool autoCount = options.lights == "auto";
   int lights = 0;
   if (!autoCount) {
-    try {
-      std::size_t used = 0;
-      lights = std::stoi(options.lights, &used);
-      if (used != options.lights.size()) throw std::invalid_argument("trailing");
-    } catch (const std::exception&) {
+    const char* const end = options.lights.data() + options.lights.size();
+    const auto [stop, failure] = std::from_chars(options.lights.data(), end, lights);
+    if (failure != std::errc() || stop != end || options.lights.empty())
       throw Error("--lights", "\"" + options.lights + "\" is not a number of lights or auto");
-    }
     if (lights < 1 || lights > 1000) throw Error("--lights", "the number of lights must be 1 to 1000");
   }
   const optimize::Method method = optimize::parseMethod(options.method);
@@ -341,7 +340,7 @@ std::function<int()> addDesignCommand(CLI::App& app) {
       ->excludes(resolution);
   cmd->add_option("--clearance", r.clearance, "Least distance of a luminaire from any surface, m (default 0.1)")
       ->check(CLI::Range(0.0, 5.0));
-  cmd->add_option("--photometry", r.photometry, "The luminaire to place: .ies or .ldt (default: the project's first)")
+  cmd->add_option("--photometry", r.photometry, "The luminaire to place: " + photometry::extensionsInWords() + " (default: the project's first)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", r.cache,
                   "Operator cache directory, also where the design sets large arrays aside while it runs "

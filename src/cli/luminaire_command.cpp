@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "luxplan/io/atomic_file.h"
+#include "luxplan/photometry/formats.h"
 #include "luxplan/photometry/photometry.h"
 #include "luxplan/photometry/ugr.h"
 
@@ -141,8 +142,10 @@ int run(const LuminaireOptions& options) {
 
 std::function<int()> addLuminaireCommand(CLI::App& app) {
   auto options = std::make_shared<LuminaireOptions>();
-  CLI::App* cmd = app.add_subcommand("luminaire", "Describe a photometry file (IES LM-63 or EULUMDAT)");
-  cmd->add_option("file", options->file, "An .ies or .ldt file")->required()->check(CLI::ExistingFile);
+  CLI::App* cmd = app.add_subcommand("luminaire", "Describe a photometry file (" + photometry::namesInWords() + ")");
+  cmd->add_option("file", options->file, "A photometry file: " + photometry::extensionsInWords())
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--json", options->json, "Also write the figures as JSON to this file ('-': stdout only)");
   cmd->add_flag("--ugr-table", options->ugrTable,
                 "Also compute the luminaire's UGR table (CIE 190: 19 rooms × 5 reflectance sets, crosswise and endwise)");

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "flags.h"
 #include "luxplan/core/error.h"
 #include "luxplan/core/progress.h"
 #include "luxplan/core/version.h"
@@ -22,7 +23,8 @@ int main(int argc, char** argv) {
   app.footer(
       "Exit codes: 0 success (analyze, design: every room meets its requirements); 1 internal error;\n"
       "2 bad input (the message names the file and the place; nothing is written); 3 analyze or design\n"
-      "finished and wrote its outputs, but at least one room fails its requirements (for CI).\n"
+      "finished and wrote its outputs, but at least one room fails its requirements (for CI); 4 a read\n"
+      "or a write failed (permission denied, disk full; nothing is written).\n"
       "All illuminances are maintained values in lx (computed x maintenance factor); lengths in m.");
   std::vector<std::function<int()>> commands = {addAnalyzeCommand(app), addLuminaireCommand(app),
                                                     addOperatorCommand(app), addDesignCommand(app),
@@ -41,6 +43,12 @@ int main(int argc, char** argv) {
       if (code >= 0) return code;
     }
     return kExitInternal;
+  } catch (const luxplan::SettingError& e) {
+    spdlog::error("{}: {}", flagOf(e.setting()), e.message());
+    return kExitBadInput;
+  } catch (const luxplan::IoError& e) {
+    spdlog::error("{}", e.what());
+    return kExitIo;
   } catch (const luxplan::Error& e) {
     spdlog::error("{}", e.what());
     return kExitBadInput;

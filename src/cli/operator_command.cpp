@@ -10,6 +10,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "luxplan/photometry/formats.h"
 #include "luxplan/photometry/photometry.h"
 #include "luxplan/study/analysis.h"
 #include "commands.h"
@@ -204,7 +205,8 @@ std::function<int()> addOperatorCommand(CLI::App& app) {
   cmd->add_option("--clearance", r.clearance, "Least distance of a cell from any surface, m (default 0.1)")
       ->check(CLI::Range(0.0, 5.0));
   cmd->add_option("--photometry", r.photometry,
-                  "Luminaire at every candidate: .ies or .ldt (default: the project's first luminaire)")
+                  "Luminaire at every candidate: " + photometry::extensionsInWords() +
+                      " (default: the project's first luminaire)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--cache", r.cache, "Cache directory (default $XDG_CACHE_HOME/luxplan or ~/.cache/luxplan)");
   cmd->add_flag("--no-cache", r.noCache, "Neither read nor write the cache");

@@ -65,7 +65,7 @@ CalcGrid makeGrid(const Scene& scene, int room, const Settings& settings, Diagno
   grid.workPlaneZ = r.floorZ + workPlane;
   if (r.height > 0 && workPlane >= r.height)
     diagnostics.warn(fmt::format("room \"{}\": the work plane ({:.2f} m) is at or above the ceiling ({:.2f} m); "
-                                 "set --workplane-height or the room's workplane_height",
+                                 "lower the work-plane height (the project's or the room's workplane_height)",
                                  r.name, workPlane, r.height));
 
   // Axes along the longest edge, so rotated rectangular rooms get rectangular grids.

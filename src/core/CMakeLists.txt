@@ -9,6 +9,7 @@ add_library(luxplan_core
   version.cpp
   progress.cpp
   scene.cpp
+  setting.cpp
   text.cpp
   triangulate.cpp
 )

@@ -62,7 +62,7 @@ void AsideFile::readBytes(void* data, std::size_t bytes) {
   if (bytes == 0) return;
   errno = 0;
   if (!m_file || std::fread(data, 1, bytes, m_file.get()) != bytes)
-    throw Error(m_directory.string(), std::string("cannot read back what was set aside in a temporary file: ") +
+    throw IoError(m_directory.string(), std::string("cannot read back what was set aside in a temporary file: ") +
                                           (errno != 0 ? std::strerror(errno) : "the file is short"));
 }
 

@@ -39,9 +39,13 @@ Error::Error(std::string file, std::string place, std::string message)
       m_message(std::move(message)) {}
 
 namespace detail {
-void checkFailed(const char* expression, const char* file, int line) {
-  std::fprintf(stderr, "luxplan: internal check failed at %s:%d: %s\n", file, line, expression);
-  std::abort();
+void checkFailed(const char* expression, const char* file, int line, const std::string& detail) {
+  std::fprintf(stderr, "luxplan: internal error: check failed at %s:%d: %s%s%s\n", file, line,
+               expression, detail.empty() ? "" : " (", detail.empty() ? "" : (detail + ")").c_str());
+  std::fflush(stderr);
+  // No unwinding: destructors of broken state could crash or write. Exit status 1, as for any
+  // internal error (src/cli/commands.h).
+  std::_Exit(1);
 }
 }  // namespace detail
 }  // namespace luxplan

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -10,12 +12,22 @@
 
 namespace luxplan {
 
-std::string readTextFile(const std::filesystem::path& file) {
+std::ifstream openInputFile(const std::filesystem::path& file) {
+  std::error_code ignored;
+  if (std::filesystem::is_directory(file, ignored)) throw Error(file.string(), "is a directory, not a file");
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string(), "cannot open file");
+  if (in) return in;
+  const int code = errno;  // before the calls below can change it
+  if (!std::filesystem::exists(file, ignored)) throw Error(file.string(), "no such file");
+  throw IoError(file.string(), std::string("cannot open file: ") +
+                                   (code != 0 ? std::strerror(code) : "the system gave no reason"));
+}
+
+std::string readTextFile(const std::filesystem::path& file) {
+  std::ifstream in = openInputFile(file);
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  if (in.bad()) throw Error(file.string(), "read failed");
+  if (in.bad()) throw IoError(file.string(), "read failed");
   std::string text = toUtf8(buffer.str());
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
   return text;

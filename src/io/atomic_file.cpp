@@ -3,6 +3,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <system_error>
 
@@ -30,11 +32,13 @@ void AtomicOutputs::stage(const std::filesystem::path& target, const std::string
   const std::filesystem::path temporary = directory / name;
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(target.string(), "cannot write file");
+    if (!out)
+      throw IoError(target.string(), "cannot write file " + temporary.string() + ": " +
+                                         (errno != 0 ? std::strerror(errno) : "the system gave no reason"));
     m_staged.push_back({temporary, target});
     out << content;
     out.flush();
-    if (!out) throw Error(target.string(), "write failed (disk full?)");
+    if (!out) throw IoError(target.string(), "write failed (disk full?)");
   }
 }
 
@@ -42,7 +46,7 @@ void AtomicOutputs::commit() {
   for (const Staged& s : m_staged) {
     std::error_code error;
     std::filesystem::rename(s.temporary, s.target, error);
-    if (error) throw Error(s.target.string(), "cannot move the finished file into place: " + error.message());
+    if (error) throw IoError(s.target.string(), "cannot move the finished file into place: " + error.message());
   }
   m_staged.clear();
 }

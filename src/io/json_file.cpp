@@ -9,6 +9,7 @@
 
 #include "luxplan/core/error.h"
 #include "luxplan/core/limits.h"
+#include "luxplan/core/text.h"
 
 namespace luxplan::io {
 
@@ -39,8 +40,7 @@ class LocatingParser : public nlohmann::detail::json_sax_dom_parser<nlohmann::js
 }  // namespace
 
 nlohmann::json readJsonFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string(), "cannot open file");
+  std::ifstream in = openInputFile(file);
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();

@@ -15,6 +15,7 @@ add_library(luxplan_photometry
   ies_reader.cpp
   eulumdat_reader.cpp
   summary.cpp
+  formats.cpp
   luminous_area.cpp
   luminaire.cpp
   ugr.cpp

@@ -101,15 +101,6 @@ std::vector<CircleSample> crossCircle(const Photometry& photometry, double cDeg,
 
 }  // namespace
 
-Photometry readFile(const std::filesystem::path& file) {
-  std::string extension = file.extension().string();
-  for (char& ch : extension) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  if (extension == ".ies") return readIes(file);
-  if (extension == ".ldt") return readEulumdat(file);
-  throw Error(file.string(), "unknown photometry file type '" + file.extension().string() +
-                                 "' (expected .ies or .ldt)");
-}
-
 Summary summarize(const Photometry& photometry) {
   const Metadata& metadata = photometry.metadata();
   Summary summary;

@@ -122,6 +122,19 @@ TEST(Cli, BadInputExitsWithTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir / "out.json"));
 
   EXPECT_EQ(luxplan("analyze /nonexistent.obj").exitCode, 2);
+  EXPECT_EQ(luxplan("analyze " + kApartment + " -l " + dir.string()).exitCode, 2);
+}
+
+// A write the machine refuses is not the input's fault: exit 4, the system's reason, and no
+// output. /proc refuses new files even to root, who may write anywhere else.
+TEST(Cli, FailedWriteExitsWithFourAndWritesNothing) {
+  const fs::path dir = freshDir("unwritable");
+  const CliRun run = luxplan("analyze " + kApartment + " --direct-only --csv " + (dir / "rooms.csv").string() +
+                             " --json /proc/luxplan-out.json");
+  EXPECT_EQ(run.exitCode, 4) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("/proc/luxplan-out.json: cannot write file"));
+  EXPECT_FALSE(fs::exists(dir / "rooms.csv"));
+  EXPECT_TRUE(fs::is_empty(dir));
 }
 
 // A manufacturer's Windows-1252 bytes ("Müller", "µ") killed the JSON writer (type_error.316):
@@ -192,6 +205,7 @@ TEST(Cli, HelpDocumentsExitCodes) {
   EXPECT_EQ(run.exitCode, 0);
   EXPECT_THAT(run.output, HasSubstr("Exit codes"));
   EXPECT_THAT(run.output, HasSubstr("2 bad input"));
+  EXPECT_THAT(run.output, HasSubstr("4 a read"));
 }
 
 }  // namespace
@@ -362,7 +376,8 @@ TEST(Cli, DesignRejectsBadCountsAndMethodsWithExitTwo) {
   EXPECT_NE(count.output.find("\"many\""), std::string::npos) << count.output;
   const CliRun method = luxplan("design " + studio + " --method lin2014");
   EXPECT_EQ(method.exitCode, 2);
-  EXPECT_NE(method.output.find("lin2014"), std::string::npos) << method.output;
+  // optimize::parseMethod names the setting; the CLI puts its flag in front.
+  EXPECT_THAT(method.output, HasSubstr("--method: \"lin2014\" is not a method: use coverage-sa"));
 }
 
 }  // namespace

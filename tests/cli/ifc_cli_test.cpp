@@ -309,12 +309,12 @@ TEST(CliIfc, UnknownStoreyOrRoomIsAnErrorListingTheModelsNames) {
   if (!fs::exists(kFzk)) GTEST_SKIP() << "no shared data";
   const CliRun storey = luxplan("analyze " + kFzk + " --storey Keller");
   EXPECT_EQ(storey.exitCode, 2);
-  EXPECT_THAT(storey.output, HasSubstr(kFzk));
-  EXPECT_THAT(storey.output, HasSubstr("no storey \"Keller\" in the model; its storeys are \"Dachgeschoss\", \"Erdgeschoss\""));
+  // The library names the setting; the CLI says which flag sets it.
+  EXPECT_THAT(storey.output, HasSubstr("--storey: no storey \"Keller\" in " + kFzk +
+                                       "; its storeys are \"Dachgeschoss\", \"Erdgeschoss\""));
   const CliRun room = luxplan("design " + kFzk + " --rooms \"2 Buero,Keller\" --no-cache");
   EXPECT_EQ(room.exitCode, 2);
-  EXPECT_THAT(room.output, HasSubstr("--rooms"));
-  EXPECT_THAT(room.output, HasSubstr("no room \"Keller\""));
+  EXPECT_THAT(room.output, HasSubstr("--rooms: no room \"Keller\" in " + kFzk));
   EXPECT_THAT(room.output, HasSubstr("\"2 Buero\""));
 }
 

@@ -226,7 +226,7 @@ TEST(ReportCli, AFailingRoomExitsThreeAndIsMarkedFail) {
     // Direct light only: no L_b, so no rating; unknown, with the reason, and not a failure.
     EXPECT_EQ(room["UGR_verdict"], "unknown");
     EXPECT_FALSE(room.contains("UGR_max"));
-    EXPECT_NE(room["UGR_note"].get<std::string>().find("without --direct-only"), std::string::npos);
+    EXPECT_NE(room["UGR_note"].get<std::string>().find("analyse with interreflections"), std::string::npos);
   }
   const CliRun text =
       shell(std::string(LUXPLAN_PDFTOTEXT) + " -layout " + (dir / "r.pdf").string() + " -");

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "luxplan/core/error.h"
+#include "luxplan/photometry/formats.h"
 #include "../shared_data.h"
 
 namespace luxplan::photometry {
@@ -224,6 +225,24 @@ TEST(ReadFile, DispatchesOnExtensionCaseInsensitively) {
             "EULUMDAT");
   EXPECT_THROW(readFile("luminaire.txt"), luxplan::Error);
   EXPECT_THROW(readFile("/nonexistent/luminaire.ies"), luxplan::Error);
+}
+
+// The table of formats is what the CLI's help, the GUI's dialogs and the error list.
+TEST(Formats, OneTableNamesEveryFormatAndItsExtensions) {
+  ASSERT_EQ(formats().size(), 2u);
+  EXPECT_STREQ(formatOf("a/B.LDT")->name, "EULUMDAT");
+  EXPECT_STREQ(formatOf("lamp.Ies")->name, "IES LM-63");
+  EXPECT_EQ(formatOf("lamp.txt"), nullptr);
+  EXPECT_EQ(formatOf("ies"), nullptr);
+  EXPECT_EQ(extensionsInWords(), ".ies or .ldt");
+  EXPECT_EQ(namesInWords(), "IES LM-63 or EULUMDAT");
+  EXPECT_EQ(fileDialogFilter(), "Photometry (*.ies *.IES *.ldt *.LDT)");
+  try {
+    readFile("luminaire.txt");
+    FAIL() << "a .txt file was read";
+  } catch (const luxplan::Error& e) {
+    EXPECT_STREQ(e.what(), "luminaire.txt: unknown photometry file type '.txt' (expected .ies or .ldt)");
+  }
 }
 
 }  // namespace

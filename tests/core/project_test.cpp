@@ -179,7 +179,7 @@ TEST(Project, ErrorsOfReferencedFilesNameTheJsonKey) {
   };
   for (const Case& c : std::vector<Case>{
            {"lamp.txt", "in the file it names: " + (dir / "lamp.txt").string() + ": unknown photometry file type '.txt'"},
-           {"nowhere.ies", "in the file it names: " + (dir / "nowhere.ies").string() + ": cannot open file"},
+           {"nowhere.ies", "in the file it names: " + (dir / "nowhere.ies").string() + ": no such file"},
            {"bad.ies", "in the file it names: " + (dir / "bad.ies").string() + ":7: expected 2 candela values, found 1"},
            {std::string("x\0.ies", 6), "file name contains a NUL character"},
            {"", "file name is empty"},

@@ -23,9 +23,9 @@ set(LUXPLAN_FUZZ_TARGETS ${LUXPLAN_FUZZ_CORE_TARGETS} probes)
 if(LUXPLAN_BUILD_TESTS)
   # Label "reader": the fast reader tests the ASan stage of tools/setup-and-test.sh runs.
   luxplan_add_test_binary(fuzz_regression_tests
-    SOURCES fuzz_regression_test.cpp LIBS luxplan_fuzz_targets LABELS reader)
+    SOURCES fuzz_regression_test.cpp LIBS luxplan_fuzz_targets LABELS fuzz reader)
   luxplan_add_test_binary(fuzz_study_regression_tests
-    SOURCES fuzz_study_regression_test.cpp LIBS luxplan_fuzz_study_targets)
+    SOURCES fuzz_study_regression_test.cpp LIBS luxplan_fuzz_study_targets LABELS fuzz)
 endif()
 
 if(LUXPLAN_FUZZ)

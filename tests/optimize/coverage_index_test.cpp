@@ -12,9 +12,12 @@
 #include <stdexcept>
 #include <thread>
 #include <vector>
+#include "../check_failure.h"
 
 namespace luxplan::optimize {
 namespace {
+
+using luxplan::testing::kCheckFailed;
 
 Eigen::MatrixXf uniformColumns(int samples, int candidates, std::uint32_t seed) {
   std::mt19937 rng(seed);
@@ -212,17 +215,16 @@ TEST(CoverageIndex, ZeroResidualGivesNothing) {
     const CoverageIndex index(op.columns, settings);
     EXPECT_TRUE(index.nearest(Eigen::VectorXf::Zero(50), 10).empty());
     EXPECT_TRUE(index.nearest(Eigen::VectorXf::Ones(50), 0).empty());
-    EXPECT_THROW(index.nearest(Eigen::VectorXf::Ones(49), 10), std::invalid_argument);
-    EXPECT_THROW(index.nearest(Eigen::VectorXf::Ones(50), -1), std::invalid_argument);
+    EXPECT_DEATH(index.nearest(Eigen::VectorXf::Ones(49), 10), kCheckFailed);
+    EXPECT_DEATH(index.nearest(Eigen::VectorXf::Ones(50), -1), kCheckFailed);
     Eigen::VectorXf bad = Eigen::VectorXf::Ones(50);
     bad[3] = std::nanf("");
-    EXPECT_THROW(index.nearest(bad, 10), std::invalid_argument);
+    EXPECT_DEATH(index.nearest(bad, 10), kCheckFailed);
   }
   Eigen::MatrixXf bad = op.columns;
   bad(0, 0) = INFINITY;
-  EXPECT_THROW(CoverageIndex(bad, kExact), std::invalid_argument);
-  EXPECT_THROW(CoverageIndex(op.columns, [] { IndexSettings noTrees = flannSettings(false, 128); noTrees.trees = 0; return noTrees; }()),
-               std::invalid_argument);
+  EXPECT_DEATH(CoverageIndex(bad, kExact), kCheckFailed);
+  EXPECT_DEATH(CoverageIndex(op.columns, [] { IndexSettings noTrees = flannSettings(false, 128); noTrees.trees = 0; return noTrees; }()), kCheckFailed);
 }
 
 TEST(CoverageIndexFlann, RecallOnOperatorLikeData) {
@@ -254,7 +256,7 @@ TEST(CoverageIndex, RecallOfExactAgainstItselfIsOne) {
   EXPECT_DOUBLE_EQ(recallAt(exact, exact, residualQueries(op, 20, 43), 10), 1.0);
   EXPECT_DOUBLE_EQ(recallAt(exact, exact, {Eigen::VectorXf::Zero(50)}, 10), 1.0);
   const CoverageIndex other(op.columns.leftCols(299), kExact);
-  EXPECT_THROW(recallAt(other, exact, {}, 10), std::invalid_argument);
+  EXPECT_DEATH(recallAt(other, exact, {}, 10), kCheckFailed);
 }
 
 TEST(CoverageIndex, ParallelQueriesMatchSequential) {

@@ -13,12 +13,16 @@
 #include <memory>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/setting.h"
 #include "luxplan/io/plan_reader.h"
 #include "luxplan/photometry/photometry.h"
 #include "../transport/scene_builders.h"
+#include "../check_failure.h"
 
 namespace luxplan::optimize {
 namespace {
+
+using luxplan::testing::kCheckFailed;
 
 using luxplan::testing::kTwoRoomPlan;
 using transport::CandidateSet;
@@ -170,7 +174,13 @@ TEST_F(DesignScene, BaselinesRunOnTheSameOperator) {
   EXPECT_LE(lin.positions.size(), 3u);
   EXPECT_GE(lin.positions.size(), 1u);
   EXPECT_LT(lin.coarseError, 1.0);  // better than no light at all
-  EXPECT_THROW(parseMethod("lin"), Error);
+  try {
+    parseMethod("lin");
+    ADD_FAILURE() << "\"lin\" parsed";
+  } catch (const luxplan::SettingError& e) {
+    EXPECT_EQ(e.setting(), luxplan::Setting::Method);
+    EXPECT_STREQ(e.what(), "design method: \"lin\" is not a method: use coverage-sa, random-sa, uniform or lin2013");
+  }
 }
 
 // Each room's lights are scaled to its own target: both rooms land on their Em (by the
@@ -377,11 +387,12 @@ TEST_F(DesignScene, RoomDesignRecoversEachRoomAgainstItsNeighboursLight) {
   const DesignResult lin = designRoom(*s_op, goal, settings, 0, 2, none, Progress::none());
   EXPECT_GE(lin.positions.size(), 1u);
   EXPECT_EQ(std::count(lin.rooms.begin(), lin.rooms.end(), 0), static_cast<long>(lin.rooms.size()));
-  // What a room cannot hold, or a background of the wrong size, is refused.
+  // What a room cannot hold is refused; a background of the wrong size is a caller's bug.
   const auto cells = s_op->candidates().roomStart[2] - s_op->candidates().roomStart[1];
   EXPECT_THROW(designRoom(*s_op, goal, settings, 1, static_cast<int>(cells) + 1, none, Progress::none()), Error);
   EXPECT_THROW(designRoom(*s_op, goal, settings, 1, 0, none, Progress::none()), Error);
-  EXPECT_THROW(designRoom(*s_op, goal, settings, 0, 1, Eigen::VectorXd::Zero(3), Progress::none()), Error);
+  EXPECT_DEATH(designRoom(*s_op, goal, settings, 0, 1, Eigen::VectorXd::Zero(3), Progress::none()),
+               "internal error: check failed at .*[.]cpp:[0-9]+: .*background.size.*samples");
   EXPECT_THROW(designRoom(*s_op, goal, settings, 7, 1, none, Progress::none()), Error);
 }
 

@@ -15,9 +15,12 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+#include "../check_failure.h"
 
 namespace luxplan::optimize {
 namespace {
+
+using luxplan::testing::kCheckFailed;
 
 using Eigen::Index;
 using Eigen::MatrixXd;
@@ -520,34 +523,33 @@ TEST(NnlsLarge, OperatorShapedProblemsSatisfyKkt) {
   }
 }
 
-TEST(NnlsInput, BadInputThrows) {
+TEST(NnlsInput, BadInputFailsACheck) {
   const MatrixXd A = MatrixXd::Ones(4, 2);
   const VectorXd b = VectorXd::Ones(4);
-  EXPECT_THROW(nnls(A, VectorXd::Ones(3)), std::invalid_argument);
-  EXPECT_THROW(nnls(A, b, VectorXd::Ones(3)), std::invalid_argument);
-  EXPECT_THROW(nnls(A, b, VectorXd::Constant(2, -1.0)), std::invalid_argument);
-  EXPECT_THROW(nnls(A, b, VectorXd::Constant(2, std::nan(""))), std::invalid_argument);
-  EXPECT_THROW(nnls(A, b, VectorXd::Constant(2, -kInf)), std::invalid_argument);
+  EXPECT_DEATH(nnls(A, VectorXd::Ones(3)), kCheckFailed);
+  EXPECT_DEATH(nnls(A, b, VectorXd::Ones(3)), kCheckFailed);
+  EXPECT_DEATH(nnls(A, b, VectorXd::Constant(2, -1.0)), kCheckFailed);
+  EXPECT_DEATH(nnls(A, b, VectorXd::Constant(2, std::nan(""))), kCheckFailed);
+  EXPECT_DEATH(nnls(A, b, VectorXd::Constant(2, -kInf)), kCheckFailed);
   MatrixXd badA = A;
   badA(1, 1) = std::nan("");
-  EXPECT_THROW(nnls(badA, b), std::invalid_argument);
+  EXPECT_DEATH(nnls(badA, b), kCheckFailed);
   MatrixXd infiniteWhereBIsZero = A;  // ∞ · 0 in Aᵀ b is NaN: still caught
   infiniteWhereBIsZero(3, 0) = kInf;
   VectorXd zeroRow = b;
   zeroRow[3] = 0;
-  EXPECT_THROW(nnls(infiniteWhereBIsZero, zeroRow), std::invalid_argument);
-  EXPECT_THROW(nnls(MatrixXd(2, 0), (VectorXd(2) << 1.0, kInf).finished()), std::invalid_argument);
-  EXPECT_THROW(nnls(MatrixXd::Constant(4, 2, 1e200), VectorXd::Constant(4, 1e200)),
-               std::invalid_argument);  // Aᵀ b overflows
+  EXPECT_DEATH(nnls(infiniteWhereBIsZero, zeroRow), kCheckFailed);
+  EXPECT_DEATH(nnls(MatrixXd(2, 0), (VectorXd(2) << 1.0, kInf).finished()), kCheckFailed);
+  EXPECT_DEATH(nnls(MatrixXd::Constant(4, 2, 1e200), VectorXd::Constant(4, 1e200)), kCheckFailed);  // Aᵀ b overflows
   VectorXd badB = b;
   badB[2] = kInf;
-  EXPECT_THROW(nnls(A, badB), std::invalid_argument);
+  EXPECT_DEATH(nnls(A, badB), kCheckFailed);
   NnlsOptions options;
   options.maxIterations = -1;
-  EXPECT_THROW(nnls(A, b, std::nullopt, options), std::invalid_argument);
+  EXPECT_DEATH(nnls(A, b, std::nullopt, options), kCheckFailed);
   options = {};
   options.tolerance = -1e-3;
-  EXPECT_THROW(nnls(A, b, std::nullopt, options), std::invalid_argument);
+  EXPECT_DEATH(nnls(A, b, std::nullopt, options), kCheckFailed);
   EXPECT_NO_THROW(nnls(A, b, VectorXd::Constant(2, kInf)));
 }
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // A part of the building (`--storey`, `--rooms`): which rooms a selection takes, and the errors
-// that name the model, the option and the names it has.
+// that name the model, the setting and the names it has (and no CLI flag: the CLI adds those).
 #include "luxplan/study/room_selection.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "luxplan/core/error.h"
+#include "luxplan/core/setting.h"
 
 namespace {
 
@@ -61,24 +61,24 @@ TEST(RoomSelection, UnknownNamesAreErrorsThatListTheModelsNames) {
   try {
     selectRooms(scene, {{"Second floor"}, {}}, "office.ifc");
     FAIL() << "no error";
-  } catch (const luxplan::Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("office.ifc"));
-    EXPECT_THAT(e.what(), HasSubstr("--storey"));
-    EXPECT_THAT(e.what(), HasSubstr("no storey \"Second floor\""));
+  } catch (const luxplan::SettingError& e) {
+    EXPECT_EQ(e.setting(), luxplan::Setting::Storey);
+    EXPECT_THAT(e.what(), ::testing::StartsWith("storey: no storey \"Second floor\" in office.ifc; its storeys are "));
     EXPECT_THAT(e.what(), HasSubstr("\"First floor\", \"Ground floor\", \"Roof\""));
   }
   try {
     selectRooms(scene, {{"Roof"}, {}}, "office.ifc");
     FAIL() << "no error";
-  } catch (const luxplan::Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("storey \"Roof\" has no rooms"));
+  } catch (const luxplan::SettingError& e) {
+    EXPECT_EQ(e.setting(), luxplan::Setting::Storey);
+    EXPECT_THAT(e.what(), HasSubstr("storey \"Roof\" of office.ifc has no rooms"));
   }
   try {
     selectRooms(scene, {{}, {"0.03"}}, "office.ifc");
     FAIL() << "no error";
-  } catch (const luxplan::Error& e) {
-    EXPECT_THAT(e.what(), HasSubstr("--rooms"));
-    EXPECT_THAT(e.what(), HasSubstr("no room \"0.03\""));
+  } catch (const luxplan::SettingError& e) {
+    EXPECT_EQ(e.setting(), luxplan::Setting::Rooms);
+    EXPECT_THAT(e.what(), HasSubstr("rooms: no room \"0.03\" in office.ifc"));
     EXPECT_THAT(e.what(), HasSubstr("\"0.01 Office\", \"0.02 Meeting\", \"1.01 Office\", \"1.02\", \"Stair\""));
   }
 }

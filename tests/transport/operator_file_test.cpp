@@ -17,9 +17,12 @@
 
 #include "../core/test_files.h"
 #include "luxplan/core/error.h"
+#include "../check_failure.h"
 
 namespace luxplan::transport {
 namespace {
+
+using luxplan::testing::kCheckFailed;
 
 using luxplan::testing::readText;
 using luxplan::testing::writeFile;
@@ -174,10 +177,10 @@ TEST(OperatorFileWrite, NamesOfThirtyTwoBytesOrGivenTwiceAreRejected) {
   EXPECT_TRUE(file->has(longest));
 
   const std::vector<ArrayView> tooLong = {{longest + "n", ArrayType::Float32, values.data(), 1}};
-  EXPECT_THROW(writeOperatorFile(dir / "long.bin", kKey, tooLong), std::invalid_argument);
+  EXPECT_DEATH(writeOperatorFile(dir / "long.bin", kKey, tooLong), kCheckFailed);
   const std::vector<ArrayView> twice = {{"a", ArrayType::Float32, values.data(), 1},
                                         {"a", ArrayType::Float32, values.data(), 1}};
-  EXPECT_THROW(writeOperatorFile(dir / "twice.bin", kKey, twice), std::invalid_argument);
+  EXPECT_DEATH(writeOperatorFile(dir / "twice.bin", kKey, twice), kCheckFailed);
   EXPECT_FALSE(std::filesystem::exists(dir / "long.bin"));
   EXPECT_FALSE(std::filesystem::exists(dir / "twice.bin"));
 }

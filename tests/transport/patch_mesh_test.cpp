@@ -16,9 +16,12 @@
 #include "luxplan/core/diagnostics.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/plan_reader.h"
+#include "../check_failure.h"
 
 namespace luxplan::transport {
 namespace {
+
+using luxplan::testing::kCheckFailed;
 
 // No patch angle below 20°: an isotropic remeshing is kept only when it meets this, and the
 // Delaunay refinement used otherwise guarantees about 20.7° (sin² ≥ 0.125) for inputs without
@@ -475,7 +478,7 @@ TEST(PatchMesh, ReportsProgressAndCancels) {
   EXPECT_THROW(buildPatchMesh(scene, {0.3}, midway), Cancelled);
   EXPECT_LT(reports, 7);
 
-  EXPECT_THROW(buildPatchMesh(scene, {0.0}, Progress::none()), std::invalid_argument);
+  EXPECT_DEATH(buildPatchMesh(scene, {0.0}, Progress::none()), kCheckFailed);
 }
 
 TEST(PatchMesh, ApartmentSampleKeepsItsArea) {

@@ -26,9 +26,12 @@
 #include "luxplan/transport/direct_light.h"
 #include "luxplan/transport/radiosity.h"
 #include "scene_builders.h"
+#include "../check_failure.h"
 
 namespace luxplan::transport {
 namespace {
+
+using luxplan::testing::kCheckFailed;
 
 using luxplan::testing::addQuad;
 using luxplan::testing::boxRoom;
@@ -104,7 +107,7 @@ TEST(ReferenceRadiosity, RefusesLargeMeshesAndBadSampleCounts) {
   const Scene scene = boxRoom(4, 3, 2.6, 0.5);
   const RayCaster caster(scene);
   const PatchMesh mesh = buildPatchMesh(scene, PatchMeshSettings{0.5}, Progress::none());
-  EXPECT_THROW(ReferenceRadiosity(mesh, caster, 10, Progress::none()), std::invalid_argument);
+  EXPECT_DEATH(ReferenceRadiosity(mesh, caster, 10, Progress::none()), kCheckFailed);
   PatchMesh large = mesh;
   while (large.patchCount() <= ReferenceRadiosity::kMaxPatches) {
     large.triangles.insert(large.triangles.end(), mesh.triangles.begin(), mesh.triangles.end());

@@ -38,7 +38,6 @@
 #include <cstring>
 #include <limits>
 #include <set>
-#include <stdexcept>
 #include <system_error>
 #include <type_traits>
 #include <utility>
@@ -127,7 +126,7 @@ std::string errnoText() { return std::system_category().message(errno); }
 /// `what` can disturb it) for `file`.
 [[noreturn]] void throwIoError(const std::filesystem::path& file, int code,
                                const std::string& what) {
-  throw Error(file.string(), what + ": " + std::system_category().message(code));
+  throw IoError(file.string(), what + ": " + std::system_category().message(code));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -198,18 +197,17 @@ class TemporaryFile {
   bool m_committed = false;
 };
 
-/// The table for `arrays` laid out after the header; throws std::invalid_argument for names,
-/// types or sizes the format cannot hold.
+/// The table for `arrays` laid out after the header. Names, types or sizes the format cannot
+/// hold are the caller's bug: a failed check.
 std::vector<TableEntry> layOut(std::span<const ArrayView> arrays) {
-  if (arrays.size() > std::numeric_limits<std::uint32_t>::max())
-    throw std::invalid_argument("operator file: too many arrays");
+  LUXPLAN_CHECK_LE(arrays.size(), std::size_t{std::numeric_limits<std::uint32_t>::max()});
   std::vector<TableEntry> table(arrays.size());
   std::set<std::string, std::less<>> names;
   std::uint64_t offset = alignUp(kHeaderBytes + sizeof(TableEntry) * arrays.size());
   for (std::size_t i = 0; i < arrays.size(); ++i) {
     const ArrayView& array = arrays[i];
     const auto reject = [&array](const char* why) {
-      throw std::invalid_argument("operator file: array '" + array.name + "'" + why);
+      LUXPLAN_CHECK_MSG(false, "operator file: array '" + array.name + "'" + why);
     };
     if (array.name.empty() || array.name.size() >= kNameBytes ||
         array.name.find('\0') != std::string::npos)
@@ -301,8 +299,8 @@ void writeOperatorFile(const std::filesystem::path& path, std::uint64_t key,
     std::error_code error;
     std::filesystem::create_directories(parent, error);
     if (error)
-      throw Error(path.string(),
-                  "cannot create directory " + parent.string() + ": " + error.message());
+      throw IoError(path.string(),
+                    "cannot create directory " + parent.string() + ": " + error.message());
   }
   TemporaryFile file(path);
 

@@ -740,8 +740,8 @@ std::pair<std::size_t, double> dropCoincidentFaces(const Scene& scene, std::vect
 PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
                          Progress& progress) {
   const double target = settings.targetEdgeLength;
-  if (!(target > 0) || !std::isfinite(target))
-    throw std::invalid_argument("patch mesh: the target edge length must be a positive length");
+  LUXPLAN_CHECK_MSG(target > 0 && std::isfinite(target),
+                    "patch mesh: the target edge length must be a positive finite length");
   PatchMesh mesh;
   progress.check();
   const std::vector<std::int32_t>& roomOf = settings.faceRooms ? *settings.faceRooms : scene.faceRooms();

@@ -14,7 +14,6 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 
 #include "luxplan/core/error.h"
@@ -190,9 +189,8 @@ ReferenceRadiosity::ReferenceRadiosity(const PatchMesh& mesh, const RayCaster& c
                                            std::to_string(kMaxPatches));
   const auto start = Clock::now();
   const int baseLevel = powerOfFour(pairsPerPatchPair);
-  if (baseLevel < 0)
-    throw std::invalid_argument("reference radiosity: " + std::to_string(pairsPerPatchPair) +
-                                " point pairs per patch pair is not a power of 4");
+  LUXPLAN_CHECK_MSG(baseLevel >= 0, "reference radiosity: " + std::to_string(pairsPerPatchPair) +
+                                         " point pairs per patch pair is not a power of 4");
   const std::vector<Geometry> patches = patchGeometry(mesh);
   const std::vector<Vec3> points = patchSamples(patches, baseLevel);
   const std::size_t baseSamples = std::size_t{1} << (2 * baseLevel);
@@ -255,9 +253,7 @@ std::vector<double> ReferenceRadiosity::rowSums() const {
 
 ReferenceSolution ReferenceRadiosity::solve(std::span<const double> patchDirect, double tolerance,
                                             int maxIterations) const {
-  if (patchDirect.size() != m_patches)
-    throw std::invalid_argument("reference radiosity: " + std::to_string(patchDirect.size()) +
-                                " direct values for " + std::to_string(m_patches) + " patches");
+  LUXPLAN_CHECK_EQ(patchDirect.size(), m_patches);
   ReferenceSolution solution;
   std::vector<double>& b = solution.radiosity;
   b.resize(m_patches);
@@ -287,13 +283,10 @@ ReferenceSolution ReferenceRadiosity::solve(std::span<const double> patchDirect,
 
 std::vector<double> ReferenceRadiosity::gather(std::span<const double> radiosity, std::span<const GatherPoint> points,
                                                int samplesPerPatch, Progress& progress, std::uint64_t* rays) const {
-  if (radiosity.size() != m_patches)
-    throw std::invalid_argument("reference radiosity: " + std::to_string(radiosity.size()) +
-                                " radiosities for " + std::to_string(m_patches) + " patches");
+  LUXPLAN_CHECK_EQ(radiosity.size(), m_patches);
   const int baseLevel = powerOfFour(samplesPerPatch);
-  if (baseLevel < 0)
-    throw std::invalid_argument("reference radiosity: " + std::to_string(samplesPerPatch) +
-                                " samples per patch is not a power of 4");
+  LUXPLAN_CHECK_MSG(baseLevel >= 0, "reference radiosity: " + std::to_string(samplesPerPatch) +
+                                         " samples per patch is not a power of 4");
   const std::vector<Geometry> patches = patchGeometry(*m_mesh);
   const std::vector<Vec3> patchPoints = patchSamples(patches, baseLevel);
   const std::size_t baseSamples = std::size_t{1} << (2 * baseLevel);

@@ -15,6 +15,7 @@
 #include "luxplan/compliance/glare.h"
 #include "luxplan/core/error.h"
 #include "luxplan/core/limits.h"
+#include "luxplan/core/text.h"
 #include "luxplan/transport/solids.h"
 #include "glare_estimate.h"
 
@@ -172,7 +173,7 @@ RoomViews roomViews(const Scene& scene, const transport::RayCaster& caster,
   if (!interreflections) {
     views.glare = compliance::judgeGlare(room.targetUgrLimit, observers, sums, backgrounds,
                                          "UGR needs the interreflected light for its background luminance: analyse "
-                                         "without --direct-only");
+                                         "with interreflections (on by default)");
     return views;
   }
   std::string unrated;
@@ -317,8 +318,7 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
 }
 
 std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw Error(file.string(), "cannot open file");
+  std::ifstream in = openInputFile(file);
   std::string line;
   int lineNumber = 0;
   std::vector<transport::SamplePoint> probes;

@@ -21,6 +21,7 @@
 
 #include "luxplan/compliance/statistics.h"
 #include "luxplan/core/error.h"
+#include "luxplan/core/setting.h"
 #include "luxplan/core/memory.h"
 #include "luxplan/io/json_file.h"
 #include "luxplan/photometry/photometry.h"
@@ -577,7 +578,7 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
                                       Diagnostics& diagnostics) {
   const auto start = Clock::now();
   if (request.lights && (*request.lights < 1 || *request.lights > 1000))
-    throw Error("--lights", "the number of lights must be 1 to 1000");
+    throw SettingError(Setting::Lights, "must be 1 to 1000, or automatic");
   auto outcome = std::make_unique<DesignOutcome>();
   DesignOutcome& out = *outcome;
   out.autoCount = !request.lights;
@@ -852,8 +853,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
                                  fmt::join(failingRooms, "; "), failingRooms.size() == 1 ? "fails" : "fail",
                                  failingRooms.size() == 1 ? "it" : "them"));
   if (!autoCount && !out.met && roomTargets)
-    diagnostics.warn(fmt::format("with {} light{} the design fails in {}: --lights auto searches for the count "
-                                 "that meets every room",
+    diagnostics.warn(fmt::format("with {} light{} the design fails in {}: an automatic number of lights "
+                                 "searches for the count that meets every room",
                                  lights, lights == 1 ? "" : "s", fmt::join(failingRooms, "; ")));
   std::vector<Luminaire> layout(check.scene.luminaires.begin() + static_cast<std::ptrdiff_t>(kept.size()),
                                 check.scene.luminaires.end());
@@ -901,8 +902,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
                                         fmt::join(compliance::failures(room), ", ")));
       if (!failing.empty())
         diagnostics.warn(fmt::format("outside the designed part, {} of the {} rooms that exchange light with it "
-                                     "{} with the new layout: {}; design {} with the part (--rooms) or "
-                                     "check {} with analyze",
+                                     "{} with the new layout: {}; add {} to the rooms designed or check "
+                                     "{} with an analysis",
                                      failing.size(), out.outside.rooms.size(), failing.size() == 1 ? "fails" : "fail",
                                      fmt::join(failing, "; "), failing.size() == 1 ? "it" : "them",
                                      failing.size() == 1 ? "it" : "them"));

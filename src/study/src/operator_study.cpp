@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdlib>
 
+#include "luxplan/photometry/formats.h"
 #include "luxplan/study/analysis.h"
 #include "luxplan/core/error.h"
 #include "luxplan/photometry/photometry.h"
@@ -56,11 +57,12 @@ OperatorStudy buildOperatorStudy(const io::Project& project, const std::string& 
     st.luminaire.source = photometry::kDefaultLuminaire;
     const photometry::Metadata& m = st.luminaire.photometry->metadata();
     diagnostics.warn(fmt::format("{}: no luminaire given and none in the model: placing the built-in luminaire "
-                                 "\"{}\" ({} {}, a direct/indirect pendant, {:.0f} lm, {:.1f} W); give "
-                                 "--photometry FILE (.ies or .ldt) to choose",
+                                 "\"{}\" ({} {}, a direct/indirect pendant, {:.0f} lm, {:.1f} W); choose a "
+                                 "luminaire by its photometry file ({})",
                                  sceneArgument, photometry::kDefaultLuminaire,
                                  m.manufacturer.substr(0, m.manufacturer.find("  ")), m.name,
-                                 st.luminaire.photometry->flux(), m.inputPowerW));
+                                 st.luminaire.photometry->flux(), m.inputPowerW,
+                                 photometry::extensionsInWords()));
   }
 
   st.caster = std::make_unique<transport::RayCaster>(scene);
@@ -77,7 +79,7 @@ OperatorStudy buildOperatorStudy(const io::Project& project, const std::string& 
                                              "ceiling (the highest room is {:.2f} m)",
                                              st.candidateSettings.pendantHeight, highest));
     throw Error(sceneArgument, fmt::format("no candidate cells: every cell is within {} m of a surface (try a finer "
-                                           "--spacing or a smaller --clearance)",
+                                           "candidate spacing or a smaller clearance)",
                                            request.clearance));
   }
 

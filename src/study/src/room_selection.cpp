@@ -8,6 +8,7 @@
 #include <set>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/setting.h"
 
 namespace luxplan::study {
 namespace {
@@ -39,11 +40,11 @@ std::vector<std::int32_t> selectRooms(const Scene& scene, const RoomSelection& s
     std::vector<std::string> names;
     for (const Storey& s : scene.storeys) names.push_back(s.name);
     if (std::find(names.begin(), names.end(), storey) != names.end())
-      throw Error(model, "--storey", fmt::format("storey \"{}\" has no rooms", storey));
+      throw SettingError(Setting::Storey, fmt::format("storey \"{}\" of {} has no rooms", storey, model));
     for (const Room& room : scene.rooms)
       if (!room.storey.empty()) names.push_back(room.storey);
-    throw Error(model, "--storey", fmt::format("no storey \"{}\" in the model; its storeys are {}", storey,
-                                        names.empty() ? std::string("none") : listed(names)));
+    throw SettingError(Setting::Storey, fmt::format("no storey \"{}\" in {}; its storeys are {}", storey, model,
+                                                   names.empty() ? std::string("none") : listed(names)));
   }
   for (const std::string& name : selection.rooms) {
     bool found = false;
@@ -58,8 +59,8 @@ std::vector<std::int32_t> selectRooms(const Scene& scene, const RoomSelection& s
     if (!found) {
       std::vector<std::string> names;
       for (const Room& room : scene.rooms) names.push_back(room.label());
-      throw Error(model, "--rooms", fmt::format("no room \"{}\" in the model; its rooms are {}", name,
-                                         names.empty() ? std::string("none") : listed(names)));
+      throw SettingError(Setting::Rooms, fmt::format("no room \"{}\" in {}; its rooms are {}", name, model,
+                                                     names.empty() ? std::string("none") : listed(names)));
     }
   }
   return {chosen.begin(), chosen.end()};

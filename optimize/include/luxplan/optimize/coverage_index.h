@@ -37,7 +37,7 @@ class CoverageIndex {
   /// `columns` is samples × candidates (float, the operator T); zero columns are never returned.
   /// Flann builds its trees with FLANN's own random numbers (std::random_device), so two indices
   /// over the same columns may answer an approximate query differently; Exact is deterministic.
-  /// Throws std::invalid_argument on a non-finite entry, trees < 1 or checks < 1.
+  /// A non-finite entry, trees < 1 or checks < 1 fails a check (core/check.h).
   CoverageIndex(const Eigen::MatrixXf& columns, const IndexSettings& settings);
   ~CoverageIndex();
   CoverageIndex(CoverageIndex&&) noexcept;
@@ -46,8 +46,8 @@ class CoverageIndex {
   /// Indices (columns of T) of the `k` candidates whose coverage vectors are nearest (Euclidean)
   /// to `residual` / ‖residual‖, nearest first; fewer when fewer columns are non-zero. Exact
   /// breaks ties by the lower index. Thread-safe: concurrent calls on one index are allowed.
-  /// Empty when the residual is zero or k is 0. Throws std::invalid_argument when the residual
-  /// does not have dimension() entries, has a non-finite entry, or k is negative.
+  /// Empty when the residual is zero or k is 0. A residual without dimension() entries or with a
+  /// non-finite entry, or a negative k, fails a check.
   std::vector<std::uint32_t> nearest(const Eigen::VectorXf& residual, int k) const;
 
   std::size_t size() const;       ///< candidates (columns of T, zero ones included)
@@ -64,7 +64,7 @@ class CoverageIndex {
 /// Recall of `approximate` against `exact`: the mean over queries of |A ∩ E| / |E| for the k
 /// nearest, in [0, 1]. Queries for which `exact` returns nothing (zero residual) are left out;
 /// 1 when no query is left. A tie at the k-th distance counts a tied alternative as a miss.
-/// Throws std::invalid_argument when the two indices differ in size() or dimension().
+/// The two indices must agree in size() and dimension() (checked).
 double recallAt(const CoverageIndex& approximate, const CoverageIndex& exact,
                 const std::vector<Eigen::VectorXf>& queries, int k);
 

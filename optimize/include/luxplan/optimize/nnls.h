@@ -30,8 +30,9 @@ struct NnlsOptions {
 /// A is reduced once by a Householder QR (O(m n²)); the active-set steps then work on the n × n
 /// triangle with an updated QR of the free columns, so for m ≫ n a call costs about one QR of A.
 /// A result that is not `converged` (iteration cap, or a tolerance below rounding) is still
-/// feasible. No shared state: safe to call from several threads. Throws std::invalid_argument on
-/// mismatched sizes, a negative or NaN bound, a non-finite entry in A or b, or negative options.
+/// feasible. No shared state: safe to call from several threads. Mismatched sizes, a negative or
+/// NaN bound, a non-finite entry in A or b or negative options are the caller's bug: a failed
+/// LUXPLAN_CHECK (core/check.h).
 NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
                 const std::optional<Eigen::VectorXd>& upper = std::nullopt,
                 const NnlsOptions& options = {});

@@ -41,8 +41,8 @@ struct ArrayView {
 
 /// Writes the arrays under `key` to `path` atomically (temporary file in the same directory,
 /// fsync, rename); creates the parent directory. Throws luxplan::Error naming the file on I/O
-/// failure (the temporary file is removed), std::invalid_argument for a name that is empty,
-/// longer than 31 bytes or given twice, before anything is written.
+/// failure (the temporary file is removed). A name that is empty, longer than 31 bytes or given
+/// twice fails a check (core/check.h) before anything is written.
 void writeOperatorFile(const std::filesystem::path& path, std::uint64_t key, std::span<const ArrayView> arrays);
 
 /// A read-only memory-mapped operator file whose header, key, sizes and checksum were verified.

@@ -119,8 +119,8 @@ FacingRooms facingRooms(const Scene& scene, const RayCaster& caster);
 /// h); one whose meshing fails (a CGAL exception, a non-finite point, crossing borders, border
 /// angles below 0.5°) or exceeds that budget keeps its faces bisected to 4/3 h (counted in
 /// fallbackRegions; unsplit where even that exceeds the budget). No patch vertex is non-finite.
-/// Reports stage "patch mesh" once per region. Throws Cancelled, and std::invalid_argument when
-/// the target edge length is not a positive finite length.
+/// Reports stage "patch mesh" once per region. Throws Cancelled; the target edge length must be
+/// a positive finite length (checked: the CLI and the project reader bound it).
 PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings, Progress& progress);
 
 }  // namespace luxplan::transport

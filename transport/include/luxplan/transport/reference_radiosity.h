@@ -53,8 +53,8 @@ class ReferenceRadiosity {
   static constexpr std::size_t kMaxPatches = 3000;
 
   /// Computes all form factors, in parallel over rows (TBB). Throws luxplan::Error when the mesh
-  /// has more than kMaxPatches patches, std::invalid_argument when `pairsPerPatchPair` is not a
-  /// power of 4 (≥ 4), and Cancelled. `mesh` and `caster` must outlive this object.
+  /// has more than kMaxPatches patches, and Cancelled; `pairsPerPatchPair` must be a power of 4
+  /// (≥ 4; checked). `mesh` and `caster` must outlive this object.
   ReferenceRadiosity(const PatchMesh& mesh, const RayCaster& caster, int pairsPerPatchPair, Progress& progress);
 
   std::size_t patchCount() const { return m_patches; }
@@ -64,7 +64,7 @@ class ReferenceRadiosity {
   std::vector<double> rowSums() const;
 
   /// Solves B = ρ (E_d + F B) by Gauss–Seidel until max |ΔB| / max B < `tolerance`.
-  /// `patchDirect`: direct irradiance per patch, lx. Throws std::invalid_argument on a size mismatch.
+  /// `patchDirect`: direct irradiance per patch, lx, one per patch (checked).
   ReferenceSolution solve(std::span<const double> patchDirect, double tolerance = 1e-8,
                           int maxIterations = 10000) const;
 
@@ -74,8 +74,8 @@ class ReferenceRadiosity {
   /// n = `samplesPerPatch` (a power of 4) sub-triangle centroids weighted by cos cos / r²; a
   /// partly hidden patch is sampled again with 4 n rays.
   /// GatherPoint::oracleArea and room are ignored (no culling beyond back faces). `rays`
-  /// counts the rays cast. Throws std::invalid_argument on a size mismatch or a bad sample count,
-  /// and Cancelled.
+  /// counts the rays cast. Throws Cancelled; one radiosity per patch and a power of 4 samples
+  /// are checked.
   std::vector<double> gather(std::span<const double> radiosity, std::span<const GatherPoint> points,
                              int samplesPerPatch, Progress& progress, std::uint64_t* rays = nullptr) const;
 

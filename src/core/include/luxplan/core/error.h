@@ -1,13 +1,19 @@
 // SPDX-License-Identifier: MIT
-// Error channels of luxplan: LUXPLAN_CHECK for broken invariants, luxplan::Error for bad input.
+// What luxplan reports to its user. Three channels, each with its exit code in the CLI:
+//   luxplan::Error    bad input: the file and the place in it (exit 2); SettingError
+//                     (setting.h) for a setting's value, which the CLI names by its flag
+//   luxplan::IoError  the machine failed a read or a write: the file and the system's reason (exit 4)
+//   LUXPLAN_CHECK...  a bug in luxplan: check.h (exit 1)
+// Numerical outcomes (did not converge, infeasible) are statuses in results, not exceptions.
 #pragma once
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace luxplan {
 
-/// Bad input or I/O: carries the file and the place in it (line, or an entity such as
+/// Bad input: carries the file and the place in it (line, or an entity such as
 /// "#20909 IFCSPACE"), so the message a user sees names both.
 class Error : public std::runtime_error {
  public:
@@ -32,12 +38,15 @@ class Error : public std::runtime_error {
   std::string m_message;
 };
 
-namespace detail {
-[[noreturn]] void checkFailed(const char* expression, const char* file, int line);
-}  // namespace detail
+/// A read or a write the machine failed (permission denied, disk full, a file that vanished):
+/// not the content's fault, and not luxplan's. Carries the file and the system's reason.
+/// Derived from Error, so code that reports any user-facing failure catches both.
+class IoError : public Error {
+ public:
+  IoError(std::string file, std::string message) : Error(std::move(file), std::move(message)) {}
+};
 
 }  // namespace luxplan
 
-/// Aborts with file:line when an invariant is broken. Never use it for user input.
-#define LUXPLAN_CHECK(cond) \
-  ((cond) ? static_cast<void>(0) : ::luxplan::detail::checkFailed(#cond, __FILE__, __LINE__))
+// Most files that report errors also check invariants.
+#include "luxplan/core/check.h"

@@ -4,14 +4,19 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace luxplan {
 
-/// The whole file as UTF-8 text (toUtf8()), without a leading UTF-8 byte-order mark; throws
-/// luxplan::Error naming the file when it cannot be read.
+/// An input file opened for reading (binary). Throws luxplan::Error when it does not exist or is
+/// a directory (what the user named is wrong), luxplan::IoError with the system's reason when it
+/// exists but cannot be opened (permission).
+std::ifstream openInputFile(const std::filesystem::path& file);
+/// The whole file as UTF-8 text (toUtf8()), without a leading UTF-8 byte-order mark; throws as
+/// openInputFile, and IoError when reading fails.
 std::string readTextFile(const std::filesystem::path& file);
 /// Whether `text` is well-formed UTF-8 (no overlong forms, surrogates or code points above
 /// U+10FFFF).

@@ -164,7 +164,8 @@ Photometry readIes(const std::filesystem::path& file);
 Photometry parseIes(const std::string& text, const std::string& name);
 /// Reads a EULUMDAT (.ldt) file. Throws luxplan::Error with file and line on malformed input.
 Photometry readEulumdat(const std::filesystem::path& file);
-/// Reads a photometry file by its extension (.ies, .ldt; case-insensitive).
+/// Reads a photometry file by its extension (.ies, .ldt; case-insensitive; the table of formats
+/// is photometry/formats.h).
 Photometry readFile(const std::filesystem::path& file);
 
 /// The name a luminaire file gives the luminaire placed when a design names none.
