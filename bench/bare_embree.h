@@ -38,12 +38,12 @@ struct BareEmbree {
   explicit BareEmbree(const Scene& s) {
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
     RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), s.vertices().size()));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), s.vertices().size()));
     for (std::size_t i = 0; i < s.vertices().size(); ++i)
       for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(s.vertices()[i][k]);
-    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned), s.triangleCount()));
+    auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), s.triangleCount()));
     for (std::size_t i = 0; i < s.triangleCount(); ++i)
       for (int k = 0; k < 3; ++k) t[3 * i + k] = s.triangles()[i][static_cast<std::size_t>(k)];
     rtcCommitGeometry(g);

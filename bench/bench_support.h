@@ -20,7 +20,8 @@ namespace luxplan::bench {
 // has no luminaires, so the benchmark runs on any model.
 inline void ensureLuminaires(Scene& scene) {
   if (!scene.luminaires.empty()) return;
-  auto photometry = std::make_shared<const photometry::Photometry>(photometry::Photometry::lambertian(2000));
+  auto photometry =
+      std::make_shared<const photometry::Photometry>(photometry::Photometry::lambertian(2000));
   int id = 0;
   for (const Room& room : scene.rooms) {
     Eigen::AlignedBox2d box;
@@ -29,7 +30,8 @@ inline void ensureLuminaires(Scene& scene) {
     const int ny = std::max(1, static_cast<int>(std::round(box.sizes().y() / 2)));
     for (int i = 0; i < nx; ++i)
       for (int j = 0; j < ny; ++j) {
-        const Vec2 p = box.min() + Vec2((i + 0.5) / nx * box.sizes().x(), (j + 0.5) / ny * box.sizes().y());
+        const Vec2 p =
+            box.min() + Vec2((i + 0.5) / nx * box.sizes().x(), (j + 0.5) / ny * box.sizes().y());
         if (!contains(room.footprint, p)) continue;
         Luminaire l;
         l.id = "B" + std::to_string(++id);
@@ -43,11 +45,13 @@ inline void ensureLuminaires(Scene& scene) {
 
 // The work-plane grid points of every room (points inside furniture left out) as gather points,
 // sorted by room, as the transport operator takes them.
-inline std::vector<transport::GatherPoint> gridSamples(const io::Project& project, const transport::RayCaster& caster,
+inline std::vector<transport::GatherPoint> gridSamples(const io::Project& project,
+                                                       const transport::RayCaster& caster,
                                                        Diagnostics& diagnostics) {
   std::vector<transport::GatherPoint> samples;
   for (std::size_t r = 0; r < project.scene.rooms.size(); ++r) {
-    compliance::CalcGrid grid = compliance::makeGrid(project.scene, static_cast<int>(r), project.settings, diagnostics);
+    compliance::CalcGrid grid =
+        compliance::makeGrid(project.scene, static_cast<int>(r), project.settings, diagnostics);
     grid.excludeInsideFurniture(transport::insideFurniture(project.scene, caster, grid.points));
     for (const Vec3& p : grid.points) samples.push_back({p, Vec3(0, 0, 1), 1.0, grid.room});
   }

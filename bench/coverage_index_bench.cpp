@@ -154,24 +154,25 @@ int main(int argc, char** argv) {
     const CoverageIndex exact(op.columns, exactSettings);
     rows.push_back({size, "exact", 0, exact.buildSeconds(), queryMs(exact, queries), 1.0});
     for (bool kmeans : {false, true})
-    for (int checks : {32, 128, 512}) {
-      IndexSettings flannSettings;
-      flannSettings.kmeans = kmeans;
-      flannSettings.checks = checks;
-      const CoverageIndex flann(op.columns, flannSettings);
-      rows.push_back({size, kmeans ? "kmeans" : "kdtree", checks, flann.buildSeconds(), queryMs(flann, queries),
-                      recallAt(flann, exact, queries, 10),
-                      distanceRatio(flann, exact, op.columns, queries)});
-    }
+      for (int checks : {32, 128, 512}) {
+        IndexSettings flannSettings;
+        flannSettings.kmeans = kmeans;
+        flannSettings.checks = checks;
+        const CoverageIndex flann(op.columns, flannSettings);
+        rows.push_back({size, kmeans ? "kmeans" : "kdtree", checks, flann.buildSeconds(),
+                        queryMs(flann, queries), recallAt(flann, exact, queries, 10),
+                        distanceRatio(flann, exact, op.columns, queries)});
+      }
   }
 
   fmt::print("{:>8} {:>10} {:>6} {:>7} {:>10} {:>10} {:>9} {:>10}\n", "samples", "candidates",
              "rooms", "method", "build s", "query ms", "recall@10", "dist ratio");
   for (const Row& r : rows)
-    fmt::print("{:>8} {:>10} {:>6} {:>7} {:>10.4f} {:>10.4f} {:>9.3f} {:>10.4f}\n", r.size.samples,
-               r.size.candidates, r.size.rooms,
-               r.method == "exact" ? std::string("exact") : fmt::format("{} c{}", r.method, r.checks),
-               r.buildSeconds, r.queryMs, r.recall, r.distanceRatio);
+    fmt::print(
+        "{:>8} {:>10} {:>6} {:>7} {:>10.4f} {:>10.4f} {:>9.3f} {:>10.4f}\n", r.size.samples,
+        r.size.candidates, r.size.rooms,
+        r.method == "exact" ? std::string("exact") : fmt::format("{} c{}", r.method, r.checks),
+        r.buildSeconds, r.queryMs, r.recall, r.distanceRatio);
   std::string json = "{\"bench\":\"coverage_index\",\"k\":10,\"trees\":4,\"rows\":[";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];

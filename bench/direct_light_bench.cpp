@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "bare_embree.h"
+#include "bench_support.h"
 #include "luxplan/compliance/grid.h"
 #include "luxplan/io/project.h"
 #include "luxplan/transport/direct_light.h"
-#include "bare_embree.h"
-#include "bench_support.h"
 
 using namespace luxplan;
 using Clock = std::chrono::steady_clock;
@@ -35,8 +35,10 @@ int main(int argc, char** argv) {
   int repeat = 7;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::stoi(argv[++i]));
-    else model = a;
+    if (a == "--repeat" && i + 1 < argc)
+      repeat = std::max(1, std::stoi(argv[++i]));
+    else
+      model = a;
   }
   Diagnostics diagnostics;
   io::Project project = io::loadProject(model, io::LoadOptions{}, diagnostics);
@@ -44,12 +46,14 @@ int main(int argc, char** argv) {
   bench::ensureLuminaires(scene);
   std::vector<transport::SamplePoint> points;
   for (std::size_t r = 0; r < scene.rooms.size(); ++r)
-    for (const Vec3& p : compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics).points)
+    for (const Vec3& p :
+         compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics).points)
       points.push_back({p, Vec3(0, 0, 1)});
   // Denser than the standard's grid so each run takes long enough to time.
   const std::size_t basePoints = points.size();
   for (std::size_t k = 0; k < basePoints; ++k)
-    for (double dx : {-0.05, 0.05}) points.push_back({points[k].position + Vec3(dx, 0.03, 0), Vec3(0, 0, 1)});
+    for (double dx : {-0.05, 0.05})
+      points.push_back({points[k].position + Vec3(dx, 0.03, 0), Vec3(0, 0, 1)});
 
   const transport::RayCaster caster(scene);
   std::vector<double> analysisRate, bareRate;
@@ -75,16 +79,20 @@ int main(int argc, char** argv) {
   }
 
   const double a = median(analysisRate), b = median(bareRate);
-  fmt::print("direct light benchmark: {} ({} triangles, {} luminaires, {} points, {} runs)\n", model,
-             scene.triangleCount(), scene.luminaires.size(), points.size(), repeat);
+  fmt::print("direct light benchmark: {} ({} triangles, {} luminaires, {} points, {} runs)\n",
+             model, scene.triangleCount(), scene.luminaires.size(), points.size(), repeat);
   fmt::print("{:<34}{:>14}{:>14}\n", "path", "rays", "Mrays/s (med)");
   fmt::print("{:<34}{:>14}{:>14.2f}\n", "luxplan directIlluminance", rays, a / 1e6);
   fmt::print("{:<34}{:>14}{:>14.2f}\n", "bare rtcOccluded1 + TBB", bareRays.size(), b / 1e6);
   fmt::print("{:<34}{:>28.3f}\n", "ratio analysis / bare", a / b);
-  fmt::print("{:<34}{:>28.1f} %\n", "rays blocked", 100.0 * static_cast<double>(blocked) / bareRays.size());
+  fmt::print("{:<34}{:>28.1f} %\n", "rays blocked",
+             100.0 * static_cast<double>(blocked) / bareRays.size());
   fmt::print(
-      "{{\"benchmark\":\"direct_light\",\"model\":\"{}\",\"triangles\":{},\"luminaires\":{},\"points\":{},"
-      "\"rays\":{},\"analysis_rays_per_s\":{:.0f},\"bare_embree_rays_per_s\":{:.0f},\"ratio\":{:.4f},\"runs\":{}}}\n",
-      model, scene.triangleCount(), scene.luminaires.size(), points.size(), rays, a, b, a / b, repeat);
+      "{{\"benchmark\":\"direct_light\",\"model\":\"{}\",\"triangles\":{},\"luminaires\":{},"
+      "\"points\":{},"
+      "\"rays\":{},\"analysis_rays_per_s\":{:.0f},\"bare_embree_rays_per_s\":{:.0f},\"ratio\":{:."
+      "4f},\"runs\":{}}}\n",
+      model, scene.triangleCount(), scene.luminaires.size(), points.size(), rays, a, b, a / b,
+      repeat);
   return 0;
 }

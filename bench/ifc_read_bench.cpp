@@ -33,8 +33,10 @@ int main(int argc, char** argv) {
   int repeat = 5;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::stoi(argv[++i]));
-    else files.emplace_back(a);
+    if (a == "--repeat" && i + 1 < argc)
+      repeat = std::max(1, std::stoi(argv[++i]));
+    else
+      files.emplace_back(a);
   }
   if (files.empty())
     for (const char* name : {"AC20-FZK-Haus.ifc", "duplex.ifc", "IfcOpenHouse_IFC4.ifc"})
@@ -69,15 +71,20 @@ int main(int argc, char** argv) {
     rows.push_back(row);
   }
 
-  fmt::print("IFC import benchmark ({} runs each, target {:.0f} s a file)\n", repeat, kTargetSeconds);
+  fmt::print("IFC import benchmark ({} runs each, target {:.0f} s a file)\n", repeat,
+             kTargetSeconds);
   fmt::print("{:<28}{:>8}{:>10}{:>7}{:>12}\n", "file", "MB", "entities", "rooms", "s (median)");
   for (const Row& r : rows)
-    fmt::print("{:<28}{:>8.1f}{:>10}{:>7}{:>12.3f}\n", r.name, r.megabytes, r.entities, r.rooms, r.seconds);
-  std::string json = "{\"benchmark\":\"ifc_read\",\"target_s\":" + fmt::format("{:.1f}", kTargetSeconds) + ",\"files\":[";
+    fmt::print("{:<28}{:>8.1f}{:>10}{:>7}{:>12.3f}\n", r.name, r.megabytes, r.entities, r.rooms,
+               r.seconds);
+  std::string json =
+      "{\"benchmark\":\"ifc_read\",\"target_s\":" + fmt::format("{:.1f}", kTargetSeconds) +
+      ",\"files\":[";
   for (std::size_t k = 0; k < rows.size(); ++k)
-    json += fmt::format("{}{{\"file\":\"{}\",\"mb\":{:.2f},\"entities\":{},\"rooms\":{},\"seconds\":{:.4f}}}",
-                        k ? "," : "", rows[k].name, rows[k].megabytes, rows[k].entities, rows[k].rooms,
-                        rows[k].seconds);
+    json += fmt::format(
+        "{}{{\"file\":\"{}\",\"mb\":{:.2f},\"entities\":{},\"rooms\":{},\"seconds\":{:.4f}}}",
+        k ? "," : "", rows[k].name, rows[k].megabytes, rows[k].entities, rows[k].rooms,
+        rows[k].seconds);
   json += fmt::format("],\"runs\":{},\"within_target\":{}}}", repeat, within ? "true" : "false");
   fmt::print("{}\n", json);
   return within ? 0 : 1;

@@ -12,18 +12,20 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.h"
 #include "luxplan/compliance/grid.h"
 #include "luxplan/io/project.h"
 #include "luxplan/transport/radiosity.h"
 #include "luxplan/transport/reference_radiosity.h"
-#include "bench_support.h"
 
 using namespace luxplan;
 using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 struct Row {
   double patchSize = 0;
@@ -97,7 +99,8 @@ int main(int argc, char** argv) {
     bench::ensureLuminaires(scene);
     std::vector<transport::GatherPoint> points;
     for (std::size_t r = 0; r < scene.rooms.size(); ++r)
-      for (const Vec3& p : compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics).points) {
+      for (const Vec3& p :
+           compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics).points) {
         transport::GatherPoint g;
         g.position = p;
         g.room = static_cast<std::int32_t>(r);
@@ -117,9 +120,11 @@ int main(int argc, char** argv) {
       const transport::RadiosityModel hr(scene, caster, settings, Progress::none());
       row.stats = hr.stats();
       auto start = Clock::now();
-      std::vector<double> direct = transport::patchDirectIrradiance(hr, scene.luminaires, Progress::none());
+      std::vector<double> direct =
+          transport::patchDirectIrradiance(hr, scene.luminaires, Progress::none());
       row.directSeconds = secondsSince(start);
-      const transport::RadiositySolution solution = transport::solveRadiosity(hr, std::move(direct), Progress::none());
+      const transport::RadiositySolution solution =
+          transport::solveRadiosity(hr, std::move(direct), Progress::none());
       row.solveSeconds = solution.seconds;
       row.iterations = solution.iterations;
       row.converged = solution.converged;
@@ -139,40 +144,57 @@ int main(int argc, char** argv) {
     const double slope = rows.size() >= 2 ? logLogSlope(patches, links) : 0.0;
 
     constexpr double kMiB = 1024.0 * 1024.0;
-    fmt::print("radiosity benchmark: {} ({} triangles, {} rooms, {} luminaires, {} grid points)\n", model,
-               scene.triangleCount(), scene.rooms.size(), scene.luminaires.size(), points.size());
-    fmt::print("settings: default RadiositySettings (epsilon {}, minArea {}, visibilityRays {}, tolerance {}) but patch size\n",
-               defaults.epsilon, defaults.minArea, defaults.visibilityRays, defaults.tolerance);
-    fmt::print("{:>6} {:>9} {:>9} {:>10} {:>11} {:>8} {:>8} {:>8} {:>8} {:>5} {:>8} {:>8} | {:>14} {:>10} {:>10}\n", "patch",
-               "patches", "nodes", "links", "link rays", "MiB", "mesh s", "link s", "solve s", "iter", "gather s",
-               "direct s", "dense pairs", "dense MiB", "dense ~s");
+    fmt::print("radiosity benchmark: {} ({} triangles, {} rooms, {} luminaires, {} grid points)\n",
+               model, scene.triangleCount(), scene.rooms.size(), scene.luminaires.size(),
+               points.size());
+    fmt::print(
+        "settings: default RadiositySettings (epsilon {}, minArea {}, visibilityRays {}, tolerance "
+        "{}) but patch size\n",
+        defaults.epsilon, defaults.minArea, defaults.visibilityRays, defaults.tolerance);
+    fmt::print(
+        "{:>6} {:>9} {:>9} {:>10} {:>11} {:>8} {:>8} {:>8} {:>8} {:>5} {:>8} {:>8} | {:>14} {:>10} "
+        "{:>10}\n",
+        "patch", "patches", "nodes", "links", "link rays", "MiB", "mesh s", "link s", "solve s",
+        "iter", "gather s", "direct s", "dense pairs", "dense MiB", "dense ~s");
     for (const Row& r : rows)
-      fmt::print("{:>6.2f} {:>9} {:>9} {:>10} {:>11} {:>8.1f} {:>8.2f} {:>8.2f} {:>8.3f} {:>4}{} {:>8.3f} {:>8.3f} | {:>14} {:>10.0f} {:>10.0f}\n",
-                 r.patchSize, r.stats.patches, r.stats.nodes, r.stats.links, r.stats.visibilityRays,
-                 static_cast<double>(r.stats.memoryBytes) / kMiB, r.stats.meshSeconds, r.stats.linkSeconds,
-                 r.solveSeconds, r.iterations, r.converged ? ' ' : '!', r.gatherSeconds, r.directSeconds,
-                 r.dense.pairs, static_cast<double>(r.dense.matrixBytes) / kMiB, r.denseSeconds);
+      fmt::print(
+          "{:>6.2f} {:>9} {:>9} {:>10} {:>11} {:>8.1f} {:>8.2f} {:>8.2f} {:>8.3f} {:>4}{} {:>8.3f} "
+          "{:>8.3f} | {:>14} {:>10.0f} {:>10.0f}\n",
+          r.patchSize, r.stats.patches, r.stats.nodes, r.stats.links, r.stats.visibilityRays,
+          static_cast<double>(r.stats.memoryBytes) / kMiB, r.stats.meshSeconds, r.stats.linkSeconds,
+          r.solveSeconds, r.iterations, r.converged ? ' ' : '!', r.gatherSeconds, r.directSeconds,
+          r.dense.pairs, static_cast<double>(r.dense.matrixBytes) / kMiB, r.denseSeconds);
     fmt::print("slope of log(links) against log(patches): {:.3f} (dense: 2)\n", slope);
-    fmt::print("dense reference: {} rays per patch pair (before back-face culling), at most {} patches; ~s: its rays\n"
-               "at {:.1f} Mrays/s (measured, patch-to-patch segments), a lower bound. \"!\" after iter: not converged\n",
-               kDensePairs, transport::ReferenceRadiosity::kMaxPatches, rayRate / 1e6);
+    fmt::print(
+        "dense reference: {} rays per patch pair (before back-face culling), at most {} patches; "
+        "~s: its rays\n"
+        "at {:.1f} Mrays/s (measured, patch-to-patch segments), a lower bound. \"!\" after iter: "
+        "not converged\n",
+        kDensePairs, transport::ReferenceRadiosity::kMaxPatches, rayRate / 1e6);
 
     std::string json = fmt::format(
-        "{{\"benchmark\":\"radiosity\",\"model\":\"{}\",\"triangles\":{},\"rooms\":{},\"luminaires\":{},"
-        "\"grid_points\":{},\"ray_rate\":{:.0f},\"epsilon\":{},\"min_area\":{},\"visibility_rays\":{},\"links_patches_slope\":{:.4f},\"rows\":[",
-        model, scene.triangleCount(), scene.rooms.size(), scene.luminaires.size(), points.size(), rayRate, defaults.epsilon,
-        defaults.minArea, defaults.visibilityRays, slope);
+        "{{\"benchmark\":\"radiosity\",\"model\":\"{}\",\"triangles\":{},\"rooms\":{},"
+        "\"luminaires\":{},"
+        "\"grid_points\":{},\"ray_rate\":{:.0f},\"epsilon\":{},\"min_area\":{},\"visibility_rays\":"
+        "{},\"links_patches_slope\":{:.4f},\"rows\":[",
+        model, scene.triangleCount(), scene.rooms.size(), scene.luminaires.size(), points.size(),
+        rayRate, defaults.epsilon, defaults.minArea, defaults.visibilityRays, slope);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const Row& r = rows[i];
       json += fmt::format(
-          "{}{{\"patch_size\":{},\"patches\":{},\"nodes\":{},\"regions\":{},\"links\":{},\"link_rays\":{},"
-          "\"candidate_pairs\":{},\"memory_bytes\":{},\"mesh_s\":{:.4f},\"link_s\":{:.4f},\"direct_s\":{:.4f},"
-          "\"solve_s\":{:.4f},\"iterations\":{},\"converged\":{},\"gather_s\":{:.4f},\"gather_rays\":{},"
-          "\"dense_pairs\":{},\"dense_max_rays\":{},\"dense_matrix_bytes\":{},\"dense_estimate_s\":{:.1f}}}",
+          "{}{{\"patch_size\":{},\"patches\":{},\"nodes\":{},\"regions\":{},\"links\":{},\"link_"
+          "rays\":{},"
+          "\"candidate_pairs\":{},\"memory_bytes\":{},\"mesh_s\":{:.4f},\"link_s\":{:.4f},\"direct_"
+          "s\":{:.4f},"
+          "\"solve_s\":{:.4f},\"iterations\":{},\"converged\":{},\"gather_s\":{:.4f},\"gather_"
+          "rays\":{},"
+          "\"dense_pairs\":{},\"dense_max_rays\":{},\"dense_matrix_bytes\":{},\"dense_estimate_s\":"
+          "{:.1f}}}",
           i ? "," : "", r.patchSize, r.stats.patches, r.stats.nodes, r.stats.regions, r.stats.links,
-          r.stats.visibilityRays, r.stats.candidatePairs, r.stats.memoryBytes, r.stats.meshSeconds, r.stats.linkSeconds,
-          r.directSeconds, r.solveSeconds, r.iterations, r.converged, r.gatherSeconds, r.gatherRays, r.dense.pairs,
-          r.dense.maxRays, r.dense.matrixBytes, r.denseSeconds);
+          r.stats.visibilityRays, r.stats.candidatePairs, r.stats.memoryBytes, r.stats.meshSeconds,
+          r.stats.linkSeconds, r.directSeconds, r.solveSeconds, r.iterations, r.converged,
+          r.gatherSeconds, r.gatherRays, r.dense.pairs, r.dense.maxRays, r.dense.matrixBytes,
+          r.denseSeconds);
     }
     json += "]}";
     fmt::print("{}\n", json);

@@ -45,8 +45,9 @@ DesignDialog::DesignDialog(QWidget* parent)
   m_photometry->setPlaceholderText(tr("the project's first luminaire"));
   auto* browse = new QPushButton(tr("Browse…"), this);
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString file = QFileDialog::getOpenFileName(this, tr("Luminaire photometry"), QString(),
-                                                      QString::fromStdString(photometry::fileDialogFilter()));
+    const QString file =
+        QFileDialog::getOpenFileName(this, tr("Luminaire photometry"), QString(),
+                                     QString::fromStdString(photometry::fileDialogFilter()));
     if (!file.isEmpty()) m_photometry->setText(file);
   });
   row->addWidget(m_photometry, 1);

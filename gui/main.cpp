@@ -8,8 +8,8 @@
 #include <QTimer>
 #include <iostream>
 
-#include "main_window.h"
 #include "luxplan/core/version.h"
+#include "main_window.h"
 
 namespace {
 

@@ -123,7 +123,8 @@ void MainWindow::createActions() {
   m_export = file->addAction(tr("&Export Report…"), this, &MainWindow::onExportReport);
   m_export->setShortcut(QKeySequence(tr("Ctrl+E")));
   m_exportIfc = file->addAction(tr("Export &IFC…"), this, &MainWindow::onExportIfc);
-  m_exportIfc->setStatusTip(tr("Write the luminaires into a copy of the IFC model as light fixtures"));
+  m_exportIfc->setStatusTip(
+      tr("Write the luminaires into a copy of the IFC model as light fixtures"));
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -298,7 +299,8 @@ void MainWindow::updateActions() {
                      m_resetCamera, m_interreflections})
     a->setEnabled(open);
   m_export->setEnabled(open && m_study->analysis() != nullptr);
-  m_exportIfc->setEnabled(open && io::inputKind(m_study->project().geometry) == io::InputKind::Ifc &&
+  m_exportIfc->setEnabled(open &&
+                          io::inputKind(m_study->project().geometry) == io::InputKind::Ifc &&
                           !m_study->scene().luminaires.empty());
   if (open) {
     setWindowTitle(tr("%1[*] — luxplan").arg(QString::fromStdString(m_study->project().name)));
@@ -317,8 +319,9 @@ TaskOutcome MainWindow::analyze() {
     showMessage(tr("Analyze"), outcome.message, true);
     return outcome;
   }
-  const TaskOutcome outcome = m_runner->run(tr("Analyzing %1").arg(QString::fromStdString(st.project().name)),
-                          [&st](Progress& progress) { st.analyze(progress); });
+  const TaskOutcome outcome =
+      m_runner->run(tr("Analyzing %1").arg(QString::fromStdString(st.project().name)),
+                    [&st](Progress& progress) { st.analyze(progress); });
   if (outcome.status == TaskOutcome::Status::Finished) {
     const auto result = st.analysis();
     std::size_t passing = 0;
@@ -404,8 +407,8 @@ void MainWindow::moveLuminaire(int index, double x, double y, double z) {
 
 void MainWindow::onAddLuminaire() {
   if (!m_study) return;
-  const QString file = QFileDialog::getOpenFileName(this, tr("Add luminaire"), QString(),
-                                                    QString::fromStdString(photometry::fileDialogFilter()));
+  const QString file = QFileDialog::getOpenFileName(
+      this, tr("Add luminaire"), QString(), QString::fromStdString(photometry::fileDialogFilter()));
   if (file.isEmpty()) return;
   // At the ceiling of the selected room (the first room when none is), in its middle.
   const auto& rooms = m_study->scene().rooms;
@@ -506,7 +509,8 @@ void MainWindow::onExportIfc() {
   if (!m_study || io::inputKind(m_study->project().geometry) != io::InputKind::Ifc) return;
   const QFileInfo model(QString::fromStdString(m_study->project().geometry.string()));
   const QString file = QFileDialog::getSaveFileName(
-      this, tr("Export IFC"), model.dir().filePath(model.completeBaseName() + QStringLiteral(".lighting.ifc")),
+      this, tr("Export IFC"),
+      model.dir().filePath(model.completeBaseName() + QStringLiteral(".lighting.ifc")),
       tr("IFC (*.ifc)"));
   if (file.isEmpty()) return;
   try {
@@ -514,14 +518,15 @@ void MainWindow::onExportIfc() {
     settings.maintenanceFactor = m_study->project().settings.maintenanceFactor;
     io::AtomicOutputs outputs;
     const io::IfcExportResult r =
-        io::exportIfc(m_study->project().geometry, m_study->scene(), m_study->scene().luminaires, settings, file.toStdString(),
-                      outputs);
+        io::exportIfc(m_study->project().geometry, m_study->scene(), m_study->scene().luminaires,
+                      settings, file.toStdString(), outputs);
     outputs.commit();
-    statusBar()->showMessage(tr("%1 light fixtures of %2 types written to %3 (%4), their photometry beside it")
-                                 .arg(r.fixtures)
-                                 .arg(r.types)
-                                 .arg(file, QString::fromStdString(r.schema)),
-                             8000);
+    statusBar()->showMessage(
+        tr("%1 light fixtures of %2 types written to %3 (%4), their photometry beside it")
+            .arg(r.fixtures)
+            .arg(r.types)
+            .arg(file, QString::fromStdString(r.schema)),
+        8000);
   } catch (const std::exception& e) {
     showMessage(tr("Export IFC"), QString::fromStdString(e.what()), true);
   }

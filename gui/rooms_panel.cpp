@@ -34,23 +34,26 @@ QColor verdictColour(compliance::Verdict v) {
 // Ra: lowest / required; "?" where a luminaire's file gives none (unknown, grey: not a pass).
 QTableWidgetItem* colourRenderingItem(const compliance::ColourRendering& c) {
   if (!c.required) return readOnly(QStringLiteral("–"));
-  const QString lowest = c.unknown > 0 || !c.lowest ? QStringLiteral("?") : QString::number(*c.lowest, 'f', 0);
-  auto* item = readOnly(QStringLiteral("%1 / %2").arg(c.verdict == compliance::Verdict::Fail
-                                                           ? QString::number(*c.lowest, 'f', 0)
-                                                           : lowest,
-                                                       QString::number(*c.required, 'f', 0)));
+  const QString lowest =
+      c.unknown > 0 || !c.lowest ? QStringLiteral("?") : QString::number(*c.lowest, 'f', 0);
+  auto* item = readOnly(QStringLiteral("%1 / %2").arg(
+      c.verdict == compliance::Verdict::Fail ? QString::number(*c.lowest, 'f', 0) : lowest,
+      QString::number(*c.required, 'f', 0)));
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   item->setBackground(verdictColour(c.verdict));
-  item->setToolTip(c.unknown > 0 ? QObject::tr("%1 luminaire(s) whose photometry gives no Ra: unknown, not a pass")
-                                       .arg(c.unknown)
-                                 : QObject::tr("Lowest colour rendering index of the room's luminaires / required"));
+  item->setToolTip(
+      c.unknown > 0
+          ? QObject::tr("%1 luminaire(s) whose photometry gives no Ra: unknown, not a pass")
+                .arg(c.unknown)
+          : QObject::tr("Lowest colour rendering index of the room's luminaires / required"));
   return item;
 }
 
 // UGR: the worst observer view / UGR_L (CIE 117), "<10" under 10, "?" where it cannot be rated.
 QTableWidgetItem* glareItem(const compliance::RoomGlare& g) {
   if (!g.limit) return readOnly(QStringLiteral("–"));
-  const QString value = g.maximum ? QString::fromStdString(photometry::formatUgr(*g.maximum)) : QStringLiteral("?");
+  const QString value =
+      g.maximum ? QString::fromStdString(photometry::formatUgr(*g.maximum)) : QStringLiteral("?");
   auto* item = readOnly(QStringLiteral("%1 / %2").arg(value, QString::number(*g.limit, 'f', 0)));
   item->setData(Qt::UserRole, g.maximum ? *g.maximum : -1.0);
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
@@ -144,7 +147,8 @@ void RoomsPanel::refresh() {
         m_table->setItem(row, kRa, colourRenderingItem(result->colourRendering));
         m_table->setItem(row, kUgr, glareItem(result->glare));
       } else {
-        for (int c : {kEm, kEmin, kU0, kRa, kUgr}) m_table->setItem(row, c, readOnly(QStringLiteral("–")));
+        for (int c : {kEm, kEmin, kU0, kRa, kUgr})
+          m_table->setItem(row, c, readOnly(QStringLiteral("–")));
         auto* verdict = readOnly(analysis ? QString() : tr("not analysed"));
         verdict->setBackground(kStale);
         m_table->setItem(row, kVerdict, verdict);

@@ -22,8 +22,8 @@ struct Chain {
   int accepted = 0, uphill = 0;
 };
 
-Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings& s, const RoomTerms& rooms,
-             std::uint64_t seed, Progress& progress) {
+Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings& s,
+             const RoomTerms& rooms, std::uint64_t seed, Progress& progress) {
   const auto n = static_cast<std::uint32_t>(w.a.cols());
   const auto k = static_cast<std::size_t>(s.lights);
   const bool perRoom = !rooms.lightRoom.empty();
@@ -68,7 +68,8 @@ Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings
   bool randomNext = s.method == Method::RandomSA;
   for (int it = 0; it < s.iterations; ++it) {
     if (it % 64 == 0) progress.check();
-    const double temperature = t0 * std::pow(t1 / t0, static_cast<double>(it) / std::max(1, s.iterations - 1));
+    const double temperature =
+        t0 * std::pow(t1 / t0, static_cast<double>(it) / std::max(1, s.iterations - 1));
     std::vector<std::uint32_t> next = state;
     const std::size_t out = std::uniform_int_distribution<std::size_t>(0, k - 1)(random);
     std::uint32_t replacement = n;
@@ -80,7 +81,8 @@ Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings
       Eigen::VectorXd residual = w.b;
       if (!rest.empty()) {
         const Eigen::MatrixXd a = columns(w, rest);
-        const NnlsResult fit = nnls(a, w.b, upperBounds(static_cast<int>(rest.size()), s.maxEmittance));
+        const NnlsResult fit =
+            nnls(a, w.b, upperBounds(static_cast<int>(rest.size()), s.maxEmittance));
         residual -= a * fit.x;
       }
       residual = residual.cwiseMax(0.0);
@@ -91,17 +93,22 @@ Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings
         std::vector<std::uint32_t> near = index->nearest(residual.cast<float>(), asked);
         near.erase(std::remove_if(near.begin(), near.end(),
                                   [&](std::uint32_t c) {
-                                    return contains(rest, c) || (perRoom && w.room[c] != rooms.lightRoom[out]);
+                                    return contains(rest, c) ||
+                                           (perRoom && w.room[c] != rooms.lightRoom[out]);
                                   }),
                    near.end());
-        if (near.size() > static_cast<std::size_t>(s.nearest)) near.resize(static_cast<std::size_t>(s.nearest));
-        if (!near.empty()) replacement = near[std::uniform_int_distribution<std::size_t>(0, near.size() - 1)(random)];
+        if (near.size() > static_cast<std::size_t>(s.nearest))
+          near.resize(static_cast<std::size_t>(s.nearest));
+        if (!near.empty())
+          replacement =
+              near[std::uniform_int_distribution<std::size_t>(0, near.size() - 1)(random)];
       }
     }
     if (replacement == n || contains(next, replacement)) {
       // A random cell; a room whose every cell is taken keeps its light where it is.
       const std::size_t room = perRoom ? static_cast<std::size_t>(rooms.lightRoom[out]) : 0;
-      const std::size_t choices = perRoom ? rooms.cells[room].size() : (useful.empty() ? n : useful.size());
+      const std::size_t choices =
+          perRoom ? rooms.cells[room].size() : (useful.empty() ? n : useful.size());
       // Cells of the pool the layout holds: when it holds them all (a zone or room with as many
       // lights as useful cells), there is nothing to draw.
       std::size_t taken = 0;
@@ -140,16 +147,18 @@ Chain anneal(const Weighted& w, const CoverageIndex* index, const DesignSettings
 
 }  // namespace
 
-void annealChains(const Weighted& w, const CoverageIndex* index, const DesignSettings& s, const RoomTerms& rooms,
-                  DesignResult& result, Progress& progress) {
+void annealChains(const Weighted& w, const CoverageIndex* index, const DesignSettings& s,
+                  const RoomTerms& rooms, DesignResult& result, Progress& progress) {
   const int chains = std::max(1, s.chains);
   std::vector<Chain> runs(static_cast<std::size_t>(chains));
   tbb::parallel_for(0, chains, [&](int c) {
-    runs[static_cast<std::size_t>(c)] = anneal(w, index, s, rooms, s.seed * 7919 + static_cast<std::uint64_t>(c), progress);
+    runs[static_cast<std::size_t>(c)] =
+        anneal(w, index, s, rooms, s.seed * 7919 + static_cast<std::uint64_t>(c), progress);
   });
   progress.check();
   const auto bestChain =
-      std::min_element(runs.begin(), runs.end(), [](const Chain& a, const Chain& b) { return a.bestCost < b.bestCost; });
+      std::min_element(runs.begin(), runs.end(),
+                       [](const Chain& a, const Chain& b) { return a.bestCost < b.bestCost; });
   result.cells = bestChain->best;
   result.curve = bestChain->curve;
   result.coarseError = bestChain->bestError;

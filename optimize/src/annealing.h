@@ -12,7 +12,7 @@ namespace luxplan::optimize::detail {
 
 // Independent chains in parallel; the best one's cells (columns of `w`), curve and cost go to
 // `result`, with every chain's move counts.
-void annealChains(const Weighted& w, const CoverageIndex* index, const DesignSettings& s, const RoomTerms& rooms,
-                  DesignResult& result, Progress& progress);
+void annealChains(const Weighted& w, const CoverageIndex* index, const DesignSettings& s,
+                  const RoomTerms& rooms, DesignResult& result, Progress& progress);
 
 }  // namespace luxplan::optimize::detail

@@ -53,8 +53,8 @@ std::vector<std::uint32_t> arrayCells(const transport::CandidateSet& cs, std::si
 
 // The uniform-array baseline: per room an array of `perRoom[r]` cells (arrayCells), one common
 // output per room by NNLS.
-DesignResult uniformArray(const transport::TransportOperator& op, const Weighted& w, const DesignSettings& s,
-                          const std::vector<int>& perRoom) {
+DesignResult uniformArray(const transport::TransportOperator& op, const Weighted& w,
+                          const DesignSettings& s, const std::vector<int>& perRoom) {
   const transport::CandidateSet& cs = op.candidates();
   DesignResult result;
   std::vector<std::vector<std::uint32_t>> groups;
@@ -66,7 +66,8 @@ DesignResult uniformArray(const transport::TransportOperator& op, const Weighted
   Eigen::MatrixXd a(w.a.rows(), static_cast<Eigen::Index>(groups.size()));
   for (std::size_t g = 0; g < groups.size(); ++g) {
     a.col(static_cast<Eigen::Index>(g)).setZero();
-    for (std::uint32_t c : groups[g]) a.col(static_cast<Eigen::Index>(g)) += w.a.col(c).cast<double>();
+    for (std::uint32_t c : groups[g])
+      a.col(static_cast<Eigen::Index>(g)) += w.a.col(c).cast<double>();
   }
   const NnlsResult fit = nnls(a, w.b, upperBounds(static_cast<int>(groups.size()), s.maxEmittance));
   std::vector<double> emittance;
@@ -77,7 +78,8 @@ DesignResult uniformArray(const transport::TransportOperator& op, const Weighted
       result.rooms.push_back(cs.room[c]);
       emittance.push_back(fit.x[static_cast<Eigen::Index>(g)]);
     }
-  result.emittance = Eigen::Map<const Eigen::VectorXd>(emittance.data(), static_cast<Eigen::Index>(emittance.size()));
+  result.emittance = Eigen::Map<const Eigen::VectorXd>(emittance.data(),
+                                                       static_cast<Eigen::Index>(emittance.size()));
   result.coarseError = result.error = fit.residual / w.bNorm;
   return result;
 }
@@ -98,7 +100,8 @@ std::vector<std::uint32_t> lin2013Cells(const transport::TransportOperator& op, 
   auto key = [&](std::size_t c, int level) {
     const double size = h * static_cast<double>(1 << level);
     const Eigen::Array3d q = ((position(c) - box.min()) / size).array().floor();
-    return std::array<long, 4>{static_cast<long>(q.x()), static_cast<long>(q.y()), static_cast<long>(q.z()),
+    return std::array<long, 4>{static_cast<long>(q.x()), static_cast<long>(q.y()),
+                               static_cast<long>(q.z()),
                                static_cast<long>(w.room[c])};  // cubes do not span rooms
   };
   auto groupBy = [&](const std::vector<std::uint32_t>& cells, int level) {
@@ -120,7 +123,8 @@ std::vector<std::uint32_t> lin2013Cells(const transport::TransportOperator& op, 
     Eigen::MatrixXd a(w.a.rows(), static_cast<Eigen::Index>(active.size()));
     for (std::size_t g = 0; g < active.size(); ++g) {
       a.col(static_cast<Eigen::Index>(g)).setZero();
-      for (std::uint32_t c : active[g]) a.col(static_cast<Eigen::Index>(g)) += w.a.col(c).cast<double>();
+      for (std::uint32_t c : active[g])
+        a.col(static_cast<Eigen::Index>(g)) += w.a.col(c).cast<double>();
       a.col(static_cast<Eigen::Index>(g)) /= static_cast<double>(active[g].size());
     }
     const NnlsResult fit = nnls(a, w.b);
@@ -134,7 +138,8 @@ std::vector<std::uint32_t> lin2013Cells(const transport::TransportOperator& op, 
       }
     if (level == 0 || kept.empty()) {
       for (std::size_t g = 0; g < kept.size(); ++g) lit.push_back(kept[g].front());
-      litEmittance = Eigen::Map<Eigen::VectorXd>(keptX.data(), static_cast<Eigen::Index>(keptX.size()));
+      litEmittance =
+          Eigen::Map<Eigen::VectorXd>(keptX.data(), static_cast<Eigen::Index>(keptX.size()));
       break;
     }
     active.clear();
@@ -146,7 +151,8 @@ std::vector<std::uint32_t> lin2013Cells(const transport::TransportOperator& op, 
   // Emittance-weighted k-means of the lit cells, seeded with the k brightest.
   std::vector<std::size_t> order(lit.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return litEmittance[a] > litEmittance[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return litEmittance[a] > litEmittance[b]; });
   std::vector<Vec3> centre;
   for (std::size_t j = 0; j < k; ++j) centre.push_back(position(lit[order[j]]));
   std::vector<std::size_t> cluster(lit.size(), 0);
@@ -177,7 +183,8 @@ std::vector<std::uint32_t> lin2013Cells(const transport::TransportOperator& op, 
     std::uint32_t pick = lit[order[j]];
     for (std::size_t i = 0; i < lit.size(); ++i) {
       const double d = (position(lit[i]) - centre[j]).squaredNorm();
-      if (cluster[i] == j && d < best && std::find(cells.begin(), cells.end(), lit[i]) == cells.end()) {
+      if (cluster[i] == j && d < best &&
+          std::find(cells.begin(), cells.end(), lit[i]) == cells.end()) {
         best = d;
         pick = lit[i];
       }

@@ -19,8 +19,8 @@ std::vector<std::uint32_t> arrayCells(const transport::CandidateSet& cs, std::si
 
 // The uniform-array baseline: per room an array of `perRoom[r]` cells (arrayCells), one common
 // output per room by NNLS.
-DesignResult uniformArray(const transport::TransportOperator& op, const Weighted& w, const DesignSettings& s,
-                          const std::vector<int>& perRoom);
+DesignResult uniformArray(const transport::TransportOperator& op, const Weighted& w,
+                          const DesignSettings& s, const std::vector<int>& perRoom);
 
 // The Lin et al. 2013 baseline. Cells are grouped into a hierarchy of cubes (2^l cells a side);
 // from the coarsest level with at most 256 cubes down to single cells, NNLS over the active

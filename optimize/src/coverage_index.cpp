@@ -156,7 +156,8 @@ std::vector<std::uint32_t> CoverageIndex::nearest(const Eigen::VectorXf& residua
   LUXPLAN_CHECK_EQ(static_cast<std::size_t>(residual.size()), impl.samples);
   LUXPLAN_CHECK_GE(k, 0);
   const double norm = residual.cast<double>().norm();
-  LUXPLAN_CHECK_MSG(std::isfinite(norm), "CoverageIndex::nearest: the residual has a non-finite entry");
+  LUXPLAN_CHECK_MSG(std::isfinite(norm),
+                    "CoverageIndex::nearest: the residual has a non-finite entry");
   const std::size_t count = std::min(static_cast<std::size_t>(k), impl.candidateOf.size());
   if (norm == 0 || count == 0) return {};
   Eigen::VectorXf query = (residual.cast<double>() / norm).cast<float>();

@@ -22,10 +22,14 @@ using namespace detail;
 
 const char* toString(Method method) {
   switch (method) {
-    case Method::CoverageSA: return "coverage-sa";
-    case Method::RandomSA: return "random-sa";
-    case Method::Uniform: return "uniform";
-    case Method::Lin2013: return "lin2013";
+    case Method::CoverageSA:
+      return "coverage-sa";
+    case Method::RandomSA:
+      return "random-sa";
+    case Method::Uniform:
+      return "uniform";
+    case Method::Lin2013:
+      return "lin2013";
   }
   return "?";
 }
@@ -33,11 +37,13 @@ const char* toString(Method method) {
 Method parseMethod(const std::string& text) {
   for (Method m : {Method::CoverageSA, Method::RandomSA, Method::Uniform, Method::Lin2013})
     if (text == toString(m)) return m;
-  throw SettingError(Setting::Method, "\"" + text + "\" is not a method: use coverage-sa, random-sa, uniform or lin2013");
+  throw SettingError(
+      Setting::Method,
+      "\"" + text + "\" is not a method: use coverage-sa, random-sa, uniform or lin2013");
 }
 
-DesignResult design(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
-                    Progress& progress) {
+DesignResult design(const transport::TransportOperator& op, const Goal& goal,
+                    const DesignSettings& s, Progress& progress) {
   const Weighted w = weighted(op, goal);
   const transport::CandidateSet& cs = op.candidates();
   if (s.lights < 1) throw Error("inverse design", "the number of lights must be at least 1");
@@ -58,9 +64,11 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
     if (!s.perRoom.empty()) perRoom = s.perRoom;
     std::vector<std::size_t> order(rooms);
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return area[a] > area[b]; });
     for (std::size_t r : order)
-      if (left > 0 && r + 1 < cs.roomStart.size() && cs.roomStart[r + 1] > cs.roomStart[r] && area[r] > 0) {
+      if (left > 0 && r + 1 < cs.roomStart.size() && cs.roomStart[r + 1] > cs.roomStart[r] &&
+          area[r] > 0) {
         perRoom[r] = 1;
         --left;
       }
@@ -108,7 +116,8 @@ DesignResult design(const transport::TransportOperator& op, const Goal& goal, co
   }
   progress.report("refinement", 0);
   if (s.refine && s.method != Method::Uniform) {  // a uniform array stays on its grid
-    adoptRefinement(result, refineLayout(op, goal, s, result.positions, result.rooms, s.hybridRefinement));
+    adoptRefinement(result,
+                    refineLayout(op, goal, s, result.positions, result.rooms, s.hybridRefinement));
   }
   result.illuminance = op.evaluate(result.positions) * result.emittance;
   result.error = normalizedError(result.illuminance, goal);

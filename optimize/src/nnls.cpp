@@ -44,8 +44,9 @@ void validate(const MatrixXd& A, const VectorXd& b, const std::optional<VectorXd
     LUXPLAN_CHECK_EQ(upper->size(), A.cols());
     for (Index j = 0; j < upper->size(); ++j) {
       const double u = (*upper)[j];
-      LUXPLAN_CHECK_MSG(!std::isnan(u) && u >= 0, "nnls: upper bound " + std::to_string(j) + " is " +
-                                                      std::to_string(u) + " (must be ≥ 0 or +inf)");
+      LUXPLAN_CHECK_MSG(!std::isnan(u) && u >= 0, "nnls: upper bound " + std::to_string(j) +
+                                                      " is " + std::to_string(u) +
+                                                      " (must be ≥ 0 or +inf)");
     }
   }
   LUXPLAN_CHECK_GE(options.maxIterations, 0);
@@ -307,7 +308,7 @@ class BoundedLeastSquares {
   VectorXd m_y;           // scaled variables, y_j = ‖a_j‖ x_j
   VectorXd m_upper;       // scaled upper bounds
   std::vector<Bound> m_bound;
-  std::vector<Index> m_free;  // the free variables, in the column order of m_factor
+  std::vector<Index> m_free;              // the free variables, in the column order of m_factor
   std::optional<FreeColumnsQr> m_factor;  // made by solve(): solveInside() needs none
 };
 
@@ -337,8 +338,9 @@ NnlsResult nnls(const MatrixXd& A, const VectorXd& b, const std::optional<Vector
 
   BoundedLeastSquares problem(A, b, upper);
   // The interior solution frees every variable: only where the cap allows that many.
-  result.iterations = maxIterations >= A.cols() && problem.solveInside() ? static_cast<int>(A.cols())
-                                                                         : problem.solve(tolerance, maxIterations);
+  result.iterations = maxIterations >= A.cols() && problem.solveInside()
+                          ? static_cast<int>(A.cols())
+                          : problem.solve(tolerance, maxIterations);
   result.x = problem.solution(upper);
 
   // Residual and KKT conditions on A itself, not on the reduced problem.

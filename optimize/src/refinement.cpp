@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "refinement.h"
 
-#include <nlopt.hpp>
-
 #include <cmath>
 #include <limits>
+#include <nlopt.hpp>
 
 #include "luxplan/core/error.h"
 #include "luxplan/optimize/nnls.h"
@@ -12,9 +11,10 @@
 namespace luxplan::optimize {
 namespace detail {
 
-DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
-                        const RoomTerms& terms, const std::vector<Vec3>& start,
-                        const std::vector<std::int32_t>& rooms, bool hybrid, std::size_t first, std::size_t last) {
+DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal,
+                        const DesignSettings& s, const RoomTerms& terms,
+                        const std::vector<Vec3>& start, const std::vector<std::int32_t>& rooms,
+                        bool hybrid, std::size_t first, std::size_t last) {
   LUXPLAN_CHECK(first <= last && last <= op.samples().size() &&
                 static_cast<std::size_t>(goal.target.size()) == last - first);
   const auto t0 = Clock::now();
@@ -42,7 +42,8 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
   auto positionsOf = [&](const std::vector<double>& x) {
     std::vector<Vec3> p = start;
     for (std::size_t j = 0; j < k; ++j)
-      for (std::size_t d = 0; d < perLight; ++d) p[j][static_cast<Eigen::Index>(d)] += x[j * perLight + d];
+      for (std::size_t d = 0; d < perLight; ++d)
+        p[j][static_cast<Eigen::Index>(d)] += x[j * perLight + d];
     return p;
   };
   // The emittances from the coarse fit start the non-hybrid variant.
@@ -67,11 +68,13 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
       for (std::size_t j = 0; j < k; ++j)
         if (!s.allowed(p[j], rooms[j])) return 10.0 + best;  // outside free space: much worse
     const Eigen::MatrixXd a =
-        sqrtW.asDiagonal() * (s.interpolatedRefinement ? near.evaluate(p) : op.evaluate(p, first, last));
+        sqrtW.asDiagonal() *
+        (s.interpolatedRefinement ? near.evaluate(p) : op.evaluate(p, first, last));
     Eigen::VectorXd emittance;
     if (!hybrid) {
       emittance.resize(static_cast<Eigen::Index>(k));
-      for (std::size_t j = 0; j < k; ++j) emittance[static_cast<Eigen::Index>(j)] = x[k * perLight + j];
+      for (std::size_t j = 0; j < k; ++j)
+        emittance[static_cast<Eigen::Index>(j)] = x[k * perLight + j];
     }
     const double error = fitError(a, emittance);
     ++result.refineEvaluations;
@@ -92,7 +95,8 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
       const double e = startEmittance[static_cast<Eigen::Index>(j)];
       x[k * perLight + j] = e;
       lower[k * perLight + j] = 0;
-      upper[k * perLight + j] = std::isfinite(s.maxEmittance) ? s.maxEmittance : std::max(1.0, 10 * e);
+      upper[k * perLight + j] =
+          std::isfinite(s.maxEmittance) ? s.maxEmittance : std::max(1.0, 10 * e);
       step[k * perLight + j] = std::max(0.05, 0.25 * e);
     }
   nlopt::opt opt(nlopt::LN_NELDERMEAD, static_cast<unsigned>(dims));
@@ -101,11 +105,9 @@ DesignResult refineWith(const transport::TransportOperator& op, const Goal& goal
   opt.set_initial_step(step);
   opt.set_maxeval(std::max(1, s.refineEvaluations));
   opt.set_xtol_abs(1e-4 * cell);
-  opt.set_min_objective(
-      [](const std::vector<double>& v, std::vector<double>&, void* data) {
-        return (*static_cast<decltype(objective)*>(data))(v);
-      },
-      &objective);
+  opt.set_min_objective([](const std::vector<double>& v, std::vector<double>&,
+                           void* data) { return (*static_cast<decltype(objective)*>(data))(v); },
+                        &objective);
   double value = 0;
   try {
     opt.optimize(x, value);
@@ -149,9 +151,11 @@ void adoptRefinement(DesignResult& result, DesignResult refined) {
 
 }  // namespace detail
 
-DesignResult refineLayout(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
-                          const std::vector<Vec3>& start, const std::vector<std::int32_t>& rooms, bool hybrid) {
-  return detail::refineWith(op, goal, s, detail::costTerms(op, goal, s), start, rooms, hybrid, 0, op.samples().size());
+DesignResult refineLayout(const transport::TransportOperator& op, const Goal& goal,
+                          const DesignSettings& s, const std::vector<Vec3>& start,
+                          const std::vector<std::int32_t>& rooms, bool hybrid) {
+  return detail::refineWith(op, goal, s, detail::costTerms(op, goal, s), start, rooms, hybrid, 0,
+                            op.samples().size());
 }
 
 }  // namespace luxplan::optimize

@@ -22,11 +22,12 @@ using namespace detail;
 namespace {
 
 // A room's normalised difference from its goal at its rows, with the background.
-double roomError(const DesignResult& result, const std::vector<Eigen::Index>& rows, const Goal& goal,
-                 const Eigen::VectorXd& background) {
+double roomError(const DesignResult& result, const std::vector<Eigen::Index>& rows,
+                 const Goal& goal, const Eigen::VectorXd& background) {
   double difference = 0, norm = 0;
   for (Eigen::Index i : rows) {
-    difference += goal.weight[i] * std::pow(result.illuminance[i] + background[i] - goal.target[i], 2);
+    difference +=
+        goal.weight[i] * std::pow(result.illuminance[i] + background[i] - goal.target[i], 2);
     norm += goal.weight[i] * goal.target[i] * goal.target[i];
   }
   return norm > 0 ? std::sqrt(difference / norm) : 0.0;
@@ -34,16 +35,19 @@ double roomError(const DesignResult& result, const std::vector<Eigen::Index>& ro
 
 // designRoom() on the room's samples and candidates, or on one zone's (`zoneRows`, `zoneCells`);
 // `scale`: the outputs scaled to the room's targets (scaleToTargets), else left as NNLS gave them.
-DesignResult designPart(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
-                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress,
-                        const std::vector<Eigen::Index>* zoneRows, const std::vector<std::uint32_t>* zoneCells,
-                        bool scale, const std::vector<std::uint32_t>* startCells = nullptr) {
+DesignResult designPart(const transport::TransportOperator& op, const Goal& goal,
+                        const DesignSettings& s, std::size_t room, int lights,
+                        const Eigen::VectorXd& background, Progress& progress,
+                        const std::vector<Eigen::Index>* zoneRows,
+                        const std::vector<std::uint32_t>* zoneCells, bool scale,
+                        const std::vector<std::uint32_t>* startCells = nullptr) {
   std::vector<Eigen::Index> rows;
   const Weighted w = roomProblem(op, goal, room, background, rows, zoneRows, zoneCells);
   const transport::CandidateSet& cs = op.candidates();
   if (w.a.cols() < lights)
-    throw Error("inverse design", "room " + std::to_string(room) + " has " + std::to_string(w.a.cols()) +
-                                      " candidate cells, too few for " + std::to_string(lights) + " lights");
+    throw Error("inverse design",
+                "room " + std::to_string(room) + " has " + std::to_string(w.a.cols()) +
+                    " candidate cells, too few for " + std::to_string(lights) + " lights");
   DesignSettings rs = s;
   rs.lights = lights;
   rs.perRoom.clear();
@@ -52,7 +56,8 @@ DesignResult designPart(const transport::TransportOperator& op, const Goal& goal
   terms.weight = s.uniformityWeight;
   terms.powerWeight = s.powerWeight;
   const RoomTarget target = room < s.rooms.size() ? s.rooms[room] : RoomTarget{};
-  terms.referenceEmittance = target.referenceEmittance > 0 ? target.referenceEmittance : s.referenceEmittance;
+  terms.referenceEmittance =
+      target.referenceEmittance > 0 ? target.referenceEmittance : s.referenceEmittance;
   if (s.powerWeight > 0 && !(terms.referenceEmittance > 0))
     throw Error("inverse design", "the power term needs a positive reference emittance");
   terms.maintenanceFactor = s.maintenanceFactor;
@@ -79,7 +84,8 @@ DesignResult designPart(const transport::TransportOperator& op, const Goal& goal
     const std::size_t first = cs.roomStart[room];
     for (std::uint32_t cell : *startCells) {
       if (cell < first || cell >= cs.roomStart[room + 1])
-        throw Error("inverse design", "room " + std::to_string(room) + ": the design to start from has a cell outside the room");
+        throw Error("inverse design", "room " + std::to_string(room) +
+                                          ": the design to start from has a cell outside the room");
       local.push_back(static_cast<std::uint32_t>(cell - first));
     }
     const Evaluated fit = evaluateCells(w, local, s.maxEmittance, &terms);
@@ -89,7 +95,8 @@ DesignResult designPart(const transport::TransportOperator& op, const Goal& goal
   } else if (s.method == Method::Uniform) {
     LUXPLAN_CHECK(zoneCells == nullptr);  // an array covers the whole room
     const std::size_t first = cs.roomStart[room];
-    for (std::uint32_t c : arrayCells(cs, room, lights)) local.push_back(static_cast<std::uint32_t>(c - first));
+    for (std::uint32_t c : arrayCells(cs, room, lights))
+      local.push_back(static_cast<std::uint32_t>(c - first));
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(w.a.rows(), 1);
     for (std::uint32_t c : local) a.col(0) += w.a.col(c).cast<double>();
     const NnlsResult fit = nnls(a, w.b, upperBounds(1, s.maxEmittance));
@@ -97,7 +104,8 @@ DesignResult designPart(const transport::TransportOperator& op, const Goal& goal
     result.coarseError = fit.residual / w.bNorm;
     const std::vector<std::int32_t> of(local.size(), static_cast<std::int32_t>(room));
     result.cost =
-        result.coarseError + (terms.active() ? roomCost(w.sqrtW, columns(w, local), result.emittance, of, terms) : 0.0);
+        result.coarseError +
+        (terms.active() ? roomCost(w.sqrtW, columns(w, local), result.emittance, of, terms) : 0.0);
   } else if (s.method == Method::Lin2013) {
     local = lin2013Cells(op, w, rs);
     const Evaluated fit = evaluateCells(w, local, s.maxEmittance, &terms);
@@ -123,8 +131,10 @@ DesignResult designPart(const transport::TransportOperator& op, const Goal& goal
     // The same problem on the room's samples (consecutive, as the operator orders them; those
     // of weight 0 among them count 0): each step evaluates the room's rows alone, not the
     // building's (the 99-room building's refinement took 64 s over every sample).
-    const auto lo = static_cast<std::size_t>(rows.front()), hi = static_cast<std::size_t>(rows.back()) + 1;
-    for (std::size_t k = lo; k < hi; ++k) LUXPLAN_CHECK(op.samples()[k].room == static_cast<std::int32_t>(room));
+    const auto lo = static_cast<std::size_t>(rows.front()),
+               hi = static_cast<std::size_t>(rows.back()) + 1;
+    for (std::size_t k = lo; k < hi; ++k)
+      LUXPLAN_CHECK(op.samples()[k].room == static_cast<std::int32_t>(room));
     const auto span = static_cast<Eigen::Index>(hi - lo);
     Goal masked{Eigen::VectorXd::Zero(span), Eigen::VectorXd::Zero(span)};
     RoomTerms onRows = terms;
@@ -136,8 +146,8 @@ DesignResult designPart(const transport::TransportOperator& op, const Goal& goal
       masked.target[k] = std::max(0.0, goal.target[i] - background[i]);
       onRows.samples[room].push_back(k);
     }
-    adoptRefinement(result,
-                    refineWith(op, masked, rs, onRows, result.positions, result.rooms, s.hybridRefinement, lo, hi));
+    adoptRefinement(result, refineWith(op, masked, rs, onRows, result.positions, result.rooms,
+                                       s.hybridRefinement, lo, hi));
   }
   if (!scale) return result;
   scaleToTargets(op, result, s, background);
@@ -161,14 +171,17 @@ void splitZones(const transport::TransportOperator& op, std::vector<Eigen::Index
     return;
   }
   Eigen::AlignedBox2d box;
-  for (Eigen::Index r : rows) box.extend(op.samples()[static_cast<std::size_t>(r)].position.head<2>());
+  for (Eigen::Index r : rows)
+    box.extend(op.samples()[static_cast<std::size_t>(r)].position.head<2>());
   Eigen::Index axis = 0;
   box.sizes().maxCoeff(&axis);
   std::stable_sort(rows.begin(), rows.end(), [&](Eigen::Index a, Eigen::Index b) {
-    return op.samples()[static_cast<std::size_t>(a)].position[axis] < op.samples()[static_cast<std::size_t>(b)].position[axis];
+    return op.samples()[static_cast<std::size_t>(a)].position[axis] <
+           op.samples()[static_cast<std::size_t>(b)].position[axis];
   });
   const int left = zones / 2;
-  const auto cut = static_cast<std::ptrdiff_t>(rows.size() * static_cast<std::size_t>(left) / static_cast<std::size_t>(zones));
+  const auto cut = static_cast<std::ptrdiff_t>(rows.size() * static_cast<std::size_t>(left) /
+                                               static_cast<std::size_t>(zones));
   splitZones(op, std::vector<Eigen::Index>(rows.begin(), rows.begin() + cut), left, out);
   splitZones(op, std::vector<Eigen::Index>(rows.begin() + cut, rows.end()), zones - left, out);
 }
@@ -176,9 +189,10 @@ void splitZones(const transport::TransportOperator& op, std::vector<Eigen::Index
 // The lights of a large room annealed in zones of about kZoneLights (designRoom), each zone's
 // lights on its own samples and cells, in parallel, against `background`: the zones' designs,
 // their outputs not yet fitted together. `rows`, `w`: the room's problem.
-std::vector<DesignResult> annealInZones(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
-                                        std::size_t room, int lights, const Eigen::VectorXd& background,
-                                        Progress& progress, const std::vector<Eigen::Index>& rows, const Weighted& w) {
+std::vector<DesignResult> annealInZones(const transport::TransportOperator& op, const Goal& goal,
+                                        const DesignSettings& s, std::size_t room, int lights,
+                                        const Eigen::VectorXd& background, Progress& progress,
+                                        const std::vector<Eigen::Index>& rows, const Weighted& w) {
   const int zoneCount = (lights + kZoneLights - 1) / kZoneLights;
   std::vector<std::vector<Eigen::Index>> zoneRows;
   splitZones(op, rows, zoneCount, zoneRows);
@@ -191,7 +205,8 @@ std::vector<DesignResult> annealInZones(const transport::TransportOperator& op, 
     double nearest = std::numeric_limits<double>::infinity();
     for (std::size_t z = 0; z < zones; ++z)
       for (Eigen::Index r : zoneRows[z]) {
-        const double d = (op.samples()[static_cast<std::size_t>(r)].position.head<2>() - p).squaredNorm();
+        const double d =
+            (op.samples()[static_cast<std::size_t>(r)].position.head<2>() - p).squaredNorm();
         if (d < nearest) {
           nearest = d;
           best = z;
@@ -210,7 +225,9 @@ std::vector<DesignResult> annealInZones(const transport::TransportOperator& op, 
   std::vector<int> count(zones, 0);
   int given = 0;
   for (std::size_t z = 0; z < zones; ++z) {
-    count[z] = zoneCells[z].empty() ? 0 : std::max(1, static_cast<int>(std::floor(lights * share[z] / all)));
+    count[z] = zoneCells[z].empty()
+                   ? 0
+                   : std::max(1, static_cast<int>(std::floor(lights * share[z] / all)));
     count[z] = std::min<int>(count[z], static_cast<int>(zoneCells[z].size()));
     given += count[z];
   }
@@ -220,7 +237,8 @@ std::vector<DesignResult> annealInZones(const transport::TransportOperator& op, 
     double gap = 0;
     for (std::size_t z = 0; z < zones; ++z) {
       const double d = lights * share[z] / all - count[z];
-      const bool can = given < lights ? count[z] < static_cast<int>(zoneCells[z].size()) : count[z] > 1;
+      const bool can =
+          given < lights ? count[z] < static_cast<int>(zoneCells[z].size()) : count[z] > 1;
       if (can && (pick == zones || (given < lights ? d > gap : d < gap))) {
         pick = z;
         gap = d;
@@ -238,19 +256,22 @@ std::vector<DesignResult> annealInZones(const transport::TransportOperator& op, 
     // No position refinement in zones: Nelder–Mead moves each light within a cell, and a
     // 140-light room's 12 zones took 3.8 min of it for what a 0.75 m cell grid already places.
     zs.refine = false;
-    parts[z] = designPart(op, goal, zs, room, count[z], background, progress, &zoneRows[z], &zoneCells[z], false);
+    parts[z] = designPart(op, goal, zs, room, count[z], background, progress, &zoneRows[z],
+                          &zoneCells[z], false);
   });
   return parts;
 }
 
 }  // namespace
 
-DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s,
-                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress,
+DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal,
+                        const DesignSettings& s, std::size_t room, int lights,
+                        const Eigen::VectorXd& background, Progress& progress,
                         const DesignResult* start) {
   if (lights < 1) throw Error("inverse design", "the number of lights must be at least 1");
   if (start && start->cells.size() != static_cast<std::size_t>(lights))
-    throw Error("inverse design", "the design to start from has " + std::to_string(start->cells.size()) + " lights, not " +
+    throw Error("inverse design", "the design to start from has " +
+                                      std::to_string(start->cells.size()) + " lights, not " +
                                       std::to_string(lights));
   const bool annealing = s.method == Method::CoverageSA || s.method == Method::RandomSA;
   if (!annealing || lights <= kZoneLightsMost)
@@ -263,8 +284,9 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
   std::vector<Eigen::Index> rows;
   const Weighted w = roomProblem(op, goal, room, background, rows);
   if (w.a.cols() < lights)
-    throw Error("inverse design", "room " + std::to_string(room) + " has " + std::to_string(w.a.cols()) +
-                                      " candidate cells, too few for " + std::to_string(lights) + " lights");
+    throw Error("inverse design",
+                "room " + std::to_string(room) + " has " + std::to_string(w.a.cols()) +
+                    " candidate cells, too few for " + std::to_string(lights) + " lights");
   std::vector<DesignResult> parts;
   if (start) {
     // The earlier design's cells stand (zones are not refined); the outputs are fitted below.
@@ -288,7 +310,9 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
   // The outputs together, by NNLS on the room's weighted samples.
   const Eigen::MatrixXd columns = op.evaluate(result.positions);
   Eigen::MatrixXd a(static_cast<Eigen::Index>(rows.size()), columns.cols());
-  for (std::size_t i = 0; i < rows.size(); ++i) a.row(static_cast<Eigen::Index>(i)) = w.sqrtW[static_cast<Eigen::Index>(i)] * columns.row(rows[i]);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    a.row(static_cast<Eigen::Index>(i)) =
+        w.sqrtW[static_cast<Eigen::Index>(i)] * columns.row(rows[i]);
   const NnlsResult fit = nnls(a, w.b, upperBounds(static_cast<int>(a.cols()), s.maxEmittance));
   result.emittance = fit.x;
   result.coarseError = result.cost = fit.residual / w.bNorm;

@@ -20,8 +20,8 @@ double normalizedError(const Eigen::VectorXd& illuminance, const Goal& goal) {
   return norm > 0 ? sqrtW.cwiseProduct(illuminance - goal.target).norm() / norm : 0.0;
 }
 
-RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eigen::VectorXd& illuminance,
-                              const DesignSettings& settings) {
+RoomCompliance roomCompliance(const transport::TransportOperator& op,
+                              const Eigen::VectorXd& illuminance, const DesignSettings& settings) {
   const auto byRoom = samplesByRoom(op, roomCount(op, settings), settings);
   RoomCompliance c;
   for (std::size_t r = 0; r < byRoom.size(); ++r) {
@@ -46,20 +46,24 @@ RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eige
 // The most a room's lights go over its Em factor for its U0 (scaleToTargets).
 constexpr double kMostUniformityLift = 2;
 
-int scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings,
-                   const Eigen::VectorXd& background) {
+int scaleToTargets(const transport::TransportOperator& op, DesignResult& result,
+                   const DesignSettings& settings, const Eigen::VectorXd& background) {
   if (result.emittance.size() == 0) return 0;
   return scaleToTargets(op, op.evaluate(result.positions), result, settings, background);
 }
 
-int scaleToTargets(const transport::TransportOperator& op, const Eigen::MatrixXd& columns, DesignResult& result,
-                   const DesignSettings& settings, const Eigen::VectorXd& background) {
+int scaleToTargets(const transport::TransportOperator& op, const Eigen::MatrixXd& columns,
+                   DesignResult& result, const DesignSettings& settings,
+                   const Eigen::VectorXd& background) {
   const Eigen::Index k = result.emittance.size();
   if (k == 0) return 0;
-  if (background.size() != 0) LUXPLAN_CHECK_EQ(static_cast<std::size_t>(background.size()), op.samples().size());
-  LUXPLAN_CHECK(columns.cols() == k && static_cast<std::size_t>(columns.rows()) == op.samples().size());
+  if (background.size() != 0)
+    LUXPLAN_CHECK_EQ(static_cast<std::size_t>(background.size()), op.samples().size());
+  LUXPLAN_CHECK(columns.cols() == k &&
+                static_cast<std::size_t>(columns.rows()) == op.samples().size());
   auto total = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
-    return background.size() != 0 ? Eigen::VectorXd(columns * x + background) : Eigen::VectorXd(columns * x);
+    return background.size() != 0 ? Eigen::VectorXd(columns * x + background)
+                                  : Eigen::VectorXd(columns * x);
   };
   const std::size_t rooms = roomCount(op, settings);
   const auto byRoom = samplesByRoom(op, rooms, settings);
@@ -77,7 +81,9 @@ int scaleToTargets(const transport::TransportOperator& op, const Eigen::MatrixXd
     double change = 0;
     Eigen::VectorXd next = result.emittance;
     for (std::size_t r = 0; r < rooms; ++r) {
-      if (lightsOf[r].empty() || r >= settings.rooms.size() || !(c.em[r] > 0) || !(settings.rooms[r].em > 0)) continue;
+      if (lightsOf[r].empty() || r >= settings.rooms.size() || !(c.em[r] > 0) ||
+          !(settings.rooms[r].em > 0))
+        continue;
       double f = settings.rooms[r].em / c.em[r];
       const double u0 = settings.rooms[r].u0;
       if (u0 > 0 && !byRoom[r].empty()) {
@@ -88,7 +94,8 @@ int scaleToTargets(const transport::TransportOperator& op, const Eigen::MatrixXd
         Eigen::VectorXd rest(own.size());
         for (std::size_t i = 0; i < byRoom[r].size(); ++i) {
           const auto smp = static_cast<Eigen::Index>(byRoom[r][i]);
-          for (Eigen::Index j : lightsOf[r]) own[static_cast<Eigen::Index>(i)] += columns(smp, j) * result.emittance[j];
+          for (Eigen::Index j : lightsOf[r])
+            own[static_cast<Eigen::Index>(i)] += columns(smp, j) * result.emittance[j];
           rest[static_cast<Eigen::Index>(i)] = e[smp] - own[static_cast<Eigen::Index>(i)];
         }
         auto uniformity = [&](double g) {
@@ -99,7 +106,8 @@ int scaleToTargets(const transport::TransportOperator& op, const Eigen::MatrixXd
         if (uniformity(f) < u0) {
           double most = kMostUniformityLift * f;
           for (Eigen::Index j : lightsOf[r])
-            if (result.emittance[j] > 0) most = std::min(most, settings.maxEmittance / result.emittance[j]);
+            if (result.emittance[j] > 0)
+              most = std::min(most, settings.maxEmittance / result.emittance[j]);
           if (most > f && uniformity(most) >= u0) {
             double low = f, high = most;
             for (int it = 0; it < 60 && high - low > 1e-12 * high; ++it) {
@@ -112,7 +120,8 @@ int scaleToTargets(const transport::TransportOperator& op, const Eigen::MatrixXd
       }
       for (Eigen::Index j : lightsOf[r]) {
         next[j] = std::min(settings.maxEmittance, result.emittance[j] * f);
-        if (result.emittance[j] > 0) change = std::max(change, std::abs(next[j] / result.emittance[j] - 1));
+        if (result.emittance[j] > 0)
+          change = std::max(change, std::abs(next[j] / result.emittance[j] - 1));
       }
     }
     result.emittance = next;

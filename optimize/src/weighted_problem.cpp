@@ -24,12 +24,14 @@ Weighted weighted(const transport::TransportOperator& op, const Goal& goal) {
   w.cell.resize(w.room.size());
   std::iota(w.cell.begin(), w.cell.end(), 0U);
   const auto& T = op.matrix();
-  w.a = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(samples), static_cast<Eigen::Index>(T.cols()));
+  w.a = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(samples),
+                              static_cast<Eigen::Index>(T.cols()));
   const Eigen::VectorXf sqrtWf = w.sqrtW.cast<float>();
   for (std::size_t c = 0; c < T.cols(); ++c)
     T.forEachSegment(c, [&](std::size_t first, const float* values, std::size_t count) {
       for (std::size_t k = 0; k < count; ++k)
-        w.a(static_cast<Eigen::Index>(first + k), static_cast<Eigen::Index>(c)) = values[k] * sqrtWf[static_cast<Eigen::Index>(first + k)];
+        w.a(static_cast<Eigen::Index>(first + k), static_cast<Eigen::Index>(c)) =
+            values[k] * sqrtWf[static_cast<Eigen::Index>(first + k)];
     });
   return w;
 }
@@ -50,11 +52,14 @@ Weighted roomProblem(const transport::TransportOperator& op, const Goal& goal, s
     rows = *zoneRows;
   else
     for (std::size_t s = 0; s < samples; ++s)
-      if (op.samples()[s].room == static_cast<std::int32_t>(room) && goal.weight[static_cast<Eigen::Index>(s)] > 0)
+      if (op.samples()[s].room == static_cast<std::int32_t>(room) &&
+          goal.weight[static_cast<Eigen::Index>(s)] > 0)
         rows.push_back(static_cast<Eigen::Index>(s));
-  if (rows.empty()) throw Error("inverse design", "room " + std::to_string(room) + " has no weighted sample");
+  if (rows.empty())
+    throw Error("inverse design", "room " + std::to_string(room) + " has no weighted sample");
   std::vector<Eigen::Index> row(samples, -1);
-  for (std::size_t i = 0; i < rows.size(); ++i) row[static_cast<std::size_t>(rows[i])] = static_cast<Eigen::Index>(i);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    row[static_cast<std::size_t>(rows[i])] = static_cast<Eigen::Index>(i);
   const std::size_t first = cs.roomStart[room], last = cs.roomStart[room + 1];
   Weighted w;
   const auto m = static_cast<Eigen::Index>(rows.size());
@@ -68,9 +73,11 @@ Weighted roomProblem(const transport::TransportOperator& op, const Goal& goal, s
   w.bNorm = w.b.norm();
   if (!(w.bNorm > 0)) {
     // The neighbours already give the room its goal: errors are measured against the goal itself.
-    for (Eigen::Index i = 0; i < m; ++i) w.bNorm += std::pow(w.sqrtW[i] * goal.target[rows[static_cast<std::size_t>(i)]], 2);
+    for (Eigen::Index i = 0; i < m; ++i)
+      w.bNorm += std::pow(w.sqrtW[i] * goal.target[rows[static_cast<std::size_t>(i)]], 2);
     w.bNorm = std::sqrt(w.bNorm);
-    if (!(w.bNorm > 0)) throw Error("inverse design", "the goal is zero in room " + std::to_string(room));
+    if (!(w.bNorm > 0))
+      throw Error("inverse design", "the goal is zero in room " + std::to_string(room));
   }
   std::vector<std::uint32_t> cells;
   if (zoneCells)
@@ -86,7 +93,8 @@ Weighted roomProblem(const transport::TransportOperator& op, const Goal& goal, s
     T.forEachSegment(c, [&](std::size_t from, const float* values, std::size_t count) {
       for (std::size_t k = 0; k < count; ++k) {
         const Eigen::Index i = row[from + k];
-        if (i >= 0) w.a(i, static_cast<Eigen::Index>(j)) = values[k] * static_cast<float>(w.sqrtW[i]);
+        if (i >= 0)
+          w.a(i, static_cast<Eigen::Index>(j)) = values[k] * static_cast<float>(w.sqrtW[i]);
       }
     });
   }
@@ -101,7 +109,8 @@ std::optional<Eigen::VectorXd> upperBounds(int k, double maxEmittance) {
 // Columns `cells` of A as a double matrix.
 Eigen::MatrixXd columns(const Weighted& w, const std::vector<std::uint32_t>& cells) {
   Eigen::MatrixXd m(w.a.rows(), static_cast<Eigen::Index>(cells.size()));
-  for (std::size_t j = 0; j < cells.size(); ++j) m.col(static_cast<Eigen::Index>(j)) = w.a.col(cells[j]).cast<double>();
+  for (std::size_t j = 0; j < cells.size(); ++j)
+    m.col(static_cast<Eigen::Index>(j)) = w.a.col(cells[j]).cast<double>();
   return m;
 }
 
@@ -117,7 +126,8 @@ double roomCost(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& a, Eigen::V
       std::size_t counted = 0;
       for (Eigen::Index smp : rooms.samples[r]) {
         if (!(sqrtW[smp] > 0)) continue;
-        const double value = e[smp] / sqrtW[smp] + (rooms.offset.size() > 0 ? rooms.offset[smp] : 0.0);
+        const double value =
+            e[smp] / sqrtW[smp] + (rooms.offset.size() > 0 ? rooms.offset[smp] : 0.0);
         total += value;
         least = std::min(least, value);
         ++counted;
@@ -149,8 +159,8 @@ double roomCost(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& a, Eigen::V
   return rooms.weight * shortfall + rooms.powerWeight * x.sum() / rooms.referenceEmittance;
 }
 
-Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cells, double maxEmittance,
-                        const RoomTerms* rooms) {
+Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cells,
+                        double maxEmittance, const RoomTerms* rooms) {
   const Eigen::MatrixXd a = columns(w, cells);
   const NnlsResult r = nnls(a, w.b, upperBounds(static_cast<int>(cells.size()), maxEmittance));
   Evaluated e{r.residual / w.bNorm, r.residual / w.bNorm, r.x};
@@ -163,25 +173,29 @@ Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cel
 }
 
 // Room of each sample, and the samples of each room.
-std::vector<std::vector<std::size_t>> samplesByRoom(const transport::TransportOperator& op, std::size_t rooms,
-                                                   const DesignSettings& settings) {
+std::vector<std::vector<std::size_t>> samplesByRoom(const transport::TransportOperator& op,
+                                                    std::size_t rooms,
+                                                    const DesignSettings& settings) {
   std::vector<std::vector<std::size_t>> byRoom(rooms);
   for (std::size_t s = 0; s < op.samples().size(); ++s) {
     if (s < settings.excludedSamples.size() && settings.excludedSamples[s]) continue;
     const std::int32_t r = op.samples()[s].room;
-    if (r >= 0 && static_cast<std::size_t>(r) < rooms) byRoom[static_cast<std::size_t>(r)].push_back(s);
+    if (r >= 0 && static_cast<std::size_t>(r) < rooms)
+      byRoom[static_cast<std::size_t>(r)].push_back(s);
   }
   return byRoom;
 }
 
 std::size_t roomCount(const transport::TransportOperator& op, const DesignSettings& s) {
   std::size_t rooms = s.rooms.size();
-  for (std::int32_t r : op.candidates().room) rooms = std::max(rooms, static_cast<std::size_t>(r + 1));
+  for (std::int32_t r : op.candidates().room)
+    rooms = std::max(rooms, static_cast<std::size_t>(r + 1));
   return rooms;
 }
 
 // The room terms of the cost (inactive when neither is weighted).
-RoomTerms costTerms(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s) {
+RoomTerms costTerms(const transport::TransportOperator& op, const Goal& goal,
+                    const DesignSettings& s) {
   RoomTerms t;
   t.weight = s.uniformityWeight;
   t.powerWeight = s.powerWeight;
@@ -203,7 +217,8 @@ RoomTerms costTerms(const transport::TransportOperator& op, const Goal& goal, co
     t.em[r] = s.rooms[r].em;
     for (std::size_t smp : byRoom[r]) {
       t.samples[r].push_back(static_cast<Eigen::Index>(smp));
-      t.share[r] += std::max(0.0, goal.weight[static_cast<Eigen::Index>(smp)]) / std::max(total, 1e-300);
+      t.share[r] +=
+          std::max(0.0, goal.weight[static_cast<Eigen::Index>(smp)]) / std::max(total, 1e-300);
     }
   }
   return t;
@@ -217,21 +232,23 @@ RoomTerms roomTerms(const transport::TransportOperator& op, const Weighted& w, c
   const std::size_t rooms = std::max(roomCount(op, s), s.perRoom.size());
   t.cells.resize(rooms);
   for (std::uint32_t c = 0; c < w.a.cols(); ++c)
-    if (w.room[c] >= 0 && w.a.col(c).squaredNorm() > 0) t.cells[static_cast<std::size_t>(w.room[c])].push_back(c);
+    if (w.room[c] >= 0 && w.a.col(c).squaredNorm() > 0)
+      t.cells[static_cast<std::size_t>(w.room[c])].push_back(c);
   if (!s.perRoom.empty()) {
     int sum = 0;
     for (std::size_t r = 0; r < s.perRoom.size(); ++r) {
       const int n = s.perRoom[r];
       if (n < 0 || static_cast<std::size_t>(n) > t.cells[r].size())
-        throw Error("inverse design", "room " + std::to_string(r) + " cannot hold " + std::to_string(n) +
+        throw Error("inverse design", "room " + std::to_string(r) + " cannot hold " +
+                                          std::to_string(n) +
                                           " lights: " + std::to_string(t.cells[r].size()) +
                                           " of its candidate cells light the goal's samples");
       for (int j = 0; j < n; ++j) t.lightRoom.push_back(static_cast<std::int32_t>(r));
       sum += n;
     }
     if (sum != s.lights)
-      throw Error("inverse design", "the lights per room add up to " + std::to_string(sum) + ", not " +
-                                        std::to_string(s.lights));
+      throw Error("inverse design", "the lights per room add up to " + std::to_string(sum) +
+                                        ", not " + std::to_string(s.lights));
   }
   return t;
 }

@@ -16,7 +16,9 @@ namespace luxplan::optimize::detail {
 
 using Clock = std::chrono::steady_clock;
 
-inline double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+inline double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // The problem in weighted form: A = √w ⊙ T (samples × candidates, float) and b = √w ⊙ g.
 struct Weighted {
@@ -50,14 +52,15 @@ Eigen::MatrixXd columns(const Weighted& w, const std::vector<std::uint32_t>& cel
 // What annealing needs to know of the rooms: where each light may go (room targets keep a
 // count per room) and the room terms of the cost (uniformity and power).
 struct RoomTerms {
-  std::vector<std::int32_t> lightRoom;              // per light of the state; empty: unconstrained
-  std::vector<std::vector<std::uint32_t>> cells;    // per room: the cells that light some sample
-  std::vector<std::vector<Eigen::Index>> samples;   // per room: its samples (room terms only)
-  std::vector<double> share, u0, em;                // per room: share of the goal weight, U0 and Em target
-  double weight = 0;                                // of the uniformity term
-  double powerWeight = 0, referenceEmittance = 1;   // of the power term
+  std::vector<std::int32_t> lightRoom;             // per light of the state; empty: unconstrained
+  std::vector<std::vector<std::uint32_t>> cells;   // per room: the cells that light some sample
+  std::vector<std::vector<Eigen::Index>> samples;  // per room: its samples (room terms only)
+  std::vector<double> share, u0, em;  // per room: share of the goal weight, U0 and Em target
+  double weight = 0;                  // of the uniformity term
+  double powerWeight = 0, referenceEmittance = 1;  // of the power term
   double maintenanceFactor = 1, maxEmittance = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd offset;  // per row: illuminance from lights outside the state (computed lx); empty: none
+  Eigen::VectorXd
+      offset;  // per row: illuminance from lights outside the state (computed lx); empty: none
   bool active() const { return weight > 0 || powerWeight > 0; }
 };
 
@@ -78,18 +81,20 @@ double roomCost(const Eigen::VectorXd& sqrtW, const Eigen::MatrixXd& a, Eigen::V
 
 /// The NNLS emittances of `cells` (columns of `w`), their normalised error, and the cost with
 /// the room terms when `rooms` is given and active.
-Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cells, double maxEmittance,
-                        const RoomTerms* rooms = nullptr);
+Evaluated evaluateCells(const Weighted& w, const std::vector<std::uint32_t>& cells,
+                        double maxEmittance, const RoomTerms* rooms = nullptr);
 
 /// The samples of each of `rooms` rooms, less the settings' excluded samples.
-std::vector<std::vector<std::size_t>> samplesByRoom(const transport::TransportOperator& op, std::size_t rooms,
-                                                   const DesignSettings& settings);
+std::vector<std::vector<std::size_t>> samplesByRoom(const transport::TransportOperator& op,
+                                                    std::size_t rooms,
+                                                    const DesignSettings& settings);
 
 /// Rooms the settings and the candidates name.
 std::size_t roomCount(const transport::TransportOperator& op, const DesignSettings& s);
 
 /// The room terms of the cost (inactive when neither is weighted).
-RoomTerms costTerms(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& s);
+RoomTerms costTerms(const transport::TransportOperator& op, const Goal& goal,
+                    const DesignSettings& s);
 
 /// The room terms of annealing: the cost terms, and counts per room (checked against the
 /// cells each room has).

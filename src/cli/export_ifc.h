@@ -15,8 +15,10 @@ namespace luxplan::cli {
 /// output that is not .ifc or whose directory does not exist.
 void checkIfcExport(const io::Project& project, const std::string& out);
 
-/// Stages `luminaires` written into a copy of the project's IFC (io::exportIfc) and says what it wrote.
-void stageIfcExport(const io::Project& project, std::span<const Luminaire> luminaires, const std::string& mounting,
-                    const std::string& out, io::AtomicOutputs& outputs, bool quiet);
+/// Stages `luminaires` written into a copy of the project's IFC (io::exportIfc) and says what it
+/// wrote.
+void stageIfcExport(const io::Project& project, std::span<const Luminaire> luminaires,
+                    const std::string& mounting, const std::string& out, io::AtomicOutputs& outputs,
+                    bool quiet);
 
 }  // namespace luxplan::cli

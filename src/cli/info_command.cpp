@@ -13,13 +13,13 @@
 #include <sstream>
 
 #include "commands.h"
-#include "model_options.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
 #include "luxplan/io/ifc_reader.h"
 #include "luxplan/io/ifc_writer.h"
-#include "luxplan/study/report_builder.h"
 #include "luxplan/io/project.h"
+#include "luxplan/study/report_builder.h"
+#include "model_options.h"
 
 namespace luxplan::cli {
 namespace {
@@ -182,17 +182,21 @@ int runConvert(const ConvertOptions& options) {
   const bool ifc = output.extension() == ".ifc";
   if (output.extension() != ".obj" && !ifc)
     throw Error(options.output,
-                "the output must be an .obj file (its materials go beside it as .mtl) or an .ifc file (IFC4)");
+                "the output must be an .obj file (its materials go beside it as .mtl) or an .ifc "
+                "file (IFC4)");
   const auto model = loadModel(options.input, options.model);
   const Scene& scene = model->scene;
   for (const std::string& w : model->diagnostics.warnings) spdlog::warn("{}", w);
   if (ifc) {
-    if (model->isIfc) throw Error(options.input, "the model is an IFC already: export-ifc writes a layout into it");
-    io::writeFileAtomically(output, io::sceneIfc(scene, std::filesystem::path(options.input).stem().string(),
-                                                 output.filename().string(), study::reportDate()));
-    std::cout << fmt::format("{}: IFC4, {} rooms, {} storeys, {} elements, {} triangles\n", options.output,
-                             scene.rooms.size(), std::max<std::size_t>(scene.storeys.size(), 1), scene.elements().size(),
-                             scene.triangleCount());
+    if (model->isIfc)
+      throw Error(options.input, "the model is an IFC already: export-ifc writes a layout into it");
+    io::writeFileAtomically(
+        output, io::sceneIfc(scene, std::filesystem::path(options.input).stem().string(),
+                             output.filename().string(), study::reportDate()));
+    std::cout << fmt::format("{}: IFC4, {} rooms, {} storeys, {} elements, {} triangles\n",
+                             options.output, scene.rooms.size(),
+                             std::max<std::size_t>(scene.storeys.size(), 1),
+                             scene.elements().size(), scene.triangleCount());
     return kExitOk;
   }
 
@@ -265,8 +269,9 @@ std::function<int()> addInfoCommand(CLI::App& app) {
 
 std::function<int()> addConvertCommand(CLI::App& app) {
   auto options = std::make_shared<ConvertOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "convert", "Write a model as OBJ + MTL (reflectance as Kd, one group per room) or as IFC4 (storeys, rooms as IfcSpace, elements)");
+  CLI::App* cmd = app.add_subcommand("convert",
+                                     "Write a model as OBJ + MTL (reflectance as Kd, one group per "
+                                     "room) or as IFC4 (storeys, rooms as IfcSpace, elements)");
   cmd->add_option("input", options->input, "Model: .ifc, .obj, .plan.json or .luxplan.json project")
       ->required()
       ->check(CLI::ExistingFile);

@@ -21,15 +21,19 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("luxplan ") + luxplan::version());
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 success (analyze, design: every room meets its requirements); 1 internal error;\n"
-      "2 bad input (the message names the file and the place; nothing is written); 3 analyze or design\n"
-      "finished and wrote its outputs, but at least one room fails its requirements (for CI); 4 a read\n"
+      "Exit codes: 0 success (analyze, design: every room meets its requirements); 1 internal "
+      "error;\n"
+      "2 bad input (the message names the file and the place; nothing is written); 3 analyze or "
+      "design\n"
+      "finished and wrote its outputs, but at least one room fails its requirements (for CI); 4 a "
+      "read\n"
       "or a write failed (permission denied, disk full; nothing is written).\n"
-      "All illuminances are maintained values in lx (computed x maintenance factor); lengths in m.");
-  std::vector<std::function<int()>> commands = {addAnalyzeCommand(app), addLuminaireCommand(app),
-                                                    addOperatorCommand(app), addDesignCommand(app),
-                                                    addInfoCommand(app), addConvertCommand(app),
-                                                    addExportIfcCommand(app)};
+      "All illuminances are maintained values in lx (computed x maintenance factor); lengths in "
+      "m.");
+  std::vector<std::function<int()>> commands = {addAnalyzeCommand(app),  addLuminaireCommand(app),
+                                                addOperatorCommand(app), addDesignCommand(app),
+                                                addInfoCommand(app),     addConvertCommand(app),
+                                                addExportIfcCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -4,22 +4,28 @@
 namespace luxplan::cli {
 
 void addModelOptions(CLI::App& command, ModelOptions& options) {
-  command.add_option("--unit", options.unit, "Length unit of an OBJ model")->check(CLI::IsMember({"mm", "cm", "m", "ft"}));
-  command.add_option("--up", options.up, "Up axis of an OBJ model (default y)")->check(CLI::IsMember({"y", "z"}));
-  command.add_option("--doors", options.doors, "Door leaves of an IFC model: closed (default) or open (left out)")
+  command.add_option("--unit", options.unit, "Length unit of an OBJ model")
+      ->check(CLI::IsMember({"mm", "cm", "m", "ft"}));
+  command.add_option("--up", options.up, "Up axis of an OBJ model (default y)")
+      ->check(CLI::IsMember({"y", "z"}));
+  command
+      .add_option("--doors", options.doors,
+                  "Door leaves of an IFC model: closed (default) or open (left out)")
       ->check(CLI::IsMember({"open", "closed"}));
 }
 
 void addPartOptions(CLI::App& command, study::RoomSelection& selection) {
   command
       .add_option("--storey", selection.storeys,
-                  "Work on this storey's rooms only (names as `luxplan info` lists them; comma-separated or "
+                  "Work on this storey's rooms only (names as `luxplan info` lists them; "
+                  "comma-separated or "
                   "repeated); light from the rest of the building still counts")
       ->delimiter(',');
   command
-      .add_option("--rooms", selection.rooms,
-                  "Work on these rooms only: names, labels or IFC GlobalIds, comma-separated or repeated "
-                  "(with --storey: both); light from the rest of the building still counts")
+      .add_option(
+          "--rooms", selection.rooms,
+          "Work on these rooms only: names, labels or IFC GlobalIds, comma-separated or repeated "
+          "(with --storey: both); light from the rest of the building still counts")
       ->delimiter(',');
 }
 

@@ -32,7 +32,8 @@ void checkWritable(const std::string& target) {
 }
 
 void checkReportTargets(const ReportRequest& request) {
-  for (const std::string* target : {&request.pdf, &request.csv, &request.json, &request.points}) checkWritable(*target);
+  for (const std::string* target : {&request.pdf, &request.csv, &request.json, &request.points})
+    checkWritable(*target);
 }
 
 double stageReports(io::AtomicOutputs& outputs, const ReportRequest& request,

@@ -45,7 +45,8 @@ void ProgressBar::log(std::string_view stage, double fraction) {
   const auto seconds = [](auto d) { return std::chrono::duration<double>(d).count(); };
   if (stage != m_stage) {
     if (!m_stage.empty())
-      std::fprintf(stderr, "%s: done in %s\n", m_stage.c_str(), durationText(seconds(now - m_stageStart)).c_str());
+      std::fprintf(stderr, "%s: done in %s\n", m_stage.c_str(),
+                   durationText(seconds(now - m_stageStart)).c_str());
     m_stage = stage;
     m_fraction = fraction;
     m_stageStart = m_last = now;
@@ -63,8 +64,10 @@ void ProgressBar::logLine(double fraction) {
   m_last = now;
   const double elapsed = std::chrono::duration<double>(now - m_stageStart).count();
   const double f = std::clamp(fraction, 0.0, 1.0);
-  const std::string left = f > 0.01 ? fmt::format(", about {} left", durationText(elapsed * (1 - f) / f)) : "";
-  std::fprintf(stderr, "%s: %.0f %% after %s%s\n", m_stage.c_str(), 100 * f, durationText(elapsed).c_str(), left.c_str());
+  const std::string left =
+      f > 0.01 ? fmt::format(", about {} left", durationText(elapsed * (1 - f) / f)) : "";
+  std::fprintf(stderr, "%s: %.0f %% after %s%s\n", m_stage.c_str(), 100 * f,
+               durationText(elapsed).c_str(), left.c_str());
   std::fflush(stderr);
 }
 
@@ -72,7 +75,8 @@ void ProgressBar::heartbeat() {
   std::unique_lock lock(m_mutex);
   while (!m_stopping) {
     m_wake.wait_for(lock, std::chrono::seconds(1));
-    if (!m_stopping && !m_stage.empty() && std::chrono::steady_clock::now() - m_last >= std::chrono::seconds(10))
+    if (!m_stopping && !m_stage.empty() &&
+        std::chrono::steady_clock::now() - m_last >= std::chrono::seconds(10))
       logLine(m_fraction);
   }
 }
@@ -90,8 +94,9 @@ void ProgressBar::draw(std::string_view stage, double fraction) {
   m_stage = stage;
   constexpr int kWidth = 30;
   const int filled = static_cast<int>(fraction * kWidth + 0.5);
-  std::fprintf(stderr, "\r\033[K%-32s [%s%s] %3d %%", m_stage.c_str(), std::string(filled, '#').c_str(),
-               std::string(kWidth - filled, ' ').c_str(), static_cast<int>(fraction * 100 + 0.5));
+  std::fprintf(stderr, "\r\033[K%-32s [%s%s] %3d %%", m_stage.c_str(),
+               std::string(filled, '#').c_str(), std::string(kWidth - filled, ' ').c_str(),
+               static_cast<int>(fraction * 100 + 0.5));
   std::fflush(stderr);
   m_drawn = true;
 }
@@ -101,7 +106,10 @@ void ProgressBar::finish() {
   if (!m_terminal) {
     if (m_enabled && !m_stage.empty())
       std::fprintf(stderr, "%s: done in %s\n", m_stage.c_str(),
-                   durationText(std::chrono::duration<double>(std::chrono::steady_clock::now() - m_stageStart).count()).c_str());
+                   durationText(std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                              m_stageStart)
+                                    .count())
+                       .c_str());
     m_stage.clear();
     return;
   }
@@ -114,17 +122,21 @@ void ProgressBar::finish() {
 
 void ProgressBar::note(std::string_view line) {
   std::lock_guard lock(m_mutex);
-  std::fprintf(stderr, "%s%.*s\n", m_drawn ? "\r\033[K" : "", static_cast<int>(line.size()), line.data());
+  std::fprintf(stderr, "%s%.*s\n", m_drawn ? "\r\033[K" : "", static_cast<int>(line.size()),
+               line.data());
   std::fflush(stderr);
   m_drawn = false;
-  if (m_terminal) m_last = {};
-  else m_last = std::chrono::steady_clock::now();  // a note is a sign of life too
+  if (m_terminal)
+    m_last = {};
+  else
+    m_last = std::chrono::steady_clock::now();  // a note is a sign of life too
 }
 
 std::string Table::render() const {
   std::vector<std::size_t> width(m_header.size(), 0);
   auto measure = [&](const std::vector<std::string>& row) {
-    for (std::size_t i = 0; i < row.size() && i < width.size(); ++i) width[i] = std::max(width[i], row[i].size());
+    for (std::size_t i = 0; i < row.size() && i < width.size(); ++i)
+      width[i] = std::max(width[i], row[i].size());
   };
   measure(m_header);
   for (const auto& row : m_rows) measure(row);
@@ -132,7 +144,8 @@ std::string Table::render() const {
     std::string out;
     for (std::size_t i = 0; i < width.size(); ++i) {
       const std::string cell = i < row.size() ? row[i] : "";
-      out += i == 0 ? fmt::format("{:<{}}", cell, width[i]) : fmt::format("  {:>{}}", cell, width[i]);
+      out +=
+          i == 0 ? fmt::format("{:<{}}", cell, width[i]) : fmt::format("  {:>{}}", cell, width[i]);
     }
     return out + "\n";
   };

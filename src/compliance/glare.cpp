@@ -12,7 +12,8 @@
 
 namespace luxplan::compliance {
 
-std::vector<GlareObserver> glareObservers(const Scene& scene, const CalcGrid& grid, const GlareSettings& settings) {
+std::vector<GlareObserver> glareObservers(const Scene& scene, const CalcGrid& grid,
+                                          const GlareSettings& settings) {
   LUXPLAN_CHECK(settings.spacing > 0);
   LUXPLAN_CHECK(settings.viewStepDeg > 0 && settings.viewStepDeg <= 90);
   LUXPLAN_CHECK(grid.cells.size() == grid.points.size());
@@ -35,8 +36,10 @@ std::vector<GlareObserver> glareObservers(const Scene& scene, const CalcGrid& gr
     ++eyes;
   };
   // Every k-th cell along each axis, centred in the grid, so small rooms keep their middle.
-  const int stepU = std::max(1, static_cast<int>(std::lround(settings.spacing / std::max(grid.spacingU, 1e-9))));
-  const int stepV = std::max(1, static_cast<int>(std::lround(settings.spacing / std::max(grid.spacingV, 1e-9))));
+  const int stepU =
+      std::max(1, static_cast<int>(std::lround(settings.spacing / std::max(grid.spacingU, 1e-9))));
+  const int stepV =
+      std::max(1, static_cast<int>(std::lround(settings.spacing / std::max(grid.spacingV, 1e-9))));
   const int firstU = ((grid.countU - 1) % stepU) / 2, firstV = ((grid.countV - 1) % stepV) / 2;
   for (std::size_t k = 0; k < grid.points.size(); ++k) {
     const auto [iu, iv] = grid.cells[k];
@@ -112,8 +115,9 @@ Verdict glareVerdict(const RoomGlare& glare) {
   return *glare.maximum <= *glare.limit ? Verdict::Pass : Verdict::Fail;
 }
 
-RoomGlare judgeGlare(std::optional<double> limit, std::span<const GlareObserver> observers, std::span<const double> sums,
-                     std::span<const double> backgrounds, const std::string& unrated) {
+RoomGlare judgeGlare(std::optional<double> limit, std::span<const GlareObserver> observers,
+                     std::span<const double> sums, std::span<const double> backgrounds,
+                     const std::string& unrated) {
   LUXPLAN_CHECK(sums.size() == observers.size() && backgrounds.size() == observers.size());
   RoomGlare glare;
   glare.limit = limit;
@@ -156,7 +160,8 @@ double directCylindricalIlluminance(std::span<const Luminaire> luminaires, const
   return sum;
 }
 
-CylindricalIlluminance cylindricalStatistics(std::span<const double> cylindrical, std::span<const double> horizontal,
+CylindricalIlluminance cylindricalStatistics(std::span<const double> cylindrical,
+                                             std::span<const double> horizontal,
                                              std::optional<double> target) {
   LUXPLAN_CHECK(cylindrical.size() == horizontal.size());
   CylindricalIlluminance c;

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "luxplan/compliance/grid.h"
 
-#include "luxplan/core/error.h"
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
+
+#include "luxplan/core/error.h"
 
 namespace luxplan::compliance {
 
@@ -52,11 +53,16 @@ std::size_t CalcGrid::dropPoints(std::span<const std::uint8_t> drop) {
   return dropped;
 }
 
-void CalcGrid::excludeInsideFurniture(std::span<const std::uint8_t> drop) { excludedInsideFurniture += dropPoints(drop); }
+void CalcGrid::excludeInsideFurniture(std::span<const std::uint8_t> drop) {
+  excludedInsideFurniture += dropPoints(drop);
+}
 
-void CalcGrid::excludeUnlit(std::span<const std::uint8_t> drop) { excludedUnlit += dropPoints(drop); }
+void CalcGrid::excludeUnlit(std::span<const std::uint8_t> drop) {
+  excludedUnlit += dropPoints(drop);
+}
 
-CalcGrid makeGrid(const Scene& scene, int room, const Settings& settings, Diagnostics& diagnostics) {
+CalcGrid makeGrid(const Scene& scene, int room, const Settings& settings,
+                  Diagnostics& diagnostics) {
   const Room& r = scene.rooms.at(static_cast<std::size_t>(room));
   const Polygon2& outline = r.footprint;
   CalcGrid grid;
@@ -64,9 +70,10 @@ CalcGrid makeGrid(const Scene& scene, int room, const Settings& settings, Diagno
   const double workPlane = r.calculation.workPlaneHeight.value_or(settings.workPlaneHeight);
   grid.workPlaneZ = r.floorZ + workPlane;
   if (r.height > 0 && workPlane >= r.height)
-    diagnostics.warn(fmt::format("room \"{}\": the work plane ({:.2f} m) is at or above the ceiling ({:.2f} m); "
-                                 "lower the work-plane height (the project's or the room's workplane_height)",
-                                 r.name, workPlane, r.height));
+    diagnostics.warn(
+        fmt::format("room \"{}\": the work plane ({:.2f} m) is at or above the ceiling ({:.2f} m); "
+                    "lower the work-plane height (the project's or the room's workplane_height)",
+                    r.name, workPlane, r.height));
 
   // Axes along the longest edge, so rotated rectangular rooms get rectangular grids.
   std::size_t longest = 0;
@@ -87,9 +94,10 @@ CalcGrid makeGrid(const Scene& scene, int room, const Settings& settings, Diagno
   const double smaller = std::min(maxU - minU, maxV - minV);
   if (2 * border > 0.5 * smaller) {
     const double reduced = 0.25 * smaller;
-    diagnostics.warn(fmt::format("room \"{}\": border zone {:.2f} m leaves too little of a {:.2f} m "
-                                 "wide room; {:.2f} m is used",
-                                 r.name, border, smaller, reduced));
+    diagnostics.warn(
+        fmt::format("room \"{}\": border zone {:.2f} m leaves too little of a {:.2f} m "
+                    "wide room; {:.2f} m is used",
+                    r.name, border, smaller, reduced));
     border = reduced;
   }
   grid.borderZone = border;
@@ -97,8 +105,8 @@ CalcGrid makeGrid(const Scene& scene, int room, const Settings& settings, Diagno
   grid.lengthV = maxV - minV - 2 * border;
   grid.origin = (minU + border) * grid.axisU + (minV + border) * grid.axisV;
   grid.dimension = gridDimension(grid.lengthU, grid.lengthV);
-  grid.maxSpacing =
-      r.calculation.gridSpacing.value_or(settings.gridSpacing.value_or(gridSpacing(grid.dimension)));
+  grid.maxSpacing = r.calculation.gridSpacing.value_or(
+      settings.gridSpacing.value_or(gridSpacing(grid.dimension)));
   grid.countU = gridPointCount(grid.lengthU, grid.maxSpacing, settings.gridRule);
   grid.countV = gridPointCount(grid.lengthV, grid.maxSpacing, settings.gridRule);
   grid.spacingU = grid.lengthU / grid.countU;
@@ -115,7 +123,8 @@ CalcGrid makeGrid(const Scene& scene, int room, const Settings& settings, Diagno
     }
   }
   if (grid.points.empty())
-    diagnostics.warn(fmt::format("room \"{}\": no calculation point lies inside its footprint", r.name));
+    diagnostics.warn(
+        fmt::format("room \"{}\": no calculation point lies inside its footprint", r.name));
   return grid;
 }
 

@@ -26,7 +26,8 @@ std::vector<Requirement> parseTable() {
     r.reference = row.at("source").get<std::string>();
     if (row.contains("E_wall_lx")) r.wallIlluminance = row.at("E_wall_lx").get<double>();
     if (row.contains("E_ceiling_lx")) r.ceilingIlluminance = row.at("E_ceiling_lx").get<double>();
-    if (row.contains("U0_wall_ceiling")) r.wallCeilingUniformity = row.at("U0_wall_ceiling").get<double>();
+    if (row.contains("U0_wall_ceiling"))
+      r.wallCeilingUniformity = row.at("U0_wall_ceiling").get<double>();
     r.wallCeilingReference = row.value("source_wall_ceiling", std::string());
     rows.push_back(std::move(r));
   }

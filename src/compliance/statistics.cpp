@@ -21,26 +21,34 @@ RoomResult requirementFor(const Room& room) {
   }
   result.targetIlluminance =
       room.calculation.targetIlluminance.value_or(result.requirement.maintainedIlluminance);
-  result.targetUniformity = room.calculation.targetUniformity.value_or(result.requirement.uniformity);
-  result.targetWallIlluminance =
-      room.calculation.targetWallIlluminance.value_or(result.requirement.wallIlluminance.value_or(0));
-  result.targetCeilingIlluminance =
-      room.calculation.targetCeilingIlluminance.value_or(result.requirement.ceilingIlluminance.value_or(0));
+  result.targetUniformity =
+      room.calculation.targetUniformity.value_or(result.requirement.uniformity);
+  result.targetWallIlluminance = room.calculation.targetWallIlluminance.value_or(
+      result.requirement.wallIlluminance.value_or(0));
+  result.targetCeilingIlluminance = room.calculation.targetCeilingIlluminance.value_or(
+      result.requirement.ceilingIlluminance.value_or(0));
   result.targetWallCeilingUniformity = result.requirement.wallCeilingUniformity.value_or(0);
-  result.colourRendering.required = room.calculation.targetColourRendering ? room.calculation.targetColourRendering
-                                                                           : result.requirement.colourRendering;
-  if (result.colourRendering.required && *result.colourRendering.required <= 0) result.colourRendering.required.reset();
-  result.targetUgrLimit = room.calculation.targetUgrLimit ? room.calculation.targetUgrLimit : result.requirement.ugrLimit;
+  result.colourRendering.required = room.calculation.targetColourRendering
+                                        ? room.calculation.targetColourRendering
+                                        : result.requirement.colourRendering;
+  if (result.colourRendering.required && *result.colourRendering.required <= 0)
+    result.colourRendering.required.reset();
+  result.targetUgrLimit = room.calculation.targetUgrLimit ? room.calculation.targetUgrLimit
+                                                          : result.requirement.ugrLimit;
   if (result.targetUgrLimit && *result.targetUgrLimit <= 0) result.targetUgrLimit.reset();
   return result;
 }
 
 const char* toString(Verdict verdict) {
   switch (verdict) {
-    case Verdict::Pass: return "pass";
-    case Verdict::Fail: return "fail";
-    case Verdict::Unknown: return "unknown";
-    case Verdict::NotRequired: return "not required";
+    case Verdict::Pass:
+      return "pass";
+    case Verdict::Fail:
+      return "fail";
+    case Verdict::Unknown:
+      return "unknown";
+    case Verdict::NotRequired:
+      return "not required";
   }
   return "unknown";
 }
@@ -76,8 +84,9 @@ namespace {
 // Every checked requirement: the work plane, walls and ceiling, and Ra and UGR unless they fail
 // (an unknown one is shown as such, and does not fail the room).
 bool passes(const RoomResult& r) {
-  return r.passWorkPlane && r.passWalls && r.passCeiling && r.colourRendering.verdict != Verdict::Fail &&
-         r.glare.verdict != Verdict::Fail && r.cylindrical.verdict != Verdict::Fail;
+  return r.passWorkPlane && r.passWalls && r.passCeiling &&
+         r.colourRendering.verdict != Verdict::Fail && r.glare.verdict != Verdict::Fail &&
+         r.cylindrical.verdict != Verdict::Fail;
 }
 
 // Em and U0 on the work plane against the targets.
@@ -87,8 +96,8 @@ bool workPlanePasses(const RoomResult& r) {
 
 }  // namespace
 
-RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<const double> illuminance,
-                        const Settings& settings) {
+RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid,
+                        std::span<const double> illuminance, const Settings& settings) {
   LUXPLAN_CHECK(illuminance.size() == grid.points.size());
   const Room& room = scene.rooms.at(static_cast<std::size_t>(grid.room));
   RoomResult result = requirementFor(room);
@@ -139,8 +148,8 @@ void rejudgeRoom(RoomResult& result, const Room& room, const Settings& settings)
   result = std::move(judged);
 }
 
-void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const SurfaceResult& ceiling,
-                         const Settings& settings) {
+void applySurfaceResults(RoomResult& result, const SurfaceResult& walls,
+                         const SurfaceResult& ceiling, const Settings& settings) {
   result.walls = walls;
   result.ceiling = ceiling;
   const bool edition2021 = settings.gridRule == GridRule::En12464_2021;
@@ -167,11 +176,15 @@ std::vector<std::string> failures(const RoomResult& r) {
   if (r.pointCount > 0 && r.uniformity < r.targetUniformity)
     out.push_back(fmt::format("U0 {:.2f} of {:.2f}", r.uniformity, r.targetUniformity));
   if (!r.passWalls)
-    out.push_back(fmt::format("walls {:.0f} of {:.0f} lx", r.walls.average, r.targetWallIlluminance));
+    out.push_back(
+        fmt::format("walls {:.0f} of {:.0f} lx", r.walls.average, r.targetWallIlluminance));
   if (!r.passCeiling)
-    out.push_back(fmt::format("ceiling {:.0f} of {:.0f} lx", r.ceiling.average, r.targetCeilingIlluminance));
-  if (r.colourRendering.verdict == Verdict::Fail && r.colourRendering.lowest && r.colourRendering.required)
-    out.push_back(fmt::format("Ra {:.0f} under {:.0f}", *r.colourRendering.lowest, *r.colourRendering.required));
+    out.push_back(
+        fmt::format("ceiling {:.0f} of {:.0f} lx", r.ceiling.average, r.targetCeilingIlluminance));
+  if (r.colourRendering.verdict == Verdict::Fail && r.colourRendering.lowest &&
+      r.colourRendering.required)
+    out.push_back(fmt::format("Ra {:.0f} under {:.0f}", *r.colourRendering.lowest,
+                              *r.colourRendering.required));
   if (r.glare.verdict == Verdict::Fail && r.glare.maximum && r.glare.limit)
     out.push_back(fmt::format("UGR {:.1f} over {:.0f}", *r.glare.maximum, *r.glare.limit));
   if (r.cylindrical.verdict == Verdict::Fail && r.cylindrical.target)

@@ -48,7 +48,8 @@ bool AsideFile::writeBytes(const void* data, std::size_t bytes, std::string& rea
 bool AsideFile::finishWriting(std::string& reason) {
   errno = 0;
   if (!m_file || std::fflush(m_file.get()) != 0) {
-    reason = "cannot write in " + m_directory.string() + ": " + (errno != 0 ? std::strerror(errno) : "not open");
+    reason = "cannot write in " + m_directory.string() + ": " +
+             (errno != 0 ? std::strerror(errno) : "not open");
     return false;
   }
   return true;
@@ -62,8 +63,9 @@ void AsideFile::readBytes(void* data, std::size_t bytes) {
   if (bytes == 0) return;
   errno = 0;
   if (!m_file || std::fread(data, 1, bytes, m_file.get()) != bytes)
-    throw IoError(m_directory.string(), std::string("cannot read back what was set aside in a temporary file: ") +
-                                          (errno != 0 ? std::strerror(errno) : "the file is short"));
+    throw IoError(m_directory.string(),
+                  std::string("cannot read back what was set aside in a temporary file: ") +
+                      (errno != 0 ? std::strerror(errno) : "the file is short"));
 }
 
 }  // namespace luxplan

@@ -41,7 +41,8 @@ Error::Error(std::string file, std::string place, std::string message)
 namespace detail {
 void checkFailed(const char* expression, const char* file, int line, const std::string& detail) {
   std::fprintf(stderr, "luxplan: internal error: check failed at %s:%d: %s%s%s\n", file, line,
-               expression, detail.empty() ? "" : " (", detail.empty() ? "" : (detail + ")").c_str());
+               expression, detail.empty() ? "" : " (",
+               detail.empty() ? "" : (detail + ")").c_str());
   std::fflush(stderr);
   // No unwinding: destructors of broken state could crash or write. Exit status 1, as for any
   // internal error (src/cli/commands.h).

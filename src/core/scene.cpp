@@ -11,34 +11,48 @@ namespace luxplan {
 
 const char* toString(SurfaceRole role) {
   switch (role) {
-    case SurfaceRole::Floor: return "floor";
-    case SurfaceRole::Wall: return "wall";
-    case SurfaceRole::Ceiling: return "ceiling";
-    case SurfaceRole::Furniture: return "furniture";
-    case SurfaceRole::Door: return "door";
-    case SurfaceRole::Glazing: return "glazing";
-    case SurfaceRole::Other: return "other";
+    case SurfaceRole::Floor:
+      return "floor";
+    case SurfaceRole::Wall:
+      return "wall";
+    case SurfaceRole::Ceiling:
+      return "ceiling";
+    case SurfaceRole::Furniture:
+      return "furniture";
+    case SurfaceRole::Door:
+      return "door";
+    case SurfaceRole::Glazing:
+      return "glazing";
+    case SurfaceRole::Other:
+      return "other";
   }
   return "other";
 }
 
 std::optional<SurfaceRole> parseSurfaceRole(const std::string& text) {
-  for (SurfaceRole role : {SurfaceRole::Floor, SurfaceRole::Wall, SurfaceRole::Ceiling,
-                           SurfaceRole::Furniture, SurfaceRole::Door, SurfaceRole::Glazing,
-                           SurfaceRole::Other})
+  for (SurfaceRole role :
+       {SurfaceRole::Floor, SurfaceRole::Wall, SurfaceRole::Ceiling, SurfaceRole::Furniture,
+        SurfaceRole::Door, SurfaceRole::Glazing, SurfaceRole::Other})
     if (text == toString(role)) return role;
   return std::nullopt;
 }
 
 double defaultReflectance(SurfaceRole role) {
   switch (role) {
-    case SurfaceRole::Ceiling: return 0.7;
-    case SurfaceRole::Wall: return 0.5;
-    case SurfaceRole::Floor: return 0.2;
-    case SurfaceRole::Furniture: return 0.4;
-    case SurfaceRole::Door: return 0.4;
-    case SurfaceRole::Glazing: return 0.0;
-    case SurfaceRole::Other: return 0.4;
+    case SurfaceRole::Ceiling:
+      return 0.7;
+    case SurfaceRole::Wall:
+      return 0.5;
+    case SurfaceRole::Floor:
+      return 0.2;
+    case SurfaceRole::Furniture:
+      return 0.4;
+    case SurfaceRole::Door:
+      return 0.4;
+    case SurfaceRole::Glazing:
+      return 0.0;
+    case SurfaceRole::Other:
+      return 0.4;
   }
   return 0.4;
 }
@@ -92,7 +106,8 @@ void Scene::append(const Scene& other) {
   m_vertices.insert(m_vertices.end(), other.m_vertices.begin(), other.m_vertices.end());
   m_elements.insert(m_elements.end(), other.m_elements.begin(), other.m_elements.end());
   std::vector<std::uint32_t> materialMap;
-  for (const Material& m : other.m_materials) materialMap.push_back(materialIndex(m.name, m.reflectance));
+  for (const Material& m : other.m_materials)
+    materialMap.push_back(materialIndex(m.name, m.reflectance));
   for (std::size_t t = 0; t < other.m_triangles.size(); ++t) {
     auto tri = other.m_triangles[t];
     for (auto& v : tri) v += vertexOffset;
@@ -107,14 +122,17 @@ void Scene::append(const Scene& other) {
 
 Vec3 Scene::faceNormal(std::size_t t) const {
   const auto& tri = m_triangles[t];
-  const Vec3 n = (m_vertices[tri[1]] - m_vertices[tri[0]]).cross(m_vertices[tri[2]] - m_vertices[tri[0]]);
+  const Vec3 n =
+      (m_vertices[tri[1]] - m_vertices[tri[0]]).cross(m_vertices[tri[2]] - m_vertices[tri[0]]);
   const double len = n.norm();
   return len > 0 ? Vec3(n / len) : Vec3::Zero();
 }
 
 double Scene::faceArea(std::size_t t) const {
   const auto& tri = m_triangles[t];
-  return 0.5 * (m_vertices[tri[1]] - m_vertices[tri[0]]).cross(m_vertices[tri[2]] - m_vertices[tri[0]]).norm();
+  return 0.5 * (m_vertices[tri[1]] - m_vertices[tri[0]])
+                   .cross(m_vertices[tri[2]] - m_vertices[tri[0]])
+                   .norm();
 }
 
 std::int32_t Scene::findRoom(const std::string& name) const {

@@ -14,7 +14,8 @@ namespace luxplan {
 
 std::ifstream openInputFile(const std::filesystem::path& file) {
   std::error_code ignored;
-  if (std::filesystem::is_directory(file, ignored)) throw Error(file.string(), "is a directory, not a file");
+  if (std::filesystem::is_directory(file, ignored))
+    throw Error(file.string(), "is a directory, not a file");
   std::ifstream in(file, std::ios::binary);
   if (in) return in;
   const int code = errno;  // before the calls below can change it
@@ -68,9 +69,9 @@ std::string toUtf8(std::string bytes) {
   if (isValidUtf8(bytes)) return bytes;
   // Windows-1252 0x80..0x9F; 0 where the code page defines nothing.
   static constexpr std::uint16_t kHigh[32] = {
-      0x20AC, 0, 0x201A, 0x0192, 0x201E, 0x2026, 0x2020, 0x2021, 0x02C6, 0x2030, 0x0160,
-      0x2039, 0x0152, 0, 0x017D, 0, 0, 0x2018, 0x2019, 0x201C, 0x201D, 0x2022,
-      0x2013, 0x2014, 0x02DC, 0x2122, 0x0161, 0x203A, 0x0153, 0, 0x017E, 0x0178};
+      0x20AC, 0,      0x201A, 0x0192, 0x201E, 0x2026, 0x2020, 0x2021, 0x02C6, 0x2030, 0x0160,
+      0x2039, 0x0152, 0,      0x017D, 0,      0,      0x2018, 0x2019, 0x201C, 0x201D, 0x2022,
+      0x2013, 0x2014, 0x02DC, 0x2122, 0x0161, 0x203A, 0x0153, 0,      0x017E, 0x0178};
   std::string out;
   out.reserve(bytes.size() + bytes.size() / 8);
   for (char ch : bytes) {

@@ -56,7 +56,8 @@ void markDomains(Cdt& cdt) {
   }
 }
 
-void insertRing(Cdt& cdt, const Polygon2& ring, std::uint32_t firstIndex, std::set<Cdt::Vertex_handle>& inserted) {
+void insertRing(Cdt& cdt, const Polygon2& ring, std::uint32_t firstIndex,
+                std::set<Cdt::Vertex_handle>& inserted) {
   std::vector<Cdt::Vertex_handle> handles;
   handles.reserve(ring.size());
   for (std::size_t i = 0; i < ring.size(); ++i) {
@@ -74,7 +75,7 @@ void insertRing(Cdt& cdt, const Polygon2& ring, std::uint32_t firstIndex, std::s
 }  // namespace
 
 std::vector<std::array<std::uint32_t, 3>> triangulate(const Polygon2& outer,
-                                                     const std::vector<Polygon2>& holes) {
+                                                      const std::vector<Polygon2>& holes) {
   Cdt cdt;
   std::set<Cdt::Vertex_handle> inserted;
   std::uint32_t next = 0;

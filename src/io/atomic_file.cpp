@@ -23,7 +23,8 @@ void AtomicOutputs::stage(const std::filesystem::path& target, const std::string
   const std::filesystem::path directory =
       target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
   if (!std::filesystem::is_directory(directory))
-    throw Error(target.string(), "cannot write: directory " + directory.string() + " does not exist");
+    throw Error(target.string(),
+                "cannot write: directory " + directory.string() + " does not exist");
   // A hidden name beside the target, unique per process and per staged file (built with
   // append(): GCC 12 warns falsely, -Wrestrict, on chained operator+ at -O3).
   std::string name = ".";
@@ -33,8 +34,9 @@ void AtomicOutputs::stage(const std::filesystem::path& target, const std::string
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out)
-      throw IoError(target.string(), "cannot write file " + temporary.string() + ": " +
-                                         (errno != 0 ? std::strerror(errno) : "the system gave no reason"));
+      throw IoError(target.string(),
+                    "cannot write file " + temporary.string() + ": " +
+                        (errno != 0 ? std::strerror(errno) : "the system gave no reason"));
     m_staged.push_back({temporary, target});
     out << content;
     out.flush();
@@ -46,7 +48,9 @@ void AtomicOutputs::commit() {
   for (const Staged& s : m_staged) {
     std::error_code error;
     std::filesystem::rename(s.temporary, s.target, error);
-    if (error) throw IoError(s.target.string(), "cannot move the finished file into place: " + error.message());
+    if (error)
+      throw IoError(s.target.string(),
+                    "cannot move the finished file into place: " + error.message());
   }
   m_staged.clear();
 }

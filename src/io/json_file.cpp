@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "luxplan/io/json_file.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "luxplan/core/error.h"
 #include "luxplan/core/limits.h"
@@ -54,7 +54,8 @@ nlohmann::json readJsonFile(const std::filesystem::path& file) {
         ++line;
         lineStart = i + 1;
       }
-    return Error(file.string(), line, "column " + std::to_string(offset - lineStart + 1) + ": " + message);
+    return Error(file.string(), line,
+                 "column " + std::to_string(offset - lineStart + 1) + ": " + message);
   };
   nlohmann::json root;
   LocatingParser parser(root);
@@ -66,8 +67,10 @@ nlohmann::json readJsonFile(const std::filesystem::path& file) {
     throw errorAt(e.byte, "invalid JSON (" + what + "; NaN and Infinity are not allowed)");
   } catch (const nlohmann::json::out_of_range&) {
     // The offset is that of the character after the number.
-    throw errorAt(parser.position() > parser.token().size() ? parser.position() - parser.token().size() + 1 : 1,
-               "number " + parser.token() + " is out of range (larger than 1.8e308)");
+    throw errorAt(parser.position() > parser.token().size()
+                      ? parser.position() - parser.token().size() + 1
+                      : 1,
+                  "number " + parser.token() + " is out of range (larger than 1.8e308)");
   }
   return root;
 }
@@ -113,11 +116,14 @@ double JsonObject::toNumber(const nlohmann::json& value, const std::string& key)
 Vec3 JsonObject::position(const std::string& key) const {
   const Vec3 p = vec3(key);
   if (p.cwiseAbs().maxCoeff() > limits::kCoordinateM)
-    fail("position is more than " + fmt::format("{:g}", limits::kCoordinateM) + " m from the origin", key);
+    fail(
+        "position is more than " + fmt::format("{:g}", limits::kCoordinateM) + " m from the origin",
+        key);
   return p;
 }
 
-std::filesystem::path JsonObject::path(const std::string& key, const std::filesystem::path& base) const {
+std::filesystem::path JsonObject::path(const std::string& key,
+                                       const std::filesystem::path& base) const {
   const std::string name = string(key);
   if (name.empty()) fail("file name is empty", key);
   if (name.find('\0') != std::string::npos) fail("file name contains a NUL character", key);
@@ -162,7 +168,8 @@ Vec3 JsonObject::vec3(const std::string& key) const {
   const auto& v = at(key);
   if (!v.is_array() || v.size() != 3) fail("expected an array of 3 numbers", key);
   Vec3 r;
-  for (int i = 0; i < 3; ++i) r[i] = toNumber(v[static_cast<std::size_t>(i)], key + "/" + std::to_string(i));
+  for (int i = 0; i < 3; ++i)
+    r[i] = toNumber(v[static_cast<std::size_t>(i)], key + "/" + std::to_string(i));
   return r;
 }
 
@@ -180,7 +187,8 @@ Polygon2 JsonObject::polygon(const std::string& key) const {
     if (!v[i].is_array() || v[i].size() != 2) fail("expected a point [x, y]", where);
     points.emplace_back(toNumber(v[i][0], where + "/0"), toNumber(v[i][1], where + "/1"));
     if (points.back().cwiseAbs().maxCoeff() > limits::kCoordinateM)
-      fail("point is more than " + fmt::format("{:g}", limits::kCoordinateM) + " m from the origin", where);
+      fail("point is more than " + fmt::format("{:g}", limits::kCoordinateM) + " m from the origin",
+           where);
   }
   return points;
 }

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "luxplan/io/luminaire_file.h"
 
+#include <fmt/format.h>
+
 #include <map>
 #include <set>
-
-#include <fmt/format.h>
 
 #include "luxplan/core/error.h"
 #include "luxplan/core/limits.h"
@@ -13,7 +13,8 @@
 namespace luxplan::io {
 
 std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::string& key,
-                                       const std::filesystem::path& baseDir, Diagnostics& diagnostics) {
+                                       const std::filesystem::path& baseDir,
+                                       Diagnostics& diagnostics) {
   std::map<std::string, std::shared_ptr<const photometry::Photometry>> loaded;
   std::vector<Luminaire> luminaires;
   std::set<std::string> ids;
@@ -30,7 +31,8 @@ std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::stri
     const std::string source = entry.string("photometry");
     const std::optional<double> flux = entry.optionalNumber("flux_lm");
     if (flux && (*flux <= 0 || *flux > limits::kFluxLm))
-      entry.fail(fmt::format("flux_lm must be positive and at most {:g} lm", limits::kFluxLm), "flux_lm");
+      entry.fail(fmt::format("flux_lm must be positive and at most {:g} lm", limits::kFluxLm),
+                 "flux_lm");
     photometry::Photometry base;
     if (source == photometry::kDefaultLuminaire) {
       base = photometry::defaultLuminaire();
@@ -45,9 +47,14 @@ std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::stri
       const std::filesystem::path path = entry.path("photometry", baseDir);
       auto it = loaded.find(path.string());
       if (it == loaded.end())
-        it = loaded.emplace(path.string(), entry.loading("photometry", [&] {
-                 return std::make_shared<const photometry::Photometry>(photometry::readFile(path));
-               })).first;
+        it = loaded
+                 .emplace(path.string(),
+                          entry.loading("photometry",
+                                        [&] {
+                                          return std::make_shared<const photometry::Photometry>(
+                                              photometry::readFile(path));
+                                        }))
+                 .first;
       base = *it->second;
       lum.photometrySource = path.string();
       if (flux) {
@@ -59,7 +66,8 @@ std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::stri
     if (lum.powerW < 0 || lum.powerW > limits::kPowerW)
       entry.fail(fmt::format("power_w must lie within 0..{:g} W", limits::kPowerW), "power_w");
     if (const std::optional<double> ra = entry.optionalNumber("ra")) {
-      if (*ra < 0 || *ra > 100) entry.fail("ra (colour rendering index) must lie within 0..100", "ra");
+      if (*ra < 0 || *ra > 100)
+        entry.fail("ra (colour rendering index) must lie within 0..100", "ra");
       lum.colourRenderingOverride = *ra;
     }
     lum.photometry = std::make_shared<const photometry::Photometry>(std::move(base));
@@ -69,11 +77,13 @@ std::vector<Luminaire> parseLuminaires(const JsonObject& object, const std::stri
   return luminaires;
 }
 
-std::vector<Luminaire> readLuminaireFile(const std::filesystem::path& file, Diagnostics& diagnostics) {
+std::vector<Luminaire> readLuminaireFile(const std::filesystem::path& file,
+                                         Diagnostics& diagnostics) {
   const nlohmann::json root = readJsonFile(file);
   JsonObject object(root, file.string(), "");
   if (!object.has("luminaires")) object.fail("missing required key \"luminaires\"");
-  std::vector<Luminaire> luminaires = parseLuminaires(object, "luminaires", file.parent_path(), diagnostics);
+  std::vector<Luminaire> luminaires =
+      parseLuminaires(object, "luminaires", file.parent_path(), diagnostics);
   object.optionalString("format");
   object.finish(diagnostics);
   return luminaires;

@@ -16,10 +16,14 @@ namespace luxplan::io {
 
 double metresPer(LengthUnit unit) {
   switch (unit) {
-    case LengthUnit::Millimetre: return 0.001;
-    case LengthUnit::Centimetre: return 0.01;
-    case LengthUnit::Metre: return 1.0;
-    case LengthUnit::Foot: return 0.3048;
+    case LengthUnit::Millimetre:
+      return 0.001;
+    case LengthUnit::Centimetre:
+      return 0.01;
+    case LengthUnit::Metre:
+      return 1.0;
+    case LengthUnit::Foot:
+      return 0.3048;
   }
   return 1.0;
 }
@@ -82,8 +86,8 @@ double parseNumber(const std::string& token, const std::string& file, int line) 
 double luminanceOf(double r, double g, double b) { return 0.2126 * r + 0.7152 * g + 0.0722 * b; }
 
 // The library an OBJ file's `mtllib` line (`where`: file:line) names.
-std::map<std::string, MtlMaterial> readMtl(const std::filesystem::path& file, const std::string& where,
-                                           Diagnostics& diagnostics) {
+std::map<std::string, MtlMaterial> readMtl(const std::filesystem::path& file,
+                                           const std::string& where, Diagnostics& diagnostics) {
   std::map<std::string, MtlMaterial> materials;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec)) {
@@ -119,8 +123,8 @@ std::map<std::string, MtlMaterial> readMtl(const std::filesystem::path& file, co
       const double rho = luminanceOf(rgb[0], rgb[1], rgb[2]);
       if (rho < 0) throw Error(file.string(), line, "negative Kd");
       if (rho >= 1) {
-        diagnostics.warn(file.string() + ":" + std::to_string(line) +
-                         ": Kd gives reflectance " + std::to_string(rho) + " >= 1, clamped to 0.95");
+        diagnostics.warn(file.string() + ":" + std::to_string(line) + ": Kd gives reflectance " +
+                         std::to_string(rho) + " >= 1, clamped to 0.95");
       }
       current->reflectance = std::min(rho, 0.95);
     } else if (rgb[0] > 0 || rgb[1] > 0 || rgb[2] > 0) {
@@ -153,8 +157,9 @@ int resolveIndex(const std::string& token, std::size_t count, const std::string&
     throw Error(file, line, "bad vertex index \"" + token + "\"");
   const long resolved = value > 0 ? value - 1 : static_cast<long>(count) + value;
   if (resolved < 0 || resolved >= static_cast<long>(count))
-    throw Error(file, line, "vertex index " + std::to_string(value) + " out of range (" +
-                                std::to_string(count) + " vertices defined so far)");
+    throw Error(file, line,
+                "vertex index " + std::to_string(value) + " out of range (" +
+                    std::to_string(count) + " vertices defined so far)");
   return static_cast<int>(resolved);
 }
 
@@ -167,7 +172,8 @@ struct PendingFace {
 
 }  // namespace
 
-Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diagnostics& diagnostics) {
+Scene readObj(const std::filesystem::path& file, const ObjOptions& options,
+              Diagnostics& diagnostics) {
   const std::string name = file.string();
   std::istringstream in(readTextFile(file));
   const double scale = metresPer(options.unit);
@@ -203,7 +209,8 @@ Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diag
     if (keyword == "v") {
       std::string t[3];
       if (!(ss >> t[0] >> t[1] >> t[2])) throw Error(name, line, "vertex needs x y z");
-      Vec3 p(parseNumber(t[0], name, line), parseNumber(t[1], name, line), parseNumber(t[2], name, line));
+      Vec3 p(parseNumber(t[0], name, line), parseNumber(t[1], name, line),
+             parseNumber(t[2], name, line));
       if (options.yUp) p = Vec3(p.x(), -p.z(), p.y());
       positions.push_back(p * scale);
     } else if (keyword == "f") {
@@ -229,7 +236,8 @@ Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diag
           continue;
         }
         normal.normalize();
-        const Vec3 u = (std::abs(normal.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(normal).normalized();
+        const Vec3 u =
+            (std::abs(normal.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(normal).normalized();
         const Vec3 v = normal.cross(u);
         Polygon2 flat;
         for (int idx : polygon) flat.emplace_back(positions[idx].dot(u), positions[idx].dot(v));
@@ -251,8 +259,11 @@ Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diag
         if (!named) named = roleFromName(object);
         faces.push_back({{static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
                           static_cast<std::uint32_t>(t[2])},
-                         material, element(), named});
-        if (auto it = library.find(material); it != library.end() && it->second.emissive) ++emissiveFaces;
+                         material,
+                         element(),
+                         named});
+        if (auto it = library.find(material); it != library.end() && it->second.emissive)
+          ++emissiveFaces;
       }
     } else if (keyword == "g") {
       std::string rest;
@@ -274,7 +285,8 @@ Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diag
     } else if (keyword == "mtllib") {
       std::string rest;
       std::getline(ss, rest);
-      auto loaded = readMtl(file.parent_path() / trim(rest), name + ":" + std::to_string(line), diagnostics);
+      auto loaded =
+          readMtl(file.parent_path() / trim(rest), name + ":" + std::to_string(line), diagnostics);
       library.insert(loaded.begin(), loaded.end());
     }
     // vn, vt, s, l, p and others carry nothing the lighting calculation uses.
@@ -283,9 +295,10 @@ Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diag
   if (degenerate > 0)
     diagnostics.warn(name + ": " + std::to_string(degenerate) + " degenerate face(s) skipped");
   if (emissiveFaces > 0)
-    diagnostics.warn(name + ": " + std::to_string(emissiveFaces) +
-                     " face(s) have an emissive material (Ke); area emitters are not supported, they "
-                     "are treated as diffuse surfaces — declare luminaires in a luminaire file");
+    diagnostics.warn(
+        name + ": " + std::to_string(emissiveFaces) +
+        " face(s) have an emissive material (Ke); area emitters are not supported, they "
+        "are treated as diffuse surfaces — declare luminaires in a luminaire file");
 
   for (const Vec3& p : positions) scene.addVertex(p);
   // Roles from normals need the vertical extent: floors are the lowest up-facing faces,
@@ -295,18 +308,22 @@ Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diag
   const Eigen::AlignedBox3d box = scene.bounds();
   const double levelTolerance = 0.05;  // m
   auto roleFromNormal = [&](const PendingFace& f) {
-    const Vec3 a = positions[f.vertices[0]], b = positions[f.vertices[1]], c = positions[f.vertices[2]];
+    const Vec3 a = positions[f.vertices[0]], b = positions[f.vertices[1]],
+               c = positions[f.vertices[2]];
     const Vec3 n = (b - a).cross(c - a).normalized();
     const double z = (a.z() + b.z() + c.z()) / 3;
     if (std::abs(n.z()) <= 0.7) return SurfaceRole::Wall;
-    if (n.z() > 0) return z <= box.min().z() + levelTolerance ? SurfaceRole::Floor : SurfaceRole::Furniture;
+    if (n.z() > 0)
+      return z <= box.min().z() + levelTolerance ? SurfaceRole::Floor : SurfaceRole::Furniture;
     return z >= box.max().z() - levelTolerance ? SurfaceRole::Ceiling : SurfaceRole::Furniture;
   };
   std::vector<char> hasFurnitureFace(scene.elements().size(), 0);
   std::vector<double> elementTop(scene.elements().size(), -std::numeric_limits<double>::infinity());
   for (const PendingFace& f : faces) {
-    for (auto v : f.vertices) elementTop[f.element] = std::max(elementTop[f.element], positions[v].z());
-    if (!f.namedRole && roleFromNormal(f) == SurfaceRole::Furniture) hasFurnitureFace[f.element] = 1;
+    for (auto v : f.vertices)
+      elementTop[f.element] = std::max(elementTop[f.element], positions[v].z());
+    if (!f.namedRole && roleFromNormal(f) == SurfaceRole::Furniture)
+      hasFurnitureFace[f.element] = 1;
   }
   for (const PendingFace& f : faces) {
     SurfaceRole role = f.namedRole ? *f.namedRole : roleFromNormal(f);
@@ -316,8 +333,9 @@ Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diag
     double rho = defaultReflectance(role);
     if (auto it = library.find(f.material); it != library.end() && it->second.reflectance >= 0)
       rho = it->second.reflectance;
-    const std::string materialName =
-        f.material.empty() || !library.count(f.material) ? std::string("default-") + toString(role) : f.material;
+    const std::string materialName = f.material.empty() || !library.count(f.material)
+                                         ? std::string("default-") + toString(role)
+                                         : f.material;
     scene.addTriangle(f.vertices, scene.materialIndex(materialName, rho), role, -1, f.element);
   }
   if (scene.triangleCount() == 0) throw Error(name, "no faces");

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "luxplan/io/plan_reader.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <set>
-
-#include <fmt/format.h>
 
 #include "luxplan/core/error.h"
 #include "luxplan/core/limits.h"
@@ -126,7 +126,7 @@ class PlanReader {
   std::set<std::string> m_usedMaterials;
   std::map<std::string, std::string> m_roomPointers;    // every room of the plan, by name
   std::map<std::string, std::string> m_storeyPointers;  // by name
-  std::size_t m_roomCount = 0;                           // over all storeys, against limits::kRooms
+  std::size_t m_roomCount = 0;                          // over all storeys, against limits::kRooms
   std::map<std::string, Scene> m_objCache;              // OBJ furniture by file, unit, axes
 
   void warn(const std::string& pointer, const std::string& message) {
@@ -286,7 +286,8 @@ class PlanReader {
     // Counted before any room is read, so a plan of 10⁷ rooms is refused at once.
     if (o.has("rooms") && o.raw("rooms").is_array() &&
         (m_roomCount += o.raw("rooms").size()) > limits::kRooms)
-      o.fail(fmt::format("the plan has more than {} rooms, more than any building luxplan models", limits::kRooms),
+      o.fail(fmt::format("the plan has more than {} rooms, more than any building luxplan models",
+                         limits::kRooms),
              "rooms");
     o.forEachObject("rooms", [&](const JsonObject& r) {
       storey.rooms.push_back(readRoom(r, storey));
@@ -380,7 +381,8 @@ class PlanReader {
     }
     if (o.has("target_U0")) c.targetUniformity = o.numberIn("target_U0", 0, 1);
     if (o.has("target_E_wall")) c.targetWallIlluminance = o.numberIn("target_E_wall", 0, 1e5);
-    if (o.has("target_E_ceiling")) c.targetCeilingIlluminance = o.numberIn("target_E_ceiling", 0, 1e5);
+    if (o.has("target_E_ceiling"))
+      c.targetCeilingIlluminance = o.numberIn("target_E_ceiling", 0, 1e5);
     if (o.has("target_Ra")) c.targetColourRendering = o.numberIn("target_Ra", 0, 100);
     if (o.has("target_UGR")) c.targetUgrLimit = o.numberIn("target_UGR", 0, 40);
     if (o.has("target_Ez")) c.targetCylindrical = o.numberIn("target_Ez", 0, 1e5);
@@ -575,7 +577,10 @@ class PlanReader {
     const std::string key = file.string() + "|" + unit.name + (options.yUp ? "|y-up" : "|z-up");
     auto it = m_objCache.find(key);
     if (it == m_objCache.end())
-      it = m_objCache.emplace(key, o.loading("file", [&] { return readObj(file, options, m_diagnostics); })).first;
+      it = m_objCache
+               .emplace(key,
+                        o.loading("file", [&] { return readObj(file, options, m_diagnostics); }))
+               .first;
     const Scene* obj = &it->second;
     std::vector<std::uint32_t> materialMap;
     for (const Material& m : obj->materials()) {

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "luxplan/io/project.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "luxplan/core/error.h"
 #include "luxplan/core/limits.h"
@@ -18,19 +18,23 @@ namespace luxplan::io {
 namespace {
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
-                                                 [](char a, char b) { return std::tolower(a) == b; });
+  return s.size() >= suffix.size() &&
+         std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(),
+                    [](char a, char b) { return std::tolower(a) == b; });
 }
 
 compliance::Settings readSettings(const JsonObject& object, Diagnostics& diagnostics) {
   compliance::Settings settings;
   if (auto rule = object.optionalString("grid_rule")) {
     auto parsed = compliance::parseGridRule(*rule);
-    if (!parsed) object.fail("unknown grid rule \"" + *rule + "\" (use EN12464-1:2021 or EN12464-1:2011)", "grid_rule");
+    if (!parsed)
+      object.fail("unknown grid rule \"" + *rule + "\" (use EN12464-1:2021 or EN12464-1:2011)",
+                  "grid_rule");
     settings.gridRule = *parsed;
   }
   if (object.has("border")) settings.borderZone = object.numberIn("border", 0, 10);
-  if (object.has("workplane_height")) settings.workPlaneHeight = object.numberIn("workplane_height", 0, 10);
+  if (object.has("workplane_height"))
+    settings.workPlaneHeight = object.numberIn("workplane_height", 0, 10);
   if (object.has("glare")) {
     const JsonObject glare = object.object("glare");
     if (glare.has("eye_height")) settings.glare.eyeHeight = glare.numberIn("eye_height", 0.1, 10);
@@ -38,8 +42,10 @@ compliance::Settings readSettings(const JsonObject& object, Diagnostics& diagnos
     if (glare.has("view_step_deg")) {
       const double step = glare.numberIn("view_step_deg", 1, 90);
       if (std::abs(90 / step - std::round(90 / step)) > 1e-9)
-        glare.fail("the view step must divide 90° (90, 45, 30, 15, 10, 5, ...), so the room's main axes are among the views",
-                   "view_step_deg");
+        glare.fail(
+            "the view step must divide 90° (90, 45, 30, 15, 10, 5, ...), so the room's main axes "
+            "are among the views",
+            "view_step_deg");
       settings.glare.viewStepDeg = step;
     }
     glare.finish(diagnostics);
@@ -47,7 +53,8 @@ compliance::Settings readSettings(const JsonObject& object, Diagnostics& diagnos
   if (object.has("grid_spacing")) settings.gridSpacing = object.numberIn("grid_spacing", 0.01, 10);
   if (object.has("maintenance_factor")) {
     settings.maintenanceFactor = object.numberIn("maintenance_factor", 0, 1);
-    if (settings.maintenanceFactor <= 0) object.fail("maintenance factor must be positive", "maintenance_factor");
+    if (settings.maintenanceFactor <= 0)
+      object.fail("maintenance factor must be positive", "maintenance_factor");
   }
   object.finish(diagnostics);
   return settings;
@@ -56,13 +63,16 @@ compliance::Settings readSettings(const JsonObject& object, Diagnostics& diagnos
 void applyRoomOverrides(const JsonObject& entry, Room& room, Diagnostics& diagnostics) {
   if (auto type = entry.optionalString("type")) room.type = *type;
   RoomCalculation& calc = room.calculation;
-  if (entry.has("workplane_height")) calc.workPlaneHeight = entry.numberIn("workplane_height", 0, 10);
+  if (entry.has("workplane_height"))
+    calc.workPlaneHeight = entry.numberIn("workplane_height", 0, 10);
   if (entry.has("border")) calc.borderZone = entry.numberIn("border", 0, 10);
   if (entry.has("grid_spacing")) calc.gridSpacing = entry.numberIn("grid_spacing", 0.01, 10);
   if (entry.has("target_Em")) calc.targetIlluminance = entry.numberIn("target_Em", 0, 1e5);
   if (entry.has("target_U0")) calc.targetUniformity = entry.numberIn("target_U0", 0, 1);
-  if (entry.has("target_E_wall")) calc.targetWallIlluminance = entry.numberIn("target_E_wall", 0, 1e5);
-  if (entry.has("target_E_ceiling")) calc.targetCeilingIlluminance = entry.numberIn("target_E_ceiling", 0, 1e5);
+  if (entry.has("target_E_wall"))
+    calc.targetWallIlluminance = entry.numberIn("target_E_wall", 0, 1e5);
+  if (entry.has("target_E_ceiling"))
+    calc.targetCeilingIlluminance = entry.numberIn("target_E_ceiling", 0, 1e5);
   if (entry.has("target_Ra")) calc.targetColourRendering = entry.numberIn("target_Ra", 0, 100);
   if (entry.has("target_UGR")) calc.targetUgrLimit = entry.numberIn("target_UGR", 0, 40);
   if (entry.has("target_Ez")) calc.targetCylindrical = entry.numberIn("target_Ez", 0, 1e5);
@@ -75,10 +85,12 @@ void assignFacesToRooms(Scene& scene) {
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
     if (scene.faceRooms()[t] >= 0) continue;
     const auto& tri = scene.triangles()[t];
-    const Vec3 c = (scene.vertices()[tri[0]] + scene.vertices()[tri[1]] + scene.vertices()[tri[2]]) / 3;
+    const Vec3 c =
+        (scene.vertices()[tri[0]] + scene.vertices()[tri[1]] + scene.vertices()[tri[2]]) / 3;
     for (std::size_t r = 0; r < scene.rooms.size(); ++r) {
       const Room& room = scene.rooms[r];
-      if (c.z() < room.floorZ - tolerance || c.z() > room.floorZ + room.height + tolerance) continue;
+      if (c.z() < room.floorZ - tolerance || c.z() > room.floorZ + room.height + tolerance)
+        continue;
       const Vec2 p(c.x(), c.y());
       if (contains(room.footprint, p) || distanceToBoundary(room.footprint, p) < tolerance) {
         scene.faceRooms()[t] = static_cast<std::int32_t>(r);
@@ -105,7 +117,8 @@ Project readProjectFile(const std::filesystem::path& file, const LoadOptions& op
   LoadOptions geometryOptions = options;
   if (!geometryOptions.unit)
     if (auto unit = geometry.optionalString("unit"))
-      geometryOptions.unit = parseLengthUnit(*unit, file.string() + ": " + geometry.pointer("unit"));
+      geometryOptions.unit =
+          parseLengthUnit(*unit, file.string() + ": " + geometry.pointer("unit"));
   if (!geometryOptions.yUp)
     if (auto up = geometry.optionalString("up")) {
       if (*up != "y" && *up != "z") geometry.fail("up must be \"y\" or \"z\"", "up");
@@ -114,7 +127,8 @@ Project readProjectFile(const std::filesystem::path& file, const LoadOptions& op
   geometry.finish(diagnostics);
 
   const InputKind kind = geometry.loading("file", [&] { return inputKind(project.geometry); });
-  if (kind == InputKind::Project) geometry.fail("a project cannot use another project as geometry", "file");
+  if (kind == InputKind::Project)
+    geometry.fail("a project cannot use another project as geometry", "file");
   project.scene = geometry.loading("file", [&] {
     if (kind == InputKind::Plan) return readPlan(project.geometry, diagnostics);
     if (kind == InputKind::Ifc) {
@@ -135,14 +149,19 @@ Project readProjectFile(const std::filesystem::path& file, const LoadOptions& op
     std::int32_t index = scene.findRoom(name);
     if (index < 0) {
       if (!entry.has("polygon"))
-        entry.fail("room \"" + name + "\" is not in the model; give its \"polygon\", \"floor_z\" and \"height\" to declare it");
+        entry.fail("room \"" + name +
+                   "\" is not in the model; give its \"polygon\", \"floor_z\" and \"height\" to "
+                   "declare it");
       Room room;
       room.name = name;
       room.footprint = entry.polygon("polygon");
-      if (room.footprint.size() > 1 && (room.footprint.front() - room.footprint.back()).norm() < 1e-9)
+      if (room.footprint.size() > 1 &&
+          (room.footprint.front() - room.footprint.back()).norm() < 1e-9)
         room.footprint.pop_back();
-      if (!isSimple(room.footprint)) entry.fail("room polygon does not close into a simple ring", "polygon");
-      if (signedArea(room.footprint) < 0) std::reverse(room.footprint.begin(), room.footprint.end());
+      if (!isSimple(room.footprint))
+        entry.fail("room polygon does not close into a simple ring", "polygon");
+      if (signedArea(room.footprint) < 0)
+        std::reverse(room.footprint.begin(), room.footprint.end());
       room.floorZ = entry.number("floor_z");
       room.height = entry.numberIn("height", 0.1, 100);
       room.storey = entry.optionalString("storey").value_or("");
@@ -171,12 +190,14 @@ Project readProjectFile(const std::filesystem::path& file, const LoadOptions& op
     const auto& value = object.raw("luminaires");
     if (value.is_string()) {
       const std::filesystem::path layout = object.path("luminaires", file.parent_path());
-      scene.luminaires = object.loading("luminaires", [&] { return readLuminaireFile(layout, diagnostics); });
+      scene.luminaires =
+          object.loading("luminaires", [&] { return readLuminaireFile(layout, diagnostics); });
     } else {
       scene.luminaires = parseLuminaires(object, "luminaires", file.parent_path(), diagnostics);
     }
   }
-  if (object.has("settings")) project.settings = readSettings(object.object("settings"), diagnostics);
+  if (object.has("settings"))
+    project.settings = readSettings(object.object("settings"), diagnostics);
   object.finish(diagnostics);
   return project;
 }
@@ -189,7 +210,8 @@ InputKind inputKind(const std::filesystem::path& file) {
   if (endsWith(name, ".plan.json")) return InputKind::Plan;
   if (endsWith(name, ".obj")) return InputKind::Obj;
   if (endsWith(name, ".ifc")) return InputKind::Ifc;
-  throw Error(file.string(), "unknown model format (expected .obj, .ifc, .plan.json or .luxplan.json)");
+  throw Error(file.string(),
+              "unknown model format (expected .obj, .ifc, .plan.json or .luxplan.json)");
 }
 
 void addDefaultRoom(Scene& scene, const std::string& name) {
@@ -205,8 +227,10 @@ void addDefaultRoom(Scene& scene, const std::string& name) {
   room.type = "unspecified";
   room.floorZ = floor.min().z();
   room.height = all.max().z() - room.floorZ;
-  room.footprint = {{floor.min().x(), floor.min().y()}, {floor.max().x(), floor.min().y()},
-                    {floor.max().x(), floor.max().y()}, {floor.min().x(), floor.max().y()}};
+  room.footprint = {{floor.min().x(), floor.min().y()},
+                    {floor.max().x(), floor.min().y()},
+                    {floor.max().x(), floor.max().y()},
+                    {floor.min().x(), floor.max().y()}};
   scene.rooms.push_back(room);
   const auto index = static_cast<std::int32_t>(scene.rooms.size() - 1);
   for (auto& r : scene.faceRooms())
@@ -217,34 +241,46 @@ void checkModelSize(const Scene& scene, const std::filesystem::path& model) {
   const std::string file = model.string();
   const Eigen::AlignedBox3d box = scene.bounds();
   if (box.isEmpty()) return;
-  const double farthest = std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
+  const double farthest =
+      std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
   if (!std::isfinite(farthest) || farthest > limits::kCoordinateM)
-    throw Error(file, fmt::format("the model reaches {:.4g} m from the origin (at most {:g} m): is its length unit right?",
+    throw Error(file, fmt::format("the model reaches {:.4g} m from the origin (at most {:g} m): is "
+                                  "its length unit right?",
                                   farthest, limits::kCoordinateM));
   const Vec3 size = box.sizes();
   if (size.maxCoeff() > limits::kModelExtentM)
-    throw Error(file, fmt::format("the model is {:.0f} × {:.0f} × {:.0f} m (at most {:g} m along any axis): is its length "
+    throw Error(file, fmt::format("the model is {:.0f} × {:.0f} × {:.0f} m (at most {:g} m along "
+                                  "any axis): is its length "
                                   "unit right?",
                                   size.x(), size.y(), size.z(), limits::kModelExtentM));
   double area = 0;
   for (std::size_t t = 0; t < scene.triangleCount(); ++t) area += scene.faceArea(t);
   if (area > limits::kSurfaceAreaM2)
-    throw Error(file, fmt::format("the model's surfaces measure {:.3g} m² (at most {:g} m²): is its length unit right?",
-                                  area, limits::kSurfaceAreaM2));
+    throw Error(
+        file,
+        fmt::format(
+            "the model's surfaces measure {:.3g} m² (at most {:g} m²): is its length unit right?",
+            area, limits::kSurfaceAreaM2));
   if (scene.rooms.size() > limits::kRooms)
-    throw Error(file, fmt::format("the model has {} rooms (at most {})", scene.rooms.size(), limits::kRooms));
+    throw Error(file, fmt::format("the model has {} rooms (at most {})", scene.rooms.size(),
+                                  limits::kRooms));
   for (const Room& room : scene.rooms)
-    if (!(std::abs(room.floorZ) <= limits::kCoordinateM && room.height >= 0 && room.height <= limits::kModelExtentM))
-      throw Error(file, fmt::format("room \"{}\": floor at {:.4g} m, {:.4g} m high: is the length unit right?", room.name,
-                                    room.floorZ, room.height));
+    if (!(std::abs(room.floorZ) <= limits::kCoordinateM && room.height >= 0 &&
+          room.height <= limits::kModelExtentM))
+      throw Error(
+          file,
+          fmt::format("room \"{}\": floor at {:.4g} m, {:.4g} m high: is the length unit right?",
+                      room.name, room.floorZ, room.height));
   for (const Luminaire& l : scene.luminaires)
     if (!(l.position.cwiseAbs().maxCoeff() <= limits::kCoordinateM))
-      throw Error(file, fmt::format("luminaire \"{}\" is more than {:g} m from the origin", l.id, limits::kCoordinateM));
+      throw Error(file, fmt::format("luminaire \"{}\" is more than {:g} m from the origin", l.id,
+                                    limits::kCoordinateM));
 }
 
 namespace {
 
-Project readModel(const std::filesystem::path& file, const LoadOptions& options, Diagnostics& diagnostics) {
+Project readModel(const std::filesystem::path& file, const LoadOptions& options,
+                  Diagnostics& diagnostics) {
   switch (inputKind(file)) {
     case InputKind::Project:
       return readProjectFile(file, options, diagnostics);
@@ -266,7 +302,8 @@ Project readModel(const std::filesystem::path& file, const LoadOptions& options,
       addDefaultRoom(project.scene, project.name);
       diagnostics.warn(file.string() + ": OBJ files carry no rooms; one room \"" + project.name +
                        "\" over the floor faces was made. To declare rooms, write a project file "
-                       "(*.luxplan.json) with \"geometry\": {\"file\": \"" + file.filename().string() +
+                       "(*.luxplan.json) with \"geometry\": {\"file\": \"" +
+                       file.filename().string() +
                        "\"} and a \"rooms\" list (see docs/project-format.md)");
       return project;
     }
@@ -279,8 +316,9 @@ Project readModel(const std::filesystem::path& file, const LoadOptions& options,
       project.scene = readIfc(file, ifc, diagnostics);
       if (project.scene.rooms.empty()) {
         addDefaultRoom(project.scene, project.name);
-        diagnostics.warn(file.string() + ": one room \"" + project.name +
-                         "\" over the floor faces was made for the calculation, since the model has no rooms");
+        diagnostics.warn(
+            file.string() + ": one room \"" + project.name +
+            "\" over the floor faces was made for the calculation, since the model has no rooms");
       }
       return project;
     }

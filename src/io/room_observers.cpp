@@ -9,13 +9,16 @@
 
 namespace luxplan::io::detail {
 
-void readObserverFields(const JsonObject& entry, Room& room, double metresPerUnit, Diagnostics& diagnostics) {
+void readObserverFields(const JsonObject& entry, Room& room, double metresPerUnit,
+                        Diagnostics& diagnostics) {
   RoomCalculation& calc = room.calculation;
   if (entry.has("eye_height")) {
     calc.eyeHeight = entry.number("eye_height") * metresPerUnit;
     if (!(*calc.eyeHeight > 0) || *calc.eyeHeight >= room.height)
-      entry.fail(fmt::format("the eye height must lie between the floor and the ceiling ({:g} m above it)", room.height),
-                 "eye_height");
+      entry.fail(
+          fmt::format("the eye height must lie between the floor and the ceiling ({:g} m above it)",
+                      room.height),
+          "eye_height");
   }
   // A project's list replaces its model's (a plan's) list rather than adding to it.
   if (entry.has("glare_observers")) calc.observers.clear();
@@ -31,7 +34,9 @@ void readObserverFields(const JsonObject& entry, Room& room, double metresPerUni
       named.at[static_cast<int>(i)] = at[i].get<double>() * metresPerUnit;
     }
     if (!contains(room.footprint, named.at))
-      o.fail(fmt::format("({:g}, {:g}) m is not inside room \"{}\"", named.at.x(), named.at.y(), room.name), "at");
+      o.fail(fmt::format("({:g}, {:g}) m is not inside room \"{}\"", named.at.x(), named.at.y(),
+                         room.name),
+             "at");
     if (o.has("view_deg")) named.viewDeg = o.numberIn("view_deg", -360, 360);
     calc.observers.push_back(std::move(named));
     o.finish(diagnostics);

@@ -13,6 +13,7 @@ namespace luxplan::io::detail {
 /// "glare_observers" ([{"name", "at": [x, y], "view_deg"}], each inside the room's footprint)
 /// of `entry` into `room`, whose footprint and height are set. Lengths are in the entry's unit,
 /// `metresPerUnit` m each.
-void readObserverFields(const JsonObject& entry, Room& room, double metresPerUnit, Diagnostics& diagnostics);
+void readObserverFields(const JsonObject& entry, Room& room, double metresPerUnit,
+                        Diagnostics& diagnostics);
 
 }  // namespace luxplan::io::detail

@@ -10,7 +10,8 @@ namespace luxplan::photometry {
 std::optional<double> parseColourRendering(std::string_view text) {
   std::string t;
   for (char ch : text)
-    if (!std::isspace(static_cast<unsigned char>(ch))) t += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    if (!std::isspace(static_cast<unsigned char>(ch)))
+      t += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
   // CIE 29.2 groups, with and without the letter.
   if (t == "1A") return 90.0;
   if (t == "1B" || t == "1") return 80.0;
@@ -24,7 +25,8 @@ std::optional<double> parseColourRendering(std::string_view text) {
     std::size_t end = i;
     while (end < t.size() && std::isdigit(static_cast<unsigned char>(t[end]))) ++end;
     const int value = std::stoi(t.substr(i, std::min<std::size_t>(end - i, 4)));
-    if (end - i >= 2 && end - i <= 3 && value >= 10 && value <= 100) return static_cast<double>(value);
+    if (end - i >= 2 && end - i <= 3 && value >= 10 && value <= 100)
+      return static_cast<double>(value);
     return std::nullopt;  // "0", a year, a part number: not a rendering index
   }
   return std::nullopt;
@@ -39,7 +41,8 @@ std::optional<double> parseColourTemperature(std::string_view text) {
     if (digits > 5) return std::nullopt;
     const int value = std::stoi(std::string(text.substr(i, digits)));
     if (digits >= 4 && value >= 1000 && value <= 20000) return static_cast<double>(value);
-    if (digits == 3 && value / 100 >= 6 && value % 100 >= 17 && value % 100 <= 65) return 100.0 * (value % 100);
+    if (digits == 3 && value / 100 >= 6 && value % 100 >= 17 && value % 100 <= 65)
+      return 100.0 * (value % 100);
     return std::nullopt;  // "0", a wattage, a part number
   }
   return std::nullopt;

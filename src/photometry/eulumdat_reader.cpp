@@ -155,8 +155,8 @@ Photometry readEulumdat(const std::filesystem::path& file) {
   const double heightC90 = size("height of luminous area C90");
   const double heightC180 = size("height of luminous area C180");
   const double heightC270 = size("height of luminous area C270");
-  metadata.luminousArea = LuminousArea::fromEulumdat(metadata.lengthM, metadata.widthM, metadata.heightM, heightC90,
-                                                     heightC180, heightC270);
+  metadata.luminousArea = LuminousArea::fromEulumdat(
+      metadata.lengthM, metadata.widthM, metadata.heightM, heightC90, heightC180, heightC270);
   reader.number("downward flux fraction DFF");                   // line 22
   const double lorl = reader.number("light output ratio LORL");  // line 23
   if (lorl < 0.0 || lorl > 1000.0)
@@ -183,19 +183,23 @@ Photometry readEulumdat(const std::filesystem::path& file) {
     const double flux = reader.number("total luminous flux" + label);
     if (flux < 0.0 || setFlux + flux > limits::kFluxLm)
       throw Error(fileName, reader.lastLine(),
-                  "total luminous flux" + label + " is " + formatNumber(flux) + " lm (expected 0.." +
-                      formatNumber(limits::kFluxLm) + " lm in all)");
+                  "total luminous flux" + label + " is " + formatNumber(flux) +
+                      " lm (expected 0.." + formatNumber(limits::kFluxLm) + " lm in all)");
     setFlux += flux;
-    if (const auto cct = parseColourTemperature(reader.text("colour appearance" + label)); cct && !metadata.colourTemperatureK)
+    if (const auto cct = parseColourTemperature(reader.text("colour appearance" + label));
+        cct && !metadata.colourTemperatureK)
       metadata.colourTemperatureK = cct;
     // The lowest Ra over the sets that give one (EN 12464-1 asks it of every lamp).
     if (const auto ra = parseColourRendering(reader.text("colour rendering group" + label)))
-      metadata.colourRendering = metadata.colourRendering ? std::min(*metadata.colourRendering, *ra) : *ra;
+      metadata.colourRendering =
+          metadata.colourRendering ? std::min(*metadata.colourRendering, *ra) : *ra;
     const double watts = reader.number("wattage including ballast" + label, true);
-    if (watts < 0.0 || (watts > 0.0 && watts < limits::kLeastPowerW) || metadata.inputPowerW + watts > limits::kPowerW)
+    if (watts < 0.0 || (watts > 0.0 && watts < limits::kLeastPowerW) ||
+        metadata.inputPowerW + watts > limits::kPowerW)
       throw Error(fileName, reader.lastLine(),
-                  "wattage" + label + " is " + formatNumber(watts) + " W (expected " + formatNumber(limits::kLeastPowerW) +
-                      ".." + formatNumber(limits::kPowerW) + " W in all, or 0 when not known)");
+                  "wattage" + label + " is " + formatNumber(watts) + " W (expected " +
+                      formatNumber(limits::kLeastPowerW) + ".." + formatNumber(limits::kPowerW) +
+                      " W in all, or 0 when not known)");
     metadata.inputPowerW += watts;
   }
   if (setFlux < limits::kLeastFluxLm)
@@ -286,9 +290,10 @@ Photometry readEulumdat(const std::filesystem::path& file) {
       // Checked after the conversion to cd: each factor may be plausible and their product not.
       if (!(value * scale <= limits::kIntensityCd))
         throw Error(fileName, reader.lastLine(),
-                    "luminous intensity " + formatNumber(value) + " cd/klm × " + formatNumber(scale) +
-                        " klm (lamp flux × conversion factor) = " + formatNumber(value * scale) + " cd (at most " +
-                        formatNumber(limits::kIntensityCd) + " cd)");
+                    "luminous intensity " + formatNumber(value) + " cd/klm × " +
+                        formatNumber(scale) +
+                        " klm (lamp flux × conversion factor) = " + formatNumber(value * scale) +
+                        " cd (at most " + formatNumber(limits::kIntensityCd) + " cd)");
       plane.push_back(value * scale);
     }
   }

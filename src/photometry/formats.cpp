@@ -49,7 +49,8 @@ std::span<const Format> formats() { return kFormats; }
 const Format* formatOf(const std::filesystem::path& file) {
   const std::string extension = lowerCase(file.extension().string());
   for (const Format& format : kFormats)
-    if (std::find(format.extensions.begin(), format.extensions.end(), extension) != format.extensions.end())
+    if (std::find(format.extensions.begin(), format.extensions.end(), extension) !=
+        format.extensions.end())
       return &format;
   return nullptr;
 }

@@ -23,10 +23,12 @@ namespace {
 // Ra from the keywords: LM-63 defines none, so a CRI keyword some makers add ([_CRI], [CRI],
 // [_RA], [COLORRENDERING]), else "CRI 80" / "Ra 90" in the lamp or description text.
 std::optional<double> colourRenderingOf(const std::map<std::string, std::string>& keywords) {
-  for (const char* key : {"_CRI", "CRI", "_RA", "RA", "COLORRENDERING", "_COLORRENDERING", "_COLOR_RENDERING"})
+  for (const char* key :
+       {"_CRI", "CRI", "_RA", "RA", "COLORRENDERING", "_COLORRENDERING", "_COLOR_RENDERING"})
     if (const auto it = keywords.find(key); it != keywords.end())
       if (const auto ra = parseColourRendering(it->second)) return ra;
-  for (const char* key : {"LAMP", "LAMPCAT", "LUMINAIRE", "LUMCAT", "OTHER"}) {  // [MORE] joins its keyword
+  for (const char* key :
+       {"LAMP", "LAMPCAT", "LUMINAIRE", "LUMCAT", "OTHER"}) {  // [MORE] joins its keyword
     const auto it = keywords.find(key);
     if (it == keywords.end()) continue;
     std::string text = it->second;
@@ -251,7 +253,9 @@ Photometry typeBToTypeC(const std::vector<double>& h, const std::vector<double>&
 
 }  // namespace
 
-Photometry readIes(const std::filesystem::path& file) { return parseIes(readTextFile(file), file.string()); }
+Photometry readIes(const std::filesystem::path& file) {
+  return parseIes(readTextFile(file), file.string());
+}
 
 Photometry parseIes(const std::string& text, const std::string& fileName) {
   const std::vector<std::string> lines = splitLines(text);
@@ -316,10 +320,12 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
 
   const int lampCount = numbers.count("number of lamps", 1);
   const double lumensPerLamp = numbers.number("lumens per lamp");
-  if ((lumensPerLamp != -1.0 && lumensPerLamp < limits::kLeastFluxLm) || lumensPerLamp * lampCount > limits::kFluxLm)
+  if ((lumensPerLamp != -1.0 && lumensPerLamp < limits::kLeastFluxLm) ||
+      lumensPerLamp * lampCount > limits::kFluxLm)
     throw Error(fileName, numbers.lastTokenLine(),
-                "lumens per lamp is " + formatNumber(lumensPerLamp) + " (expected " + formatNumber(limits::kLeastFluxLm) +
-                    ".." + formatNumber(limits::kFluxLm / lampCount) + ", or -1 for absolute photometry)");
+                "lumens per lamp is " + formatNumber(lumensPerLamp) + " (expected " +
+                    formatNumber(limits::kLeastFluxLm) + ".." +
+                    formatNumber(limits::kFluxLm / lampCount) + ", or -1 for absolute photometry)");
   const double multiplier = numbers.number("candela multiplier");
   if (multiplier <= 0.0)
     throw Error(fileName, numbers.lastTokenLine(),
@@ -344,8 +350,8 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
     const double metres = numbers.number(what) * toMetres;
     if (std::abs(metres) > limits::kLuminaireSizeM)
       throw Error(fileName, numbers.lastTokenLine(),
-                  what + " is " + formatNumber(metres) + " m (at most " + formatNumber(limits::kLuminaireSizeM) +
-                      " m: is the units type right?)");
+                  what + " is " + formatNumber(metres) + " m (at most " +
+                      formatNumber(limits::kLuminaireSizeM) + " m: is the units type right?)");
     return metres;
   };
   const double width = dimension("luminous width");
@@ -367,10 +373,12 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
     ballastLampFactor = secondFactor;
   }
   const double inputWatts = numbers.number("input watts");
-  if (inputWatts < 0.0 || (inputWatts > 0.0 && inputWatts < limits::kLeastPowerW) || inputWatts > limits::kPowerW)
+  if (inputWatts < 0.0 || (inputWatts > 0.0 && inputWatts < limits::kLeastPowerW) ||
+      inputWatts > limits::kPowerW)
     throw Error(fileName, numbers.lastTokenLine(),
-                "input watts is " + formatNumber(inputWatts) + " (expected " + formatNumber(limits::kLeastPowerW) + ".." +
-                    formatNumber(limits::kPowerW) + ", or 0 when not known)");
+                "input watts is " + formatNumber(inputWatts) + " (expected " +
+                    formatNumber(limits::kLeastPowerW) + ".." + formatNumber(limits::kPowerW) +
+                    ", or 0 when not known)");
 
   const std::size_t verticalStart = numbers.position();
   const std::vector<double> vertical = numbers.ascendingAngles(verticalCount, "vertical angles");
@@ -399,8 +407,9 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
       // Checked after the multipliers: each may be plausible and their product not.
       if (!(value * scale <= limits::kIntensityCd))
         throw Error(fileName, numbers.lastTokenLine(),
-                    "candela value " + formatNumber(value) + " × multiplier and ballast factors " + formatNumber(scale) +
-                        " = " + formatNumber(value * scale) + " cd (at most " + formatNumber(limits::kIntensityCd) + " cd)");
+                    "candela value " + formatNumber(value) + " × multiplier and ballast factors " +
+                        formatNumber(scale) + " = " + formatNumber(value * scale) +
+                        " cd (at most " + formatNumber(limits::kIntensityCd) + " cd)");
       plane.push_back(value * scale);
     }
   }
@@ -421,7 +430,8 @@ Photometry parseIes(const std::string& text, const std::string& fileName) {
   if (keywords.contains("MANUFAC")) metadata.manufacturer = keywords["MANUFAC"];
   metadata.colourRendering = colourRenderingOf(keywords);
   // A CCT keyword some makers add; LM-63 defines none.
-  for (const char* key : {"_CCT", "CCT", "COLORTEMP", "_COLORTEMP", "_COLORTEMPERATURE", "COLORTEMPERATURE"})
+  for (const char* key :
+       {"_CCT", "CCT", "COLORTEMP", "_COLORTEMP", "_COLORTEMPERATURE", "COLORTEMPERATURE"})
     if (const auto it = keywords.find(key); it != keywords.end() && !metadata.colourTemperatureK)
       metadata.colourTemperatureK = parseColourTemperature(it->second);
   std::replace(metadata.manufacturer.begin(), metadata.manufacturer.end(), '\n', ' ');

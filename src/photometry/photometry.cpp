@@ -40,17 +40,19 @@ std::pair<std::size_t, double> locate(const std::vector<double>& angles, double 
 // Bins per degree of the interval starts (Photometry::m_cStart, m_gammaStart).
 constexpr double kStartBins = 4.0;
 
-// For each bin b of [0, angles.back()], the interval locate() gives at its lower edge b / kStartBins.
+// For each bin b of [0, angles.back()], the interval locate() gives at its lower edge b /
+// kStartBins.
 std::vector<std::uint32_t> intervalStarts(const std::vector<double>& angles) {
   std::vector<std::uint32_t> start(static_cast<std::size_t>(angles.back() * kStartBins) + 1);
   for (std::size_t b = 0; b < start.size(); ++b)
-    start[b] = static_cast<std::uint32_t>(locate(angles, static_cast<double>(b) / kStartBins).first);
+    start[b] =
+        static_cast<std::uint32_t>(locate(angles, static_cast<double>(b) / kStartBins).first);
   return start;
 }
 
 // locate() from the interval of the angle's bin: a step or two forward instead of a search.
-std::pair<std::size_t, double> locateFrom(const std::vector<double>& angles, const std::vector<std::uint32_t>& start,
-                                          double angle) {
+std::pair<std::size_t, double> locateFrom(const std::vector<double>& angles,
+                                          const std::vector<std::uint32_t>& start, double angle) {
   const auto bin = std::min(start.size() - 1, static_cast<std::size_t>(angle * kStartBins));
   std::size_t i = start[bin];
   while (i + 2 < angles.size() && angles[i + 1] <= angle) ++i;
@@ -168,7 +170,8 @@ Photometry::Photometry(std::vector<double> cAnglesDeg, std::vector<double> gamma
   m_cutoffGamma = computeCutoffGamma();
   m_cStart = intervalStarts(m_c);
   m_gammaStart = intervalStarts(m_gamma);
-  m_axial = std::all_of(m_candela.begin(), m_candela.end(), [&](const auto& plane) { return plane == m_candela.front(); });
+  m_axial = std::all_of(m_candela.begin(), m_candela.end(),
+                        [&](const auto& plane) { return plane == m_candela.front(); });
 }
 
 Photometry Photometry::isotropic(double fluxLm) {

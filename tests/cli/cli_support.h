@@ -28,14 +28,17 @@ inline CliRun shell(const std::string& command) {
   if (!pipe) return run;
   std::array<char, 4096> buffer{};
   std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    run.output.append(buffer.data(), n);
   const int status = ::pclose(pipe);
   run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
 }
 
 /// Runs the luxplan binary with `arguments`.
-inline CliRun luxplan(const std::string& arguments) { return shell(std::string(LUXPLAN_CLI_PATH) + " " + arguments); }
+inline CliRun luxplan(const std::string& arguments) {
+  return shell(std::string(LUXPLAN_CLI_PATH) + " " + arguments);
+}
 
 /// A directory of this process's own under the temporary directory: several checkouts on one
 /// machine run these tests at the same time, and a shared path let one run delete another's

@@ -25,7 +25,8 @@ using namespace cli_support;
 
 const std::string kStudio = std::string(LUXPLAN_SOURCE_DIR) + "/data/studio/";
 // Free-hanging candidates every 0.5 m (746 cells) and short annealing: seconds, not minutes.
-const std::string kSmallDesign = " --mount free --spacing 0.5 --iterations 300 --chains 2 --no-cache -q";
+const std::string kSmallDesign =
+    " --mount free --spacing 0.5 --iterations 300 --chains 2 --no-cache -q";
 
 struct CurveRow {
   std::string stage;
@@ -101,10 +102,10 @@ std::vector<Point> readPoints(const fs::path& file) {
 // design writes gives each painted area its lux on average (measured: 98.1 and 202.1 lx).
 TEST(DesignGoal, PaintedRegionsGetTheirLuxAndTheCurveRecordsTheRun) {
   const fs::path dir = freshDir("design-goal-paint");
-  const CliRun design =
-      luxplan("design " + kStudio + "studio.luxplan.json --goal-paint " + kStudio + "studio.paint.json --lights 2" +
-              kSmallDesign + " --out " + (dir / "layout.json").string() + " --json " + (dir / "design.json").string() +
-              " --curve " + (dir / "curve.csv").string());
+  const CliRun design = luxplan(
+      "design " + kStudio + "studio.luxplan.json --goal-paint " + kStudio +
+      "studio.paint.json --lights 2" + kSmallDesign + " --out " + (dir / "layout.json").string() +
+      " --json " + (dir / "design.json").string() + " --curve " + (dir / "curve.csv").string());
   // The rooms' own targets are not the goal: they may fail (exit 3), and every output is written.
   ASSERT_TRUE(design.exitCode == 0 || design.exitCode == 3) << design.output;
   const nlohmann::json result = readJson(dir / "design.json");
@@ -139,10 +140,11 @@ TEST(DesignGoal, PaintedRegionsGetTheirLuxAndTheCurveRecordsTheRun) {
 // (measured: 271.0 vs 270.3 lx in the studio, 501.6 vs 518.4 lx in the bathroom).
 TEST(DesignGoal, GoalLayoutIsMetByFewerLightsRefinedJointly) {
   const fs::path dir = freshDir("design-goal-from");
-  const CliRun design = luxplan("design " + kStudio + "studio.luxplan.json --goal-from " + kStudio +
-                                "studio.luminaires.json --lights 3 --refinement joint" + kSmallDesign + " --out " +
-                                (dir / "layout.json").string() + " --json " + (dir / "design.json").string() +
-                                " --curve " + (dir / "curve.csv").string());
+  const CliRun design =
+      luxplan("design " + kStudio + "studio.luxplan.json --goal-from " + kStudio +
+              "studio.luminaires.json --lights 3 --refinement joint" + kSmallDesign + " --out " +
+              (dir / "layout.json").string() + " --json " + (dir / "design.json").string() +
+              " --curve " + (dir / "curve.csv").string());
   ASSERT_TRUE(design.exitCode == 0 || design.exitCode == 3) << design.output;
   const nlohmann::json result = readJson(dir / "design.json");
   EXPECT_EQ(result["refinement"], "joint");
@@ -152,12 +154,13 @@ TEST(DesignGoal, GoalLayoutIsMetByFewerLightsRefinedJointly) {
 
   const auto roomEm = [&](const std::string& luminaires, const std::string& name) {
     const fs::path json = dir / (name + ".json");
-    const CliRun run = luxplan("analyze " + kStudio + "studio.luxplan.json --luminaires " + luminaires +
-                               " -q --json " + json.string());
+    const CliRun run = luxplan("analyze " + kStudio + "studio.luxplan.json --luminaires " +
+                               luminaires + " -q --json " + json.string());
     EXPECT_TRUE(run.exitCode == 0 || run.exitCode == 3) << run.output;
     std::map<std::string, double> em;
     const nlohmann::json doc = readJson(json);
-    for (const auto& room : doc["rooms"]) em[room["name"].get<std::string>()] = room["Em_lx"].get<double>();
+    for (const auto& room : doc["rooms"])
+      em[room["name"].get<std::string>()] = room["Em_lx"].get<double>();
     return em;
   };
   const auto goal = roomEm(kStudio + "studio.luminaires.json", "goal");

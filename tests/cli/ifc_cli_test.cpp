@@ -152,8 +152,9 @@ TEST(CliIfc, LightPassesOpenDoorsOnly) {
   // light back from its walls and ceiling.
   auto total = [&](const std::string& doors) {
     const fs::path out = dir / ("total-doors-" + doors + ".json");
-    const CliRun run = luxplan("analyze " + kFzk + " --luminaires " + (dir / "lights.json").string() +
-                               " --doors " + doors + " --json " + out.string());
+    const CliRun run =
+        luxplan("analyze " + kFzk + " --luminaires " + (dir / "lights.json").string() +
+                " --doors " + doors + " --json " + out.string());
     EXPECT_EQ(run.exitCode, 3) << run.output;
     std::map<std::string, double> em;
     const nlohmann::json doc = readJson(out);
@@ -178,8 +179,9 @@ TEST(CliIfc, DesignAutoMeetsEveryRoomOfFzkHausAndAnalyzeAgrees) {
   if (!fs::exists(kFzk)) GTEST_SKIP() << "no shared data";
   const fs::path dir = freshDir("ifc-design");
   const fs::path layout = dir / "layout.json";
-  const CliRun design = luxplan("design " + kFzk + " --lights auto --cache " + (dir / "cache").string() + " --out " +
-                                layout.string() + " --json " + (dir / "design.json").string());
+  const CliRun design =
+      luxplan("design " + kFzk + " --lights auto --cache " + (dir / "cache").string() + " --out " +
+              layout.string() + " --json " + (dir / "design.json").string());
   EXPECT_EQ(design.exitCode, 0) << design.output;
   EXPECT_THAT(design.output, HasSubstr("placing the built-in luminaire \"default\""));
   const CliRun check = luxplan("analyze " + kFzk + " --luminaires " + layout.string() + " --json " +
@@ -202,7 +204,8 @@ TEST(CliIfc, DesignAutoMeetsEveryRoomOfFzkHausAndAnalyzeAgrees) {
     // just meets its U0 (the lights lifted above the Em): no room more than 10 % over its Em
     // unless its U0 is within 15 % of its target.
     const double em = room["Em_lx"].get<double>(), u0 = room["U0"].get<double>();
-    EXPECT_TRUE(em < 1.1 * room["target_Em_lx"].get<double>() || u0 < 1.15 * room["target_U0"].get<double>())
+    EXPECT_TRUE(em < 1.1 * room["target_Em_lx"].get<double>() ||
+                u0 < 1.15 * room["target_U0"].get<double>())
         << room["name"] << ": Em " << em << " lx, U0 " << u0;
   }
   const nlohmann::json lights = readJson(layout);
@@ -217,7 +220,8 @@ TEST(CliIfc, StoreyOfFzkHausIsAnalysedAndDesignedWithTheRestsLight) {
   const fs::path dir = freshDir("ifc-storey");
   const std::string cache = " --cache " + (dir / "cache").string();
   const fs::path full = dir / "full.json";
-  const CliRun whole = luxplan("design " + kFzk + " --lights auto -q" + cache + " --out " + full.string());
+  const CliRun whole =
+      luxplan("design " + kFzk + " --lights auto -q" + cache + " --out " + full.string());
   ASSERT_EQ(whole.exitCode, 0) << whole.output;
   ASSERT_EQ(luxplan("analyze " + kFzk + " -q --luminaires " + full.string() + " --json " +
                     (dir / "whole.json").string())
@@ -225,8 +229,8 @@ TEST(CliIfc, StoreyOfFzkHausIsAnalysedAndDesignedWithTheRestsLight) {
             0);
 
   // The attic analysed alone: the same rooms' numbers as in the whole analysis.
-  const CliRun attic = luxplan("analyze " + kFzk + " --storey Dachgeschoss --luminaires " + full.string() +
-                               " --json " + (dir / "attic.json").string());
+  const CliRun attic = luxplan("analyze " + kFzk + " --storey Dachgeschoss --luminaires " +
+                               full.string() + " --json " + (dir / "attic.json").string());
   ASSERT_EQ(attic.exitCode, 0) << attic.output;
   EXPECT_THAT(attic.output, HasSubstr("Part: storey Dachgeschoss ("));
   const nlohmann::json a = readJson(dir / "attic.json");
@@ -241,8 +245,8 @@ TEST(CliIfc, StoreyOfFzkHausIsAnalysedAndDesignedWithTheRestsLight) {
       if (other["name"] == room["name"]) {
         found = true;
         const double em = room["Em_lx"].get<double>(), all = other["Em_lx"].get<double>();
-        std::cout << "  " << room["name"].get<std::string>() << ": Em " << em << " lx alone, " << all
-                  << " lx in the whole analysis\n";
+        std::cout << "  " << room["name"].get<std::string>() << ": Em " << em << " lx alone, "
+                  << all << " lx in the whole analysis\n";
         // The same light, but the link refinement for the layout's light follows the grids
         // evaluated: a few tenths of a per mille apart.
         EXPECT_NEAR(em, all, 1e-3 * all) << room["name"];
@@ -254,8 +258,8 @@ TEST(CliIfc, StoreyOfFzkHausIsAnalysedAndDesignedWithTheRestsLight) {
   // The attic designed anew: the ground floor's luminaires stay exactly, the attic passes.
   const fs::path redesigned = dir / "attic-layout.json";
   const CliRun design = luxplan("design " + kFzk + " --storey Dachgeschoss --lights auto" + cache +
-                                " --luminaires " + full.string() + " --out " + redesigned.string() + " --json " +
-                                (dir / "attic-design.json").string());
+                                " --luminaires " + full.string() + " --out " + redesigned.string() +
+                                " --json " + (dir / "attic-design.json").string());
   ASSERT_EQ(design.exitCode, 0) << design.output;
   EXPECT_THAT(design.output, HasSubstr("luminaires outside it kept as they are"));
   const nlohmann::json before = readJson(full)["luminaires"];
@@ -268,14 +272,15 @@ TEST(CliIfc, StoreyOfFzkHausIsAnalysedAndDesignedWithTheRestsLight) {
   std::size_t same = 0;
   for (const auto& l : before)
     for (const auto& m : after)
-      if (l["id"] == m["id"] && l["position"] == m["position"] && l["flux_lm"] == m["flux_lm"]) ++same;
+      if (l["id"] == m["id"] && l["position"] == m["position"] && l["flux_lm"] == m["flux_lm"])
+        ++same;
   EXPECT_EQ(same, kept);
   EXPECT_EQ(d["rooms_passing"].get<std::size_t>(), a["rooms"].size());
   // Every room of the house, with the new attic lights: the attic passes, and the rooms below
   // that the attic's light reaches (down the stair) are those the design analysed outside its
   // part, with the same numbers; any of them that fails was named by the design.
-  const CliRun check =
-      luxplan("analyze " + kFzk + " --luminaires " + redesigned.string() + " --json " + (dir / "check.json").string());
+  const CliRun check = luxplan("analyze " + kFzk + " --luminaires " + redesigned.string() +
+                               " --json " + (dir / "check.json").string());
   ASSERT_TRUE(check.exitCode == 0 || check.exitCode == 3) << check.output;
   const nlohmann::json c = readJson(dir / "check.json");
   const nlohmann::json& outside = d["part"]["rooms_outside_exchanging_light"];
@@ -291,15 +296,18 @@ TEST(CliIfc, StoreyOfFzkHausIsAnalysedAndDesignedWithTheRestsLight) {
     for (const auto& o : outside)
       if (o["name"] == name) {
         label = o["label"].get<std::string>();
-        std::cout << "  " << name << " below the attic: Em " << o["Em_lx"] << " lx by the design, " << room["Em_lx"]
-                  << " lx by the analysis\n";
-        EXPECT_NEAR(o["Em_lx"].get<double>(), room["Em_lx"].get<double>(), 1e-3 * room["Em_lx"].get<double>()) << name;
+        std::cout << "  " << name << " below the attic: Em " << o["Em_lx"] << " lx by the design, "
+                  << room["Em_lx"] << " lx by the analysis\n";
+        EXPECT_NEAR(o["Em_lx"].get<double>(), room["Em_lx"].get<double>(),
+                    1e-3 * room["Em_lx"].get<double>())
+            << name;
         EXPECT_EQ(o["pass"], room["pass"]) << name;
       }
     if (!room["pass"].get<bool>()) {
       ++failing;
       ASSERT_FALSE(label.empty()) << name << " fails but exchanges no light with the attic";
-      EXPECT_THAT(design.output, HasSubstr(label + " (Em ")) << "the design did not name a room it made fail";
+      EXPECT_THAT(design.output, HasSubstr(label + " (Em "))
+          << "the design did not name a room it made fail";
     }
   }
   EXPECT_EQ(check.exitCode == 0, failing == 0);

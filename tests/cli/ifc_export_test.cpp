@@ -15,8 +15,8 @@
 #include <sstream>
 #include <string>
 
-#include "cli_support.h"
 #include "../shared_data.h"
+#include "cli_support.h"
 
 namespace {
 
@@ -51,14 +51,16 @@ nlohmann::json layoutFor(const std::string& model, const fs::path& dir, std::siz
   for (std::size_t r = 0; r < rooms.size() && luminaires.size() < n; ++r) {
     double x = 0, y = 0;
     const auto& outline = rooms[r]["footprint"];
-    for (const auto& p : outline) x += p[0].get<double>() / static_cast<double>(outline.size()),
-                                     y += p[1].get<double>() / static_cast<double>(outline.size());
+    for (const auto& p : outline)
+      x += p[0].get<double>() / static_cast<double>(outline.size()),
+          y += p[1].get<double>() / static_cast<double>(outline.size());
     const double z = rooms[r]["floor_z_m"].get<double>() + rooms[r]["height_m"].get<double>() - 0.1;
     const bool second = luminaires.size() % 2 == 1;
-    nlohmann::json l = {{"id", "L" + std::to_string(luminaires.size() + 1)},
-                        {"position", {x, y, z}},
-                        {"photometry", (kPhotometry / (second ? "sample_01.ldt" : "sample_05.ldt")).string()},
-                        {"flux_lm", second ? 6000.0 : 900.0 + 10.0 * static_cast<double>(r)}};
+    nlohmann::json l = {
+        {"id", "L" + std::to_string(luminaires.size() + 1)},
+        {"position", {x, y, z}},
+        {"photometry", (kPhotometry / (second ? "sample_01.ldt" : "sample_05.ldt")).string()},
+        {"flux_lm", second ? 6000.0 : 900.0 + 10.0 * static_cast<double>(r)}};
     if (second) {
       l["aim"] = {0.3, 0.0, -1.0};
       l["spin_deg"] = 30.0;
@@ -68,18 +70,22 @@ nlohmann::json layoutFor(const std::string& model, const fs::path& dir, std::siz
   return {{"format", "luxplan-luminaires"}, {"luminaires", luminaires}};
 }
 
-bool haveWebIfc() { return fs::exists(kChecker / "node_modules/web-ifc") && shell("node --version").exitCode == 0; }
+bool haveWebIfc() {
+  return fs::exists(kChecker / "node_modules/web-ifc") && shell("node --version").exitCode == 0;
+}
 
 // web-ifc's verdict on an export (tests/ifc_check/check.js), as JSON; none where web-ifc is not
 // installed, which fails the test under CI.
-std::optional<nlohmann::json> webIfc(const fs::path& exported, const std::string& layout, const std::string& original) {
+std::optional<nlohmann::json> webIfc(const fs::path& exported, const std::string& layout,
+                                     const std::string& original) {
   if (!haveWebIfc()) {
     if (std::getenv("CI"))
-      ADD_FAILURE() << "web-ifc is not installed in tests/ifc_check (tools/install-deps.sh installs it)";
+      ADD_FAILURE()
+          << "web-ifc is not installed in tests/ifc_check (tools/install-deps.sh installs it)";
     return std::nullopt;
   }
-  const CliRun run = shell("node " + (kChecker / "check.js").string() + " " + exported.string() + " " +
-                           layout + " " + original);
+  const CliRun run = shell("node " + (kChecker / "check.js").string() + " " + exported.string() +
+                           " " + layout + " " + original);
   EXPECT_EQ(run.exitCode, 0) << run.output;
   const std::size_t line = run.output.rfind("{\"schema\"");
   if (line == std::string::npos) return nlohmann::json::object();
@@ -88,8 +94,8 @@ std::optional<nlohmann::json> webIfc(const fs::path& exported, const std::string
 
 // web-ifc reads the export as `schema` with each of the layout's `fixtures` typed, contained in a
 // storey and placed within 1 mm.
-void expectWebIfcFixtures(const fs::path& exported, const fs::path& layout, const std::string& original,
-                          const std::string& schema, int fixtures) {
+void expectWebIfcFixtures(const fs::path& exported, const fs::path& layout,
+                          const std::string& original, const std::string& schema, int fixtures) {
   const std::optional<nlohmann::json> seen = webIfc(exported, layout.string(), original);
   if (!seen) return;
   EXPECT_EQ((*seen)["schema"], schema);
@@ -101,10 +107,12 @@ void expectWebIfcFixtures(const fs::path& exported, const fs::path& layout, cons
 
 // The exported file analysed alone gives the table the model gives with the layout, and its
 // luminaires come back where they were, aimed and spun as they were, at their flux.
-void expectRoundTrip(const std::string& model, const fs::path& exported, const fs::path& layout, const fs::path& dir) {
-  const CliRun a = luxplan("analyze " + exported.string() + " --direct-only --json " + (dir / "exported.json").string());
-  const CliRun b = luxplan("analyze " + model + " --luminaires " + layout.string() + " --direct-only --json " +
-                           (dir / "layout.json").string());
+void expectRoundTrip(const std::string& model, const fs::path& exported, const fs::path& layout,
+                     const fs::path& dir) {
+  const CliRun a = luxplan("analyze " + exported.string() + " --direct-only --json " +
+                           (dir / "exported.json").string());
+  const CliRun b = luxplan("analyze " + model + " --luminaires " + layout.string() +
+                           " --direct-only --json " + (dir / "layout.json").string());
   ASSERT_TRUE(a.exitCode == 0 || a.exitCode == 3) << a.output;
   ASSERT_TRUE(b.exitCode == 0 || b.exitCode == 3) << b.output;
   EXPECT_EQ(roomTable(a.output), roomTable(b.output));
@@ -136,7 +144,8 @@ TEST(IfcExport, FzkHausFixturesAreReadBackByWebIfcAndAnalyseAsTheLayout) {
   std::ofstream(dir / "layout.json") << layoutFor(model, dir, 5);
   const std::string before = readText(model);
   const CliRun run =
-      luxplan("export-ifc " + model + " --luminaires " + (dir / "layout.json").string() + " --out " + (dir / "fzk.ifc").string());
+      luxplan("export-ifc " + model + " --luminaires " + (dir / "layout.json").string() +
+              " --out " + (dir / "fzk.ifc").string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("5 light fixtures of 2 types"));
   EXPECT_EQ(readText(model), before) << "the input is never modified";
@@ -145,20 +154,22 @@ TEST(IfcExport, FzkHausFixturesAreReadBackByWebIfcAndAnalyseAsTheLayout) {
       << "the header is the input's";
   EXPECT_EQ(count(exported, "=IFCLIGHTFIXTURE("), 5u);
   EXPECT_EQ(count(exported, "=IFCLIGHTFIXTURETYPE("), 2u);
-  EXPECT_TRUE(fs::exists(dir / "sample_05.ldt") && fs::exists(dir / "sample_01.ldt")) << "photometry beside it";
+  EXPECT_TRUE(fs::exists(dir / "sample_05.ldt") && fs::exists(dir / "sample_01.ldt"))
+      << "photometry beside it";
 
   expectWebIfcFixtures(dir / "fzk.ifc", dir / "layout.json", model, "IFC4", 5);
   expectRoundTrip(model, dir / "fzk.ifc", dir / "layout.json", dir);
 
   // Exported again onto its own output: the same file; with another layout, its fixtures only.
-  const CliRun again = luxplan("export-ifc " + (dir / "fzk.ifc").string() + " --luminaires " +
-                               (dir / "layout.json").string() + " --out " + (dir / "again.ifc").string());
+  const CliRun again =
+      luxplan("export-ifc " + (dir / "fzk.ifc").string() + " --luminaires " +
+              (dir / "layout.json").string() + " --out " + (dir / "again.ifc").string());
   ASSERT_EQ(again.exitCode, 0) << again.output;
   EXPECT_THAT(again.output, HasSubstr("the 5 fixtures of an earlier export replaced"));
   EXPECT_EQ(readText(dir / "again.ifc"), exported);
   std::ofstream(dir / "two.json") << layoutFor(model, dir, 2);
-  const CliRun two = luxplan("export-ifc " + (dir / "fzk.ifc").string() + " --luminaires " + (dir / "two.json").string() +
-                             " --out " + (dir / "two.ifc").string());
+  const CliRun two = luxplan("export-ifc " + (dir / "fzk.ifc").string() + " --luminaires " +
+                             (dir / "two.json").string() + " --out " + (dir / "two.ifc").string());
   ASSERT_EQ(two.exitCode, 0) << two.output;
   const std::string replaced = readText(dir / "two.ifc");
   EXPECT_EQ(count(replaced, "=IFCLIGHTFIXTURE("), 2u);
@@ -171,7 +182,8 @@ TEST(IfcExport, FzkHausFixturesAreReadBackByWebIfcAndAnalyseAsTheLayout) {
   // now), and the file stays whole.
   // The id of the first instance of `type` ("#12= IFCWALL(" or "#12=IFCWALL(").
   auto idBefore = [&](const std::string& text, const std::string& type) {
-    for (std::size_t at = text.find(type + "("); at != std::string::npos; at = text.find(type + "(", at + 1)) {
+    for (std::size_t at = text.find(type + "("); at != std::string::npos;
+         at = text.find(type + "(", at + 1)) {
       const std::size_t equals = text.find_last_not_of(' ', at - 1);
       if (text[equals] != '=') continue;
       const std::size_t hash = text.rfind('#', equals);
@@ -181,18 +193,21 @@ TEST(IfcExport, FzkHausFixturesAreReadBackByWebIfcAndAnalyseAsTheLayout) {
     return std::string("#0");
   };
   std::string adopted = exported;
-  adopted.insert(adopted.rfind("ENDSEC;"), "#999999=IFCRELCONTAINEDINSPATIALSTRUCTURE('0userRelation000000000',$,$,$,(" +
-                                               idBefore(exported, "IFCLIGHTFIXTURE") + "," +
-                                               idBefore(exported, "IFCWALLSTANDARDCASE") + ")," +
-                                               idBefore(exported, "IFCBUILDINGSTOREY") + ");\n");
+  adopted.insert(adopted.rfind("ENDSEC;"),
+                 "#999999=IFCRELCONTAINEDINSPATIALSTRUCTURE('0userRelation000000000',$,$,$,(" +
+                     idBefore(exported, "IFCLIGHTFIXTURE") + "," +
+                     idBefore(exported, "IFCWALLSTANDARDCASE") + ")," +
+                     idBefore(exported, "IFCBUILDINGSTOREY") + ");\n");
   std::ofstream(dir / "adopted.ifc", std::ios::binary) << adopted;
-  const CliRun kept = luxplan("export-ifc " + (dir / "adopted.ifc").string() + " --luminaires " + (dir / "two.json").string() +
-                              " --out " + (dir / "kept.ifc").string());
+  const CliRun kept =
+      luxplan("export-ifc " + (dir / "adopted.ifc").string() + " --luminaires " +
+              (dir / "two.json").string() + " --out " + (dir / "kept.ifc").string());
   ASSERT_EQ(kept.exitCode, 0) << kept.output;
   EXPECT_THAT(kept.output, HasSubstr("the 4 fixtures of an earlier export replaced"));
   EXPECT_EQ(count(readText(dir / "kept.ifc"), "=IFCLIGHTFIXTURE("), 3u);
   const CliRun reread = luxplan("info " + (dir / "kept.ifc").string());
-  EXPECT_EQ(reread.exitCode, 0) << reread.output << " (a reference the export left dangling fails the parse)";
+  EXPECT_EQ(reread.exitCode, 0) << reread.output
+                                << " (a reference the export left dangling fails the parse)";
 }
 
 TEST(IfcExport, DuplexIfc2x3FixturesAreFlowTerminalsThatRoundTrip) {
@@ -200,8 +215,9 @@ TEST(IfcExport, DuplexIfc2x3FixturesAreFlowTerminalsThatRoundTrip) {
   const std::string model = (kIfcDir / "duplex.ifc").string();
   const fs::path dir = freshDir("ifc-export-duplex");
   std::ofstream(dir / "layout.json") << layoutFor(model, dir, 4);
-  const CliRun run = luxplan("export-ifc " + model + " --luminaires " + (dir / "layout.json").string() + " --out " +
-                             (dir / "duplex.ifc").string() + " --mounting RECESSED");
+  const CliRun run =
+      luxplan("export-ifc " + model + " --luminaires " + (dir / "layout.json").string() +
+              " --out " + (dir / "duplex.ifc").string() + " --mounting RECESSED");
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const std::string exported = readText(dir / "duplex.ifc");
   EXPECT_EQ(count(exported, "=IFCLIGHTFIXTURE("), 0u) << "IFC2X3 has no IfcLightFixture";
@@ -226,7 +242,8 @@ TEST(IfcExport, APlanConvertsToIfc4AndReadsBack) {
     EXPECT_GT((*seen)["entities_written"].get<int>(), 500);
   }
   ASSERT_EQ(luxplan("info " + plan + " --json " + (dir / "plan.json").string()).exitCode, 0);
-  const CliRun info = luxplan("info " + (dir / "apartment.ifc").string() + " --json " + (dir / "ifc.json").string());
+  const CliRun info = luxplan("info " + (dir / "apartment.ifc").string() + " --json " +
+                              (dir / "ifc.json").string());
   ASSERT_EQ(info.exitCode, 0) << info.output;
   const nlohmann::json a = readJson(dir / "plan.json"), b = readJson(dir / "ifc.json");
   ASSERT_EQ(a["rooms"].size(), b["rooms"].size());
@@ -235,14 +252,18 @@ TEST(IfcExport, APlanConvertsToIfc4AndReadsBack) {
     EXPECT_EQ(b["rooms"][r]["name"], a["rooms"][r]["name"]);
     EXPECT_EQ(b["rooms"][r]["type"], a["rooms"][r]["type"]);
     EXPECT_EQ(b["rooms"][r]["storey"], a["rooms"][r]["storey"]);
-    EXPECT_NEAR(b["rooms"][r]["floor_area_m2"].get<double>(), a["rooms"][r]["floor_area_m2"].get<double>(), 1e-9);
-    EXPECT_NEAR(b["rooms"][r]["floor_z_m"].get<double>(), a["rooms"][r]["floor_z_m"].get<double>(), 1e-9);
-    EXPECT_NEAR(b["rooms"][r]["height_m"].get<double>(), a["rooms"][r]["height_m"].get<double>(), 1e-9);
+    EXPECT_NEAR(b["rooms"][r]["floor_area_m2"].get<double>(),
+                a["rooms"][r]["floor_area_m2"].get<double>(), 1e-9);
+    EXPECT_NEAR(b["rooms"][r]["floor_z_m"].get<double>(), a["rooms"][r]["floor_z_m"].get<double>(),
+                1e-9);
+    EXPECT_NEAR(b["rooms"][r]["height_m"].get<double>(), a["rooms"][r]["height_m"].get<double>(),
+                1e-9);
   }
   EXPECT_EQ(b["element_counts"]["IfcDoor"], 4);
   EXPECT_EQ(b["element_counts"]["IfcWindow"], 13);
   EXPECT_EQ(b["element_counts"]["IfcFurniture"], 25);
-  const CliRun again = luxplan("convert " + (dir / "apartment.ifc").string() + " " + (dir / "again.ifc").string());
+  const CliRun again =
+      luxplan("convert " + (dir / "apartment.ifc").string() + " " + (dir / "again.ifc").string());
   EXPECT_EQ(again.exitCode, 2) << again.output;
   EXPECT_THAT(again.output, HasSubstr("is an IFC already"));
 }
@@ -255,17 +276,20 @@ TEST(IfcExport, TheStatedColourTemperatureIsWritten) {
   const fs::path dir = freshDir("ifc-export-cct");
   std::istringstream lines(readText(kPhotometry / "sample_05.ldt"));
   std::string ldt, line;
-  for (int k = 0; std::getline(lines, line); ++k) ldt += (k == 29 ? std::string("3000K") : line) + "\n";  // line 30: colour appearance
+  for (int k = 0; std::getline(lines, line); ++k)
+    ldt += (k == 29 ? std::string("3000K") : line) + "\n";  // line 30: colour appearance
   std::ofstream(dir / "warm.ldt") << ldt;
   nlohmann::json layout = layoutFor(model, dir, 2);
   layout["luminaires"][0]["photometry"] = (dir / "warm.ldt").string();
   std::ofstream(dir / "layout.json") << layout;
-  const CliRun run = luxplan("export-ifc " + model + " --luminaires " + (dir / "layout.json").string() + " --out " +
-                             (dir / "out" / "fzk.ifc").string());
+  const CliRun run =
+      luxplan("export-ifc " + model + " --luminaires " + (dir / "layout.json").string() +
+              " --out " + (dir / "out" / "fzk.ifc").string());
   EXPECT_EQ(run.exitCode, 2) << "the output's directory does not exist";
   fs::create_directories(dir / "out");
-  const CliRun ok = luxplan("export-ifc " + model + " --luminaires " + (dir / "layout.json").string() + " --out " +
-                            (dir / "out" / "fzk.ifc").string());
+  const CliRun ok =
+      luxplan("export-ifc " + model + " --luminaires " + (dir / "layout.json").string() +
+              " --out " + (dir / "out" / "fzk.ifc").string());
   ASSERT_EQ(ok.exitCode, 0) << ok.output;
   const std::string exported = readText(dir / "out" / "fzk.ifc");
   EXPECT_EQ(count(exported, ",3000.,"), 2u) << "the type's source and the luminaire's";
@@ -284,16 +308,23 @@ TEST(IfcExport, BadExportsWriteNothing) {
     std::ofstream(dir / name) << nlohmann::json{{"luminaires", nlohmann::json::array({luminaire})}};
     return (dir / name).string();
   };
-  const std::string below = layout("below.json", {{"id", "Deep"}, {"position", {5, -5, -40}},
-                                                  {"photometry", (kPhotometry / "sample_05.ldt").string()}});
-  const CliRun deep = luxplan("export-ifc " + model + " --luminaires " + below + " --out " + (dir / "deep.ifc").string());
+  const std::string below =
+      layout("below.json", {{"id", "Deep"},
+                            {"position", {5, -5, -40}},
+                            {"photometry", (kPhotometry / "sample_05.ldt").string()}});
+  const CliRun deep = luxplan("export-ifc " + model + " --luminaires " + below + " --out " +
+                              (dir / "deep.ifc").string());
   EXPECT_EQ(deep.exitCode, 2) << deep.output;
-  EXPECT_THAT(deep.output, HasSubstr("luminaire Deep at (5.000, -5.000, -40.000) m lies below every storey"));
+  EXPECT_THAT(deep.output,
+              HasSubstr("luminaire Deep at (5.000, -5.000, -40.000) m lies below every storey"));
   EXPECT_FALSE(fs::exists(dir / "deep.ifc"));
   EXPECT_FALSE(fs::exists(dir / "sample_05.ldt")) << "nor the photometry beside it";
 
-  const std::string point = layout("point.json", {{"id", "P"}, {"position", {5, -5, 2}}, {"photometry", "isotropic"}, {"flux_lm", 1000}});
-  const CliRun iso = luxplan("export-ifc " + model + " --luminaires " + point + " --out " + (dir / "iso.ifc").string());
+  const std::string point = layout(
+      "point.json",
+      {{"id", "P"}, {"position", {5, -5, 2}}, {"photometry", "isotropic"}, {"flux_lm", 1000}});
+  const CliRun iso = luxplan("export-ifc " + model + " --luminaires " + point + " --out " +
+                             (dir / "iso.ifc").string());
   EXPECT_EQ(iso.exitCode, 2) << iso.output;
   EXPECT_THAT(iso.output, HasSubstr("built-in isotropic photometry"));
   EXPECT_FALSE(fs::exists(dir / "iso.ifc"));

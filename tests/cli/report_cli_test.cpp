@@ -71,8 +71,10 @@ const char* const kApartmentRooms[] = {"Living room",     "Kitchen", "Main bedro
 fs::path apartmentProject(const fs::path& dir, const std::string& failing) {
   nlohmann::json rooms = nlohmann::json::array();
   for (const char* name : kApartmentRooms)
-    rooms.push_back(
-        {{"name", name}, {"target_Em", name == failing ? 50000.0 : 1.0}, {"target_U0", 0.0}, {"target_UGR", 40.0}});
+    rooms.push_back({{"name", name},
+                     {"target_Em", name == failing ? 50000.0 : 1.0},
+                     {"target_U0", 0.0},
+                     {"target_UGR", 40.0}});
   const nlohmann::json project = {{"format", "luxplan-project"},
                                   {"version", 1},
                                   {"name", "Apartment (overrides)"},
@@ -185,20 +187,22 @@ TEST(ReportCli, PdfCsvAndJsonAgreeAndAPassingProjectExitsZero) {
     EXPECT_TRUE(std::isfinite(ugr) && ugr >= 0 && ugr < 40) << ugr;
     EXPECT_GE(room["UGR_observers"].get<int>(), 4);
     const auto& eye = room["UGR_observer"]["eye_m"];
-    const double floor = room["grid"]["workplane_z_m"].get<double>() - room["grid"]["workplane_height_m"].get<double>();
+    const double floor = room["grid"]["workplane_z_m"].get<double>() -
+                         room["grid"]["workplane_height_m"].get<double>();
     EXPECT_NEAR(eye[2].get<double>() - floor, 1.2, 1e-9);
     double xMin = 1e9, xMax = -1e9, yMin = 1e9, yMax = -1e9;
     for (const auto& p : room["grid"]["points_xyz_E"]) {
       xMin = std::min(xMin, p[0].get<double>()), xMax = std::max(xMax, p[0].get<double>());
       yMin = std::min(yMin, p[1].get<double>()), yMax = std::max(yMax, p[1].get<double>());
     }
-    EXPECT_TRUE(eye[0].get<double>() >= xMin && eye[0].get<double>() <= xMax && eye[1].get<double>() >= yMin &&
-                eye[1].get<double>() <= yMax);
+    EXPECT_TRUE(eye[0].get<double>() >= xMin && eye[0].get<double>() <= xMax &&
+                eye[1].get<double>() >= yMin && eye[1].get<double>() <= yMax);
     // Cylindrical illuminance at the same eyes (one per four views), lit, with its ratio to the
     // horizontal illuminance there; no room asks for an Ēz, so none is judged.
     EXPECT_EQ(room["Ez_points"].get<std::size_t>() * 4, room["UGR_observers"].get<std::size_t>());
     EXPECT_GT(room["Ez_lx"].get<double>(), 0);
-    EXPECT_NEAR(room["modelling"].get<double>(), room["Ez_lx"].get<double>() / room["Eh_eye_lx"].get<double>(), 1e-12);
+    EXPECT_NEAR(room["modelling"].get<double>(),
+                room["Ez_lx"].get<double>() / room["Eh_eye_lx"].get<double>(), 1e-12);
     EXPECT_EQ(room["Ez_verdict"], "not required");
   }
   // One row per grid point in --report-points.
@@ -226,7 +230,8 @@ TEST(ReportCli, AFailingRoomExitsThreeAndIsMarkedFail) {
     // Direct light only: no L_b, so no rating; unknown, with the reason, and not a failure.
     EXPECT_EQ(room["UGR_verdict"], "unknown");
     EXPECT_FALSE(room.contains("UGR_max"));
-    EXPECT_NE(room["UGR_note"].get<std::string>().find("analyse with interreflections"), std::string::npos);
+    EXPECT_NE(room["UGR_note"].get<std::string>().find("analyse with interreflections"),
+              std::string::npos);
   }
   const CliRun text =
       shell(std::string(LUXPLAN_PDFTOTEXT) + " -layout " + (dir / "r.pdf").string() + " -");
@@ -240,13 +245,13 @@ TEST(ReportCli, AFailingRoomExitsThreeAndIsMarkedFail) {
 TEST(ReportCli, BadInputWritesNoReport) {
   const fs::path dir = freshDir("bad");
   std::ofstream(dir / "lum.json") << "{\"luminaires\": [{\"id\": \"L\", \"position\": [1, 2]}]}";
-  const CliRun run = luxplan(
-      "analyze " + kData + "apartment.luxplan.json -l " + (dir / "lum.json").string() +
-      " --report " + (dir / "r.pdf").string() + " --report-json " + (dir / "r.json").string());
+  const CliRun run = luxplan("analyze " + kData + "apartment.luxplan.json -l " +
+                             (dir / "lum.json").string() + " --report " + (dir / "r.pdf").string() +
+                             " --report-json " + (dir / "r.json").string());
   EXPECT_EQ(run.exitCode, 2) << run.output;
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
   const CliRun missing = luxplan("analyze " + kData + "apartment.luxplan.json --report " +
-                                  (dir / "no/r.pdf").string());
+                                 (dir / "no/r.pdf").string());
   EXPECT_EQ(missing.exitCode, 2);
 }
 

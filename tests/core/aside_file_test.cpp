@@ -19,7 +19,8 @@ namespace luxplan {
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / "luxplan" / (name + "-" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "luxplan" /
+                   (name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir;
 }
@@ -36,9 +37,9 @@ TEST(AsideFile, ArraysComeBackInTheOrderWrittenBitForBit) {
   AsideFile file;
   std::string reason;
   ASSERT_TRUE(file.create(dir, reason)) << reason;  // the directory is made
-  EXPECT_TRUE(std::filesystem::is_empty(dir));       // and holds no name for the file
-  ASSERT_TRUE(file.write(floats, reason) && file.write(empty, reason) && file.write(pairs, reason) &&
-              file.write(large, reason) && file.finishWriting(reason))
+  EXPECT_TRUE(std::filesystem::is_empty(dir));      // and holds no name for the file
+  ASSERT_TRUE(file.write(floats, reason) && file.write(empty, reason) &&
+              file.write(pairs, reason) && file.write(large, reason) && file.finishWriting(reason))
       << reason;
   EXPECT_EQ(file.bytesWritten(), 4 * sizeof(float) + 2 * 8 + large.size() * sizeof(double));
 

@@ -22,7 +22,8 @@ using luxplan::testing::kCheckFailed;
 using ::testing::HasSubstr;
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / "luxplan" / (name + "-" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "luxplan" /
+                   (name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -65,7 +66,8 @@ TEST(ErrorContract, AFailedCheckNamesTheLineTheExpressionAndBothValues) {
   const int rooms = 3;
   const int names = 4;
   EXPECT_DEATH(LUXPLAN_CHECK_EQ(rooms, names),
-               "internal error: check failed at .*error_test.cpp:[0-9]+: rooms == names \\(rooms = 3, names = 4\\)");
+               "internal error: check failed at .*error_test.cpp:[0-9]+: rooms == names \\(rooms = "
+               "3, names = 4\\)");
   EXPECT_DEATH(LUXPLAN_CHECK_MSG(rooms > names, "more rooms than names"),
                std::string(kCheckFailed) + ".*rooms > names \\(more rooms than names\\)");
   EXPECT_EXIT(LUXPLAN_CHECK(rooms == names), ::testing::ExitedWithCode(1), kCheckFailed);

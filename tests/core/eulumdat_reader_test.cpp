@@ -8,10 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "../shared_data.h"
 #include "luxplan/core/error.h"
 #include "luxplan/photometry/photometry.h"
 #include "test_files.h"
-#include "../shared_data.h"
 
 namespace luxplan::photometry {
 namespace {
@@ -46,7 +46,8 @@ std::string sample05With(int line, const std::string& value) {
 }
 
 Error ldtError(const std::string& name, const std::string& text) {
-  return luxplan::testing::errorOf([](const std::filesystem::path& f) { readEulumdat(f); }, name, text);
+  return luxplan::testing::errorOf([](const std::filesystem::path& f) { readEulumdat(f); }, name,
+                                   text);
 }
 
 struct LampSet {
@@ -276,9 +277,11 @@ TEST(EulumdatReader, Errors) {
       // Each factor finite, their product not (it aborted in the Photometry constructor).
       {"conversion_overflow.ldt", sample05With(24, "1e306"), 104, "= inf cd"},
       {"conversion_absurd.ldt", sample05With(24, "1e6"), 104, "cd (at most 1e+09 cd)"},
-      {"flux_absurd.ldt", sample05With(29, "2e8"), 29, "total luminous flux of lamp set 1 is 2e+08 lm"},
+      {"flux_absurd.ldt", sample05With(29, "2e8"), 29,
+       "total luminous flux of lamp set 1 is 2e+08 lm"},
       {"watts_absurd.ldt", sample05With(32, "2e6"), 32, "wattage of lamp set 1 is 2e+06 W"},
-      {"area_absurd.ldt", sample05With(16, "2e5"), 16, "length/diameter of luminous area is 200000 mm"},
+      {"area_absurd.ldt", sample05With(16, "2e5"), 16,
+       "length/diameter of luminous area is 200000 mm"},
       {"lorl_absurd.ldt", sample05With(23, "1e5"), 23, "LORL is 100000 %"},
       {"watts_tiny.ldt", sample05With(32, "1e-300"), 32, "wattage of lamp set 1 is 1e-300 W"},
   };
@@ -293,7 +296,11 @@ TEST(EulumdatReader, Errors) {
 // Manufacturers' files are Windows-1252 more often than UTF-8: the names come out as UTF-8.
 TEST(EulumdatReader, Windows1252TextBecomesUtf8) {
   LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
-  const Photometry latin = readEulumdat(writeTemp("latin.ldt", sample05With({{1, "J\xe4ger & S\xf6hne \x80"}, {9, "Stra\xdf" "e 30\xb0"}})));
+  const Photometry latin =
+      readEulumdat(writeTemp("latin.ldt", sample05With({{1, "J\xe4ger & S\xf6hne \x80"},
+                                                        {9,
+                                                         "Stra\xdf"
+                                                         "e 30\xb0"}})));
   EXPECT_EQ(latin.metadata().manufacturer, "J\u00e4ger & S\u00f6hne \u20ac");
   EXPECT_EQ(latin.metadata().name, "Stra\u00dfe 30\u00b0");
   // Already UTF-8: unchanged.
@@ -315,7 +322,8 @@ TEST(EulumdatReader, ColourRenderingAndLuminousArea) {
   EXPECT_DOUBLE_EQ(*readEulumdat(group).metadata().colourRendering, 90);
   const auto number = writeTemp("number.ldt", sample05With(31, "Ra 83"));
   EXPECT_DOUBLE_EQ(*readEulumdat(number).metadata().colourRendering, 83);
-  const auto synthetic = writeTemp("synthetic.ldt", syntheticLdt(1, {0}, {0, 90, 180}, {{100, 50, 0}}));
+  const auto synthetic =
+      writeTemp("synthetic.ldt", syntheticLdt(1, {0}, {0, 90, 180}, {{100, 50, 0}}));
   EXPECT_DOUBLE_EQ(*readEulumdat(synthetic).metadata().colourRendering, 80);
 }
 
@@ -324,8 +332,12 @@ TEST(EulumdatReader, ColourRenderingAndLuminousArea) {
 TEST(EulumdatReader, ColourTemperatureFromTheColourAppearance) {
   LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   EXPECT_FALSE(readEulumdat(kLdtDir + "/sample_05.ldt").metadata().colourTemperatureK);
-  EXPECT_DOUBLE_EQ(*readEulumdat(writeTemp("cct.ldt", sample05With(30, "3000 K"))).metadata().colourTemperatureK, 3000);
-  EXPECT_DOUBLE_EQ(*readEulumdat(writeTemp("code.ldt", sample05With(30, "840"))).metadata().colourTemperatureK, 4000);
+  EXPECT_DOUBLE_EQ(
+      *readEulumdat(writeTemp("cct.ldt", sample05With(30, "3000 K"))).metadata().colourTemperatureK,
+      3000);
+  EXPECT_DOUBLE_EQ(
+      *readEulumdat(writeTemp("code.ldt", sample05With(30, "840"))).metadata().colourTemperatureK,
+      4000);
 }
 
 TEST(ColourTemperature, KelvinAndCieCodesAsFilesWriteThem) {
@@ -347,7 +359,8 @@ TEST(ColourRendering, NumbersAndGroupsAsFilesWriteThem) {
   EXPECT_DOUBLE_EQ(*parseColourRendering("1b"), 80);
   EXPECT_DOUBLE_EQ(*parseColourRendering("2A"), 70);
   EXPECT_DOUBLE_EQ(*parseColourRendering("3"), 40);
-  for (const char* none : {"", "0", "-", "n/a", "2025", "5"}) EXPECT_FALSE(parseColourRendering(none)) << none;
+  for (const char* none : {"", "0", "-", "n/a", "2025", "5"})
+    EXPECT_FALSE(parseColourRendering(none)) << none;
 }
 
 }  // namespace

@@ -31,8 +31,9 @@ TEST(Geometry, ContainsAndDistance) {
   EXPECT_FALSE(contains(l, {3, 3}));
   EXPECT_TRUE(contains(l, {4, 1}));  // on the boundary
   EXPECT_DOUBLE_EQ(distanceToBoundary(l, {1, 1}), 1.0);
-  EXPECT_DOUBLE_EQ(distanceToBoundary(l, {3, 3}), 1.0);   // to the inner edge x = 2
-  EXPECT_NEAR(distanceToBoundary(l, {5, 3}), std::sqrt(2.0), 1e-12);  // outside, to the corner (4, 2)
+  EXPECT_DOUBLE_EQ(distanceToBoundary(l, {3, 3}), 1.0);  // to the inner edge x = 2
+  EXPECT_NEAR(distanceToBoundary(l, {5, 3}), std::sqrt(2.0),
+              1e-12);  // outside, to the corner (4, 2)
 }
 
 TEST(Geometry, SimplePolygons) {
@@ -64,13 +65,15 @@ TEST(Geometry, TriangulationCoversThePolygonExactly) {
 TEST(Geometry, RingsThatCrossGiveNoTriangles) {
   EXPECT_TRUE(triangulate({{0, 0}, {4, 3}, {4, 0}, {0, 3}}).empty());  // bow tie
   // A hole through the outer ring.
-  EXPECT_TRUE(triangulate({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{3, 1}, {5, 1}, {5, 2}, {3, 2}}}).empty());
-  // Two holes that cross each other.
   EXPECT_TRUE(
-      triangulate({{0, 0}, {6, 0}, {6, 6}, {0, 6}}, {{{1, 1}, {3, 1}, {3, 3}, {1, 3}}, {{2, 2}, {4, 2}, {4, 4}, {2, 4}}})
-          .empty());
+      triangulate({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{3, 1}, {5, 1}, {5, 2}, {3, 2}}}).empty());
+  // Two holes that cross each other.
+  EXPECT_TRUE(triangulate({{0, 0}, {6, 0}, {6, 6}, {0, 6}},
+                          {{{1, 1}, {3, 1}, {3, 3}, {1, 3}}, {{2, 2}, {4, 2}, {4, 4}, {2, 4}}})
+                  .empty());
   // A hole wholly inside still triangulates: 4 + 4 triangles around it.
-  EXPECT_EQ(triangulate({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {2, 1}, {2, 2}, {1, 2}}}).size(), 8u);
+  EXPECT_EQ(
+      triangulate({{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {{{1, 1}, {2, 1}, {2, 2}, {1, 2}}}).size(), 8u);
 }
 
 }  // namespace

@@ -24,8 +24,9 @@ Luminaire panel(const Vec3& position) {
   Luminaire l;
   l.id = "P";
   l.position = position;
-  l.photometry = std::make_shared<const photometry::Photometry>(
-      std::vector<double>{0, 360}, std::vector<double>{0, 180}, table, photometry::Symmetry::Axial, m);
+  l.photometry = std::make_shared<const photometry::Photometry>(std::vector<double>{0, 360},
+                                                                std::vector<double>{0, 180}, table,
+                                                                photometry::Symmetry::Axial, m);
   return l;
 }
 
@@ -40,7 +41,8 @@ TEST(ObserverGlare, OneLuminaireClosedForm) {
   const ObserverGlare seen = observerGlare(l, eye, visible);
   EXPECT_NEAR(seen.ugrSum, luminance * luminance * omega / (p * p), 1e-9 * seen.ugrSum);
   const double lb = 20;
-  EXPECT_NEAR(observerUgr(seen.ugrSum, lb), 8 * std::log10(0.25 / lb * luminance * luminance * omega / (p * p)), 1e-12);
+  EXPECT_NEAR(observerUgr(seen.ugrSum, lb),
+              8 * std::log10(0.25 / lb * luminance * luminance * omega / (p * p)), 1e-12);
 }
 
 TEST(ObserverGlare, OnlyLuminairesAheadAboveTheEyeAndInViewCount) {
@@ -62,31 +64,40 @@ TEST(ObserverGlare, AnOccludedLuminaireLowersTheRating) {
   const double one = observerGlare(l, eye, std::vector<std::uint8_t>{1, 0}).ugrSum;
   EXPECT_GT(both, one);
   const std::vector<GlareObserver> observers = {eye};
-  const RoomGlare open = judgeGlare(19.0, observers, std::vector<double>{both}, std::vector<double>{5.0}, "");
-  const RoomGlare partitioned = judgeGlare(19.0, observers, std::vector<double>{one}, std::vector<double>{5.0}, "");
+  const RoomGlare open =
+      judgeGlare(19.0, observers, std::vector<double>{both}, std::vector<double>{5.0}, "");
+  const RoomGlare partitioned =
+      judgeGlare(19.0, observers, std::vector<double>{one}, std::vector<double>{5.0}, "");
   EXPECT_NEAR(*open.maximum - *partitioned.maximum, 8 * std::log10(both / one), 1e-12);
   EXPECT_LT(*partitioned.maximum, *open.maximum);
 }
 
 TEST(RoomGlare, VerdictAgainstTheLimitAndWhenItCannotBeRated) {
-  const std::vector<GlareObserver> observers = {{Vec3(1, 1, 1.2), Vec3(1, 0, 0), 0, ""}, {Vec3(2, 1, 1.2), Vec3(0, 1, 0), 1, ""}};
+  const std::vector<GlareObserver> observers = {{Vec3(1, 1, 1.2), Vec3(1, 0, 0), 0, ""},
+                                                {Vec3(2, 1, 1.2), Vec3(0, 1, 0), 1, ""}};
   // UGR = 8 log10(0.25 / L_b Σ): Σ 4e5, L_b 10 gives 8 log10(1e4) = 32.
-  const RoomGlare high = judgeGlare(19.0, observers, std::vector<double>{4e5, 40}, std::vector<double>{10, 10}, "");
+  const RoomGlare high =
+      judgeGlare(19.0, observers, std::vector<double>{4e5, 40}, std::vector<double>{10, 10}, "");
   EXPECT_NEAR(*high.maximum, 32, 1e-12);
   EXPECT_EQ(high.worst.eye, observers[0].eye);
   EXPECT_EQ(high.verdict, Verdict::Fail);
-  const RoomGlare low = judgeGlare(19.0, observers, std::vector<double>{40, 400}, std::vector<double>{10, 10}, "");
+  const RoomGlare low =
+      judgeGlare(19.0, observers, std::vector<double>{40, 400}, std::vector<double>{10, 10}, "");
   EXPECT_NEAR(*low.maximum, 8 * std::log10(10.0), 1e-12);
   EXPECT_EQ(low.worst.direction, observers[1].direction);
   EXPECT_EQ(low.verdict, Verdict::Pass);
-  const RoomGlare unrated = judgeGlare(19.0, observers, std::vector<double>{40, 40}, std::vector<double>{0, 0}, "");
+  const RoomGlare unrated =
+      judgeGlare(19.0, observers, std::vector<double>{40, 40}, std::vector<double>{0, 0}, "");
   EXPECT_EQ(unrated.verdict, Verdict::Unknown);
   EXPECT_FALSE(unrated.maximum);
-  const RoomGlare noArea = judgeGlare(19.0, observers, std::vector<double>{0, 0}, std::vector<double>{1, 1}, "no area");
+  const RoomGlare noArea =
+      judgeGlare(19.0, observers, std::vector<double>{0, 0}, std::vector<double>{1, 1}, "no area");
   EXPECT_EQ(noArea.verdict, Verdict::Unknown);
   EXPECT_EQ(noArea.note, "no area");
-  EXPECT_EQ(judgeGlare(std::nullopt, observers, std::vector<double>{0, 0}, std::vector<double>{1, 1}, "").verdict,
-            Verdict::NotRequired);
+  EXPECT_EQ(
+      judgeGlare(std::nullopt, observers, std::vector<double>{0, 0}, std::vector<double>{1, 1}, "")
+          .verdict,
+      Verdict::NotRequired);
 }
 
 // Ez of one isotropic source: I sin ε / (π d²), which is the mean over all horizontal directions
@@ -94,7 +105,8 @@ TEST(RoomGlare, VerdictAgainstTheLimitAndWhenItCannotBeRated) {
 TEST(CylindricalIlluminance, IsotropicSourceClosedFormAndMeanOfVerticalIlluminance) {
   Luminaire l;
   l.position = Vec3(0, 0, 3);
-  l.photometry = std::make_shared<const photometry::Photometry>(photometry::Photometry::isotropic(4000 * std::numbers::pi));
+  l.photometry = std::make_shared<const photometry::Photometry>(
+      photometry::Photometry::isotropic(4000 * std::numbers::pi));
   const double intensity = 1000;
   const Vec3 point(2, 0, 1.2);
   const Vec3 toSource = l.position - point;
@@ -110,16 +122,20 @@ TEST(CylindricalIlluminance, IsotropicSourceClosedFormAndMeanOfVerticalIlluminan
     mean += intensity * std::max(0.0, normal.dot(toSource.normalized())) / d2 / n;
   }
   EXPECT_NEAR(ez, mean, 1e-6 * ez);
-  EXPECT_EQ(directCylindricalIlluminance(one, point, std::vector<std::uint8_t>{0}), 0.0) << "occluded";
+  EXPECT_EQ(directCylindricalIlluminance(one, point, std::vector<std::uint8_t>{0}), 0.0)
+      << "occluded";
   // Statistics and the modelling ratio.
-  const CylindricalIlluminance c =
-      cylindricalStatistics(std::vector<double>{100, 150, 200}, std::vector<double>{300, 300, 300}, 120.0);
+  const CylindricalIlluminance c = cylindricalStatistics(std::vector<double>{100, 150, 200},
+                                                         std::vector<double>{300, 300, 300}, 120.0);
   EXPECT_DOUBLE_EQ(c.mean, 150);
   EXPECT_DOUBLE_EQ(c.uniformity, 100.0 / 150);
   EXPECT_DOUBLE_EQ(c.modelling, 0.5);
   EXPECT_EQ(c.verdict, Verdict::Pass);
-  EXPECT_EQ(cylindricalStatistics(std::vector<double>{100}, std::vector<double>{300}, 120.0).verdict, Verdict::Fail);
-  EXPECT_EQ(cylindricalStatistics(std::vector<double>{100}, std::vector<double>{300}, std::nullopt).verdict,
+  EXPECT_EQ(
+      cylindricalStatistics(std::vector<double>{100}, std::vector<double>{300}, 120.0).verdict,
+      Verdict::Fail);
+  EXPECT_EQ(cylindricalStatistics(std::vector<double>{100}, std::vector<double>{300}, std::nullopt)
+                .verdict,
             Verdict::NotRequired);
 }
 
@@ -163,7 +179,8 @@ TEST(GlareObservers, StandingEyesFinerViewsAndNamedPositions) {
   room.footprint = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
   room.height = 2.8;
   room.calculation.eyeHeight = 1.6;
-  room.calculation.observers = {{"Counter", Vec2(0.3, 1.0), std::nullopt}, {"Desk", Vec2(1.5, 0.4), 90.0}};
+  room.calculation.observers = {{"Counter", Vec2(0.3, 1.0), std::nullopt},
+                                {"Desk", Vec2(1.5, 0.4), 90.0}};
   scene.rooms.push_back(room);
   CalcGrid grid;
   grid.room = 0;

@@ -84,8 +84,8 @@ TEST(Grid, ForcedSpacingFromProjectAndRoom) {
   settings.gridSpacing = 0.5;
   Diagnostics d;
   CalcGrid grid = makeGrid(scene, 0, settings, d);
-  EXPECT_EQ(grid.countU, 10);  // 5 m / 0.5 m
-  EXPECT_EQ(grid.countV, 8);   // 4 m / 0.5 m
+  EXPECT_EQ(grid.countU, 10);                    // 5 m / 0.5 m
+  EXPECT_EQ(grid.countV, 8);                     // 4 m / 0.5 m
   scene.rooms[0].calculation.gridSpacing = 1.0;  // the room's own wins
   grid = makeGrid(scene, 0, settings, d);
   EXPECT_EQ(grid.countU, 5);
@@ -109,7 +109,8 @@ TEST(Grid, LShapedRoomKeepsOnlyPointsInsideTheInwardOffset) {
 TEST(Grid, RotatedRoomGetsAlignedAxes) {
   const double c = std::cos(0.5), s = std::sin(0.5);
   Polygon2 rotated;
-  for (const Vec2& p : Polygon2{{0, 0}, {6, 0}, {6, 5}, {0, 5}}) rotated.emplace_back(c * p.x() - s * p.y(), s * p.x() + c * p.y());
+  for (const Vec2& p : Polygon2{{0, 0}, {6, 0}, {6, 5}, {0, 5}})
+    rotated.emplace_back(c * p.x() - s * p.y(), s * p.x() + c * p.y());
   const Scene scene = sceneWithRoom(rotated);
   Diagnostics d;
   const CalcGrid grid = makeGrid(scene, 0, Settings{}, d);

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "../shared_data.h"
 #include "luxplan/core/error.h"
 #include "luxplan/photometry/photometry.h"
 #include "test_files.h"
-#include "../shared_data.h"
 
 namespace luxplan::photometry {
 namespace {
@@ -285,16 +285,21 @@ TEST(IesReader, BadNumbersAndCounts) {
       {"leftover.ies", text + "1 2 3\n", 54, "3 numbers left over"},
       {"no_tilt.ies", replaced(text, "TILT=NONE", "TILTED"), 53, "no TILT= line"},
       // Each factor finite, their product not (it aborted in the Photometry constructor).
-      {"multiplier_overflow.ies", replaced(text, counts, "2 2900 1e306 73 5 1 1 0.85 4.04 .292"), 24, "= inf cd"},
+      {"multiplier_overflow.ies", replaced(text, counts, "2 2900 1e306 73 5 1 1 0.85 4.04 .292"),
+       24, "= inf cd"},
       {"multiplier_absurd.ies", replaced(text, counts, "2 2900 1e7 73 5 1 1 0.85 4.04 .292"), 24,
        "cd (at most 1e+09 cd)"},
-      {"lumens_absurd.ies", replaced(text, counts, "2 2e8 1.0 73 5 1 1 0.85 4.04 .292"), 16, "lumens per lamp is 2e+08"},
+      {"lumens_absurd.ies", replaced(text, counts, "2 2e8 1.0 73 5 1 1 0.85 4.04 .292"), 16,
+       "lumens per lamp is 2e+08"},
       {"width_absurd.ies", replaced(text, counts, "2 2900 1.0 73 5 1 1 850 4.04 .292"), 16,
        "luminous width is 259.08 m"},
-      {"watts_absurd.ies", replaced(text, "1.0 1.0 63.7", "1.0 1.0 6.37e7"), 17, "input watts is 6.37e+07"},
+      {"watts_absurd.ies", replaced(text, "1.0 1.0 63.7", "1.0 1.0 6.37e7"), 17,
+       "input watts is 6.37e+07"},
       // Finite, and an efficacy or light output ratio of 1e300 from them.
-      {"watts_tiny.ies", replaced(text, "1.0 1.0 63.7", "1.0 1.0 1e-300"), 17, "input watts is 1e-300"},
-      {"lumens_tiny.ies", replaced(text, counts, "2 1e-300 1.0 73 5 1 1 0.85 4.04 .292"), 16, "lumens per lamp is 1e-300"},
+      {"watts_tiny.ies", replaced(text, "1.0 1.0 63.7", "1.0 1.0 1e-300"), 17,
+       "input watts is 1e-300"},
+      {"lumens_tiny.ies", replaced(text, counts, "2 1e-300 1.0 73 5 1 1 0.85 4.04 .292"), 16,
+       "lumens per lamp is 1e-300"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -309,10 +314,12 @@ TEST(IesReader, BadNumbersAndCounts) {
 TEST(IesReader, Windows1252TextBecomesUtf8) {
   LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const std::string text = readText(kIesDir + "/examp1.ies");
-  const Photometry latin = readIes(writeTemp(
-      "latin.ies", replaced(replaced(text, "Ledalite Architectural Products", "Leuchten M\xfcller \xb5 \x93GmbH\x94"),
-                            "251602SN-12EO", "Caf\xe9 30\xb0")));
-  EXPECT_EQ(latin.metadata().manufacturer, "Leuchten M\u00fcller \u00b5 \u201cGmbH\u201d  604-888-6811");
+  const Photometry latin =
+      readIes(writeTemp("latin.ies", replaced(replaced(text, "Ledalite Architectural Products",
+                                                       "Leuchten M\xfcller \xb5 \x93GmbH\x94"),
+                                              "251602SN-12EO", "Caf\xe9 30\xb0")));
+  EXPECT_EQ(latin.metadata().manufacturer,
+            "Leuchten M\u00fcller \u00b5 \u201cGmbH\u201d  604-888-6811");
   EXPECT_EQ(latin.metadata().name, "Caf\u00e9 30\u00b0");
   const Photometry utf8 = readIes(writeTemp("utf8.ies", replaced(text, "Ledalite", "M\u00fcller")));
   EXPECT_EQ(utf8.metadata().manufacturer, "M\u00fcller Architectural Products  604-888-6811");
@@ -411,7 +418,8 @@ TEST(IesReader, TypeBAxisConvention) {
 // with neither gives none.
 TEST(IesReader, ColourRenderingFromKeywordsOrLampText) {
   auto withKeyword = [](const std::string& line) {
-    return parseIes("IESNA:LM-63-2002\n" + line + "\nTILT=NONE\n1 1000 1 3 1 1 2 0.3 0.6 0\n1 1 10\n0 90 180\n0\n100 50 0\n",
+    return parseIes("IESNA:LM-63-2002\n" + line +
+                        "\nTILT=NONE\n1 1000 1 3 1 1 2 0.3 0.6 0\n1 1 10\n0 90 180\n0\n100 50 0\n",
                     "k.ies");
   };
   EXPECT_DOUBLE_EQ(*withKeyword("[_CRI] 92").metadata().colourRendering, 92);

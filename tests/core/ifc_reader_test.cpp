@@ -2,7 +2,6 @@
 #include "luxplan/io/ifc_reader.h"
 
 #include <fmt/format.h>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -20,9 +19,9 @@
 #include "ifc/wall_boundary.h"
 #include "luxplan/core/error.h"
 #include "luxplan/core/text.h"
-#include "luxplan/photometry/luminaire.h"
 #include "luxplan/io/ifc_writer.h"
 #include "luxplan/io/project.h"
+#include "luxplan/photometry/luminaire.h"
 #include "luxplan/photometry/photometry.h"
 #include "test_files.h"
 
@@ -194,19 +193,23 @@ TEST(IfcReader, InsideOutShellsOfASurfaceModelAreTurnedOutward) {
   std::string box;
   const char* corners[] = {"0.5,0.5,2.3", "1.5,0.5,2.3", "1.5,1.5,2.3", "0.5,1.5,2.3",
                            "0.5,0.5,2.4", "1.5,0.5,2.4", "1.5,1.5,2.4", "0.5,1.5,2.4"};
-  for (int k = 0; k < 8; ++k) box += "#" + std::to_string(100 + k) + "=IFCCARTESIANPOINT((" + corners[k] + "));\n";
+  for (int k = 0; k < 8; ++k)
+    box += "#" + std::to_string(100 + k) + "=IFCCARTESIANPOINT((" + corners[k] + "));\n";
   // Bottom and top reversed (pointing in); the four sides outward.
   const char* loops[] = {"#100,#101,#102,#103", "#104,#107,#106,#105", "#100,#101,#105,#104",
                          "#101,#102,#106,#105", "#102,#103,#107,#106", "#103,#100,#104,#107"};
   std::string faces;
   for (int k = 0; k < 6; ++k) {
-    const std::string loop = std::to_string(110 + 3 * k), bound = std::to_string(111 + 3 * k), face = std::to_string(112 + 3 * k);
-    box += "#" + loop + "=IFCPOLYLOOP((" + loops[k] + "));\n#" + bound + "=IFCFACEOUTERBOUND(#" + loop + ",.T.);\n#" +
-           face + "=IFCFACE((#" + bound + "));\n";
+    const std::string loop = std::to_string(110 + 3 * k), bound = std::to_string(111 + 3 * k),
+                      face = std::to_string(112 + 3 * k);
+    box += "#" + loop + "=IFCPOLYLOOP((" + loops[k] + "));\n#" + bound + "=IFCFACEOUTERBOUND(#" +
+           loop + ",.T.);\n#" + face + "=IFCFACE((#" + bound + "));\n";
     faces += (k ? ",#" : "#") + face;
   }
-  box += "#130=IFCCONNECTEDFACESET((" + faces + "));\n#131=IFCFACEBASEDSURFACEMODEL((#130));\n"
-         "#132=IFCSHAPEREPRESENTATION($,'Body','SurfaceModel',(#131));\n#133=IFCPRODUCTDEFINITIONSHAPE($,$,(#132));\n"
+  box += "#130=IFCCONNECTEDFACESET((" + faces +
+         "));\n#131=IFCFACEBASEDSURFACEMODEL((#130));\n"
+         "#132=IFCSHAPEREPRESENTATION($,'Body','SurfaceModel',(#131));\n#133="
+         "IFCPRODUCTDEFINITIONSHAPE($,$,(#132));\n"
          "#134=IFCCOVERING('cover-guid',$,'C',$,$,#12,#133,$,.CEILING.);\n"
          "#135=IFCRELCONTAINEDINSPATIALSTRUCTURE('c2',$,$,$,(#134),#20);\n";
   const auto file = writeTemp("inside-out-ceiling.ifc", syntheticIfc(1.0, kMetre, box));
@@ -326,14 +329,17 @@ TEST(IfcReader, AGoniometricLightSourceGivesPlaceAimAndPhotometry) {
   const std::string extra = fmt::format(
       "#100=IFCCARTESIANPOINT((2.,1.5,2.5));\n#101=IFCAXIS2PLACEMENT3D(#100,$,$);\n"
       "#102=IFCLOCALPLACEMENT(#12,#101);\n"
-      "#103=IFCCARTESIANPOINT((0.,0.,-0.1));\n#104=IFCDIRECTION(({},0.,{}));\n#105=IFCDIRECTION(({},0.,{}));\n"
+      "#103=IFCCARTESIANPOINT((0.,0.,-0.1));\n#104=IFCDIRECTION(({},0.,{}));\n#105=IFCDIRECTION(({}"
+      ",0.,{}));\n"
       "#106=IFCAXIS2PLACEMENT3D(#103,#104,#105);\n#107=IFCCOLOURRGB($,1.,1.,1.);\n"
       "#108=IFCDOCUMENTREFERENCE('{}',$,'photometry',$,$);\n"
       "#109=IFCLIGHTSOURCEGONIOMETRIC('L',#107,$,$,#106,$,4000.,2000.,.NOTDEFINED.,#108);\n"
-      "#110=IFCSHAPEREPRESENTATION($,'Lighting','LightSource',(#109));\n#111=IFCPRODUCTDEFINITIONSHAPE($,$,(#110));\n"
+      "#110=IFCSHAPEREPRESENTATION($,'Lighting','LightSource',(#109));\n#111="
+      "IFCPRODUCTDEFINITIONSHAPE($,$,(#110));\n"
       "#112=IFCLIGHTFIXTURE('guid-1',$,'Downlight',$,$,#102,#111,'D07',.DIRECTIONSOURCE.);\n",
       s, c, c, -s, "{}");
-  const std::filesystem::path ldt = std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/photometry/sample_05.ldt";
+  const std::filesystem::path ldt =
+      std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data/photometry/sample_05.ldt";
   const auto dir = luxplan::testing::testDirectory();
   std::filesystem::copy_file(ldt, dir / "sample_05.ldt");
   auto read = [&](const std::string& document, Diagnostics& d) {
@@ -348,11 +354,13 @@ TEST(IfcReader, AGoniometricLightSourceGivesPlaceAimAndPhotometry) {
   EXPECT_EQ(l.id, "D07");
   EXPECT_NEAR((l.position - Vec3(2, 1.5, 2.4)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((l.aim - Vec3(-s, 0, -c)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((l.localToWorld().col(0) - Vec3(c, 0, -s)).norm(), 0.0, 1e-12) << "C0 along the source's x";
+  EXPECT_NEAR((l.localToWorld().col(0) - Vec3(c, 0, -s)).norm(), 0.0, 1e-12)
+      << "C0 along the source's x";
   EXPECT_EQ(std::filesystem::path(l.photometrySource).filename(), "sample_05.ldt");
   EXPECT_NEAR(l.photometry->flux(), 2000, 1e-9);
   const auto file = photometry::readEulumdat(ldt);
-  EXPECT_NEAR(l.photometry->intensity(Vec3(0, 0, -1)), file.intensity(Vec3(0, 0, -1)) * 2000 / file.flux(), 1e-9);
+  EXPECT_NEAR(l.photometry->intensity(Vec3(0, 0, -1)),
+              file.intensity(Vec3(0, 0, -1)) * 2000 / file.flux(), 1e-9);
   EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
 
   Diagnostics missing;
@@ -370,49 +378,61 @@ TEST(IfcReader, AGoniometricLightSourceGivesPlaceAimAndPhotometry) {
 // scaled to the source's flux.
 TEST(IfcReader, AnInlineIntensityDistributionIsAPhotometry) {
   const std::string extra =
-      "#100=IFCCARTESIANPOINT((2.,1.5,2.5));\n#101=IFCAXIS2PLACEMENT3D(#100,$,$);\n#102=IFCLOCALPLACEMENT(#12,#101);\n"
+      "#100=IFCCARTESIANPOINT((2.,1.5,2.5));\n#101=IFCAXIS2PLACEMENT3D(#100,$,$);\n#102="
+      "IFCLOCALPLACEMENT(#12,#101);\n"
       "#107=IFCCOLOURRGB($,1.,1.,1.);\n"
       "#120=IFCLIGHTDISTRIBUTIONDATA(0.,(0.,1.5707963267948966),(2.,1.));\n"
       "#121=IFCLIGHTDISTRIBUTIONDATA(1.5707963267948966,(0.,1.5707963267948966),(2.,0.));\n"
       "#122=IFCLIGHTINTENSITYDISTRIBUTION(.TYPE_C.,(#120,#121));\n"
-      "#109=IFCLIGHTSOURCEGONIOMETRIC('Spot',#107,$,$,#11,$,3000.,1500.,.LIGHTEMITTINGDIODE.,#122);\n"
-      "#110=IFCSHAPEREPRESENTATION($,'Lighting','LightSource',(#109));\n#111=IFCPRODUCTDEFINITIONSHAPE($,$,(#110));\n"
+      "#109=IFCLIGHTSOURCEGONIOMETRIC('Spot',#107,$,$,#11,$,3000.,1500.,.LIGHTEMITTINGDIODE.,#122);"
+      "\n"
+      "#110=IFCSHAPEREPRESENTATION($,'Lighting','LightSource',(#109));\n#111="
+      "IFCPRODUCTDEFINITIONSHAPE($,$,(#110));\n"
       "#112=IFCLIGHTFIXTURE('guid-2',$,'Spot',$,$,#102,#111,'S1',.DIRECTIONSOURCE.);\n";
   Diagnostics d;
-  const Scene scene = readIfc(writeTemp("inline.ifc", syntheticIfc(1.0, kMetre, extra)), IfcOptions{}, d);
+  const Scene scene =
+      readIfc(writeTemp("inline.ifc", syntheticIfc(1.0, kMetre, extra)), IfcOptions{}, d);
   ASSERT_EQ(scene.luminaires.size(), 1u);
   EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
   const photometry::Photometry& p = *scene.luminaires[0].photometry;
-  EXPECT_THAT(scene.luminaires[0].photometrySource, HasSubstr("inline IfcLightIntensityDistribution"));
+  EXPECT_THAT(scene.luminaires[0].photometrySource,
+              HasSubstr("inline IfcLightIntensityDistribution"));
   EXPECT_NEAR(p.flux(), 1500, 1e-9);
   auto at = [&](double cDeg, double gammaDeg) {
     const double c = cDeg * std::numbers::pi / 180, g = gammaDeg * std::numbers::pi / 180;
     return p.intensity(Vec3(std::sin(g) * std::cos(c), std::sin(g) * std::sin(c), -std::cos(g)));
   };
-  EXPECT_NEAR(at(0, 45) / at(0, 0), 0.75, 1e-12);   // between 2 and 1, linear in γ
-  EXPECT_NEAR(at(90, 45) / at(0, 0), 0.5, 1e-12);   // between 2 and 0
-  EXPECT_NEAR(at(180, 45), at(0, 45), 1e-9);        // mirrored
+  EXPECT_NEAR(at(0, 45) / at(0, 0), 0.75, 1e-12);  // between 2 and 1, linear in γ
+  EXPECT_NEAR(at(90, 45) / at(0, 0), 0.5, 1e-12);  // between 2 and 0
+  EXPECT_NEAR(at(180, 45), at(0, 45), 1e-9);       // mirrored
   EXPECT_NEAR(at(270, 45), at(90, 45), 1e-9);
-  EXPECT_DOUBLE_EQ(at(0, 100), 0.0);                // nothing given above 90°
+  EXPECT_DOUBLE_EQ(at(0, 100), 0.0);  // nothing given above 90°
 }
 
 // One plane up to π rad (180.00000000000003° in double) of equal values: an isotropic source,
 // I = Φ / 4π everywhere. A flux no luminaire gives is refused, naming the source.
 TEST(IfcReader, AnInlineDistributionToPiIsWholeAndAnAbsurdFluxIsRefused) {
   auto lamp = [](const std::string& flux) {
-    return "#100=IFCCARTESIANPOINT((2.,1.5,2.5));\n#101=IFCAXIS2PLACEMENT3D(#100,$,$);\n#102=IFCLOCALPLACEMENT(#12,#101);\n"
+    return "#100=IFCCARTESIANPOINT((2.,1.5,2.5));\n#101=IFCAXIS2PLACEMENT3D(#100,$,$);\n#102="
+           "IFCLOCALPLACEMENT(#12,#101);\n"
            "#107=IFCCOLOURRGB($,1.,1.,1.);\n"
-           "#120=IFCLIGHTDISTRIBUTIONDATA(0.,(0.,1.5707963267948966,3.141592653589793),(3.,3.,3.));\n"
+           "#120=IFCLIGHTDISTRIBUTIONDATA(0.,(0.,1.5707963267948966,3.141592653589793),(3.,3.,3.));"
+           "\n"
            "#122=IFCLIGHTINTENSITYDISTRIBUTION(.TYPE_C.,(#120));\n"
-           "#109=IFCLIGHTSOURCEGONIOMETRIC('Globe',#107,$,$,#11,$,3000.," + flux + ",.NOTDEFINED.,#122);\n"
-           "#110=IFCSHAPEREPRESENTATION($,'Lighting','LightSource',(#109));\n#111=IFCPRODUCTDEFINITIONSHAPE($,$,(#110));\n"
+           "#109=IFCLIGHTSOURCEGONIOMETRIC('Globe',#107,$,$,#11,$,3000.," +
+           flux +
+           ",.NOTDEFINED.,#122);\n"
+           "#110=IFCSHAPEREPRESENTATION($,'Lighting','LightSource',(#109));\n#111="
+           "IFCPRODUCTDEFINITIONSHAPE($,$,(#110));\n"
            "#112=IFCLIGHTFIXTURE('guid-3',$,'Globe',$,$,#102,#111,'G1',.DIRECTIONSOURCE.);\n";
   };
   Diagnostics d;
-  const Scene scene = readIfc(writeTemp("globe.ifc", syntheticIfc(1.0, kMetre, lamp("800."))), IfcOptions{}, d);
+  const Scene scene =
+      readIfc(writeTemp("globe.ifc", syntheticIfc(1.0, kMetre, lamp("800."))), IfcOptions{}, d);
   ASSERT_EQ(scene.luminaires.size(), 1u);
   for (const Vec3& dir : {Vec3(0, 0, -1), Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0.6, 0, 0.8)})
-    EXPECT_NEAR(photometry::intensityTowards(scene.luminaires[0], dir), 800 / (4 * std::numbers::pi), 1e-9);
+    EXPECT_NEAR(photometry::intensityTowards(scene.luminaires[0], dir),
+                800 / (4 * std::numbers::pi), 1e-9);
   try {
     readIfc(writeTemp("sun.ifc", syntheticIfc(1.0, kMetre, lamp("1.E20"))), IfcOptions{}, d);
     FAIL() << "a flux of 1e20 lm was read";
@@ -700,7 +720,8 @@ TEST(IfcFiles, FzkHausImportsTheSameWhateverTheHeapHolds) {
   const Loaded first = load("AC20-FZK-Haus.ifc");
   // Blocks of many sizes kept alive, so the second read allocates elsewhere.
   std::vector<std::vector<char>> ballast;
-  for (std::size_t k = 1; k < 3000; ++k) ballast.emplace_back((k * 7919) % 4093 + 16 * (k % 97), static_cast<char>(k));
+  for (std::size_t k = 1; k < 3000; ++k)
+    ballast.emplace_back((k * 7919) % 4093 + 16 * (k % 97), static_cast<char>(k));
   const Loaded second = load("AC20-FZK-Haus.ifc");
   ASSERT_EQ(first.scene.vertices().size(), second.scene.vertices().size());
   ASSERT_EQ(first.scene.triangles().size(), second.scene.triangles().size());

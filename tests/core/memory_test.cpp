@@ -2,12 +2,11 @@
 #include "luxplan/core/memory.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <vector>
-
-#include <unistd.h>
 
 #include "test_files.h"
 
@@ -33,7 +32,7 @@ TEST(Memory, FreedBlocksUnderALiveOneGoBackToTheSystem) {
   // library check came before any header that defines __GLIBC__.)
   constexpr std::size_t kBlock = std::size_t{64} << 10, kBlocks = 2048;
   constexpr long kHeld = static_cast<long>(kBlock * kBlocks);
-  std::vector<std::vector<char>> blocks;
+  std::vector<std::vector<char> > blocks;
   blocks.reserve(kBlocks);
   for (std::size_t b = 0; b < kBlocks; ++b) blocks.emplace_back(kBlock, static_cast<char>(b));
   std::vector<char> live(kBlock, 1);
@@ -44,7 +43,8 @@ TEST(Memory, FreedBlocksUnderALiveOneGoBackToTheSystem) {
   const long freed = residentBytes();
   releaseFreedMemory();
   const long released = residentBytes();
-  EXPECT_GT(freed - released, kHeld / 2) << "resident " << freed << " bytes before, " << released << " after";
+  EXPECT_GT(freed - released, kHeld / 2)
+      << "resident " << freed << " bytes before, " << released << " after";
   EXPECT_EQ(live[kBlock - 1], 1);
 #endif
 }

@@ -4,16 +4,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "../shared_data.h"
 #include "luxplan/core/error.h"
 #include "test_files.h"
-#include "../shared_data.h"
 
 namespace luxplan::io {
 namespace {
 
-using ::testing::HasSubstr;
 using luxplan::testing::testDirectory;
 using luxplan::testing::writeFile;
+using ::testing::HasSubstr;
 
 const std::string kShared = LUXPLAN_SHARED_DATA_DIR;
 
@@ -142,7 +142,10 @@ TEST(ObjReader, MissingMtlAndDegenerateFacesAreWarnings) {
 // JSON file after it, as UTF-8.
 TEST(ObjReader, Windows1252NamesBecomeUtf8) {
   const auto dir = testDirectory();
-  const auto file = writeFile(dir / "latin.obj", "mtllib Stra\xdf" "e.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\ng K\xfc" "che\nf 1 2 3\n");
+  const auto file = writeFile(dir / "latin.obj",
+                              "mtllib Stra\xdf"
+                              "e.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\ng K\xfc"
+                              "che\nf 1 2 3\n");
   Diagnostics d;
   const Scene s = readObj(file, ObjOptions{}, d);
   ASSERT_EQ(s.elements().size(), 1u);

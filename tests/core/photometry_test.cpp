@@ -7,9 +7,9 @@
 #include <numbers>
 #include <vector>
 
+#include "../shared_data.h"
 #include "luxplan/core/error.h"
 #include "luxplan/photometry/formats.h"
-#include "../shared_data.h"
 
 namespace luxplan::photometry {
 namespace {
@@ -241,7 +241,8 @@ TEST(Formats, OneTableNamesEveryFormatAndItsExtensions) {
     readFile("luminaire.txt");
     FAIL() << "a .txt file was read";
   } catch (const luxplan::Error& e) {
-    EXPECT_STREQ(e.what(), "luminaire.txt: unknown photometry file type '.txt' (expected .ies or .ldt)");
+    EXPECT_STREQ(e.what(),
+                 "luminaire.txt: unknown photometry file type '.txt' (expected .ies or .ldt)");
   }
 }
 

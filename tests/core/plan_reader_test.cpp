@@ -240,7 +240,8 @@ TEST(PlanReader, UnitsScaleEveryLength) {
   EXPECT_NEAR(s.bounds().max().z(), 5.6, 1e-12);
   // The glare observers' eye height and the positions a room names, in the plan's unit too.
   p["storeys"][0]["rooms"][0]["eye_height"] = 1600;
-  p["storeys"][0]["rooms"][0]["glare_observers"] = json::array({{{"name", "Desk"}, {"at", {1000, 2500}}}});
+  p["storeys"][0]["rooms"][0]["glare_observers"] =
+      json::array({{{"name", "Desk"}, {"at", {1000, 2500}}}});
   const RoomCalculation c = load("mm-observers.plan.json", p).rooms[0].calculation;
   EXPECT_NEAR(c.eyeHeight.value(), 1.6, 1e-12);
   ASSERT_EQ(c.observers.size(), 1u);
@@ -318,7 +319,8 @@ TEST(PlanReader, UnknownKeyIsAWarning) {
 TEST(PlanReader, WindowCutsTheWallAndRevealAndGlazingCloseIt) {
   json window = {{"type", "window"}, {"room", "Room"}, {"at", {2.0, -0.15}},
                  {"width", 1.2},     {"sill", 0.9},    {"height", 1.3}};
-  const Scene s = load("window.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({window})));
+  const Scene s = load("window.plan.json",
+                       plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({window})));
   const double opening = 1.2 * 1.3;
   EXPECT_NEAR(areaWhere(s, [&](std::size_t t) { return kindOf(s, t) == "plan-wall"; }),
               14.0 * 2.6 - opening, 1e-12);
@@ -347,7 +349,8 @@ TEST(PlanReader, WindowCutsTheWallAndRevealAndGlazingCloseIt) {
 TEST(PlanReader, FrenchWindowReachesTheFloor) {
   json window = {{"type", "window"}, {"room", "Room"}, {"at", {2.0, 0.0}},
                  {"width", 1.8},     {"sill", 0.0},    {"height", 2.2}};
-  const Scene s = load("french.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({window})));
+  const Scene s = load("french.plan.json",
+                       plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({window})));
   EXPECT_NEAR(areaWhere(s, [&](std::size_t t) { return kindOf(s, t) == "plan-wall"; }),
               36.4 - 1.8 * 2.2, 1e-12);
   EXPECT_NEAR(areaWhere(s, [&](std::size_t t) { return kindOf(s, t) == "plan-floor"; }), 12.0,
@@ -412,8 +415,8 @@ TEST(PlanReader, FurnitureBoxHasFiveOutwardFaces) {
   json box = {{"type", "box"},      {"name", "Desk"},
               {"center", {2, 1.5}}, {"size", {1.6, 0.8, 0.75}},
               {"rotation_deg", 30}, {"elevation", 0.1}};
-  const Scene s =
-      load("box.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array(), json::array({box})));
+  const Scene s = load("box.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array(),
+                                             json::array({box})));
   const Vec3 centre(2, 1.5, 0.1 + 0.375);
   int faces = 0;
   for (std::size_t t = 0; t < s.triangleCount(); ++t) {
@@ -457,9 +460,11 @@ TEST(PlanReader, ObjFurnitureIsPlacedRotatedAndRoled) {
 // A bad OBJ a plan places is found from the plan: its pointer, then the OBJ's own line.
 TEST(PlanReaderErrors, BadFurnitureObjNamesThePlanKeyAndItsLine) {
   writeFile("broken.obj", "v 0 0 0\nv 1 0 0\nv 0 x 1\nf 1 2 3\n");
-  json chair = {{"type", "obj"}, {"name", "Chair"}, {"file", "broken.obj"}, {"position", {2, 1, 0}}};
+  json chair = {
+      {"type", "obj"}, {"name", "Chair"}, {"file", "broken.obj"}, {"position", {2, 1, 0}}};
   const json p = plan(json::array({room("Room", 0, 0, 4, 3)}), json::array(), json::array({chair}));
-  expectError("broken-furniture.plan.json", p, "/storeys/0/furniture/0/file", "broken.obj:3: expected a finite number");
+  expectError("broken-furniture.plan.json", p, "/storeys/0/furniture/0/file",
+              "broken.obj:3: expected a finite number");
 }
 
 TEST(PlanReaderErrors, SelfIntersectingPolygon) {
@@ -497,16 +502,18 @@ TEST(PlanReaderErrors, NaNNamesFileAndLine) {
 TEST(PlanReaderErrors, NumberBeyondADoubleNamesFileLineAndColumn) {
   for (const char* number : {"1e999", "-1e400"}) {
     SCOPED_TRACE(number);
-    const std::filesystem::path path =
-        writeFile("overflow.plan.json", std::string("{\n  \"format\": \"luxplan-plan\",\n  \"version\": 1,\n"
-                                                    "  \"defaults\": {\"room_height\": ") + number + "}\n}\n");
+    const std::filesystem::path path = writeFile(
+        "overflow.plan.json", std::string("{\n  \"format\": \"luxplan-plan\",\n  \"version\": 1,\n"
+                                          "  \"defaults\": {\"room_height\": ") +
+                                  number + "}\n}\n");
     Diagnostics d;
     try {
       readPlan(path, d);
       ADD_FAILURE() << "accepted";
     } catch (const Error& e) {
       EXPECT_EQ(e.line(), 4);
-      EXPECT_EQ(e.message(), std::string("column 31: number ") + number + " is out of range (larger than 1.8e308)");
+      EXPECT_EQ(e.message(), std::string("column 31: number ") + number +
+                                 " is out of range (larger than 1.8e308)");
     }
   }
 }
@@ -518,8 +525,9 @@ TEST(PlanReaderErrors, ImplausiblyLargeNumbers) {
   p["defaults"]["room_height"] = 1e300;
   expectError("tall.plan.json", p, "/defaults/room_height", "implausibly large");
   const std::filesystem::path path =
-      writeFile("digits.plan.json", "{\"format\": \"luxplan-plan\", \"version\": 1, \"defaults\": "
-                                    "{\"wall_thickness\": 123456789012345678901}}");
+      writeFile("digits.plan.json",
+                "{\"format\": \"luxplan-plan\", \"version\": 1, \"defaults\": "
+                "{\"wall_thickness\": 123456789012345678901}}");
   Diagnostics d;
   try {
     readPlan(path, d);
@@ -540,8 +548,8 @@ TEST(PlanReaderErrors, MoreRoomsThanAnyBuildingAreRefusedBeforeReading) {
 
 TEST(PlanReaderErrors, UnknownRoomInDoor) {
   json door = {{"type", "door"}, {"rooms", {"A", "Kitchen"}}, {"at", {4.06, 1.5}}};
-  expectError("unknown_room.plan.json", plan(twoRooms(), json::array({door})), "/storeys/0/openings/0/rooms/1",
-              "unknown room \"Kitchen\"");
+  expectError("unknown_room.plan.json", plan(twoRooms(), json::array({door})),
+              "/storeys/0/openings/0/rooms/1", "unknown room \"Kitchen\"");
 }
 
 TEST(PlanReaderErrors, ReflectanceOutOfRange) {
@@ -560,23 +568,26 @@ TEST(PlanReaderErrors, UnknownMaterial) {
 TEST(PlanReaderErrors, WindowOutsideItsWall) {
   // A 1.2 m window centred 3.8 m along a 4 m wall.
   json window = {{"type", "window"}, {"room", "Room"}, {"at", {3.8, -0.15}}, {"width", 1.2}};
-  expectError("window_outside.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({window})),
+  expectError("window_outside.plan.json",
+              plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({window})),
               "/storeys/0/openings/0", "does not lie within its wall");
   // Above the ceiling.
   json tall = {
       {"type", "window"}, {"room", "Room"}, {"at", {2, -0.15}}, {"sill", 1.5}, {"height", 1.5}};
-  expectError("window_tall.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({tall})),
+  expectError("window_tall.plan.json",
+              plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({tall})),
               "/storeys/0/openings/0", "above the ceiling");
   // Far from every wall.
   json lost = {{"type", "window"}, {"room", "Room"}, {"at", {2, 1.5}}};
-  expectError("window_lost.plan.json", plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({lost})),
+  expectError("window_lost.plan.json",
+              plan(json::array({room("Room", 0, 0, 4, 3)}), json::array({lost})),
               "/storeys/0/openings/0", "from the nearest wall");
 }
 
 TEST(PlanReaderErrors, WindowInAnInteriorWall) {
   json window = {{"type", "window"}, {"room", "A"}, {"at", {4.06, 1.5}}};
-  expectError("window_interior.plan.json", plan(twoRooms(), json::array({window})), "/storeys/0/openings/0",
-              "not in an exterior wall");
+  expectError("window_interior.plan.json", plan(twoRooms(), json::array({window})),
+              "/storeys/0/openings/0", "not in an exterior wall");
 }
 
 TEST(PlanReaderErrors, OverlappingOpenings) {
@@ -590,7 +601,8 @@ TEST(PlanReaderErrors, DoorWithoutFacingWalls) {
   // The rooms are 1 m apart: no wall between them is thin enough.
   json rooms = json::array({room("A", 0, 0, 4, 3), room("B", 5, 0, 8, 3)});
   json door = {{"type", "door"}, {"rooms", {"A", "B"}}, {"at", {4.5, 1.5}}};
-  expectError("no_wall.plan.json", plan(rooms, json::array({door})), "/storeys/0/openings/0", "faces a wall");
+  expectError("no_wall.plan.json", plan(rooms, json::array({door})), "/storeys/0/openings/0",
+              "faces a wall");
 }
 
 TEST(PlanReaderErrors, DuplicateAndOverlappingRooms) {

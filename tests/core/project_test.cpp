@@ -7,21 +7,21 @@
 #include <string>
 #include <vector>
 
+#include "../shared_data.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
-#include "luxplan/photometry/luminaire.h"
 #include "luxplan/io/luminaire_file.h"
+#include "luxplan/photometry/luminaire.h"
 #include "luxplan/photometry/photometry.h"
 #include "test_files.h"
-#include "../shared_data.h"
 
 namespace luxplan::io {
 namespace {
 
-using ::testing::HasSubstr;
 using luxplan::testing::readText;
 using luxplan::testing::testDirectory;
 using luxplan::testing::writeFile;
+using ::testing::HasSubstr;
 
 const char* kBoxObj =
     "v 0 0 0\nv 4 0 0\nv 4 3 0\nv 0 3 0\nv 0 0 2.5\nv 4 0 2.5\nv 4 3 2.5\nv 0 3 2.5\n"
@@ -84,9 +84,10 @@ TEST(Project, ProjectDeclaresRoomsLuminairesAndSettings) {
 
 TEST(Project, NaNInJsonNamesFileAndLine) {
   const auto dir = testDirectory();
-  const auto file = writeFile(dir / "lum.json",
-                              "{\"luminaires\": [\n  {\"id\": \"L1\",\n   \"position\": [1, NaN, 2],\n"
-                              "   \"photometry\": \"isotropic\", \"flux_lm\": 100}]}\n");
+  const auto file =
+      writeFile(dir / "lum.json",
+                "{\"luminaires\": [\n  {\"id\": \"L1\",\n   \"position\": [1, NaN, 2],\n"
+                "   \"photometry\": \"isotropic\", \"flux_lm\": 100}]}\n");
   Diagnostics d;
   try {
     readLuminaireFile(file, d);
@@ -100,7 +101,9 @@ TEST(Project, NaNInJsonNamesFileAndLine) {
 TEST(Project, LuminaireFileErrorsNameThePointer) {
   const auto dir = testDirectory();
   Diagnostics d;
-  const auto noFlux = writeFile(dir / "a.json", R"({"luminaires": [{"id": "L1", "position": [0,0,2], "photometry": "lambertian"}]})");
+  const auto noFlux = writeFile(
+      dir / "a.json",
+      R"({"luminaires": [{"id": "L1", "position": [0,0,2], "photometry": "lambertian"}]})");
   try {
     readLuminaireFile(noFlux, d);
     FAIL();
@@ -108,13 +111,17 @@ TEST(Project, LuminaireFileErrorsNameThePointer) {
     EXPECT_THAT(e.what(), HasSubstr("a.json: /luminaires/0"));
     EXPECT_THAT(e.what(), HasSubstr("flux_lm"));
   }
-  const auto badPos = writeFile(dir / "b.json", R"({"luminaires": [{"id": "L1", "position": [0,2], "photometry": "isotropic", "flux_lm": 5}]})");
+  const auto badPos = writeFile(
+      dir / "b.json",
+      R"({"luminaires": [{"id": "L1", "position": [0,2], "photometry": "isotropic", "flux_lm": 5}]})");
   EXPECT_THROW(readLuminaireFile(badPos, d), Error);
   const auto dup = writeFile(dir / "c.json", R"({"luminaires": [
     {"id": "L1", "position": [0,0,2], "photometry": "isotropic", "flux_lm": 5},
     {"id": "L1", "position": [1,0,2], "photometry": "isotropic", "flux_lm": 5}]})");
   EXPECT_THROW(readLuminaireFile(dup, d), Error);
-  const auto missing = writeFile(dir / "d.json", R"({"luminaires": [{"id": "L1", "position": [0,0,2], "photometry": "nowhere.ies"}]})");
+  const auto missing = writeFile(
+      dir / "d.json",
+      R"({"luminaires": [{"id": "L1", "position": [0,0,2], "photometry": "nowhere.ies"}]})");
   EXPECT_THROW(readLuminaireFile(missing, d), Error);
 }
 
@@ -141,21 +148,22 @@ TEST(Project, LuminaireFileRefusesImplausibleValues) {
     const char* words;
   };
   for (const Case& c : std::vector<Case>{
-           {R"("position": [1e20, 0, 2], "photometry": "isotropic", "flux_lm": 5)", "/luminaires/0/position/0",
-            "implausibly large"},
-           {R"("position": [2e6, 0, 2], "photometry": "isotropic", "flux_lm": 5)", "/luminaires/0/position",
-            "more than 1e+06 m from the origin"},
-           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 1e300)", "/luminaires/0/flux_lm",
-            "implausibly large"},
-           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 2e8)", "/luminaires/0/flux_lm",
-            "at most 1e+08 lm"},
-           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 5, "power_w": 2e6)", "/luminaires/0/power_w",
-            "0..1e+06 W"},
-           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 5, "ra": 120)", "/luminaires/0/ra",
-            "within 0..100"},
+           {R"("position": [1e20, 0, 2], "photometry": "isotropic", "flux_lm": 5)",
+            "/luminaires/0/position/0", "implausibly large"},
+           {R"("position": [2e6, 0, 2], "photometry": "isotropic", "flux_lm": 5)",
+            "/luminaires/0/position", "more than 1e+06 m from the origin"},
+           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 1e300)",
+            "/luminaires/0/flux_lm", "implausibly large"},
+           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 2e8)",
+            "/luminaires/0/flux_lm", "at most 1e+08 lm"},
+           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 5, "power_w": 2e6)",
+            "/luminaires/0/power_w", "0..1e+06 W"},
+           {R"("position": [0, 0, 2], "photometry": "isotropic", "flux_lm": 5, "ra": 120)",
+            "/luminaires/0/ra", "within 0..100"},
        }) {
     SCOPED_TRACE(c.entry);
-    const auto file = writeFile(dir / "l.json", std::string(R"({"luminaires": [{"id": "L1", )") + c.entry + "}]}");
+    const auto file = writeFile(dir / "l.json",
+                                std::string(R"({"luminaires": [{"id": "L1", )") + c.entry + "}]}");
     try {
       readLuminaireFile(file, d);
       ADD_FAILURE() << "accepted";
@@ -172,20 +180,25 @@ TEST(Project, LuminaireFileRefusesImplausibleValues) {
 TEST(Project, ErrorsOfReferencedFilesNameTheJsonKey) {
   const auto dir = testDirectory();
   Diagnostics d;
-  writeFile(dir / "bad.ies", "IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 2 1 1 2 0 0 0\n1 1 10\n0 180\n0\n5\n");
+  writeFile(dir / "bad.ies",
+            "IESNA:LM-63-2002\nTILT=NONE\n1 1000 1 2 1 1 2 0 0 0\n1 1 10\n0 180\n0\n5\n");
   struct Case {
     std::string photometry;
     std::string words;
   };
   for (const Case& c : std::vector<Case>{
-           {"lamp.txt", "in the file it names: " + (dir / "lamp.txt").string() + ": unknown photometry file type '.txt'"},
-           {"nowhere.ies", "in the file it names: " + (dir / "nowhere.ies").string() + ": no such file"},
-           {"bad.ies", "in the file it names: " + (dir / "bad.ies").string() + ":7: expected 2 candela values, found 1"},
+           {"lamp.txt", "in the file it names: " + (dir / "lamp.txt").string() +
+                            ": unknown photometry file type '.txt'"},
+           {"nowhere.ies",
+            "in the file it names: " + (dir / "nowhere.ies").string() + ": no such file"},
+           {"bad.ies", "in the file it names: " + (dir / "bad.ies").string() +
+                           ":7: expected 2 candela values, found 1"},
            {std::string("x\0.ies", 6), "file name contains a NUL character"},
            {"", "file name is empty"},
        }) {
     SCOPED_TRACE(c.photometry);
-    nlohmann::json doc = {{"luminaires", {{{"id", "L1"}, {"position", {0, 0, 2}}, {"photometry", c.photometry}}}}};
+    nlohmann::json doc = {
+        {"luminaires", {{{"id", "L1"}, {"position", {0, 0, 2}}, {"photometry", c.photometry}}}}};
     const auto file = writeFile(dir / "l.json", doc.dump());
     try {
       readLuminaireFile(file, d);
@@ -220,18 +233,21 @@ TEST(Project, ModelsLargerThanABuildingAreRefused) {
     const char* words;
   };
   const std::string box = kBoxObj;
-  for (const Case& c : std::vector<Case>{
-           {"far.obj", "v 4000 0 0\n" + box, "the model is 4000 × 2 × 3 m (at most 2000 m along any axis)"},
-           {"huge.obj", "v 1e20 0 0\n" + box, "the model reaches 1e+20 m from the origin (at most 1e+06 m)"},
-           {"wide.plan.json",
-            R"({"format": "luxplan-plan", "version": 1, "storeys": [{"name": "G", "elevation": 0, "height": 3,
+  for (
+      const Case& c : std::vector<Case>{
+          {"far.obj", "v 4000 0 0\n" + box,
+           "the model is 4000 × 2 × 3 m (at most 2000 m along any axis)"},
+          {"huge.obj", "v 1e20 0 0\n" + box,
+           "the model reaches 1e+20 m from the origin (at most 1e+06 m)"},
+          {"wide.plan.json",
+           R"({"format": "luxplan-plan", "version": 1, "storeys": [{"name": "G", "elevation": 0, "height": 3,
                 "rooms": [{"name": "R", "polygon": [[0, 0], [100000, 0], [100000, 100000], [0, 100000]]}]}]})",
-            "the model is 100000 × 100000 × 3 m"},
-           {"hall.plan.json",
-            R"({"format": "luxplan-plan", "version": 1, "storeys": [{"name": "G", "elevation": 0, "height": 3,
+           "the model is 100000 × 100000 × 3 m"},
+          {"hall.plan.json",
+           R"({"format": "luxplan-plan", "version": 1, "storeys": [{"name": "G", "elevation": 0, "height": 3,
                 "rooms": [{"name": "R", "polygon": [[0, 0], [1500, 0], [1500, 1500], [0, 1500]]}]}]})",
-            "the model's surfaces measure 4.52e+06 m² (at most 1e+06 m²)"},
-       }) {
+           "the model's surfaces measure 4.52e+06 m² (at most 1e+06 m²)"},
+      }) {
     SCOPED_TRACE(c.name);
     const auto file = writeFile(dir / c.name, c.text);
     try {
@@ -256,12 +272,13 @@ TEST(Project, DefaultLuminaireIsTheShippedExamp1) {
   Diagnostics d;
   const auto lums = readLuminaireFile(file, d);
   ASSERT_EQ(lums.size(), 2u);
-  const photometry::Photometry shipped =
-      photometry::readIes(std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data" / "photometry" / "examp1.ies");
+  const photometry::Photometry shipped = photometry::readIes(
+      std::filesystem::path(LUXPLAN_SOURCE_DIR) / "data" / "photometry" / "examp1.ies");
   EXPECT_DOUBLE_EQ(lums[0].photometry->flux(), shipped.flux());
   EXPECT_NEAR(shipped.flux(), 5296.7, 0.05);  // as `luxplan luminaire` prints it
   for (double gamma : {0.0, 35.0, 90.0, 150.0})
-    EXPECT_DOUBLE_EQ(lums[0].photometry->intensity(30.0, gamma), shipped.intensity(30.0, gamma)) << gamma;
+    EXPECT_DOUBLE_EQ(lums[0].photometry->intensity(30.0, gamma), shipped.intensity(30.0, gamma))
+        << gamma;
   EXPECT_DOUBLE_EQ(lums[0].powerW, 63.7);
   EXPECT_NEAR(lums[1].photometry->flux(), 2648.35, 1e-9);
   EXPECT_EQ(lums[0].photometrySource, "default");
@@ -272,10 +289,13 @@ TEST(Project, DefaultLuminaireIsTheShippedExamp1) {
 TEST(Project, MeasuredPhotometryIsRescaledAndUnknownKeysWarn) {
   LUXPLAN_SKIP_WITHOUT_SHARED_DATA();
   const auto dir = testDirectory();
-  const auto file = writeFile(dir / "lum.json", std::string(R"({"luminaires": [
-    {"id": "D1", "position": [0,0,2.6], "photometry": ")") + LUXPLAN_SHARED_DATA_DIR +
-                                                   R"(/ldt/sample_05.ldt", "flux_lm": 2000, "colour": "red"},
-    {"id": "D2", "position": [1,0,2.6], "photometry": ")" + LUXPLAN_SHARED_DATA_DIR + R"(/ldt/sample_05.ldt"}]})");
+  const auto file =
+      writeFile(dir / "lum.json", std::string(R"({"luminaires": [
+    {"id": "D1", "position": [0,0,2.6], "photometry": ")") +
+                                      LUXPLAN_SHARED_DATA_DIR +
+                                      R"(/ldt/sample_05.ldt", "flux_lm": 2000, "colour": "red"},
+    {"id": "D2", "position": [1,0,2.6], "photometry": ")" +
+                                      LUXPLAN_SHARED_DATA_DIR + R"(/ldt/sample_05.ldt"}]})");
   Diagnostics d;
   const auto lums = readLuminaireFile(file, d);
   ASSERT_EQ(lums.size(), 2u);
@@ -306,16 +326,18 @@ TEST(Project, GlareObserverSettingsAndTheirErrors) {
   const auto dir = testDirectory();
   writeFile(dir / "box.obj", kBoxObj);
   auto project = [&](const std::string& room, const std::string& glare) {
-    return writeFile(dir / "glare.luxplan.json",
-                     R"({"geometry": {"file": "box.obj", "up": "z"}, "rooms": [{"name": "Hall", "polygon": )"
-                     R"([[0,0],[4,0],[4,3],[0,3]], "floor_z": 0, "height": 2.5)" +
-                         room + R"(}], "settings": {"glare": )" + glare + "}}");
+    return writeFile(
+        dir / "glare.luxplan.json",
+        R"({"geometry": {"file": "box.obj", "up": "z"}, "rooms": [{"name": "Hall", "polygon": )"
+        R"([[0,0],[4,0],[4,3],[0,3]], "floor_z": 0, "height": 2.5)" +
+            room + R"(}], "settings": {"glare": )" + glare + "}}");
   };
   Diagnostics d;
   const Project p = loadProject(
-      project(R"(, "eye_height": 1.6, "glare_observers": [{"name": "Reception desk", "at": [1, 2], "view_deg": 180},)"
-              R"( {"name": "Door", "at": [3.5, 0.5]}])",
-              R"({"eye_height": 1.1, "spacing": 1.5, "view_step_deg": 15})"),
+      project(
+          R"(, "eye_height": 1.6, "glare_observers": [{"name": "Reception desk", "at": [1, 2], "view_deg": 180},)"
+          R"( {"name": "Door", "at": [3.5, 0.5]}])",
+          R"({"eye_height": 1.1, "spacing": 1.5, "view_step_deg": 15})"),
       LoadOptions{}, d);
   EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
   EXPECT_DOUBLE_EQ(p.settings.glare.eyeHeight, 1.1);
@@ -337,11 +359,14 @@ TEST(Project, GlareObserverSettingsAndTheirErrors) {
     }
     return std::string("no error");
   };
-  EXPECT_THAT(error("", R"({"view_step_deg": 40})"), HasSubstr("glare.luxplan.json: /settings/glare/view_step_deg"));
-  EXPECT_THAT(error(R"(, "eye_height": 2.5)", "{}"), HasSubstr("/rooms/0/eye_height: the eye height must lie"));
+  EXPECT_THAT(error("", R"({"view_step_deg": 40})"),
+              HasSubstr("glare.luxplan.json: /settings/glare/view_step_deg"));
+  EXPECT_THAT(error(R"(, "eye_height": 2.5)", "{}"),
+              HasSubstr("/rooms/0/eye_height: the eye height must lie"));
   EXPECT_THAT(error(R"(, "glare_observers": [{"name": "Out", "at": [5, 1]}])", "{}"),
               HasSubstr("/rooms/0/glare_observers/0/at: (5, 1) m is not inside room \"Hall\""));
-  EXPECT_THAT(error(R"(, "glare_observers": [{"at": [1, 1]}])", "{}"), HasSubstr("/rooms/0/glare_observers/0"));
+  EXPECT_THAT(error(R"(, "glare_observers": [{"at": [1, 1]}])", "{}"),
+              HasSubstr("/rooms/0/glare_observers/0"));
 }
 
 TEST(AtomicOutputs, NothingIsWrittenUnlessCommitted) {

@@ -69,7 +69,8 @@ TEST(Statistics, MaintainedValuesUniformityAndVerdict) {
 // "unknown", which is shown and does not pass silently, but does not fail the room either.
 TEST(Statistics, ColourRenderingPassesFailsOrIsUnknown) {
   Scene scene = officeScene();  // Ra ≥ 80
-  auto photometry = std::make_shared<const photometry::Photometry>(photometry::Photometry::isotropic(1000));
+  auto photometry =
+      std::make_shared<const photometry::Photometry>(photometry::Photometry::isotropic(1000));
   auto luminaire = [&](double x, std::optional<double> ra) {
     Luminaire l;
     l.id = "L" + std::to_string(scene.luminaires.size());
@@ -119,11 +120,13 @@ TEST(Statistics, FailuresNameEachRequirementWithItsValues) {
   Scene scene = officeScene();  // 500 lx, U0 0.6, Ra 80, UGR_L 19
   Settings settings;
   settings.maintenanceFactor = 0.8;
-  RoomResult r = evaluateRoom(scene, fourPoints(), std::vector<double>{700, 650, 600, 450}, settings);
+  RoomResult r =
+      evaluateRoom(scene, fourPoints(), std::vector<double>{700, 650, 600, 450}, settings);
   EXPECT_EQ(failures(r), (std::vector<std::string>{"Em 480 of 500 lx"}));
   EXPECT_TRUE(failsOnLight(r));
   settings.maintenanceFactor = 1.0;
-  r = evaluateRoom(scene, fourPoints(), std::vector<double>{700, 650, 600, 250}, settings);  // U0 0.45
+  r = evaluateRoom(scene, fourPoints(), std::vector<double>{700, 650, 600, 250},
+                   settings);                                             // U0 0.45
   EXPECT_EQ(failures(r), (std::vector<std::string>{"U0 0.45 of 0.60"}));  // Em 550 lx passes
   r = evaluateRoom(scene, fourPoints(), std::vector<double>{700, 650, 600, 450}, settings);
   EXPECT_TRUE(failures(r).empty());

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The glare rating: CIE 117's formula and position index, luminous areas, and CIE 190's UGR
 // table against the tables DIALux and Relux print for the same file.
+#include "luxplan/photometry/ugr.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,7 +15,6 @@
 
 #include "luxplan/core/error.h"
 #include "luxplan/photometry/photometry.h"
-#include "luxplan/photometry/ugr.h"
 #include "test_files.h"
 
 namespace luxplan::photometry {
@@ -22,7 +23,7 @@ namespace {
 const std::string kData = std::string(LUXPLAN_SOURCE_DIR) + "/data/photometry/";
 
 TEST(GuthPositionIndex, TableNodesExactly) {
-  EXPECT_DOUBLE_EQ(*guthPositionIndex(0.0, 0.0), 1.00);   // on the line of sight, at eye level
+  EXPECT_DOUBLE_EQ(*guthPositionIndex(0.0, 0.0), 1.00);  // on the line of sight, at eye level
   EXPECT_DOUBLE_EQ(*guthPositionIndex(1.0, 1.0), 7.00);
   EXPECT_DOUBLE_EQ(*guthPositionIndex(0.5, 2.0), 5.80);
   EXPECT_DOUBLE_EQ(*guthPositionIndex(0.3, 0.3), 1.97);   // 0.3 / 0.1 is 2.9999…: still the node
@@ -38,10 +39,10 @@ TEST(GuthPositionIndex, BilinearBetweenNodes) {
 }
 
 TEST(GuthPositionIndex, OutsideTheTableOrNextToAnEmptyCellIsLeftOut) {
-  EXPECT_FALSE(guthPositionIndex(0.5, 3.01));   // far to the side
-  EXPECT_FALSE(guthPositionIndex(1.95, 1.0));   // nearly overhead
-  EXPECT_FALSE(guthPositionIndex(1.8, 0.0));    // a cell the table leaves empty
-  EXPECT_FALSE(guthPositionIndex(1.75, 0.1));   // between 1.7 and an empty 1.8
+  EXPECT_FALSE(guthPositionIndex(0.5, 3.01));  // far to the side
+  EXPECT_FALSE(guthPositionIndex(1.95, 1.0));  // nearly overhead
+  EXPECT_FALSE(guthPositionIndex(1.8, 0.0));   // a cell the table leaves empty
+  EXPECT_FALSE(guthPositionIndex(1.75, 0.1));  // between 1.7 and an empty 1.8
   EXPECT_FALSE(guthPositionIndex(-0.1, 0.0));
   EXPECT_FALSE(guthPositionIndex(std::nan(""), 0.0));
 }
@@ -54,7 +55,8 @@ TEST(UnifiedGlareRating, OneLuminaireClosedForm) {
   const double luminance = intensity / area, omega = area / (distance * distance);
   const double expected = 8 * std::log10(0.25 / lb * luminance * luminance * omega / (p * p));
   EXPECT_NEAR(unifiedGlareRating(ugrTerm(intensity, area, distance, p), lb), expected, 1e-12);
-  EXPECT_NEAR(expected, 8 * std::log10(0.25 / 25 * 2000.0 * 2000 / (0.36 * 3.5 * 3.5 * 2.91 * 2.91)), 1e-12);
+  EXPECT_NEAR(expected,
+              8 * std::log10(0.25 / 25 * 2000.0 * 2000 / (0.36 * 3.5 * 3.5 * 2.91 * 2.91)), 1e-12);
   EXPECT_NEAR(ugrFluxCorrection(2000, 1000), 8 * std::log10(2.0), 1e-15);
 }
 
@@ -65,8 +67,8 @@ TEST(LuminousArea, ProjectedAreasOfTheShapes) {
   EXPECT_EQ(box.shape, LuminousArea::Shape::Box);
   EXPECT_DOUBLE_EQ(box.sizeX, 0.6);  // EULUMDAT's width lies along C0
   EXPECT_NEAR(box.projectedArea(0, 0), 0.18, 1e-15);
-  EXPECT_NEAR(box.projectedArea(0, 90), 0.3 * 0.1, 1e-15);         // the side, face on
-  EXPECT_NEAR(box.projectedArea(180, 90), 0.0, 1e-15);             // its back has no height
+  EXPECT_NEAR(box.projectedArea(0, 90), 0.3 * 0.1, 1e-15);  // the side, face on
+  EXPECT_NEAR(box.projectedArea(180, 90), 0.0, 1e-15);      // its back has no height
   EXPECT_NEAR(box.projectedArea(0, 60), 0.18 * 0.5 + 0.03 * std::sin(pi / 3), 1e-15);
   // IES: length along 0–180.
   const LuminousArea ies = LuminousArea::fromIes(0.3, 0.6, 0);
@@ -132,8 +134,8 @@ Differences compare(const UgrTable& table, const std::string& reference, double 
       // "<10" matches any value below 10.
       const double d = theirs.below10 && ours < theirs.value ? 0.0 : std::abs(ours - theirs.value);
       differences.push_back(d);
-      EXPECT_LE(d, tolerance) << reference << " row " << r << " column " << c << ": " << ours << " vs "
-                              << theirs.value;
+      EXPECT_LE(d, tolerance) << reference << " row " << r << " column " << c << ": " << ours
+                              << " vs " << theirs.value;
     }
   }
   std::sort(differences.begin(), differences.end());
@@ -154,9 +156,11 @@ TEST(UgrTable, Sample01MatchesDialuxAndRelux) {
   const Differences dialux = compare(table, kData + "reference/ugr_table_01_Dialux.csv", 0.9);
   EXPECT_LE(relux.median, 0.12);
   EXPECT_LE(dialux.median, 0.35);
-  std::printf("UGR table of sample_01.ldt: vs Relux median %.2f max %.2f, vs DIALux median %.2f max %.2f\n",
-              relux.median, relux.max, dialux.median, dialux.max);
-  std::printf("4H×8H 70/50/20: crosswise %.1f endwise %.1f\n", table.referenceCrosswise(), table.referenceEndwise());
+  std::printf(
+      "UGR table of sample_01.ldt: vs Relux median %.2f max %.2f, vs DIALux median %.2f max %.2f\n",
+      relux.median, relux.max, dialux.median, dialux.max);
+  std::printf("4H×8H 70/50/20: crosswise %.1f endwise %.1f\n", table.referenceCrosswise(),
+              table.referenceEndwise());
 }
 
 // L² grows with Φ², L_b with Φ: the table of a luminaire with twice the lamps is 8 log10 2 higher
@@ -168,8 +172,10 @@ TEST(UgrTable, FluxCorrectionIsExact) {
   EXPECT_DOUBLE_EQ(two.fluxLm, 2 * one.fluxLm);
   for (int r = 0; r < UgrTable::kRooms; ++r)
     for (int s = 0; s < UgrTable::kReflectanceSets; ++s) {
-      EXPECT_NEAR(two.crosswise[r][s] - one.crosswise[r][s], ugrFluxCorrection(two.fluxLm, one.fluxLm), 1e-9);
-      EXPECT_NEAR(two.endwise[r][s] - one.endwise[r][s], ugrFluxCorrection(two.fluxLm, one.fluxLm), 1e-9);
+      EXPECT_NEAR(two.crosswise[r][s] - one.crosswise[r][s],
+                  ugrFluxCorrection(two.fluxLm, one.fluxLm), 1e-9);
+      EXPECT_NEAR(two.endwise[r][s] - one.endwise[r][s], ugrFluxCorrection(two.fluxLm, one.fluxLm),
+                  1e-9);
     }
 }
 
@@ -201,7 +207,8 @@ TEST(UgrTable, FilesItDoesNotApplyToAreRefusedByName) {
     EXPECT_NE(e.message().find("does not apply"), std::string::npos) << e.what();
   }
   // A point opening (IES 0 0 0): no luminance to rate.
-  const Photometry point(c, gamma, std::vector<std::vector<double>>(2, std::vector<double>{100, 100, 0, 0}),
+  const Photometry point(c, gamma,
+                         std::vector<std::vector<double>>(2, std::vector<double>{100, 100, 0, 0}),
                          Symmetry::Axial, Metadata{});
   try {
     (void)ugrTable(point, "point.ies");

@@ -10,10 +10,15 @@ namespace {
 
 class FuzzReplay : public ::testing::TestWithParam<Target> {};
 
-TEST_P(FuzzReplay, SavedInputsReturnNormally) { replaySavedInputs(GetParam().name, GetParam().entry); }
+TEST_P(FuzzReplay, SavedInputsReturnNormally) {
+  replaySavedInputs(GetParam().name, GetParam().entry);
+}
 
-INSTANTIATE_TEST_SUITE_P(Core, FuzzReplay, ::testing::ValuesIn(coreTargets().begin(), coreTargets().end()),
-                         [](const ::testing::TestParamInfo<Target>& param) { return std::string(param.param.name); });
+INSTANTIATE_TEST_SUITE_P(Core, FuzzReplay,
+                         ::testing::ValuesIn(coreTargets().begin(), coreTargets().end()),
+                         [](const ::testing::TestParamInfo<Target>& param) {
+                           return std::string(param.param.name);
+                         });
 
 }  // namespace
 }  // namespace luxplan::fuzz

@@ -4,10 +4,9 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "ifc/step.h"
 #include "luxplan/core/diagnostics.h"
@@ -71,8 +70,9 @@ int fuzzObj(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes = bytesOf(data, size);
   const std::size_t split = bytes.find(kMtlSeparator);
   const auto path = writeScratch("fuzz.obj", bytes.substr(0, split));
-  writeScratch("fuzz.mtl", split == std::string_view::npos ? std::string_view()
-                                                           : bytes.substr(split + kMtlSeparator.size()));
+  writeScratch("fuzz.mtl", split == std::string_view::npos
+                               ? std::string_view()
+                               : bytes.substr(split + kMtlSeparator.size()));
   return guarded([&] {
     Diagnostics diagnostics;
     (void)io::readObj(path, io::ObjOptions{}, diagnostics);

@@ -40,7 +40,8 @@ inline void replaySavedInputs(const std::string& target, Entry entry) {
   for (const std::filesystem::path& file : files) {
     SCOPED_TRACE(file.string());
     std::ifstream in(file, std::ios::binary);
-    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::vector<char> bytes((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
     EXPECT_NO_THROW(entry(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
   }
 }

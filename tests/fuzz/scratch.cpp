@@ -20,7 +20,8 @@ struct ScratchRoot {
     std::error_code error;
     std::filesystem::create_directories(model, error);
     if (error) {
-      std::fprintf(stderr, "fuzz harness: cannot create %s: %s\n", model.c_str(), error.message().c_str());
+      std::fprintf(stderr, "fuzz harness: cannot create %s: %s\n", model.c_str(),
+                   error.message().c_str());
       std::abort();
     }
   }

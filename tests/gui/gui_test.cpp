@@ -21,11 +21,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "../shared_data.h"
 #include "luminaires_panel.h"
 #include "main_window.h"
 #include "rooms_panel.h"
 #include "scene_view.h"
-#include "../shared_data.h"
 
 namespace {
 

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 #include <vector>
+
 #include "../check_failure.h"
 
 namespace luxplan::optimize {
@@ -224,7 +225,13 @@ TEST(CoverageIndex, ZeroResidualGivesNothing) {
   Eigen::MatrixXf bad = op.columns;
   bad(0, 0) = INFINITY;
   EXPECT_DEATH(CoverageIndex(bad, kExact), kCheckFailed);
-  EXPECT_DEATH(CoverageIndex(op.columns, [] { IndexSettings noTrees = flannSettings(false, 128); noTrees.trees = 0; return noTrees; }()), kCheckFailed);
+  EXPECT_DEATH(CoverageIndex(op.columns,
+                             [] {
+                               IndexSettings noTrees = flannSettings(false, 128);
+                               noTrees.trees = 0;
+                               return noTrees;
+                             }()),
+               kCheckFailed);
 }
 
 TEST(CoverageIndexFlann, RecallOnOperatorLikeData) {
@@ -283,7 +290,6 @@ TEST(CoverageIndex, ParallelQueriesMatchSequential) {
   }
 }
 
-
 // The hierarchical k-means tree (the default FLANN index): reproducible for a seed, and its
 // recall on operator-like data measured against exact search.
 TEST(CoverageKMeans, IsReproducibleAndRecallsTheNearest) {
@@ -294,8 +300,10 @@ TEST(CoverageKMeans, IsReproducibleAndRecallsTheNearest) {
   const CoverageIndex b(op.columns, flannSettings(true, 128));
   for (const Eigen::VectorXf& q : queries) EXPECT_EQ(a.nearest(q, 10), b.nearest(q, 10));
   const double recall128 = recallAt(a, exact, queries, 10);
-  const double recall512 = recallAt(CoverageIndex(op.columns, flannSettings(true, 512)), exact, queries, 10);
-  std::cout << "  k-means tree recall@10: " << recall128 << " at 128 checks, " << recall512 << " at 512\n";
+  const double recall512 =
+      recallAt(CoverageIndex(op.columns, flannSettings(true, 512)), exact, queries, 10);
+  std::cout << "  k-means tree recall@10: " << recall128 << " at 128 checks, " << recall512
+            << " at 512\n";
   EXPECT_GT(recall512, recall128);
   EXPECT_GT(recall128, 0.95);  // measured 0.989 (the k-d trees: 0.28)
 }
@@ -313,10 +321,13 @@ TEST(CoverageKMeans, IndicesBuiltOnSeveralThreadsMatchOneBuiltAlone) {
     std::vector<std::unique_ptr<CoverageIndex>> built(4);
     std::vector<std::thread> threads;
     for (std::size_t t = 0; t < built.size(); ++t)
-      threads.emplace_back([&, t] { built[t] = std::make_unique<CoverageIndex>(op.columns, flannSettings(true, 32)); });
+      threads.emplace_back([&, t] {
+        built[t] = std::make_unique<CoverageIndex>(op.columns, flannSettings(true, 32));
+      });
     for (std::thread& t : threads) t.join();
     for (const auto& index : built)
-      for (std::size_t i = 0; i < queries.size(); ++i) ASSERT_EQ(index->nearest(queries[i], 10), expected[i]) << i;
+      for (std::size_t i = 0; i < queries.size(); ++i)
+        ASSERT_EQ(index->nearest(queries[i], 10), expected[i]) << i;
   }
 }
 

@@ -12,12 +12,12 @@
 #include <iostream>
 #include <memory>
 
+#include "../check_failure.h"
+#include "../transport/scene_builders.h"
 #include "luxplan/core/error.h"
 #include "luxplan/core/setting.h"
 #include "luxplan/io/plan_reader.h"
 #include "luxplan/photometry/photometry.h"
-#include "../transport/scene_builders.h"
-#include "../check_failure.h"
 
 namespace luxplan::optimize {
 namespace {
@@ -40,7 +40,8 @@ class DesignScene : public ::testing::Test {
     s_caster = std::make_unique<transport::RayCaster>(*s_scene);
     transport::RadiositySettings rs;
     rs.patchSize = 0.5;
-    s_model = std::make_unique<transport::RadiosityModel>(*s_scene, *s_caster, rs, Progress::none());
+    s_model =
+        std::make_unique<transport::RadiosityModel>(*s_scene, *s_caster, rs, Progress::none());
     std::vector<GatherPoint> samples;
     for (std::int32_t r = 0; r < 2; ++r) {
       const double x0 = r == 0 ? 0.25 : 4.37;
@@ -54,10 +55,11 @@ class DesignScene : public ::testing::Test {
     cs.spacing = 0.4;
     CandidateSet candidates = transport::makeCandidates(*s_scene, *s_caster, cs, Progress::none());
     transport::CandidateLuminaire luminaire;
-    luminaire.photometry = std::make_shared<const photometry::Photometry>(
-        photometry::readFile(std::filesystem::path(LUXPLAN_SHARED_DATA_DIR) / "ldt" / "sample_05.ldt"));
-    s_op = std::make_unique<transport::TransportOperator>(*s_model, samples, std::move(candidates), luminaire,
-                                                          transport::OperatorSettings{}, Progress::none());
+    luminaire.photometry = std::make_shared<const photometry::Photometry>(photometry::readFile(
+        std::filesystem::path(LUXPLAN_SHARED_DATA_DIR) / "ldt" / "sample_05.ldt"));
+    s_op = std::make_unique<transport::TransportOperator>(*s_model, samples, std::move(candidates),
+                                                          luminaire, transport::OperatorSettings{},
+                                                          Progress::none());
   }
   static void TearDownTestSuite() {
     s_op.reset();
@@ -70,7 +72,8 @@ class DesignScene : public ::testing::Test {
   static Goal goalOf(const std::vector<std::uint32_t>& cells, const std::vector<double>& scale) {
     Goal goal;
     goal.target = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s_op->samples().size()));
-    for (std::size_t j = 0; j < cells.size(); ++j) goal.target += scale[j] * s_op->matrix().denseColumn(cells[j]);
+    for (std::size_t j = 0; j < cells.size(); ++j)
+      goal.target += scale[j] * s_op->matrix().denseColumn(cells[j]);
     goal.weight = Eigen::VectorXd::Constant(goal.target.size(), 0.25);
     return goal;
   }
@@ -78,7 +81,8 @@ class DesignScene : public ::testing::Test {
   // The goal of three candidates: one in the archive (lit only by itself), two in the office.
   static std::vector<std::uint32_t> threeLights() {
     const std::size_t n = s_op->candidates().size();
-    return {static_cast<std::uint32_t>(n / 5), static_cast<std::uint32_t>(n / 3), static_cast<std::uint32_t>(n - 4)};
+    return {static_cast<std::uint32_t>(n / 5), static_cast<std::uint32_t>(n / 3),
+            static_cast<std::uint32_t>(n - 4)};
   }
   static Goal threeLightGoal() { return goalOf(threeLights(), {1.0, 0.6, 1.5}); }
 
@@ -120,17 +124,19 @@ TEST_F(DesignScene, CoverageAnnealingRecoversAnAchievableGoal) {
   settings.iterations = 400;
   settings.refine = false;
   const DesignResult result = design(*s_op, goal, settings, Progress::none());
-  std::cout << "  " << n << " candidates: coarse error " << result.coarseError << ", accepted " << result.acceptedMoves
-            << " moves\n";
+  std::cout << "  " << n << " candidates: coarse error " << result.coarseError << ", accepted "
+            << result.acceptedMoves << " moves\n";
   // The goal lies in the span of three columns: the global minimum is 0 (float storage aside).
   EXPECT_LT(result.coarseError, 1e-3);
   EXPECT_EQ(result.curve.size(), 400u);
-  for (std::size_t i = 1; i < result.curve.size(); ++i) EXPECT_LE(result.curve[i], result.curve[i - 1]);
+  for (std::size_t i = 1; i < result.curve.size(); ++i)
+    EXPECT_LE(result.curve[i], result.curve[i - 1]);
 }
 
 TEST_F(DesignScene, RefinementNeverMakesADesignWorse) {
   const std::size_t n = s_op->candidates().size();
-  const Goal goal = goalOf({static_cast<std::uint32_t>(n / 4), static_cast<std::uint32_t>(n - 10)}, {1.0, 1.0});
+  const Goal goal =
+      goalOf({static_cast<std::uint32_t>(n / 4), static_cast<std::uint32_t>(n - 10)}, {1.0, 1.0});
   DesignSettings settings;
   settings.lights = 2;
   settings.iterations = 30;  // a rough coarse design leaves room for refinement
@@ -165,12 +171,14 @@ TEST_F(DesignScene, BaselinesRunOnTheSameOperator) {
   EXPECT_EQ(std::count(uniform.rooms.begin(), uniform.rooms.end(), 1), 1);
   settings.method = Method::RandomSA;
   const DesignResult random = design(*s_op, goal, settings, Progress::none());
-  std::cout << "  uniform array error " << uniform.error << ", random-mutation annealing " << random.coarseError << "\n";
+  std::cout << "  uniform array error " << uniform.error << ", random-mutation annealing "
+            << random.coarseError << "\n";
   EXPECT_GT(uniform.error, 0.01);  // three fixed array positions cannot match three free ones
   EXPECT_TRUE(std::isfinite(random.coarseError));
   settings.method = Method::Lin2013;
   const DesignResult lin = design(*s_op, goal, settings, Progress::none());
-  std::cout << "  Lin et al. 2013 coarse-to-fine NNLS, clustered to 3: error " << lin.coarseError << "\n";
+  std::cout << "  Lin et al. 2013 coarse-to-fine NNLS, clustered to 3: error " << lin.coarseError
+            << "\n";
   EXPECT_LE(lin.positions.size(), 3u);
   EXPECT_GE(lin.positions.size(), 1u);
   EXPECT_LT(lin.coarseError, 1.0);  // better than no light at all
@@ -179,7 +187,9 @@ TEST_F(DesignScene, BaselinesRunOnTheSameOperator) {
     ADD_FAILURE() << "\"lin\" parsed";
   } catch (const luxplan::SettingError& e) {
     EXPECT_EQ(e.setting(), luxplan::Setting::Method);
-    EXPECT_STREQ(e.what(), "design method: \"lin\" is not a method: use coverage-sa, random-sa, uniform or lin2013");
+    EXPECT_STREQ(
+        e.what(),
+        "design method: \"lin\" is not a method: use coverage-sa, random-sa, uniform or lin2013");
   }
 }
 
@@ -190,9 +200,10 @@ TEST_F(DesignScene, ScalingMeetsEveryRoomsTargetWithItsOwnLights) {
   const auto& start = s_op->candidates().roomStart;
   ASSERT_EQ(start.size(), 3u);
   // Two lights in the office, a quarter and three quarters along its cells, one in the archive.
-  const std::vector<std::uint32_t> cells{static_cast<std::uint32_t>(start[0] + (start[1] - start[0]) / 4),
-                                         static_cast<std::uint32_t>(start[0] + 3 * (start[1] - start[0]) / 4),
-                                         static_cast<std::uint32_t>((start[1] + start[2]) / 2)};
+  const std::vector<std::uint32_t> cells{
+      static_cast<std::uint32_t>(start[0] + (start[1] - start[0]) / 4),
+      static_cast<std::uint32_t>(start[0] + 3 * (start[1] - start[0]) / 4),
+      static_cast<std::uint32_t>((start[1] + start[2]) / 2)};
   ASSERT_EQ(cells.size(), 3u);
   DesignSettings settings;
   settings.rooms = {{300.0, 0.0}, {100.0, 0.0}};
@@ -237,8 +248,8 @@ TEST_F(DesignScene, AnnealingKeepsTheLightsOfEachRoom) {
   EXPECT_EQ(std::count(result.rooms.begin(), result.rooms.end(), 1), 2);
   settings.perRoom = {2, 1};
   const DesignResult right = design(*s_op, goal, settings, Progress::none());
-  std::cout << "  counts 1 + 2: error " << result.coarseError << "; counts 2 + 1 (the goal's): " << right.coarseError
-            << "\n";
+  std::cout << "  counts 1 + 2: error " << result.coarseError
+            << "; counts 2 + 1 (the goal's): " << right.coarseError << "\n";
   EXPECT_LT(right.coarseError, 1e-3);
   EXPECT_GT(result.coarseError, 10 * right.coarseError);
   settings.perRoom = {2, 2};  // adds up to 4, not 3
@@ -259,8 +270,8 @@ TEST_F(DesignScene, UniformityTermRaisesAFailingRoomsUniformity) {
   const DesignResult weighted = design(*s_op, goal, settings, Progress::none());
   const RoomCompliance a = roomCompliance(*s_op, plain.illuminance, settings);
   const RoomCompliance b = roomCompliance(*s_op, weighted.illuminance, settings);
-  std::cout << "  office U0 " << a.u0[0] << " (error " << plain.coarseError << ") → " << b.u0[0] << " (error "
-            << weighted.coarseError << ")\n";
+  std::cout << "  office U0 " << a.u0[0] << " (error " << plain.coarseError << ") → " << b.u0[0]
+            << " (error " << weighted.coarseError << ")\n";
   EXPECT_GE(b.u0[0], a.u0[0] - 1e-9);
   EXPECT_GE(weighted.coarseError, plain.coarseError - 1e-9);  // bought with illumination difference
   EXPECT_GT(b.u0[0], a.u0[0] + 0.01);
@@ -278,8 +289,8 @@ TEST_F(DesignScene, PowerTermFindsALayoutThatNeedsLessLight) {
   DesignResult frugal = design(*s_op, goal, settings, Progress::none());
   scaleToTargets(*s_op, plain, settings);
   scaleToTargets(*s_op, frugal, settings);
-  std::cout << "  total output " << plain.emittance.sum() << " (error " << plain.coarseError << ") → "
-            << frugal.emittance.sum() << " (error " << frugal.coarseError << ")\n";
+  std::cout << "  total output " << plain.emittance.sum() << " (error " << plain.coarseError
+            << ") → " << frugal.emittance.sum() << " (error " << frugal.coarseError << ")\n";
   EXPECT_LE(frugal.emittance.sum(), plain.emittance.sum() * (1 + 1e-6));
   EXPECT_GE(frugal.coarseError, plain.coarseError - 1e-9);
   EXPECT_TRUE(roomCompliance(*s_op, frugal.illuminance, settings).all);
@@ -305,18 +316,22 @@ TEST_F(DesignScene, RoomDesignFromAnEarlierDesignKeepsItsCells) {
   settings.rooms = {{goalRooms.em[0], 0.0}, {goalRooms.em[1], 0.0}};
   const Eigen::VectorXd none = Eigen::VectorXd::Zero(goal.target.size());
   const DesignResult chosen = designRoom(*s_op, goal, settings, 1, 2, none, Progress::none());
-  const DesignResult again = designRoom(*s_op, goal, settings, 1, 2, none, Progress::none(), &chosen);
+  const DesignResult again =
+      designRoom(*s_op, goal, settings, 1, 2, none, Progress::none(), &chosen);
   EXPECT_EQ(again.cells, chosen.cells);
   EXPECT_EQ(again.positions, chosen.positions);
-  EXPECT_LE((again.emittance - chosen.emittance).cwiseAbs().maxCoeff(), 1e-9 * chosen.emittance.maxCoeff());
+  EXPECT_LE((again.emittance - chosen.emittance).cwiseAbs().maxCoeff(),
+            1e-9 * chosen.emittance.maxCoeff());
   Eigen::VectorXd background = none;
   for (std::uint32_t c : truth)
     if (room[c] == 0) background += s_op->matrix().denseColumn(c);
-  const DesignResult lit = designRoom(*s_op, goal, settings, 1, 2, background, Progress::none(), &chosen);
+  const DesignResult lit =
+      designRoom(*s_op, goal, settings, 1, 2, background, Progress::none(), &chosen);
   EXPECT_EQ(lit.cells, chosen.cells);
   EXPECT_LT(lit.emittance.sum(), chosen.emittance.sum());
   settings.refine = true;
-  const DesignResult refined = designRoom(*s_op, goal, settings, 1, 2, none, Progress::none(), &chosen);
+  const DesignResult refined =
+      designRoom(*s_op, goal, settings, 1, 2, none, Progress::none(), &chosen);
   EXPECT_EQ(refined.cells, chosen.cells);
   EXPECT_LE(refined.cost, again.cost + 1e-12);
   EXPECT_GT(refined.refineEvaluations, 0);
@@ -345,7 +360,8 @@ TEST_F(DesignScene, RoomDesignRecoversEachRoomAgainstItsNeighboursLight) {
       else
         background += scale[j] * s_op->matrix().denseColumn(truth[j]);
     }
-    const DesignResult d = designRoom(*s_op, goal, settings, r, lights, background, Progress::none());
+    const DesignResult d =
+        designRoom(*s_op, goal, settings, r, lights, background, Progress::none());
     ASSERT_EQ(d.positions.size(), static_cast<std::size_t>(lights));
     for (std::size_t j = 0; j < d.cells.size(); ++j) {
       EXPECT_EQ(room[d.cells[j]], static_cast<std::int32_t>(r));
@@ -363,8 +379,8 @@ TEST_F(DesignScene, RoomDesignRecoversEachRoomAgainstItsNeighboursLight) {
     const RoomCompliance with = roomCompliance(*s_op, d.illuminance + background, settings);
     const RoomCompliance own = roomCompliance(*s_op, d.illuminance, settings);
     const RoomCompliance neighbours = roomCompliance(*s_op, background, settings);
-    std::cout << "  room " << r << ": " << lights << " light(s), error " << d.error << ", Em " << with.em[r]
-              << " lx of which " << neighbours.em[r] << " from the other room\n";
+    std::cout << "  room " << r << ": " << lights << " light(s), error " << d.error << ", Em "
+              << with.em[r] << " lx of which " << neighbours.em[r] << " from the other room\n";
     EXPECT_LT(d.error, 1e-3);
     EXPECT_NEAR(with.em[r], settings.rooms[r].em, 1e-6 * settings.rooms[r].em);
     EXPECT_NEAR(own.em[r] + neighbours.em[r], with.em[r], 1e-9 * with.em[r]);
@@ -374,7 +390,8 @@ TEST_F(DesignScene, RoomDesignRecoversEachRoomAgainstItsNeighboursLight) {
       if (static_cast<std::size_t>(room[truth[j]]) == r) expected.push_back(scale[j]);
     std::sort(expected.begin(), expected.end());
     std::sort(got.begin(), got.end());
-    for (std::size_t j = 0; j < expected.size(); ++j) EXPECT_NEAR(got[j], expected[j], 1e-3 * expected[j]);
+    for (std::size_t j = 0; j < expected.size(); ++j)
+      EXPECT_NEAR(got[j], expected[j], 1e-3 * expected[j]);
   }
   // The uniform array: equal outputs, all in the room; Lin et al. 2013 keeps to the room too.
   settings.method = Method::Uniform;
@@ -389,7 +406,9 @@ TEST_F(DesignScene, RoomDesignRecoversEachRoomAgainstItsNeighboursLight) {
   EXPECT_EQ(std::count(lin.rooms.begin(), lin.rooms.end(), 0), static_cast<long>(lin.rooms.size()));
   // What a room cannot hold is refused; a background of the wrong size is a caller's bug.
   const auto cells = s_op->candidates().roomStart[2] - s_op->candidates().roomStart[1];
-  EXPECT_THROW(designRoom(*s_op, goal, settings, 1, static_cast<int>(cells) + 1, none, Progress::none()), Error);
+  EXPECT_THROW(
+      designRoom(*s_op, goal, settings, 1, static_cast<int>(cells) + 1, none, Progress::none()),
+      Error);
   EXPECT_THROW(designRoom(*s_op, goal, settings, 1, 0, none, Progress::none()), Error);
   EXPECT_DEATH(designRoom(*s_op, goal, settings, 0, 1, Eigen::VectorXd::Zero(3), Progress::none()),
                "internal error: check failed at .*[.]cpp:[0-9]+: .*background.size.*samples");
@@ -420,7 +439,8 @@ TEST_F(DesignScene, LargeRoomsAreDesignedInZonesAndFullRoomsTakeEveryCell) {
     west += zoned.positions[j].x() < 2.0 ? 1 : 0;
   }
   // Two zones of 12, cut across the 4 m side: each half of the office holds about half.
-  std::cout << "  24 lights in zones: " << west << " in the west half, error " << zoned.error << "\n";
+  std::cout << "  24 lights in zones: " << west << " in the west half, error " << zoned.error
+            << "\n";
   EXPECT_GE(west, 8);
   EXPECT_LE(west, 16);
   const RoomCompliance c = roomCompliance(*s_op, zoned.illuminance, settings);

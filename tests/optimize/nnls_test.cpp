@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
 #include "../check_failure.h"
 
 namespace luxplan::optimize {
@@ -540,7 +541,8 @@ TEST(NnlsInput, BadInputFailsACheck) {
   zeroRow[3] = 0;
   EXPECT_DEATH(nnls(infiniteWhereBIsZero, zeroRow), kCheckFailed);
   EXPECT_DEATH(nnls(MatrixXd(2, 0), (VectorXd(2) << 1.0, kInf).finished()), kCheckFailed);
-  EXPECT_DEATH(nnls(MatrixXd::Constant(4, 2, 1e200), VectorXd::Constant(4, 1e200)), kCheckFailed);  // Aᵀ b overflows
+  EXPECT_DEATH(nnls(MatrixXd::Constant(4, 2, 1e200), VectorXd::Constant(4, 1e200)),
+               kCheckFailed);  // Aᵀ b overflows
   VectorXd badB = b;
   badB[2] = kInf;
   EXPECT_DEATH(nnls(A, badB), kCheckFailed);

@@ -110,7 +110,10 @@ TEST(Exports, RoomsCarryTheirColourRendering) {
   EXPECT_FALSE(rooms[1].contains("Ra_min"));
   EXPECT_EQ(rooms[1]["Ra_unknown_luminaires"], 2);
   const std::string csv = roomsCsv(report);
-  EXPECT_NE(csv.find(",target_Ra,Ra_min,Ra_verdict,UGR_limit,UGR_max,UGR_verdict,Ez_lx,Ez_U0,modelling,pass,"), std::string::npos);
+  EXPECT_NE(
+      csv.find(
+          ",target_Ra,Ra_min,Ra_verdict,UGR_limit,UGR_max,UGR_verdict,Ez_lx,Ez_U0,modelling,pass,"),
+      std::string::npos);
   EXPECT_NE(csv.find(",80,82,pass,"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",80,,unknown,"), std::string::npos) << csv;
 }

@@ -61,11 +61,9 @@ RoomResult room(const std::string& name, double x0, double base, double slope, d
 
 Report sampleReport() {
   Report report;
-  report.project = {"Test building",   "test.luxplan.json",
-                    "2026-01-02",      "EN 12464-1",
-                    "EN 12464-1:2021", 0.8,
-                    "0.1.0",           "analyze",
-                    ""};
+  report.project = {"Test building", "test.luxplan.json", "2026-01-02",
+                    "EN 12464-1",    "EN 12464-1:2021",   0.8,
+                    "0.1.0",         "analyze",           ""};
   report.rooms.push_back(room("Office A", 0, 400, 50, 500));
   report.rooms.push_back(room("Store B", 7, 150, 10, 500));
   for (const RoomResult& r : report.rooms) {
@@ -80,9 +78,10 @@ Report sampleReport() {
     l.powerW = 38.5;
     report.luminaires.push_back(l);
   }
-  report.luminaireTypes.push_back({"A", "Downlight", "../photometry/sample_05.ldt", 3200, 38.5, 2, 22.4, 22.4, ""});
   report.luminaireTypes.push_back(
-      {"B", "Point source", "point.ies", 1000, 0, 0, std::nullopt, std::nullopt, "the file gives no luminous area"});
+      {"A", "Downlight", "../photometry/sample_05.ldt", 3200, 38.5, 2, 22.4, 22.4, ""});
+  report.luminaireTypes.push_back({"B", "Point source", "point.ies", 1000, 0, 0, std::nullopt,
+                                   std::nullopt, "the file gives no luminous area"});
   report.installedPowerW = 77;
   report.settings.gridRule = "EN12464-1:2021";
   report.settings.transport = "direct only";

@@ -46,7 +46,8 @@ TEST(GlareEstimate, RatesTheAnalysedLayoutAsTheAnalysisDidAndFollowsTheOutput) {
     const GlareModel model = glareModel(glare, flux);
     ASSERT_EQ(model.observers.size(), room.glare.views.size());
     EXPECT_NEAR(estimatedUgr(model, scene.luminaires, flux, caster), *room.glare.maximum, 1e-9);
-    EXPECT_NEAR(estimatedUgr(model, doubled, 2 * flux, caster), *room.glare.maximum + 8 * std::log10(2.0), 1e-9);
+    EXPECT_NEAR(estimatedUgr(model, doubled, 2 * flux, caster),
+                *room.glare.maximum + 8 * std::log10(2.0), 1e-9);
     ++rated;
   }
   // 4 of its 9 rooms have an observer who sees a luminaire ahead, above the eye, in the Guth field.

@@ -53,14 +53,15 @@ Vec2 innermost(const Polygon2& polygon) {
 // coincident triangles, and taking the back one as black made a closed leaf half as bright.
 class PathTracer {
  public:
-  PathTracer(const Scene& scene, const transport::RayCaster& caster) : m_scene(scene), m_caster(caster) {
+  PathTracer(const Scene& scene, const transport::RayCaster& caster)
+      : m_scene(scene), m_caster(caster) {
     // Triangles by their plane, the normal and offset rounded to 1e-6: a back face's twins are
     // among those of the opposite plane.
     const auto& v = scene.vertices();
     const auto& tri = scene.triangles();
     auto key = [](const Vec3& n, double d) {
-      return std::array<long long, 4>{std::llround(n.x() * 1e6), std::llround(n.y() * 1e6), std::llround(n.z() * 1e6),
-                                      std::llround(d * 1e6)};
+      return std::array<long long, 4>{std::llround(n.x() * 1e6), std::llround(n.y() * 1e6),
+                                      std::llround(n.z() * 1e6), std::llround(d * 1e6)};
     };
     std::map<std::array<long long, 4>, std::vector<std::size_t>> byPlane;
     for (std::size_t t = 0; t < tri.size(); ++t) {
@@ -104,8 +105,10 @@ class PathTracer {
         if (!hit) break;
         std::size_t t = hit->triangle;
         const Vec3 at = origin + hit->distance * w;
-        if (m_scene.faceNormal(t).dot(w) >= 0) {  // a face's back: black, unless a twin faces the ray
-          const auto twin = std::find_if(m_twins[t].begin(), m_twins[t].end(), [&](std::size_t u) { return contains(u, at); });
+        if (m_scene.faceNormal(t).dot(w) >=
+            0) {  // a face's back: black, unless a twin faces the ray
+          const auto twin = std::find_if(m_twins[t].begin(), m_twins[t].end(),
+                                         [&](std::size_t u) { return contains(u, at); });
           if (twin == m_twins[t].end()) break;
           t = *twin;
         }
@@ -141,12 +144,14 @@ class PathTracer {
     const Vec3 a = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
     const Vec3 t = n.cross(a).normalized(), b = n.cross(t);
     const double r = std::sqrt(u), phi = 2 * M_PI * v;
-    return (r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(std::max(0.0, 1 - u)) * n).normalized();
+    return (r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(std::max(0.0, 1 - u)) * n)
+        .normalized();
   }
 
   const Scene& m_scene;
   const transport::RayCaster& m_caster;
-  std::vector<std::vector<std::size_t>> m_twins;  ///< per triangle, those in its plane facing the other way
+  std::vector<std::vector<std::size_t>>
+      m_twins;  ///< per triangle, those in its plane facing the other way
 };
 
 // Paths per point: at 2,048 the reference's own noise put 4.7 % at the 90th percentile of the
@@ -164,7 +169,8 @@ struct Agreement {
 };
 
 // The path-traced irradiance at every work-plane grid point of `project` (in gridSamples order).
-std::vector<double> pathTraced(const io::Project& project, const std::vector<compliance::CalcGrid>& grids) {
+std::vector<double> pathTraced(const io::Project& project,
+                               const std::vector<compliance::CalcGrid>& grids) {
   const transport::RayCaster caster(project.scene);
   const auto start = std::chrono::steady_clock::now();
   const std::vector<transport::GatherPoint> samples = study::gridSamples(grids);
@@ -173,8 +179,10 @@ std::vector<double> pathTraced(const io::Project& project, const std::vector<com
   tbb::parallel_for(std::size_t{0}, samples.size(), [&](std::size_t i) {
     reference[i] = tracer.irradiance(samples[i].position, samples[i].normal, kPaths, 1000 + i);
   });
-  std::cout << "  path-traced reference: " << samples.size() << " points, " << kPaths << " paths each, "
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+  std::cout << "  path-traced reference: " << samples.size() << " points, " << kPaths
+            << " paths each, "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+            << " s\n";
   return reference;
 }
 
@@ -185,8 +193,10 @@ Agreement compare(const io::Project& project, const transport::RadiositySettings
   study::AnalysisOptions options;
   options.surfaces = false;
   options.radiosity = radiosity;
-  const study::AnalysisResult analysis = study::analyze(project, {}, options, Progress::none(), diagnostics);
-  std::cout << "  patch size " << radiosity.patchSize << " m, light epsilon " << radiosity.lightEpsilon << " m²:\n";
+  const study::AnalysisResult analysis =
+      study::analyze(project, {}, options, Progress::none(), diagnostics);
+  std::cout << "  patch size " << radiosity.patchSize << " m, light epsilon "
+            << radiosity.lightEpsilon << " m²:\n";
   std::vector<double> pointError;
   std::size_t k = 0;
   Agreement out;
@@ -200,13 +210,14 @@ Agreement compare(const io::Project& project, const transport::RadiositySettings
     }
     const double roomError = (ours - theirs) / theirs;
     out.worstRoom = std::max(out.worstRoom, std::abs(roomError));
-    std::cout << "    " << project.scene.rooms[static_cast<std::size_t>(analysis.grids[g].room)].label() << ": mean "
-              << ours / static_cast<double>(n) << " lx, reference " << theirs / static_cast<double>(n) << " lx ("
-              << 100 * roomError << " %)\n";
+    std::cout << "    "
+              << project.scene.rooms[static_cast<std::size_t>(analysis.grids[g].room)].label()
+              << ": mean " << ours / static_cast<double>(n) << " lx, reference "
+              << theirs / static_cast<double>(n) << " lx (" << 100 * roomError << " %)\n";
   }
   out.p90 = quantile(pointError, 0.9);
-  std::cout << "    points: median " << 100 * quantile(pointError, 0.5) << " %, p90 " << 100 * out.p90 << " %, max "
-            << 100 * quantile(pointError, 1.0) << " %\n";
+  std::cout << "    points: median " << 100 * quantile(pointError, 0.5) << " %, p90 "
+            << 100 * out.p90 << " %, max " << 100 * quantile(pointError, 1.0) << " %\n";
   return out;
 }
 
@@ -228,12 +239,14 @@ TEST(InterreflectionReference, FzkHausRoomsMatchThePathTracerThroughTheStairVoid
     Luminaire l;
     l.id = "L" + std::to_string(r + 1);
     l.position << innermost(room.footprint), room.floorZ + 2.2;
-    l.photometry = std::make_shared<const photometry::Photometry>(photometry::Photometry::isotropic(3000));
+    l.photometry =
+        std::make_shared<const photometry::Photometry>(photometry::Photometry::isotropic(3000));
     l.photometrySource = "isotropic";
     scene.luminaires.push_back(l);
   }
   const transport::RayCaster caster(scene);
-  const std::vector<double> reference = pathTraced(project, study::roomGrids(project, caster, diagnostics));
+  const std::vector<double> reference =
+      pathTraced(project, study::roomGrids(project, caster, diagnostics));
   // Measured: every room's mean within 1.4 % (the attic gallery, lit partly from the hall below
   // through the stair void, −0.05 %), points p90 3.0 %. Before the node kernel's plane test,
   // coincident faces and the faces that look into a room: gallery +8.1 %, p90 9.6 %.
@@ -245,9 +258,11 @@ TEST(InterreflectionReference, FzkHausRoomsMatchThePathTracerThroughTheStairVoid
 TEST(InterreflectionReference, ApartmentRoomsMatchThePathTracer) {
   // The apartment with its own luminaires (LDT downlights and pendants), doors closed.
   Diagnostics diagnostics;
-  const io::Project project = load(fs::path(LUXPLAN_SOURCE_DIR) / "data" / "apartment" / "apartment.luxplan.json", diagnostics);
+  const io::Project project = load(
+      fs::path(LUXPLAN_SOURCE_DIR) / "data" / "apartment" / "apartment.luxplan.json", diagnostics);
   const transport::RayCaster caster(project.scene);
-  const std::vector<double> reference = pathTraced(project, study::roomGrids(project, caster, diagnostics));
+  const std::vector<double> reference =
+      pathTraced(project, study::roomGrids(project, caster, diagnostics));
   // At the defaults the small rooms' interreflected light is a little low: measured worst room
   // −2.27 % (the 1.3 m wide utility room), points p90 4.10 %. With the links refined further
   // for the light (ε_light 3e-4 m², twice the analysis time) −1.62 % and 3.25 %: what is left is

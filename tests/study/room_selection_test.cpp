@@ -22,7 +22,8 @@ using ::testing::HasSubstr;
 Scene twoStoreys() {
   Scene scene;
   scene.storeys = {{"Ground floor", 0.0, 3.0}, {"First floor", 3.0, 3.0}, {"Roof", 6.0, 0.0}};
-  auto room = [&](const std::string& name, const std::string& longName, const std::string& storey, double z) {
+  auto room = [&](const std::string& name, const std::string& longName, const std::string& storey,
+                  double z) {
     Room r;
     r.name = name;
     r.longName = longName;
@@ -49,7 +50,8 @@ TEST(RoomSelection, StoreysAndNamesTakeTheirUnion) {
   // By name, label ("0.01 Office") and GlobalId; a name on two storeys takes both rooms.
   EXPECT_THAT(selectRooms(scene, {{}, {"0.01 Office", "guid-0.02"}}, "m.ifc"), ElementsAre(0, 1));
   EXPECT_THAT(selectRooms(scene, {{}, {"Stair"}}, "m.ifc"), ElementsAre(2, 5));
-  EXPECT_THAT(selectRooms(scene, {{"Ground floor"}, {"1.02", "0.01"}}, "m.ifc"), ElementsAre(0, 1, 2, 4));
+  EXPECT_THAT(selectRooms(scene, {{"Ground floor"}, {"1.02", "0.01"}}, "m.ifc"),
+              ElementsAre(0, 1, 2, 4));
   const RoomSelection selection{{"First floor"}, {"0.02"}};
   EXPECT_EQ(luxplan::study::describe(scene, selection, selectRooms(scene, selection, "m.ifc")),
             "storey First floor and room 0.02 (4 of 6 rooms)");
@@ -63,7 +65,9 @@ TEST(RoomSelection, UnknownNamesAreErrorsThatListTheModelsNames) {
     FAIL() << "no error";
   } catch (const luxplan::SettingError& e) {
     EXPECT_EQ(e.setting(), luxplan::Setting::Storey);
-    EXPECT_THAT(e.what(), ::testing::StartsWith("storey: no storey \"Second floor\" in office.ifc; its storeys are "));
+    EXPECT_THAT(e.what(),
+                ::testing::StartsWith(
+                    "storey: no storey \"Second floor\" in office.ifc; its storeys are "));
     EXPECT_THAT(e.what(), HasSubstr("\"First floor\", \"Ground floor\", \"Roof\""));
   }
   try {
@@ -79,7 +83,9 @@ TEST(RoomSelection, UnknownNamesAreErrorsThatListTheModelsNames) {
   } catch (const luxplan::SettingError& e) {
     EXPECT_EQ(e.setting(), luxplan::Setting::Rooms);
     EXPECT_THAT(e.what(), HasSubstr("rooms: no room \"0.03\" in office.ifc"));
-    EXPECT_THAT(e.what(), HasSubstr("\"0.01 Office\", \"0.02 Meeting\", \"1.01 Office\", \"1.02\", \"Stair\""));
+    EXPECT_THAT(
+        e.what(),
+        HasSubstr("\"0.01 Office\", \"0.02 Meeting\", \"1.01 Office\", \"1.02\", \"Stair\""));
   }
 }
 

@@ -40,7 +40,8 @@ TEST(Study, SavedProjectReadsBackToTheSameStudy) {
   ASSERT_EQ(study->scene().luminaires.size(), 10u);
   EXPECT_FALSE(study->modified());
   study->moveLuminaire(0, Vec3(3.1, 2.4, 10.95));
-  Luminaire added = Study::luminaireFromFile(kPhotometry, Vec3(9.0, 7.0, 11.27), study->freeLuminaireId());
+  Luminaire added =
+      Study::luminaireFromFile(kPhotometry, Vec3(9.0, 7.0, 11.27), study->freeLuminaireId());
   added.colourRenderingOverride = 83;  // the luminaire file's "ra"
   study->insertLuminaire(10, added);
   study->removeLuminaire(3);
@@ -87,7 +88,8 @@ TEST(Study, GlareObserversAreSavedAndRated) {
   const auto dir = scratch("observers");
   auto apartment = Study::open(kApartment);
   const auto& rooms = apartment->scene().rooms;
-  const auto study = std::find_if(rooms.begin(), rooms.end(), [](const luxplan::Room& r) { return r.name == "Study"; });
+  const auto study = std::find_if(rooms.begin(), rooms.end(),
+                                  [](const luxplan::Room& r) { return r.name == "Study"; });
   ASSERT_NE(study, rooms.end());
   luxplan::Vec2 middle = luxplan::Vec2::Zero();
   for (const auto& p : study->footprint) middle += p / static_cast<double>(study->footprint.size());
@@ -98,7 +100,8 @@ TEST(Study, GlareObserversAreSavedAndRated) {
       {"version", 1},
       {"geometry", {{"file", (kApartment.parent_path() / "apartment.plan.json").string()}}},
       {"luminaires", (kApartment.parent_path() / "apartment.luminaires.json").string()},
-      {"rooms", nlohmann::json::array({{{"name", "Study"}, {"eye_height", 1.6}, {"glare_observers", named}}})},
+      {"rooms", nlohmann::json::array(
+                    {{{"name", "Study"}, {"eye_height", 1.6}, {"glare_observers", named}}})},
       {"settings", {{"glare", {{"view_step_deg", 45}}}}}};
   std::ofstream(dir / "observers.luxplan.json") << project;
 
@@ -187,7 +190,8 @@ TEST(Study, DirectOnlyAnalysisIsTheClis) {
   EXPECT_EQ(study->report().settings.transport, "direct only");
   EXPECT_FALSE(study->report().settings.interreflections);
   study->setInterreflections(true);
-  EXPECT_EQ(study->analysis(), nullptr) << "a direct-only analysis must not stand for one with interreflections";
+  EXPECT_EQ(study->analysis(), nullptr)
+      << "a direct-only analysis must not stand for one with interreflections";
   EXPECT_FALSE(study->modified()) << "the transport is not part of the project file";
 }
 

@@ -212,7 +212,8 @@ TEST(CandidateGrid, CeilingModeFollowsASlopedRoofAndStaysUnderIt) {
   ASSERT_GT(set.size(), 20u);
   const Vec3 up = Vec3(0, -1, 3).normalized();  // the roof plane z = 2 + y / 3, its upper side
   for (const Vec3& p : set.positions) {
-    EXPECT_NEAR(-(p - Vec3(0, 0, 2)).dot(up), 0.1, 2e-5) << p.transpose();  // under it, along its normal
+    EXPECT_NEAR(-(p - Vec3(0, 0, 2)).dot(up), 0.1, 2e-5)
+        << p.transpose();  // under it, along its normal
     EXPECT_LT(p.z(), 2 + p.y() / 3) << p.transpose();
   }
 }
@@ -523,8 +524,8 @@ TEST(CandidateLattice, CornersAndWeightsOfACell) {
   for (const auto& c : corners) sum += c.weight;
   EXPECT_NEAR(sum, 1.0, 1e-12);
   const std::size_t first = cs.roomStart[1];
-  EXPECT_NEAR(weightOf(first + 0), 0.8 * 0.5 * 0.3, 1e-12);      // (0, 0, 0)
-  EXPECT_NEAR(weightOf(first + 7), 0.2 * 0.5 * 0.7, 1e-12);      // (1, 1, 1)
+  EXPECT_NEAR(weightOf(first + 0), 0.8 * 0.5 * 0.3, 1e-12);  // (0, 0, 0)
+  EXPECT_NEAR(weightOf(first + 7), 0.2 * 0.5 * 0.7, 1e-12);  // (1, 1, 1)
   // Not a number: no cell.
   EXPECT_FALSE(lattice.corners(Vec3(std::nan(""), 0.5, 2.5), 0, corners));
 }

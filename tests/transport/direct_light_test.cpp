@@ -6,10 +6,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "../shared_data.h"
 #include "luxplan/photometry/photometry.h"
 #include "luxplan/transport/solids.h"
 #include "scene_builders.h"
-#include "../shared_data.h"
 
 namespace luxplan::transport {
 namespace {
@@ -66,7 +66,8 @@ TEST(DirectLight, AimRotatesThePhotometry) {
   const RayCaster caster(empty);
   const double flux = 2000;
   // Aimed along +x: the peak I0 = Φ/π falls on a wall facing −x.
-  const Luminaire lum = makeLuminaire(photometry::Photometry::lambertian(flux), {0, 0, 1.5}, {1, 0, 0});
+  const Luminaire lum =
+      makeLuminaire(photometry::Photometry::lambertian(flux), {0, 0, 1.5}, {1, 0, 0});
   const double d = 3;
   const double onAxis = directIlluminance(lum, {{d, 0, 1.5}, {-1, 0, 0}}, caster);
   // The 1° table is scaled to emit exactly Φ, which raises I0 above Φ/π by the chord error
@@ -79,7 +80,8 @@ TEST(DirectLight, AimRotatesThePhotometry) {
 TEST(DirectLight, OccluderCastsAShadow) {
   Scene scene;
   // A 1 m square blocker at z = 1 centred under the luminaire.
-  addQuad(scene, {-0.5, -0.5, 1}, {0.5, -0.5, 1}, {0.5, 0.5, 1}, {-0.5, 0.5, 1}, SurfaceRole::Furniture);
+  addQuad(scene, {-0.5, -0.5, 1}, {0.5, -0.5, 1}, {0.5, 0.5, 1}, {-0.5, 0.5, 1},
+          SurfaceRole::Furniture);
   const RayCaster caster(scene);
   const Luminaire lum = makeLuminaire(photometry::Photometry::isotropic(1000), {0, 0, 2});
   EXPECT_EQ(directIlluminance(lum, {{0, 0, 0}, {0, 0, 1}}, caster), 0.0);
@@ -90,15 +92,17 @@ TEST(DirectLight, OccluderCastsAShadow) {
 
 // Integrates the direct illuminance over the inner surfaces of a black box room with the
 // midpoint rule on an n×n grid per face; probes lie on the surfaces themselves.
-double fluxOnRoom(const Luminaire& lum, double x, double y, double z, int n, std::uint64_t* rays = nullptr) {
+double fluxOnRoom(const Luminaire& lum, double x, double y, double z, int n,
+                  std::uint64_t* rays = nullptr) {
   const Scene room = boxRoom(x, y, z);
   const RayCaster caster(room);
   std::vector<SamplePoint> points;
   std::vector<double> areas;
-  luxplan::testing::forEachBoxFaceCell(x, y, z, n, 0.0, [&](const Vec3& p, const Vec3& normal, double a) {
-    points.push_back({p, normal});
-    areas.push_back(a);
-  });
+  luxplan::testing::forEachBoxFaceCell(x, y, z, n, 0.0,
+                                       [&](const Vec3& p, const Vec3& normal, double a) {
+                                         points.push_back({p, normal});
+                                         areas.push_back(a);
+                                       });
   DirectStats stats;
   const std::vector<Luminaire> lums{lum};
   const std::vector<double> e = directIlluminance(lums, points, caster, Progress::none(), &stats);

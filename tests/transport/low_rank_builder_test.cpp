@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The streaming Gram–Schmidt of the operator's importance blocks at the magnitudes real models
 // give it: a far block's importance can be 1e-23 per node, whose squares underflow float.
+#include "low_rank_builder.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 #include <vector>
-
-#include "low_rank_builder.h"
 
 using namespace luxplan::transport;
 
@@ -28,12 +28,14 @@ double worstRelativeError(float scale) {
   std::vector<float> sqrtArea(kNodes);
   std::mt19937 random(7);
   std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
-  for (float& a : sqrtArea) a = std::sqrt(0.005f + 0.09f * uniform(random));  // patches of 0.005–0.095 m²
+  for (float& a : sqrtArea)
+    a = std::sqrt(0.005f + 0.09f * uniform(random));  // patches of 0.005–0.095 m²
   Eigen::MatrixXf basis(kNodes, 3), mixing(3, kSamples);
   for (Eigen::Index i = 0; i < basis.size(); ++i) basis.data()[i] = uniform(random);
   for (Eigen::Index i = 0; i < mixing.size(); ++i) mixing.data()[i] = uniform(random);
   Eigen::MatrixXf w = basis * mixing;
-  for (Eigen::Index i = 0; i < w.size(); ++i) w.data()[i] = scale * (w.data()[i] + 1e-6f * uniform(random));
+  for (Eigen::Index i = 0; i < w.size(); ++i)
+    w.data()[i] = scale * (w.data()[i] + 1e-6f * uniform(random));
 
   LowRankBuilder builder(sampleStart, nodeStart, {block}, sqrtArea, 3e-4);
   for (std::size_t first = 0; first < kSamples; first += kBatch)
@@ -45,15 +47,21 @@ double worstRelativeError(float scale) {
     for (std::size_t row = 0; row < kNodes; ++row) {
       const double value = blocks.value(0, row, s);
       if (!std::isfinite(value)) return INFINITY;
-      worst = std::max(worst, std::abs(value - w(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(s))) / peak);
+      worst = std::max(
+          worst,
+          std::abs(value - w(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(s))) / peak);
     }
   return worst;
 }
 
 }  // namespace
 
-TEST(LowRankBuilder, ReproducesABlockOfOrdinaryImportance) { EXPECT_LT(worstRelativeError(1.0f), 1e-3); }
+TEST(LowRankBuilder, ReproducesABlockOfOrdinaryImportance) {
+  EXPECT_LT(worstRelativeError(1.0f), 1e-3);
+}
 
 // The duplex's operator had NaN in W (and `design --lights auto` stopped with "nnls: A has a
 // non-finite entry"): a direction's float norm underflowed to 0.
-TEST(LowRankBuilder, ReproducesABlockOfImportanceAt1e23) { EXPECT_LT(worstRelativeError(1e-23f), 1e-3); }
+TEST(LowRankBuilder, ReproducesABlockOfImportanceAt1e23) {
+  EXPECT_LT(worstRelativeError(1e-23f), 1e-3);
+}

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "../check_failure.h"
 #include "../core/test_files.h"
 #include "luxplan/core/error.h"
-#include "../check_failure.h"
 
 namespace luxplan::transport {
 namespace {

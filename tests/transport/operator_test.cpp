@@ -66,7 +66,8 @@ class OperatorScene : public ::testing::Test {
     s_candidates.roomStart.push_back(s_candidates.size());
     s_candidates.spacing = 0.6;
     const auto ldt = std::filesystem::path(LUXPLAN_SHARED_DATA_DIR) / "ldt" / "sample_05.ldt";
-    s_luminaire.photometry = std::make_shared<const photometry::Photometry>(photometry::readFile(ldt));
+    s_luminaire.photometry =
+        std::make_shared<const photometry::Photometry>(photometry::readFile(ldt));
     s_luminaire.source = ldt.string();
   }
   static void TearDownTestSuite() {
@@ -76,12 +77,13 @@ class OperatorScene : public ::testing::Test {
   }
 
   // `importanceTolerance` 0 keeps W dense: the identities below are exact for it.
-  static TransportOperator build(double solidAngle,
-                                 double importanceTolerance = OperatorSettings{}.importanceTolerance) {
+  static TransportOperator build(
+      double solidAngle, double importanceTolerance = OperatorSettings{}.importanceTolerance) {
     OperatorSettings settings;
     settings.solidAngle = solidAngle;
     settings.importanceTolerance = importanceTolerance;
-    return TransportOperator(*s_model, s_samples, s_candidates, s_luminaire, settings, Progress::none());
+    return TransportOperator(*s_model, s_samples, s_candidates, s_luminaire, settings,
+                             Progress::none());
   }
 
   // A forward analysis of one luminaire: direct at the samples, patch direct, solve, gather.
@@ -90,9 +92,10 @@ class OperatorScene : public ::testing::Test {
     for (const GatherPoint& s : s_samples) points.push_back({s.position, s.normal});
     const std::vector<Luminaire> one{luminaire};
     const std::vector<double> d = directIlluminance(one, points, *s_caster, Progress::none());
-    const RadiositySolution solution =
-        solveRadiosity(*s_model, patchDirectIrradiance(*s_model, one, Progress::none()), Progress::none());
-    const std::vector<double> indirect = gatherIrradiance(*s_model, solution, s_samples, Progress::none());
+    const RadiositySolution solution = solveRadiosity(
+        *s_model, patchDirectIrradiance(*s_model, one, Progress::none()), Progress::none());
+    const std::vector<double> indirect =
+        gatherIrradiance(*s_model, solution, s_samples, Progress::none());
     Eigen::VectorXd total(static_cast<Eigen::Index>(points.size()));
     if (direct) direct->resize(total.size());
     for (std::size_t k = 0; k < points.size(); ++k) {
@@ -130,11 +133,14 @@ TEST_F(OperatorScene, AdjointEqualsTheForwardSolve) {
     std::vector<double> e(s_model->mesh().patchCount());
     for (double& v : e) v = 100 * unit(random) * unit(random);
     const RadiositySolution solution = solveRadiosity(*s_model, e, Progress::none());
-    const std::vector<double> reference = gatherIrradiance(*s_model, solution, s_samples, Progress::none());
+    const std::vector<double> reference =
+        gatherIrradiance(*s_model, solution, s_samples, Progress::none());
     for (std::size_t s = 0; s < s_samples.size(); ++s) {
       const Eigen::VectorXd w = op.importance(s);
       double adjoint = 0;
-      for (std::size_t p = 0; p < e.size(); ++p) adjoint += w[h.leafOfPatch()[p]] / h.node(h.leafOfPatch()[p]).area * h.mesh().area(p) * e[p];
+      for (std::size_t p = 0; p < e.size(); ++p)
+        adjoint +=
+            w[h.leafOfPatch()[p]] / h.node(h.leafOfPatch()[p]).area * h.mesh().area(p) * e[p];
       worst = std::max(worst, std::abs(adjoint - reference[s]) / reference[s]);
     }
   }
@@ -145,7 +151,8 @@ TEST_F(OperatorScene, AdjointEqualsTheForwardSolve) {
 }
 
 TEST_F(OperatorScene, ColumnsEqualAForwardAnalysisOfOneLuminaire) {
-  const TransportOperator exact = build(0.0, 0.0);  // every patch's own four points and dense W, as the forward
+  const TransportOperator exact =
+      build(0.0, 0.0);  // every patch's own four points and dense W, as the forward
   const TransportOperator fast = build(0.02);
   double worstDirect = 0, worstExact = 0, worstFast = 0, sumFast = 0;
   std::size_t compared = 0;
@@ -165,11 +172,11 @@ TEST_F(OperatorScene, ColumnsEqualAForwardAnalysisOfOneLuminaire) {
     }
   }
   std::cout << "  " << compared << " (sample, candidate) pairs: direct worst |ΔE| " << worstDirect
-            << " lx; column at solid angle 0 worst " << worstExact << "; at 0.02 sr worst " << worstFast
-            << ", mean " << sumFast / static_cast<double>(compared) << " (relative); light-link rays "
-            << fast.stats().lightLinkRays << "\n";
-  EXPECT_EQ(worstDirect, 0.0);     // the same function, the same rays
-  EXPECT_LT(worstExact, 1e-6);     // float storage and the solver tolerance
+            << " lx; column at solid angle 0 worst " << worstExact << "; at 0.02 sr worst "
+            << worstFast << ", mean " << sumFast / static_cast<double>(compared)
+            << " (relative); light-link rays " << fast.stats().lightLinkRays << "\n";
+  EXPECT_EQ(worstDirect, 0.0);  // the same function, the same rays
+  EXPECT_LT(worstExact, 1e-6);  // float storage and the solver tolerance
   // Light-to-node links coarser than patches, 4 points each: measured worst 3.9 %, mean 0.30 %
   // (8 points: 2.9 %, 0.16 % at 60 % more rays).
   EXPECT_LT(worstFast, 0.045);
@@ -188,7 +195,8 @@ TEST_F(OperatorScene, EvaluateAtCandidatesReproducesTheirColumns) {
     const std::size_t c = j == 0 ? 1 : s_candidates.size() - 1;
     const Eigen::VectorXd column = op.matrix().denseColumn(c);
     EXPECT_EQ(stored.col(static_cast<Eigen::Index>(j)), column);
-    EXPECT_LT((computed.col(static_cast<Eigen::Index>(j)) - column).cwiseAbs().maxCoeff(), 1e-4 * column.maxCoeff());
+    EXPECT_LT((computed.col(static_cast<Eigen::Index>(j)) - column).cwiseAbs().maxCoeff(),
+              1e-4 * column.maxCoeff());
   }
 }
 
@@ -198,8 +206,8 @@ TEST_F(OperatorScene, EvaluateOnARangeOfSamplesIsThoseRowsOfTheWhole) {
   // rooms, one empty). Off-grid positions, one in each room, and two candidates (stored columns).
   std::size_t firstOfRoom1 = 0;
   while (s_samples[firstOfRoom1].room == 0) ++firstOfRoom1;
-  const std::vector<Vec3> positions{Vec3(1.17, 1.43, 2.4), Vec3(5.31, 0.87, 2.45), s_candidates.positions[3],
-                                    s_candidates.positions.back()};
+  const std::vector<Vec3> positions{Vec3(1.17, 1.43, 2.4), Vec3(5.31, 0.87, 2.45),
+                                    s_candidates.positions[3], s_candidates.positions.back()};
   for (double tolerance : {0.0, OperatorSettings{}.importanceTolerance}) {
     const TransportOperator op = build(0.02, tolerance);
     if (tolerance > 0) {
@@ -207,15 +215,18 @@ TEST_F(OperatorScene, EvaluateOnARangeOfSamplesIsThoseRowsOfTheWhole) {
     }
     const Eigen::MatrixXd whole = op.evaluate(positions);
     ASSERT_GT(whole.minCoeff(), 0.0);  // each light reaches every sample, directly or not
-    for (const auto& [first, last] : std::vector<std::pair<std::size_t, std::size_t>>{
-             {firstOfRoom1 + 3, s_samples.size() - 2}, {firstOfRoom1 - 5, firstOfRoom1 + 7}, {4, 4}}) {
+    for (const auto& [first, last] :
+         std::vector<std::pair<std::size_t, std::size_t>>{{firstOfRoom1 + 3, s_samples.size() - 2},
+                                                          {firstOfRoom1 - 5, firstOfRoom1 + 7},
+                                                          {4, 4}}) {
       const Eigen::MatrixXd part = op.evaluate(positions, first, last);
       ASSERT_EQ(part.rows(), static_cast<Eigen::Index>(last - first));
       ASSERT_EQ(part.cols(), whole.cols());
       if (part.size() == 0) continue;
       const auto rows = static_cast<Eigen::Index>(last - first);
-      EXPECT_LE((part - whole.middleRows(static_cast<Eigen::Index>(first), rows)).cwiseAbs().maxCoeff(),
-                1e-12 * whole.maxCoeff())
+      EXPECT_LE(
+          (part - whole.middleRows(static_cast<Eigen::Index>(first), rows)).cwiseAbs().maxCoeff(),
+          1e-12 * whole.maxCoeff())
           << "tolerance " << tolerance << ", samples " << first << " to " << last;
       EXPECT_LE((op.evaluateDirect(positions, first, last) -
                  op.evaluateDirect(positions).middleRows(static_cast<Eigen::Index>(first), rows))
@@ -240,7 +251,8 @@ TEST_F(OperatorScene, RoomOfIsTheNearestCandidatesRoom) {
   for (const Vec3& p : positions) {
     std::size_t nearest = 0;
     for (std::size_t c = 1; c < s_candidates.size(); ++c)
-      if ((s_candidates.positions[c] - p).squaredNorm() < (s_candidates.positions[nearest] - p).squaredNorm())
+      if ((s_candidates.positions[c] - p).squaredNorm() <
+          (s_candidates.positions[nearest] - p).squaredNorm())
         nearest = c;
     EXPECT_EQ(op.roomOf(p), s_candidates.room[nearest]) << p.transpose();
   }
@@ -260,8 +272,10 @@ TEST_F(OperatorScene, NearCandidateColumnsInterpolateOnlyTheInterreflectedLight)
            {0, s_samples.size()}, {firstOfRoom1, s_samples.size()}}) {
     NearCandidateColumns near(op, first, last);
     const bool both = first == 0;
-    const std::vector<Vec3> at{s_candidates.positions[2], s_candidates.positions[s_candidates.roomStart[1] + 3]};
-    EXPECT_LE((near.evaluate(at) - op.evaluate(at, first, last)).cwiseAbs().maxCoeff(), 1e-12 * op.evaluate(at).maxCoeff());
+    const std::vector<Vec3> at{s_candidates.positions[2],
+                               s_candidates.positions[s_candidates.roomStart[1] + 3]};
+    EXPECT_LE((near.evaluate(at) - op.evaluate(at, first, last)).cwiseAbs().maxCoeff(),
+              1e-12 * op.evaluate(at).maxCoeff());
     EXPECT_EQ(near.interpolated(), 2u);
     std::mt19937 random(11);
     std::uniform_real_distribution<double> unit(0, 1);
@@ -272,7 +286,8 @@ TEST_F(OperatorScene, NearCandidateColumnsInterpolateOnlyTheInterreflectedLight)
         const double x0 = r == 0 ? 0.3 : 4.42, cells = r == 0 ? 6 : 4;
         inside.emplace_back(x0 + 0.6 * cells * unit(random), 0.3 + 0.6 * 4 * unit(random), 2.5);
       }
-    const Eigen::MatrixXd interpolated = near.evaluate(inside), exact = op.evaluate(inside, first, last);
+    const Eigen::MatrixXd interpolated = near.evaluate(inside),
+                          exact = op.evaluate(inside, first, last);
     const Eigen::MatrixXd direct = op.evaluateDirect(inside, first, last);
     EXPECT_EQ(near.interpolated(), 2u + inside.size());
     EXPECT_EQ(near.computed(), 0u);
@@ -285,11 +300,13 @@ TEST_F(OperatorScene, NearCandidateColumnsInterpolateOnlyTheInterreflectedLight)
       worstColumn = std::max(worstColumn, difference / exact.col(j).maxCoeff());
       columnErrors.push_back(difference / exact.col(j).maxCoeff());
     }
-    std::nth_element(columnErrors.begin(), columnErrors.begin() + columnErrors.size() / 2, columnErrors.end());
+    std::nth_element(columnErrors.begin(), columnErrors.begin() + columnErrors.size() / 2,
+                     columnErrors.end());
     const double median = columnErrors[columnErrors.size() / 2];
     std::cout << "  near-candidate columns, samples " << first << " to " << last
-              << ": interreflected light within " << worstIndirect << " of its largest, columns within "
-              << worstColumn << " of their peak (median " << median << ")\n";
+              << ": interreflected light within " << worstIndirect
+              << " of its largest, columns within " << worstColumn << " of their peak (median "
+              << median << ")\n";
     // Measured: columns within 0.87 % of their peak (median 0.16 %) with all samples, within
     // 3.7 % (median 0.19 %) on room 1's: the worst a light over the cupboard, whose column
     // peaks at 55 lx. The largest errors are where a light by a wall lights it brightly: the
@@ -312,7 +329,8 @@ TEST_F(OperatorScene, BlockedProductsEqualDenseProducts) {
   for (Eigen::Index k = 0; k < x.size(); ++k) x[k] = unit(random);
   const Eigen::VectorXd blocked = op.apply(x);
   EXPECT_LT((blocked - dense * x).cwiseAbs().maxCoeff(), 1e-5 * blocked.cwiseAbs().maxCoeff());
-  EXPECT_EQ(op.stats().storedEntries, s_samples.size() * s_candidates.size());  // both rooms interact
+  EXPECT_EQ(op.stats().storedEntries,
+            s_samples.size() * s_candidates.size());  // both rooms interact
 }
 
 TEST_F(OperatorScene, LowRankImportanceStaysWithinItsTolerance) {
@@ -355,17 +373,20 @@ TEST_F(OperatorScene, LowRankImportanceStaysWithinItsTolerance) {
       Eigen::VectorXd x(static_cast<Eigen::Index>(s_candidates.size()));
       for (Eigen::Index k = 0; k < x.size(); ++k) x[k] = unit(random);
       const Eigen::VectorXd yd = dense.apply(x), yl = low.apply(x);
-      worstProduct = std::max(worstProduct, (yl - yd).cwiseAbs().maxCoeff() / yd.cwiseAbs().maxCoeff());
+      worstProduct =
+          std::max(worstProduct, (yl - yd).cwiseAbs().maxCoeff() / yd.cwiseAbs().maxCoeff());
     }
     for (std::size_t c = 0; c < s_candidates.size(); ++c) {
       const Eigen::VectorXd cd = dense.matrix().denseColumn(c), cl = low.matrix().denseColumn(c);
       for (Eigen::Index s = 0; s < cd.size(); ++s)
-        worstColumn = std::max(worstColumn, std::abs(cl[s] - cd[s]) / std::max(cd[s], 1e-3 * cd.maxCoeff()));
+        worstColumn =
+            std::max(worstColumn, std::abs(cl[s] - cd[s]) / std::max(cd[s], 1e-3 * cd.maxCoeff()));
     }
-    std::cout << "  low-rank W at tolerance " << tolerance << ": ranks " << low.stats().lowRankTotal << " (at most "
-              << low.stats().lowRankMost << "), W " << low.stats().importanceEntries << " entries, dense "
-              << dense.stats().importanceEntries << "; worst residual share " << worstShare << "; T x worst "
-              << worstProduct << " of its peak; columns worst relative " << worstColumn << "\n";
+    std::cout << "  low-rank W at tolerance " << tolerance << ": ranks " << low.stats().lowRankTotal
+              << " (at most " << low.stats().lowRankMost << "), W " << low.stats().importanceEntries
+              << " entries, dense " << dense.stats().importanceEntries << "; worst residual share "
+              << worstShare << "; T x worst " << worstProduct
+              << " of its peak; columns worst relative " << worstColumn << "\n";
     // Measured: T x 2.9e-8 and 1.4e-5 of its peak; columns relative to max(E, 1e-3 × their
     // peak) 6.5e-7 and 0.96 %. (At 0.1 the columns reach 12 %: the bound is on norms, and a
     // column may fall on the part of a sample's importance that was cut.)
@@ -386,12 +407,14 @@ TEST_F(OperatorScene, ImportanceSetAsideComesBackBitForBit) {
   // give exactly what they gave before.
   TransportOperator op = build(0.02);
   ASSERT_GE(op.stats().lowRankBlocks, 1u);
-  const std::vector<Vec3> positions{Vec3(1.13, 1.41, 2.5), Vec3(5.02, 1.77, 2.5), Vec3(0.9, 1.0, 2.5)};
+  const std::vector<Vec3> positions{Vec3(1.13, 1.41, 2.5), Vec3(5.02, 1.77, 2.5),
+                                    Vec3(0.9, 1.0, 2.5)};
   const Eigen::MatrixXd before = op.evaluate(positions);
   const Eigen::VectorXd importanceBefore = op.importance(s_samples.size() - 1);
   const std::size_t bytes = op.importanceBytes();
   EXPECT_EQ(bytes, sizeof(float) * op.stats().importanceEntries);
-  const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(s_candidates.size()), 0.5, 1.5);
+  const Eigen::VectorXd x =
+      Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(s_candidates.size()), 0.5, 1.5);
   const Eigen::VectorXd product = op.apply(x);
 
   // Where no file can be made (the directory would be below a file), W stays and says why.
@@ -439,18 +462,21 @@ TEST_F(OperatorScene, CacheHitInvalidationAndCorruption) {
   settings.solidAngle = 0.02;
   std::string reason;
   // Hit: the same inputs load the same operator.
-  const auto hit = TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, settings, reason);
+  const auto hit = TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire,
+                                           settings, reason);
   ASSERT_TRUE(hit.has_value()) << reason;
   EXPECT_EQ(hit->matrix().data(), op.matrix().data());
   const Eigen::MatrixXd again = hit->evaluate(std::span(&s_candidates.positions[2], 1));
-  EXPECT_LT((again.col(0) - op.matrix().denseColumn(2)).cwiseAbs().maxCoeff(), 1e-4 * again.maxCoeff());
+  EXPECT_LT((again.col(0) - op.matrix().denseColumn(2)).cwiseAbs().maxCoeff(),
+            1e-4 * again.maxCoeff());
 
   // Any change of what T depends on misses.
-  auto misses = [&](const RadiosityModel& model, std::vector<GatherPoint> samples, CandidateSet candidates,
-                    CandidateLuminaire luminaire, const OperatorSettings& s) {
+  auto misses = [&](const RadiosityModel& model, std::vector<GatherPoint> samples,
+                    CandidateSet candidates, CandidateLuminaire luminaire,
+                    const OperatorSettings& s) {
     std::string why;
-    const bool loaded = TransportOperator::load(file, model, std::move(samples), std::move(candidates),
-                                                std::move(luminaire), s, why)
+    const bool loaded = TransportOperator::load(file, model, std::move(samples),
+                                                std::move(candidates), std::move(luminaire), s, why)
                             .has_value();
     return !loaded && why.find("key mismatch") != std::string::npos;
   };
@@ -461,19 +487,22 @@ TEST_F(OperatorScene, CacheHitInvalidationAndCorruption) {
   movedCandidate.positions[3].y() += 0.01;
   EXPECT_TRUE(misses(*s_model, s_samples, movedCandidate, s_luminaire, settings)) << "candidates";
   CandidateLuminaire brighter = s_luminaire;
-  brighter.photometry = std::make_shared<const photometry::Photometry>(s_luminaire.photometry->scaled(1.01));
+  brighter.photometry =
+      std::make_shared<const photometry::Photometry>(s_luminaire.photometry->scaled(1.01));
   EXPECT_TRUE(misses(*s_model, s_samples, s_candidates, brighter, settings)) << "photometry";
   CandidateLuminaire tilted = s_luminaire;
   tilted.aim = Vec3(0.1, 0, -1).normalized();
   EXPECT_TRUE(misses(*s_model, s_samples, s_candidates, tilted, settings)) << "aim";
   OperatorSettings coarser = settings;
   coarser.solidAngle = 0.05;
-  EXPECT_TRUE(misses(*s_model, s_samples, s_candidates, s_luminaire, coarser)) << "operator settings";
+  EXPECT_TRUE(misses(*s_model, s_samples, s_candidates, s_luminaire, coarser))
+      << "operator settings";
   {
     // Materials: the same plan with a darker floor.
     Scene darker = *s_scene;
     for (std::size_t t = 0; t < darker.triangleCount(); ++t)
-      if (darker.faceRoles()[t] == SurfaceRole::Floor) darker.materials()[darker.faceMaterials()[t]].reflectance = 0.1;
+      if (darker.faceRoles()[t] == SurfaceRole::Floor)
+        darker.materials()[darker.faceMaterials()[t]].reflectance = 0.1;
     const RayCaster caster(darker);
     const RadiosityModel model(darker, caster, s_model->settings(), Progress::none());
     EXPECT_TRUE(misses(model, s_samples, s_candidates, s_luminaire, settings)) << "materials";
@@ -499,10 +528,12 @@ TEST_F(OperatorScene, CacheHitInvalidationAndCorruption) {
     f.seekp(static_cast<std::streamoff>(std::filesystem::file_size(file) / 2));
     f.put('\x5a');
   }
-  EXPECT_FALSE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, settings, reason));
+  EXPECT_FALSE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire,
+                                       settings, reason));
   EXPECT_NE(reason.find("checksum"), std::string::npos) << reason;
   std::filesystem::resize_file(file, std::filesystem::file_size(file) / 3);
-  EXPECT_FALSE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, settings, reason));
+  EXPECT_FALSE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire,
+                                       settings, reason));
   EXPECT_NE(reason.find("truncated"), std::string::npos) << reason;
   std::filesystem::remove_all(file.parent_path());
 }
@@ -517,14 +548,17 @@ TEST_F(OperatorScene, CorruptLowRankCacheIsRejected) {
   const std::filesystem::path file = dir / "T.luxop";
   op.save(file);
   OperatorSettings settings;
-  const std::uint64_t key = TransportOperator::key(*s_model, s_samples, s_candidates, s_luminaire, settings);
+  const std::uint64_t key =
+      TransportOperator::key(*s_model, s_samples, s_candidates, s_luminaire, settings);
   std::string reason;
-  ASSERT_TRUE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, settings, reason))
+  ASSERT_TRUE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire,
+                                      settings, reason))
       << reason;
-  const std::vector<std::string> names{"T.row_start", "T.col_start", "T.block_groups", "T.block_offsets", "T.data",
-                                       "WT.row_start", "WT.col_start", "WT.block_groups", "WT.block_offsets",
-                                       "WT.data", "WL.block_groups", "WL.block_rows", "WL.ranks", "WL.basis", "WL.coefficients",
-                                       "node_order", "stats"};
+  const std::vector<std::string> names{
+      "T.row_start",     "T.col_start",   "T.block_groups",  "T.block_offsets",  "T.data",
+      "WT.row_start",    "WT.col_start",  "WT.block_groups", "WT.block_offsets", "WT.data",
+      "WL.block_groups", "WL.block_rows", "WL.ranks",        "WL.basis",         "WL.coefficients",
+      "node_order",      "stats"};
   // Rewrites the file with `edit` applied to copies of its arrays (all kept as raw bytes).
   auto rewritten = [&](const std::string& name, auto edit) {
     std::map<std::string, std::pair<ArrayType, std::vector<std::uint64_t>>> copies;
@@ -559,18 +593,22 @@ TEST_F(OperatorScene, CorruptLowRankCacheIsRejected) {
     writeOperatorFile(out, key, arrays);
     std::string why;
     const bool loaded =
-        TransportOperator::load(out, *s_model, s_samples, s_candidates, s_luminaire, settings, why).has_value();
+        TransportOperator::load(out, *s_model, s_samples, s_candidates, s_luminaire, settings, why)
+            .has_value();
     return loaded ? std::string("loaded") : why;
   };
   using Copies = std::map<std::string, std::pair<ArrayType, std::vector<std::uint64_t>>>;
   EXPECT_EQ(rewritten("same", [](Copies&) {}), "loaded");
   const std::string lowerRank = rewritten("rank", [](Copies& c) { c["WL.ranks"].second[0] -= 1; });
   EXPECT_NE(lowerRank.find("do not match the ranks"), std::string::npos) << lowerRank;
-  const std::string tooHigh = rewritten("high", [](Copies& c) { c["WL.ranks"].second[0] = 1u << 20; });
+  const std::string tooHigh =
+      rewritten("high", [](Copies& c) { c["WL.ranks"].second[0] = 1u << 20; });
   EXPECT_NE(tooHigh.find("above the block's size"), std::string::npos) << tooHigh;
-  const std::string shorter = rewritten("short", [](Copies& c) { c["WL.basis"].second.back() -= 1; });
+  const std::string shorter =
+      rewritten("short", [](Copies& c) { c["WL.basis"].second.back() -= 1; });
   EXPECT_NE(shorter.find("do not match the ranks"), std::string::npos) << shorter;
-  const std::string shifted = rewritten("shifted", [](Copies& c) { c["WL.block_rows"].second[0] += 1; });
+  const std::string shifted =
+      rewritten("shifted", [](Copies& c) { c["WL.block_rows"].second[0] += 1; });
   EXPECT_NE(shifted.find("do not cover the nodes"), std::string::npos) << shifted;
   const std::string otherRoom = rewritten("other", [](Copies& c) {
     auto& groups = c["WL.block_groups"].second;  // two uint32 per block, packed in the words
@@ -581,7 +619,8 @@ TEST_F(OperatorScene, CorruptLowRankCacheIsRejected) {
   });
   EXPECT_NE(otherRoom.find("do not cover the nodes"), std::string::npos) << otherRoom;
   const std::string dropped = rewritten("dropped", [](Copies& c) {
-    c["WL.ranks"].second.back() = 0;  // no low-rank blocks at all: importance between the rooms lost
+    c["WL.ranks"].second.back() =
+        0;  // no low-rank blocks at all: importance between the rooms lost
     c["WL.block_groups"].second.back() = 0;
     c["WL.block_rows"].second.back() = 0;
     c["WL.basis"].second.back() = 0;
@@ -593,7 +632,8 @@ TEST_F(OperatorScene, CorruptLowRankCacheIsRejected) {
   // The tolerance is part of the key.
   OperatorSettings looser = settings;
   looser.importanceTolerance = 1e-2;
-  EXPECT_FALSE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, looser, reason));
+  EXPECT_FALSE(TransportOperator::load(file, *s_model, s_samples, s_candidates, s_luminaire, looser,
+                                       reason));
   EXPECT_NE(reason.find("key mismatch"), std::string::npos) << reason;
   std::filesystem::remove_all(dir);
 }
@@ -610,8 +650,8 @@ namespace {
 // rooms: measured here.
 TEST(OperatorApartment, RandomCandidatesMatchForwardSolves) {
   Diagnostics diagnostics;
-  const io::Project project =
-      io::loadProject(std::string(LUXPLAN_SOURCE_DIR) + "/data/apartment/apartment.luxplan.json", {}, diagnostics);
+  const io::Project project = io::loadProject(
+      std::string(LUXPLAN_SOURCE_DIR) + "/data/apartment/apartment.luxplan.json", {}, diagnostics);
   const Scene& scene = project.scene;
   const RayCaster caster(scene);
   RadiositySettings rs;
@@ -619,7 +659,8 @@ TEST(OperatorApartment, RandomCandidatesMatchForwardSolves) {
   const RadiosityModel model(scene, caster, rs, Progress::none());
   std::vector<GatherPoint> samples;
   for (std::size_t r = 0; r < scene.rooms.size(); ++r)
-    for (const Vec3& p : compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics).points)
+    for (const Vec3& p :
+         compliance::makeGrid(scene, static_cast<int>(r), project.settings, diagnostics).points)
       samples.push_back({p, Vec3(0, 0, 1), 1.0, static_cast<std::int32_t>(r)});
   const CandidateSet all = makeCandidates(scene, caster, CandidateSettings{}, Progress::none());
   // Eight random candidates, kept sorted by room.
@@ -650,9 +691,10 @@ TEST(OperatorApartment, RandomCandidatesMatchForwardSolves) {
   for (std::size_t c = 0; c < chosen.size(); ++c) {
     const std::vector<Luminaire> one{luminaire.at(chosen.positions[c])};
     const std::vector<double> direct = directIlluminance(one, points, caster, Progress::none());
-    const RadiositySolution solution =
-        solveRadiosity(model, patchDirectIrradiance(model, one, Progress::none()), Progress::none());
-    const std::vector<double> indirect = gatherIrradiance(model, solution, samples, Progress::none());
+    const RadiositySolution solution = solveRadiosity(
+        model, patchDirectIrradiance(model, one, Progress::none()), Progress::none());
+    const std::vector<double> indirect =
+        gatherIrradiance(model, solution, samples, Progress::none());
     const Eigen::VectorXd column = op.matrix().denseColumn(c);
     const Eigen::MatrixXd d = op.evaluateDirect(std::span(&chosen.positions[c], 1));
     double peak = 0;
@@ -665,12 +707,15 @@ TEST(OperatorApartment, RandomCandidatesMatchForwardSolves) {
         continue;
       }
       worstDirect = std::max(worstDirect, std::abs(d(static_cast<Eigen::Index>(s), 0) - direct[s]));
-      worstTotal = std::max(worstTotal, std::abs(column[static_cast<Eigen::Index>(s)] - forward) / std::max(forward, 1e-3 * peak));
+      worstTotal = std::max(worstTotal, std::abs(column[static_cast<Eigen::Index>(s)] - forward) /
+                                            std::max(forward, 1e-3 * peak));
     }
   }
   std::cout << "  apartment, " << chosen.size() << " candidates × " << samples.size()
-            << " samples: direct worst |ΔE| " << worstDirect << " lx; stored columns worst relative " << worstTotal
-            << "; light at samples outside the stored blocks " << lostOutside / total << " of all\n";
+            << " samples: direct worst |ΔE| " << worstDirect
+            << " lx; stored columns worst relative " << worstTotal
+            << "; light at samples outside the stored blocks " << lostOutside / total
+            << " of all\n";
   // Measured: 0.33 % at worst on the stored samples (light that crossed a second room), and
   // 0.41 % of the light lands on samples outside the stored blocks.
   EXPECT_EQ(worstDirect, 0.0);
@@ -690,17 +735,21 @@ std::string roomRowPlan() {
   std::string rooms, openings;
   for (int k = 0; k < 6; ++k) {
     const double x = 3.12 * k;
-    rooms += fmt::format("{}{{\"name\": \"R{}\", \"type\": \"office\", \"polygon\": [[{}, 0], [{}, 0], [{}, 3], [{}, 3]]}}",
-                         k ? ",\n" : "", k, x, x + 3, x + 3, x);
+    rooms += fmt::format(
+        "{}{{\"name\": \"R{}\", \"type\": \"office\", \"polygon\": [[{}, 0], [{}, 0], [{}, 3], "
+        "[{}, 3]]}}",
+        k ? ",\n" : "", k, x, x + 3, x + 3, x);
     if (k > 0)
-      openings += fmt::format("{}{{\"type\": \"doorway\", \"rooms\": [\"R{}\", \"R{}\"], \"at\": [{}, 1.5], "
-                              "\"width\": 0.9, \"height\": 2.1}}",
-                              k > 1 ? ",\n" : "", k - 1, k, x - 0.06);
+      openings += fmt::format(
+          "{}{{\"type\": \"doorway\", \"rooms\": [\"R{}\", \"R{}\"], \"at\": [{}, 1.5], "
+          "\"width\": 0.9, \"height\": 2.1}}",
+          k > 1 ? ",\n" : "", k - 1, k, x - 0.06);
   }
-  return fmt::format(R"({{"format": "luxplan-plan", "version": 1, "name": "Rooms in a row", "unit": "m",
+  return fmt::format(
+      R"({{"format": "luxplan-plan", "version": 1, "name": "Rooms in a row", "unit": "m",
   "defaults": {{"wall_thickness": 0.12, "room_height": 2.6}},
   "storeys": [{{"name": "Ground floor", "rooms": [{}], "openings": [{}]}}]}})",
-                     rooms, openings);
+      rooms, openings);
 }
 
 // The importance of each room's samples solved on its neighbourhood, grown until at most the
@@ -725,7 +774,8 @@ TEST(OperatorRoomRow, RoomLocalImportanceMatchesTheWholeModel) {
     candidates.roomStart.push_back(candidates.size());
     const double x0 = 3.12 * r;
     for (double x = x0 + 0.25; x < x0 + 3; x += 0.5)
-      for (double y = 0.25; y < 3; y += 0.5) samples.push_back({Vec3(x, y, 0.8), Vec3(0, 0, 1), 1.0, r});
+      for (double y = 0.25; y < 3; y += 0.5)
+        samples.push_back({Vec3(x, y, 0.8), Vec3(0, 0, 1), 1.0, r});
     for (double x = x0 + 0.5; x < x0 + 3; x += 1.0)
       for (double y = 0.5; y < 3; y += 1.0) {
         candidates.positions.emplace_back(x, y, 2.5);
@@ -735,10 +785,12 @@ TEST(OperatorRoomRow, RoomLocalImportanceMatchesTheWholeModel) {
   candidates.roomStart.push_back(candidates.size());
   candidates.spacing = 1.0;
   CandidateLuminaire luminaire;
-  luminaire.photometry = std::make_shared<const photometry::Photometry>(photometry::Photometry::lambertian(1000));
+  luminaire.photometry =
+      std::make_shared<const photometry::Photometry>(photometry::Photometry::lambertian(1000));
   OperatorSettings whole, local;
   whole.neighbourhoodBound = 0;
-  whole.importanceTolerance = local.importanceTolerance = 0;  // dense W: the neighbourhood is all that differs
+  whole.importanceTolerance = local.importanceTolerance =
+      0;  // dense W: the neighbourhood is all that differs
   local.neighbourhoodBound = 1e-3;
   const TransportOperator reference(model, samples, candidates, luminaire, whole, Progress::none());
   const TransportOperator op(model, samples, candidates, luminaire, local, Progress::none());
@@ -755,8 +807,9 @@ TEST(OperatorRoomRow, RoomLocalImportanceMatchesTheWholeModel) {
     for (Eigen::Index s = 0; s < T.rows(); ++s)
       worst = std::max(worst, std::abs(T(s, c) - exact(s, c)) / std::max(exact(s, c), 1e-3 * peak));
   }
-  std::cout << "  room row: rooms per neighbourhood " << op.stats().neighbourhoodRoomsMean << " (at most "
-            << op.stats().neighbourhoodRoomsMost << "), stored room's share left at most " << op.stats().leavingStoredMost
+  std::cout << "  room row: rooms per neighbourhood " << op.stats().neighbourhoodRoomsMean
+            << " (at most " << op.stats().neighbourhoodRoomsMost
+            << "), stored room's share left at most " << op.stats().leavingStoredMost
             << ", entries against the whole model worst relative " << worst << "\n";
   // Measured: 4 rooms per neighbourhood (5 at most), entries within 2.0e-6. The error is what
   // left the rooms past the stored ones and would have come back; on the office floor sample,

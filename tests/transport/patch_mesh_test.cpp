@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
+#include "../check_failure.h"
 #include "luxplan/core/diagnostics.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/plan_reader.h"
-#include "../check_failure.h"
 
 namespace luxplan::transport {
 namespace {
@@ -203,14 +203,16 @@ TEST(PatchMesh, BoxRoomIsRemeshedIntoSixRegions) {
 // A model that would make more patches than a workstation holds is refused before remeshing
 // allocates them (limits::kPatches), with what to change.
 TEST(PatchMesh, MoreThanTheLimitsPatchesIsRefusedBeforeMeshing) {
-  // 2·(400·400) + 4·400·3 = 324,800 m² of surfaces: 8.3 million 0.3 m patches, 2.1 million of 0.6 m.
+  // 2·(400·400) + 4·400·3 = 324,800 m² of surfaces: 8.3 million 0.3 m patches, 2.1 million of 0.6
+  // m.
   const Scene scene = boxRoom(400, 400, 3);
   try {
     buildPatchMesh(scene, {0.3}, Progress::none());
     ADD_FAILURE() << "meshed";
   } catch (const Error& e) {
     EXPECT_EQ(e.message(),
-              "the model's 324800 m² of room surfaces would make about 8.33e+06 patches of 0.3 m (at most 2e+06): "
+              "the model's 324800 m² of room surfaces would make about 8.33e+06 patches of 0.3 m "
+              "(at most 2e+06): "
               "give a larger patch size, or work on a part of the building");
   }
   EXPECT_THROW(buildPatchMesh(scene, {0.6}, Progress::none()), Error);
@@ -442,7 +444,8 @@ TEST(PatchMesh, SliversKeepBisectedFacesAndTinyRegionsAreNoPatches) {
   EXPECT_EQ(mesh.keptRegions, 1u);
   EXPECT_EQ(mesh.smallRegions, 1u);
   EXPECT_NEAR(mesh.smallArea, 0.5 * 0.01 * 0.03, 1e-12);
-  for (const std::uint32_t p : mesh.regions[0].patches) EXPECT_LE(maxEdge(mesh, p), 4.0 / 3.0 * target + 1e-12);
+  for (const std::uint32_t p : mesh.regions[0].patches)
+    EXPECT_LE(maxEdge(mesh, p), 4.0 / 3.0 * target + 1e-12);
   for (const Vec3& v : mesh.vertices) EXPECT_TRUE(v.allFinite());
   EXPECT_NEAR(patchArea(mesh) + mesh.smallArea, sceneArea(scene), 1e-9 * sceneArea(scene));
   for (const std::uint32_t p : mesh.regions[0].patches)

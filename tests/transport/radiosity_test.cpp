@@ -2,8 +2,6 @@
 // Hierarchical radiosity against closed-form physics.
 #include "luxplan/transport/radiosity.h"
 
-#include "luxplan/transport/form_factor.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +9,7 @@
 #include <iostream>
 #include <numbers>
 
+#include "luxplan/transport/form_factor.h"
 #include "scene_builders.h"
 
 namespace luxplan::transport {
@@ -46,9 +45,11 @@ std::vector<double> rowSums(const RadiosityModel& model) {
   const Hierarchy& h = model.hierarchy();
   std::vector<double> sums(model.mesh().patchCount(), 0.0);
   for (std::size_t p = 0; p < sums.size(); ++p) {
-    for (std::int32_t n = static_cast<std::int32_t>(h.leafOfPatch()[p]); n >= 0; n = h.node(static_cast<std::size_t>(n)).parent) {
+    for (std::int32_t n = static_cast<std::int32_t>(h.leafOfPatch()[p]); n >= 0;
+         n = h.node(static_cast<std::size_t>(n)).parent) {
       const auto node = static_cast<std::size_t>(n);
-      for (std::uint32_t k = model.adjacencyStart()[node]; k < model.adjacencyStart()[node + 1]; ++k)
+      for (std::uint32_t k = model.adjacencyStart()[node]; k < model.adjacencyStart()[node + 1];
+           ++k)
         sums[p] += model.adjacency()[k].second;
     }
   }
@@ -68,7 +69,8 @@ TEST(FormFactor, VectorAngleMatchesAtan2) {
     for (int k = 0; k <= 200000; ++k) {
       const double t = kPi * k / 200000;
       const double s = scale * std::sin(t), c = scale * std::cos(t);
-      worst = std::max(worst, std::abs(vectorAngle(std::max(0.0, s), c) - std::atan2(std::max(0.0, s), c)));
+      worst = std::max(
+          worst, std::abs(vectorAngle(std::max(0.0, s), c) - std::atan2(std::max(0.0, s), c)));
     }
   EXPECT_LT(worst, 2e-8);
   EXPECT_EQ(vectorAngle(0, 0), 0);
@@ -85,7 +87,8 @@ TEST(FormFactor, PointUnderTheCornerOfARectangle) {
                           (2 * kPi);
     const Vec3 x(0, 0, 0), n(0, 0, 1);
     const Vec3 p0(0, 0, h), p1(w, 0, h), p2(w, l, h), p3(0, l, h);
-    const double f = pointToTriangleFormFactor(x, n, p0, p1, p2) + pointToTriangleFormFactor(x, n, p0, p2, p3);
+    const double f =
+        pointToTriangleFormFactor(x, n, p0, p1, p2) + pointToTriangleFormFactor(x, n, p0, p2, p3);
     EXPECT_NEAR(f, closed, 1e-7 * closed) << w << " x " << l;
   }
 }
@@ -96,7 +99,8 @@ TEST(FormFactor, OpposedParallelUnitSquares) {
   addQuad(scene, {0, 0, 1}, {0, 1, 1}, {1, 1, 1}, {1, 0, 1}, SurfaceRole::Ceiling);
   const RayCaster caster(scene);
   const RadiosityModel model(scene, caster, fineSettings(0.1), Progress::none());
-  const double f = transferBetween(model, regionWithRole(model, SurfaceRole::Floor), regionWithRole(model, SurfaceRole::Ceiling));
+  const double f = transferBetween(model, regionWithRole(model, SurfaceRole::Floor),
+                                   regionWithRole(model, SurfaceRole::Ceiling));
   // Closed form (Hottel): 0.19982; the kernel quadrature on 0.1 m patches is within 0.5 %.
   EXPECT_NEAR(f, 0.19982, 0.005 * 0.19982);
 }
@@ -107,7 +111,8 @@ TEST(FormFactor, PerpendicularUnitSquaresSharingAnEdge) {
   addQuad(scene, {0, 0, 0}, {0, 0, 1}, {1, 0, 1}, {1, 0, 0}, SurfaceRole::Wall);
   const RayCaster caster(scene);
   const RadiosityModel model(scene, caster, fineSettings(0.1), Progress::none());
-  const double f = transferBetween(model, regionWithRole(model, SurfaceRole::Floor), regionWithRole(model, SurfaceRole::Wall));
+  const double f = transferBetween(model, regionWithRole(model, SurfaceRole::Floor),
+                                   regionWithRole(model, SurfaceRole::Wall));
   // Closed form: 0.20004. The shared edge is where the 1/r² kernel is singular; the
   // disk-regularised kernel keeps the error at a few per cent there.
   EXPECT_NEAR(f, 0.20004, 0.03 * 0.20004);
@@ -121,10 +126,13 @@ TEST(FormFactor, DifferentialAreaUnderADisk) {
   const int sides = 128;
   const auto centre = scene.addVertex({0, 0, 1});
   std::vector<std::uint32_t> rim;
-  for (int k = 0; k < sides; ++k) rim.push_back(scene.addVertex({std::cos(2 * kPi * k / sides), std::sin(2 * kPi * k / sides), 1}));
+  for (int k = 0; k < sides; ++k)
+    rim.push_back(
+        scene.addVertex({std::cos(2 * kPi * k / sides), std::sin(2 * kPi * k / sides), 1}));
   for (int k = 0; k < sides; ++k)  // clockwise seen from above: normals point down
-    scene.addTriangle({centre, rim[static_cast<std::size_t>((k + 1) % sides)], rim[static_cast<std::size_t>(k)]}, m,
-                      SurfaceRole::Ceiling, -1, e);
+    scene.addTriangle(
+        {centre, rim[static_cast<std::size_t>((k + 1) % sides)], rim[static_cast<std::size_t>(k)]},
+        m, SurfaceRole::Ceiling, -1, e);
   const RayCaster caster(scene);
   const RadiosityModel model(scene, caster, fineSettings(0.1), Progress::none());
   RadiositySolution unit;
@@ -146,7 +154,8 @@ TEST(FormFactor, ReciprocityHoldsForEveryLink) {
     for (std::uint32_t k = model.adjacencyStart()[n]; k < model.adjacencyStart()[n + 1]; ++k) {
       const auto [other, f] = model.adjacency()[k];
       double back = -1;
-      for (std::uint32_t q = model.adjacencyStart()[other]; q < model.adjacencyStart()[other + 1]; ++q)
+      for (std::uint32_t q = model.adjacencyStart()[other]; q < model.adjacencyStart()[other + 1];
+           ++q)
         if (model.adjacency()[q].first == n) back = model.adjacency()[q].second;
       ASSERT_GE(back, 0);
       // The adjacency holds each direction's F in single precision, rounded once (relative
@@ -182,14 +191,15 @@ TEST(FormFactor, RowsSumToOneInAClosedRoom) {
 
 // Area-weighted mean indirect irradiance over the inner surfaces of a box room, from probes
 // on a grid on every face (lifted 1 mm, facing in).
-double meanIndirectOnSurfaces(const RadiosityModel& model, const RadiositySolution& solution, double x, double y,
-                              double z, int n) {
+double meanIndirectOnSurfaces(const RadiosityModel& model, const RadiositySolution& solution,
+                              double x, double y, double z, int n) {
   std::vector<GatherPoint> points;
   std::vector<double> areas;
-  luxplan::testing::forEachBoxFaceCell(x, y, z, n, 1e-3, [&](const Vec3& p, const Vec3& normal, double a) {
-    points.push_back({p, normal, 1.0, -1});
-    areas.push_back(a);
-  });
+  luxplan::testing::forEachBoxFaceCell(x, y, z, n, 1e-3,
+                                       [&](const Vec3& p, const Vec3& normal, double a) {
+                                         points.push_back({p, normal, 1.0, -1});
+                                         areas.push_back(a);
+                                       });
   const std::vector<double> e = gatherIrradiance(model, solution, points, Progress::none());
   double sum = 0, area = 0;
   for (std::size_t i = 0; i < e.size(); ++i) {
@@ -207,15 +217,17 @@ TEST_P(IntegratingEnclosure, MeanIndirectIrradianceIsRhoPhiOverAOneMinusRho) {
   const Scene scene = boxRoom(x, y, z, rho);
   const RayCaster caster(scene);
   const RadiosityModel model(scene, caster, RadiositySettings{}, Progress::none());
-  const std::vector<Luminaire> lums{makeLuminaire(photometry::Photometry::isotropic(flux), {2, 2, 1.5})};
-  const RadiositySolution solution = solveRadiosity(model, patchDirectIrradiance(model, lums, Progress::none()), Progress::none());
+  const std::vector<Luminaire> lums{
+      makeLuminaire(photometry::Photometry::isotropic(flux), {2, 2, 1.5})};
+  const RadiositySolution solution =
+      solveRadiosity(model, patchDirectIrradiance(model, lums, Progress::none()), Progress::none());
   EXPECT_TRUE(solution.converged);
   const double area = 2 * (x * y + x * z + y * z);
   const double expected = rho * flux / (area * (1 - rho));
   const double measured = meanIndirectOnSurfaces(model, solution, x, y, z, 40);
   RecordProperty("relative_error", std::to_string(measured / expected - 1));
-  std::cout << "rho " << rho << ": mean indirect " << measured << " lx, closed form " << expected << " lx, error "
-            << 100 * (measured / expected - 1) << " %\n";
+  std::cout << "rho " << rho << ": mean indirect " << measured << " lx, closed form " << expected
+            << " lx, error " << 100 * (measured / expected - 1) << " %\n";
   // Measured −1.7 %, −1.2 %, +1.8 % for ρ = 0.2, 0.5, 0.8 at default settings: the link and
   // gather quadrature, and the row-sum error amplified by the 1/(1 − ρ) of the series.
   EXPECT_NEAR(measured, expected, 0.025 * expected);
@@ -227,8 +239,10 @@ TEST(Radiosity, BlackRoomHasNoIndirectLight) {
   const Scene scene = boxRoom(4, 4, 3, 0.0);
   const RayCaster caster(scene);
   const RadiosityModel model(scene, caster, RadiositySettings{}, Progress::none());
-  const std::vector<Luminaire> lums{makeLuminaire(photometry::Photometry::isotropic(10000), {2, 2, 1.5})};
-  const RadiositySolution solution = solveRadiosity(model, patchDirectIrradiance(model, lums, Progress::none()), Progress::none());
+  const std::vector<Luminaire> lums{
+      makeLuminaire(photometry::Photometry::isotropic(10000), {2, 2, 1.5})};
+  const RadiositySolution solution =
+      solveRadiosity(model, patchDirectIrradiance(model, lums, Progress::none()), Progress::none());
   for (double b : solution.radiosity) EXPECT_EQ(b, 0.0);
   EXPECT_EQ(meanIndirectOnSurfaces(model, solution, 4, 4, 3, 8), 0.0);
 }
@@ -237,7 +251,8 @@ TEST(Radiosity, DirectFluxOnPatchesIsTheEmittedFlux) {
   const Scene scene = boxRoom(4, 4, 3, 0.5);
   const RayCaster caster(scene);
   const RadiosityModel model(scene, caster, RadiositySettings{}, Progress::none());
-  const std::vector<Luminaire> lums{makeLuminaire(photometry::Photometry::isotropic(10000), {2, 2, 1.5})};
+  const std::vector<Luminaire> lums{
+      makeLuminaire(photometry::Photometry::isotropic(10000), {2, 2, 1.5})};
   const std::vector<double> direct = patchDirectIrradiance(model, lums, Progress::none());
   double flux = 0;
   for (std::size_t p = 0; p < direct.size(); ++p) flux += direct[p] * model.mesh().area(p);
@@ -257,8 +272,10 @@ TEST(Radiosity, FluxBalanceAbsorbedPlusEscapedIsEmitted) {
   addQuad(scene, {0, y, 0}, {x, y, 0}, {x, y, z}, {0, y, z}, SurfaceRole::Wall, rho);
   const RayCaster caster(scene);
   const RadiosityModel model(scene, caster, RadiositySettings{}, Progress::none());
-  const std::vector<Luminaire> lums{makeLuminaire(photometry::Photometry::isotropic(flux), {2, 2, 1.5})};
-  const RadiositySolution solution = solveRadiosity(model, patchDirectIrradiance(model, lums, Progress::none()), Progress::none());
+  const std::vector<Luminaire> lums{
+      makeLuminaire(photometry::Photometry::isotropic(flux), {2, 2, 1.5})};
+  const RadiositySolution solution =
+      solveRadiosity(model, patchDirectIrradiance(model, lums, Progress::none()), Progress::none());
   const Hierarchy& h = model.hierarchy();
   // Per patch: irradiance E = B/ρ for grey patches; absorbed (1 − ρ) A E; the glazing's
   // irradiance (direct + gathered over its links) all escapes.
@@ -270,8 +287,10 @@ TEST(Radiosity, FluxBalanceAbsorbedPlusEscapedIsEmitted) {
       absorbed += (1 - r) * a * solution.radiosity[h.leafOfPatch()[p]] / r;
     } else {
       double gathered = 0;
-      for (std::int32_t n = static_cast<std::int32_t>(h.leafOfPatch()[p]); n >= 0; n = h.node(static_cast<std::size_t>(n)).parent)
-        for (std::uint32_t k = model.adjacencyStart()[static_cast<std::size_t>(n)]; k < model.adjacencyStart()[static_cast<std::size_t>(n) + 1]; ++k)
+      for (std::int32_t n = static_cast<std::int32_t>(h.leafOfPatch()[p]); n >= 0;
+           n = h.node(static_cast<std::size_t>(n)).parent)
+        for (std::uint32_t k = model.adjacencyStart()[static_cast<std::size_t>(n)];
+             k < model.adjacencyStart()[static_cast<std::size_t>(n) + 1]; ++k)
           gathered += model.adjacency()[k].second * solution.radiosity[model.adjacency()[k].first];
       escaped += a * (solution.leafDirect[p] + gathered);
     }

@@ -6,27 +6,26 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
-#include <numeric>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <string>
 #include <vector>
 
+#include "../check_failure.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/plan_reader.h"
 #include "luxplan/transport/direct_light.h"
 #include "luxplan/transport/radiosity.h"
 #include "scene_builders.h"
-#include "../check_failure.h"
 
 namespace luxplan::transport {
 namespace {
@@ -39,7 +38,9 @@ using luxplan::testing::kTwoRoomPlan;
 using luxplan::testing::makeLuminaire;
 using Clock = std::chrono::steady_clock;
 
-double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+double seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -47,7 +48,9 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-double maximum(const std::vector<double>& v) { return v.empty() ? 0 : *std::max_element(v.begin(), v.end()); }
+double maximum(const std::vector<double>& v) {
+  return v.empty() ? 0 : *std::max_element(v.begin(), v.end());
+}
 
 std::vector<double> scaled(std::vector<double> v, double f) {
   for (double& x : v) x *= f;
@@ -111,7 +114,8 @@ TEST(ReferenceRadiosity, RefusesLargeMeshesAndBadSampleCounts) {
   PatchMesh large = mesh;
   while (large.patchCount() <= ReferenceRadiosity::kMaxPatches) {
     large.triangles.insert(large.triangles.end(), mesh.triangles.begin(), mesh.triangles.end());
-    large.patchRegion.insert(large.patchRegion.end(), mesh.patchRegion.begin(), mesh.patchRegion.end());
+    large.patchRegion.insert(large.patchRegion.end(), mesh.patchRegion.begin(),
+                             mesh.patchRegion.end());
   }
   EXPECT_THROW(ReferenceRadiosity(large, caster, 4, Progress::none()), Error);
   const ReferenceCost cost = referenceCost(3000, 64);
@@ -122,7 +126,7 @@ TEST(ReferenceRadiosity, RefusesLargeMeshesAndBadSampleCounts) {
 constexpr double kProbeSpacing = 0.3;  // m
 constexpr double kWorkPlane = 0.8;     // m
 constexpr double kBorder = 0.5;        // m: EN 12464-1's border band, outside the evaluated area
-constexpr int kReferencePairs = 16;  // outer samples (and rays) per patch pair
+constexpr int kReferencePairs = 16;    // outer samples (and rays) per patch pair
 constexpr int kReferenceGatherSamples = 64;
 
 // A reference solution on one patch mesh: the form factors, and the indirect irradiance at the
@@ -135,7 +139,7 @@ struct ReferenceRun {
 
 struct HrErrors {
   double indirectMax = 0, indirectMedian = 0, totalMax = 0, totalMedian = 0;
-  double totalMaxInner = 0;  ///< over probes at least 0.5 m from the walls
+  double totalMaxInner = 0;   ///< over probes at least 0.5 m from the walls
   Vec3 worst = Vec3::Zero();  ///< the probe of totalMax
   double indirectMedianSecondRoom = 0;
   std::size_t links = 0, patches = 0;
@@ -153,7 +157,8 @@ class TwoRoomScene : public ::testing::Test {
     Diagnostics diagnostics;
     s_scene = std::make_unique<Scene>(io::readPlan(dir / "two_rooms.plan.json", diagnostics));
     s_caster = std::make_unique<RayCaster>(*s_scene);
-    const std::filesystem::path ldt = std::filesystem::path(LUXPLAN_SHARED_DATA_DIR) / "ldt" / "sample_05.ldt";
+    const std::filesystem::path ldt =
+        std::filesystem::path(LUXPLAN_SHARED_DATA_DIR) / "ldt" / "sample_05.ldt";
     s_luminaires = {makeLuminaire(photometry::readFile(ldt).scaled(3.0), {1.2, 1.5, 2.55}),
                     makeLuminaire(photometry::Photometry::isotropic(2500), {3.0, 1.6, 2.2})};
     // Work-plane probes on a 0.3 m grid in both rooms, outside the cupboard.
@@ -165,9 +170,10 @@ class TwoRoomScene : public ::testing::Test {
       const int ny = static_cast<int>(std::round(box.sizes().y() / kProbeSpacing));
       for (int i = 0; i < nx; ++i)
         for (int j = 0; j < ny; ++j) {
-          const Vec2 p = box.min() + Vec2((i + 0.5) * box.sizes().x() / nx, (j + 0.5) * box.sizes().y() / ny);
+          const Vec2 p =
+              box.min() + Vec2((i + 0.5) * box.sizes().x() / nx, (j + 0.5) * box.sizes().y() / ny);
           if (p.x() > 5.95 && p.y() > 2.42) continue;  // inside the cupboard
-          GatherPoint probe;  // the default oracle area
+          GatherPoint probe;                           // the default oracle area
           probe.position = Vec3(p.x(), p.y(), kWorkPlane);
           probe.normal = Vec3(0, 0, 1);
           probe.room = static_cast<std::int32_t>(r);
@@ -186,23 +192,27 @@ class TwoRoomScene : public ::testing::Test {
   }
 
   // The reference on the model's own patch mesh, computed once per distinct mesh.
-  static const ReferenceRun& referenceFor(const RadiosityModel& model, Progress& progress = Progress::none()) {
+  static const ReferenceRun& referenceFor(const RadiosityModel& model,
+                                          Progress& progress = Progress::none()) {
     const PatchMesh& m = model.mesh();
     for (const ReferenceRun& run : s_runs)
       if (run.mesh->vertices == m.vertices && run.mesh->triangles == m.triangles) return run;
     const auto start = Clock::now();
     ReferenceRun run;
     run.mesh = std::make_unique<PatchMesh>(m);
-    run.reference = std::make_unique<ReferenceRadiosity>(*run.mesh, *s_caster, kReferencePairs, progress);
-    const ReferenceSolution solution = run.reference->solve(patchDirectIrradiance(model, s_luminaires, progress));
+    run.reference =
+        std::make_unique<ReferenceRadiosity>(*run.mesh, *s_caster, kReferencePairs, progress);
+    const ReferenceSolution solution =
+        run.reference->solve(patchDirectIrradiance(model, s_luminaires, progress));
     EXPECT_TRUE(solution.converged);
     const auto gatherStart = Clock::now();
     std::uint64_t gatherRays = 0;
-    run.indirect = run.reference->gather(solution.radiosity, s_probes, kReferenceGatherSamples, progress, &gatherRays);
-    std::cout << "  reference on " << m.patchCount() << " patches: form factors " << run.reference->rays()
-              << " rays, " << run.reference->formFactorSeconds() << " s; " << solution.iterations
-              << " sweeps; gather " << gatherRays << " rays, " << seconds(gatherStart) << " s; total "
-              << seconds(start) << " s\n";
+    run.indirect = run.reference->gather(solution.radiosity, s_probes, kReferenceGatherSamples,
+                                         progress, &gatherRays);
+    std::cout << "  reference on " << m.patchCount() << " patches: form factors "
+              << run.reference->rays() << " rays, " << run.reference->formFactorSeconds() << " s; "
+              << solution.iterations << " sweeps; gather " << gatherRays << " rays, "
+              << seconds(gatherStart) << " s; total " << seconds(start) << " s\n";
     s_runs.push_back(std::move(run));
     return s_runs.back();
   }
@@ -211,8 +221,9 @@ class TwoRoomScene : public ::testing::Test {
   static HrErrors compare(const RadiositySettings& settings) {
     const auto start = Clock::now();
     const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
-    const LightAdaptiveResult adaptive = solveAndGatherForLight(
-        model, patchDirectIrradiance(model, s_luminaires, Progress::none()), s_probes, s_probeDirect, Progress::none());
+    const LightAdaptiveResult adaptive =
+        solveAndGatherForLight(model, patchDirectIrradiance(model, s_luminaires, Progress::none()),
+                               s_probes, s_probeDirect, Progress::none());
     EXPECT_TRUE(adaptive.solution.converged);
     const LightRefinementStats& refined = adaptive.refinement;
     const std::vector<double>& indirect = adaptive.irradiance;
@@ -230,15 +241,17 @@ class TwoRoomScene : public ::testing::Test {
       if (distanceToBoundary(room.footprint, s_probes[k].position.head<2>()) >= kBorder)
         innerError.push_back(totalError[k]);
     }
-    HrErrors e{maximum(indirectError), median(indirectError), maximum(totalError), median(totalError),
-               maximum(innerError), s_probes[worst].position, median(secondRoom),
-               refined.links, model.mesh().patchCount()};
-    std::cout << "  HR patch " << settings.patchSize << " m, eps "  << settings.epsilon << ": " << e.patches
-              << " patches, " << model.links().size() << " links, " << e.links << " after " << refined.passes
-              << " light passes (" << refined.splitLinks << " split), " << hrSeconds << " s; indirect error max " << e.indirectMax
-              << " median " << e.indirectMedian << " (second room median " << e.indirectMedianSecondRoom
-              << "), total error max " << e.totalMax << " (at " << e.worst.transpose() << ") median " << e.totalMedian
-              << ", max at least " << kBorder << " m from the walls " << e.totalMaxInner << "\n";
+    HrErrors e{maximum(indirectError), median(indirectError), maximum(totalError),
+               median(totalError),     maximum(innerError),   s_probes[worst].position,
+               median(secondRoom),     refined.links,         model.mesh().patchCount()};
+    std::cout << "  HR patch " << settings.patchSize << " m, eps " << settings.epsilon << ": "
+              << e.patches << " patches, " << model.links().size() << " links, " << e.links
+              << " after " << refined.passes << " light passes (" << refined.splitLinks
+              << " split), " << hrSeconds << " s; indirect error max " << e.indirectMax
+              << " median " << e.indirectMedian << " (second room median "
+              << e.indirectMedianSecondRoom << "), total error max " << e.totalMax << " (at "
+              << e.worst.transpose() << ") median " << e.totalMedian << ", max at least " << kBorder
+              << " m from the walls " << e.totalMaxInner << "\n";
     return e;
   }
 
@@ -279,7 +292,8 @@ TEST_F(TwoRoomScene, RoomsExchangeLightOnlyThroughAnOpening) {
   EXPECT_FALSE(model.roomsMayInteract(0, 1));
   for (const Link& link : model.links()) {
     const auto& regions = model.mesh().regions;
-    EXPECT_EQ(regions[model.hierarchy().node(link.a).region].room, regions[model.hierarchy().node(link.b).region].room);
+    EXPECT_EQ(regions[model.hierarchy().node(link.a).region].room,
+              regions[model.hierarchy().node(link.b).region].room);
   }
   std::filesystem::remove(file);
 }
@@ -300,7 +314,8 @@ TEST_F(TwoRoomScene, SecondRoomIsLitThroughTheDoorwayOnly) {
   EXPECT_GT(first, 100u);
   EXPECT_GT(second, 60u);
   // Through the doorway a few probes of the second room see a luminaire, most see none.
-  EXPECT_LT(directSecond / static_cast<double>(second), 0.1 * directFirst / static_cast<double>(first));
+  EXPECT_LT(directSecond / static_cast<double>(second),
+            0.1 * directFirst / static_cast<double>(first));
 }
 
 TEST_F(TwoRoomScene, HierarchicalMatchesTheDenseReference) {
@@ -352,7 +367,8 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopyAndLightingsHalfA
   const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
   const std::vector<double> direct = patchDirectIrradiance(model, s_luminaires, Progress::none());
   LightRefinementCache cache;
-  const LightAdaptiveResult first = solveAndGatherForLight(model, direct, s_probes, s_probeDirect, Progress::none(), &cache);
+  const LightAdaptiveResult first =
+      solveAndGatherForLight(model, direct, s_probes, s_probeDirect, Progress::none(), &cache);
   EXPECT_EQ(cache.hits, 0);
   ASSERT_TRUE(cache.links.has_value());
   EXPECT_EQ(cache.links->links.size(), first.refinement.links);
@@ -361,13 +377,13 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopyAndLightingsHalfA
   // so the links come from the cache; a fresh refinement makes the same ones, and the light is
   // 5 % more at every probe (the solve is linear, its stop relative).
   const std::vector<double> brighterProbes = scaled(s_probeDirect, 1.05);
-  const LightAdaptiveResult again =
-      solveAndGatherForLight(model, scaled(direct, 1.05), s_probes, brighterProbes, Progress::none(), &cache);
+  const LightAdaptiveResult again = solveAndGatherForLight(
+      model, scaled(direct, 1.05), s_probes, brighterProbes, Progress::none(), &cache);
   EXPECT_EQ(cache.hits, 1);
   EXPECT_EQ(cache.gather.hits, 1);  // the final gather's weights served too
   EXPECT_LT(again.gatherRays, first.gatherRays);
-  const LightAdaptiveResult fresh =
-      solveAndGatherForLight(model, scaled(direct, 1.05), s_probes, brighterProbes, Progress::none());
+  const LightAdaptiveResult fresh = solveAndGatherForLight(model, scaled(direct, 1.05), s_probes,
+                                                           brighterProbes, Progress::none());
   EXPECT_EQ(again.refinement.links, fresh.refinement.links);
   EXPECT_EQ(again.refinement.splitLinks, fresh.refinement.splitLinks);
   for (std::size_t k = 0; k < s_probes.size(); ++k) {
@@ -381,7 +397,8 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopyAndLightingsHalfA
   double factor = 0;
   for (double f : {1.1, 1.2, 1.3, 1.4, 1.5, 1.6}) {
     LightRefinementCache own;
-    solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, f), Progress::none(), &own);
+    solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, f), Progress::none(),
+                           &own);
     bool within = own.shares.size() == shares.size() && own.shares != shares;
     for (std::size_t k = 0; within && k < shares.size(); ++k)
       within = own.shares[k] <= shares[k] && shares[k] <= std::sqrt(2.0) * own.shares[k];
@@ -393,8 +410,8 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopyAndLightingsHalfA
   ASSERT_GT(factor, 0);
   // Served by the kept links, and by the gather's weights at the kept shares' oracle: the first
   // lighting's interreflected light, bit for bit (the same solution gathered the same way).
-  const LightAdaptiveResult served =
-      solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, factor), Progress::none(), &cache);
+  const LightAdaptiveResult served = solveAndGatherForLight(
+      model, direct, s_probes, scaled(s_probeDirect, factor), Progress::none(), &cache);
   EXPECT_EQ(cache.hits, 2);
   EXPECT_EQ(cache.shares, shares);
   EXPECT_EQ(cache.gather.hits, 2);
@@ -402,12 +419,13 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopyAndLightingsHalfA
   EXPECT_EQ(served.irradiance, first.irradiance);
   // A fresh refinement for it is coarser where the share fell: the light differs by what the
   // finer links resolve.
-  const LightAdaptiveResult coarser =
-      solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, factor), Progress::none());
+  const LightAdaptiveResult coarser = solveAndGatherForLight(
+      model, direct, s_probes, scaled(s_probeDirect, factor), Progress::none());
   EXPECT_LT(coarser.refinement.links, served.refinement.links);
   double worst = 0;
   for (std::size_t k = 0; k < s_probes.size(); ++k)
-    worst = std::max(worst, std::abs(served.irradiance[k] - coarser.irradiance[k]) / coarser.irradiance[k]);
+    worst = std::max(
+        worst, std::abs(served.irradiance[k] - coarser.irradiance[k]) / coarser.irradiance[k]);
   record("kept_links_coarser_lighting_factor", factor);
   record("kept_links_coarser_lighting_difference_max", worst);
   EXPECT_LT(worst, 0.01);
@@ -415,7 +433,8 @@ TEST_F(TwoRoomScene, LinksRefinedForALightingServeItsScaledCopyAndLightingsHalfA
   // Direct light 8 times stronger at the probes leaves under an eighth of the share of
   // interreflected light, more than half an octave less: other rounded shares, refined anew and
   // stored.
-  solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, 8.0), Progress::none(), &cache);
+  solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, 8.0), Progress::none(),
+                         &cache);
   EXPECT_EQ(cache.hits, 2);
   EXPECT_NE(cache.shares, shares);
 }
@@ -429,8 +448,9 @@ TEST_F(TwoRoomScene, LightCacheSetAsideComesBackBitForBit) {
   const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
   LightRefinementCache kept, aside;
   for (LightRefinementCache* cache : {&kept, &aside})
-    solveAndGatherForLight(model, patchDirectIrradiance(model, s_luminaires, Progress::none(), &cache->direct),
-                           s_probes, s_probeDirect, Progress::none(), cache);
+    solveAndGatherForLight(
+        model, patchDirectIrradiance(model, s_luminaires, Progress::none(), &cache->direct),
+        s_probes, s_probeDirect, Progress::none(), cache);
   ASSERT_TRUE(aside.links.has_value());
   ASSERT_FALSE(aside.gather.chunks.empty());
   ASSERT_FALSE(aside.direct.parts.empty());
@@ -450,13 +470,16 @@ TEST_F(TwoRoomScene, LightCacheSetAsideComesBackBitForBit) {
   EXPECT_EQ(aside.largeBytes(), bytes);
 
   std::vector<Luminaire> brighter = s_luminaires;
-  for (Luminaire& l : brighter) l.photometry = std::make_shared<const photometry::Photometry>(l.photometry->scaled(1.05));
+  for (Luminaire& l : brighter)
+    l.photometry = std::make_shared<const photometry::Photometry>(l.photometry->scaled(1.05));
   std::vector<std::vector<double>> light;
   for (LightRefinementCache* cache : {&kept, &aside}) {
-    const std::vector<double> direct = patchDirectIrradiance(model, brighter, Progress::none(), &cache->direct);
+    const std::vector<double> direct =
+        patchDirectIrradiance(model, brighter, Progress::none(), &cache->direct);
     light.push_back(direct);
-    light.push_back(
-        solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, 1.05), Progress::none(), cache).irradiance);
+    light.push_back(solveAndGatherForLight(model, direct, s_probes, scaled(s_probeDirect, 1.05),
+                                           Progress::none(), cache)
+                        .irradiance);
   }
   EXPECT_EQ(aside.hits, 1);
   EXPECT_EQ(aside.gather.hits, 1);
@@ -488,7 +511,8 @@ TEST_F(TwoRoomScene, DirectLightOfScaledLuminairesComesFromTheKeptParts) {
   };
   auto scaled = [](std::vector<Luminaire> lamps, std::vector<double> f) {
     for (std::size_t j = 0; j < lamps.size(); ++j)
-      lamps[j].photometry = std::make_shared<const photometry::Photometry>(lamps[j].photometry->scaled(f[j]));
+      lamps[j].photometry =
+          std::make_shared<const photometry::Photometry>(lamps[j].photometry->scaled(f[j]));
     return lamps;
   };
   DirectLightCache cache;
@@ -522,7 +546,8 @@ TEST_F(TwoRoomScene, DirectLightOfScaledLuminairesComesFromTheKeptParts) {
   // A lamp added in the archive, first in the list, as a design gives a room more lights: the
   // office lamps' parts are served (matched by place, not index), the new lamp's are cast.
   std::vector<Luminaire> added = turned;
-  added.insert(added.begin(), makeLuminaire(photometry::Photometry::isotropic(1500), {5.6, 1.5, 2.2}));
+  added.insert(added.begin(),
+               makeLuminaire(photometry::Photometry::isotropic(1500), {5.6, 1.5, 2.2}));
   const int before = cache.hits;
   EXPECT_TRUE(near(patchDirectIrradiance(model, added, Progress::none(), &cache),
                    patchDirectIrradiance(model, added, Progress::none())));
@@ -538,8 +563,8 @@ TEST_F(TwoRoomScene, AGatherKeptAsWeightsServesASolutionDarkWhereItWasDark) {
   RadiositySettings settings;
   settings.patchSize = kKeyPatchSize;
   const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
-  const RadiositySolution lit = solveRadiosity(model, patchDirectIrradiance(model, s_luminaires, Progress::none()),
-                                               Progress::none());
+  const RadiositySolution lit = solveRadiosity(
+      model, patchDirectIrradiance(model, s_luminaires, Progress::none()), Progress::none());
   const std::vector<GatherPoint> points(s_probes.begin(), s_probes.end());
   const std::vector<double> walked = gatherIrradiance(model, lit, points, Progress::none());
   GatherCache cache;
@@ -589,11 +614,12 @@ TEST_F(TwoRoomScene, AGatherKeptAsWeightsWalksOnlyTheChunksWhosePointsChanged) {
   RadiositySettings settings;
   settings.patchSize = kKeyPatchSize;
   const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
-  const RadiositySolution lit = solveRadiosity(model, patchDirectIrradiance(model, s_luminaires, Progress::none()),
-                                               Progress::none());
+  const RadiositySolution lit = solveRadiosity(
+      model, patchDirectIrradiance(model, s_luminaires, Progress::none()), Progress::none());
   // The probes four times over: more than three chunks of 256 points.
   std::vector<GatherPoint> points;
-  for (int copy = 0; copy < 4; ++copy) points.insert(points.end(), s_probes.begin(), s_probes.end());
+  for (int copy = 0; copy < 4; ++copy)
+    points.insert(points.end(), s_probes.begin(), s_probes.end());
   ASSERT_GT(points.size(), 3 * 256u);
   GatherCache cache;
   std::uint64_t all = 0, rays = 0;
@@ -625,7 +651,8 @@ TEST_F(TwoRoomScene, ErrorSplitsIntoSolveAndGather) {
   settings.patchSize = kKeyPatchSize;
   const RadiosityModel model(*s_scene, *s_caster, settings, Progress::none());
   const std::vector<double> direct = patchDirectIrradiance(model, s_luminaires, Progress::none());
-  const LightAdaptiveResult adaptive = solveAndGatherForLight(model, direct, s_probes, s_probeDirect, Progress::none());
+  const LightAdaptiveResult adaptive =
+      solveAndGatherForLight(model, direct, s_probes, s_probeDirect, Progress::none());
   const ReferenceRun& ref = referenceFor(model);
   const ReferenceSolution rs = ref.reference->solve(direct);
   const Hierarchy& h = model.hierarchy();
@@ -636,7 +663,8 @@ TEST_F(TwoRoomScene, ErrorSplitsIntoSolveAndGather) {
     if (node.isLeaf()) {
       b = rs.radiosity[h.patchOrder()[node.firstPatch]];
     } else {
-      for (std::int32_t c : node.children) b += h.node(static_cast<std::uint32_t>(c)).area * pull(static_cast<std::uint32_t>(c));
+      for (std::int32_t c : node.children)
+        b += h.node(static_cast<std::uint32_t>(c)).area * pull(static_cast<std::uint32_t>(c));
       b /= node.area;
     }
     exact.radiosity[n] = b;
@@ -644,10 +672,13 @@ TEST_F(TwoRoomScene, ErrorSplitsIntoSolveAndGather) {
   };
   for (std::uint32_t r : h.roots())
     if (!model.mesh().regions[h.node(r).region].patches.empty()) pull(r);
-  const std::vector<double> gatherOnly = gatherIrradiance(model, exact, adaptive.points, Progress::none());
+  const std::vector<double> gatherOnly =
+      gatherIrradiance(model, exact, adaptive.points, Progress::none());
   std::vector<double> leaf(model.mesh().patchCount());
-  for (std::size_t p = 0; p < leaf.size(); ++p) leaf[p] = adaptive.solution.radiosity[h.leafOfPatch()[p]];
-  const std::vector<double> solveOnly = ref.reference->gather(leaf, s_probes, kReferenceGatherSamples, Progress::none());
+  for (std::size_t p = 0; p < leaf.size(); ++p)
+    leaf[p] = adaptive.solution.radiosity[h.leafOfPatch()[p]];
+  const std::vector<double> solveOnly =
+      ref.reference->gather(leaf, s_probes, kReferenceGatherSamples, Progress::none());
   double worstGather = 0, worstSolve = 0;
   for (std::size_t k = 0; k < s_probes.size(); ++k) {
     const double total = s_probeDirect[k] + ref.indirect[k];
@@ -693,4 +724,3 @@ TEST_F(TwoRoomScene, ErrorAgainstPatchSize) {
 
 }  // namespace
 }  // namespace luxplan::transport
-

@@ -11,11 +11,13 @@ namespace luxplan::testing {
 
 /// Adds the quad a-b-c-d (counter-clockwise seen from the side its normal points to) as one
 /// element with its own material of reflectance `rho`.
-inline void addQuad(Scene& scene, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, SurfaceRole role,
-                    double rho = 0.0, std::int32_t room = -1) {
+inline void addQuad(Scene& scene, const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d,
+                    SurfaceRole role, double rho = 0.0, std::int32_t room = -1) {
   const std::uint32_t m = scene.materialIndex("rho=" + std::to_string(rho), rho);
-  const std::uint32_t e = scene.addElement({"quad" + std::to_string(scene.elements().size()), "test"});
-  const auto ia = scene.addVertex(a), ib = scene.addVertex(b), ic = scene.addVertex(c), id = scene.addVertex(d);
+  const std::uint32_t e =
+      scene.addElement({"quad" + std::to_string(scene.elements().size()), "test"});
+  const auto ia = scene.addVertex(a), ib = scene.addVertex(b), ic = scene.addVertex(c),
+             id = scene.addVertex(d);
   scene.addTriangle({ia, ib, ic}, m, role, room, e);
   scene.addTriangle({ia, ic, id}, m, role, room, e);
 }
@@ -50,8 +52,8 @@ void forEachBoxFaceCell(double x, double y, double z, int n, double lift, Visit&
   face({0, y, 0}, {x, 0, 0}, {0, 0, z}, {0, -1, 0});
 }
 
-inline Luminaire makeLuminaire(photometry::Photometry p, const Vec3& position, const Vec3& aim = Vec3(0, 0, -1),
-                               double spinDeg = 0) {
+inline Luminaire makeLuminaire(photometry::Photometry p, const Vec3& position,
+                               const Vec3& aim = Vec3(0, 0, -1), double spinDeg = 0) {
   Luminaire l;
   l.id = "L";
   l.position = position;

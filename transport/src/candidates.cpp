@@ -5,11 +5,11 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <limits>
 #include <array>
 #include <atomic>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <system_error>
@@ -185,10 +185,11 @@ CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
   const Eigen::AlignedBox3d bounds = scene.bounds();
   if (bounds.isEmpty()) return set;  // no geometry, no grid
   const Vec3 origin = bounds.min();
-  const double h =
-      settings.spacing > 0 ? settings.spacing
-                           : std::min(bounds.sizes().maxCoeff() / settings.resolution,
-                                      settings.maxSpacing > 0 ? settings.maxSpacing : std::numeric_limits<double>::infinity());
+  const double h = settings.spacing > 0 ? settings.spacing
+                                        : std::min(bounds.sizes().maxCoeff() / settings.resolution,
+                                                   settings.maxSpacing > 0
+                                                       ? settings.maxSpacing
+                                                       : std::numeric_limits<double>::infinity());
   set.spacing = h;
   // Cells per axis; the tolerance stops extent / (extent / resolution) rounding up to one more.
   const Vec3 gridCells = (bounds.sizes() / h).array().unaryExpr([](double n) {
@@ -265,7 +266,8 @@ CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
   // ceiling or a lining under the roof is lower than the room's prism says. nullopt where that
   // surface faces up (the ray started inside a solid) or there is none.
   // Returns its height and the vertical drop that keeps `offset` from it along its normal.
-  auto ceilingOver = [&](const Vec3& from, double offset) -> std::optional<std::pair<double, double>> {
+  auto ceilingOver = [&](const Vec3& from,
+                         double offset) -> std::optional<std::pair<double, double>> {
     Vec3 q = from;
     for (int pass = 0; pass < 8; ++pass) {
       const auto hit = caster.firstHit(q, up);
@@ -302,8 +304,10 @@ CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
             // Under the room's own ceiling (within the ray's single precision) or above it: the
             // exact layer; under a lower or sloped one, the offset from it along its normal.
             // (10 µm more, so the ray's single precision does not bring it within the clearance.)
-            if (ceiling && ceiling->first < v.ceiling - 1e-4) p.z() = ceiling->first - ceiling->second - 1e-5;
-            if (p.z() - v.floor < settings.clearance - kLengthTolerance || !ceilingAbove(p)) continue;
+            if (ceiling && ceiling->first < v.ceiling - 1e-4)
+              p.z() = ceiling->first - ceiling->second - 1e-5;
+            if (p.z() - v.floor < settings.clearance - kLengthTolerance || !ceilingAbove(p))
+              continue;
             cellZ[c] = p.z();
           } else if (!ceilingAbove(p)) {
             continue;  // above the roof or in it: not in the room
@@ -353,15 +357,17 @@ CandidateLattice::CandidateLattice(const CandidateSet& candidates) : m_spacing(c
       const Vec3 steps = (candidates.positions[c] - origin) / m_spacing;
       const Vec3 rounded(std::round(steps.x()), std::round(steps.y()), std::round(steps.z()));
       if ((steps - rounded).cwiseAbs().maxCoeff() > 1e-6) continue;  // off the grid
-      m_cells.push_back({Cell{static_cast<std::int64_t>(r), static_cast<std::int64_t>(rounded.z()),
-                              static_cast<std::int64_t>(rounded.y()), static_cast<std::int64_t>(rounded.x())},
-                         c});
+      m_cells.push_back(
+          {Cell{static_cast<std::int64_t>(r), static_cast<std::int64_t>(rounded.z()),
+                static_cast<std::int64_t>(rounded.y()), static_cast<std::int64_t>(rounded.x())},
+           c});
     }
   }
   std::sort(m_cells.begin(), m_cells.end());
 }
 
-bool CandidateLattice::corners(const Vec3& position, std::int32_t room, std::vector<Corner>& corners) const {
+bool CandidateLattice::corners(const Vec3& position, std::int32_t room,
+                               std::vector<Corner>& corners) const {
   corners.clear();
   if (room < 0 || static_cast<std::size_t>(room) >= m_origin.size()) return false;
   const Vec3 steps = (position - m_origin[static_cast<std::size_t>(room)]) / m_spacing;
@@ -392,8 +398,9 @@ bool CandidateLattice::corners(const Vec3& position, std::int32_t room, std::vec
     }
     if (weight == 0) continue;
     const Cell cell{room, index[2], index[1], index[0]};
-    const auto it = std::lower_bound(m_cells.begin(), m_cells.end(), cell,
-                                     [](const auto& entry, const Cell& c) { return entry.first < c; });
+    const auto it =
+        std::lower_bound(m_cells.begin(), m_cells.end(), cell,
+                         [](const auto& entry, const Cell& c) { return entry.first < c; });
     if (it == m_cells.end() || it->first != cell) {
       corners.clear();
       return false;

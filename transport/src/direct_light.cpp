@@ -25,7 +25,8 @@ struct Emitter {
 Emitter makeEmitter(const Luminaire& l) {
   const double cutoff = l.photometry->cutoffGamma();
   // Slightly generous so that rounding never skips a lit direction.
-  const double cutoffCosine = cutoff >= 180 ? -2.0 : std::cos((cutoff + 1e-6) * std::numbers::pi / 180) - 1e-12;
+  const double cutoffCosine =
+      cutoff >= 180 ? -2.0 : std::cos((cutoff + 1e-6) * std::numbers::pi / 180) - 1e-12;
   return {&l, l.localToWorld().transpose(), l.aim.normalized(), cutoffCosine};
 }
 
@@ -47,7 +48,8 @@ double litIlluminance(const Emitter& e, const Vec3& omega, double cosine, double
 
 // Direct illuminance at one point from one emitter; counts the ray it casts. The cheap tests
 // come first, then visibility; the intensity table is read only for visible pairs.
-double contribution(const Emitter& e, const SamplePoint& point, const RayCaster& caster, std::uint64_t& rays) {
+double contribution(const Emitter& e, const SamplePoint& point, const RayCaster& caster,
+                    std::uint64_t& rays) {
   Vec3 omega;
   double cosine = 0, r2 = 0;
   if (!needsRay(e, point, omega, cosine, r2)) return 0;
@@ -58,7 +60,8 @@ double contribution(const Emitter& e, const SamplePoint& point, const RayCaster&
 
 }  // namespace
 
-double directIlluminance(const Luminaire& luminaire, const SamplePoint& point, const RayCaster& caster) {
+double directIlluminance(const Luminaire& luminaire, const SamplePoint& point,
+                         const RayCaster& caster) {
   std::uint64_t rays = 0;
   return contribution(makeEmitter(luminaire), point, caster, rays);
 }
@@ -116,16 +119,19 @@ std::vector<double> directIlluminance(std::span<const Luminaire> luminaires,
                         localRays += segments.size();
                         for (std::size_t k = 0; k < pairs.size(); ++k)
                           if (!blocked[k])
-                            illuminance[pairs[k].point] += litIlluminance(e, pairs[k].omega, pairs[k].cosine, pairs[k].r2);
+                            illuminance[pairs[k].point] +=
+                                litIlluminance(e, pairs[k].omega, pairs[k].cosine, pairs[k].r2);
                       }
                       rays += localRays;
                       const std::size_t finished = done += range.size();
-                      progress.report("direct light", static_cast<double>(finished) / points.size());
+                      progress.report("direct light",
+                                      static_cast<double>(finished) / points.size());
                     });
   progress.check();
   if (stats) {
     stats->rays = rays.load();
-    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats->seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   return illuminance;
 }

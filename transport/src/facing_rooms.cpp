@@ -11,9 +11,9 @@
 namespace luxplan::transport {
 namespace {
 
-constexpr double kReach = 1.0;     // m: how far a face may look for its room (past a wall's thickness)
-constexpr double kLift = 1e-4;     // m: ray origins off the face
-constexpr double kTilt = 1.19;     // tan 50°: the tilted directions
+constexpr double kReach = 1.0;  // m: how far a face may look for its room (past a wall's thickness)
+constexpr double kLift = 1e-4;  // m: ray origins off the face
+constexpr double kTilt = 1.19;  // tan 50°: the tilted directions
 constexpr double kZTolerance = 0.05;  // m: as the importers' floor-to-ceiling test
 
 // Rooms by a 1 m grid of their footprints' bounds, for the point lookups along the rays.
@@ -45,8 +45,10 @@ class RoomGrid {
     const auto [x, y] = cellOf(p.head<2>());
     for (std::int32_t r : m_cells[index(x, y)]) {
       const Room& room = m_scene.rooms[static_cast<std::size_t>(r)];
-      if (p.z() < room.floorZ - kZTolerance || p.z() > room.floorZ + room.height + kZTolerance) continue;
-      if (m_boxes[static_cast<std::size_t>(r)].contains(p.head<2>()) && contains(room.footprint, p.head<2>()))
+      if (p.z() < room.floorZ - kZTolerance || p.z() > room.floorZ + room.height + kZTolerance)
+        continue;
+      if (m_boxes[static_cast<std::size_t>(r)].contains(p.head<2>()) &&
+          contains(room.footprint, p.head<2>()))
         return r;
     }
     return -1;
@@ -59,7 +61,8 @@ class RoomGrid {
             std::clamp(static_cast<int>((p.y() - m_origin.y()) / kCell), 0, m_ny - 1)};
   }
   std::size_t index(int x, int y) const {
-    return static_cast<std::size_t>(x) * static_cast<std::size_t>(m_ny) + static_cast<std::size_t>(y);
+    return static_cast<std::size_t>(x) * static_cast<std::size_t>(m_ny) +
+           static_cast<std::size_t>(y);
   }
 
   const Scene& m_scene;
@@ -83,13 +86,16 @@ FacingRooms facingRooms(const Scene& scene, const RayCaster& caster) {
   tbb::parallel_for(std::size_t{0}, triangles.size(), [&](std::size_t t) {
     const Vec3 n = scene.faceNormal(t);
     if (n.isZero()) return;
-    const Vec3 c = (vertices[triangles[t][0]] + vertices[triangles[t][1]] + vertices[triangles[t][2]]) / 3.0;
+    const Vec3 c =
+        (vertices[triangles[t][0]] + vertices[triangles[t][1]] + vertices[triangles[t][2]]) / 3.0;
     const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
-    const std::array<Vec3, 5> directions{n, (n + kTilt * u).normalized(), (n - kTilt * u).normalized(),
-                                         (n + kTilt * v).normalized(), (n - kTilt * v).normalized()};
+    const std::array<Vec3, 5> directions{n, (n + kTilt * u).normalized(),
+                                         (n - kTilt * u).normalized(), (n + kTilt * v).normalized(),
+                                         (n - kTilt * v).normalized()};
     const Vec3 origin = c + kLift * n;
     if (out.rooms[t] >= 0) {
-      if (scene.faceRoles()[t] == SurfaceRole::Floor) return;  // a courtyard's floor under the sky is still its floor
+      if (scene.faceRoles()[t] == SurfaceRole::Floor)
+        return;  // a courtyard's floor under the sky is still its floor
       for (const Vec3& d : directions)
         if (caster.firstHit(origin, d)) return;
       out.rooms[t] = -1;

@@ -8,7 +8,8 @@
 
 namespace luxplan::transport {
 
-double pointToTriangleFormFactor(const Vec3& x, const Vec3& n, const Vec3& a, const Vec3& b, const Vec3& c) {
+double pointToTriangleFormFactor(const Vec3& x, const Vec3& n, const Vec3& a, const Vec3& b,
+                                 const Vec3& c) {
   // Clip the triangle (as vectors from x) to the half-space in front of the receiver.
   std::array<Vec3, 4> poly;
   int count = 0;
@@ -18,7 +19,8 @@ double pointToTriangleFormFactor(const Vec3& x, const Vec3& n, const Vec3& a, co
     const Vec3& q = in[(k + 1) % 3];
     const double dp = n.dot(p), dq = n.dot(q);
     if (dp >= 0) poly[static_cast<std::size_t>(count++)] = p;
-    if ((dp >= 0) != (dq >= 0)) poly[static_cast<std::size_t>(count++)] = p + (dp / (dp - dq)) * (q - p);
+    if ((dp >= 0) != (dq >= 0))
+      poly[static_cast<std::size_t>(count++)] = p + (dp / (dp - dq)) * (q - p);
   }
   if (count < 3) return 0;
   // F = 1/(2π) Σ θ_k n·(R_k × R_k+1)/|R_k × R_k+1|, R unit vectors to the vertices.

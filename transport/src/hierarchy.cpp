@@ -23,11 +23,14 @@ Hierarchy::Hierarchy(const PatchMesh& mesh) : m_mesh(&mesh) {
     const auto& regionPatches = mesh.regions[r].patches;
     const auto first = static_cast<std::uint32_t>(m_order.size());
     m_order.insert(m_order.end(), regionPatches.begin(), regionPatches.end());
-    m_roots.push_back(regionPatches.empty() ? 0 : build(r, first, static_cast<std::uint32_t>(regionPatches.size()), -1));
+    m_roots.push_back(regionPatches.empty()
+                          ? 0
+                          : build(r, first, static_cast<std::uint32_t>(regionPatches.size()), -1));
   }
   // Prefix sums of patch area in tree order, for stratified sampling.
   m_cumulativeArea.assign(m_order.size() + 1, 0.0);
-  for (std::size_t k = 0; k < m_order.size(); ++k) m_cumulativeArea[k + 1] = m_cumulativeArea[k] + m_patchArea[m_order[k]];
+  for (std::size_t k = 0; k < m_order.size(); ++k)
+    m_cumulativeArea[k + 1] = m_cumulativeArea[k] + m_patchArea[m_order[k]];
   // Sample points at the cached counts: link building asks for them a few million times (the
   // apartment: 15 % of its time went to the search and the triangle lookups). Only for nodes
   // of several patches: a leaf's points are three vertices and the pattern, as cheap to make as
@@ -42,19 +45,22 @@ Hierarchy::Hierarchy(const PatchMesh& mesh) : m_mesh(&mesh) {
     if (m_cacheSlot[n] == kNoSlot) continue;
     for (int count : kCachedCounts) {
       stratifiedPoints(n, count, points);
-      for (const Vec3& p : points) m_cachedOffsets.push_back((p - m_nodes[n].centroid).cast<float>());
+      for (const Vec3& p : points)
+        m_cachedOffsets.push_back((p - m_nodes[n].centroid).cast<float>());
     }
   }
 }
 
 std::size_t Hierarchy::memoryBytes() const {
-  return m_nodes.size() * sizeof(HierarchyNode) + (m_order.size() + m_leafOfPatch.size() + m_roots.size()) * 4 +
+  return m_nodes.size() * sizeof(HierarchyNode) +
+         (m_order.size() + m_leafOfPatch.size() + m_roots.size()) * 4 +
          (m_patchArea.size() + m_cumulativeArea.size()) * sizeof(double) +
          m_patchCentroid.size() * sizeof(Vec3) + m_cachedOffsets.size() * sizeof(Eigen::Vector3f) +
          m_cacheSlot.size() * sizeof(std::uint32_t);
 }
 
-std::uint32_t Hierarchy::build(std::uint32_t region, std::uint32_t first, std::uint32_t count, std::int32_t parent) {
+std::uint32_t Hierarchy::build(std::uint32_t region, std::uint32_t first, std::uint32_t count,
+                               std::int32_t parent) {
   const auto index = static_cast<std::uint32_t>(m_nodes.size());
   m_nodes.emplace_back();
   {
@@ -82,21 +88,26 @@ std::uint32_t Hierarchy::build(std::uint32_t region, std::uint32_t first, std::u
   }
   // Median split along the longest extent of the patch centroids.
   Eigen::AlignedBox3d centroids;
-  for (std::uint32_t k = first; k < first + count; ++k) centroids.extend(m_patchCentroid[m_order[k]]);
+  for (std::uint32_t k = first; k < first + count; ++k)
+    centroids.extend(m_patchCentroid[m_order[k]]);
   Eigen::Index axis = 0;
   centroids.sizes().maxCoeff(&axis);
   const std::uint32_t half = count / 2;
-  std::nth_element(m_order.begin() + first, m_order.begin() + first + half, m_order.begin() + first + count,
-                   [&](std::uint32_t a, std::uint32_t b) { return m_patchCentroid[a][axis] < m_patchCentroid[b][axis]; });
+  std::nth_element(m_order.begin() + first, m_order.begin() + first + half,
+                   m_order.begin() + first + count, [&](std::uint32_t a, std::uint32_t b) {
+                     return m_patchCentroid[a][axis] < m_patchCentroid[b][axis];
+                   });
   const std::uint32_t left = build(region, first, half, static_cast<std::int32_t>(index));
-  const std::uint32_t right = build(region, first + half, count - half, static_cast<std::int32_t>(index));
+  const std::uint32_t right =
+      build(region, first + half, count - half, static_cast<std::int32_t>(index));
   m_nodes[index].children[0] = static_cast<std::int32_t>(left);
   m_nodes[index].children[1] = static_cast<std::int32_t>(right);
   return index;
 }
 
 void Hierarchy::samplePoints(std::size_t node, int count, std::vector<Vec3>& points) const {
-  const bool cachedCount = std::find(kCachedCounts.begin(), kCachedCounts.end(), count) != kCachedCounts.end();
+  const bool cachedCount =
+      std::find(kCachedCounts.begin(), kCachedCounts.end(), count) != kCachedCounts.end();
   const Vec3& centroid = m_nodes[node].centroid;
   if (cachedCount && m_cacheSlot[node] == kNoSlot) {
     // A leaf: its points made afresh, rounded as the cache rounds them (the same points, to
@@ -109,7 +120,8 @@ void Hierarchy::samplePoints(std::size_t node, int count, std::vector<Vec3>& poi
   for (int cached : kCachedCounts) {
     if (count == cached) {
       points.resize(static_cast<std::size_t>(cached));
-      for (std::size_t k = 0; k < points.size(); ++k) points[k] = centroid + m_cachedOffsets[offset + k].cast<double>();
+      for (std::size_t k = 0; k < points.size(); ++k)
+        points[k] = centroid + m_cachedOffsets[offset + k].cast<double>();
       return;
     }
     offset += static_cast<std::size_t>(cached);
@@ -127,7 +139,8 @@ void Hierarchy::stratifiedPoints(std::size_t node, int count, std::vector<Vec3>&
     constexpr double kPlastic = 1.32471795724474602596;
     std::array<std::array<double, 2>, 256> pattern{};
     for (std::size_t s = 0; s < pattern.size(); ++s) {
-      double u = std::fmod(0.5 + (s + 1) / kPlastic, 1.0), v = std::fmod(0.5 + (s + 1) / (kPlastic * kPlastic), 1.0);
+      double u = std::fmod(0.5 + (s + 1) / kPlastic, 1.0),
+             v = std::fmod(0.5 + (s + 1) / (kPlastic * kPlastic), 1.0);
       if (u + v > 1) {
         u = 1 - u;
         v = 1 - v;
@@ -164,7 +177,8 @@ void Hierarchy::stratifiedPoints(std::size_t node, int count, std::vector<Vec3>&
     const auto& tri = m_mesh->triangles[m_order[k]];
     const auto [u, v] = uvOf(s);
     const Vec3& p0 = m_mesh->vertices[tri[0]];
-    points.push_back(p0 + u * (m_mesh->vertices[tri[1]] - p0) + v * (m_mesh->vertices[tri[2]] - p0));
+    points.push_back(p0 + u * (m_mesh->vertices[tri[1]] - p0) +
+                     v * (m_mesh->vertices[tri[2]] - p0));
   }
 }
 

@@ -42,7 +42,8 @@ bool LightRefinementCache::setAside(const std::filesystem::path& directory, std:
     written = written && file.write(values, reason);
     counts.push_back(values.size());
   });
-  if (!written || !file.finishWriting(reason)) return false;  // the file closes and goes; the arrays stay
+  if (!written || !file.finishWriting(reason))
+    return false;  // the file closes and goes; the arrays stay
   forEachArray(*this, [](auto& values) { releaseStorage(values); });
   asideFile = std::move(file);
   asideCounts = std::move(counts);

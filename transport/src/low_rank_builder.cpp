@@ -13,23 +13,26 @@ namespace luxplan::transport {
 struct LowRankBuilder::State {
   std::mutex mutex;
   bool busy = false;
-  std::size_t next = 0;                         // first sample of the batch to apply next
+  std::size_t next = 0;                            // first sample of the batch to apply next
   std::map<std::size_t, Eigen::MatrixXf> pending;  // batches that came early, by first sample
   std::uint32_t sampleGroup = 0, nodeGroup = 0;
   std::size_t rowBegin = 0, nodes = 0, rank = 0;
-  std::vector<float> basis;                     // orthonormal columns of W/√A, column-major
-  std::vector<std::vector<float>> coefficients;  // per sample of the group, as many as the rank after its batch
+  std::vector<float> basis;  // orthonormal columns of W/√A, column-major
+  std::vector<std::vector<float>>
+      coefficients;  // per sample of the group, as many as the rank after its batch
 };
 
-LowRankBuilder::LowRankBuilder(std::vector<std::size_t> sampleStart, std::vector<std::size_t> nodeStart,
-                               std::vector<LowRankBlocks::Block> blocks, std::vector<float> sqrtArea,
-                               double tolerance)
+LowRankBuilder::LowRankBuilder(std::vector<std::size_t> sampleStart,
+                               std::vector<std::size_t> nodeStart,
+                               std::vector<LowRankBlocks::Block> blocks,
+                               std::vector<float> sqrtArea, double tolerance)
     : m_sampleStart(std::move(sampleStart)),
       m_nodeStart(std::move(nodeStart)),
       m_blocks(std::move(blocks)),
       m_sqrtArea(std::move(sqrtArea)),
       m_tolerance(tolerance) {
-  LUXPLAN_CHECK(tolerance > 0 && m_sampleStart.size() == m_nodeStart.size() && !m_sampleStart.empty());
+  LUXPLAN_CHECK(tolerance > 0 && m_sampleStart.size() == m_nodeStart.size() &&
+                !m_sampleStart.empty());
   const std::size_t groups = m_sampleStart.size() - 1;
   m_blocksOf.assign(groups, std::vector<std::vector<std::uint32_t>>(groups));
   for (const LowRankBlocks::Block& b : m_blocks) {
@@ -56,7 +59,8 @@ void LowRankBuilder::add(std::size_t b, std::size_t first, Eigen::MatrixXf value
   state.pending.emplace(first, std::move(values));
   if (state.busy) return;  // the thread applying this block's batches takes it in turn
   state.busy = true;
-  for (auto it = state.pending.find(state.next); it != state.pending.end(); it = state.pending.find(state.next)) {
+  for (auto it = state.pending.find(state.next); it != state.pending.end();
+       it = state.pending.find(state.next)) {
     Eigen::MatrixXf batch = std::move(it->second);
     state.pending.erase(it);
     lock.unlock();
@@ -76,22 +80,26 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
   for (Eigen::Index j = 0; j < m; ++j)
     for (Eigen::Index i = 0; i < n; ++i) y(i, j) /= sqrtArea[i];
   std::vector<double> norm(static_cast<std::size_t>(m));
-  for (Eigen::Index j = 0; j < m; ++j) norm[static_cast<std::size_t>(j)] = y.col(j).cast<double>().norm();
+  for (Eigen::Index j = 0; j < m; ++j)
+    norm[static_cast<std::size_t>(j)] = y.col(j).cast<double>().norm();
 
   // Projection on the basis so far. A sample whose residual is then still above the tolerance
   // is projected a second time, since classical Gram–Schmidt loses orthogonality in float
   // once ("twice is enough"); the others are represented already and keep their coefficients.
   Eigen::MatrixXf c = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(state.rank), m);
   if (state.rank > 0) {
-    const Eigen::Map<const Eigen::MatrixXf> u(state.basis.data(), n, static_cast<Eigen::Index>(state.rank));
+    const Eigen::Map<const Eigen::MatrixXf> u(state.basis.data(), n,
+                                              static_cast<Eigen::Index>(state.rank));
     c = u.transpose() * y;
     y.noalias() -= u * c;
     std::vector<Eigen::Index> again;
     for (Eigen::Index j = 0; j < m; ++j)
-      if (y.col(j).cast<double>().norm() > m_tolerance * norm[static_cast<std::size_t>(j)]) again.push_back(j);
+      if (y.col(j).cast<double>().norm() > m_tolerance * norm[static_cast<std::size_t>(j)])
+        again.push_back(j);
     if (!again.empty()) {
       Eigen::MatrixXf z(n, static_cast<Eigen::Index>(again.size()));
-      for (std::size_t k = 0; k < again.size(); ++k) z.col(static_cast<Eigen::Index>(k)) = y.col(again[k]);
+      for (std::size_t k = 0; k < again.size(); ++k)
+        z.col(static_cast<Eigen::Index>(k)) = y.col(again[k]);
       const Eigen::MatrixXf d = u.transpose() * z;
       z.noalias() -= u * d;
       for (std::size_t k = 0; k < again.size(); ++k) {
@@ -105,7 +113,8 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
   // and recomputed once they have fallen by 4, or before the batch is declared done.
   std::vector<double> residual2(static_cast<std::size_t>(m)), exact2(static_cast<std::size_t>(m));
   auto recompute = [&](Eigen::Index j) {
-    residual2[static_cast<std::size_t>(j)] = exact2[static_cast<std::size_t>(j)] = y.col(j).cast<double>().squaredNorm();
+    residual2[static_cast<std::size_t>(j)] = exact2[static_cast<std::size_t>(j)] =
+        y.col(j).cast<double>().squaredNorm();
   };
   for (Eigen::Index j = 0; j < m; ++j) recompute(j);
   bool fresh = true;  // residual2 exact for every column
@@ -135,7 +144,8 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
     };
     Eigen::VectorXf unit = normalised(y.col(worst));
     if (state.rank > 0) {
-      const Eigen::Map<const Eigen::MatrixXf> u(state.basis.data(), n, static_cast<Eigen::Index>(state.rank));
+      const Eigen::Map<const Eigen::MatrixXf> u(state.basis.data(), n,
+                                                static_cast<Eigen::Index>(state.rank));
       unit = normalised(unit - u * (u.transpose() * unit));
     }
     LUXPLAN_CHECK(unit.allFinite());
@@ -152,9 +162,11 @@ void LowRankBuilder::apply(State& state, std::size_t first, Eigen::MatrixXf& y) 
     }
   }
   for (Eigen::Index j = 0; j < m; ++j) {
-    std::vector<float>& k = state.coefficients[first - m_sampleStart[state.sampleGroup] + static_cast<std::size_t>(j)];
+    std::vector<float>& k =
+        state.coefficients[first - m_sampleStart[state.sampleGroup] + static_cast<std::size_t>(j)];
     k.assign(c.col(j).data(), c.col(j).data() + c.rows());
-    k.insert(k.end(), added[static_cast<std::size_t>(j)].begin(), added[static_cast<std::size_t>(j)].end());
+    k.insert(k.end(), added[static_cast<std::size_t>(j)].begin(),
+             added[static_cast<std::size_t>(j)].end());
   }
 }
 
@@ -186,7 +198,8 @@ LowRankBlocks LowRankBuilder::finish() {
     const std::size_t base = basis.size();
     basis.resize(base + n * r);
     for (std::size_t k = 0; k < r; ++k)
-      for (std::size_t i = 0; i < n; ++i) basis[base + i * r + k] = state.basis[k * n + i] * sqrtArea[i];
+      for (std::size_t i = 0; i < n; ++i)
+        basis[base + i * r + k] = state.basis[k * n + i] * sqrtArea[i];
     freed += state.basis.capacity() * sizeof(float);
     state.basis = {};
     for (std::vector<float>& c : state.coefficients) {

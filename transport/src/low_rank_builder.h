@@ -28,7 +28,8 @@ class LowRankBuilder {
   /// `blocks`: sample group, node group and node rows of each block (ranks and offsets are
   /// found); `sqrtArea[row]`: √A (m) of the node at each row of W; `tolerance` > 0.
   LowRankBuilder(std::vector<std::size_t> sampleStart, std::vector<std::size_t> nodeStart,
-                 std::vector<LowRankBlocks::Block> blocks, std::vector<float> sqrtArea, double tolerance);
+                 std::vector<LowRankBlocks::Block> blocks, std::vector<float> sqrtArea,
+                 double tolerance);
   ~LowRankBuilder();
 
   /// Indices of the blocks of (sample group, node group), none when it is not kept at low rank.

@@ -6,8 +6,13 @@
 
 namespace luxplan::transport {
 
-NearCandidateColumns::NearCandidateColumns(const TransportOperator& op, std::size_t first, std::size_t last)
-    : m_op(&op), m_first(first), m_last(last), m_lattice(op.candidates()), m_indirect(op.candidates().size()) {
+NearCandidateColumns::NearCandidateColumns(const TransportOperator& op, std::size_t first,
+                                           std::size_t last)
+    : m_op(&op),
+      m_first(first),
+      m_last(last),
+      m_lattice(op.candidates()),
+      m_indirect(op.candidates().size()) {
   LUXPLAN_CHECK(first <= last && last <= op.samples().size());
 }
 
@@ -18,7 +23,8 @@ const Eigen::VectorXd& NearCandidateColumns::indirectOf(std::size_t candidate) {
     // computed as for any other position: their difference is the light's interreflected part.
     const Vec3 at = m_op->candidates().positions[candidate];
     const std::span<const Vec3> one(&at, 1);
-    kept = m_op->evaluate(one, m_first, m_last).col(0) - m_op->evaluateDirect(one, m_first, m_last).col(0);
+    kept = m_op->evaluate(one, m_first, m_last).col(0) -
+           m_op->evaluateDirect(one, m_first, m_last).col(0);
   }
   return *kept;
 }
@@ -46,12 +52,14 @@ Eigen::MatrixXd NearCandidateColumns::evaluate(std::span<const Vec3> positions) 
     for (std::size_t k = 0; k < near.size(); ++k) {
       auto column = result.col(nearColumn[k]);
       column = direct.col(static_cast<Eigen::Index>(k));
-      for (const CandidateLattice::Corner& corner : nearCorners[k]) column += corner.weight * indirectOf(corner.candidate);
+      for (const CandidateLattice::Corner& corner : nearCorners[k])
+        column += corner.weight * indirectOf(corner.candidate);
     }
   }
   if (!full.empty()) {
     const Eigen::MatrixXd columns = m_op->evaluate(full, m_first, m_last);
-    for (std::size_t k = 0; k < full.size(); ++k) result.col(fullColumn[k]) = columns.col(static_cast<Eigen::Index>(k));
+    for (std::size_t k = 0; k < full.size(); ++k)
+      result.col(fullColumn[k]) = columns.col(static_cast<Eigen::Index>(k));
   }
   m_interpolated += near.size();
   m_computed += full.size();

@@ -30,7 +30,8 @@ Neighbourhood::Neighbourhood(const NeighbourhoodIndex& index, std::vector<char> 
   const Hierarchy& h = index.model().hierarchy();
   const auto& regions = h.mesh().regions;
   for (std::size_t g = 0; g < m_included.size(); ++g)
-    if (m_included[g]) m_regions.insert(m_regions.end(), index.regionsOf(g).begin(), index.regionsOf(g).end());
+    if (m_included[g])
+      m_regions.insert(m_regions.end(), index.regionsOf(g).begin(), index.regionsOf(g).end());
   // Ascending, as the whole-model sweep visits them: a neighbourhood of every room solves
   // exactly as the whole model does.
   std::sort(m_regions.begin(), m_regions.end());
@@ -43,7 +44,8 @@ Neighbourhood::Neighbourhood(const NeighbourhoodIndex& index, std::vector<char> 
     // A region's tree over P patches has 2P − 1 nodes, numbered from its root in pre-order.
     const std::size_t count = 2 * regions[r].patches.size() - 1;
     m_offset[r] = static_cast<std::int64_t>(rows) - static_cast<std::int64_t>(root);
-    for (std::size_t k = 0; k < count; ++k) m_globalOf.push_back(root + static_cast<std::uint32_t>(k));
+    for (std::size_t k = 0; k < count; ++k)
+      m_globalOf.push_back(root + static_cast<std::uint32_t>(k));
     rows += count;
   }
   m_regionBegin.push_back(rows);
@@ -81,15 +83,17 @@ void LocalLinks::build(const Neighbourhood& part) {
     const std::uint32_t n = part.global(row);
     for (std::uint32_t a = adjacencyStart[n]; a < adjacencyStart[n + 1]; ++a)
       if (part.contains(adjacency[a].first))
-        links.emplace_back(static_cast<std::uint32_t>(part.local(adjacency[a].first)), adjacency[a].second);
+        links.emplace_back(static_cast<std::uint32_t>(part.local(adjacency[a].first)),
+                           adjacency[a].second);
       else
         outside.emplace_back(static_cast<std::uint32_t>(row), a);
   }
   start[part.size()] = static_cast<std::uint32_t>(links.size());
 }
 
-NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<const FloatRows> direct,
-                                        Eigen::Ref<FloatRows> B, NeighbourhoodBuffers& buffers, Progress& progress,
+NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part,
+                                        Eigen::Ref<const FloatRows> direct, Eigen::Ref<FloatRows> B,
+                                        NeighbourhoodBuffers& buffers, Progress& progress,
                                         const SweepOptions& options) {
   const RadiosityModel& model = part.index().model();
   const Hierarchy& h = model.hierarchy();
@@ -107,13 +111,16 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<co
   std::size_t largestRegion = 0;
   for (std::size_t k = 0; k < regions; ++k)
     largestRegion = std::max(largestRegion, part.regionBegin(k + 1) - part.regionBegin(k));
-  Eigen::Map<FloatRows> irradiance = buffers.irradiance.zero(static_cast<Eigen::Index>(largestRegion), m);
+  Eigen::Map<FloatRows> irradiance =
+      buffers.irradiance.zero(static_cast<Eigen::Index>(largestRegion), m);
 
   // Push region k's gathered irradiance (its rows of `irradiance`, from row 0) down its tree
   // (pre-order forward), set the leaves' radiosity, pull area averages up (pre-order backward).
   auto pushPullRegion = [&](std::size_t k) {
     const std::size_t begin = part.regionBegin(k), end = part.regionBegin(k + 1);
-    const auto at = [&](std::size_t row) { return irradiance.row(static_cast<Eigen::Index>(row - begin)); };
+    const auto at = [&](std::size_t row) {
+      return irradiance.row(static_cast<Eigen::Index>(row - begin));
+    };
     for (std::size_t row = begin; row < end; ++row) {
       const HierarchyNode& node = h.node(part.global(row));
       if (node.parent >= 0) at(row) += at(part.local(static_cast<std::uint32_t>(node.parent)));
@@ -124,9 +131,12 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<co
       if (node.isLeaf()) {
         B.row(r) = static_cast<float>(node.reflectance) * (direct.row(r) + at(row));
       } else {
-        const auto c0 = static_cast<std::uint32_t>(node.children[0]), c1 = static_cast<std::uint32_t>(node.children[1]);
-        B.row(r) = static_cast<float>(h.node(c0).area / node.area) * B.row(static_cast<Eigen::Index>(part.local(c0))) +
-                   static_cast<float>(h.node(c1).area / node.area) * B.row(static_cast<Eigen::Index>(part.local(c1)));
+        const auto c0 = static_cast<std::uint32_t>(node.children[0]),
+                   c1 = static_cast<std::uint32_t>(node.children[1]);
+        B.row(r) = static_cast<float>(h.node(c0).area / node.area) *
+                       B.row(static_cast<Eigen::Index>(part.local(c0))) +
+                   static_cast<float>(h.node(c1).area / node.area) *
+                       B.row(static_cast<Eigen::Index>(part.local(c1)));
       }
     }
   };
@@ -172,7 +182,8 @@ NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<co
     const Eigen::VectorXd next = power();
     solution.residual = 0;
     for (Eigen::Index j = 0; j < m; ++j)
-      if (next[j] > 0) solution.residual = std::max(solution.residual, std::abs(next[j] - previous[j]) / next[j]);
+      if (next[j] > 0)
+        solution.residual = std::max(solution.residual, std::abs(next[j] - previous[j]) / next[j]);
     solution.iterations = it;
     previous = next;
     if (solution.residual < tolerance) {
@@ -192,8 +203,8 @@ double Leaving::mostShare() const {
   return most;
 }
 
-Leaving measureLeaving(const Neighbourhood& part, const LocalLinks& links, Eigen::Ref<const FloatRows> B,
-                       const std::vector<char>& watched) {
+Leaving measureLeaving(const Neighbourhood& part, const LocalLinks& links,
+                       Eigen::Ref<const FloatRows> B, const std::vector<char>& watched) {
   const NeighbourhoodIndex& index = part.index();
   const Hierarchy& h = index.model().hierarchy();
   const auto& adj = index.model().adjacency();
@@ -211,12 +222,15 @@ Leaving measureLeaving(const Neighbourhood& part, const LocalLinks& links, Eigen
     if (!node.isLeaf()) continue;
     const std::size_t g = index.groupOfNode(n);
     for (std::size_t j = 0; j < m; ++j) {
-      const double w = node.area * std::abs(B(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(j)));
+      const double w =
+          node.area * std::abs(B(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(j)));
       out.inside[j] += w;
       own[g * m + j] += w;
     }
   }
-  auto denominator = [&](std::size_t g, std::size_t j) { return std::max(own[g * m + j], kLeavingFloor * out.inside[j]); };
+  auto denominator = [&](std::size_t g, std::size_t j) {
+    return std::max(own[g * m + j], kLeavingFloor * out.inside[j]);
+  };
   // Only the links that leave, in the order of rows and adjacency as the model holds them.
   LUXPLAN_CHECK(links.start.size() == part.size() + 1);
   for (const auto& [row, a] : links.outside) {
@@ -227,7 +241,8 @@ Leaving measureLeaving(const Neighbourhood& part, const LocalLinks& links, Eigen
     const double weight = area * adj[a].second * h.node(other).reflectance;
     double share = 0;
     for (std::size_t j = 0; j < m; ++j) {
-      const double w = weight * std::abs(B(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(j)));
+      const double w =
+          weight * std::abs(B(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(j)));
       out.leaving[j] += w;
       leaked[g * m + j] += w;
       if (watched[g] && denominator(g, j) > 0) share += w / denominator(g, j);
@@ -237,7 +252,9 @@ Leaving measureLeaving(const Neighbourhood& part, const LocalLinks& links, Eigen
   for (std::size_t g = 0; g < groups; ++g)
     if (watched[g])
       for (std::size_t j = 0; j < m; ++j)
-        if (denominator(g, j) > 0) out.mostWatchedShare = std::max(out.mostWatchedShare, leaked[g * m + j] / denominator(g, j));
+        if (denominator(g, j) > 0)
+          out.mostWatchedShare =
+              std::max(out.mostWatchedShare, leaked[g * m + j] / denominator(g, j));
   return out;
 }
 

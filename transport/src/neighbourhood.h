@@ -29,7 +29,9 @@ class NeighbourhoodIndex {
   std::size_t groupOfNode(std::uint32_t node) const { return m_groupOfRegion[m_nodeRegion[node]]; }
   std::uint32_t regionOfNode(std::uint32_t node) const { return m_nodeRegion[node]; }
   /// Regions of a group that hold patches, ascending.
-  const std::vector<std::uint32_t>& regionsOf(std::size_t group) const { return m_regionsOf[group]; }
+  const std::vector<std::uint32_t>& regionsOf(std::size_t group) const {
+    return m_regionsOf[group];
+  }
 
  private:
   const RadiosityModel* m_model;
@@ -52,10 +54,13 @@ class Neighbourhood {
   const std::vector<std::uint32_t>& regions() const { return m_regions; }
   /// Local rows of region k of regions(): [regionBegin(k), regionBegin(k + 1)).
   std::size_t regionBegin(std::size_t k) const { return m_regionBegin[k]; }
-  bool contains(std::uint32_t node) const { return m_offset[m_index->regionOfNode(node)] != kOutside; }
+  bool contains(std::uint32_t node) const {
+    return m_offset[m_index->regionOfNode(node)] != kOutside;
+  }
   /// Local row of a node it contains.
   std::size_t local(std::uint32_t node) const {
-    return static_cast<std::size_t>(m_offset[m_index->regionOfNode(node)] + static_cast<std::int64_t>(node));
+    return static_cast<std::size_t>(m_offset[m_index->regionOfNode(node)] +
+                                    static_cast<std::int64_t>(node));
   }
   std::uint32_t global(std::size_t row) const { return m_globalOf[row]; }
   const NeighbourhoodIndex& index() const { return *m_index; }
@@ -66,7 +71,8 @@ class Neighbourhood {
   std::vector<std::uint32_t> m_regions;
   std::vector<std::size_t> m_regionBegin;
   static constexpr std::int64_t kOutside = INT64_MIN;
-  std::vector<std::int64_t> m_offset;  // per region: local row − global node id, kOutside when outside
+  std::vector<std::int64_t>
+      m_offset;  // per region: local row − global node id, kOutside when outside
   std::vector<std::uint32_t> m_globalOf;
 };
 
@@ -131,15 +137,17 @@ struct SweepOptions {
   double tolerance = 0;
   bool fromB = false;
 };
-NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part, Eigen::Ref<const FloatRows> direct,
-                                        Eigen::Ref<FloatRows> B, NeighbourhoodBuffers& buffers, Progress& progress,
+NeighbourhoodSolve solveOnNeighbourhood(const Neighbourhood& part,
+                                        Eigen::Ref<const FloatRows> direct, Eigen::Ref<FloatRows> B,
+                                        NeighbourhoodBuffers& buffers, Progress& progress,
                                         const SweepOptions& options = {});
 
 /// What leaves a neighbourhood in one bounce from a solution B on it, in the measure of W = A B
 /// (what the nodes outside would receive and reflect): over links (q inside, o outside),
 /// A_q F_qo ρ_o |B_qj| for column j.
 struct Leaving {
-  std::vector<double> leaving, inside;  ///< per column: all that leaves; Σ A |B| over the leaves inside
+  std::vector<double> leaving,
+      inside;  ///< per column: all that leaves; Σ A |B| over the leaves inside
   /// Per column and watched group g (`watched`, see measureLeaving()), the largest of
   /// (what leaves from g's nodes) / max(g's own Σ A |B|, kLeavingFloor × the column's inside).
   double mostWatchedShare = 0;
@@ -154,7 +162,7 @@ inline constexpr double kLeavingFloor = 1e-3;
 /// `watched[g]`: the groups whose leaks count in mostWatchedShare and byGroup (those whose
 /// importance is stored: an error there is an error of the operator).
 /// `links` are the neighbourhood's (LocalLinks::build(part)).
-Leaving measureLeaving(const Neighbourhood& part, const LocalLinks& links, Eigen::Ref<const FloatRows> B,
-                       const std::vector<char>& watched);
+Leaving measureLeaving(const Neighbourhood& part, const LocalLinks& links,
+                       Eigen::Ref<const FloatRows> B, const std::vector<char>& watched);
 
 }  // namespace luxplan::transport

@@ -41,7 +41,8 @@ constexpr int kPartialRayFactor = 4;
 /// under it.
 inline bool inFront(const Eigen::AlignedBox3d& box, const Vec3& normal, const Vec3& point) {
   for (int c = 0; c < 8; ++c)
-    if (normal.dot(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)) - point) > 1e-9) return true;
+    if (normal.dot(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)) - point) > 1e-9)
+      return true;
   return false;
 }
 
@@ -68,7 +69,8 @@ class NodeKernel {
       for (std::uint32_t k = node.firstPatch; k < node.firstPatch + node.patchCount; ++k) {
         auto t = mesh.triangles[h.patchOrder()[k]];
         const Vec3& a = mesh.vertices[t[0]];
-        if ((mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).dot(m_normal) < 0) std::swap(t[1], t[2]);
+        if ((mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).dot(m_normal) < 0)
+          std::swap(t[1], t[2]);
         for (int e = 0; e < 3; ++e) {
           const std::array<std::uint32_t, 2> edge{t[e], t[(e + 1) % 3]};
           const auto reverse = std::find_if(m_edges.begin(), m_edges.end(), [&](const auto& other) {
@@ -81,15 +83,17 @@ class NodeKernel {
         }
         for (std::uint32_t v : t) {
           m_points.push_back(mesh.vertices[v]);
-          if (std::find(m_cornerIds.begin(), m_cornerIds.begin() + static_cast<std::ptrdiff_t>(m_corners.size()), v) ==
-              m_cornerIds.begin() + static_cast<std::ptrdiff_t>(m_corners.size())) {
+          if (std::find(m_cornerIds.begin(),
+                        m_cornerIds.begin() + static_cast<std::ptrdiff_t>(m_corners.size()),
+                        v) == m_cornerIds.begin() + static_cast<std::ptrdiff_t>(m_corners.size())) {
             m_cornerIds[m_corners.size()] = v;
             m_corners.push_back(mesh.vertices[v]);
           }
         }
       }
       m_outline.clear();
-      for (const auto& [from, to] : m_edges) m_outline.push_back({mesh.vertices[from], mesh.vertices[to]});
+      for (const auto& [from, to] : m_edges)
+        m_outline.push_back({mesh.vertices[from], mesh.vertices[to]});
       return;
     }
     h.samplePoints(q, kKernelPoints, m_points);

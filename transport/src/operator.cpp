@@ -14,12 +14,12 @@
 #include <numeric>
 #include <tuple>
 
+#include "low_rank_builder.h"
 #include "luxplan/core/error.h"
 #include "luxplan/core/memory.h"
 #include "luxplan/photometry/photometry.h"
 #include "luxplan/transport/direct_light.h"
 #include "luxplan/transport/operator_file.h"
-#include "low_rank_builder.h"
 #include "neighbourhood.h"
 #include "node_form_factor.h"
 
@@ -29,13 +29,16 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // Group of a room index: room + 1, 0 for none.
 std::size_t groupOf(std::int32_t room) { return room < 0 ? 0 : static_cast<std::size_t>(room) + 1; }
 
 // Start offsets of groups over items sorted by group; throws when they are not sorted.
-std::vector<std::size_t> groupStarts(const std::vector<std::size_t>& groups, std::size_t groupCount, const char* what) {
+std::vector<std::size_t> groupStarts(const std::vector<std::size_t>& groups, std::size_t groupCount,
+                                     const char* what) {
   std::vector<std::size_t> start(groupCount + 1, 0);
   for (std::size_t k = 0; k < groups.size(); ++k) {
     if (k > 0 && groups[k] < groups[k - 1])
@@ -52,7 +55,8 @@ std::vector<std::vector<char>> interactingGroups(const RadiosityModel& model, st
   for (std::size_t a = 0; a < groups; ++a)
     for (std::size_t b = 0; b < groups; ++b)
       interact[a][b] = a == 0 || b == 0 ||
-                       model.roomsMayInteract(static_cast<std::int32_t>(a) - 1, static_cast<std::int32_t>(b) - 1);
+                       model.roomsMayInteract(static_cast<std::int32_t>(a) - 1,
+                                              static_cast<std::int32_t>(b) - 1);
   return interact;
 }
 
@@ -79,7 +83,8 @@ constexpr double kGrowShare = 1e-3;
 constexpr double kGrowthTolerance = 3e-3;
 
 // Splits `nodes` (reordering them) into clusters; appends their sizes.
-void clusterNodes(const Hierarchy& h, std::span<std::uint32_t> nodes, std::vector<std::size_t>& sizes) {
+void clusterNodes(const Hierarchy& h, std::span<std::uint32_t> nodes,
+                  std::vector<std::size_t>& sizes) {
   if (nodes.size() <= kClusterNodes) {
     if (!nodes.empty()) sizes.push_back(nodes.size());
     return;
@@ -111,7 +116,8 @@ BlockMatrix::BlockMatrix(std::vector<std::size_t> rowStart, std::vector<std::siz
   for (std::uint32_t gc = 0; gc < g; ++gc)
     for (std::uint32_t gr = 0; gr < g; ++gr) {
       if (!stored[gr][gc]) continue;
-      const std::size_t r = m_rowStart[gr + 1] - m_rowStart[gr], c = m_colStart[gc + 1] - m_colStart[gc];
+      const std::size_t r = m_rowStart[gr + 1] - m_rowStart[gr],
+                        c = m_colStart[gc + 1] - m_colStart[gc];
       if (r == 0 || c == 0) continue;
       m_blockOf[gr][gc] = static_cast<std::int64_t>(m_blocks.size());
       m_blocks.push_back({gr, gc, offset});
@@ -120,33 +126,39 @@ BlockMatrix::BlockMatrix(std::vector<std::size_t> rowStart, std::vector<std::siz
   m_data.assign(offset, 0.0f);
 }
 
-BlockMatrix BlockMatrix::fromParts(std::vector<std::size_t> rowStart, std::vector<std::size_t> colStart,
-                                   std::vector<Block> blocks, std::vector<float> data) {
+BlockMatrix BlockMatrix::fromParts(std::vector<std::size_t> rowStart,
+                                   std::vector<std::size_t> colStart, std::vector<Block> blocks,
+                                   std::vector<float> data) {
   if (rowStart.size() != colStart.size() || rowStart.empty())
     throw Error("transport operator", "block matrix: row and column groups differ");
   const std::size_t g = rowStart.size() - 1;
   std::vector<std::vector<char>> stored(g, std::vector<char>(g, 0));
   for (const Block& b : blocks) {
-    if (b.rowGroup >= g || b.colGroup >= g) throw Error("transport operator", "block matrix: block outside the groups");
+    if (b.rowGroup >= g || b.colGroup >= g)
+      throw Error("transport operator", "block matrix: block outside the groups");
     stored[b.rowGroup][b.colGroup] = 1;
   }
   BlockMatrix m(std::move(rowStart), std::move(colStart), stored);
   if (m.m_blocks.size() != blocks.size() || m.m_data.size() != data.size())
     throw Error("transport operator", "block matrix: stored blocks do not match their sizes");
   for (std::size_t k = 0; k < blocks.size(); ++k)
-    if (m.m_blocks[k].rowGroup != blocks[k].rowGroup || m.m_blocks[k].colGroup != blocks[k].colGroup ||
-        m.m_blocks[k].offset != blocks[k].offset)
+    if (m.m_blocks[k].rowGroup != blocks[k].rowGroup ||
+        m.m_blocks[k].colGroup != blocks[k].colGroup || m.m_blocks[k].offset != blocks[k].offset)
       throw Error("transport operator", "block matrix: block table out of order");
   m.m_data = std::move(data);
   return m;
 }
 
 std::size_t BlockMatrix::rowGroupOf(std::size_t row) const {
-  return static_cast<std::size_t>(std::upper_bound(m_rowStart.begin(), m_rowStart.end(), row) - m_rowStart.begin()) - 1;
+  return static_cast<std::size_t>(std::upper_bound(m_rowStart.begin(), m_rowStart.end(), row) -
+                                  m_rowStart.begin()) -
+         1;
 }
 
 std::size_t BlockMatrix::colGroupOf(std::size_t col) const {
-  return static_cast<std::size_t>(std::upper_bound(m_colStart.begin(), m_colStart.end(), col) - m_colStart.begin()) - 1;
+  return static_cast<std::size_t>(std::upper_bound(m_colStart.begin(), m_colStart.end(), col) -
+                                  m_colStart.begin()) -
+         1;
 }
 
 float* BlockMatrix::block(std::size_t rowGroup, std::size_t colGroup) {
@@ -168,16 +180,19 @@ Eigen::VectorXd BlockMatrix::multiply(const Eigen::VectorXd& x) const {
   for (const Block& b : m_blocks) {
     const std::size_t r0 = m_rowStart[b.rowGroup], rows = m_rowStart[b.rowGroup + 1] - r0;
     const std::size_t c0 = m_colStart[b.colGroup], cols = m_colStart[b.colGroup + 1] - c0;
-    const Eigen::Map<const Eigen::MatrixXf> block(m_data.data() + b.offset, static_cast<Eigen::Index>(rows),
-                                                 static_cast<Eigen::Index>(cols));
+    const Eigen::Map<const Eigen::MatrixXf> block(
+        m_data.data() + b.offset, static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));
     y.segment(static_cast<Eigen::Index>(r0), static_cast<Eigen::Index>(rows)) +=
-        (block * x.segment(static_cast<Eigen::Index>(c0), static_cast<Eigen::Index>(cols)).cast<float>()).cast<double>();
+        (block *
+         x.segment(static_cast<Eigen::Index>(c0), static_cast<Eigen::Index>(cols)).cast<float>())
+            .cast<double>();
   }
   return y;
 }
 
 Eigen::MatrixXd BlockMatrix::dense() const {
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows()), static_cast<Eigen::Index>(cols()));
+  Eigen::MatrixXd m =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows()), static_cast<Eigen::Index>(cols()));
   for (std::size_t c = 0; c < cols(); ++c) m.col(static_cast<Eigen::Index>(c)) = denseColumn(c);
   return m;
 }
@@ -219,7 +234,8 @@ TransportOperator::TransportOperator(const RadiosityModel& model, std::vector<Ga
   std::vector<std::size_t> sampleGroups, candidateGroups;
   for (const GatherPoint& s : m_samples) sampleGroups.push_back(groupOf(s.room));
   for (std::int32_t r : m_candidates.room) candidateGroups.push_back(groupOf(r));
-  m_T = BlockMatrix(m_WT.rowStart(), groupStarts(candidateGroups, groups, "candidates"), m_interact);
+  m_T =
+      BlockMatrix(m_WT.rowStart(), groupStarts(candidateGroups, groups, "candidates"), m_interact);
 
   struct Work {
     std::uint64_t directRays = 0, lightRays = 0, links = 0;
@@ -235,48 +251,55 @@ TransportOperator::TransportOperator(const RadiosityModel& model, std::vector<Ga
   const Hierarchy& h = model.hierarchy();
   const auto perNode = static_cast<std::size_t>(std::max(1, m_settings.nodePoints));
   std::vector<Vec3> nodePoints(h.nodes().size() * perNode);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, h.nodes().size(), 4096), [&](const tbb::blocked_range<std::size_t>& range) {
-    std::vector<Vec3> points;
-    for (std::size_t q = range.begin(); q != range.end(); ++q) {
-      h.samplePoints(q, static_cast<int>(perNode), points);
-      std::copy(points.begin(), points.end(), nodePoints.begin() + static_cast<std::ptrdiff_t>(q * perNode));
-    }
-  });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8), [&](const tbb::blocked_range<std::size_t>& range) {
-    progress.check();
-    Work& w = work.local();
-    if (w.column.size() == 0) w.column = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m_samples.size()));
-    for (std::size_t c = range.begin(); c != range.end(); ++c) {
-      const Luminaire lum = m_luminaire.at(m_candidates.positions[c]);
-      auto t0 = Clock::now();
-      w.lightLinks.clear();
-      lightLinks(lum, m_candidates.room[c], w.lightLinks, w.lightRays, nodePoints);
-      w.links += w.lightLinks.size();
-      auto t1 = Clock::now();
-      w.lightSeconds += std::chrono::duration<double>(t1 - t0).count();
-      w.column.setZero();
-      addIndirect(w.lightLinks, w.column);
-      auto t2 = Clock::now();
-      w.productSeconds += std::chrono::duration<double>(t2 - t1).count();
-      m_T.forEachSegment(c, [&](std::size_t first, float* values, std::size_t count) {
-        for (std::size_t k = 0; k < count; ++k) {
-          const GatherPoint& s = m_samples[first + k];
-          // The same function a forward analysis calls, so D matches it to the last bit.
-          ++w.directRays;
-          values[k] = static_cast<float>(directIlluminance(lum, SamplePoint{s.position, s.normal}, model.caster()) +
-                                         w.column[static_cast<Eigen::Index>(first + k)]);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, h.nodes().size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      std::vector<Vec3> points;
+                      for (std::size_t q = range.begin(); q != range.end(); ++q) {
+                        h.samplePoints(q, static_cast<int>(perNode), points);
+                        std::copy(points.begin(), points.end(),
+                                  nodePoints.begin() + static_cast<std::ptrdiff_t>(q * perNode));
+                      }
+                    });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n, 8), [&](const tbb::blocked_range<std::size_t>& range) {
+        progress.check();
+        Work& w = work.local();
+        if (w.column.size() == 0)
+          w.column = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m_samples.size()));
+        for (std::size_t c = range.begin(); c != range.end(); ++c) {
+          const Luminaire lum = m_luminaire.at(m_candidates.positions[c]);
+          auto t0 = Clock::now();
+          w.lightLinks.clear();
+          lightLinks(lum, m_candidates.room[c], w.lightLinks, w.lightRays, nodePoints);
+          w.links += w.lightLinks.size();
+          auto t1 = Clock::now();
+          w.lightSeconds += std::chrono::duration<double>(t1 - t0).count();
+          w.column.setZero();
+          addIndirect(w.lightLinks, w.column);
+          auto t2 = Clock::now();
+          w.productSeconds += std::chrono::duration<double>(t2 - t1).count();
+          m_T.forEachSegment(c, [&](std::size_t first, float* values, std::size_t count) {
+            for (std::size_t k = 0; k < count; ++k) {
+              const GatherPoint& s = m_samples[first + k];
+              // The same function a forward analysis calls, so D matches it to the last bit.
+              ++w.directRays;
+              values[k] = static_cast<float>(
+                  directIlluminance(lum, SamplePoint{s.position, s.normal}, model.caster()) +
+                  w.column[static_cast<Eigen::Index>(first + k)]);
+            }
+          });
+          w.directSeconds += secondsSince(t2);
         }
+        const std::size_t finished = done += range.size();
+        progress.report("transport operator", static_cast<double>(finished) /
+                                                  static_cast<double>(std::max<std::size_t>(1, n)));
       });
-      w.directSeconds += secondsSince(t2);
-    }
-    const std::size_t finished = done += range.size();
-    progress.report("transport operator", static_cast<double>(finished) / static_cast<double>(std::max<std::size_t>(1, n)));
-  });
   progress.check();
   double directSeconds = 0, lightSeconds = 0, productSeconds = 0;
   int workers = 0;
   work.combine_each([&](const Work& w) {
-    m_stats.directRays += w.directRays;  // an upper bound: pairs behind or outside the beam cast none
+    m_stats.directRays +=
+        w.directRays;  // an upper bound: pairs behind or outside the beam cast none
     m_stats.lightLinkRays += w.lightRays;
     m_stats.lightLinks += w.links;
     directSeconds += w.directSeconds;
@@ -365,7 +388,8 @@ void TransportOperator::buildImportance(Progress& progress) {
   for (std::uint32_t gs = 0; gs < groups; ++gs)
     for (std::uint32_t gq = 0; gq < groups; ++gq) {
       const std::size_t samples = sampleStart[gs + 1] - sampleStart[gs];
-      if (!lowRank || !m_interact[gs][gq] || (gs == gq && (samples <= kDenseRoomSamples || clusters[gq].size() < 2)))
+      if (!lowRank || !m_interact[gs][gq] ||
+          (gs == gq && (samples <= kDenseRoomSamples || clusters[gq].size() < 2)))
         continue;
       dense[gs][gq] = 0;
       if (samples == 0) continue;
@@ -379,8 +403,10 @@ void TransportOperator::buildImportance(Progress& progress) {
       }
     }
   std::vector<float> sqrtArea(nodes);
-  for (std::uint32_t k = 0; k < nodes; ++k) sqrtArea[k] = static_cast<float>(std::sqrt(h.node(m_nodeOrder[k]).area));
-  LowRankBuilder lowRankBuilder(sampleStart, nodeStart, std::move(lowRankBlocks), std::move(sqrtArea),
+  for (std::uint32_t k = 0; k < nodes; ++k)
+    sqrtArea[k] = static_cast<float>(std::sqrt(h.node(m_nodeOrder[k]).area));
+  LowRankBuilder lowRankBuilder(sampleStart, nodeStart, std::move(lowRankBlocks),
+                                std::move(sqrtArea),
                                 lowRank ? m_settings.importanceTolerance : 1.0);
   m_WT = BlockMatrix(std::move(sampleStart), std::move(nodeStart), dense);
 
@@ -403,9 +429,11 @@ void TransportOperator::buildImportance(Progress& progress) {
   // is absorbed). A bound of 0 solves on the whole model.
   const NeighbourhoodIndex neighbourhoods(model, groups);
   const double bound = m_settings.neighbourhoodBound;
-  tbb::combinable<double> dropped([] { return 0.0; }), total([] { return 0.0; }), leavingSum([] { return 0.0; });
+  tbb::combinable<double> dropped([] { return 0.0; }), total([] { return 0.0; }),
+      leavingSum([] { return 0.0; });
   tbb::combinable<double> mostLeaving([] { return 0.0; }), mostWatched([] { return 0.0; });
-  tbb::combinable<std::size_t> partRooms([] { return std::size_t{0}; }), mostRooms([] { return std::size_t{0}; });
+  tbb::combinable<std::size_t> partRooms([] { return std::size_t{0}; }),
+      mostRooms([] { return std::size_t{0}; });
   std::atomic<int> mostIterations{0};
   std::atomic<std::size_t> batchesDone{0};
   // The neighbourhood each group's first batch grew to: its other batches start from it (a
@@ -419,7 +447,8 @@ void TransportOperator::buildImportance(Progress& progress) {
     const std::size_t sampleGroup = m_WT.rowGroupOf(first);
     const bool firstOfGroup = first == m_WT.rowStart()[sampleGroup];
     std::vector<char> included(groups, 1);
-    if (bound > 0 && sampleGroup != 0) included = firstOfGroup ? m_interact[sampleGroup] : grownFor[sampleGroup];
+    if (bound > 0 && sampleGroup != 0)
+      included = firstOfGroup ? m_interact[sampleGroup] : grownFor[sampleGroup];
     auto part = std::make_unique<Neighbourhood>(neighbourhoods, included);
     int iterations = 0;
     Leaving leaving;
@@ -432,13 +461,15 @@ void TransportOperator::buildImportance(Progress& progress) {
       for (std::size_t s = first; s < last; ++s)
         for (std::size_t k = g.start[s]; k < g.start[s + 1]; ++k) {
           LUXPLAN_CHECK(part->contains(g.node[k]));
-          direct(static_cast<Eigen::Index>(part->local(g.node[k])), static_cast<Eigen::Index>(s - first)) +=
+          direct(static_cast<Eigen::Index>(part->local(g.node[k])),
+                 static_cast<Eigen::Index>(s - first)) +=
               static_cast<float>(g.weight[k] / h.node(g.node[k]).area);
         }
       for (std::size_t row = 0; row < part->size(); ++row) {
         const std::int32_t parent = h.node(part->global(row)).parent;
         if (parent >= 0)
-          direct.row(static_cast<Eigen::Index>(row)) += direct.row(static_cast<Eigen::Index>(part->local(static_cast<std::uint32_t>(parent))));
+          direct.row(static_cast<Eigen::Index>(row)) += direct.row(
+              static_cast<Eigen::Index>(part->local(static_cast<std::uint32_t>(parent))));
       }
       Eigen::Map<FloatRows> radiosity = buffers.radiosity.zero(rows, m);
       // First to a loose tolerance: enough to see whether the neighbourhood must grow (most
@@ -449,7 +480,8 @@ void TransportOperator::buildImportance(Progress& progress) {
       const bool loose = bound > 0 && round < kNeighbourhoodRounds;
       SweepOptions sweep;
       if (loose) sweep.tolerance = kGrowthTolerance;
-      NeighbourhoodSolve solution = solveOnNeighbourhood(*part, direct, radiosity, buffers, progress, sweep);
+      NeighbourhoodSolve solution =
+          solveOnNeighbourhood(*part, direct, radiosity, buffers, progress, sweep);
       iterations += solution.iterations;
       leaving = measureLeaving(*part, buffers.links, radiosity, m_interact[sampleGroup]);
       // To the model's tolerance, from the loose solution: before it is kept.
@@ -457,7 +489,8 @@ void TransportOperator::buildImportance(Progress& progress) {
       auto converge = [&] {
         if (converged) return;
         converged = true;
-        solution = solveOnNeighbourhood(*part, direct, radiosity, buffers, progress, SweepOptions{0, true});
+        solution = solveOnNeighbourhood(*part, direct, radiosity, buffers, progress,
+                                        SweepOptions{0, true});
         iterations += solution.iterations;
         leaving = measureLeaving(*part, buffers.links, radiosity, m_interact[sampleGroup]);
       };
@@ -467,14 +500,16 @@ void TransportOperator::buildImportance(Progress& progress) {
       // receives at least kGrowShare of what the first receives.
       std::size_t top = groups;
       for (std::size_t grp = 0; grp < groups; ++grp)
-        if (!included[grp] && leaving.byGroup[grp] > 0 && (top == groups || leaving.byGroup[grp] > leaving.byGroup[top]))
+        if (!included[grp] && leaving.byGroup[grp] > 0 &&
+            (top == groups || leaving.byGroup[grp] > leaving.byGroup[top]))
           top = grp;
       if (top == groups) {
         converge();
         break;
       }
       for (std::size_t grp = 0; grp < groups; ++grp)
-        if (!included[grp] && leaving.byGroup[grp] >= kGrowShare * leaving.byGroup[top]) included[grp] = 1;
+        if (!included[grp] && leaving.byGroup[grp] >= kGrowShare * leaving.byGroup[top])
+          included[grp] = 1;
       // The grown neighbourhood is solved from the start: started from this solution, the
       // sweeps stopped while the added rooms were still filling (their power is a small part of
       // the whole), and entries of the apartment's operator were 2 % off with every room added.
@@ -490,7 +525,9 @@ void TransportOperator::buildImportance(Progress& progress) {
     mostRooms.local() = std::max(mostRooms.local(), part->rooms());
     // The value of node q for column j: W(q, s) = A_q B'_q(s), zero outside the neighbourhood.
     auto radiosity = [&](std::uint32_t q, Eigen::Index j) {
-      return part->contains(q) ? static_cast<double>(B(static_cast<Eigen::Index>(part->local(q)), j)) : 0.0;
+      return part->contains(q)
+                 ? static_cast<double>(B(static_cast<Eigen::Index>(part->local(q)), j))
+                 : 0.0;
     };
     // The share of W outside the stored blocks, measured over the leaves (each patch counted
     // once), with what left the neighbourhood.
@@ -528,21 +565,26 @@ void TransportOperator::buildImportance(Progress& progress) {
       float* block = m_WT.block(sampleGroup, nodeGroup);
       if (!block) continue;
       const std::size_t rows = m_WT.rowStart()[sampleGroup + 1] - m_WT.rowStart()[sampleGroup];
-      for (std::size_t col = m_WT.colStart()[nodeGroup]; col < m_WT.colStart()[nodeGroup + 1]; ++col) {
+      for (std::size_t col = m_WT.colStart()[nodeGroup]; col < m_WT.colStart()[nodeGroup + 1];
+           ++col) {
         const std::uint32_t q = m_nodeOrder[col];
-        float* values = block + (col - m_WT.colStart()[nodeGroup]) * rows + (first - m_WT.rowStart()[sampleGroup]);
+        float* values = block + (col - m_WT.colStart()[nodeGroup]) * rows +
+                        (first - m_WT.rowStart()[sampleGroup]);
         for (std::size_t s = first; s < last; ++s)
-          values[s - first] = static_cast<float>(h.node(q).area * radiosity(q, static_cast<Eigen::Index>(s - first)));
+          values[s - first] = static_cast<float>(
+              h.node(q).area * radiosity(q, static_cast<Eigen::Index>(s - first)));
       }
     }
-    progress.report("importance", static_cast<double>(++batchesDone) / static_cast<double>(batches.size()));
+    progress.report("importance",
+                    static_cast<double>(++batchesDone) / static_cast<double>(batches.size()));
   };
   // The groups' first batches, then the others (which need their group's grown neighbourhood),
   // each phase taken in order, so that the low-rank blocks, which apply a room's batches in
   // sample order, seldom hold one back.
   std::vector<std::size_t> firsts, others;
   for (std::size_t b = 0; b < batches.size(); ++b)
-    (batches[b].first == m_WT.rowStart()[m_WT.rowGroupOf(batches[b].first)] ? firsts : others).push_back(b);
+    (batches[b].first == m_WT.rowStart()[m_WT.rowGroupOf(batches[b].first)] ? firsts : others)
+        .push_back(b);
   const int workers = std::max(1, tbb::this_task_arena::max_concurrency());
   for (const std::vector<std::size_t>* phase : {&firsts, &others}) {
     std::atomic<std::size_t> next{0};
@@ -556,25 +598,31 @@ void TransportOperator::buildImportance(Progress& progress) {
   const double all = total.combine(std::plus<>());
   m_stats.droppedImportance = all > 0 ? dropped.combine(std::plus<>()) / all : 0.0;
   m_stats.leavingImportance = all > 0 ? leavingSum.combine(std::plus<>()) / all : 0.0;
-  m_stats.leavingImportanceMost = mostLeaving.combine([](double a, double c) { return std::max(a, c); });
+  m_stats.leavingImportanceMost =
+      mostLeaving.combine([](double a, double c) { return std::max(a, c); });
   m_stats.neighbourhoodBound = bound;
-  m_stats.leavingStoredMost = mostWatched.combine([](double a, double c) { return std::max(a, c); });
-  m_stats.neighbourhoodRoomsMean =
-      batches.empty() ? 0.0 : static_cast<double>(partRooms.combine(std::plus<>())) / static_cast<double>(batches.size());
-  m_stats.neighbourhoodRoomsMost = mostRooms.combine([](std::size_t a, std::size_t c) { return std::max(a, c); });
+  m_stats.leavingStoredMost =
+      mostWatched.combine([](double a, double c) { return std::max(a, c); });
+  m_stats.neighbourhoodRoomsMean = batches.empty()
+                                       ? 0.0
+                                       : static_cast<double>(partRooms.combine(std::plus<>())) /
+                                             static_cast<double>(batches.size());
+  m_stats.neighbourhoodRoomsMost =
+      mostRooms.combine([](std::size_t a, std::size_t c) { return std::max(a, c); });
   m_stats.importanceIterations = mostIterations.load();
   m_stats.importanceSeconds = secondsSince(t0);
 }
 
 void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room,
-                                   std::vector<std::pair<std::uint32_t, double>>& links, std::uint64_t& rays,
-                                   std::span<const Vec3> nodePoints) const {
+                                   std::vector<std::pair<std::uint32_t, double>>& links,
+                                   std::uint64_t& rays, std::span<const Vec3> nodePoints) const {
   const RadiosityModel& model = *m_model;
   const Hierarchy& h = model.hierarchy();
   const auto& regions = h.mesh().regions;
   const Vec3& p = luminaire.position;
   // The beam: directions within `cutoff` of the aim (slightly generous, as directIlluminance).
-  const double cutoff = std::min(std::numbers::pi, luminaire.photometry->cutoffGamma() * std::numbers::pi / 180 + 1e-6);
+  const double cutoff = std::min(
+      std::numbers::pi, luminaire.photometry->cutoffGamma() * std::numbers::pi / 180 + 1e-6);
   const double cosCutoff = std::cos(cutoff) - 1e-12, sinCutoff = std::sin(cutoff);
   const Vec3 aim = luminaire.aim.normalized();
   const Mat3 worldToLocal = luminaire.localToWorld().transpose();
@@ -644,7 +692,8 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
         // cutoff + α ≥ π, with α = asin(sinAlpha) ≤ π/2: only a cut-off past π/2 can, where it
         // is sin α ≥ sin(π − cutoff).
         const bool coneCoversAll = cutoff >= std::numbers::pi / 2 && sinAlpha >= sinCutoff;
-        if (!coneCoversAll && aim.dot(d) / dist < cosCutoff * cosAlpha - sinCutoff * sinAlpha) continue;
+        if (!coneCoversAll && aim.dot(d) / dist < cosCutoff * cosAlpha - sinCutoff * sinAlpha)
+          continue;
       }
       const bool splittable = !node.isLeaf();
       const double cosQ = std::max(0.0, -region.normal.dot(d) / dist);
@@ -668,7 +717,8 @@ void TransportOperator::lightLinks(const Luminaire& luminaire, std::int32_t room
           points.push_back((a + b + c) / 3);
         } else {
           const Vec3 ab = (a + b) / 2, bc = (b + c) / 2, ca = (c + a) / 2;
-          points.insert(points.end(), {(a + ab + ca) / 3, (ab + b + bc) / 3, (ca + bc + c) / 3, (ab + bc + ca) / 3});
+          points.insert(points.end(), {(a + ab + ca) / 3, (ab + b + bc) / 3, (ca + bc + c) / 3,
+                                       (ab + bc + ca) / 3});
         }
         at = points;
       } else if (!nodePoints.empty()) {
@@ -698,7 +748,8 @@ namespace {
 // The part of the stored segment [begin, begin + count) of a column within the rows [first,
 // last): add(offset in the segment, offset in the rows, length), when not empty.
 template <class Add>
-void clipToRows(std::size_t begin, std::size_t count, std::size_t first, std::size_t last, Add&& add) {
+void clipToRows(std::size_t begin, std::size_t count, std::size_t first, std::size_t last,
+                Add&& add) {
   const std::size_t from = std::max(begin, first), to = std::min(begin + count, last);
   if (from < to) add(from - begin, from - first, to - from);
 }
@@ -710,7 +761,9 @@ void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, d
   LUXPLAN_CHECK(!importanceAside());
   // Rows [first, last) of the samples; a stored segment is clipped to them.
   const std::size_t last = first + static_cast<std::size_t>(column.size());
-  auto clip = [&](std::size_t begin, std::size_t count, auto&& add) { clipToRows(begin, count, first, last, add); };
+  auto clip = [&](std::size_t begin, std::size_t count, auto&& add) {
+    clipToRows(begin, count, first, last, add);
+  };
   // Low-rank blocks: Σ_q W(q, s) L(q) = coefficients(s) · Σ_q basis(q) L(q), the sum over the
   // links first (z, per block), then one short dot product per sample.
   thread_local std::vector<double> z;
@@ -724,13 +777,16 @@ void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, d
     m_WT.forEachSegment(row, [&, e = e](std::size_t begin, const float* values, std::size_t count) {
       clip(begin, count, [&](std::size_t in, std::size_t out, std::size_t n) {
         column.segment(static_cast<Eigen::Index>(out), static_cast<Eigen::Index>(n)) +=
-            e * Eigen::Map<const Eigen::VectorXf>(values + in, static_cast<Eigen::Index>(n)).cast<double>();
+            e * Eigen::Map<const Eigen::VectorXf>(values + in, static_cast<Eigen::Index>(n))
+                    .cast<double>();
       });
     });
     if (m_WL.empty()) continue;
     for (std::uint32_t b : m_WL.blocksOfRow(row)) {
       const LowRankBlocks::Block& block = m_WL.blocks()[b];
-      if (m_WL.sampleStart()[block.sampleGroup + 1] <= first || m_WL.sampleStart()[block.sampleGroup] >= last) continue;
+      if (m_WL.sampleStart()[block.sampleGroup + 1] <= first ||
+          m_WL.sampleStart()[block.sampleGroup] >= last)
+        continue;
       const float* u = m_WL.basisRow(b, row);
       double* zb = z.data() + block.rankOffset;
       for (std::size_t k = 0; k < block.rank; ++k) zb[k] += e * u[k];
@@ -741,11 +797,15 @@ void TransportOperator::addIndirect(const std::vector<std::pair<std::uint32_t, d
     if (!touched[b]) continue;
     const LowRankBlocks::Block& block = m_WL.blocks()[b];
     const auto r = static_cast<Eigen::Index>(block.rank);
-    const std::size_t s0 = m_WL.sampleStart()[block.sampleGroup], s1 = m_WL.sampleStart()[block.sampleGroup + 1];
-    const Eigen::VectorXf zb = Eigen::Map<const Eigen::VectorXd>(z.data() + block.rankOffset, r).cast<float>();
+    const std::size_t s0 = m_WL.sampleStart()[block.sampleGroup],
+                      s1 = m_WL.sampleStart()[block.sampleGroup + 1];
+    const Eigen::VectorXf zb =
+        Eigen::Map<const Eigen::VectorXd>(z.data() + block.rankOffset, r).cast<float>();
     clip(s0, s1 - s0, [&](std::size_t in, std::size_t out, std::size_t n) {
-      const Eigen::Map<const Eigen::MatrixXf> c(m_WL.coefficients(b, s0 + in), r, static_cast<Eigen::Index>(n));
-      column.segment(static_cast<Eigen::Index>(out), static_cast<Eigen::Index>(n)) += (c.transpose() * zb).cast<double>();
+      const Eigen::Map<const Eigen::MatrixXf> c(m_WL.coefficients(b, s0 + in), r,
+                                                static_cast<Eigen::Index>(n));
+      column.segment(static_cast<Eigen::Index>(out), static_cast<Eigen::Index>(n)) +=
+          (c.transpose() * zb).cast<double>();
     });
   }
 }
@@ -762,8 +822,9 @@ std::int32_t TransportOperator::roomOf(const Vec3& position) const {
       nearest = c;
     }
   };
-  const auto at = std::lower_bound(m_candidateOrder.begin(), m_candidateOrder.end(), position.x(),
-                                   [&](std::uint32_t c, double x) { return m_candidates.positions[c].x() < x; });
+  const auto at = std::lower_bound(
+      m_candidateOrder.begin(), m_candidateOrder.end(), position.x(),
+      [&](std::uint32_t c, double x) { return m_candidates.positions[c].x() < x; });
   for (auto it = at; it != m_candidateOrder.end(); ++it) {
     const double dx = m_candidates.positions[*it].x() - position.x();
     if (dx * dx > best) break;
@@ -778,8 +839,8 @@ std::int32_t TransportOperator::roomOf(const Vec3& position) const {
   return nearest < m_candidates.size() ? m_candidates.room[nearest] : -1;
 }
 
-Eigen::MatrixXd TransportOperator::evaluateDirect(std::span<const Vec3> positions, std::size_t first,
-                                                  std::size_t last) const {
+Eigen::MatrixXd TransportOperator::evaluateDirect(std::span<const Vec3> positions,
+                                                  std::size_t first, std::size_t last) const {
   LUXPLAN_CHECK(first <= last && last <= m_samples.size());
   Eigen::MatrixXd result = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(last - first),
                                                  static_cast<Eigen::Index>(positions.size()));
@@ -789,7 +850,8 @@ Eigen::MatrixXd TransportOperator::evaluateDirect(std::span<const Vec3> position
     for (std::size_t s = first; s < last; ++s) {
       if (!m_interact[groupOf(m_samples[s].room)][group]) continue;
       result(static_cast<Eigen::Index>(s - first), static_cast<Eigen::Index>(j)) =
-          directIlluminance(lum, SamplePoint{m_samples[s].position, m_samples[s].normal}, m_model->caster());
+          directIlluminance(lum, SamplePoint{m_samples[s].position, m_samples[s].normal},
+                            m_model->caster());
     }
   }
   return result;
@@ -806,14 +868,16 @@ bool before(const Vec3& a, const Vec3& b) {
 void TransportOperator::indexCandidates() {
   m_candidateOrder.resize(m_candidates.size());
   std::iota(m_candidateOrder.begin(), m_candidateOrder.end(), 0u);
-  std::stable_sort(m_candidateOrder.begin(), m_candidateOrder.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return before(m_candidates.positions[a], m_candidates.positions[b]);
-  });
+  std::stable_sort(m_candidateOrder.begin(), m_candidateOrder.end(),
+                   [&](std::uint32_t a, std::uint32_t b) {
+                     return before(m_candidates.positions[a], m_candidates.positions[b]);
+                   });
 }
 
 std::optional<std::size_t> TransportOperator::candidateAt(const Vec3& position) const {
-  const auto it = std::lower_bound(m_candidateOrder.begin(), m_candidateOrder.end(), position,
-                                   [&](std::uint32_t c, const Vec3& p) { return before(m_candidates.positions[c], p); });
+  const auto it = std::lower_bound(
+      m_candidateOrder.begin(), m_candidateOrder.end(), position,
+      [&](std::uint32_t c, const Vec3& p) { return before(m_candidates.positions[c], p); });
   if (it == m_candidateOrder.end() || m_candidates.positions[*it] != position) return std::nullopt;
   return *it;
 }
@@ -836,14 +900,17 @@ Eigen::MatrixXd TransportOperator::evaluate(std::span<const Vec3> positions, std
     }
     m_T.forEachSegment(*c, [&](std::size_t begin, const float* values, std::size_t count) {
       clipToRows(begin, count, first, last, [&](std::size_t in, std::size_t out, std::size_t n) {
-        result.col(static_cast<Eigen::Index>(j)).segment(static_cast<Eigen::Index>(out), static_cast<Eigen::Index>(n)) =
-            Eigen::Map<const Eigen::VectorXf>(values + in, static_cast<Eigen::Index>(n)).cast<double>();
+        result.col(static_cast<Eigen::Index>(j))
+            .segment(static_cast<Eigen::Index>(out), static_cast<Eigen::Index>(n)) =
+            Eigen::Map<const Eigen::VectorXf>(values + in, static_cast<Eigen::Index>(n))
+                .cast<double>();
       });
     });
   }
   if (computed.empty()) return result;
   const Eigen::MatrixXd direct = evaluateDirect(computed, first, last);
-  for (std::size_t k = 0; k < computed.size(); ++k) result.col(computedColumn[k]) = direct.col(static_cast<Eigen::Index>(k));
+  for (std::size_t k = 0; k < computed.size(); ++k)
+    result.col(computedColumn[k]) = direct.col(static_cast<Eigen::Index>(k));
   std::vector<std::pair<std::uint32_t, double>> links;
   Eigen::VectorXd column(static_cast<Eigen::Index>(last - first));
   for (std::size_t k = 0; k < computed.size(); ++k) {
@@ -858,7 +925,8 @@ Eigen::MatrixXd TransportOperator::evaluate(std::span<const Vec3> positions, std
     const std::size_t group = groupOf(room);
     for (std::size_t s = first; s < last; ++s)
       if (m_interact[groupOf(m_samples[s].room)][group])
-        result(static_cast<Eigen::Index>(s - first), j) += column[static_cast<Eigen::Index>(s - first)];
+        result(static_cast<Eigen::Index>(s - first), j) +=
+            column[static_cast<Eigen::Index>(s - first)];
   }
   return result;
 }
@@ -867,19 +935,19 @@ Eigen::VectorXd TransportOperator::importance(std::size_t s) const {
   LUXPLAN_CHECK(!importanceAside());
   Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m_nodeOrder.size()));
   for (std::uint32_t q = 0; q < m_nodeOrder.size(); ++q)
-    m_WT.forEachSegment(m_nodeRow[q], [&](std::size_t first, const float* values, std::size_t count) {
-      if (s >= first && s < first + count) w[q] = values[s - first];
-    });
+    m_WT.forEachSegment(m_nodeRow[q],
+                        [&](std::size_t first, const float* values, std::size_t count) {
+                          if (s >= first && s < first + count) w[q] = values[s - first];
+                        });
   for (std::size_t b = 0; b < m_WL.blocks().size(); ++b) {
     const LowRankBlocks::Block& block = m_WL.blocks()[b];
-    if (s < m_WL.sampleStart()[block.sampleGroup] || s >= m_WL.sampleStart()[block.sampleGroup + 1]) continue;
+    if (s < m_WL.sampleStart()[block.sampleGroup] || s >= m_WL.sampleStart()[block.sampleGroup + 1])
+      continue;
     for (std::size_t row = block.rowBegin; row < block.rowBegin + block.rowCount; ++row)
       w[m_nodeOrder[row]] = m_WL.value(b, row, s);
   }
   return w;
 }
-
-
 
 // ---------------------------------------------------------------------------------------------
 // Cache
@@ -909,11 +977,13 @@ BlockParts partsOf(const BlockMatrix& m) {
   return p;
 }
 
-void addParts(std::vector<ArrayView>& arrays, const std::string& prefix, const BlockParts& p, const BlockMatrix& m) {
+void addParts(std::vector<ArrayView>& arrays, const std::string& prefix, const BlockParts& p,
+              const BlockMatrix& m) {
   arrays.push_back({prefix + "row_start", ArrayType::UInt64, p.rowStart.data(), p.rowStart.size()});
   arrays.push_back({prefix + "col_start", ArrayType::UInt64, p.colStart.data(), p.colStart.size()});
   arrays.push_back({prefix + "block_groups", ArrayType::UInt32, p.groups.data(), p.groups.size()});
-  arrays.push_back({prefix + "block_offsets", ArrayType::UInt64, p.offsets.data(), p.offsets.size()});
+  arrays.push_back(
+      {prefix + "block_offsets", ArrayType::UInt64, p.offsets.data(), p.offsets.size()});
   arrays.push_back({prefix + "data", ArrayType::Float32, m.data().data(), m.data().size()});
 }
 
@@ -924,9 +994,11 @@ BlockMatrix readParts(const OperatorFile& file, const std::string& prefix) {
   };
   const auto groups = file.array<std::uint32_t>(prefix + "block_groups");
   const auto offsets = file.array<std::uint64_t>(prefix + "block_offsets");
-  if (groups.size() != 2 * offsets.size()) throw Error(file.path().string(), prefix + "block table sizes differ");
+  if (groups.size() != 2 * offsets.size())
+    throw Error(file.path().string(), prefix + "block table sizes differ");
   std::vector<BlockMatrix::Block> blocks;
-  for (std::size_t k = 0; k < offsets.size(); ++k) blocks.push_back({groups[2 * k], groups[2 * k + 1], offsets[k]});
+  for (std::size_t k = 0; k < offsets.size(); ++k)
+    blocks.push_back({groups[2 * k], groups[2 * k + 1], offsets[k]});
   const auto data = file.array<float>(prefix + "data");
   return BlockMatrix::fromParts(sizes("row_start"), sizes("col_start"), std::move(blocks),
                                 std::vector<float>(data.begin(), data.end()));
@@ -934,8 +1006,10 @@ BlockMatrix readParts(const OperatorFile& file, const std::string& prefix) {
 
 }  // namespace
 
-std::uint64_t TransportOperator::key(const RadiosityModel& model, std::span<const GatherPoint> samples,
-                                     const CandidateSet& candidates, const CandidateLuminaire& luminaire,
+std::uint64_t TransportOperator::key(const RadiosityModel& model,
+                                     std::span<const GatherPoint> samples,
+                                     const CandidateSet& candidates,
+                                     const CandidateLuminaire& luminaire,
                                      const OperatorSettings& settings) {
   KeyHasher k;
   k.value(kOperatorAlgorithm);
@@ -950,7 +1024,11 @@ std::uint64_t TransportOperator::key(const RadiosityModel& model, std::span<cons
     k.value(r.offset).value(r.reflectance).value(r.room).value(static_cast<int>(r.role));
   }
   const RadiositySettings& rs = model.settings();
-  k.value(rs.patchSize).value(rs.epsilon).value(rs.minArea).value(rs.visibilityRays).value(rs.tolerance);
+  k.value(rs.patchSize)
+      .value(rs.epsilon)
+      .value(rs.minArea)
+      .value(rs.visibilityRays)
+      .value(rs.tolerance);
   k.value(rs.maxIterations).value(rs.gaussSeidel).value(rs.directSamples);
   k.value(settings.solidAngle).value(settings.nodePoints);
   // The low-rank bases depend on the tolerance and on how the samples are batched.
@@ -970,7 +1048,8 @@ std::uint64_t TransportOperator::key(const RadiosityModel& model, std::span<cons
   const photometry::Photometry& p = *luminaire.photometry;
   k.value(p.flux());
   for (int c = 0; c < 360; c += 5)
-    for (int g = 0; g <= 180; g += 1) k.value(p.intensity(static_cast<double>(c), static_cast<double>(g)));
+    for (int g = 0; g <= 180; g += 1)
+      k.value(p.intensity(static_cast<double>(c), static_cast<double>(g)));
   hashVec(k, luminaire.aim);
   k.value(luminaire.spinDeg);
   return k.digest();
@@ -1005,16 +1084,17 @@ void TransportOperator::save(const std::filesystem::path& path) const {
   arrays.push_back({"WL.block_rows", ArrayType::UInt64, lowRows.data(), lowRows.size()});
   arrays.push_back({"WL.ranks", ArrayType::UInt64, lowRanks.data(), lowRanks.size()});
   arrays.push_back({"WL.basis", ArrayType::Float32, m_WL.basis().data(), m_WL.basis().size()});
-  arrays.push_back({"WL.coefficients", ArrayType::Float32, m_WL.coefficients().data(), m_WL.coefficients().size()});
+  arrays.push_back({"WL.coefficients", ArrayType::Float32, m_WL.coefficients().data(),
+                    m_WL.coefficients().size()});
   arrays.push_back({"node_order", ArrayType::UInt32, m_nodeOrder.data(), m_nodeOrder.size()});
   arrays.push_back({"stats", ArrayType::Float64, stats.data(), stats.size()});
   writeOperatorFile(path, k, arrays);
 }
 
-std::optional<TransportOperator> TransportOperator::load(const std::filesystem::path& path, const RadiosityModel& model,
-                                                         std::vector<GatherPoint> samples, CandidateSet candidates,
-                                                         CandidateLuminaire luminaire, const OperatorSettings& settings,
-                                                         std::string& reason) {
+std::optional<TransportOperator> TransportOperator::load(
+    const std::filesystem::path& path, const RadiosityModel& model,
+    std::vector<GatherPoint> samples, CandidateSet candidates, CandidateLuminaire luminaire,
+    const OperatorSettings& settings, std::string& reason) {
   const std::uint64_t k = key(model, samples, candidates, luminaire, settings);
   const std::optional<OperatorFile> file = OperatorFile::open(path, k, reason);
   if (!file) return std::nullopt;
@@ -1031,7 +1111,8 @@ std::optional<TransportOperator> TransportOperator::load(const std::filesystem::
     const auto stats = file->array<double>("stats");
     const std::size_t nodes = model.hierarchy().nodes().size();
     if (order.size() != nodes || stats.size() != 9 || op.m_T.rows() != op.m_samples.size() ||
-        op.m_T.cols() != op.m_candidates.size() || op.m_WT.cols() != nodes || op.m_WT.rows() != op.m_samples.size()) {
+        op.m_T.cols() != op.m_candidates.size() || op.m_WT.cols() != nodes ||
+        op.m_WT.rows() != op.m_samples.size()) {
       reason = "sizes do not match the model";
       return std::nullopt;
     }
@@ -1053,9 +1134,10 @@ std::optional<TransportOperator> TransportOperator::load(const std::filesystem::
       }
       const auto basis = file->array<float>("WL.basis");
       const auto coefficients = file->array<float>("WL.coefficients");
-      op.m_WL = LowRankBlocks::fromParts(op.m_WT.rowStart(), op.m_WT.colStart(), std::move(blocks),
-                                         std::vector<float>(basis.begin(), basis.end()),
-                                         std::vector<float>(coefficients.begin(), coefficients.end()));
+      op.m_WL =
+          LowRankBlocks::fromParts(op.m_WT.rowStart(), op.m_WT.colStart(), std::move(blocks),
+                                   std::vector<float>(basis.begin(), basis.end()),
+                                   std::vector<float>(coefficients.begin(), coefficients.end()));
     }
     op.m_nodeOrder.assign(order.begin(), order.end());
     op.m_nodeRow.assign(nodes, 0);
@@ -1080,7 +1162,8 @@ std::optional<TransportOperator> TransportOperator::load(const std::filesystem::
         const bool empty = op.m_WT.rowStart()[gs + 1] == op.m_WT.rowStart()[gs] ||
                            op.m_WT.colStart()[gq + 1] == op.m_WT.colStart()[gq];
         const int held = (op.m_WT.stores(gs, gq) ? 1 : 0) + low[gs][gq];
-        if (held != (op.m_interact[gs][gq] && !empty ? 1 : 0) || (low[gs][gq] && settings.importanceTolerance <= 0)) {
+        if (held != (op.m_interact[gs][gq] && !empty ? 1 : 0) ||
+            (low[gs][gq] && settings.importanceTolerance <= 0)) {
           reason = "importance blocks do not match the rooms";
           return std::nullopt;
         }

@@ -10,7 +10,8 @@ std::size_t TransportOperator::importanceBytes() const {
   return sizeof(float) * (m_WT.data().size() + m_WL.basis().size() + m_WL.coefficients().size());
 }
 
-bool TransportOperator::setImportanceAside(const std::filesystem::path& directory, std::string& reason) {
+bool TransportOperator::setImportanceAside(const std::filesystem::path& directory,
+                                           std::string& reason) {
   LUXPLAN_CHECK(!importanceAside());
   std::vector<float>& dense = m_WT.data();
   std::vector<float>& basis = m_WL.basisStorage();
@@ -18,8 +19,9 @@ bool TransportOperator::setImportanceAside(const std::filesystem::path& director
   // W does not change once built: the file written the first time holds it for every later time.
   if (!m_aside.file.isOpen()) {
     AsideFile file;
-    if (!file.create(directory, reason) || !file.write(dense, reason) || !file.write(basis, reason) ||
-        !file.write(coefficients, reason) || !file.finishWriting(reason))
+    if (!file.create(directory, reason) || !file.write(dense, reason) ||
+        !file.write(basis, reason) || !file.write(coefficients, reason) ||
+        !file.finishWriting(reason))
       return false;  // the file closes and goes; W stays
     m_aside.file = std::move(file);
     m_aside.dense = dense.size();

@@ -14,22 +14,20 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
-
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <exception>
 #include <map>
-#include <tuple>
-
-#include <fmt/format.h>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -665,8 +663,9 @@ RegionTriangles remeshRegion(const Scene& scene, const SourceRegion& source, dou
 // smaller region (by area) whose centroid lies on a face of the larger one are dropped before
 // meshing; their number and area are returned. Without this both became patches, each
 // reflecting towards the room: on FZK-Haus the attic floor's form factors summed to 1.09.
-std::pair<std::size_t, double> dropCoincidentFaces(const Scene& scene, std::vector<SourceRegion>& sources) {
-  constexpr double kOffset = 1e-4;      // m: the cleaning's own merge distance
+std::pair<std::size_t, double> dropCoincidentFaces(const Scene& scene,
+                                                   std::vector<SourceRegion>& sources) {
+  constexpr double kOffset = 1e-4;  // m: the cleaning's own merge distance
   constexpr double kNormalDot = 1 - 1e-6;
   struct Plane {
     std::size_t region;
@@ -677,26 +676,31 @@ std::pair<std::size_t, double> dropCoincidentFaces(const Scene& scene, std::vect
     const Vec3& n = sources[r].region.normal;
     double area = 0;
     for (std::uint32_t t : sources[r].faces) area += scene.faceArea(t);
-    byNormal[{std::lround(n.x() * 1e3), std::lround(n.y() * 1e3), std::lround(n.z() * 1e3)}].push_back(
-        {r, sources[r].region.offset, area});
+    byNormal[{std::lround(n.x() * 1e3), std::lround(n.y() * 1e3), std::lround(n.z() * 1e3)}]
+        .push_back({r, sources[r].region.offset, area});
   }
   const auto& vertices = scene.vertices();
   const auto& triangles = scene.triangles();
   auto centroid = [&](std::uint32_t t) {
-    return (vertices[triangles[t][0]] + vertices[triangles[t][1]] + vertices[triangles[t][2]]) / 3.0;
+    return (vertices[triangles[t][0]] + vertices[triangles[t][1]] + vertices[triangles[t][2]]) /
+           3.0;
   };
   std::size_t dropped = 0;
   double droppedArea = 0;
   for (auto& [key, planes] : byNormal) {
     if (planes.size() < 2) continue;
-    std::sort(planes.begin(), planes.end(), [](const Plane& a, const Plane& b) { return a.offset < b.offset; });
+    std::sort(planes.begin(), planes.end(),
+              [](const Plane& a, const Plane& b) { return a.offset < b.offset; });
     for (std::size_t i = 0; i < planes.size(); ++i)
-      for (std::size_t j = i + 1; j < planes.size() && planes[j].offset - planes[i].offset <= kOffset; ++j) {
+      for (std::size_t j = i + 1;
+           j < planes.size() && planes[j].offset - planes[i].offset <= kOffset; ++j) {
         SourceRegion& a = sources[planes[i].region];
         SourceRegion& b = sources[planes[j].region];
-        if (a.region.normal.dot(b.region.normal) < kNormalDot || a.faces.empty() || b.faces.empty()) continue;
-        const bool aLarger = planes[i].area > planes[j].area ||
-                             (planes[i].area == planes[j].area && planes[i].region < planes[j].region);
+        if (a.region.normal.dot(b.region.normal) < kNormalDot || a.faces.empty() || b.faces.empty())
+          continue;
+        const bool aLarger =
+            planes[i].area > planes[j].area ||
+            (planes[i].area == planes[j].area && planes[i].region < planes[j].region);
         SourceRegion& large = aLarger ? a : b;
         SourceRegion& small = aLarger ? b : a;
         // In the larger region's plane: a 2D frame, and its faces as triangles with bounds.
@@ -706,17 +710,20 @@ std::pair<std::size_t, double> dropCoincidentFaces(const Scene& scene, std::vect
         std::vector<std::array<Vec2, 3>> cover;
         Eigen::AlignedBox2d coverBounds;
         for (std::uint32_t t : large.faces) {
-          cover.push_back({flat(vertices[triangles[t][0]]), flat(vertices[triangles[t][1]]), flat(vertices[triangles[t][2]])});
+          cover.push_back({flat(vertices[triangles[t][0]]), flat(vertices[triangles[t][1]]),
+                           flat(vertices[triangles[t][2]])});
           for (const Vec2& p : cover.back()) coverBounds.extend(p);
         }
         auto cross2 = [](const Vec2& e, const Vec2& f) { return e.x() * f.y() - e.y() * f.x(); };
         auto covered = [&](const Vec2& c) {
           if (!coverBounds.contains(c)) return false;
           for (const auto& [p, q, w] : cover) {
-            const double d1 = cross2(q - p, c - p), d2 = cross2(w - q, c - q), d3 = cross2(p - w, c - w);
+            const double d1 = cross2(q - p, c - p), d2 = cross2(w - q, c - q),
+                         d3 = cross2(p - w, c - w);
             const double area2 = std::abs(cross2(q - p, w - p));
             const double slack = -1e-9 * std::max(area2, 1e-12);
-            if ((d1 >= slack && d2 >= slack && d3 >= slack) || (d1 <= -slack && d2 <= -slack && d3 <= -slack))
+            if ((d1 >= slack && d2 >= slack && d3 >= slack) ||
+                (d1 <= -slack && d2 <= -slack && d3 <= -slack))
               return true;
           }
           return false;
@@ -744,7 +751,8 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
                     "patch mesh: the target edge length must be a positive finite length");
   PatchMesh mesh;
   progress.check();
-  const std::vector<std::int32_t>& roomOf = settings.faceRooms ? *settings.faceRooms : scene.faceRooms();
+  const std::vector<std::int32_t>& roomOf =
+      settings.faceRooms ? *settings.faceRooms : scene.faceRooms();
   double roomArea = 0;
   for (std::size_t t = 0; t < scene.triangleCount(); ++t)
     if (!facesARoom(scene, roomOf, t)) {
@@ -757,9 +765,11 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
   // patches, peaks at 3 GB), and remeshing would allocate that much before anything reports.
   const double expected = roomArea / (std::sqrt(3.0) / 4 * target * target);
   if (expected > limits::kPatches)
-    throw Error("", fmt::format("the model's {:.0f} m² of room surfaces would make about {:.3g} patches of {:g} m "
-                                "(at most {:g}): give a larger patch size, or work on a part of the building",
-                                roomArea, expected, target, limits::kPatches));
+    throw Error(
+        "", fmt::format(
+                "the model's {:.0f} m² of room surfaces would make about {:.3g} patches of {:g} m "
+                "(at most {:g}): give a larger patch size, or work on a part of the building",
+                roomArea, expected, target, limits::kPatches));
   std::vector<SourceRegion> sources = planarRegions(scene, settings.faceRooms);
   if (sources.empty()) return mesh;
   std::tie(mesh.coincidentFaces, mesh.coincidentArea) = dropCoincidentFaces(scene, sources);
@@ -776,16 +786,20 @@ PatchMesh buildPatchMesh(const Scene& scene, const PatchMeshSettings& settings,
   };
   std::vector<Meshed> meshed(sources.size());
   std::atomic<std::size_t> done{0};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sources.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t r = range.begin(); r != range.end(); ++r) {
-      progress.check();
-      Meshed& m = meshed[r];
-      for (const std::uint32_t t : sources[r].faces) m.sourceArea += scene.faceArea(t);
-      if (!sources[r].faces.empty() && m.sourceArea >= settings.minPatchArea)
-        m.patches = remeshRegion(scene, sources[r], m.sourceArea, target, weld, m.how);
-      progress.report("patch mesh", static_cast<double>(++done) / static_cast<double>(sources.size()));
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sources.size(), 1),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t r = range.begin(); r != range.end(); ++r) {
+                        progress.check();
+                        Meshed& m = meshed[r];
+                        for (const std::uint32_t t : sources[r].faces)
+                          m.sourceArea += scene.faceArea(t);
+                        if (!sources[r].faces.empty() && m.sourceArea >= settings.minPatchArea)
+                          m.patches =
+                              remeshRegion(scene, sources[r], m.sourceArea, target, weld, m.how);
+                        progress.report("patch mesh", static_cast<double>(++done) /
+                                                          static_cast<double>(sources.size()));
+                      }
+                    });
   progress.check();
   for (std::size_t r = 0; r < sources.size(); ++r) {
     if (sources[r].faces.empty()) continue;  // wholly coincident with a larger region

@@ -62,7 +62,8 @@ bool facesARoom(const Scene& scene, const std::vector<std::int32_t>& faceRooms, 
   return scene.rooms.empty() || faceRooms[face] >= 0;
 }
 
-std::vector<SourceRegion> planarRegions(const Scene& scene, const std::vector<std::int32_t>* faceRooms) {
+std::vector<SourceRegion> planarRegions(const Scene& scene,
+                                        const std::vector<std::int32_t>* faceRooms) {
   const std::vector<std::int32_t>& roomOf = faceRooms ? *faceRooms : scene.faceRooms();
   std::vector<SourceRegion> regions;
   if (scene.triangleCount() == 0) return regions;
@@ -135,7 +136,8 @@ Vec3 PatchMesh::centroid(std::size_t patch) const {
 
 double PatchMesh::area(std::size_t patch) const {
   const auto& tri = triangles[patch];
-  return 0.5 * (vertices[tri[1]] - vertices[tri[0]]).cross(vertices[tri[2]] - vertices[tri[0]]).norm();
+  return 0.5 *
+         (vertices[tri[1]] - vertices[tri[0]]).cross(vertices[tri[2]] - vertices[tri[0]]).norm();
 }
 
 }  // namespace luxplan::transport

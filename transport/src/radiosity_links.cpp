@@ -47,11 +47,13 @@ double transferEstimate(const Vec3& ca, const Vec3& na, double areaA, const Vec3
 }
 
 RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
-                               const RadiositySettings& settings, Progress& progress, bool withLinks)
+                               const RadiositySettings& settings, Progress& progress,
+                               bool withLinks)
     : m_settings(settings), m_caster(&caster), m_rooms(scene.rooms) {
   const auto start = Clock::now();
   const FacingRooms facing = facingRooms(scene, caster);
-  m_mesh = buildPatchMesh(scene, PatchMeshSettings{settings.patchSize, settings.minArea, &facing.rooms}, progress);
+  m_mesh = buildPatchMesh(
+      scene, PatchMeshSettings{settings.patchSize, settings.minArea, &facing.rooms}, progress);
   m_stats.joinedFaces = facing.joined;
   m_stats.joinedArea = facing.joinedArea;
   m_stats.exteriorFaces = facing.exterior;
@@ -81,7 +83,8 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
     for (std::size_t b = a + 1; b < rooms; ++b) {
       const Room& ra = scene.rooms[a];
       const Room& rb = scene.rooms[b];
-      const double slab = std::max(ra.floorZ - (rb.floorZ + rb.height), rb.floorZ - (ra.floorZ + ra.height));
+      const double slab =
+          std::max(ra.floorZ - (rb.floorZ + rb.height), rb.floorZ - (ra.floorZ + ra.height));
       if (std::abs(ra.floorZ - rb.floorZ) > kStoreyGap && slab > kMaxSlab) continue;
       double gap = std::numeric_limits<double>::infinity();
       for (const Vec2& p : ra.footprint)
@@ -100,7 +103,8 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
     if (m_mesh.regions[r].patches.empty()) continue;
     m_regionsSeen[0].push_back(r);
     for (std::size_t a = 0; a < rooms; ++a)
-      if (room < 0 ? true : m_roomsMayInteract[a][static_cast<std::size_t>(room)]) m_regionsSeen[a + 1].push_back(r);
+      if (room < 0 ? true : m_roomsMayInteract[a][static_cast<std::size_t>(room)])
+        m_regionsSeen[a + 1].push_back(r);
   }
   if (withLinks) buildLinks(progress);
 }
@@ -108,7 +112,8 @@ RadiosityModel::RadiosityModel(const Scene& scene, const RayCaster& caster,
 std::int32_t RadiosityModel::roomAt(const Vec3& position) const {
   for (std::size_t r = 0; r < m_rooms.size(); ++r) {
     const Room& room = m_rooms[r];
-    if (position.z() >= room.floorZ && position.z() <= room.floorZ + room.height && contains(room.footprint, position.head<2>()))
+    if (position.z() >= room.floorZ && position.z() <= room.floorZ + room.height &&
+        contains(room.footprint, position.head<2>()))
       return static_cast<std::int32_t>(r);
   }
   return -1;
@@ -186,7 +191,8 @@ void RadiosityModel::link(Progress& progress) {
   }
 
   std::uint64_t rays = 0, pairs = 0;
-  std::vector<Link> links = walkPairs(std::move(rootPairs), "radiosity links", progress, rays, pairs);
+  std::vector<Link> links =
+      walkPairs(std::move(rootPairs), "radiosity links", progress, rays, pairs);
   m_stats.visibilityRays += rays;
   m_stats.candidatePairs += pairs;
   m_graph = LinkGraph::build(std::move(links), h);
@@ -201,8 +207,9 @@ void RadiosityModel::link(Progress& progress) {
                         h.memoryBytes() + m_graph.memoryBytes();
 }
 
-std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, std::string_view stage, Progress& progress,
-                                            std::uint64_t& rayCount, std::uint64_t& pairCount) const {
+std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, std::string_view stage,
+                                            Progress& progress, std::uint64_t& rayCount,
+                                            std::uint64_t& pairCount) const {
   // Started here: the first round is most of the walk (a whole building's refinement for its
   // light, half a minute, was shown as the gather before it).
   progress.report(stage, 0);
@@ -243,7 +250,8 @@ std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, std::st
         const Vec3& normalI = h.normal(i);
         const Vec3& normalJ = h.normal(j);
         // Planar nodes: no light passes unless each has a part in front of the other.
-        if (!detail::inFront(nj.bounds, normalI, ni.centroid) || !detail::inFront(ni.bounds, normalJ, nj.centroid))
+        if (!detail::inFront(nj.bounds, normalI, ni.centroid) ||
+            !detail::inFront(ni.bounds, normalJ, nj.centroid))
           continue;
         const bool splitI = !ni.isLeaf() && ni.area > minArea;
         const bool splitJ = !nj.isLeaf() && nj.area > minArea;
@@ -304,7 +312,8 @@ std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, std::st
             if (cb <= 0 || cs <= 0) continue;
             const double r2 = d.squaredNorm();
             w.kernels.push_back(cb * cs / (r2 * r2));
-            w.segments.push_back({x + detail::kSurfaceLift * normalBig, y + detail::kSurfaceLift * normalSmall});
+            w.segments.push_back(
+                {x + detail::kSurfaceLift * normalBig, y + detail::kSurfaceLift * normalSmall});
           }
           cast = static_cast<int>(w.segments.size());
           w.blocked.resize(w.segments.size());
@@ -325,7 +334,8 @@ std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, std::st
           split();
           continue;
         }
-        double visibility = visibilityFrom((crossRoom ? detail::kPartialRayFactor : 1) * rays, castRays);
+        double visibility =
+            visibilityFrom((crossRoom ? detail::kPartialRayFactor : 1) * rays, castRays);
         // Pairs of one room not fully visible are refined while they could carry light: a few
         // rays between coarse nodes cannot tell "hidden" from "seen past the table", so 0 of n
         // is partial too.
@@ -336,7 +346,8 @@ std::vector<Link> RadiosityModel::walkPairs(std::vector<NodePair> pairs, std::st
         }
         // An accepted pair seen in part gets four times the rays, so light past furniture does
         // not come in steps of an eighth.
-        if (partial && castRays > 0) visibility = visibilityFrom(detail::kPartialRayFactor * rays, castRays);
+        if (partial && castRays > 0)
+          visibility = visibilityFrom(detail::kPartialRayFactor * rays, castRays);
         if (visibility == 0) continue;
         w.links.push_back({i, j, static_cast<float>(unoccluded * visibility)});
       }
@@ -388,11 +399,14 @@ LinkGraph LinkGraph::build(std::vector<Link> links, const Hierarchy& h) {
 }
 
 std::size_t LinkGraph::memoryBytes() const {
-  return links.size() * sizeof(Link) + adjacency.size() * sizeof(adjacency[0]) + start.size() * sizeof(start[0]);
+  return links.size() * sizeof(Link) + adjacency.size() * sizeof(adjacency[0]) +
+         start.size() * sizeof(start[0]);
 }
 
-std::optional<LinkGraph> RadiosityModel::refineForLight(const LinkGraph& graph, std::span<const double> indirectShare,
-                                                        Progress& progress, LightRefinementStats& stats) const {
+std::optional<LinkGraph> RadiosityModel::refineForLight(const LinkGraph& graph,
+                                                        std::span<const double> indirectShare,
+                                                        Progress& progress,
+                                                        LightRefinementStats& stats) const {
   // The light-independent oracle bounds every link's A·F by ε, which keeps the error of a
   // node's irradiance a small share of its interreflected light. Where that light is all a
   // room gets (a room lit only through its door), it is a share of all its light; where direct
@@ -415,11 +429,13 @@ std::optional<LinkGraph> RadiosityModel::refineForLight(const LinkGraph& graph, 
     const double eps = lightEpsilon / s;
     const HierarchyNode& na = h.node(l.a);
     const HierarchyNode& nb = h.node(l.b);
-    if ((na.isLeaf() || na.area <= m_settings.minArea) && (nb.isLeaf() || nb.area <= m_settings.minArea)) {
+    if ((na.isLeaf() || na.area <= m_settings.minArea) &&
+        (nb.isLeaf() || nb.area <= m_settings.minArea)) {
       kept.push_back(l);
       continue;
     }
-    const double estimate = transferEstimate(na.centroid, h.normal(l.a), na.area, nb.centroid, h.normal(l.b), nb.area);
+    const double estimate =
+        transferEstimate(na.centroid, h.normal(l.a), na.area, nb.centroid, h.normal(l.b), nb.area);
     const bool crossRoom = m_mesh.regions[na.region].room != m_mesh.regions[nb.region].room;
     const bool partial = l.transfer < 0.98 * estimate;
     const bool refine = estimate > eps || (crossRoom && estimate > detail::kOpeningShare * eps) ||
@@ -432,7 +448,8 @@ std::optional<LinkGraph> RadiosityModel::refineForLight(const LinkGraph& graph, 
     ++stats.splitLinks;
   }
   if (split.empty()) return std::nullopt;
-  std::vector<Link> added = walkPairs(std::move(split), "radiosity links for this light", progress, stats.visibilityRays, stats.candidatePairs);
+  std::vector<Link> added = walkPairs(std::move(split), "radiosity links for this light", progress,
+                                      stats.visibilityRays, stats.candidatePairs);
   kept.reserve(kept.size() + added.size());  // one move to the final size, not a doubling
   kept.insert(kept.end(), added.begin(), added.end());
   std::vector<Link>().swap(added);

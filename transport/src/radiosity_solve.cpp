@@ -34,8 +34,9 @@ constexpr const char* kGatherStage = "gather at grid points";
 constexpr double kPi = std::numbers::pi;
 
 // Push the gathered irradiance down the tree of one region, pull radiosity up; returns B(node).
-double pushPull(const Hierarchy& h, std::uint32_t node, double irradianceAbove, const std::vector<double>& gathered,
-                const std::vector<double>& leafDirect, std::vector<double>& radiosity) {
+double pushPull(const Hierarchy& h, std::uint32_t node, double irradianceAbove,
+                const std::vector<double>& gathered, const std::vector<double>& leafDirect,
+                std::vector<double>& radiosity) {
   const HierarchyNode& n = h.node(node);
   const double irradiance = irradianceAbove + gathered[node];
   double b = 0;
@@ -58,7 +59,8 @@ double gatherAt(const LinkGraph& graph, std::size_t node, const std::vector<doub
   double e = 0;
   const auto& start = graph.start;
   const auto& adj = graph.adjacency;
-  for (std::uint32_t k = start[node]; k < start[node + 1]; ++k) e += adj[k].second * radiosity[adj[k].first];
+  for (std::uint32_t k = start[node]; k < start[node + 1]; ++k)
+    e += adj[k].second * radiosity[adj[k].first];
   return e;
 }
 
@@ -93,14 +95,17 @@ GatherScratch& threadScratch() {
 // of `count` items (points, or a cached gather's chunks), each worker with its scratch, the
 // items done reported as the gather stage. Returns the rays cast.
 template <class Walk>
-std::uint64_t parallelGather(std::size_t count, std::size_t grain, Progress& progress, Walk&& walk) {
+std::uint64_t parallelGather(std::size_t count, std::size_t grain, Progress& progress,
+                             Walk&& walk) {
   tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
   std::atomic<std::size_t> walked{0};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, grain), [&](const tbb::blocked_range<std::size_t>& range) {
-    progress.check();
-    walk(range.begin(), range.end(), threadScratch(), rayCount.local());
-    progress.report(kGatherStage, static_cast<double>(walked += range.size()) / static_cast<double>(count));
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, grain),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      progress.check();
+                      walk(range.begin(), range.end(), threadScratch(), rayCount.local());
+                      progress.report(kGatherStage, static_cast<double>(walked += range.size()) /
+                                                        static_cast<double>(count));
+                    });
   progress.check();
   return rayCount.combine(std::plus<>());
 }
@@ -109,8 +114,8 @@ std::uint64_t parallelGather(std::size_t count, std::size_t grain, Progress& pro
 // visit(node, F·V) for each accepted node, so that E = Σ F·V·B(node). Subtrees for which
 // prune(node) holds are skipped (nodes of zero radiosity, whose children are zero too).
 template <class Prune, class Visit>
-void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherScratch& scratch, std::uint64_t& rays,
-                     Prune prune, Visit visit) {
+void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherScratch& scratch,
+                     std::uint64_t& rays, Prune prune, Visit visit) {
   const Hierarchy& h = model.hierarchy();
   const auto& regions = h.mesh().regions;
   const RadiositySettings& s = model.settings();
@@ -137,7 +142,8 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
       const double r2 = d.squaredNorm();
       const double dist = std::sqrt(r2);
       const double cosP = pt.normal.dot(d) / dist, cosQ = -nq.dot(d) / dist;
-      const double estimate = cosP > 0 && cosQ > 0 ? cosP * cosQ * node.area / (kPi * r2 + node.area) : 0.0;
+      const double estimate =
+          cosP > 0 && cosQ > 0 ? cosP * cosQ * node.area / (kPi * r2 + node.area) : 0.0;
       const bool straddle = estimate == 0;
       const bool nearField = 0.5 * node.bounds.diagonal().norm() > detail::kNearField * dist;
       const bool splittable = !node.isLeaf() && node.area > s.minArea;
@@ -201,7 +207,8 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
       }
       // An accepted node seen in part gets four times the rays: its fraction of light
       // through a door must not jump in steps of an eighth.
-      if (partial && !confirmed) visibility = visibilityFrom(detail::kPartialRayFactor * visibilityRays);
+      if (partial && !confirmed)
+        visibility = visibilityFrom(detail::kPartialRayFactor * visibilityRays);
       visit(q, formFactor * visibility);
     }
   }
@@ -211,7 +218,8 @@ void walkGatherPoint(const RadiosityModel& model, const GatherPoint& pt, GatherS
 // photometry whose every intensity is the other's times one factor (Photometry::scaled).
 double scaleOf(const Luminaire& now, const Luminaire& before) {
   constexpr double kNot = std::numeric_limits<double>::quiet_NaN();
-  if (now.position != before.position || now.aim != before.aim || now.spinDeg != before.spinDeg) return kNot;
+  if (now.position != before.position || now.aim != before.aim || now.spinDeg != before.spinDeg)
+    return kNot;
   if (now.photometry == before.photometry) return 1.0;
   const photometry::Photometry& a = *now.photometry;
   const photometry::Photometry& b = *before.photometry;
@@ -222,15 +230,18 @@ double scaleOf(const Luminaire& now, const Luminaire& before) {
   for (std::size_t c = 0; c < a.candela().size(); ++c) {
     if (a.candela()[c].size() != b.candela()[c].size()) return kNot;
     for (std::size_t g = 0; g < a.candela()[c].size(); ++g)
-      if (std::abs(a.candela()[c][g] - f * b.candela()[c][g]) > 1e-12 * std::abs(f * b.candela()[c][g])) return kNot;
+      if (std::abs(a.candela()[c][g] - f * b.candela()[c][g]) >
+          1e-12 * std::abs(f * b.candela()[c][g]))
+        return kNot;
   }
   return std::isfinite(f) ? f : kNot;
 }
 
 }  // namespace
 
-std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,
-                                          Progress& progress, DirectLightCache* cache) {
+std::vector<double> patchDirectIrradiance(const RadiosityModel& model,
+                                          std::span<const Luminaire> luminaires, Progress& progress,
+                                          DirectLightCache* cache) {
   const auto samples = model.directSamplePoints();
   const std::size_t patches = model.mesh().patchCount();
   const std::size_t perPatch = samples.size() / std::max<std::size_t>(1, patches);
@@ -241,7 +252,8 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
   const auto& regions = model.mesh().regions;
   std::int32_t rooms = 0;
   for (const PatchRegion& r : regions) rooms = std::max(rooms, r.room + 1);
-  std::vector<std::vector<std::size_t>> patchesOf(static_cast<std::size_t>(rooms) + 1);  // [room + 1]
+  std::vector<std::vector<std::size_t>> patchesOf(static_cast<std::size_t>(rooms) +
+                                                  1);  // [room + 1]
   for (std::size_t p = 0; p < patches; ++p)
     patchesOf[static_cast<std::size_t>(regions[model.mesh().patchRegion[p]].room + 1)].push_back(p);
   std::vector<std::int32_t> luminaireRoom;
@@ -253,7 +265,8 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
   std::vector<double> factor(luminaires.size(), std::numeric_limits<double>::quiet_NaN());
   std::map<std::int32_t, std::size_t> cachedIn;
   if (cache) {
-    std::map<std::array<double, 3>, std::vector<std::size_t>> at;  // place → cached luminaires there, last first
+    std::map<std::array<double, 3>, std::vector<std::size_t>>
+        at;  // place → cached luminaires there, last first
     for (std::size_t k = cache->luminaires.size(); k-- > 0;) {
       const Vec3& p = cache->luminaires[k].position;
       at[{p.x(), p.y(), p.z()}].push_back(k);
@@ -278,8 +291,10 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
     std::vector<SamplePoint> points;
     points.reserve(patchesOf[g].size() * perPatch);
     for (std::size_t p : patchesOf[g])
-      for (std::size_t k = 0; k < perPatch; ++k) points.push_back({samples[p * perPatch + k].first, samples[p * perPatch + k].second});
-    const std::vector<double> e = directIlluminance(lighting, points, model.caster(), Progress::none());
+      for (std::size_t k = 0; k < perPatch; ++k)
+        points.push_back({samples[p * perPatch + k].first, samples[p * perPatch + k].second});
+    const std::vector<double> e =
+        directIlluminance(lighting, points, model.caster(), Progress::none());
     std::vector<double> mean(patchesOf[g].size());
     for (std::size_t i = 0; i < patchesOf[g].size(); ++i) {
       double sum = 0;
@@ -318,7 +333,8 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
         } else {
           part = light(g, of);
         }
-        for (std::size_t i = 0; i < patchesOf[g].size(); ++i) patchDirect[patchesOf[g][i]] += part[i];
+        for (std::size_t i = 0; i < patchesOf[g].size(); ++i)
+          patchDirect[patchesOf[g][i]] += part[i];
         parts[key] = std::move(part);
       }
     }
@@ -333,8 +349,9 @@ std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span
   return patchDirect;
 }
 
-RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect, Progress& progress,
-                                 const LinkGraph* links, const std::vector<double>* startRadiosity) {
+RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect,
+                                 Progress& progress, const LinkGraph* links,
+                                 const std::vector<double>* startRadiosity) {
   const auto start = Clock::now();
   const Hierarchy& h = model.hierarchy();
   LUXPLAN_CHECK(patchDirect.size() == model.mesh().patchCount());
@@ -358,7 +375,8 @@ RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double
     solution.radiosity = *startRadiosity;
   } else {
     for (std::uint32_t r = 0; r < regions.size(); ++r)
-      if (!regions[r].patches.empty()) pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
+      if (!regions[r].patches.empty())
+        pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
   }
   double power = totalPower(h, solution.radiosity);
 
@@ -375,20 +393,26 @@ RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double
         pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
         std::size_t k = 0;
         for (std::uint32_t n : regionNodes[r]) {
-          solution.radiosity[n] = previous[k] + kOverRelaxation * (solution.radiosity[n] - previous[k]);
+          solution.radiosity[n] =
+              previous[k] + kOverRelaxation * (solution.radiosity[n] - previous[k]);
           ++k;
         }
       }
     } else {
-      tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t n) { gathered[n] = gatherAt(graph, n, solution.radiosity); });
+      tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t n) {
+        gathered[n] = gatherAt(graph, n, solution.radiosity);
+      });
       for (std::uint32_t r = 0; r < regions.size(); ++r)
-        if (!regions[r].patches.empty()) pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
+        if (!regions[r].patches.empty())
+          pushPull(h, roots[r], 0, gathered, solution.leafDirect, solution.radiosity);
     }
     const double next = totalPower(h, solution.radiosity);
     solution.residual = next > 0 ? std::abs(next - power) / next : 0.0;
     solution.iterations = it;
     power = next;
-    progress.report("radiosity solve", std::min(1.0, std::log10(std::max(solution.residual, 1e-300)) / std::log10(s.tolerance)));
+    progress.report(
+        "radiosity solve",
+        std::min(1.0, std::log10(std::max(solution.residual, 1e-300)) / std::log10(s.tolerance)));
     if (solution.residual < s.tolerance) {
       solution.converged = true;
       break;
@@ -401,17 +425,18 @@ RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double
 namespace {
 
 bool samePoints(std::span<const GatherPoint> a, std::span<const GatherPoint> b) {
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const GatherPoint& p, const GatherPoint& q) {
-    return p.position == q.position && p.normal == q.normal && p.oracleArea == q.oracleArea && p.room == q.room &&
-           p.workPlane == q.workPlane;
-  });
+  return std::equal(
+      a.begin(), a.end(), b.begin(), b.end(), [](const GatherPoint& p, const GatherPoint& q) {
+        return p.position == q.position && p.normal == q.normal && p.oracleArea == q.oracleArea &&
+               p.room == q.room && p.workPlane == q.workPlane;
+      });
 }
 
 // The gather from the cache's weights where they were made at these points and every node they
 // skipped as dark is dark in `solution` too; else walked, its weights kept in the cache.
 std::vector<double> cachedGather(const RadiosityModel& model, const RadiositySolution& solution,
-                                 std::span<const GatherPoint> points, Progress& progress, GatherCache& cache,
-                                 std::uint64_t& rays) {
+                                 std::span<const GatherPoint> points, Progress& progress,
+                                 GatherCache& cache, std::uint64_t& rays) {
   constexpr std::size_t kChunk = 256;
   const std::vector<double>& b = solution.radiosity;
   const std::size_t chunks = (points.size() + kChunk - 1) / kChunk;
@@ -419,18 +444,21 @@ std::vector<double> cachedGather(const RadiosityModel& model, const RadiositySol
   // Chunk by chunk: a chunk whose points are the kept ones (the same places, normals, rooms and
   // oracle) is summed from its weights, the others are walked. A lighting whose share of
   // interreflected light moved in some rooms re-gathers only the chunks of those rooms.
-  bool usable = cache.dark.size() == b.size() && cache.chunks.size() == chunks && cache.points.size() == points.size();
+  bool usable = cache.dark.size() == b.size() && cache.chunks.size() == chunks &&
+                cache.points.size() == points.size();
   for (std::size_t q = 0; usable && q < b.size(); ++q) usable = !cache.dark[q] || b[q] <= 0;
   const auto chunkOf = [&](std::span<const GatherPoint> all, std::size_t c) {
     return all.subspan(c * kChunk, std::min(kChunk, all.size() - c * kChunk));
   };
   std::vector<char> kept(chunks, 0);
-  for (std::size_t c = 0; usable && c < chunks; ++c) kept[c] = samePoints(chunkOf(cache.points, c), chunkOf(points, c));
+  for (std::size_t c = 0; usable && c < chunks; ++c)
+    kept[c] = samePoints(chunkOf(cache.points, c), chunkOf(points, c));
   const auto sum = [&](std::size_t c) {
     const GatherCache::Chunk& chunk = cache.chunks[c];
     for (std::size_t i = 0; i + 1 < chunk.start.size(); ++i) {
       double e = 0;
-      for (std::uint32_t k = chunk.start[i]; k < chunk.start[i + 1]; ++k) e += chunk.weight[k] * b[chunk.node[k]];
+      for (std::uint32_t k = chunk.start[i]; k < chunk.start[i + 1]; ++k)
+        e += chunk.weight[k] * b[chunk.node[k]];
       irradiance[c * kChunk + i] = e;
     }
   };
@@ -444,33 +472,34 @@ std::vector<double> cachedGather(const RadiosityModel& model, const RadiositySol
   std::vector<std::size_t> summed, walk;
   for (std::size_t c = 0; c < chunks; ++c) (kept[c] ? summed : walk).push_back(c);
   tbb::parallel_for(std::size_t{0}, summed.size(), [&](std::size_t k) { sum(summed[k]); });
-  rays += parallelGather(walk.size(), 1, progress, [&](std::size_t begin, std::size_t end, GatherScratch& scratch,
-                                                       std::uint64_t& localRays) {
-    for (std::size_t w = begin; w != end; ++w) {
-      const std::size_t c = walk[w];
-      GatherCache::Chunk chunk;
-      chunk.start.reserve(kChunk + 1);
-      chunk.start.push_back(0);
-      scratch.nodes.clear();
-      scratch.weights.clear();
-      for (std::size_t i = c * kChunk; i < std::min(points.size(), (c + 1) * kChunk); ++i) {
-        double e = 0;
-        walkGatherPoint(
-            model, points[i], scratch, localRays, [&](std::uint32_t q) { return b[q] <= 0; },
-            [&](std::uint32_t q, double weight) {
-              e += weight * b[q];
-              scratch.nodes.push_back(q);
-              scratch.weights.push_back(weight);
-            });
-        irradiance[i] = e;
-        chunk.start.push_back(static_cast<std::uint32_t>(scratch.nodes.size()));
-      }
-      // Allocated once at their sizes.
-      chunk.node.assign(scratch.nodes.begin(), scratch.nodes.end());
-      chunk.weight.assign(scratch.weights.begin(), scratch.weights.end());
-      cache.chunks[c] = std::move(chunk);
-    }
-  });
+  rays += parallelGather(
+      walk.size(), 1, progress,
+      [&](std::size_t begin, std::size_t end, GatherScratch& scratch, std::uint64_t& localRays) {
+        for (std::size_t w = begin; w != end; ++w) {
+          const std::size_t c = walk[w];
+          GatherCache::Chunk chunk;
+          chunk.start.reserve(kChunk + 1);
+          chunk.start.push_back(0);
+          scratch.nodes.clear();
+          scratch.weights.clear();
+          for (std::size_t i = c * kChunk; i < std::min(points.size(), (c + 1) * kChunk); ++i) {
+            double e = 0;
+            walkGatherPoint(
+                model, points[i], scratch, localRays, [&](std::uint32_t q) { return b[q] <= 0; },
+                [&](std::uint32_t q, double weight) {
+                  e += weight * b[q];
+                  scratch.nodes.push_back(q);
+                  scratch.weights.push_back(weight);
+                });
+            irradiance[i] = e;
+            chunk.start.push_back(static_cast<std::uint32_t>(scratch.nodes.size()));
+          }
+          // Allocated once at their sizes.
+          chunk.node.assign(scratch.nodes.begin(), scratch.nodes.end());
+          chunk.weight.assign(scratch.weights.begin(), scratch.weights.end());
+          cache.chunks[c] = std::move(chunk);
+        }
+      });
   cache.points.assign(points.begin(), points.end());
   // Dark where this solution is dark: the kept chunks skipped nodes dark before, all of them dark
   // now, so a solution dark at least here serves every chunk.
@@ -482,8 +511,8 @@ std::vector<double> cachedGather(const RadiosityModel& model, const RadiositySol
 }  // namespace
 
 std::vector<double> gatherIrradiance(const RadiosityModel& model, const RadiositySolution& solution,
-                                     std::span<const GatherPoint> points, Progress& progress, std::uint64_t* rays,
-                                     GatherCache* cache) {
+                                     std::span<const GatherPoint> points, Progress& progress,
+                                     std::uint64_t* rays, GatherCache* cache) {
   if (cache) {
     std::uint64_t cast = 0;
     std::vector<double> e = cachedGather(model, solution, points, progress, *cache, cast);
@@ -491,23 +520,27 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
     return e;
   }
   std::vector<double> irradiance(points.size(), 0.0);
-  const std::uint64_t cast = parallelGather(points.size(), 16, progress, [&](std::size_t begin, std::size_t end,
-                                                                            GatherScratch& scratch, std::uint64_t& localRays) {
-    for (std::size_t i = begin; i != end; ++i) {
-      double e = 0;
-      walkGatherPoint(
-          model, points[i], scratch, localRays, [&](std::uint32_t q) { return solution.radiosity[q] <= 0; },
-          [&](std::uint32_t q, double weight) { e += weight * solution.radiosity[q]; });
-      irradiance[i] = e;
-    }
-  });
+  const std::uint64_t cast = parallelGather(
+      points.size(), 16, progress,
+      [&](std::size_t begin, std::size_t end, GatherScratch& scratch, std::uint64_t& localRays) {
+        for (std::size_t i = begin; i != end; ++i) {
+          double e = 0;
+          walkGatherPoint(
+              model, points[i], scratch, localRays,
+              [&](std::uint32_t q) { return solution.radiosity[q] <= 0; },
+              [&](std::uint32_t q, double weight) { e += weight * solution.radiosity[q]; });
+          irradiance[i] = e;
+        }
+      });
   if (rays) *rays = cast;
   return irradiance;
 }
 
-LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vector<double> patchDirect,
-                                           std::span<const GatherPoint> points, std::span<const double> pointDirect,
-                                           Progress& progress, LightRefinementCache* cache) {
+LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model,
+                                           std::vector<double> patchDirect,
+                                           std::span<const GatherPoint> points,
+                                           std::span<const double> pointDirect, Progress& progress,
+                                           LightRefinementCache* cache) {
   LUXPLAN_CHECK(pointDirect.size() == points.size());
   LUXPLAN_CHECK(!cache || !cache->isAside());
   LightAdaptiveResult result;
@@ -540,10 +573,13 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   std::int32_t rooms = 0;
   for (const PatchRegion& r : regions) rooms = std::max(rooms, r.room + 1);
   for (const GatherPoint& p : points) rooms = std::max(rooms, p.room + 1);
-  std::vector<std::vector<std::size_t>> pointsOf(static_cast<std::size_t>(rooms) + 1);  // last: no room
+  std::vector<std::vector<std::size_t>> pointsOf(static_cast<std::size_t>(rooms) +
+                                                 1);  // last: no room
   for (std::size_t i = 0; i < points.size(); ++i)
     if (points[i].workPlane)
-      pointsOf[points[i].room >= 0 ? static_cast<std::size_t>(points[i].room) : static_cast<std::size_t>(rooms)].push_back(i);
+      pointsOf[points[i].room >= 0 ? static_cast<std::size_t>(points[i].room)
+                                   : static_cast<std::size_t>(rooms)]
+          .push_back(i);
   std::vector<GatherPoint> probe;
   std::vector<std::size_t> probeRoom, probeIndex;
   for (std::size_t r = 0; r < pointsOf.size(); ++r) {
@@ -567,7 +603,8 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   double largest = 0;
   for (std::size_t r = 0; r < shares.size(); ++r) {
     if (shares[r].empty()) continue;
-    auto q = shares[r].begin() + static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(shares[r].size() - 1));
+    auto q = shares[r].begin() +
+             static_cast<std::ptrdiff_t>(0.9 * static_cast<double>(shares[r].size() - 1));
     std::nth_element(shares[r].begin(), q, shares[r].end());
     roomShare[r] = *q;
     largest = std::max(largest, *q);
@@ -575,13 +612,16 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   if (roomShare.back() < 0) roomShare.back() = largest;
   // Rounded up to a quarter octave (at most 19 % finer than the share asks for): a lighting
   // whose shares moved a little, as a design's calibration moves them, refines the same links.
-  const auto roundUp = [](double share) { return share > 0 ? std::min(1.0, std::exp2(std::ceil(4 * std::log2(share)) / 4)) : share; };
+  const auto roundUp = [](double share) {
+    return share > 0 ? std::min(1.0, std::exp2(std::ceil(4 * std::log2(share)) / 4)) : share;
+  };
   for (double& share : roomShare) share = roundUp(share);
   largest = roundUp(largest);
   std::vector<double> nodeShare(h.nodes().size(), largest);
   for (std::uint32_t n = 0; n < nodeShare.size(); ++n) {
     const std::int32_t room = regions[h.node(n).region].room;
-    if (room >= 0 && roomShare[static_cast<std::size_t>(room)] >= 0) nodeShare[n] = roomShare[static_cast<std::size_t>(room)];
+    if (room >= 0 && roomShare[static_cast<std::size_t>(room)] >= 0)
+      nodeShare[n] = roomShare[static_cast<std::size_t>(room)];
   }
 
   // The first pass refines the model's own links, not a copy of them: the copy was a third
@@ -596,9 +636,12 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   // one room's share rounding up a quarter octave less walked the links and every point's
   // gather again (two minutes at 99 rooms). Its shares then set the gather's oracle too, so the
   // gather's weights serve as well.
-  bool cached = cache && cache->base == current && cache->passes == s.lightPasses && cache->shares.size() == key.size();
-  for (std::size_t k = 0; cached && k < key.size(); ++k)  // −1: a room without points, on both sides
-    cached = key[k] < 0 ? cache->shares[k] == key[k] : key[k] <= cache->shares[k] && cache->shares[k] <= kReuseSpan * key[k];
+  bool cached = cache && cache->base == current && cache->passes == s.lightPasses &&
+                cache->shares.size() == key.size();
+  for (std::size_t k = 0; cached && k < key.size();
+       ++k)  // −1: a room without points, on both sides
+    cached = key[k] < 0 ? cache->shares[k] == key[k]
+                        : key[k] <= cache->shares[k] && cache->shares[k] <= kReuseSpan * key[k];
   if (cached) {
     ++cache->hits;
     key = cache->shares;
@@ -612,7 +655,8 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
       cache->links.reset();
     }
     for (int pass = 0; pass < s.lightPasses; ++pass) {
-      std::optional<LinkGraph> refined = model.refineForLight(*current, nodeShare, progress, result.refinement);
+      std::optional<LinkGraph> refined =
+          model.refineForLight(*current, nodeShare, progress, result.refinement);
       if (!refined) break;
       graph = std::move(*refined);
       current = &graph;
@@ -639,7 +683,8 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   // low, its UGR 0.5 high).
   std::vector<GatherPoint> refined(points.begin(), points.end());
   for (GatherPoint& p : refined) {
-    const std::size_t r = p.room >= 0 && p.room < rooms ? static_cast<std::size_t>(p.room) : static_cast<std::size_t>(rooms);
+    const std::size_t r = p.room >= 0 && p.room < rooms ? static_cast<std::size_t>(p.room)
+                                                        : static_cast<std::size_t>(rooms);
     p.oracleArea *= std::max(1.0, roomShare[r] * s.epsilon / s.lightEpsilon);
   }
   result.irradiance = gather(refined, cache ? &cache->gather : nullptr);
@@ -647,16 +692,17 @@ LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vec
   return result;
 }
 
-GatherWeights gatherWeights(const RadiosityModel& model, std::span<const GatherPoint> points, Progress& progress,
-                            std::uint64_t* rays) {
+GatherWeights gatherWeights(const RadiosityModel& model, std::span<const GatherPoint> points,
+                            Progress& progress, std::uint64_t* rays) {
   std::vector<std::vector<std::pair<std::uint32_t, double>>> perPoint(points.size());
-  const std::uint64_t cast = parallelGather(points.size(), 16, progress, [&](std::size_t begin, std::size_t end,
-                                                                            GatherScratch& scratch, std::uint64_t& localRays) {
-    for (std::size_t i = begin; i != end; ++i)
-      walkGatherPoint(
-          model, points[i], scratch, localRays, [](std::uint32_t) { return false; },
-          [&](std::uint32_t q, double weight) { perPoint[i].emplace_back(q, weight); });
-  });
+  const std::uint64_t cast = parallelGather(
+      points.size(), 16, progress,
+      [&](std::size_t begin, std::size_t end, GatherScratch& scratch, std::uint64_t& localRays) {
+        for (std::size_t i = begin; i != end; ++i)
+          walkGatherPoint(
+              model, points[i], scratch, localRays, [](std::uint32_t) { return false; },
+              [&](std::uint32_t q, double weight) { perPoint[i].emplace_back(q, weight); });
+      });
   GatherWeights w;
   w.start.reserve(points.size() + 1);
   w.start.push_back(0);

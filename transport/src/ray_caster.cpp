@@ -18,13 +18,20 @@ namespace {
 
 const char* embreeErrorName(RTCError code) {
   switch (code) {
-    case RTC_ERROR_NONE: return "no error";
-    case RTC_ERROR_UNKNOWN: return "unknown error";
-    case RTC_ERROR_INVALID_ARGUMENT: return "invalid argument";
-    case RTC_ERROR_INVALID_OPERATION: return "invalid operation";
-    case RTC_ERROR_OUT_OF_MEMORY: return "out of memory";
-    case RTC_ERROR_UNSUPPORTED_CPU: return "unsupported CPU";
-    case RTC_ERROR_CANCELLED: return "cancelled";
+    case RTC_ERROR_NONE:
+      return "no error";
+    case RTC_ERROR_UNKNOWN:
+      return "unknown error";
+    case RTC_ERROR_INVALID_ARGUMENT:
+      return "invalid argument";
+    case RTC_ERROR_INVALID_OPERATION:
+      return "invalid operation";
+    case RTC_ERROR_OUT_OF_MEMORY:
+      return "out of memory";
+    case RTC_ERROR_UNSUPPORTED_CPU:
+      return "unsupported CPU";
+    case RTC_ERROR_CANCELLED:
+      return "cancelled";
   }
   return "unknown error";
 }
@@ -165,7 +172,8 @@ struct RayCaster::Impl {
         valid[k] = -1;
       }
       rtcOccluded8(valid, scene, &context, &ray);
-      for (std::size_t k = 0; k < n; ++k) blocked[base + k] = valid[k] != 0 && ray.tfar[k] < 0 ? 1 : 0;
+      for (std::size_t k = 0; k < n; ++k)
+        blocked[base + k] = valid[k] != 0 && ray.tfar[k] < 0 ? 1 : 0;
     }
   }
 
@@ -204,8 +212,8 @@ struct RayCaster::Impl {
 
 RayCaster::RayCaster(const Scene& scene) : m_impl(std::make_unique<Impl>()) {
   m_impl->device = rtcNewDevice(nullptr);
-  LUXPLAN_CHECK_MSG(m_impl->device != nullptr,
-                    std::string("Embree: cannot create a device: ") + embreeErrorName(rtcGetDeviceError(nullptr)));
+  LUXPLAN_CHECK_MSG(m_impl->device != nullptr, std::string("Embree: cannot create a device: ") +
+                                                   embreeErrorName(rtcGetDeviceError(nullptr)));
   rtcSetDeviceErrorFunction(m_impl->device, &embreeError, nullptr);
   m_impl->scene = rtcNewScene(m_impl->device);
   rtcSetSceneBuildQuality(m_impl->scene, RTC_BUILD_QUALITY_HIGH);
@@ -214,14 +222,17 @@ RayCaster::RayCaster(const Scene& scene) : m_impl(std::make_unique<Impl>()) {
   m_impl->indices = scene.triangles();
   if (m_impl->triangles > 0) {
     RTCGeometry geometry = rtcNewGeometry(m_impl->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), scene.vertices().size()));
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), scene.vertices().size()));
     for (std::size_t i = 0; i < scene.vertices().size(); ++i)
       for (int k = 0; k < 3; ++k) vertices[3 * i + k] = static_cast<float>(scene.vertices()[i][k]);
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m_impl->triangles));
+    auto* indices = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(unsigned), m_impl->triangles));
     for (std::size_t t = 0; t < m_impl->triangles; ++t)
-      for (int k = 0; k < 3; ++k) indices[3 * t + k] = scene.triangles()[t][static_cast<std::size_t>(k)];
+      for (int k = 0; k < 3; ++k)
+        indices[3 * t + k] = scene.triangles()[t][static_cast<std::size_t>(k)];
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(m_impl->scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -231,7 +242,9 @@ RayCaster::RayCaster(const Scene& scene) : m_impl(std::make_unique<Impl>()) {
 
 RayCaster::~RayCaster() = default;
 
-bool RayCaster::occluded(const Vec3& from, const Vec3& to) const { return m_impl->occluded(from, to); }
+bool RayCaster::occluded(const Vec3& from, const Vec3& to) const {
+  return m_impl->occluded(from, to);
+}
 
 bool RayCaster::occluded(const Vec3& origin, const Vec3& direction, double length) const {
   return m_impl->occluded(origin, direction, length);
@@ -246,12 +259,14 @@ void RayCaster::occluded(std::span<const Segment> segments, std::span<std::uint8
                     });
 }
 
-void RayCaster::occludedBatch(std::span<const Segment> segments, std::span<std::uint8_t> blocked) const {
+void RayCaster::occludedBatch(std::span<const Segment> segments,
+                              std::span<std::uint8_t> blocked) const {
   LUXPLAN_CHECK(segments.size() == blocked.size());
   m_impl->occludedBatch(segments, blocked);
 }
 
-std::optional<Hit> RayCaster::firstHit(const Vec3& origin, const Vec3& direction, double maxDistance) const {
+std::optional<Hit> RayCaster::firstHit(const Vec3& origin, const Vec3& direction,
+                                       double maxDistance) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit query{};
@@ -262,7 +277,8 @@ std::optional<Hit> RayCaster::firstHit(const Vec3& origin, const Vec3& direction
   query.ray.dir_y = static_cast<float>(direction.y());
   query.ray.dir_z = static_cast<float>(direction.z());
   query.ray.tnear = static_cast<float>(kEndOffset);
-  query.ray.tfar = std::isinf(maxDistance) ? std::numeric_limits<float>::infinity() : static_cast<float>(maxDistance);
+  query.ray.tfar = std::isinf(maxDistance) ? std::numeric_limits<float>::infinity()
+                                           : static_cast<float>(maxDistance);
   query.ray.mask = std::numeric_limits<unsigned>::max();
   query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(m_impl->scene, &context, &query);

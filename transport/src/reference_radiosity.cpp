@@ -144,8 +144,9 @@ struct Transfer {
 // V F(x → j), one ray from each to a paired sample of j. Near pairs (`exact`) take F(x → j) in
 // closed form; far ones the point kernel A_j cos cos / (π r²) at the paired sample, which is
 // within (R/r)² of it and much cheaper than three atan2.
-Transfer pairTransfer(const RayCaster& caster, const Vec3* xs, std::size_t outer, const Geometry& pi, const Vec3* ys,
-                      std::size_t inner, const Geometry& pj, bool exact) {
+Transfer pairTransfer(const RayCaster& caster, const Vec3* xs, std::size_t outer,
+                      const Geometry& pi, const Vec3* ys, std::size_t inner, const Geometry& pj,
+                      bool exact) {
   Transfer t;
   double sum = 0;
   for (std::size_t k = 0; k < outer; ++k) {
@@ -161,8 +162,10 @@ Transfer pairTransfer(const RayCaster& caster, const Vec3* xs, std::size_t outer
       const double cosX = pi.normal.dot(d), cosY = -pj.normal.dot(d);
       if (cosX <= 0 || cosY <= 0) continue;
       ++t.rays;
-      if (caster.occluded(x + kSurfaceLift * pi.normal, y + kSurfaceLift * pj.normal)) ++t.blocked;
-      else sum += exact ? f : pj.area * cosX * cosY / (kPi * r2 * r2);
+      if (caster.occluded(x + kSurfaceLift * pi.normal, y + kSurfaceLift * pj.normal))
+        ++t.blocked;
+      else
+        sum += exact ? f : pj.area * cosX * cosY / (kPi * r2 * r2);
       break;
     }
   }
@@ -181,16 +184,17 @@ ReferenceCost referenceCost(std::size_t patches, int pairsPerPatchPair) {
   return cost;
 }
 
-ReferenceRadiosity::ReferenceRadiosity(const PatchMesh& mesh, const RayCaster& caster, int pairsPerPatchPair,
-                                       Progress& progress)
+ReferenceRadiosity::ReferenceRadiosity(const PatchMesh& mesh, const RayCaster& caster,
+                                       int pairsPerPatchPair, Progress& progress)
     : m_mesh(&mesh), m_caster(&caster), m_patches(mesh.patchCount()) {
   if (m_patches > kMaxPatches)
-    throw Error("reference radiosity", std::to_string(m_patches) + " patches exceed the dense solver's limit of " +
+    throw Error("reference radiosity", std::to_string(m_patches) +
+                                           " patches exceed the dense solver's limit of " +
                                            std::to_string(kMaxPatches));
   const auto start = Clock::now();
   const int baseLevel = powerOfFour(pairsPerPatchPair);
   LUXPLAN_CHECK_MSG(baseLevel >= 0, "reference radiosity: " + std::to_string(pairsPerPatchPair) +
-                                         " point pairs per patch pair is not a power of 4");
+                                        " point pairs per patch pair is not a power of 4");
   const std::vector<Geometry> patches = patchGeometry(mesh);
   const std::vector<Vec3> points = patchSamples(patches, baseLevel);
   const std::size_t baseSamples = std::size_t{1} << (2 * baseLevel);
@@ -198,47 +202,55 @@ ReferenceRadiosity::ReferenceRadiosity(const PatchMesh& mesh, const RayCaster& c
   m_formFactors.assign(m_patches * m_patches, 0.0);
   tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
   std::atomic<std::size_t> rowsDone{0};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, m_patches, 1), [&](const tbb::blocked_range<std::size_t>& rows) {
-    progress.check();
-    std::uint64_t& localRays = rayCount.local();
-    std::vector<Vec3> fine;
-    for (std::size_t i = rows.begin(); i != rows.end(); ++i) {
-      const Geometry& pi = patches[i];
-      for (std::size_t j = i + 1; j < m_patches; ++j) {
-        // Patches of one plane see nothing of each other; nor do patches behind each other.
-        if (mesh.patchRegion[j] == mesh.patchRegion[i]) continue;
-        const Geometry& pj = patches[j];
-        if (!patchInFront(pj, pi.normal, pi.centroid) || !patchInFront(pi, pj.normal, pj.centroid)) continue;
-        // Near pairs (the gap below a few sample spacings, or touching) get finer outer samples,
-        // since F(x → j) varies fast there.
-        const double gap = (pj.centroid - pi.centroid).norm() - pi.radius - pj.radius;
-        const bool exact = gap < kClosedFormRadii * std::max(pi.radius, pj.radius);
-        int level = baseLevel;
-        while (level < baseLevel + kExtraLevels && kNearSpacings * pi.radius / (1 << level) > gap) ++level;
-        const Vec3* ys = points.data() + j * baseSamples;
-        Transfer t;
-        for (;;) {
-          const Vec3* xs = points.data() + i * baseSamples;
-          if (level != baseLevel) {
-            subTriangleCentroids(pi.corners, level, fine);
-            xs = fine.data();
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, m_patches, 1),
+      [&](const tbb::blocked_range<std::size_t>& rows) {
+        progress.check();
+        std::uint64_t& localRays = rayCount.local();
+        std::vector<Vec3> fine;
+        for (std::size_t i = rows.begin(); i != rows.end(); ++i) {
+          const Geometry& pi = patches[i];
+          for (std::size_t j = i + 1; j < m_patches; ++j) {
+            // Patches of one plane see nothing of each other; nor do patches behind each other.
+            if (mesh.patchRegion[j] == mesh.patchRegion[i]) continue;
+            const Geometry& pj = patches[j];
+            if (!patchInFront(pj, pi.normal, pi.centroid) ||
+                !patchInFront(pi, pj.normal, pj.centroid))
+              continue;
+            // Near pairs (the gap below a few sample spacings, or touching) get finer outer
+            // samples, since F(x → j) varies fast there.
+            const double gap = (pj.centroid - pi.centroid).norm() - pi.radius - pj.radius;
+            const bool exact = gap < kClosedFormRadii * std::max(pi.radius, pj.radius);
+            int level = baseLevel;
+            while (level < baseLevel + kExtraLevels &&
+                   kNearSpacings * pi.radius / (1 << level) > gap)
+              ++level;
+            const Vec3* ys = points.data() + j * baseSamples;
+            Transfer t;
+            for (;;) {
+              const Vec3* xs = points.data() + i * baseSamples;
+              if (level != baseLevel) {
+                subTriangleCentroids(pi.corners, level, fine);
+                xs = fine.data();
+              }
+              t = pairTransfer(caster, xs, std::size_t{1} << (2 * level), pi, ys, baseSamples, pj,
+                               exact);
+              localRays += t.rays;
+              // A partly hidden pair has a shadow edge across it: resolve it once more finely.
+              if (t.blocked == 0 || t.blocked == t.rays || level > baseLevel) break;
+              ++level;
+            }
+            if (t.formFactor <= 0) continue;
+            // G = A_i F_ij = A_j F_ji (m²), so reciprocity is exact.
+            const double transfer = pi.area * t.formFactor;
+            m_formFactors[i * m_patches + j] = t.formFactor;
+            m_formFactors[j * m_patches + i] = transfer / pj.area;
           }
-          t = pairTransfer(caster, xs, std::size_t{1} << (2 * level), pi, ys, baseSamples, pj, exact);
-          localRays += t.rays;
-          // A partly hidden pair has a shadow edge across it: resolve it once more finely.
-          if (t.blocked == 0 || t.blocked == t.rays || level > baseLevel) break;
-          ++level;
+          const std::size_t done = ++rowsDone;
+          if (done % 64 == 0)
+            progress.report("reference form factors", static_cast<double>(done) / m_patches);
         }
-        if (t.formFactor <= 0) continue;
-        // G = A_i F_ij = A_j F_ji (m²), so reciprocity is exact.
-        const double transfer = pi.area * t.formFactor;
-        m_formFactors[i * m_patches + j] = t.formFactor;
-        m_formFactors[j * m_patches + i] = transfer / pj.area;
-      }
-      const std::size_t done = ++rowsDone;
-      if (done % 64 == 0) progress.report("reference form factors", static_cast<double>(done) / m_patches);
-    }
-  });
+      });
   progress.check();
   m_rays = rayCount.combine(std::plus<>());
   m_seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -281,66 +293,74 @@ ReferenceSolution ReferenceRadiosity::solve(std::span<const double> patchDirect,
   return solution;
 }
 
-std::vector<double> ReferenceRadiosity::gather(std::span<const double> radiosity, std::span<const GatherPoint> points,
-                                               int samplesPerPatch, Progress& progress, std::uint64_t* rays) const {
+std::vector<double> ReferenceRadiosity::gather(std::span<const double> radiosity,
+                                               std::span<const GatherPoint> points,
+                                               int samplesPerPatch, Progress& progress,
+                                               std::uint64_t* rays) const {
   LUXPLAN_CHECK_EQ(radiosity.size(), m_patches);
   const int baseLevel = powerOfFour(samplesPerPatch);
   LUXPLAN_CHECK_MSG(baseLevel >= 0, "reference radiosity: " + std::to_string(samplesPerPatch) +
-                                         " samples per patch is not a power of 4");
+                                        " samples per patch is not a power of 4");
   const std::vector<Geometry> patches = patchGeometry(*m_mesh);
   const std::vector<Vec3> patchPoints = patchSamples(patches, baseLevel);
   const std::size_t baseSamples = std::size_t{1} << (2 * baseLevel);
   std::vector<double> irradiance(points.size(), 0.0);
   tbb::combinable<std::uint64_t> rayCount([] { return std::uint64_t{0}; });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.size(), 4), [&](const tbb::blocked_range<std::size_t>& range) {
-    progress.check();
-    std::uint64_t& localRays = rayCount.local();
-    std::vector<Vec3> fine;
-    for (std::size_t s = range.begin(); s != range.end(); ++s) {
-      const GatherPoint& pt = points[s];
-      double e = 0;
-      for (std::size_t q = 0; q < m_patches; ++q) {
-        const Geometry& patch = patches[q];
-        if (radiosity[q] <= 0) continue;
-        if (patch.normal.dot(pt.position - patch.centroid) <= 1e-9 || !patchInFront(patch, pt.normal, pt.position)) continue;
-        const double f = pointToTriangle(pt.position, pt.normal, patch.corners);
-        if (f <= 0) continue;
-        // The visible share of the closed-form factor, weighted by the kernel at the samples;
-        // a partly hidden patch is sampled once more finely (4 × the samples).
-        int level = baseLevel;
-        double visibleShare = 1;
-        for (;;) {
-          const std::size_t n = std::size_t{1} << (2 * level);
-          const Vec3* ys = patchPoints.data() + q * baseSamples;
-          if (level != baseLevel) {
-            subTriangleCentroids(patch.corners, level, fine);
-            ys = fine.data();
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, points.size(), 4),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        progress.check();
+        std::uint64_t& localRays = rayCount.local();
+        std::vector<Vec3> fine;
+        for (std::size_t s = range.begin(); s != range.end(); ++s) {
+          const GatherPoint& pt = points[s];
+          double e = 0;
+          for (std::size_t q = 0; q < m_patches; ++q) {
+            const Geometry& patch = patches[q];
+            if (radiosity[q] <= 0) continue;
+            if (patch.normal.dot(pt.position - patch.centroid) <= 1e-9 ||
+                !patchInFront(patch, pt.normal, pt.position))
+              continue;
+            const double f = pointToTriangle(pt.position, pt.normal, patch.corners);
+            if (f <= 0) continue;
+            // The visible share of the closed-form factor, weighted by the kernel at the samples;
+            // a partly hidden patch is sampled once more finely (4 × the samples).
+            int level = baseLevel;
+            double visibleShare = 1;
+            for (;;) {
+              const std::size_t n = std::size_t{1} << (2 * level);
+              const Vec3* ys = patchPoints.data() + q * baseSamples;
+              if (level != baseLevel) {
+                subTriangleCentroids(patch.corners, level, fine);
+                ys = fine.data();
+              }
+              std::uint32_t cast = 0, blocked = 0;
+              double all = 0, visible = 0;
+              for (std::size_t k = 0; k < n; ++k) {
+                const Vec3 d = ys[k] - pt.position;
+                const double r2 = d.squaredNorm();
+                if (r2 <= 0) continue;
+                const double r = std::sqrt(r2);
+                const double cosS = pt.normal.dot(d) / r, cosQ = -patch.normal.dot(d) / r;
+                if (cosS <= 0 || cosQ <= 0) continue;
+                const double w = cosS * cosQ / r2;
+                ++cast;
+                all += w;
+                if (m_caster->occluded(pt.position, ys[k] + kSurfaceLift * patch.normal))
+                  ++blocked;
+                else
+                  visible += w;
+              }
+              localRays += cast;
+              visibleShare = all > 0 ? visible / all : 1.0;
+              if (blocked == 0 || blocked == cast || level > baseLevel) break;
+              ++level;
+            }
+            e += f * visibleShare * radiosity[q];
           }
-          std::uint32_t cast = 0, blocked = 0;
-          double all = 0, visible = 0;
-          for (std::size_t k = 0; k < n; ++k) {
-            const Vec3 d = ys[k] - pt.position;
-            const double r2 = d.squaredNorm();
-            if (r2 <= 0) continue;
-            const double r = std::sqrt(r2);
-            const double cosS = pt.normal.dot(d) / r, cosQ = -patch.normal.dot(d) / r;
-            if (cosS <= 0 || cosQ <= 0) continue;
-            const double w = cosS * cosQ / r2;
-            ++cast;
-            all += w;
-            if (m_caster->occluded(pt.position, ys[k] + kSurfaceLift * patch.normal)) ++blocked;
-            else visible += w;
-          }
-          localRays += cast;
-          visibleShare = all > 0 ? visible / all : 1.0;
-          if (blocked == 0 || blocked == cast || level > baseLevel) break;
-          ++level;
+          irradiance[s] = e;
         }
-        e += f * visibleShare * radiosity[q];
-      }
-      irradiance[s] = e;
-    }
-  });
+      });
   progress.check();
   if (rays) *rays = rayCount.combine(std::plus<>());
   return irradiance;

@@ -113,13 +113,15 @@ void orientShellOutward(Mesh& mesh, std::size_t first) {
   std::map<std::array<long long, 3>, std::uint32_t> weld;
   auto id = [&](std::uint32_t v) {
     const Vec3 q = (mesh.vertices[v] - box.min()) / unit;
-    const std::array<long long, 3> key{std::llround(q.x()), std::llround(q.y()), std::llround(q.z())};
+    const std::array<long long, 3> key{std::llround(q.x()), std::llround(q.y()),
+                                       std::llround(q.z())};
     return weld.emplace(key, static_cast<std::uint32_t>(weld.size())).first->second;
   };
   const std::size_t n = end - first;
   // Each undirected edge with the triangles along it and whether they run it from low to high,
   // and each triangle's three edges.
-  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<std::size_t, bool>>> edges;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<std::size_t, bool>>>
+      edges;
   std::vector<std::array<std::pair<std::uint32_t, std::uint32_t>, 3>> edgesOf(n);
   for (std::size_t t = 0; t < n; ++t) {
     const auto& tri = mesh.triangles[first + t];
@@ -134,7 +136,7 @@ void orientShellOutward(Mesh& mesh, std::size_t first) {
   for (const auto& [edge, along] : edges)
     if (along.size() != 2) return;  // open, or an edge of three faces
   // Breadth first over each part: a neighbour must run the shared edge the other way.
-  std::vector<int> flip(n, -1);  // -1 unvisited, 0 kept, 1 reversed
+  std::vector<int> flip(n, -1);    // -1 unvisited, 0 kept, 1 reversed
   std::vector<std::size_t> queue;  // of one part; once walked, the part
   const Vec3 origin = box.center();
   for (std::size_t seed = 0; seed < n; ++seed) {
@@ -161,7 +163,8 @@ void orientShellOutward(Mesh& mesh, std::size_t first) {
     for (std::size_t t : queue) {
       auto tri = mesh.triangles[first + t];
       if (flip[t] == 1) std::swap(tri[1], tri[2]);
-      volume += (mesh.vertices[tri[0]] - origin).dot((mesh.vertices[tri[1]] - origin).cross(mesh.vertices[tri[2]] - origin));
+      volume += (mesh.vertices[tri[0]] - origin)
+                    .dot((mesh.vertices[tri[1]] - origin).cross(mesh.vertices[tri[2]] - origin));
     }
     if (volume < 0)
       for (std::size_t t : queue) flip[t] = 1 - flip[t];

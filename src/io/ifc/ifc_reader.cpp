@@ -3,6 +3,9 @@
 // storeys, and rooms from IfcSpace with their footprints.
 #include "luxplan/io/ifc_reader.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,9 +13,6 @@
 #include <numbers>
 #include <set>
 #include <unordered_map>
-
-#include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "footprint.h"
 #include "ifc_geometry.h"
@@ -187,7 +187,8 @@ class IfcReader {
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>>
       m_quantities;                                              // object -> IfcElementQuantity
   std::unordered_map<std::uint32_t, std::string> m_storeyNames;  // storey id -> Scene name
-  std::unordered_map<std::uint32_t, std::uint32_t> m_fixtureTypes;  // fixture id -> its IfcLightFixtureType
+  std::unordered_map<std::uint32_t, std::uint32_t>
+      m_fixtureTypes;  // fixture id -> its IfcLightFixtureType
   std::unordered_map<std::uint32_t, std::uint32_t> m_materials;  // object -> its material
 
   void warn(const std::string& message) { m_diagnostics.warn(m_name + ": " + message); }
@@ -401,9 +402,10 @@ class IfcReader {
       addElement(product, category, merged(parts));
     }
     if (!empty.empty()) {
-      warn(fmt::format("{} element(s) have a body representation that gave no surfaces (see the unsupported "
-                       "items) and are left out: {}",
-                       empty.size(), fmt::join(empty, ", ")));
+      warn(fmt::format(
+          "{} element(s) have a body representation that gave no surfaces (see the unsupported "
+          "items) and are left out: {}",
+          empty.size(), fmt::join(empty, ", ")));
     }
   }
 
@@ -488,7 +490,8 @@ class IfcReader {
   };
   struct ElementFaces {
     std::vector<Piece> pieces;
-    std::set<GridPoint> cutPoints;  // corners made by the cuts, which may lie on other pieces' edges
+    std::set<GridPoint>
+        cutPoints;  // corners made by the cuts, which may lie on other pieces' edges
   };
   struct CutPlane {
     Vec3 normal;
@@ -552,7 +555,8 @@ class IfcReader {
     std::vector<CutPlane>& planes = m_planes;
     planes.clear();
     auto addPlane = [&](const Vec3& n, double offset) {
-      if (std::abs(n.dot(normal)) > 0.999) return;  // parallel to the face: along it, or clear of it
+      if (std::abs(n.dot(normal)) > 0.999)
+        return;  // parallel to the face: along it, or clear of it
       const double lo = std::min({n.dot(a), n.dot(b), n.dot(c)}) - offset;
       const double hi = std::max({n.dot(a), n.dot(b), n.dot(c)}) - offset;
       if (lo > -kCutTolerance || hi < kCutTolerance) return;  // the face is on one side
@@ -591,10 +595,12 @@ class IfcReader {
         for (std::size_t v = 0; v < piece.size(); ++v) {
           const Vec3& p = piece[v];
           const Vec3& q = piece[(v + 1) % piece.size()];
-          const double dp = plane.normal.dot(p) - plane.offset, dq = plane.normal.dot(q) - plane.offset;
+          const double dp = plane.normal.dot(p) - plane.offset,
+                       dq = plane.normal.dot(q) - plane.offset;
           if (dp >= -kCutTolerance) front.push_back(p);
           if (dp <= kCutTolerance) back.push_back(p);
-          if ((dp > kCutTolerance && dq < -kCutTolerance) || (dp < -kCutTolerance && dq > kCutTolerance)) {
+          if ((dp > kCutTolerance && dq < -kCutTolerance) ||
+              (dp < -kCutTolerance && dq > kCutTolerance)) {
             const Vec3 x = p + (dp / (dp - dq)) * (q - p);
             front.push_back(x);
             back.push_back(x);
@@ -609,7 +615,10 @@ class IfcReader {
       Vec3 centroid = Vec3::Zero();
       for (const Vec3& p : piece) centroid += p;
       centroid /= static_cast<double>(piece.size());
-      Piece out_piece{{}, m_scene.rooms.empty() ? -1 : roomAt(centroid + kRoomNudge * normal), role, material(role)};
+      Piece out_piece{{},
+                      m_scene.rooms.empty() ? -1 : roomAt(centroid + kRoomNudge * normal),
+                      role,
+                      material(role)};
       for (const Vec3& p : piece) {
         const GridPoint q = gridPoint(p);
         if (!out_piece.corners.empty() && out_piece.corners.back() == q) continue;
@@ -677,7 +686,8 @@ class IfcReader {
       Vec3 centre = Vec3::Zero();
       for (const GridPoint& g : piece.corners) centre += position(g);
       const GridPoint middle = gridPoint(centre / static_cast<double>(n));
-      for (std::size_t i = 0; i < ring.size(); ++i) add(middle, ring[i], ring[(i + 1) % ring.size()], piece);
+      for (std::size_t i = 0; i < ring.size(); ++i)
+        add(middle, ring[i], ring[(i + 1) % ring.size()], piece);
     }
   }
 
@@ -796,9 +806,10 @@ class IfcReader {
       for (const Vec2& p : room.footprint) m_roomBoxes.back().extend(p);
     }
     if (!untyped.empty()) {
-      warn(fmt::format("{} room(s) have a name that matches no room type of the requirements table and get the "
-                       "type \"unspecified\": {}; set \"type\" for them in a project file's \"rooms\"",
-                       untyped.size(), fmt::join(untyped, ", ")));
+      warn(fmt::format(
+          "{} room(s) have a name that matches no room type of the requirements table and get the "
+          "type \"unspecified\": {}; set \"type\" for them in a project file's \"rooms\"",
+          untyped.size(), fmt::join(untyped, ", ")));
     }
   }
 
@@ -863,9 +874,10 @@ class IfcReader {
       }
     }
     if (!notSimple.empty()) {
-      warn(fmt::format("{} room(s) have no area to the wall centre lines (their outline, grown to the walls' "
-                       "centres, crosses itself): {}",
-                       notSimple.size(), fmt::join(notSimple, ", ")));
+      warn(fmt::format(
+          "{} room(s) have no area to the wall centre lines (their outline, grown to the walls' "
+          "centres, crosses itself): {}",
+          notSimple.size(), fmt::join(notSimple, ", ")));
     }
   }
 
@@ -874,7 +886,8 @@ class IfcReader {
   // The IfcLightSourceGoniometric of a fixture: in its own representations, else in its type's
   // representation maps (taken at the fixture's placement).
   std::optional<Instance> lightSourceOf(const Instance& fixture) const {
-    auto inRepresentations = [](const std::vector<Instance>& representations) -> std::optional<Instance> {
+    auto inRepresentations =
+        [](const std::vector<Instance>& representations) -> std::optional<Instance> {
       for (const Instance& rep : representations)
         for (const Instance& item : rep.refs(3))
           if (item.is("IFCLIGHTSOURCEGONIOMETRIC")) return item.expectAtLeast(10);
@@ -884,7 +897,8 @@ class IfcReader {
       if (auto found = inRepresentations(shape->refs(2))) return found;
     if (const auto type = m_fixtureTypes.find(fixture.id()); type != m_fixtureTypes.end()) {
       std::vector<Instance> mapped;
-      for (const Instance& map : Instance(*m_file, type->second).refs(6)) mapped.push_back(map.ref(1));
+      for (const Instance& map : Instance(*m_file, type->second).refs(6))
+        mapped.push_back(map.ref(1));
       return inRepresentations(mapped);
     }
     return std::nullopt;
@@ -893,15 +907,16 @@ class IfcReader {
   // The photometry a light source names: its LightDistributionDataSource as a document
   // (IfcDocumentReference or another IfcExternalReference) whose Location is an IES or LDT file,
   // found next to the IFC; scaled to the source's LuminousFlux. nullopt (with `why`) otherwise.
-  std::optional<photometry::Photometry> photometryOf(const Instance& light, double flux, std::string& source,
-                                                     std::string& why) const {
+  std::optional<photometry::Photometry> photometryOf(const Instance& light, double flux,
+                                                     std::string& source, std::string& why) const {
     const auto data = light.optionalRef(9);
     if (!data) return why = "no light distribution", std::nullopt;
     if (data->is("IFCLIGHTINTENSITYDISTRIBUTION")) {
       source = "inline IfcLightIntensityDistribution (" + describe(*data) + ")";
       return inlineDistribution(*data, flux, light.string(0), why);
     }
-    if (!data->is("IFCDOCUMENTREFERENCE") && !data->is("IFCLIBRARYREFERENCE") && !data->is("IFCEXTERNALREFERENCE"))
+    if (!data->is("IFCDOCUMENTREFERENCE") && !data->is("IFCLIBRARYREFERENCE") &&
+        !data->is("IFCEXTERNALREFERENCE"))
       return why = "an " + data->type() + " light distribution", std::nullopt;
     std::string location = data->string(0);
     if (location.empty()) location = data->string(2);
@@ -923,12 +938,16 @@ class IfcReader {
   // secondary angles γ from the nadir) of IfcLuminousIntensityDistributionMeasure, scaled to the
   // source's flux. Planes over 0–90° or 0–180° are mirrored as their symmetry asks, one
   // plane is rotationally symmetric; without data up to γ 180° the rest is dark.
-  std::optional<photometry::Photometry> inlineDistribution(const Instance& distribution, double flux,
-                                                           const std::string& name, std::string& why) const {
+  std::optional<photometry::Photometry> inlineDistribution(const Instance& distribution,
+                                                           double flux, const std::string& name,
+                                                           std::string& why) const {
     distribution.expectAtLeast(2);
     if (distribution.enumeration(0) != "TYPE_C")
-      return why = "a " + distribution.enumeration(0) + " intensity distribution (luxplan reads TYPE_C)", std::nullopt;
-    if (!(flux > 0)) return why = "an intensity distribution in cd/lm but no luminous flux", std::nullopt;
+      return why = "a " + distribution.enumeration(0) +
+                   " intensity distribution (luxplan reads TYPE_C)",
+             std::nullopt;
+    if (!(flux > 0))
+      return why = "an intensity distribution in cd/lm but no luminous flux", std::nullopt;
     const double toDeg = m_units.radiansPerAngle * 180.0 / std::numbers::pi;
     std::map<double, std::vector<double>> planes;
     std::vector<double> gamma;
@@ -941,11 +960,15 @@ class IfcReader {
         if (std::abs(a) < 1e-9) a = 0;
         if (std::abs(a - 180) < 1e-9) a = 180;
       }
-      if (g.size() != values.size() || g.size() < 2 || g.front() != 0.0 || !std::is_sorted(g.begin(), g.end()) ||
+      if (g.size() != values.size() || g.size() < 2 || g.front() != 0.0 ||
+          !std::is_sorted(g.begin(), g.end()) ||
           std::adjacent_find(g.begin(), g.end()) != g.end() || g.back() > 180.0 + 1e-9)
-        plane.fail("secondary plane angles from 0° ascending to at most 180°, one intensity each, are expected");
+        plane.fail(
+            "secondary plane angles from 0° ascending to at most 180°, one intensity each, are "
+            "expected");
       if (gamma.empty()) gamma = g;
-      if (g != gamma) plane.fail("every plane of a distribution must have the same secondary plane angles");
+      if (g != gamma)
+        plane.fail("every plane of a distribution must have the same secondary plane angles");
       for (double& v : values) {
         if (!std::isfinite(v) || v < 0 || v > limits::kIntensityCd)
           plane.fail("an intensity is negative, not a number or more than any luminaire gives");
@@ -991,7 +1014,8 @@ class IfcReader {
     metadata.name = name.empty() ? "IfcLightIntensityDistribution" : name;
     metadata.sourceFormat = "IFC IfcLightIntensityDistribution";
     metadata.declaredFluxLm = flux;
-    photometry::Photometry p(std::move(c), std::move(gamma), std::move(candela), symmetry, std::move(metadata));
+    photometry::Photometry p(std::move(c), std::move(gamma), std::move(candela), symmetry,
+                             std::move(metadata));
     if (!(p.flux() > 0)) return why = "an intensity distribution that gives no light", std::nullopt;
     return p.scaled(flux / p.flux());
   }
@@ -1010,7 +1034,7 @@ class IfcReader {
       const Instance fixture(*m_file, id);
       fixture.expectAtLeast(8);
       Luminaire luminaire;
-      luminaire.id = !fixture.string(7).empty() ? fixture.string(7)
+      luminaire.id = !fixture.string(7).empty()  ? fixture.string(7)
                      : fixture.string(0).empty() ? "#" + std::to_string(id)
                                                  : fixture.string(0);
       const std::optional<Instance> light = lightSourceOf(fixture);
@@ -1018,19 +1042,22 @@ class IfcReader {
       if (light)
         if (auto f = light->optionalNumber(7); f && *f > 0) {
           if (*f > limits::kFluxLm)
-            light->fail(fmt::format("a luminous flux of {:g} lm is more than any luminaire gives ({:g} lm)", *f,
-                                    limits::kFluxLm));
+            light->fail(
+                fmt::format("a luminous flux of {:g} lm is more than any luminaire gives ({:g} lm)",
+                            *f, limits::kFluxLm));
           flux = f;
         }
       if (light && !fixture.isUnset(5)) {
         // The photometric centre and frame: the fixture's placement, then the source's position.
         ifc::Transform frame = m_placements->world(fixture.ref(5));
-        if (auto position = light->optionalRef(4)) frame = frame * m_placements->axisPlacement(*position);
+        if (auto position = light->optionalRef(4))
+          frame = frame * m_placements->axisPlacement(*position);
         luminaire.position = frame.translation() * m_scale;
         const Mat3 axes = frame.linear();
         const Vec3 z = axes.col(2).normalized(), x = axes.col(0).normalized();
         luminaire.aim = -z;
-        const Mat3 tilt = Eigen::Quaterniond::FromTwoVectors(Vec3(0, 0, -1), luminaire.aim).toRotationMatrix();
+        const Mat3 tilt =
+            Eigen::Quaterniond::FromTwoVectors(Vec3(0, 0, -1), luminaire.aim).toRotationMatrix();
         const Vec3 spun = tilt.transpose() * x;
         luminaire.spinDeg = std::atan2(spun.y(), spun.x()) * 180.0 / std::numbers::pi;
       } else {
@@ -1038,7 +1065,8 @@ class IfcReader {
         if (!body.empty()) {
           const Eigen::AlignedBox3d box = body.bounds();
           const Vec3 centre = box.center();
-          luminaire.position = Vec3(centre.x(), centre.y(), box.min().z()) * m_scale - Vec3(0, 0, 0.01);
+          luminaire.position =
+              Vec3(centre.x(), centre.y(), box.min().z()) * m_scale - Vec3(0, 0, 0.01);
         } else if (!fixture.isUnset(5)) {
           luminaire.position = m_placements->world(fixture.ref(5)).translation() * m_scale;
         }
@@ -1060,13 +1088,16 @@ class IfcReader {
       m_scene.luminaires.push_back(std::move(luminaire));
     }
     if (!unread.empty())
-      warn(fmt::format("{} light fixture(s) name no photometry file luxplan can read; they are isotropic sources of their "
-                       "stated flux: {}",
-                       unread.size(), fmt::join(unread, "; ")));
+      warn(
+          fmt::format("{} light fixture(s) name no photometry file luxplan can read; they are "
+                      "isotropic sources of their "
+                      "stated flux: {}",
+                      unread.size(), fmt::join(unread, "; ")));
     if (!guessed.empty()) {
-      warn(fmt::format("{} light fixture(s) state no luminous flux; they are isotropic 1000 lm sources below "
-                       "their bodies (give a luminaire file to replace them): {}",
-                       guessed.size(), fmt::join(guessed, ", ")));
+      warn(fmt::format(
+          "{} light fixture(s) state no luminous flux; they are isotropic 1000 lm sources below "
+          "their bodies (give a luminaire file to replace them): {}",
+          guessed.size(), fmt::join(guessed, ", ")));
     }
   }
 

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The layout back into the IFC model: the input's text kept as it is (header, ids, every
 // entity), an earlier luxplan export's entities taken out, and the fixtures appended before the
-// DATA section's ENDSEC. Attribute orders are those of the IFC4 and IFC2X3 schemas (docs/ifc-export.md).
+// DATA section's ENDSEC. Attribute orders are those of the IFC4 and IFC2X3 schemas
+// (docs/ifc-export.md).
 #include "luxplan/io/ifc_writer.h"
 
 #include <fmt/format.h>
@@ -62,13 +63,14 @@ std::vector<std::uint32_t> earlierExport(const step::File& f) {
   }
   if (roots.empty()) return {};
   // Relations whose objects are all luxplan's.
-  for (const char* type : {"IFCRELDEFINESBYTYPE", "IFCRELCONTAINEDINSPATIALSTRUCTURE", "IFCRELREFERENCEDINSPATIALSTRUCTURE"})
+  for (const char* type : {"IFCRELDEFINESBYTYPE", "IFCRELCONTAINEDINSPATIALSTRUCTURE",
+                           "IFCRELREFERENCEDINSPATIALSTRUCTURE"})
     for (auto rel : f.ofType(type)) {
       const Instance r(f, rel);
       const std::vector<Instance> objects = r.refs(4);
-      const bool ours = !objects.empty() && std::all_of(objects.begin(), objects.end(), [&](const Instance& o) {
-        return roots.count(o.id()) != 0;
-      });
+      const bool ours = !objects.empty() &&
+                        std::all_of(objects.begin(), objects.end(),
+                                    [&](const Instance& o) { return roots.count(o.id()) != 0; });
       if (ours) roots.insert(rel);
     }
   // Everything the roots reach, less what anything else reaches.
@@ -111,7 +113,8 @@ std::vector<std::uint32_t> earlierExport(const step::File& f) {
 
 std::string readWhole(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string(), "cannot open the photometry file to copy it next to the IFC file");
+  if (!in)
+    throw Error(file.string(), "cannot open the photometry file to copy it next to the IFC file");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -134,8 +137,9 @@ std::string ifcGlobalId(const std::string& seed) {
   return id;
 }
 
-IfcExportResult exportIfc(const std::filesystem::path& model, const Scene& scene, std::span<const Luminaire> luminaires,
-                          const IfcExportSettings& settings, const std::filesystem::path& out, AtomicOutputs& outputs) {
+IfcExportResult exportIfc(const std::filesystem::path& model, const Scene& scene,
+                          std::span<const Luminaire> luminaires, const IfcExportSettings& settings,
+                          const std::filesystem::path& out, AtomicOutputs& outputs) {
   const std::unique_ptr<step::File> file = step::File::read(model);
   const step::File& f = *file;
   const bool ifc4 = f.schema() == step::Schema::Ifc4;
@@ -154,15 +158,20 @@ IfcExportResult exportIfc(const std::filesystem::path& model, const Scene& scene
   if (projects.empty()) throw Error(model.string(), "the file has no IfcProject");
   const std::string seed = Instance(f, projects.front()).string(0) + "/luxplan/";
   std::string owner = "$";
-  if (!f.ofType("IFCOWNERHISTORY").empty()) owner = ref(f.ofType("IFCOWNERHISTORY").front());
-  else if (!ifc4) throw Error(model.string(), "an IFC2X3 file needs an IfcOwnerHistory for new entities, and this one has none");
+  if (!f.ofType("IFCOWNERHISTORY").empty())
+    owner = ref(f.ofType("IFCOWNERHISTORY").front());
+  else if (!ifc4)
+    throw Error(model.string(),
+                "an IFC2X3 file needs an IfcOwnerHistory for new entities, and this one has none");
   std::uint32_t modelContext = 0, bodyContext = 0;
   for (auto id : f.ofType("IFCGEOMETRICREPRESENTATIONCONTEXT"))
-    if (modelContext == 0 || (Instance(f, id).string(1) == "Model" && Instance(f, modelContext).string(1) != "Model"))
+    if (modelContext == 0 ||
+        (Instance(f, id).string(1) == "Model" && Instance(f, modelContext).string(1) != "Model"))
       modelContext = id;
   for (auto id : f.ofType("IFCGEOMETRICREPRESENTATIONSUBCONTEXT"))
     if (Instance(f, id).string(0) == "Body" && bodyContext == 0) bodyContext = id;
-  if (modelContext == 0) throw Error(model.string(), "the file has no IfcGeometricRepresentationContext");
+  if (modelContext == 0)
+    throw Error(model.string(), "the file has no IfcGeometricRepresentationContext");
   if (bodyContext == 0) bodyContext = modelContext;
 
   // Storeys (placement, elevation) and each space's storey (IfcRelAggregates).
@@ -177,10 +186,15 @@ IfcExportResult exportIfc(const std::filesystem::path& model, const Scene& scene
     const auto placement = s.optionalRef(5);
     if (!placement) continue;
     const double z = placements.world(*placement).translation().z() * units.metresPerLength;
-    storeys.push_back({id, placement->id(), s.optionalNumber(9).value_or(z / units.metresPerLength) * units.metresPerLength});
+    storeys.push_back(
+        {id, placement->id(),
+         s.optionalNumber(9).value_or(z / units.metresPerLength) * units.metresPerLength});
   }
-  std::sort(storeys.begin(), storeys.end(), [](const StoreyInfo& a, const StoreyInfo& b) { return a.elevation < b.elevation; });
-  if (storeys.empty()) throw Error(model.string(), "the file has no IfcBuildingStorey with a placement to put fixtures in");
+  std::sort(storeys.begin(), storeys.end(),
+            [](const StoreyInfo& a, const StoreyInfo& b) { return a.elevation < b.elevation; });
+  if (storeys.empty())
+    throw Error(model.string(),
+                "the file has no IfcBuildingStorey with a placement to put fixtures in");
   std::unordered_map<std::uint32_t, std::uint32_t> parent;
   for (auto rel : f.ofType("IFCRELAGGREGATES")) {
     const Instance r(f, rel);
@@ -217,17 +231,21 @@ IfcExportResult exportIfc(const std::filesystem::path& model, const Scene& scene
   // Shared by every type: the identity placements and the white light colour.
   const std::uint32_t origin = w.point(Vec3::Zero());
   const std::uint32_t up = w.direction(Vec3::UnitZ()), xAxis = w.direction(Vec3::UnitX());
-  const std::uint32_t identity = w.add("IFCAXIS2PLACEMENT3D", fmt::format("{},{},{}", ref(origin), ref(up), ref(xAxis)));
+  const std::uint32_t identity =
+      w.add("IFCAXIS2PLACEMENT3D", fmt::format("{},{},{}", ref(origin), ref(up), ref(xAxis)));
   const std::uint32_t origin2d = w.add("IFCCARTESIANPOINT", "(0.,0.)");
   const std::uint32_t identity2d = w.add("IFCAXIS2PLACEMENT2D", fmt::format("{},$", ref(origin2d)));
-  const std::uint32_t mapping = w.add("IFCCARTESIANTRANSFORMATIONOPERATOR3D", fmt::format("$,$,{},$,$", ref(origin)));
+  const std::uint32_t mapping =
+      w.add("IFCCARTESIANTRANSFORMATIONOPERATOR3D", fmt::format("$,$,{},$,$", ref(origin)));
   const std::uint32_t white = w.add("IFCCOLOURRGB", "$,1.,1.,1.");
 
   // ColourTemperature is required: the photometry file's, else 4000 K (the type's luxplan set
   // says whether the file stated it).
-  auto goniometric = [&](const std::string& name, double flux, double kelvin, std::uint32_t document) {
-    return w.add("IFCLIGHTSOURCEGONIOMETRIC", fmt::format("{},{},$,$,{},$,{},{},.NOTDEFINED.,{}", text(name), ref(white),
-                                                           ref(identity), real(kelvin), real(flux), ref(document)));
+  auto goniometric = [&](const std::string& name, double flux, double kelvin,
+                         std::uint32_t document) {
+    return w.add("IFCLIGHTSOURCEGONIOMETRIC",
+                 fmt::format("{},{},$,$,{},$,{},{},.NOTDEFINED.,{}", text(name), ref(white),
+                             ref(identity), real(kelvin), real(flux), ref(document)));
   };
   auto property = [&](const std::string& name, const std::string& value) {
     return w.add("IFCPROPERTYSINGLEVALUE", fmt::format("{},$,{},$", text(name), value));
@@ -236,8 +254,8 @@ IfcExportResult exportIfc(const std::filesystem::path& model, const Scene& scene
   // One type per photometry file.
   struct TypeInfo {
     std::uint32_t id = 0, bodyMap = 0, document = 0;
-    double flux = 0;     // lm of the file
-    double kelvin = 0;   // its colour temperature, or 4000 K
+    double flux = 0;    // lm of the file
+    double kelvin = 0;  // its colour temperature, or 4000 K
     std::vector<std::uint32_t> occurrences;
   };
   std::map<std::string, TypeInfo> types;
@@ -252,7 +270,8 @@ IfcExportResult exportIfc(const std::filesystem::path& model, const Scene& scene
     const std::filesystem::path source(l.photometrySource);
     const photometry::Photometry nominal = photometry::readFile(source);
     std::string name = source.filename().string();
-    for (int k = 2; namesTaken.count(name); ++k) name = fmt::format("{}-{}{}", source.stem().string(), k, source.extension().string());
+    for (int k = 2; namesTaken.count(name); ++k)
+      name = fmt::format("{}-{}{}", source.stem().string(), k, source.extension().string());
     namesTaken.insert(name);
     copiedAs[l.photometrySource] = name;
     outputs.stage(out.parent_path() / name, readWhole(source));
@@ -261,50 +280,67 @@ IfcExportResult exportIfc(const std::filesystem::path& model, const Scene& scene
     TypeInfo t;
     t.flux = nominal.flux();
     t.kelvin = nominal.metadata().colourTemperatureK.value_or(4000.0);
-    t.document = ifc4 ? w.add("IFCDOCUMENTREFERENCE", fmt::format("{},$,{},{},$", text(name), text(name),
-                                                                   text("photometry (" + nominal.metadata().sourceFormat + ")")))
-                      : w.add("IFCDOCUMENTREFERENCE", fmt::format("{},$,{}", text(name), text(name)));
+    t.document =
+        ifc4 ? w.add("IFCDOCUMENTREFERENCE",
+                     fmt::format("{},$,{},{},$", text(name), text(name),
+                                 text("photometry (" + nominal.metadata().sourceFormat + ")")))
+             : w.add("IFCDOCUMENTREFERENCE", fmt::format("{},$,{}", text(name), text(name)));
     // The body: the luminous opening (C0 along the fixture's x) as a slab above it.
     const photometry::LuminousArea& area = nominal.metadata().luminousArea;
     const double sx = area.sizeX > 0 ? area.sizeX : 0.1, sy = area.sizeY > 0 ? area.sizeY : sx;
     const double depth = std::max({area.heightC0, area.heightC90, 0.03});
-    const bool round = area.shape == photometry::LuminousArea::Shape::Disc || area.shape == photometry::LuminousArea::Shape::Sphere;
+    const bool round = area.shape == photometry::LuminousArea::Shape::Disc ||
+                       area.shape == photometry::LuminousArea::Shape::Sphere;
     const std::uint32_t profile =
-        round ? w.add("IFCCIRCLEPROFILEDEF", fmt::format(".AREA.,$,{},{}", ref(identity2d), real(sx / 2 * perMetre)))
+        round ? w.add("IFCCIRCLEPROFILEDEF",
+                      fmt::format(".AREA.,$,{},{}", ref(identity2d), real(sx / 2 * perMetre)))
               : w.add("IFCRECTANGLEPROFILEDEF",
-                      fmt::format(".AREA.,$,{},{},{}", ref(identity2d), real(sx * perMetre), real(sy * perMetre)));
-    const std::uint32_t solid = w.add("IFCEXTRUDEDAREASOLID", fmt::format("{},{},{},{}", ref(profile), ref(identity), ref(up),
-                                                                            real(depth * perMetre)));
+                      fmt::format(".AREA.,$,{},{},{}", ref(identity2d), real(sx * perMetre),
+                                  real(sy * perMetre)));
+    const std::uint32_t solid = w.add(
+        "IFCEXTRUDEDAREASOLID",
+        fmt::format("{},{},{},{}", ref(profile), ref(identity), ref(up), real(depth * perMetre)));
     const std::uint32_t bodyRep =
-        w.add("IFCSHAPEREPRESENTATION", fmt::format("{},'Body','SweptSolid',({})", ref(bodyContext), ref(solid)));
+        w.add("IFCSHAPEREPRESENTATION",
+              fmt::format("{},'Body','SweptSolid',({})", ref(bodyContext), ref(solid)));
     t.bodyMap = w.add("IFCREPRESENTATIONMAP", fmt::format("{},{}", ref(identity), ref(bodyRep)));
     const std::uint32_t light =
-        goniometric(nominal.metadata().name.empty() ? name : nominal.metadata().name, t.flux, t.kelvin, t.document);
+        goniometric(nominal.metadata().name.empty() ? name : nominal.metadata().name, t.flux,
+                    t.kelvin, t.document);
     const std::uint32_t lightRep =
-        w.add("IFCSHAPEREPRESENTATION", fmt::format("{},'Lighting','LightSource',({})", ref(modelContext), ref(light)));
-    const std::uint32_t lightMap = w.add("IFCREPRESENTATIONMAP", fmt::format("{},{}", ref(identity), ref(lightRep)));
+        w.add("IFCSHAPEREPRESENTATION",
+              fmt::format("{},'Lighting','LightSource',({})", ref(modelContext), ref(light)));
+    const std::uint32_t lightMap =
+        w.add("IFCREPRESENTATIONMAP", fmt::format("{},{}", ref(identity), ref(lightRep)));
 
-    const std::string typeName = nominal.metadata().name.empty() ? source.stem().string() : nominal.metadata().name;
+    const std::string typeName =
+        nominal.metadata().name.empty() ? source.stem().string() : nominal.metadata().name;
     std::vector<std::uint32_t> common = {
         property("NumberOfSources", "IFCCOUNTMEASURE(1)"),
-        property("TotalWattage", fmt::format("IFCPOWERMEASURE({})", real(nominal.metadata().inputPowerW))),
+        property("TotalWattage",
+                 fmt::format("IFCPOWERMEASURE({})", real(nominal.metadata().inputPowerW))),
         property("MaintenanceFactor", fmt::format("IFCREAL({})", real(settings.maintenanceFactor))),
-        w.add("IFCPROPERTYENUMERATEDVALUE",
-              fmt::format("'LightFixtureMountingType',$,(IFCLABEL({})),$", text(settings.mounting)))};
-    const std::uint32_t commonSet = w.add("IFCPROPERTYSET", fmt::format("{},{},'Pset_LightFixtureTypeCommon',$,{}",
-                                                                         text(ifcGlobalId(seed + "type-common/" + name)), owner,
-                                                                         refs(common)));
+        w.add(
+            "IFCPROPERTYENUMERATEDVALUE",
+            fmt::format("'LightFixtureMountingType',$,(IFCLABEL({})),$", text(settings.mounting)))};
+    const std::uint32_t commonSet =
+        w.add("IFCPROPERTYSET",
+              fmt::format("{},{},'Pset_LightFixtureTypeCommon',$,{}",
+                          text(ifcGlobalId(seed + "type-common/" + name)), owner, refs(common)));
     const std::uint32_t ownSet = w.add(
         "IFCPROPERTYSET",
-        fmt::format("{},{},{},{},{}", text(ifcGlobalId(seed + "type-luxplan/" + name)), owner, text(kTypeSet),
-                    text("written by luxplan: exporting a layout again replaces this type"),
-                    refs({property("Photometry", fmt::format("IFCLABEL({})", text(name))),
-                          property("LuminousFlux", fmt::format("IFCLUMINOUSFLUXMEASURE({})", real(t.flux))),
-                          property("ColourTemperatureStated",
-                                   nominal.metadata().colourTemperatureK ? "IFCBOOLEAN(.T.)" : "IFCBOOLEAN(.F.)")})));
-    t.id = w.add("IFCLIGHTFIXTURETYPE", fmt::format("{},{},{},$,$,{},{},$,$,.DIRECTIONSOURCE.",
-                                                    text(ifcGlobalId(seed + "type/" + name)), owner, text(typeName),
-                                                    refs({commonSet, ownSet}), refs({t.bodyMap, lightMap})));
+        fmt::format(
+            "{},{},{},{},{}", text(ifcGlobalId(seed + "type-luxplan/" + name)), owner,
+            text(kTypeSet), text("written by luxplan: exporting a layout again replaces this type"),
+            refs({property("Photometry", fmt::format("IFCLABEL({})", text(name))),
+                  property("LuminousFlux", fmt::format("IFCLUMINOUSFLUXMEASURE({})", real(t.flux))),
+                  property("ColourTemperatureStated", nominal.metadata().colourTemperatureK
+                                                          ? "IFCBOOLEAN(.T.)"
+                                                          : "IFCBOOLEAN(.F.)")})));
+    t.id = w.add("IFCLIGHTFIXTURETYPE",
+                 fmt::format("{},{},{},$,$,{},{},$,$,.DIRECTIONSOURCE.",
+                             text(ifcGlobalId(seed + "type/" + name)), owner, text(typeName),
+                             refs({commonSet, ownSet}), refs({t.bodyMap, lightMap})));
     return types.emplace(l.photometrySource, t).first->second;
   };
 
@@ -322,63 +358,82 @@ IfcExportResult exportIfc(const std::filesystem::path& model, const Scene& scene
       }
     }
     if (!storey) {
-      const double floorZ = room >= 0 ? scene.rooms[static_cast<std::size_t>(room)].floorZ : l.position.z();
+      const double floorZ =
+          room >= 0 ? scene.rooms[static_cast<std::size_t>(room)].floorZ : l.position.z();
       for (const StoreyInfo& s : storeys)
         if (s.elevation <= floorZ + 1e-3) storey = s.id;
       if (!storey)
-        throw Error(l.id, fmt::format("luminaire {} at ({:.3f}, {:.3f}, {:.3f}) m lies below every storey of {}", l.id,
-                                      l.position.x(), l.position.y(), l.position.z(), model.string()));
+        throw Error(
+            l.id,
+            fmt::format("luminaire {} at ({:.3f}, {:.3f}, {:.3f}) m lies below every storey of {}",
+                        l.id, l.position.x(), l.position.y(), l.position.z(), model.string()));
     }
-    const auto storeyInfo = std::find_if(storeys.begin(), storeys.end(), [&](const StoreyInfo& s) { return s.id == *storey; });
+    const auto storeyInfo = std::find_if(storeys.begin(), storeys.end(),
+                                         [&](const StoreyInfo& s) { return s.id == *storey; });
     // The fixture's frame is the photometry's (aim = −z, C0 = +x), placed relative to the storey.
     const ifc::Transform& storeyWorld = placements.world(Instance(f, storeyInfo->placement));
     const Mat3 rotation = l.localToWorld();
     const ifc::Transform inverse = storeyWorld.inverse();
     const Vec3 at = inverse * (l.position * perMetre);
-    const Vec3 z = (inverse.linear() * rotation.col(2)).normalized(), x = (inverse.linear() * rotation.col(0)).normalized();
+    const Vec3 z = (inverse.linear() * rotation.col(2)).normalized(),
+               x = (inverse.linear() * rotation.col(0)).normalized();
     const std::uint32_t placement =
-        w.add("IFCLOCALPLACEMENT", fmt::format("{},{}", ref(storeyInfo->placement), ref(w.axis(at, z, x))));
-    const std::uint32_t mapped = w.add("IFCMAPPEDITEM", fmt::format("{},{}", ref(type.bodyMap), ref(mapping)));
+        w.add("IFCLOCALPLACEMENT",
+              fmt::format("{},{}", ref(storeyInfo->placement), ref(w.axis(at, z, x))));
+    const std::uint32_t mapped =
+        w.add("IFCMAPPEDITEM", fmt::format("{},{}", ref(type.bodyMap), ref(mapping)));
     const std::uint32_t body =
-        w.add("IFCSHAPEREPRESENTATION", fmt::format("{},'Body','MappedRepresentation',({})", ref(bodyContext), ref(mapped)));
+        w.add("IFCSHAPEREPRESENTATION",
+              fmt::format("{},'Body','MappedRepresentation',({})", ref(bodyContext), ref(mapped)));
     const double flux = l.photometry->flux();
     const std::uint32_t light = goniometric(l.id, flux, type.kelvin, type.document);
     const std::uint32_t lighting =
-        w.add("IFCSHAPEREPRESENTATION", fmt::format("{},'Lighting','LightSource',({})", ref(modelContext), ref(light)));
-    const std::uint32_t shape = w.add("IFCPRODUCTDEFINITIONSHAPE", fmt::format("$,$,{}", refs({body, lighting})));
+        w.add("IFCSHAPEREPRESENTATION",
+              fmt::format("{},'Lighting','LightSource',({})", ref(modelContext), ref(light)));
+    const std::uint32_t shape =
+        w.add("IFCPRODUCTDEFINITIONSHAPE", fmt::format("$,$,{}", refs({body, lighting})));
     const std::string guid = text(ifcGlobalId(seed + "fixture/" + l.id));
     const std::string name = text(l.id);
     const std::uint32_t fixture =
-        ifc4 ? w.add("IFCLIGHTFIXTURE", fmt::format("{},{},{},$,$,{},{},{},.DIRECTIONSOURCE.", guid, owner, name, ref(placement),
-                                                    ref(shape), name))
-             : w.add("IFCFLOWTERMINAL", fmt::format("{},{},{},$,$,{},{},{}", guid, owner, name, ref(placement), ref(shape), name));
+        ifc4 ? w.add("IFCLIGHTFIXTURE", fmt::format("{},{},{},$,$,{},{},{},.DIRECTIONSOURCE.", guid,
+                                                    owner, name, ref(placement), ref(shape), name))
+             : w.add("IFCFLOWTERMINAL", fmt::format("{},{},{},$,$,{},{},{}", guid, owner, name,
+                                                    ref(placement), ref(shape), name));
     const std::uint32_t set = w.add(
         "IFCPROPERTYSET",
-        fmt::format("{},{},{},{},{}", text(ifcGlobalId(seed + "fixture-luxplan/" + l.id)), owner, text(kFixtureSet),
-                    text("written by luxplan: exporting a layout again replaces this fixture"),
-                    refs({property("LayoutId", fmt::format("IFCIDENTIFIER({})", text(l.id))),
-                          property("LuminousFlux", fmt::format("IFCLUMINOUSFLUXMEASURE({})", real(flux))),
-                          property("Output", fmt::format("IFCREAL({})", real(type.flux > 0 ? flux / type.flux : 1))),
-                          property("InputPower", fmt::format("IFCPOWERMEASURE({})", real(l.powerW))),
-                          property("Photometry", fmt::format("IFCLABEL({})", text(copiedAs[l.photometrySource])))})));
-    w.add("IFCRELDEFINESBYPROPERTIES", fmt::format("{},{},$,$,({}),{}", text(ifcGlobalId(seed + "fixture-set/" + l.id)), owner,
-                                                   ref(fixture), ref(set)));
+        fmt::format(
+            "{},{},{},{},{}", text(ifcGlobalId(seed + "fixture-luxplan/" + l.id)), owner,
+            text(kFixtureSet),
+            text("written by luxplan: exporting a layout again replaces this fixture"),
+            refs({property("LayoutId", fmt::format("IFCIDENTIFIER({})", text(l.id))),
+                  property("LuminousFlux", fmt::format("IFCLUMINOUSFLUXMEASURE({})", real(flux))),
+                  property("Output",
+                           fmt::format("IFCREAL({})", real(type.flux > 0 ? flux / type.flux : 1))),
+                  property("InputPower", fmt::format("IFCPOWERMEASURE({})", real(l.powerW))),
+                  property("Photometry",
+                           fmt::format("IFCLABEL({})", text(copiedAs[l.photometrySource])))})));
+    w.add("IFCRELDEFINESBYPROPERTIES",
+          fmt::format("{},{},$,$,({}),{}", text(ifcGlobalId(seed + "fixture-set/" + l.id)), owner,
+                      ref(fixture), ref(set)));
     type.occurrences.push_back(fixture);
     byStorey[*storey].push_back(fixture);
     if (space) bySpace[*space].push_back(fixture);
   }
   for (const auto& [source, t] : types)
-    w.add("IFCRELDEFINESBYTYPE", fmt::format("{},{},$,$,{},{}", text(ifcGlobalId(seed + "defines/" + copiedAs[source])), owner,
-                                             refs(t.occurrences), ref(t.id)));
+    w.add("IFCRELDEFINESBYTYPE",
+          fmt::format("{},{},$,$,{},{}", text(ifcGlobalId(seed + "defines/" + copiedAs[source])),
+                      owner, refs(t.occurrences), ref(t.id)));
   // Contained in the storey (an element has one container; BIM tools list fixtures by storey),
   // referenced by the room it lights.
   for (const auto& [storey, fixtures] : byStorey)
     w.add("IFCRELCONTAINEDINSPATIALSTRUCTURE",
-          fmt::format("{},{},'luxplan luminaires',$,{},{}", text(ifcGlobalId(seed + "storey/" + std::to_string(storey))), owner,
+          fmt::format("{},{},'luxplan luminaires',$,{},{}",
+                      text(ifcGlobalId(seed + "storey/" + std::to_string(storey))), owner,
                       refs(fixtures), ref(storey)));
   for (const auto& [space, fixtures] : bySpace)
     w.add("IFCRELREFERENCEDINSPATIALSTRUCTURE",
-          fmt::format("{},{},'luxplan luminaires',$,{},{}", text(ifcGlobalId(seed + "space/" + std::to_string(space))), owner,
+          fmt::format("{},{},'luxplan luminaires',$,{},{}",
+                      text(ifcGlobalId(seed + "space/" + std::to_string(space))), owner,
                       refs(fixtures), ref(space)));
 
   // The input's text less what an earlier export wrote, the new entities before ENDSEC.

@@ -79,7 +79,8 @@ Mesh fromSurfaceMesh(SurfaceMesh& sm) {
   };
   std::vector<std::uint32_t> order(points.size());
   std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return less(points[a], points[b]); });
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return less(points[a], points[b]); });
   std::vector<std::uint32_t> rank(points.size());
   Mesh mesh;
   mesh.vertices.reserve(points.size());

@@ -34,21 +34,30 @@ inline std::string text(const std::string& utf8) {
   for (std::size_t i = 0; i < utf8.size();) {
     const auto c = static_cast<unsigned char>(utf8[i]);
     if (c >= 0x20 && c < 0x7f) {
-      if (c == '\'') out += "''";
-      else if (c == '\\') out += "\\\\";
-      else out += static_cast<char>(c);
+      if (c == '\'')
+        out += "''";
+      else if (c == '\\')
+        out += "\\\\";
+      else
+        out += static_cast<char>(c);
       ++i;
       continue;
     }
     std::uint32_t cp = c;
     int extra = 0;
-    if (c >= 0xf0) cp = c & 0x07, extra = 3;
-    else if (c >= 0xe0) cp = c & 0x0f, extra = 2;
-    else if (c >= 0xc0) cp = c & 0x1f, extra = 1;
-    else cp = '?';
+    if (c >= 0xf0)
+      cp = c & 0x07, extra = 3;
+    else if (c >= 0xe0)
+      cp = c & 0x0f, extra = 2;
+    else if (c >= 0xc0)
+      cp = c & 0x1f, extra = 1;
+    else
+      cp = '?';
     ++i;
-    for (int k = 0; k < extra && i < utf8.size(); ++k, ++i) cp = (cp << 6) | (static_cast<unsigned char>(utf8[i]) & 0x3f);
-    out += cp > 0xffff ? fmt::format("\\X4\\{:08X}\\X0\\", cp) : fmt::format("\\X2\\{:04X}\\X0\\", cp);
+    for (int k = 0; k < extra && i < utf8.size(); ++k, ++i)
+      cp = (cp << 6) | (static_cast<unsigned char>(utf8[i]) & 0x3f);
+    out +=
+        cp > 0xffff ? fmt::format("\\X4\\{:08X}\\X0\\", cp) : fmt::format("\\X2\\{:04X}\\X0\\", cp);
   }
   return out + "'";
 }
@@ -71,7 +80,10 @@ class Writer {
     ++m_count;
     return id;
   }
-  std::uint32_t point(const Vec3& p) { return add("IFCCARTESIANPOINT", fmt::format("({},{},{})", real(p.x()), real(p.y()), real(p.z()))); }
+  std::uint32_t point(const Vec3& p) {
+    return add("IFCCARTESIANPOINT",
+               fmt::format("({},{},{})", real(p.x()), real(p.y()), real(p.z())));
+  }
   std::uint32_t direction(const Vec3& d) {
     return add("IFCDIRECTION", fmt::format("({},{},{})", real(d.x()), real(d.y()), real(d.z())));
   }

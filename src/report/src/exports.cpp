@@ -86,8 +86,9 @@ nlohmann::json roomJson(const RoomResult& r, bool withPoints) {
   if (r.ugrLimit) room["UGR_limit"] = *r.ugrLimit;
   if (r.ugrMaximum) {
     room["UGR_max"] = *r.ugrMaximum;
-    room["UGR_observer"] = {{"eye_m", {r.ugrObserver.x(), r.ugrObserver.y(), r.ugrObserver.z()}},
-                            {"direction", {r.ugrDirection.x(), r.ugrDirection.y(), r.ugrDirection.z()}}};
+    room["UGR_observer"] = {
+        {"eye_m", {r.ugrObserver.x(), r.ugrObserver.y(), r.ugrObserver.z()}},
+        {"direction", {r.ugrDirection.x(), r.ugrDirection.y(), r.ugrDirection.z()}}};
     if (!r.ugrObserverName.empty()) room["UGR_observer"]["name"] = r.ugrObserverName;
   }
   room["UGR_observers"] = r.ugrObservers;
@@ -133,7 +134,9 @@ nlohmann::json reportJson(const Report& report) {
        s.gridSpacing ? nlohmann::json(*s.gridSpacing) : nlohmann::json("EN 12464-1 rule")},
       {"maintenance_factor", s.maintenanceFactor},
       {"glare_observers",
-       {{"eye_height_m", s.glareEyeHeight}, {"spacing_m", s.glareSpacing}, {"view_step_deg", s.glareViewStepDeg}}},
+       {{"eye_height_m", s.glareEyeHeight},
+        {"spacing_m", s.glareSpacing},
+        {"view_step_deg", s.glareViewStepDeg}}},
       {"transport", s.transport},
       {"visibility", s.visibility},
       {"furniture", s.furniture},
@@ -168,8 +171,9 @@ nlohmann::json reportJson(const Report& report) {
                                  {"power_w", l.powerW}});
   doc["luminaire_types"] = nlohmann::json::array();
   for (const LuminaireType& t : report.luminaireTypes) {
-    nlohmann::json type = {{"type", t.type},         {"name", t.name},         {"photometry", t.photometryFile},
-                           {"flux_lm", t.fluxLm},    {"power_w", t.powerW},    {"count", t.count}};
+    nlohmann::json type = {
+        {"type", t.type},      {"name", t.name},      {"photometry", t.photometryFile},
+        {"flux_lm", t.fluxLm}, {"power_w", t.powerW}, {"count", t.count}};
     // The CIE 190 reference UGR (4H × 8H, 70/50/20, S = 0.25 H); absent where it does not apply.
     if (t.ugrCrosswise && t.ugrEndwise)
       type["ugr_4Hx8H"] = {{"crosswise", *t.ugrCrosswise}, {"endwise", *t.ugrEndwise}};
@@ -187,7 +191,8 @@ std::string roomsCsv(const Report& report) {
       "room,storey,type,area_m2,points,target_Em_lx,target_U0,Em_lx,Emin_lx,Emax_lx,U0,target_E_"
       "wall_lx,"
       "E_wall_lx,U0_wall,target_E_ceiling_lx,E_ceiling_lx,U0_ceiling,installed_power_w,power_"
-      "density_w_m2,target_Ra,Ra_min,Ra_verdict,UGR_limit,UGR_max,UGR_verdict,Ez_lx,Ez_U0,modelling,pass,"
+      "density_w_m2,target_Ra,Ra_min,Ra_verdict,UGR_limit,UGR_max,UGR_verdict,Ez_lx,Ez_U0,"
+      "modelling,pass,"
       "requirement,requirement_source\n";
   auto surface = [](const SurfaceResult& s, double v) {
     return s.computed ? number(v) : std::string();
@@ -195,19 +200,21 @@ std::string roomsCsv(const Report& report) {
   for (const RoomResult& r : report.rooms) {
     const Requirement& q = r.requirement;
     out += fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", quote(r.name),
-        quote(r.storey), quote(r.type), number(r.areaM2), r.pointCount, number(q.illuminance),
-        number(q.uniformity), number(r.average), number(r.minimum), number(r.maximum),
-        number(r.uniformity), number(q.wallIlluminance), surface(r.walls, r.walls.average),
-        surface(r.walls, r.walls.uniformity), number(q.ceilingIlluminance),
-        surface(r.ceiling, r.ceiling.average), surface(r.ceiling, r.ceiling.uniformity),
-        number(r.installedPowerW), number(r.powerDensityWm2),
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},"
+        "{}\n",
+        quote(r.name), quote(r.storey), quote(r.type), number(r.areaM2), r.pointCount,
+        number(q.illuminance), number(q.uniformity), number(r.average), number(r.minimum),
+        number(r.maximum), number(r.uniformity), number(q.wallIlluminance),
+        surface(r.walls, r.walls.average), surface(r.walls, r.walls.uniformity),
+        number(q.ceilingIlluminance), surface(r.ceiling, r.ceiling.average),
+        surface(r.ceiling, r.ceiling.uniformity), number(r.installedPowerW),
+        number(r.powerDensityWm2),
         r.colourRenderingRequired ? number(*r.colourRenderingRequired) : std::string(),
-        r.colourRenderingLowest ? number(*r.colourRenderingLowest) : std::string(), r.colourRenderingVerdict,
-        r.ugrLimit ? number(*r.ugrLimit) : std::string(), r.ugrMaximum ? number(*r.ugrMaximum) : std::string(),
-        r.ugrVerdict, number(r.cylindricalMean), number(r.cylindricalUniformity), number(r.modelling),
-        r.pass ? "true" : "false",
-        quote(q.type), quote(q.source));
+        r.colourRenderingLowest ? number(*r.colourRenderingLowest) : std::string(),
+        r.colourRenderingVerdict, r.ugrLimit ? number(*r.ugrLimit) : std::string(),
+        r.ugrMaximum ? number(*r.ugrMaximum) : std::string(), r.ugrVerdict,
+        number(r.cylindricalMean), number(r.cylindricalUniformity), number(r.modelling),
+        r.pass ? "true" : "false", quote(q.type), quote(q.source));
   }
   return out;
 }

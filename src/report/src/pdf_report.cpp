@@ -39,27 +39,28 @@ void cover(PageWriter& page, const Report& report) {
   page.y += 18;
   int failing = 0;
   for (const RoomResult& r : report.rooms) failing += r.pass ? 0 : 1;
-  std::vector<std::pair<QString, QString>> rows{{"Project", q(p.name)},
-       {"Model file", q(p.modelFile)},
-       {"Date", q(p.date)},
-       {"Standard",
-        q(p.standard) + QStringLiteral(" — Light and lighting — Lighting of work places")},
-       {"Edition", q(p.edition)},
-       {"Maintenance factor",
-        ratio(p.maintenanceFactor) +
-            QStringLiteral(" (every illuminance in this report is maintained: "
-                           "computed × maintenance factor)")},
-       {"Light transport", q(report.settings.transport)},
-       {"Rooms", QStringLiteral("%1, of which %2 fail their requirements")
-                     .arg(report.rooms.size())
-                     .arg(failing)},
-       {"Luminaires", QStringLiteral("%1, installed power %2 W")
-                          .arg(report.luminaires.size())
-                          .arg(power(report.installedPowerW))},
-       {"Software", QStringLiteral("luxplan %1 (%2)").arg(q(p.softwareVersion), q(p.command))}};
+  std::vector<std::pair<QString, QString>> rows{
+      {"Project", q(p.name)},
+      {"Model file", q(p.modelFile)},
+      {"Date", q(p.date)},
+      {"Standard",
+       q(p.standard) + QStringLiteral(" — Light and lighting — Lighting of work places")},
+      {"Edition", q(p.edition)},
+      {"Maintenance factor", ratio(p.maintenanceFactor) +
+                                 QStringLiteral(" (every illuminance in this report is maintained: "
+                                                "computed × maintenance factor)")},
+      {"Light transport", q(report.settings.transport)},
+      {"Rooms", QStringLiteral("%1, of which %2 fail their requirements")
+                    .arg(report.rooms.size())
+                    .arg(failing)},
+      {"Luminaires", QStringLiteral("%1, installed power %2 W")
+                         .arg(report.luminaires.size())
+                         .arg(power(report.installedPowerW))},
+      {"Software", QStringLiteral("luxplan %1 (%2)").arg(q(p.softwareVersion), q(p.command))}};
   if (!p.part.empty())
-    rows.insert(rows.begin() + 2, {QStringLiteral("Part"), q(p.part) + QStringLiteral(
-                                                               "; light from the rest of the building counts")});
+    rows.insert(rows.begin() + 2,
+                {QStringLiteral("Part"),
+                 q(p.part) + QStringLiteral("; light from the rest of the building counts")});
   page.keyValues(rows, 44, 10);
   page.y += 6;
   page.text(PageWriter::kLeft, page.y, 174, 10,
@@ -152,10 +153,10 @@ void summary(PageWriter& page, const Report& report) {
     const bool anySurface =
         r.requirement.wallIlluminance > 0 || r.requirement.ceilingIlluminance > 0;
     const QColor surfaces = r.walls.pass && r.ceiling.pass ? Qt::black : kFail;
-    rows.push_back({q(r.label.empty() ? r.name : r.label), q(r.storey), q(r.type), metres(r.areaM2, 1),
-                    lx(r.requirement.illuminance), ratio(r.requirement.uniformity),
-                    Cell(lx(r.average), em, !r.passIlluminance), lx(r.minimum),
-                    Cell(ratio(r.uniformity), u0, !r.passUniformity),
+    rows.push_back({q(r.label.empty() ? r.name : r.label), q(r.storey), q(r.type),
+                    metres(r.areaM2, 1), lx(r.requirement.illuminance),
+                    ratio(r.requirement.uniformity), Cell(lx(r.average), em, !r.passIlluminance),
+                    lx(r.minimum), Cell(ratio(r.uniformity), u0, !r.passUniformity),
                     Cell(anySurface ? surface(r.walls, r.requirement.wallIlluminance) + " / " +
                                           surface(r.ceiling, r.requirement.ceilingIlluminance)
                                     : QStringLiteral("–"),
@@ -200,7 +201,8 @@ void roomSection(PageWriter& page, const Report& report, const RoomResult& r) {
       QStringLiteral(
           "Work plane at %1 m above the floor, border zone %2 m left out; each grid point "
           "colours its cell by maintained illuminance; black lines: isolux (lx); grey: "
-          "furniture seen from above; circles: luminaires; small rings: glare observers, the red one "
+          "furniture seen from above; circles: luminaires; small rings: glare observers, the red "
+          "one "
           "with its arrow the worst view (the room's UGR).")
           .arg(metres(r.grid.workPlaneHeight), metres(r.grid.borderZone)),
       7, 174, kGrey);
@@ -214,24 +216,34 @@ void roomSection(PageWriter& page, const Report& report, const RoomResult& r) {
   QString glare = QStringLiteral("–");
   if (r.ugrLimit) {
     glare = r.ugrMaximum
-                ? QStringLiteral("UGR %1 ≤ UGR_L %2 (%3): the worst of %4 observer views at %9(%5, %6) m, eye at z %7 m, "
-                                 "looking %8")
-                      .arg(ugrText(*r.ugrMaximum), QString::number(*r.ugrLimit, 'f', 0), q(r.ugrVerdict))
+                ? QStringLiteral(
+                      "UGR %1 ≤ UGR_L %2 (%3): the worst of %4 observer views at %9(%5, %6) m, eye "
+                      "at z %7 m, "
+                      "looking %8")
+                      .arg(ugrText(*r.ugrMaximum), QString::number(*r.ugrLimit, 'f', 0),
+                           q(r.ugrVerdict))
                       .arg(r.ugrObservers)
-                      .arg(metres(r.ugrObserver.x()), metres(r.ugrObserver.y()), metres(r.ugrObserver.z()))
-                      .arg(QStringLiteral("(%1, %2)").arg(ratio(r.ugrDirection.x()), ratio(r.ugrDirection.y())))
-                      .arg(r.ugrObserverName.empty() ? QString() : q(r.ugrObserverName) + QStringLiteral(" "))
-                : QStringLiteral("UGR_L %1: unknown (%2)").arg(QString::number(*r.ugrLimit, 'f', 0), q(r.ugrNote));
-    if (r.ugrMaximum && r.ugrVerdict == "fail") glare.replace(QStringLiteral(" ≤ "), QStringLiteral(" > "));
+                      .arg(metres(r.ugrObserver.x()), metres(r.ugrObserver.y()),
+                           metres(r.ugrObserver.z()))
+                      .arg(QStringLiteral("(%1, %2)")
+                               .arg(ratio(r.ugrDirection.x()), ratio(r.ugrDirection.y())))
+                      .arg(r.ugrObserverName.empty() ? QString()
+                                                     : q(r.ugrObserverName) + QStringLiteral(" "))
+                : QStringLiteral("UGR_L %1: unknown (%2)")
+                      .arg(QString::number(*r.ugrLimit, 'f', 0), q(r.ugrNote));
+    if (r.ugrMaximum && r.ugrVerdict == "fail")
+      glare.replace(QStringLiteral(" ≤ "), QStringLiteral(" > "));
   }
   QString colour = QStringLiteral("–");
   if (r.colourRenderingRequired)
     colour = QStringLiteral("Ra ≥ %1: lowest of the room's luminaires %2 (%3)")
                  .arg(QString::number(*r.colourRenderingRequired, 'f', 0),
-                      r.colourRenderingLowest ? QString::number(*r.colourRenderingLowest, 'f', 0) : QStringLiteral("–"),
+                      r.colourRenderingLowest ? QString::number(*r.colourRenderingLowest, 'f', 0)
+                                              : QStringLiteral("–"),
                       q(r.colourRenderingVerdict)) +
              (r.colourRenderingUnknown > 0
-                  ? QStringLiteral("; %1 luminaire(s) whose photometry gives no Ra").arg(r.colourRenderingUnknown)
+                  ? QStringLiteral("; %1 luminaire(s) whose photometry gives no Ra")
+                        .arg(r.colourRenderingUnknown)
                   : QString());
   const bool overridden =
       req.illuminance != req.tableIlluminance || req.uniformity != req.tableUniformity;
@@ -291,11 +303,12 @@ void luminaireSchedule(PageWriter& page, const Report& report) {
       8.5, 174, kGrey);
   std::vector<std::vector<Cell>> types;
   for (const LuminaireType& t : report.luminaireTypes)
-    types.push_back({q(t.type), q(t.name), q(t.photometryFile), QString::number(t.fluxLm, 'f', 0),
-                     power(t.powerW), QString::number(t.count),
-                     t.ugrCrosswise && t.ugrEndwise
-                         ? QStringLiteral("%1 / %2").arg(ugrText(*t.ugrCrosswise), ugrText(*t.ugrEndwise))
-                         : QStringLiteral("–")});
+    types.push_back(
+        {q(t.type), q(t.name), q(t.photometryFile), QString::number(t.fluxLm, 'f', 0),
+         power(t.powerW), QString::number(t.count),
+         t.ugrCrosswise && t.ugrEndwise
+             ? QStringLiteral("%1 / %2").arg(ugrText(*t.ugrCrosswise), ugrText(*t.ugrEndwise))
+             : QStringLiteral("–")});
   page.table({{"Type", 10},
               {"Luminaire", 30},
               {"Photometry file", 66},
@@ -304,10 +317,12 @@ void luminaireSchedule(PageWriter& page, const Report& report) {
               {"Count", 12, Qt::AlignRight},
               {"UGR 4H×8H\ncross / end", 24, Qt::AlignRight}},
              types);
-  page.paragraph(QStringLiteral("UGR: the type's reference value from its CIE 190 table (room 4H × 8H, reflectances "
-                                "70/50/20, spacing 0.25 H, at the flux above), viewed crosswise and endwise; – where "
-                                "the photometry gives no luminous area."),
-                 8, 174, kGrey);
+  page.paragraph(
+      QStringLiteral(
+          "UGR: the type's reference value from its CIE 190 table (room 4H × 8H, reflectances "
+          "70/50/20, spacing 0.25 H, at the flux above), viewed crosswise and endwise; – where "
+          "the photometry gives no luminous area."),
+      8, 174, kGrey);
   std::vector<std::vector<Cell>> rows;
   for (const Luminaire& l : report.luminaires)
     rows.push_back(
@@ -326,8 +341,9 @@ void luminaireSchedule(PageWriter& page, const Report& report) {
   page.heading(QStringLiteral("Installed power per room"), 11);
   std::vector<std::vector<Cell>> perRoom;
   for (const RoomResult& r : report.rooms)
-    perRoom.push_back({q(r.label.empty() ? r.name : r.label), metres(r.areaM2, 1), QString::number(r.luminaireIds.size()),
-                       power(r.installedPowerW), power(r.powerDensityWm2)});
+    perRoom.push_back({q(r.label.empty() ? r.name : r.label), metres(r.areaM2, 1),
+                       QString::number(r.luminaireIds.size()), power(r.installedPowerW),
+                       power(r.powerDensityWm2)});
   page.table({{"Room", 60},
               {"Area m²", 26, Qt::AlignRight},
               {"Luminaires", 26, Qt::AlignRight},
@@ -351,9 +367,12 @@ void settings(PageWriter& page, const Report& report) {
        QStringLiteral("%1 m above the floor (project default)").arg(metres(s.workPlaneHeight))},
       {"Maintenance factor", ratio(s.maintenanceFactor) + QStringLiteral("; ") + q(s.values)},
       {"Glare observers",
-       QStringLiteral("eyes %1 m above the floor (project default; per room below), every %2 m on the room's grid, "
-                      "looking every %3° from the room's main axes; and the positions the project names")
-           .arg(metres(s.glareEyeHeight), metres(s.glareSpacing), QString::number(s.glareViewStepDeg, 'g', 3))},
+       QStringLiteral(
+           "eyes %1 m above the floor (project default; per room below), every %2 m on the room's "
+           "grid, "
+           "looking every %3° from the room's main axes; and the positions the project names")
+           .arg(metres(s.glareEyeHeight), metres(s.glareSpacing),
+                QString::number(s.glareViewStepDeg, 'g', 3))},
       {"Light transport", q(s.transport)},
       {"Visibility", q(s.visibility)},
       {"Furniture", q(s.furniture)},
@@ -387,8 +406,8 @@ void settings(PageWriter& page, const Report& report) {
   std::vector<std::vector<Cell>> grid;
   for (const RoomResult& r : report.rooms)
     grid.push_back(
-        {q(r.label.empty() ? r.name : r.label), metres(r.grid.workPlaneHeight), metres(r.grid.borderZone),
-         metres(r.grid.dimension), metres(r.grid.maxSpacing, 3),
+        {q(r.label.empty() ? r.name : r.label), metres(r.grid.workPlaneHeight),
+         metres(r.grid.borderZone), metres(r.grid.dimension), metres(r.grid.maxSpacing, 3),
          QStringLiteral("%1 × %2").arg(metres(r.grid.spacingU, 3), metres(r.grid.spacingV, 3)),
          QStringLiteral("%1 × %2").arg(r.grid.countU).arg(r.grid.countV),
          QString::number(r.pointCount), QString::number(r.grid.excludedInsideFurniture),

@@ -12,21 +12,26 @@
 #include <span>
 #include <sstream>
 
+#include "glare_estimate.h"
 #include "luxplan/compliance/glare.h"
 #include "luxplan/core/error.h"
 #include "luxplan/core/limits.h"
 #include "luxplan/core/text.h"
 #include "luxplan/transport/solids.h"
-#include "glare_estimate.h"
 
 namespace luxplan::study {
 
-std::vector<compliance::CalcGrid> roomGrids(const io::Project& project, const transport::RayCaster& caster,
-                                            Diagnostics& diagnostics, const std::vector<std::int32_t>& rooms) {
+std::vector<compliance::CalcGrid> roomGrids(const io::Project& project,
+                                            const transport::RayCaster& caster,
+                                            Diagnostics& diagnostics,
+                                            const std::vector<std::int32_t>& rooms) {
   std::vector<compliance::CalcGrid> grids;
   for (std::size_t r = 0; r < project.scene.rooms.size(); ++r) {
-    if (!rooms.empty() && !std::binary_search(rooms.begin(), rooms.end(), static_cast<std::int32_t>(r))) continue;
-    compliance::CalcGrid grid = compliance::makeGrid(project.scene, static_cast<int>(r), project.settings, diagnostics);
+    if (!rooms.empty() &&
+        !std::binary_search(rooms.begin(), rooms.end(), static_cast<std::int32_t>(r)))
+      continue;
+    compliance::CalcGrid grid =
+        compliance::makeGrid(project.scene, static_cast<int>(r), project.settings, diagnostics);
     // Grid points inside cupboards, counters or beds measure nothing a person sees: drop them.
     grid.excludeInsideFurniture(transport::insideFurniture(project.scene, caster, grid.points));
     grids.push_back(std::move(grid));
@@ -34,7 +39,9 @@ std::vector<compliance::CalcGrid> roomGrids(const io::Project& project, const tr
   return grids;
 }
 
-double surfaceSpacing(const compliance::CalcGrid& grid) { return std::clamp(grid.maxSpacing, 0.25, 1.0); }
+double surfaceSpacing(const compliance::CalcGrid& grid) {
+  return std::clamp(grid.maxSpacing, 0.25, 1.0);
+}
 
 std::vector<transport::GatherPoint> gridSamples(const std::vector<compliance::CalcGrid>& grids) {
   std::vector<transport::GatherPoint> samples;
@@ -46,8 +53,8 @@ std::vector<transport::GatherPoint> gridSamples(const std::vector<compliance::Ca
 namespace {
 
 // Wall and ceiling points lying inside furniture (a wardrobe against a wall) are left out.
-void dropCovered(const Scene& scene, const transport::RayCaster& caster, std::vector<compliance::SurfaceSample>& samples,
-                 std::vector<double>* values) {
+void dropCovered(const Scene& scene, const transport::RayCaster& caster,
+                 std::vector<compliance::SurfaceSample>& samples, std::vector<double>* values) {
   std::vector<Vec3> positions;
   for (const auto& p : samples) positions.push_back(p.position);
   const std::vector<std::uint8_t> covered = transport::insideFurniture(scene, caster, positions);
@@ -66,7 +73,8 @@ void dropCovered(const Scene& scene, const transport::RayCaster& caster, std::ve
 // B = ρ (E_direct + E_gathered), so E = B / ρ at each leaf (its direct part alone where ρ = 0).
 // Gathering at thousands of wall points instead (near-field links at every corner) took 217 s
 // against 11 s for the whole analysis of the apartment.
-std::vector<RoomSurfaces> surfacesFromRadiosity(const Scene& scene, const std::vector<compliance::CalcGrid>& grids,
+std::vector<RoomSurfaces> surfacesFromRadiosity(const Scene& scene,
+                                                const std::vector<compliance::CalcGrid>& grids,
                                                 const transport::RadiosityModel& model,
                                                 const transport::RadiositySolution& solution,
                                                 const transport::RayCaster& caster) {
@@ -80,13 +88,16 @@ std::vector<RoomSurfaces> surfacesFromRadiosity(const Scene& scene, const std::v
   }
   for (std::size_t p = 0; p < mesh.patchCount(); ++p) {
     const transport::PatchRegion& region = mesh.regions[mesh.patchRegion[p]];
-    if (region.room < 0 || (region.role != SurfaceRole::Wall && region.role != SurfaceRole::Ceiling)) continue;
+    if (region.room < 0 ||
+        (region.role != SurfaceRole::Wall && region.role != SurfaceRole::Ceiling))
+      continue;
     const int slot = roomSlot[static_cast<std::size_t>(region.room)];
     if (slot < 0) continue;
     RoomSurfaces& s = surfaces[static_cast<std::size_t>(slot)];
     const double rho = region.reflectance;
     const double e = rho > 0 ? solution.radiosity[leafOf[p]] / rho : solution.leafDirect[p];
-    const compliance::SurfaceSample sample{mesh.centroid(p) + 1e-4 * region.normal, region.normal, mesh.area(p)};
+    const compliance::SurfaceSample sample{mesh.centroid(p) + 1e-4 * region.normal, region.normal,
+                                           mesh.area(p)};
     if (region.role == SurfaceRole::Wall) {
       s.walls.push_back(sample);
       s.wallIlluminance.push_back(e);
@@ -103,8 +114,10 @@ std::vector<RoomSurfaces> surfacesFromRadiosity(const Scene& scene, const std::v
 }
 
 // Direct light only: points on the walls and ceiling, computed like the work-plane points.
-std::vector<RoomSurfaces> surfacesFromPoints(const Scene& scene, const std::vector<compliance::CalcGrid>& grids,
-                                             const transport::RayCaster& caster, Progress& progress) {
+std::vector<RoomSurfaces> surfacesFromPoints(const Scene& scene,
+                                             const std::vector<compliance::CalcGrid>& grids,
+                                             const transport::RayCaster& caster,
+                                             Progress& progress) {
   std::vector<RoomSurfaces> surfaces;
   for (const compliance::CalcGrid& grid : grids) {
     RoomSurfaces s;
@@ -113,7 +126,8 @@ std::vector<RoomSurfaces> surfacesFromPoints(const Scene& scene, const std::vect
     s.ceiling = compliance::surfaceSamples(scene, grid.room, SurfaceRole::Ceiling, s.spacing);
     dropCovered(scene, caster, s.walls, nullptr);
     dropCovered(scene, caster, s.ceiling, nullptr);
-    for (auto [samples, values] : {std::pair{&s.walls, &s.wallIlluminance}, std::pair{&s.ceiling, &s.ceilingIlluminance}}) {
+    for (auto [samples, values] :
+         {std::pair{&s.walls, &s.wallIlluminance}, std::pair{&s.ceiling, &s.ceilingIlluminance}}) {
       std::vector<transport::SamplePoint> points;
       for (const auto& p : *samples) points.push_back({p.position, p.normal});
       *values = transport::directIlluminance(scene.luminaires, points, caster, progress);
@@ -135,11 +149,13 @@ struct RoomViews {
   compliance::CylindricalIlluminance cylindrical;
 };
 RoomViews roomViews(const Scene& scene, const transport::RayCaster& caster,
-                    const std::vector<compliance::GlareObserver>& observers, const compliance::RoomResult& room,
-                    std::span<const double> observerIndirect, std::span<const double> eyeDirect,
-                    std::span<const double> eyeIndirect, double maintenanceFactor, bool interreflections) {
+                    const std::vector<compliance::GlareObserver>& observers,
+                    const compliance::RoomResult& room, std::span<const double> observerIndirect,
+                    std::span<const double> eyeDirect, std::span<const double> eyeIndirect,
+                    double maintenanceFactor, bool interreflections) {
   const std::size_t n = scene.luminaires.size(), eyes = eyeDirect.size();
-  const std::vector<std::uint8_t> blocked = detail::hiddenFromEyes(caster, observers, scene.luminaires);
+  const std::vector<std::uint8_t> blocked =
+      detail::hiddenFromEyes(caster, observers, scene.luminaires);
   auto visibleFrom = [&](std::size_t eye) {
     std::vector<std::uint8_t> visible(n);
     for (std::size_t i = 0; i < n; ++i) visible[i] = !blocked[eye * n + i];
@@ -161,28 +177,32 @@ RoomViews roomViews(const Scene& scene, const transport::RayCaster& caster,
   std::vector<double> cylindrical, horizontal;
   for (std::size_t e = 0; e < eyes; ++e) {
     if (!lattice[e]) continue;
-    cylindrical.push_back(maintenanceFactor *
-                          (compliance::directCylindricalIlluminance(scene.luminaires, eyeAt[e], visibleFrom(e)) +
-                           indirectSum[e] / viewCount[e]));
+    cylindrical.push_back(maintenanceFactor * (compliance::directCylindricalIlluminance(
+                                                   scene.luminaires, eyeAt[e], visibleFrom(e)) +
+                                               indirectSum[e] / viewCount[e]));
     horizontal.push_back(maintenanceFactor * (eyeDirect[e] + eyeIndirect[e]));
   }
-  views.cylindrical = compliance::cylindricalStatistics(cylindrical, horizontal,
-                                                        scene.rooms[static_cast<std::size_t>(room.room)].calculation.targetCylindrical);
+  views.cylindrical = compliance::cylindricalStatistics(
+      cylindrical, horizontal,
+      scene.rooms[static_cast<std::size_t>(room.room)].calculation.targetCylindrical);
 
   std::vector<double> sums(observers.size(), 0.0), backgrounds(observers.size(), 0.0);
   if (!interreflections) {
-    views.glare = compliance::judgeGlare(room.targetUgrLimit, observers, sums, backgrounds,
-                                         "UGR needs the interreflected light for its background luminance: analyse "
-                                         "with interreflections (on by default)");
+    views.glare = compliance::judgeGlare(
+        room.targetUgrLimit, observers, sums, backgrounds,
+        "UGR needs the interreflected light for its background luminance: analyse "
+        "with interreflections (on by default)");
     return views;
   }
   std::string unrated;
   for (std::size_t o = 0; o < observers.size(); ++o) {
-    const compliance::ObserverGlare seen = compliance::observerGlare(scene.luminaires, observers[o], visibleFrom(observers[o].eyeIndex));
+    const compliance::ObserverGlare seen = compliance::observerGlare(
+        scene.luminaires, observers[o], visibleFrom(observers[o].eyeIndex));
     if (!seen.withoutArea.empty() && unrated.empty())
-      unrated = fmt::format("luminaire {} is in view but its photometry ({}) gives no luminous area",
-                            scene.luminaires[seen.withoutArea.front()].id,
-                            scene.luminaires[seen.withoutArea.front()].photometrySource);
+      unrated =
+          fmt::format("luminaire {} is in view but its photometry ({}) gives no luminous area",
+                      scene.luminaires[seen.withoutArea.front()].id,
+                      scene.luminaires[seen.withoutArea.front()].photometrySource);
     sums[o] = seen.ugrSum;
     backgrounds[o] = observerIndirect[o] / std::numbers::pi;
   }
@@ -192,8 +212,10 @@ RoomViews roomViews(const Scene& scene, const transport::RayCaster& caster,
 
 }  // namespace
 
-AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
-                       const AnalysisOptions& options, Progress& progress, Diagnostics& diagnostics) {
+AnalysisResult analyze(const io::Project& project,
+                       const std::vector<transport::SamplePoint>& probes,
+                       const AnalysisOptions& options, Progress& progress,
+                       Diagnostics& diagnostics) {
   const auto start = std::chrono::steady_clock::now();
   const Scene& scene = project.scene;
   AnalysisResult result;
@@ -203,7 +225,8 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   std::unique_ptr<transport::RayCaster> ownCaster;
   if (!options.caster) ownCaster = std::make_unique<transport::RayCaster>(scene);
   const transport::RayCaster& caster = options.caster ? *options.caster : *ownCaster;
-  result.buildSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - buildStart).count();
+  result.buildSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - buildStart).count();
 
   // All grid points and the probes go through one parallel direct-light pass.
   result.grids = roomGrids(project, caster, diagnostics, options.rooms);
@@ -235,28 +258,33 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   if (options.interreflections) {
     result.transport = "direct + indirect (hierarchical radiosity)";
     std::unique_ptr<transport::RadiosityModel> ownModel;
-    if (!options.model) ownModel = std::make_unique<transport::RadiosityModel>(scene, caster, options.radiosity, progress);
+    if (!options.model)
+      ownModel =
+          std::make_unique<transport::RadiosityModel>(scene, caster, options.radiosity, progress);
     const transport::RadiosityModel& model = options.model ? *options.model : *ownModel;
     result.radiosity = model.stats();
     if (model.mesh().fallbackRegions > 0)
-      diagnostics.warn(fmt::format("patch mesh: {} of {} planar regions could not be remeshed within their patch "
-                                   "budget (slivers, sub-millimetre edges or T-junctions); their faces were "
-                                   "bisected to the patch size instead",
-                                   model.mesh().fallbackRegions, model.mesh().regions.size()));
+      diagnostics.warn(fmt::format(
+          "patch mesh: {} of {} planar regions could not be remeshed within their patch "
+          "budget (slivers, sub-millimetre edges or T-junctions); their faces were "
+          "bisected to the patch size instead",
+          model.mesh().fallbackRegions, model.mesh().regions.size()));
     std::vector<transport::GatherPoint> gather = gridSamples(result.grids);
     for (const auto& probe : probes) gather.push_back({probe.position, probe.normal, 1.0, -1});
     // The eyes are no work-plane points: left out of the light's share probe, so that the work
     // plane's numbers do not depend on where observers stand.
     for (std::size_t r = 0; r < observers.size(); ++r)
-      for (const auto& o : observers[r]) gather.push_back({o.eye, o.direction, 1.0, result.grids[r].room, false});
+      for (const auto& o : observers[r])
+        gather.push_back({o.eye, o.direction, 1.0, result.grids[r].room, false});
     for (std::size_t r = 0; r < observers.size(); ++r)
       for (const Vec3& eye : compliance::eyesOf(observers[r]))
         gather.push_back({eye, Vec3(0, 0, 1), 1.0, result.grids[r].room, false});
     LUXPLAN_CHECK(!options.lightCache || !options.lightCache->isAside());
     transport::LightAdaptiveResult adaptive = transport::solveAndGatherForLight(
         model,
-        transport::patchDirectIrradiance(model, scene.luminaires, progress,
-                                         options.lightCache ? &options.lightCache->direct : nullptr),
+        transport::patchDirectIrradiance(
+            model, scene.luminaires, progress,
+            options.lightCache ? &options.lightCache->direct : nullptr),
         gather, direct, progress, options.lightCache);
     const transport::RadiositySolution& solution = adaptive.solution;
     result.lightRefinement = adaptive.refinement;
@@ -265,12 +293,14 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     result.solveConverged = solution.converged;
     result.solveSeconds = solution.seconds;
     if (!solution.converged)
-      diagnostics.warn(fmt::format("radiosity did not converge in {} iterations (last relative change {:.2e})",
-                                   solution.iterations, solution.residual));
+      diagnostics.warn(
+          fmt::format("radiosity did not converge in {} iterations (last relative change {:.2e})",
+                      solution.iterations, solution.residual));
     indirect = std::move(adaptive.irradiance);
     result.gatherRays = adaptive.gatherRays;
     result.gatherSeconds = adaptive.gatherSeconds;
-    if (options.surfaces) result.surfaces = surfacesFromRadiosity(scene, result.grids, model, solution, caster);
+    if (options.surfaces)
+      result.surfaces = surfacesFromRadiosity(scene, result.grids, model, solution, caster);
   } else if (options.surfaces) {
     result.surfaces = surfacesFromPoints(scene, result.grids, caster, progress);
   }
@@ -280,22 +310,25 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
   for (std::size_t r = 0; r < result.grids.size(); ++r) {
     const compliance::CalcGrid& grid = result.grids[r];
     std::vector<double> values(grid.points.size());
-    for (std::size_t k = 0; k < values.size(); ++k) values[k] = direct[offset + k] + indirect[offset + k];
+    for (std::size_t k = 0; k < values.size(); ++k)
+      values[k] = direct[offset + k] + indirect[offset + k];
     compliance::RoomResult room = compliance::evaluateRoom(scene, grid, values, project.settings);
     if (options.surfaces) {
       RoomSurfaces& s = result.surfaces[r];
       std::vector<double>& wall = s.wallIlluminance;
       std::vector<double>& ceiling = s.ceilingIlluminance;
       compliance::applySurfaceResults(room, compliance::surfaceStatistics(s.walls, wall, mf),
-                                      compliance::surfaceStatistics(s.ceiling, ceiling, mf), project.settings);
+                                      compliance::surfaceStatistics(s.ceiling, ceiling, mf),
+                                      project.settings);
       for (double& e : wall) e *= mf;
       for (double& e : ceiling) e *= mf;
     }
     const std::size_t eyes = compliance::eyesOf(observers[r]).size();
-    const RoomViews views = roomViews(scene, caster, observers[r], room,
-                                      std::span(indirect).subspan(observerOffset, observers[r].size()),
-                                      std::span(direct).subspan(eyeOffset, eyes), std::span(indirect).subspan(eyeOffset, eyes),
-                                      mf, options.interreflections);
+    const RoomViews views =
+        roomViews(scene, caster, observers[r], room,
+                  std::span(indirect).subspan(observerOffset, observers[r].size()),
+                  std::span(direct).subspan(eyeOffset, eyes),
+                  std::span(indirect).subspan(eyeOffset, eyes), mf, options.interreflections);
     compliance::applyGlare(room, views.glare, views.cylindrical);
     observerOffset += observers[r].size();
     eyeOffset += eyes;
@@ -313,7 +346,8 @@ AnalysisResult analyze(const io::Project& project, const std::vector<transport::
     probe.total = probe.direct + probe.indirect;
     result.probes.push_back(probe);
   }
-  result.totalSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.totalSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 
@@ -342,7 +376,8 @@ std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file
       continue;
     }
     if (fields.size() != 6)
-      throw Error(file.string(), lineNumber, "expected 6 values, found " + std::to_string(fields.size()));
+      throw Error(file.string(), lineNumber,
+                  "expected 6 values, found " + std::to_string(fields.size()));
     double v[6];
     for (int k = 0; k < 6; ++k) {
       std::size_t used = 0;
@@ -353,16 +388,18 @@ std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file
       }
       if (used == 0 || used != fields[static_cast<std::size_t>(k)].size() || !std::isfinite(v[k]))
         throw Error(file.string(), lineNumber,
-                    "value " + std::to_string(k + 1) + " (\"" + fields[static_cast<std::size_t>(k)] +
-                        "\") is not a finite number");
+                    "value " + std::to_string(k + 1) + " (\"" +
+                        fields[static_cast<std::size_t>(k)] + "\") is not a finite number");
     }
     const Vec3 position(v[0], v[1], v[2]);
     if (position.cwiseAbs().maxCoeff() > limits::kCoordinateM)
-      throw Error(file.string(), lineNumber,
-                  fmt::format("the point is more than {:g} m from the origin", limits::kCoordinateM));
+      throw Error(
+          file.string(), lineNumber,
+          fmt::format("the point is more than {:g} m from the origin", limits::kCoordinateM));
     // Scaled first: the norm of (1e200, 1e200, 1e200) overflows.
     const Vec3 normal = Vec3(v[3], v[4], v[5]).stableNormalized();
-    if (!(normal.squaredNorm() > 0.5)) throw Error(file.string(), lineNumber, "the normal is the zero vector");
+    if (!(normal.squaredNorm() > 0.5))
+      throw Error(file.string(), lineNumber, "the normal is the zero vector");
     probes.push_back({position, normal});
   }
   if (!header) throw Error(file.string(), "empty file: expected the header x,y,z,nx,ny,nz");

@@ -13,7 +13,7 @@ namespace luxplan::study::detail {
 
 template <class Design>
 struct CountSearch {
-  Design best;              ///< the design at `lights`: the fewest that passed, else the most tried
+  Design best;  ///< the design at `lights`: the fewest that passed, else the most tried
   int lights = 0;
   std::vector<int> counts;  ///< the counts designed, in order
 };

@@ -3,9 +3,9 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-
 #include <tbb/parallel_for.h>
 
+#include <Eigen/SparseCore>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -13,22 +13,21 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <set>
 #include <tuple>
-#include <Eigen/SparseCore>
-#include <nlohmann/json.hpp>
 
+#include "count_search.h"
+#include "glare_estimate.h"
 #include "luxplan/compliance/statistics.h"
 #include "luxplan/core/error.h"
-#include "luxplan/core/setting.h"
 #include "luxplan/core/memory.h"
+#include "luxplan/core/setting.h"
 #include "luxplan/io/json_file.h"
 #include "luxplan/photometry/photometry.h"
 #include "luxplan/study/room_selection.h"
 #include "luxplan/transport/direct_light.h"
-#include "count_search.h"
-#include "glare_estimate.h"
 
 namespace luxplan::study {
 namespace {
@@ -198,7 +197,8 @@ std::vector<char> unlitSamples(const transport::TransportOperator& op) {
   const transport::BlockMatrix& T = op.matrix();
   for (std::size_t c = 0; c < T.cols(); ++c)
     T.forEachSegment(c, [&](std::size_t first, const float* values, std::size_t count) {
-      for (std::size_t k = 0; k < count; ++k) most[first + k] = std::max(most[first + k], values[k]);
+      for (std::size_t k = 0; k < count; ++k)
+        most[first + k] = std::max(most[first + k], values[k]);
     });
   std::map<std::int32_t, std::vector<float>> byRoom;
   for (std::size_t s = 0; s < samples.size(); ++s) byRoom[samples[s].room].push_back(most[s]);
@@ -227,9 +227,10 @@ std::vector<char> unlitSamples(const transport::TransportOperator& op) {
 // is searched again to the count (more lights at lower output each, placed anew) whose UGR the
 // estimate puts within UGR_L, and no room passes the search with a glare the analysis then fails.
 struct RoomSearch {
-  RoomSearch(const transport::TransportOperator& o, const optimize::Goal& g, const optimize::DesignSettings& s,
-             std::function<AnalysisResult(optimize::DesignResult&)> check, std::function<void(const std::string&)> l,
-             std::vector<DesignAttempt>& t, Progress& p)
+  RoomSearch(const transport::TransportOperator& o, const optimize::Goal& g,
+             const optimize::DesignSettings& s,
+             std::function<AnalysisResult(optimize::DesignResult&)> check,
+             std::function<void(const std::string&)> l, std::vector<DesignAttempt>& t, Progress& p)
       : op(o),
         goal(g),
         settings(s),
@@ -243,7 +244,8 @@ struct RoomSearch {
   const optimize::Goal& goal;
   const optimize::DesignSettings& settings;
   Eigen::VectorXd fixed;  // light of the luminaires kept outside the designed rooms, per sample
-  std::vector<int> start, most;    // per room: where the count search starts, the most lights it gives
+  std::vector<int> start,
+      most;  // per room: where the count search starts, the most lights it gives
   std::vector<std::string> names;  // per room, for the log
   std::function<AnalysisResult(optimize::DesignResult&)> forwardCheck;
   std::function<void(const std::string&)> log;
@@ -266,14 +268,16 @@ struct RoomSearch {
   }
 
   // The flux of a design's lights, lm.
-  double lightFlux(const optimize::DesignResult& d) const { return flux * d.emittance.cwiseMax(0.0).sum(); }
+  double lightFlux(const optimize::DesignResult& d) const {
+    return flux * d.emittance.cwiseMax(0.0).sum();
+  }
 
   struct Room {
     int lights = 0;  // 0: not designed (no candidates or grid)
     bool pass = false;
     bool lit = false;  // passes by the operator (Em and U0); `pass` also on glare
     bool refined = false;
-    double em = 0, u0 = 0;  // by the operator, with the background of its design
+    double em = 0, u0 = 0;      // by the operator, with the background of its design
     std::optional<double> ugr;  // by the room's glare model, when it has one
     optimize::DesignResult design;
     Eigen::MatrixXd columns;  // op.evaluate(design.positions)
@@ -310,13 +314,15 @@ struct RoomSearch {
              const optimize::DesignResult* chosen = nullptr) {
     Room best = designOnce(r, n, background, refined, chosen, 0);
     auto keep = [&best](Room d) {
-      if ((d.lit && !best.lit) || (d.lit && d.ugr && best.ugr && *d.ugr < *best.ugr)) best = std::move(d);
+      if ((d.lit && !best.lit) || (d.lit && d.ugr && best.ugr && *d.ugr < *best.ugr))
+        best = std::move(d);
     };
     auto done = [&] { return best.pass || !best.lit || !best.ugr; };
     if (!refined && refine && !done()) keep(designOnce(r, n, background, true, &best.design, 0));
     for (int attempt = 1; !chosen && attempt < kGlareSeeds && !done(); ++attempt) {
       Room d = designOnce(r, n, background, refined, nullptr, attempt);
-      if (!refined && refine && d.lit && !d.pass) d = designOnce(r, n, background, true, &d.design, attempt);
+      if (!refined && refine && d.lit && !d.pass)
+        d = designOnce(r, n, background, true, &d.design, attempt);
       keep(std::move(d));
     }
     return best;
@@ -338,7 +344,8 @@ struct RoomSearch {
       refineEvaluations += d.design.refineEvaluations;
     }
     d.columns = op.evaluate(d.design.positions);
-    const optimize::RoomCompliance c = optimize::roomCompliance(op, d.design.illuminance + background, settings);
+    const optimize::RoomCompliance c =
+        optimize::roomCompliance(op, d.design.illuminance + background, settings);
     d.lit = c.pass[r];
     d.em = c.em[r];
     d.u0 = c.u0[r];
@@ -356,17 +363,22 @@ struct RoomSearch {
   // goes to about the count it needs at once.
   Room searchRoom(std::size_t r, const Eigen::VectorXd& background, int from, int lowest) {
     const auto started = Clock::now();
-    detail::CountSearch<Room> found = detail::searchCount<Room>(
-        from, lowest, most[r], settings.rooms[r].em, [&](int n) { return trial(r, n, background, false); });
+    detail::CountSearch<Room> found =
+        detail::searchCount<Room>(from, lowest, most[r], settings.rooms[r].em,
+                                  [&](int n) { return trial(r, n, background, false); });
     Room& best = found.best;
     const int n = found.lights;
     const std::vector<int>& counts = found.counts;
     std::string verdict = best.pass ? "passes" : "fails";
     if (!best.pass) verdict += " at the most lights the search gives it: " + whyFails(r, best);
     const std::string ugr =
-        best.ugr && best.pass ? fmt::format(", UGR {:.1f} by the last analysis's observers", *best.ugr) : "";
-    say(fmt::format("  {}: {} light{} ({}; by the operator: Em {:.0f} lx, U0 {:.2f}{}; tried {}) in {:.1f} s", names[r],
-                    n, n == 1 ? "" : "s", verdict, best.em, best.u0, ugr, fmt::join(counts, ", "), since(started)));
+        best.ugr && best.pass
+            ? fmt::format(", UGR {:.1f} by the last analysis's observers", *best.ugr)
+            : "";
+    say(fmt::format(
+        "  {}: {} light{} ({}; by the operator: Em {:.0f} lx, U0 {:.2f}{}; tried {}) in {:.1f} s",
+        names[r], n, n == 1 ? "" : "s", verdict, best.em, best.u0, ugr, fmt::join(counts, ", "),
+        since(started)));
     return std::move(best);
   }
 
@@ -376,17 +388,22 @@ struct RoomSearch {
     const std::size_t cells = op.candidates().roomStart[r + 1] - op.candidates().roomStart[r];
     std::string why;
     if (d.em < target.em * 0.999) {
-      const bool full = d.design.emittance.size() > 0 && d.design.emittance.maxCoeff() >= settings.maxEmittance * 0.999;
-      why = fmt::format("Em {:.0f} of {:.0f} lx{}", d.em, target.em,
-                        full ? " with its lights at their rated output (too little light per luminaire)" : "");
+      const bool full = d.design.emittance.size() > 0 &&
+                        d.design.emittance.maxCoeff() >= settings.maxEmittance * 0.999;
+      why = fmt::format(
+          "Em {:.0f} of {:.0f} lx{}", d.em, target.em,
+          full ? " with its lights at their rated output (too little light per luminaire)" : "");
     } else if (d.u0 < target.u0) {
-      why = fmt::format("U0 {:.2f} of {:.2f} (grid points its candidate cells light poorly)", d.u0, target.u0);
+      why = fmt::format("U0 {:.2f} of {:.2f} (grid points its candidate cells light poorly)", d.u0,
+                        target.u0);
     } else if (d.ugr) {
-      why = fmt::format("UGR {:.1f} over {:.1f} by the last analysis's observers (a luminaire of lower luminance "
-                        "is needed)",
-                        *d.ugr, glareLimit(r));
+      why = fmt::format(
+          "UGR {:.1f} over {:.1f} by the last analysis's observers (a luminaire of lower luminance "
+          "is needed)",
+          *d.ugr, glareLimit(r));
     }
-    if (static_cast<std::size_t>(d.lights) >= cells) why += fmt::format("; all {} candidate cells used", cells);
+    if (static_cast<std::size_t>(d.lights) >= cells)
+      why += fmt::format("; all {} candidate cells used", cells);
     return why;
   }
 
@@ -402,7 +419,8 @@ struct RoomSearch {
       d.rooms.insert(d.rooms.end(), r.design.rooms.begin(), r.design.rooms.end());
       emittance.insert(emittance.end(), r.design.emittance.begin(), r.design.emittance.end());
     }
-    d.emittance = Eigen::Map<const Eigen::VectorXd>(emittance.data(), static_cast<Eigen::Index>(emittance.size()));
+    d.emittance = Eigen::Map<const Eigen::VectorXd>(emittance.data(),
+                                                    static_cast<Eigen::Index>(emittance.size()));
     d.error = d.coarseError = d.cost = optimize::normalizedError(d.illuminance + fixed, goal);
     return d;
   }
@@ -426,7 +444,8 @@ struct RoomSearch {
     optimize::scaleToTargets(op, layout, settings, fixed);
     takeOutputs(layout);
     layout = assemble();
-    const optimize::RoomCompliance c = optimize::roomCompliance(op, layout.illuminance + fixed, settings);
+    const optimize::RoomCompliance c =
+        optimize::roomCompliance(op, layout.illuminance + fixed, settings);
     std::vector<int> perRoom;
     bool refinedAll = true;
     for (const Room& r : room) {
@@ -434,7 +453,8 @@ struct RoomSearch {
       refinedAll = refinedAll && (r.lights == 0 || r.refined);
     }
     if (record)
-      tried.push_back({static_cast<int>(layout.positions.size()), refinedAll, layout.error, c.all, perRoom});
+      tried.push_back(
+          {static_cast<int>(layout.positions.size()), refinedAll, layout.error, c.all, perRoom});
     return c;
   }
 
@@ -450,7 +470,8 @@ struct RoomSearch {
     progress.check();
   }
 
-  std::vector<std::size_t> failing(const optimize::RoomCompliance& c, const std::vector<std::size_t>& among) const {
+  std::vector<std::size_t> failing(const optimize::RoomCompliance& c,
+                                   const std::vector<std::size_t>& among) const {
     std::vector<std::size_t> out;
     for (std::size_t r : among)
       if (r < c.pass.size() && !c.pass[r] && room[r].lights > 0) out.push_back(r);
@@ -493,7 +514,8 @@ struct RoomSearch {
       // Together: a room can fail with its neighbours' light (its own lights dimmed, its U0
       // changed); it is searched again against that light, with no fewer lights.
       auto sayTogether = [&](const optimize::RoomCompliance& c, const char* what) {
-        say(fmt::format("{}: {} lights, {} of {} rooms pass by the operator", what, lights(), passing(c), c.pass.size()));
+        say(fmt::format("{}: {} lights, {} of {} rooms pass by the operator", what, lights(),
+                        passing(c), c.pass.size()));
       };
       optimize::RoomCompliance c = together(true);
       sayTogether(c, "Together");
@@ -515,7 +537,8 @@ struct RoomSearch {
         std::vector<Room> previous = room;
         const Eigen::VectorXd now = total();
         forRooms(todo, "design: refinement", [&](std::size_t r) {
-          Room refined = trial(r, room[r].lights, now - room[r].design.illuminance, true, &room[r].design);
+          Room refined =
+              trial(r, room[r].lights, now - room[r].design.illuminance, true, &room[r].design);
           if (refined.pass || !room[r].pass) room[r] = std::move(refined);
         });
         c = together(true);
@@ -547,14 +570,18 @@ struct RoomSearch {
         if (a.pass) continue;
         // Ra is the luminaire's: no count of lights mends it.
         const bool again = compliance::failsOnLight(a) && room[r].lights < most[r];
-        failed.push_back(fmt::format("{} ({}{})", names[r], fmt::join(compliance::failures(a), ", "),
-                                     again ? "" : compliance::failsOnLight(a) ? "; at the most lights" : "; not searched again"));
+        failed.push_back(fmt::format("{} ({}{})", names[r],
+                                     fmt::join(compliance::failures(a), ", "),
+                                     again                         ? ""
+                                     : compliance::failsOnLight(a) ? "; at the most lights"
+                                                                   : "; not searched again"));
         if (again) {
           lowest[r] = room[r].lights + 1;
           todo.push_back(r);
         }
       }
-      say(fmt::format("Forward analysis: {} of {} rooms pass{}{}", forwardPassing, analysis.rooms.size(),
+      say(fmt::format("Forward analysis: {} of {} rooms pass{}{}", forwardPassing,
+                      analysis.rooms.size(),
                       failed.empty() ? "" : "; failing: ", fmt::join(failed, "; ")));
       // A room the operator fails after the refinement is searched again in the next round's
       // sweeps: it does not end the search for the rooms the forward analysis failed (the
@@ -606,8 +633,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
           compliance::evaluateRoom(scene, grid, none, project.settings);
       // The operator's U0 can be a little above the forward analysis's (its links are not
       // refined for the layout's light): designs aim a few per cent above the required U0.
-      settings.rooms[static_cast<std::size_t>(grid.room)] = {requirement.targetIlluminance,
-                                                              requirement.targetUniformity * kUniformityMargin};
+      settings.rooms[static_cast<std::size_t>(grid.room)] = {
+          requirement.targetIlluminance, requirement.targetUniformity * kUniformityMargin};
       for (std::size_t p = 0; p < grid.points.size(); ++p, ++k) {
         goal.weight[static_cast<Eigen::Index>(k)] = grid.spacingU * grid.spacingV;
         goal.target[static_cast<Eigen::Index>(k)] = requirement.targetIlluminance / mf;
@@ -625,7 +652,8 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   // light on the designed rooms (through doors, stairs, open sides) counts towards the goal.
   std::vector<Luminaire>& kept = out.kept;
   const bool part = !request.request.rooms.empty();
-  const std::vector<char> inPart = part ? roomMask(scene, request.request.rooms) : std::vector<char>();
+  const std::vector<char> inPart =
+      part ? roomMask(scene, request.request.rooms) : std::vector<char>();
   if (part) {
     for (const Luminaire& l : scene.luminaires) {
       const std::int32_t r = scene.roomAt(l.position);
@@ -652,10 +680,11 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
       }
       if (count > 0) {
         const auto room = static_cast<std::size_t>(study.grids[g].room);
-        diagnostics.warn(fmt::format("room \"{}\": {} of its {} grid points no candidate cell can light (inside a "
-                                     "column or shaft, or cut off by the model) are left out of its Em and U0",
-                                     room < scene.rooms.size() ? scene.rooms[room].name : std::to_string(room), count,
-                                     study.grids[g].points.size()));
+        diagnostics.warn(fmt::format(
+            "room \"{}\": {} of its {} grid points no candidate cell can light (inside a "
+            "column or shaft, or cut off by the model) are left out of its Em and U0",
+            room < scene.rooms.size() ? scene.rooms[room].name : std::to_string(room), count,
+            study.grids[g].points.size()));
       } else {
         unlitPoints[g].clear();
       }
@@ -726,16 +755,18 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   // file in the cache directory: the 100-room building's peak was in its second round's search
   // with both alive (W 1.12 GB, the cache about 1 GB, of 2.9 GB).
   std::set<std::string> warned;
-  CheckMemory checkMemory(*study.op, lightCache, cacheDirectory(request.request.cache), [&](const std::string& w) {
-    if (warned.insert(w).second) diagnostics.warn(w);
-  });
+  CheckMemory checkMemory(*study.op, lightCache, cacheDirectory(request.request.cache),
+                          [&](const std::string& w) {
+                            if (warned.insert(w).second) diagnostics.warn(w);
+                          });
   double designSeconds = 0, checkSeconds = 0;
   auto forwardCheck = [&](optimize::DesignResult& r) {
     // The calibration scales the lights in place: their columns, taken before W goes, serve
     // every pass. Kept sparse (a light's column is zero outside the rooms it lights), made dense
     // again for each scaling, so that the scaling is the same.
-    const Eigen::SparseMatrix<double> columns =
-        roomTargets && r.emittance.size() > 0 ? op.evaluate(r.positions).sparseView() : Eigen::SparseMatrix<double>();
+    const Eigen::SparseMatrix<double> columns = roomTargets && r.emittance.size() > 0
+                                                    ? op.evaluate(r.positions).sparseView()
+                                                    : Eigen::SparseMatrix<double>();
     checkMemory.enter();
     // The search leaves the allocator holding what its many small designs freed (0.5 GB of the
     // 99-room building's 2.5 GB resident as the check began), which the check's large arrays
@@ -757,12 +788,14 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     // meets the room's requirement with no light to spare: by linearity a room needs its
     // operator Em × (what it needs / what the analysis gave); then checked again.
     for (int pass = 0; roomTargets && pass < 3; ++pass) {
-      const optimize::RoomCompliance estimate = optimize::roomCompliance(op, r.illuminance + fixed, settings);
+      const optimize::RoomCompliance estimate =
+          optimize::roomCompliance(op, r.illuminance + fixed, settings);
       optimize::DesignSettings calibrated = settings;
       bool change = false;
       for (const compliance::RoomResult& room : analysis.rooms) {
         const auto index = static_cast<std::size_t>(room.room);
-        if (index >= estimate.em.size() || index >= calibrated.rooms.size() || !(room.average > 0)) continue;
+        if (index >= estimate.em.size() || index >= calibrated.rooms.size() || !(room.average > 0))
+          continue;
         double need = room.targetIlluminance / room.average;
         if (room.wallsChecked && room.walls.average > 0)
           need = std::max(need, room.targetWallIlluminance / room.walls.average);
@@ -774,10 +807,11 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
         change = change || need > 1 || need < 1 - 0.002;
         // A room short of its U0 in the analysis asks the operator for as much more U0 (the
         // scaling lifts the room's lights where that evens its light out).
-        if (room.targetUniformity > 0 && room.uniformity > 0 && room.uniformity < room.targetUniformity &&
-            index < estimate.u0.size()) {
-          calibrated.rooms[index].u0 = std::max(calibrated.rooms[index].u0,
-                                                estimate.u0[index] * room.targetUniformity / room.uniformity * 1.001);
+        if (room.targetUniformity > 0 && room.uniformity > 0 &&
+            room.uniformity < room.targetUniformity && index < estimate.u0.size()) {
+          calibrated.rooms[index].u0 =
+              std::max(calibrated.rooms[index].u0,
+                       estimate.u0[index] * room.targetUniformity / room.uniformity * 1.001);
           change = true;
         }
       }
@@ -815,21 +849,28 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
     for (std::size_t g = 0; g < study.grids.size(); ++g) {
       if (study.grids[g].points.empty()) continue;
       const auto r = static_cast<std::size_t>(study.grids[g].room);
-      const std::size_t cells = r + 1 < cs.roomStart.size() ? cs.roomStart[r + 1] - cs.roomStart[r] : 0;
+      const std::size_t cells =
+          r + 1 < cs.roomStart.size() ? cs.roomStart[r + 1] - cs.roomStart[r] : 0;
       if (cells == 0) continue;  // no light can go there: the room keeps what its neighbours give
       search.start[r] = std::max(1, static_cast<int>(std::ceil(lumen[r])));
-      search.most[r] = static_cast<int>(std::min<std::size_t>(cells, 4 * static_cast<std::size_t>(search.start[r]) + 8));
+      search.most[r] = static_cast<int>(
+          std::min<std::size_t>(cells, 4 * static_cast<std::size_t>(search.start[r]) + 8));
       search.start[r] = std::min(search.start[r], search.most[r]);
     }
     if (std::accumulate(search.start.begin(), search.start.end(), 0) == 0)
-      throw Error(sceneArgument, "no room has both grid points and candidate cells: nothing to design");
+      throw Error(sceneArgument,
+                  "no room has both grid points and candidate cells: nothing to design");
     for (std::size_t r = 0; r < rooms; ++r) {
-      search.names.push_back(r < scene.rooms.size() ? scene.rooms[r].name : fmt::format("room {}", r));
-      if (r < settings.rooms.size()) settings.rooms[r].referenceEmittance = std::max(lumen[r], 1e-3);
+      search.names.push_back(r < scene.rooms.size() ? scene.rooms[r].name
+                                                    : fmt::format("room {}", r));
+      if (r < settings.rooms.size())
+        settings.rooms[r].referenceEmittance = std::max(lumen[r], 1e-3);
     }
-    search.refine = request.refine && request.method != optimize::Method::Uniform;  // an array stays on its grid
+    search.refine = request.refine &&
+                    request.method != optimize::Method::Uniform;  // an array stays on its grid
     search.flux = flux;
-    search.rateGlare = [&study](const detail::GlareModel& model, const optimize::DesignResult& d, double lightFlux) {
+    search.rateGlare = [&study](const detail::GlareModel& model, const optimize::DesignResult& d,
+                                double lightFlux) {
       return detail::estimatedUgr(model, lightsOf(study, d), lightFlux, *study.caster);
     };
     t = Clock::now();
@@ -842,22 +883,26 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
   std::vector<std::string> failingRooms;
   for (const compliance::RoomResult& room : analysis.rooms)
     if (!room.pass)
-      failingRooms.push_back(fmt::format("{} ({})", scene.rooms[static_cast<std::size_t>(room.room)].name,
+      failingRooms.push_back(fmt::format("{} ({})",
+                                         scene.rooms[static_cast<std::size_t>(room.room)].name,
                                          fmt::join(compliance::failures(room), ", ")));
   out.met = failingRooms.empty();
   out.designSeconds = designSeconds;
   out.checkSeconds = checkSeconds;
   if (autoCount && !out.met)
-    diagnostics.warn(fmt::format("no design meets every room: {} {} in the forward analysis with the lights the "
-                                 "search gives {}; the last design is kept",
-                                 fmt::join(failingRooms, "; "), failingRooms.size() == 1 ? "fails" : "fail",
-                                 failingRooms.size() == 1 ? "it" : "them"));
+    diagnostics.warn(
+        fmt::format("no design meets every room: {} {} in the forward analysis with the lights the "
+                    "search gives {}; the last design is kept",
+                    fmt::join(failingRooms, "; "), failingRooms.size() == 1 ? "fails" : "fail",
+                    failingRooms.size() == 1 ? "it" : "them"));
   if (!autoCount && !out.met && roomTargets)
-    diagnostics.warn(fmt::format("with {} light{} the design fails in {}: an automatic number of lights "
-                                 "searches for the count that meets every room",
-                                 lights, lights == 1 ? "" : "s", fmt::join(failingRooms, "; ")));
-  std::vector<Luminaire> layout(check.scene.luminaires.begin() + static_cast<std::ptrdiff_t>(kept.size()),
-                                check.scene.luminaires.end());
+    diagnostics.warn(
+        fmt::format("with {} light{} the design fails in {}: an automatic number of lights "
+                    "searches for the count that meets every room",
+                    lights, lights == 1 ? "" : "s", fmt::join(failingRooms, "; ")));
+  std::vector<Luminaire> layout(
+      check.scene.luminaires.begin() + static_cast<std::ptrdiff_t>(kept.size()),
+      check.scene.luminaires.end());
 
   // The forward analysis's points are the study's less the unlit ones (weight 0 in the goal).
   Eigen::VectorXd forward = Eigen::VectorXd::Zero(goal.target.size());
@@ -898,15 +943,17 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
       std::vector<std::string> failing;
       for (const compliance::RoomResult& room : out.outside.rooms)
         if (!room.pass)
-          failing.push_back(fmt::format("{} ({})", scene.rooms[static_cast<std::size_t>(room.room)].label(),
+          failing.push_back(fmt::format("{} ({})",
+                                        scene.rooms[static_cast<std::size_t>(room.room)].label(),
                                         fmt::join(compliance::failures(room), ", ")));
       if (!failing.empty())
-        diagnostics.warn(fmt::format("outside the designed part, {} of the {} rooms that exchange light with it "
-                                     "{} with the new layout: {}; add {} to the rooms designed or check "
-                                     "{} with an analysis",
-                                     failing.size(), out.outside.rooms.size(), failing.size() == 1 ? "fails" : "fail",
-                                     fmt::join(failing, "; "), failing.size() == 1 ? "it" : "them",
-                                     failing.size() == 1 ? "it" : "them"));
+        diagnostics.warn(
+            fmt::format("outside the designed part, {} of the {} rooms that exchange light with it "
+                        "{} with the new layout: {}; add {} to the rooms designed or check "
+                        "{} with an analysis",
+                        failing.size(), out.outside.rooms.size(),
+                        failing.size() == 1 ? "fails" : "fail", fmt::join(failing, "; "),
+                        failing.size() == 1 ? "it" : "them", failing.size() == 1 ? "it" : "them"));
     }
   }
   for (const Luminaire& l : layout) out.installedW += l.powerW;

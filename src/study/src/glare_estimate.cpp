@@ -20,7 +20,9 @@ std::vector<std::uint8_t> hiddenFromEyes(const transport::RayCaster& caster,
 
 GlareModel glareModel(const compliance::RoomGlare& glare, double flux) {
   GlareModel model;
-  if (!glare.limit || !glare.maximum || glare.backgrounds.size() != glare.views.size() || !(flux > 0)) return model;
+  if (!glare.limit || !glare.maximum || glare.backgrounds.size() != glare.views.size() ||
+      !(flux > 0))
+    return model;
   model.limit = *glare.limit;
   model.observers = glare.views;
   model.backgrounds = glare.backgrounds;
@@ -36,8 +38,10 @@ double estimatedUgr(const GlareModel& model, std::span<const Luminaire> lights, 
   std::vector<std::uint8_t> visible(lights.size());
   double worst = 0;
   for (std::size_t o = 0; o < model.observers.size(); ++o) {
-    for (std::size_t i = 0; i < lights.size(); ++i) visible[i] = !blocked[model.observers[o].eyeIndex * lights.size() + i];
-    const compliance::ObserverGlare seen = compliance::observerGlare(lights, model.observers[o], visible);
+    for (std::size_t i = 0; i < lights.size(); ++i)
+      visible[i] = !blocked[model.observers[o].eyeIndex * lights.size() + i];
+    const compliance::ObserverGlare seen =
+        compliance::observerGlare(lights, model.observers[o], visible);
     worst = std::max(worst, compliance::observerUgr(seen.ugrSum, model.backgrounds[o] * scale));
   }
   return worst;

@@ -258,7 +258,8 @@ report::Report buildReport(const io::Project& project, const AnalysisResult& res
   s.visibilityRays = context.radiosity.visibilityRays;
   s.tolerance = context.radiosity.tolerance;
   s.solver = context.radiosity.gaussSeidel
-                 ? fmt::format("Gauss-Seidel, over-relaxed (ω = {}), with push-pull", transport::kOverRelaxation)
+                 ? fmt::format("Gauss-Seidel, over-relaxed (ω = {}), with push-pull",
+                               transport::kOverRelaxation)
                  : std::string("Jacobi with push-pull");
   s.directSamplesPerPatch = context.radiosity.directSamples;
   s.iterations = result.solveIterations;

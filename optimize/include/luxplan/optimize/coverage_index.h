@@ -22,10 +22,10 @@ struct IndexSettings {
   /// FLANN: a hierarchical k-means tree (reproducible with `seed`) instead of randomised k-d
   /// trees (not reproducible: FLANN seeds their shuffles from std::random_device).
   bool kmeans = true;
-  int branching = 16;          ///< FLANN k-means: branching factor
-  unsigned seed = 1;           ///< FLANN k-means: seed of its k-means++ centres
-  int trees = 4;     ///< FLANN: randomised k-d trees (≥ 1)
-  int checks = 128;  ///< FLANN: leaves visited per query (≥ 1; accuracy against speed)
+  int branching = 16;  ///< FLANN k-means: branching factor
+  unsigned seed = 1;   ///< FLANN k-means: seed of its k-means++ centres
+  int trees = 4;       ///< FLANN: randomised k-d trees (≥ 1)
+  int checks = 128;    ///< FLANN: leaves visited per query (≥ 1; accuracy against speed)
 };
 
 /// Normalised columns of a (samples × candidates) matrix and nearest-neighbour queries.

@@ -25,7 +25,8 @@ enum class Method : std::uint8_t {
   CoverageSA,  ///< the paper's: coverage-guided mutation, random after an accepted uphill move
   RandomSA,    ///< baseline (paper Fig. 7): every mutation replaces a light by a random cell
   Uniform,     ///< baseline: a regular array of equal luminaires per room
-  Lin2013,     ///< baseline (Lin et al. 2013): coarse-to-fine NNLS over a cell hierarchy, clustered to k
+  Lin2013,  ///< baseline (Lin et al. 2013): coarse-to-fine NNLS over a cell hierarchy, clustered to
+            ///< k
 };
 const char* toString(Method method);  ///< "coverage-sa", "random-sa", "uniform", "lin2013"
 /// Parses toString()'s names; throws luxplan::Error naming `text` otherwise.
@@ -39,8 +40,8 @@ struct Goal {
 
 /// Per-room requirement, for compliance checks of a design and for the uniform baseline.
 struct RoomTarget {
-  double em = 0;          ///< maintained illuminance to reach, lx
-  double u0 = 0;          ///< uniformity Emin / Em to reach
+  double em = 0;  ///< maintained illuminance to reach, lx
+  double u0 = 0;  ///< uniformity Emin / Em to reach
   /// designRoom's power term: what the room's total emittance is measured against (e.g. the
   /// lumen method's count for the room); 0: DesignSettings::referenceEmittance.
   double referenceEmittance = 0;
@@ -61,15 +62,16 @@ struct DesignSettings {
   /// emittance, after each room's lights are scaled to its Em (as scaleToTargets does), over
   /// `referenceEmittance`. 0: no power term (the paper's cost).
   double powerWeight = 0;
-  double referenceEmittance = 1;  ///< what the power term divides by (> 0), e.g. the lumen method's count
+  double referenceEmittance =
+      1;  ///< what the power term divides by (> 0), e.g. the lumen method's count
   Method method = Method::CoverageSA;
-  int iterations = 1000;       ///< annealing iterations per chain
+  int iterations = 1000;  ///< annealing iterations per chain
   std::uint64_t seed = 1;
-  int chains = 8;              ///< independent annealing chains (in parallel); the best is kept
-  int nearest = 8;             ///< coverage index: neighbours per query, one picked at random
+  int chains = 8;   ///< independent annealing chains (in parallel); the best is kept
+  int nearest = 8;  ///< coverage index: neighbours per query, one picked at random
   IndexSettings index;
   bool refine = true;
-  int refineEvaluations = 150; ///< Nelder–Mead evaluations
+  int refineEvaluations = 150;  ///< Nelder–Mead evaluations
   /// Refinement: Nelder–Mead over positions with NNLS emittances inside (the paper's hybrid);
   /// false: Nelder–Mead over positions and emittances together (the paper's Fig. 5 baseline).
   bool hybridRefinement = true;
@@ -82,7 +84,8 @@ struct DesignSettings {
   /// treats a disallowed position as much worse than any allowed one. Empty: all allowed.
   std::function<bool(const Vec3& position, std::int32_t room)> allowed;
   /// Per sample, 1 where it counts in no room's statistics (Em, U0, scaling): a grid point that
-  /// no candidate cell can light (inside a column or shaft, cut off by the model). Empty: all count.
+  /// no candidate cell can light (inside a column or shaft, cut off by the model). Empty: all
+  /// count.
   std::vector<char> excludedSamples;
   /// Uniform baseline and compliance: the requirement of each room and the maintenance factor.
   std::vector<RoomTarget> rooms;
@@ -93,16 +96,18 @@ struct DesignSettings {
 double normalizedError(const Eigen::VectorXd& illuminance, const Goal& goal);
 
 struct DesignResult {
-  std::vector<std::uint32_t> cells;   ///< coarse choice: candidate indices
-  std::vector<Vec3> positions;        ///< final positions (refined when asked), m
-  std::vector<std::int32_t> rooms;    ///< room of each light
-  Eigen::VectorXd emittance;          ///< output of each light, × the candidate luminaire's rated output
-  Eigen::VectorXd illuminance;        ///< at the samples from the operator, computed lx
-  double coarseError = 0;             ///< normalised error after the coarse stage
-  double error = 0;                   ///< after refinement
-  double cost = 0;                    ///< what annealing and refinement minimise: the error, plus the room terms (uniformity, power) when weighted (of the coarse choice until refined)
-  std::vector<double> curve;          ///< best cost after each annealing iteration (best chain): the normalised error, plus the room terms when weighted
-  std::vector<double> refineCurve;    ///< best normalised error after each refinement evaluation
+  std::vector<std::uint32_t> cells;  ///< coarse choice: candidate indices
+  std::vector<Vec3> positions;       ///< final positions (refined when asked), m
+  std::vector<std::int32_t> rooms;   ///< room of each light
+  Eigen::VectorXd emittance;    ///< output of each light, × the candidate luminaire's rated output
+  Eigen::VectorXd illuminance;  ///< at the samples from the operator, computed lx
+  double coarseError = 0;       ///< normalised error after the coarse stage
+  double error = 0;             ///< after refinement
+  double cost = 0;  ///< what annealing and refinement minimise: the error, plus the room terms
+                    ///< (uniformity, power) when weighted (of the coarse choice until refined)
+  std::vector<double> curve;        ///< best cost after each annealing iteration (best chain): the
+                                    ///< normalised error, plus the room terms when weighted
+  std::vector<double> refineCurve;  ///< best normalised error after each refinement evaluation
   double indexSeconds = 0, coarseSeconds = 0, refineSeconds = 0;
   int refineEvaluations = 0;
   int acceptedMoves = 0, uphillMoves = 0;
@@ -110,14 +115,15 @@ struct DesignResult {
 
 /// Designs a layout for `goal` on the operator. Throws luxplan::Error when there are fewer
 /// candidates than lights; Cancelled.
-DesignResult design(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& settings,
-                    Progress& progress);
+DesignResult design(const transport::TransportOperator& op, const Goal& goal,
+                    const DesignSettings& settings, Progress& progress);
 
 /// The same refinement alone, from given positions (for the convergence experiment): hybrid
 /// (NNLS inside, positions by Nelder–Mead) or, with `hybrid` false, Nelder–Mead over positions
 /// and emittances together.
-DesignResult refineLayout(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& settings,
-                          const std::vector<Vec3>& positions, const std::vector<std::int32_t>& rooms, bool hybrid);
+DesignResult refineLayout(const transport::TransportOperator& op, const Goal& goal,
+                          const DesignSettings& settings, const std::vector<Vec3>& positions,
+                          const std::vector<std::int32_t>& rooms, bool hybrid);
 
 /// Per-room maintained Em and U0 of operator illuminance `illuminance` (computed lx) and whether
 /// each room meets `settings.rooms`.
@@ -126,8 +132,8 @@ struct RoomCompliance {
   std::vector<bool> pass;
   bool all = true;
 };
-RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eigen::VectorXd& illuminance,
-                              const DesignSettings& settings);
+RoomCompliance roomCompliance(const transport::TransportOperator& op,
+                              const Eigen::VectorXd& illuminance, const DesignSettings& settings);
 
 /// One room of a design for room targets (the room-by-room count search of --lights auto):
 /// `lights` luminaires among room `room`'s candidates, placed by settings.method on that room's
@@ -145,8 +151,9 @@ RoomCompliance roomCompliance(const transport::TransportOperator& op, const Eige
 /// annealing a new one, its outputs fitted against `background`, then refined when
 /// settings.refine (a search refines the design it chose against the light its neighbours'
 /// designs now give, and need not anneal it again).
-DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal, const DesignSettings& settings,
-                        std::size_t room, int lights, const Eigen::VectorXd& background, Progress& progress,
+DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal,
+                        const DesignSettings& settings, std::size_t room, int lights,
+                        const Eigen::VectorXd& background, Progress& progress,
                         const DesignResult* start = nullptr);
 
 /// Scales the emittances so that every room reaches its Em with as little light as the layout
@@ -161,11 +168,13 @@ DesignResult designRoom(const transport::TransportOperator& op, const Goal& goal
 /// its neighbours give it. `background` (computed lx per sample, or empty) is light from
 /// luminaires outside `result` that the rooms also receive; result.illuminance stays that of
 /// `result`'s lights alone. Returns the number of rounds.
-int scaleToTargets(const transport::TransportOperator& op, DesignResult& result, const DesignSettings& settings,
+int scaleToTargets(const transport::TransportOperator& op, DesignResult& result,
+                   const DesignSettings& settings,
                    const Eigen::VectorXd& background = Eigen::VectorXd());
 /// The same with the layout's columns given (op.evaluate(result.positions), which the scaling
 /// does not change): op's samples and rooms alone are read, so its importance may be set aside.
-int scaleToTargets(const transport::TransportOperator& op, const Eigen::MatrixXd& columns, DesignResult& result,
-                   const DesignSettings& settings, const Eigen::VectorXd& background = Eigen::VectorXd());
+int scaleToTargets(const transport::TransportOperator& op, const Eigen::MatrixXd& columns,
+                   DesignResult& result, const DesignSettings& settings,
+                   const Eigen::VectorXd& background = Eigen::VectorXd());
 
 }  // namespace luxplan::optimize

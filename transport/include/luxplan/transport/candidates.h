@@ -23,8 +23,8 @@ enum class MountMode : std::uint8_t {
 
 struct CandidateSettings {
   MountMode mode = MountMode::Ceiling;
-  int resolution = 64;         ///< cells along the longest side of the building's bounding box
-  double spacing = 0;          ///< cell size in m; > 0 overrides `resolution`
+  int resolution = 64;  ///< cells along the longest side of the building's bounding box
+  double spacing = 0;   ///< cell size in m; > 0 overrides `resolution`
   /// Largest cell from the resolution, m: 64 cells over a 100 m building would be 1.6 m, two to
   /// a small office; a ceiling grid's module is 0.6–0.75 m.
   double maxSpacing = 0.75;
@@ -43,11 +43,11 @@ std::string toString(const CandidateSettings& settings);  ///< "free", "ceiling"
 
 /// Candidate cells, sorted by room (rooms in scene order), then by z, y, x.
 struct CandidateSet {
-  std::vector<Vec3> positions;        ///< cell centres, m
-  std::vector<std::int32_t> room;     ///< room of each candidate (index into Scene::rooms)
-  std::vector<std::size_t> roomStart; ///< candidates of room r are [roomStart[r], roomStart[r+1])
-  double spacing = 0;                 ///< cell size used, m
-  std::size_t cellsVisited = 0;       ///< grid cells examined
+  std::vector<Vec3> positions;         ///< cell centres, m
+  std::vector<std::int32_t> room;      ///< room of each candidate (index into Scene::rooms)
+  std::vector<std::size_t> roomStart;  ///< candidates of room r are [roomStart[r], roomStart[r+1])
+  double spacing = 0;                  ///< cell size used, m
+  std::size_t cellsVisited = 0;        ///< grid cells examined
   std::size_t size() const { return positions.size(); }
 };
 
@@ -73,7 +73,7 @@ class CandidateLattice {
  private:
   using Cell = std::array<std::int64_t, 4>;  // room, z, y, x index
   double m_spacing = 0;
-  std::vector<Vec3> m_origin;  // per room: its first candidate
+  std::vector<Vec3> m_origin;                         // per room: its first candidate
   std::vector<std::pair<Cell, std::size_t>> m_cells;  // sorted by cell
 };
 
@@ -91,7 +91,7 @@ class CandidateLattice {
 /// `clearance` (no room could have any) throws luxplan::Error, as does a non-positive clearance.
 /// Cells examined: those over each room's footprint rectangle. Progress stages "candidate
 /// cells" and "candidate furniture test".
-CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster, const CandidateSettings& settings,
-                            Progress& progress);
+CandidateSet makeCandidates(const Scene& scene, const RayCaster& caster,
+                            const CandidateSettings& settings, Progress& progress);
 
 }  // namespace luxplan::transport

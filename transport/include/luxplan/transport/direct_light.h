@@ -15,7 +15,7 @@ namespace luxplan::transport {
 /// A point where illuminance is wanted, with the normal of the surface it measures (the work
 /// plane: +z). Sample points are virtual and transparent.
 struct SamplePoint {
-  Vec3 position;              ///< m
+  Vec3 position;                ///< m
   Vec3 normal = Vec3(0, 0, 1);  ///< unit vector
 };
 
@@ -27,7 +27,8 @@ struct DirectStats {
 
 /// Direct illuminance in lx at a point from one luminaire, visibility tested with `caster`:
 /// E = I(ω) · max(0, n·(−ω)) / r², ω the unit direction from the luminaire to the point.
-double directIlluminance(const Luminaire& luminaire, const SamplePoint& point, const RayCaster& caster);
+double directIlluminance(const Luminaire& luminaire, const SamplePoint& point,
+                         const RayCaster& caster);
 
 /// Direct illuminance in lx at every point from all luminaires, in parallel (TBB). One
 /// visibility ray per (luminaire, point) pair that faces the luminaire inside its photometry's

@@ -2,10 +2,10 @@
 // Form factors from a differential area to polygons (closed form, no visibility).
 #pragma once
 
-#include "luxplan/core/geometry.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "luxplan/core/geometry.h"
 
 namespace luxplan::transport {
 
@@ -24,7 +24,11 @@ inline double vectorAngle(double crossNorm, double dot) {
     angle = kQuarterPi;
   }
   const double z = t * t;  // |t| ≤ tan(π/8): the series' remainder is below t¹⁷/17
-  angle += t * (1 + z * (-1.0 / 3 + z * (1.0 / 5 + z * (-1.0 / 7 + z * (1.0 / 9 + z * (-1.0 / 11 + z * (1.0 / 13 - z / 15)))))));
+  angle +=
+      t *
+      (1 + z * (-1.0 / 3 +
+                z * (1.0 / 5 +
+                     z * (-1.0 / 7 + z * (1.0 / 9 + z * (-1.0 / 11 + z * (1.0 / 13 - z / 15)))))));
   if (crossNorm > c) angle = 2 * kQuarterPi - angle;
   if (dot < 0) angle = 4 * kQuarterPi - angle;
   return angle;
@@ -44,6 +48,7 @@ inline double contourTerm(const Vec3& n, const Vec3& p, const Vec3& q) {
 /// Form factor from a differential area at `x` with unit normal `n` to the triangle a-b-c
 /// (either orientation), by Lambert's contour integral; the part of the triangle behind the
 /// plane of `n` is clipped away. Dimensionless, in [0, 1].
-double pointToTriangleFormFactor(const Vec3& x, const Vec3& n, const Vec3& a, const Vec3& b, const Vec3& c);
+double pointToTriangleFormFactor(const Vec3& x, const Vec3& n, const Vec3& a, const Vec3& b,
+                                 const Vec3& c);
 
 }  // namespace luxplan::transport

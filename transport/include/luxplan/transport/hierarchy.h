@@ -22,7 +22,7 @@ struct HierarchyNode {
   std::int32_t parent = -1;
   std::uint32_t firstPatch = 0;  ///< range in Hierarchy::patchOrder()
   std::uint32_t patchCount = 0;
-  Eigen::AlignedBox3d bounds;    ///< of its patches' vertices, m
+  Eigen::AlignedBox3d bounds;  ///< of its patches' vertices, m
 
   bool isLeaf() const { return children[0] < 0; }
 };
@@ -43,7 +43,9 @@ class Hierarchy {
   const std::vector<std::uint32_t>& leafOfPatch() const { return m_leafOfPatch; }
   /// Patches ordered so that every node's patches are contiguous.
   const std::vector<std::uint32_t>& patchOrder() const { return m_order; }
-  const Vec3& normal(std::size_t node) const { return m_mesh->regions[m_nodes[node].region].normal; }
+  const Vec3& normal(std::size_t node) const {
+    return m_mesh->regions[m_nodes[node].region].normal;
+  }
 
   /// `count` points spread over the node's patches in proportion to area (stratified, fixed
   /// pattern, so results are reproducible), m. The counts links and gathers ask for most
@@ -55,7 +57,8 @@ class Hierarchy {
   std::size_t memoryBytes() const;
 
  private:
-  std::uint32_t build(std::uint32_t region, std::uint32_t first, std::uint32_t count, std::int32_t parent);
+  std::uint32_t build(std::uint32_t region, std::uint32_t first, std::uint32_t count,
+                      std::int32_t parent);
 
   const PatchMesh* m_mesh;
   std::vector<HierarchyNode> m_nodes;

@@ -31,8 +31,9 @@ class LowRankBlocks {
   /// rows of nodes [nodeStart[g], nodeStart[g+1]). `blocks` needs only groups, rows and ranks
   /// (the offsets are computed, in the order given); `basis` and `coefficients` must match their
   /// sizes. Throws luxplan::Error when the parts do not fit together (a corrupt cache).
-  static LowRankBlocks fromParts(std::vector<std::size_t> sampleStart, std::vector<std::size_t> nodeStart,
-                                 std::vector<Block> blocks, std::vector<float> basis, std::vector<float> coefficients);
+  static LowRankBlocks fromParts(std::vector<std::size_t> sampleStart,
+                                 std::vector<std::size_t> nodeStart, std::vector<Block> blocks,
+                                 std::vector<float> basis, std::vector<float> coefficients);
 
   const std::vector<Block>& blocks() const { return m_blocks; }
   /// Indices of the blocks that hold node row `row` (one per sample group at most).
@@ -54,7 +55,8 @@ class LowRankBlocks {
   /// The `rank` coefficients of sample s (in its group) in block b.
   const float* coefficients(std::size_t b, std::size_t s) const {
     const Block& k = m_blocks[b];
-    return m_coefficients.data() + k.coefficientOffset + (s - m_sampleStart[k.sampleGroup]) * k.rank;
+    return m_coefficients.data() + k.coefficientOffset +
+           (s - m_sampleStart[k.sampleGroup]) * k.rank;
   }
   /// W(node row, s) of block b.
   double value(std::size_t b, std::size_t nodeRow, std::size_t s) const;

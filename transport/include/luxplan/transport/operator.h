@@ -66,7 +66,10 @@ class BlockMatrix {
       const std::int64_t b = m_blockOf[gr][gc];
       if (b < 0) continue;
       const std::size_t rows = m_rowStart[gr + 1] - m_rowStart[gr];
-      f(m_rowStart[gr], static_cast<const float*>(m_data.data() + m_blocks[static_cast<std::size_t>(b)].offset + local * rows), rows);
+      f(m_rowStart[gr],
+        static_cast<const float*>(m_data.data() + m_blocks[static_cast<std::size_t>(b)].offset +
+                                  local * rows),
+        rows);
     }
   }
   template <class F>
@@ -77,12 +80,15 @@ class BlockMatrix {
       const std::int64_t b = m_blockOf[gr][gc];
       if (b < 0) continue;
       const std::size_t rows = m_rowStart[gr + 1] - m_rowStart[gr];
-      f(m_rowStart[gr], m_data.data() + m_blocks[static_cast<std::size_t>(b)].offset + local * rows, rows);
+      f(m_rowStart[gr], m_data.data() + m_blocks[static_cast<std::size_t>(b)].offset + local * rows,
+        rows);
     }
   }
   /// The stored block (row group, column group), column-major, or nullptr.
   float* block(std::size_t rowGroup, std::size_t colGroup);
-  bool stores(std::size_t rowGroup, std::size_t colGroup) const { return m_blockOf[rowGroup][colGroup] >= 0; }
+  bool stores(std::size_t rowGroup, std::size_t colGroup) const {
+    return m_blockOf[rowGroup][colGroup] >= 0;
+  }
   /// The whole column as a dense vector (zero outside stored blocks).
   Eigen::VectorXd denseColumn(std::size_t col) const;
   /// y = M x.
@@ -106,8 +112,9 @@ class BlockMatrix {
 
  private:
   std::vector<std::size_t> m_rowStart, m_colStart;
-  std::vector<Block> m_blocks;                  // sorted by (colGroup, rowGroup)
-  std::vector<std::vector<std::int64_t>> m_blockOf;  // [rowGroup][colGroup] → index into m_blocks or −1
+  std::vector<Block> m_blocks;  // sorted by (colGroup, rowGroup)
+  std::vector<std::vector<std::int64_t>>
+      m_blockOf;  // [rowGroup][colGroup] → index into m_blocks or −1
   std::vector<float> m_data;
 };
 
@@ -116,8 +123,8 @@ struct OperatorSettings {
   /// from the candidate; 0 takes every patch separately, with the four points per patch that
   /// patchDirectIrradiance() uses (then an operator column equals a forward solve).
   double solidAngle = 0.02;
-  int nodePoints = 4;       ///< irradiance points (one ray each) on an accepted node above a patch
-  int batchSamples = 32;    ///< right-hand sides per importance solve
+  int nodePoints = 4;     ///< irradiance points (one ray each) on an accepted node above a patch
+  int batchSamples = 32;  ///< right-hand sides per importance solve
   /// Importance between two rooms, and within a room of many samples, is kept to this relative
   /// tolerance: each sample's importance on a cluster of nodes is projected on a low-rank basis
   /// of that block, with a residual of at most this share of its norm there (area-weighted L²
@@ -135,26 +142,29 @@ struct OperatorSettings {
 /// Sizes, work and time of an operator build.
 struct OperatorStats {
   std::size_t samples = 0, candidates = 0, nodes = 0;
-  std::size_t storedEntries = 0;     ///< of T
-  std::size_t importanceEntries = 0; ///< of W: dense blocks, bases and coefficients
-  std::size_t denseImportanceEntries = 0;  ///< of W's dense blocks (rooms of few samples, or all at tolerance 0)
-  std::size_t lowRankBlocks = 0;     ///< blocks of W kept at low rank (a sample room × a node cluster)
-  std::size_t lowRankTotal = 0;      ///< Σ of their ranks
-  std::size_t lowRankMost = 0;       ///< largest of their ranks
+  std::size_t storedEntries = 0;      ///< of T
+  std::size_t importanceEntries = 0;  ///< of W: dense blocks, bases and coefficients
+  std::size_t denseImportanceEntries =
+      0;  ///< of W's dense blocks (rooms of few samples, or all at tolerance 0)
+  std::size_t lowRankBlocks = 0;  ///< blocks of W kept at low rank (a sample room × a node cluster)
+  std::size_t lowRankTotal = 0;   ///< Σ of their ranks
+  std::size_t lowRankMost = 0;    ///< largest of their ranks
   std::size_t lowRankFullEntries = 0;  ///< what those blocks would hold dense
-  double importanceTolerance = 0;    ///< OperatorSettings::importanceTolerance they were built with
-  std::size_t memoryBytes = 0;       ///< T and W
+  double importanceTolerance = 0;  ///< OperatorSettings::importanceTolerance they were built with
+  std::size_t memoryBytes = 0;     ///< T and W
   std::uint64_t directRays = 0, lightLinkRays = 0, gatherRays = 0;
-  std::uint64_t lightLinks = 0;      ///< accepted light-to-node links, all candidates
-  double droppedImportance = 0;      ///< share of Σ|W| outside the stored blocks (leaving included)
-  double leavingImportance = 0;      ///< share of Σ|W| that left the samples' neighbourhoods
+  std::uint64_t lightLinks = 0;  ///< accepted light-to-node links, all candidates
+  double droppedImportance = 0;  ///< share of Σ|W| outside the stored blocks (leaving included)
+  double leavingImportance = 0;  ///< share of Σ|W| that left the samples' neighbourhoods
   double leavingImportanceMost = 0;  ///< largest share that left one sample's neighbourhood
-  double leavingStoredMost = 0;      ///< largest share that left a stored room of one sample (≤ the bound unless growth stopped)
-  double neighbourhoodBound = 0;     ///< OperatorSettings::neighbourhoodBound it was built with
-  double neighbourhoodRoomsMean = 0; ///< rooms per batch's neighbourhood, mean over batches
+  double leavingStoredMost = 0;   ///< largest share that left a stored room of one sample (≤ the
+                                  ///< bound unless growth stopped)
+  double neighbourhoodBound = 0;  ///< OperatorSettings::neighbourhoodBound it was built with
+  double neighbourhoodRoomsMean = 0;       ///< rooms per batch's neighbourhood, mean over batches
   std::size_t neighbourhoodRoomsMost = 0;  ///< and the most
-  int importanceIterations = 0;      ///< most sweeps of any batch
-  double gatherSeconds = 0, importanceSeconds = 0, directSeconds = 0, lightLinkSeconds = 0, productSeconds = 0;
+  int importanceIterations = 0;            ///< most sweeps of any batch
+  double gatherSeconds = 0, importanceSeconds = 0, directSeconds = 0, lightLinkSeconds = 0,
+         productSeconds = 0;
   double totalSeconds = 0;
 };
 
@@ -173,8 +183,9 @@ class TransportOperator {
   /// Builds T for `samples` (sorted by room; room −1 last or first, any order within) and
   /// `candidates`. `model` (with its caster) must outlive the operator for evaluate().
   /// Parallel (TBB); throws Cancelled.
-  TransportOperator(const RadiosityModel& model, std::vector<GatherPoint> samples, CandidateSet candidates,
-                    CandidateLuminaire luminaire, const OperatorSettings& settings, Progress& progress);
+  TransportOperator(const RadiosityModel& model, std::vector<GatherPoint> samples,
+                    CandidateSet candidates, CandidateLuminaire luminaire,
+                    const OperatorSettings& settings, Progress& progress);
 
   const BlockMatrix& matrix() const { return m_T; }
   const std::vector<GatherPoint>& samples() const { return m_samples; }
@@ -190,15 +201,19 @@ class TransportOperator {
   /// whose volume contains them, or the nearest candidate's): direct exact, indirect from
   /// their light-to-node links and W. samples × positions. A position exactly at a candidate
   /// takes its column of T, which was computed so (stored in single precision).
-  Eigen::MatrixXd evaluate(std::span<const Vec3> positions) const { return evaluate(positions, 0, m_samples.size()); }
+  Eigen::MatrixXd evaluate(std::span<const Vec3> positions) const {
+    return evaluate(positions, 0, m_samples.size());
+  }
   /// The rows of samples [first, last) alone: (last − first) × positions, what a room's
   /// refinement evaluates at every step (its samples are consecutive).
-  Eigen::MatrixXd evaluate(std::span<const Vec3> positions, std::size_t first, std::size_t last) const;
+  Eigen::MatrixXd evaluate(std::span<const Vec3> positions, std::size_t first,
+                           std::size_t last) const;
   /// The direct part alone, for tests.
   Eigen::MatrixXd evaluateDirect(std::span<const Vec3> positions) const {
     return evaluateDirect(positions, 0, m_samples.size());
   }
-  Eigen::MatrixXd evaluateDirect(std::span<const Vec3> positions, std::size_t first, std::size_t last) const;
+  Eigen::MatrixXd evaluateDirect(std::span<const Vec3> positions, std::size_t first,
+                                 std::size_t last) const;
 
   /// The room of a luminaire at `position`: that of the nearest candidate (candidates cover
   /// every room's free volume), the first in candidate order among equally near ones.
@@ -224,10 +239,10 @@ class TransportOperator {
   /// Writes T, W and the inputs' key to `path` (atomically); loads them back. load() returns
   /// nullopt with `reason` when the file is absent, corrupt or for other inputs.
   void save(const std::filesystem::path& path) const;
-  static std::optional<TransportOperator> load(const std::filesystem::path& path, const RadiosityModel& model,
-                                               std::vector<GatherPoint> samples, CandidateSet candidates,
-                                               CandidateLuminaire luminaire, const OperatorSettings& settings,
-                                               std::string& reason);
+  static std::optional<TransportOperator> load(
+      const std::filesystem::path& path, const RadiosityModel& model,
+      std::vector<GatherPoint> samples, CandidateSet candidates, CandidateLuminaire luminaire,
+      const OperatorSettings& settings, std::string& reason);
   /// Hash of everything T depends on: geometry, materials, rooms, radiosity and operator
   /// settings, samples, candidates, photometry, aim.
   static std::uint64_t key(const RadiosityModel& model, std::span<const GatherPoint> samples,
@@ -241,11 +256,12 @@ class TransportOperator {
   /// Light-to-node links of a luminaire: (node, mean direct irradiance on it in lx).
   /// `nodePoints`, when given: every node's OperatorSettings::nodePoints sample points, node by
   /// node (what Hierarchy::samplePoints gives; T's columns ask for them millions of times).
-  void lightLinks(const Luminaire& luminaire, std::int32_t room, std::vector<std::pair<std::uint32_t, double>>& links,
-                  std::uint64_t& rays, std::span<const Vec3> nodePoints = {}) const;
+  void lightLinks(const Luminaire& luminaire, std::int32_t room,
+                  std::vector<std::pair<std::uint32_t, double>>& links, std::uint64_t& rays,
+                  std::span<const Vec3> nodePoints = {}) const;
   /// Adds Σ_q W(q, ·) L(q) over `links` into `column`: rows of samples [first, first + size).
-  void addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links, Eigen::Ref<Eigen::VectorXd> column,
-                   std::size_t first = 0) const;
+  void addIndirect(const std::vector<std::pair<std::uint32_t, double>>& links,
+                   Eigen::Ref<Eigen::VectorXd> column, std::size_t first = 0) const;
   void buildImportance(Progress& progress);
   void fillStats();
   void indexCandidates();
@@ -257,12 +273,12 @@ class TransportOperator {
   CandidateSet m_candidates;
   CandidateLuminaire m_luminaire;
   OperatorSettings m_settings;
-  std::vector<std::uint32_t> m_nodeOrder;   // nodes sorted by group
-  std::vector<std::uint32_t> m_nodeRow;     // node → row of W
+  std::vector<std::uint32_t> m_nodeOrder;     // nodes sorted by group
+  std::vector<std::uint32_t> m_nodeRow;       // node → row of W
   std::vector<std::vector<char>> m_interact;  // [group][group]
   BlockMatrix m_WT;  // Wᵀ: samples × nodes (in m_nodeOrder), so a node's importance is a column
   LowRankBlocks m_WL;  // W's blocks between two rooms (absent from m_WT) unless the tolerance is 0
-  BlockMatrix m_T;  // samples × candidates, lx per candidate at its own output
+  BlockMatrix m_T;     // samples × candidates, lx per candidate at its own output
   std::vector<std::uint32_t> m_candidateOrder;  // candidates by position (x, then y, then z)
   OperatorStats m_stats;
   // W once set aside: the file (kept, W does not change), the lengths of the arrays it holds in

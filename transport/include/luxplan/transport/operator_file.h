@@ -21,7 +21,9 @@ class KeyHasher {
  public:
   KeyHasher& bytes(const void* data, std::size_t size);
   template <class T>
-  KeyHasher& value(const T& v) { return bytes(&v, sizeof(T)); }
+  KeyHasher& value(const T& v) {
+    return bytes(&v, sizeof(T));
+  }
   KeyHasher& text(const std::string& s);
   std::uint64_t digest() const { return m_state; }
 
@@ -29,7 +31,13 @@ class KeyHasher {
   std::uint64_t m_state = 14695981039346656037ull;
 };
 
-enum class ArrayType : std::uint32_t { Float32 = 1, Float64 = 2, UInt32 = 3, Int32 = 4, UInt64 = 5 };
+enum class ArrayType : std::uint32_t {
+  Float32 = 1,
+  Float64 = 2,
+  UInt32 = 3,
+  Int32 = 4,
+  UInt64 = 5
+};
 
 /// One named array to write; `data` must stay valid until writeOperatorFile() returns.
 struct ArrayView {
@@ -43,7 +51,8 @@ struct ArrayView {
 /// fsync, rename); creates the parent directory. Throws luxplan::Error naming the file on I/O
 /// failure (the temporary file is removed). A name that is empty, longer than 31 bytes or given
 /// twice fails a check (core/check.h) before anything is written.
-void writeOperatorFile(const std::filesystem::path& path, std::uint64_t key, std::span<const ArrayView> arrays);
+void writeOperatorFile(const std::filesystem::path& path, std::uint64_t key,
+                       std::span<const ArrayView> arrays);
 
 /// A read-only memory-mapped operator file whose header, key, sizes and checksum were verified.
 class OperatorFile {
@@ -77,8 +86,11 @@ class OperatorFile {
 
 extern template std::span<const float> OperatorFile::array<float>(const std::string&) const;
 extern template std::span<const double> OperatorFile::array<double>(const std::string&) const;
-extern template std::span<const std::uint32_t> OperatorFile::array<std::uint32_t>(const std::string&) const;
-extern template std::span<const std::int32_t> OperatorFile::array<std::int32_t>(const std::string&) const;
-extern template std::span<const std::uint64_t> OperatorFile::array<std::uint64_t>(const std::string&) const;
+extern template std::span<const std::uint32_t> OperatorFile::array<std::uint32_t>(
+    const std::string&) const;
+extern template std::span<const std::int32_t> OperatorFile::array<std::int32_t>(
+    const std::string&) const;
+extern template std::span<const std::uint64_t> OperatorFile::array<std::uint64_t>(
+    const std::string&) const;
 
 }  // namespace luxplan::transport

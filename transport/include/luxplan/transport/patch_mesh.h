@@ -13,8 +13,10 @@ namespace luxplan::transport {
 
 struct PatchMeshSettings {
   double targetEdgeLength = 0.3;  ///< CGAL isotropic remeshing target, m (> 0)
-  double minPatchArea = 0.005;    ///< regions smaller than this are no patches (PatchMesh::smallRegions), m²
-  /// The room each face belongs to (facingRooms()), instead of Scene::faceRooms(); null: the scene's.
+  double minPatchArea =
+      0.005;  ///< regions smaller than this are no patches (PatchMesh::smallRegions), m²
+  /// The room each face belongs to (facingRooms()), instead of Scene::faceRooms(); null: the
+  /// scene's.
   const std::vector<std::int32_t>* faceRooms = nullptr;
 };
 
@@ -37,7 +39,8 @@ struct PatchMesh {
   std::vector<std::array<std::uint32_t, 3>> triangles;  ///< patches, wound like the source faces
   std::vector<std::uint32_t> patchRegion;               ///< region of each patch
   std::vector<PatchRegion> regions;
-  std::size_t keptRegions = 0;      ///< detail regions (small or narrow): faces kept, bisected to the target
+  std::size_t keptRegions =
+      0;  ///< detail regions (small or narrow): faces kept, bisected to the target
   /// Regions below the minimum patch area (a railing's facets, a handle) are not patches: they
   /// block light but reflect none. Their number and area, m².
   std::size_t smallRegions = 0;
@@ -79,7 +82,8 @@ bool facesARoom(const Scene& scene, const std::vector<std::int32_t>& faceRooms, 
 /// area-weighted centroid. Regions are ordered by their first face; buildPatchMesh() returns
 /// its regions in this order.
 /// `faceRooms`: the room of each face instead of Scene::faceRooms() (null: the scene's).
-std::vector<SourceRegion> planarRegions(const Scene& scene, const std::vector<std::int32_t>* faceRooms = nullptr);
+std::vector<SourceRegion> planarRegions(const Scene& scene,
+                                        const std::vector<std::int32_t>* faceRooms = nullptr);
 
 class RayCaster;
 

@@ -30,14 +30,14 @@ namespace luxplan::transport {
 inline constexpr double kOverRelaxation = 1.3;
 
 struct RadiositySettings {
-  double patchSize = 0.3;       ///< target patch edge length, m
-  double epsilon = 0.01;        ///< refine a link while A_i F_ij (m²) exceeds this
-  double minArea = 0.005;       ///< nodes smaller than this (m²) are not split
-  int visibilityRays = 8;       ///< stratified rays per link (and per point-to-node link)
-  double tolerance = 1e-4;      ///< stop when total radiosity power changes less than this, relative
+  double patchSize = 0.3;   ///< target patch edge length, m
+  double epsilon = 0.01;    ///< refine a link while A_i F_ij (m²) exceeds this
+  double minArea = 0.005;   ///< nodes smaller than this (m²) are not split
+  int visibilityRays = 8;   ///< stratified rays per link (and per point-to-node link)
+  double tolerance = 1e-4;  ///< stop when total radiosity power changes less than this, relative
   int maxIterations = 1000;
-  bool gaussSeidel = true;      ///< Gauss–Seidel over regions, over-relaxed (else Jacobi)
-  int directSamples = 4;        ///< points per patch for its direct irradiance
+  bool gaussSeidel = true;  ///< Gauss–Seidel over regions, over-relaxed (else Jacobi)
+  int directSamples = 4;    ///< points per patch for its direct irradiance
   /// Refinement for one lighting (solveAndGatherForLight): passes in which links are refined
   /// again down to A_i F_ij ≤ lightEpsilon / s and points gathered with their oracle scaled
   /// the same way, s the share of interreflected light in the irradiance where they are seen.
@@ -62,8 +62,8 @@ struct RadiositySolution;
 /// Links with the per-node adjacency the solver gathers over.
 struct LinkGraph {
   std::vector<Link> links;
-  std::vector<std::uint32_t> start;                             ///< per node, into adjacency
-  std::vector<std::pair<std::uint32_t, float>> adjacency;      ///< (other node, F from this node to it)
+  std::vector<std::uint32_t> start;                        ///< per node, into adjacency
+  std::vector<std::pair<std::uint32_t, float>> adjacency;  ///< (other node, F from this node to it)
 
   /// Sorts the links (a deterministic order) and builds the adjacency.
   static LinkGraph build(std::vector<Link> links, const Hierarchy& hierarchy);
@@ -77,7 +77,7 @@ struct LightRefinementStats {
   std::size_t links = 0;             ///< links of the final graph
   std::uint64_t visibilityRays = 0;  ///< rays cast for the new links
   std::uint64_t candidatePairs = 0;
-  double seconds = 0;                ///< refinement and re-solves
+  double seconds = 0;  ///< refinement and re-solves
 };
 
 /// Work and size figures of a model.
@@ -86,17 +86,20 @@ struct RadiosityStats {
   std::uint64_t visibilityRays = 0;  ///< rays cast while linking
   std::uint64_t candidatePairs = 0;  ///< node pairs the oracle looked at
   double meshSeconds = 0, linkSeconds = 0;
-  std::size_t memoryBytes = 0;       ///< patches, nodes and links
-  std::size_t outsideFaces = 0;      ///< scene faces facing no room, left out (PatchMesh::outsideFaces)
-  double outsideArea = 0;            ///< their area, m²
-  std::size_t smallRegions = 0;      ///< planar regions under the minimum patch area, left out
-  double smallArea = 0;              ///< their area, m²
-  std::size_t joinedFaces = 0;       ///< faces of no room that look into one: patches of it (facingRooms())
-  double joinedArea = 0;             ///< their area, m²
-  std::size_t exteriorFaces = 0;     ///< faces of a room that see only the sky, left out (facingRooms())
-  double exteriorArea = 0;           ///< their area, m²
-  std::size_t coincidentFaces = 0;   ///< faces coinciding with a larger region's, left out (PatchMesh::coincidentFaces)
-  double coincidentArea = 0;         ///< their area, m²
+  std::size_t memoryBytes = 0;   ///< patches, nodes and links
+  std::size_t outsideFaces = 0;  ///< scene faces facing no room, left out (PatchMesh::outsideFaces)
+  double outsideArea = 0;        ///< their area, m²
+  std::size_t smallRegions = 0;  ///< planar regions under the minimum patch area, left out
+  double smallArea = 0;          ///< their area, m²
+  std::size_t joinedFaces =
+      0;                  ///< faces of no room that look into one: patches of it (facingRooms())
+  double joinedArea = 0;  ///< their area, m²
+  std::size_t exteriorFaces =
+      0;                    ///< faces of a room that see only the sky, left out (facingRooms())
+  double exteriorArea = 0;  ///< their area, m²
+  std::size_t coincidentFaces =
+      0;  ///< faces coinciding with a larger region's, left out (PatchMesh::coincidentFaces)
+  double coincidentArea = 0;  ///< their area, m²
 };
 
 /// The light-independent part: patches, hierarchy and links. Built once per scene and
@@ -123,19 +126,23 @@ class RadiosityModel {
 
   /// Per node: the links touching it, as (other node, form factor from this node to it).
   const std::vector<std::uint32_t>& adjacencyStart() const { return m_graph.start; }
-  const std::vector<std::pair<std::uint32_t, float>>& adjacency() const { return m_graph.adjacency; }
+  const std::vector<std::pair<std::uint32_t, float>>& adjacency() const {
+    return m_graph.adjacency;
+  }
 
   /// `graph` with its links refined for one lighting: down to A_i F_ij ≤ lightEpsilon / s, s
   /// the larger `indirectShare` (per node: the share of interreflected light in the irradiance
   /// where the node is seen) of its two ends. The model itself stays light-independent.
   /// Nothing when no link needed refining (`graph` serves as it is).
-  std::optional<LinkGraph> refineForLight(const LinkGraph& graph, std::span<const double> indirectShare, Progress& progress,
+  std::optional<LinkGraph> refineForLight(const LinkGraph& graph,
+                                          std::span<const double> indirectShare, Progress& progress,
                                           LightRefinementStats& stats) const;
 
   /// True when light may pass between the two rooms (same room, or neighbours on one storey);
   /// a room of −1 (none) may interact with all.
   bool roomsMayInteract(std::int32_t a, std::int32_t b) const {
-    return a < 0 || b < 0 || m_roomsMayInteract[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
+    return a < 0 || b < 0 ||
+           m_roomsMayInteract[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
   }
 
   /// The room whose volume (footprint, floor to ceiling) holds `position`, −1 for none.
@@ -161,8 +168,9 @@ class RadiosityModel {
   };
   void link(Progress& progress);
   /// Refines the node pairs by the light-independent oracle into links, reporting `stage`.
-  std::vector<Link> walkPairs(std::vector<NodePair> pairs, std::string_view stage, Progress& progress,
-                              std::uint64_t& rays, std::uint64_t& candidatePairs) const;
+  std::vector<Link> walkPairs(std::vector<NodePair> pairs, std::string_view stage,
+                              Progress& progress, std::uint64_t& rays,
+                              std::uint64_t& candidatePairs) const;
 
   RadiositySettings m_settings;
   const RayCaster* m_caster;
@@ -171,7 +179,7 @@ class RadiosityModel {
   LinkGraph m_graph;
   std::vector<std::vector<char>> m_roomsMayInteract;
   std::vector<std::vector<std::uint32_t>> m_regionsSeen;  // [room + 1], see regionsSeenFrom()
-  std::vector<Room> m_rooms;  // the scene's, for roomAt()
+  std::vector<Room> m_rooms;                              // the scene's, for roomAt()
   RadiosityStats m_stats;
   bool m_linked = false;
 };
@@ -181,7 +189,7 @@ struct RadiositySolution {
   std::vector<double> radiosity;   ///< per node
   std::vector<double> leafDirect;  ///< direct irradiance per patch, lx
   int iterations = 0;
-  double residual = 0;             ///< last relative change of total radiosity power
+  double residual = 0;  ///< last relative change of total radiosity power
   bool converged = false;
   double seconds = 0;
 };
@@ -192,22 +200,25 @@ struct RadiositySolution {
 struct DirectLightCache {
   std::vector<Luminaire> luminaires;  ///< of the last lighting (their photometries shared)
   std::vector<std::int32_t> rooms;    ///< the room of each (RadiosityModel::roomAt)
-  std::map<std::pair<std::int32_t, std::int32_t>, std::vector<double>> parts;  ///< [patch room, luminaire room]
+  std::map<std::pair<std::int32_t, std::int32_t>, std::vector<double>>
+      parts;     ///< [patch room, luminaire room]
   int hits = 0;  ///< parts served scaled
 };
 
 /// Direct irradiance per patch in lx (average over its sample points) from the luminaires. With
 /// `cache`, parts whose luminaires are the cached ones (matched by place, in any order) scaled by
 /// one factor are taken from it.
-std::vector<double> patchDirectIrradiance(const RadiosityModel& model, std::span<const Luminaire> luminaires,
-                                          Progress& progress, DirectLightCache* cache = nullptr);
+std::vector<double> patchDirectIrradiance(const RadiosityModel& model,
+                                          std::span<const Luminaire> luminaires, Progress& progress,
+                                          DirectLightCache* cache = nullptr);
 
 /// Solves B = ρ (E_direct + Σ F B) by gather and push-pull over the model's links, or over
 /// `links` when given (a light-dependent refinement of them).
 /// `startRadiosity`, when given, is the radiosity of every node to start the sweeps from (a
 /// solution on other links of the same model): the same fixed point, in fewer sweeps.
-RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect, Progress& progress,
-                                 const LinkGraph* links = nullptr, const std::vector<double>* startRadiosity = nullptr);
+RadiositySolution solveRadiosity(const RadiosityModel& model, std::vector<double> patchDirect,
+                                 Progress& progress, const LinkGraph* links = nullptr,
+                                 const std::vector<double>* startRadiosity = nullptr);
 
 /// A point where the indirect irradiance is wanted.
 struct GatherPoint {
@@ -217,7 +228,7 @@ struct GatherPoint {
   /// of their own; 1 m² makes the point oracle refine every node that subtends F > ε / 1 m²,
   /// which keeps the gather within 1–2 % of the reference (see radiosity tests).
   double oracleArea = 1.0;
-  std::int32_t room = -1;      ///< room of the point for culling (−1: no culling)
+  std::int32_t room = -1;  ///< room of the point for culling (−1: no culling)
   /// A point of the work plane, where the standard judges Em and U0: solveAndGatherForLight
   /// probes these for the share of interreflected light that decides the refinement. Other
   /// points (a glare observer's eye) are gathered with the refinement of their room and do not
@@ -255,9 +266,9 @@ std::vector<double> gatherIrradiance(const RadiosityModel& model, const Radiosit
 /// Interreflected light at points for one lighting, with the links and the gather refined for
 /// it (RadiositySettings::lightEpsilon).
 struct LightAdaptiveResult {
-  RadiositySolution solution;      ///< on the refined links
-  std::vector<double> irradiance;  ///< indirect, lx, per point
-  std::vector<GatherPoint> points; ///< the points with the oracle areas they were gathered with
+  RadiositySolution solution;       ///< on the refined links
+  std::vector<double> irradiance;   ///< indirect, lx, per point
+  std::vector<GatherPoint> points;  ///< the points with the oracle areas they were gathered with
   LightRefinementStats refinement;
   std::uint64_t gatherRays = 0;
   double gatherSeconds = 0;
@@ -270,13 +281,13 @@ struct LightAdaptiveResult {
 /// make, without the walk. Holds one refined graph; belongs to one model.
 struct LightRefinementCache {
   const LinkGraph* base = nullptr;  ///< the graph that was refined (the model's)
-  std::vector<double> shares;       ///< the rounded shares it was refined by: per room, then the largest
+  std::vector<double> shares;  ///< the rounded shares it was refined by: per room, then the largest
   int passes = 0;
   std::optional<LinkGraph> links;   ///< nullopt: the refinement split nothing
   LightRefinementStats refinement;  ///< of the refinement that made `links`
   int hits = 0;                     ///< refinements saved
 
-  GatherCache gather;  ///< of the last final gather
+  GatherCache gather;       ///< of the last final gather
   DirectLightCache direct;  ///< the patches' direct light of the last lighting
 
   /// Sets the refined links, the gather's weights and the direct light's parts aside in an
@@ -302,9 +313,11 @@ struct LightRefinementCache {
 /// area scaled by their room's s ε / ε_light. What `analyze` reports. With `cache`, a
 /// refinement that serves these shares (LightRefinementCache) is taken from it, else a new one
 /// is stored in it.
-LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model, std::vector<double> patchDirect,
-                                           std::span<const GatherPoint> points, std::span<const double> pointDirect,
-                                           Progress& progress, LightRefinementCache* cache = nullptr);
+LightAdaptiveResult solveAndGatherForLight(const RadiosityModel& model,
+                                           std::vector<double> patchDirect,
+                                           std::span<const GatherPoint> points,
+                                           std::span<const double> pointDirect, Progress& progress,
+                                           LightRefinementCache* cache = nullptr);
 
 /// The gather as a linear map: for point i, E_i = Σ_k weight[k] · B(node[k]) over
 /// k in [start[i], start[i+1]). Independent of the light, so the adjoint solve can use it.
@@ -316,12 +329,12 @@ struct GatherWeights {
 
 /// The point-to-node links that gatherIrradiance() uses, as weights (without its pruning of
 /// dark nodes, which changes no result).
-GatherWeights gatherWeights(const RadiosityModel& model, std::span<const GatherPoint> points, Progress& progress,
-                            std::uint64_t* rays = nullptr);
+GatherWeights gatherWeights(const RadiosityModel& model, std::span<const GatherPoint> points,
+                            Progress& progress, std::uint64_t* rays = nullptr);
 
 /// Unoccluded form factor estimate between two node-like areas: centroids, normals, areas.
 /// G = A_a A_b cos_a cos_b / (π r² + max(A_a, A_b)), the disk-regularised kernel (m²).
-double transferEstimate(const Vec3& ca, const Vec3& na, double areaA, const Vec3& cb, const Vec3& nb,
-                        double areaB);
+double transferEstimate(const Vec3& ca, const Vec3& na, double areaA, const Vec3& cb,
+                        const Vec3& nb, double areaB);
 
 }  // namespace luxplan::transport

@@ -20,7 +20,7 @@ struct Segment {
 
 /// The first surface a ray meets.
 struct Hit {
-  double distance = 0;       ///< along the unit direction, m
+  double distance = 0;         ///< along the unit direction, m
   std::uint32_t triangle = 0;  ///< index into Scene::triangles()
 };
 

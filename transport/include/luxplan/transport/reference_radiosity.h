@@ -26,8 +26,8 @@ struct ReferenceSolution {
 
 /// What the dense reference would cost on `patches` patches: pairs, rays and matrix memory.
 struct ReferenceCost {
-  std::uint64_t pairs = 0;        ///< unordered patch pairs, n (n − 1) / 2
-  std::uint64_t maxRays = 0;      ///< pairs × point pairs per patch pair (before back-face culling)
+  std::uint64_t pairs = 0;    ///< unordered patch pairs, n (n − 1) / 2
+  std::uint64_t maxRays = 0;  ///< pairs × point pairs per patch pair (before back-face culling)
   std::uint64_t matrixBytes = 0;  ///< the dense n × n form-factor matrix of doubles
 };
 ReferenceCost referenceCost(std::size_t patches, int pairsPerPatchPair);
@@ -55,7 +55,8 @@ class ReferenceRadiosity {
   /// Computes all form factors, in parallel over rows (TBB). Throws luxplan::Error when the mesh
   /// has more than kMaxPatches patches, and Cancelled; `pairsPerPatchPair` must be a power of 4
   /// (≥ 4; checked). `mesh` and `caster` must outlive this object.
-  ReferenceRadiosity(const PatchMesh& mesh, const RayCaster& caster, int pairsPerPatchPair, Progress& progress);
+  ReferenceRadiosity(const PatchMesh& mesh, const RayCaster& caster, int pairsPerPatchPair,
+                     Progress& progress);
 
   std::size_t patchCount() const { return m_patches; }
   /// F_ij: the fraction of the light leaving patch i that reaches patch j, visibility included.
@@ -77,7 +78,8 @@ class ReferenceRadiosity {
   /// counts the rays cast. Throws Cancelled; one radiosity per patch and a power of 4 samples
   /// are checked.
   std::vector<double> gather(std::span<const double> radiosity, std::span<const GatherPoint> points,
-                             int samplesPerPatch, Progress& progress, std::uint64_t* rays = nullptr) const;
+                             int samplesPerPatch, Progress& progress,
+                             std::uint64_t* rays = nullptr) const;
 
   /// Visibility rays cast for the form factors.
   std::uint64_t rays() const { return m_rays; }

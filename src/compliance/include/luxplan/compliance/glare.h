@@ -28,7 +28,8 @@ struct GlareObserver {
 /// names (RoomCalculation::observers), their eyes at the room's eye height (its own, else
 /// `settings.eyeHeight`). Each looks along the room's main axes +u, +v, −u, −v and, with a
 /// `viewStepDeg` under 90, every step between them; a named one with a view looks only there.
-std::vector<GlareObserver> glareObservers(const Scene& scene, const CalcGrid& grid, const GlareSettings& settings);
+std::vector<GlareObserver> glareObservers(const Scene& scene, const CalcGrid& grid,
+                                          const GlareSettings& settings);
 
 /// The eyes of a room's observers, in the order of their `eyeIndex`.
 std::vector<Vec3> eyesOf(std::span<const GlareObserver> observers);
@@ -70,7 +71,8 @@ Verdict glareVerdict(const RoomGlare& glare);
 /// Judges the observers of one room: `sums[i]` and `backgrounds[i]` (L_b, cd/m²) belong to
 /// `observers[i]`. `unrated` non-empty marks the room Unknown with that reason.
 RoomGlare judgeGlare(std::optional<double> limit, std::span<const GlareObserver> observers,
-                     std::span<const double> sums, std::span<const double> backgrounds, const std::string& unrated);
+                     std::span<const double> sums, std::span<const double> backgrounds,
+                     const std::string& unrated);
 
 /// Direct cylindrical illuminance at `point` (lx): for each luminaire with visible[i] != 0,
 /// I sin ε / (π d²), with d its distance and ε the angle of its light from the vertical (the
@@ -82,11 +84,11 @@ double directCylindricalIlluminance(std::span<const Luminaire> luminaires, const
 /// maintained lx.
 struct CylindricalIlluminance {
   std::size_t points = 0;
-  double mean = 0;         ///< Ēz, lx
-  double minimum = 0;      ///< lowest Ez, lx
-  double uniformity = 0;   ///< U0,z = min / mean
-  double horizontal = 0;   ///< Ēh at the same points and height, lx
-  double modelling = 0;    ///< Ēz / Ēh (0.30–0.60 is advised)
+  double mean = 0;               ///< Ēz, lx
+  double minimum = 0;            ///< lowest Ez, lx
+  double uniformity = 0;         ///< U0,z = min / mean
+  double horizontal = 0;         ///< Ēh at the same points and height, lx
+  double modelling = 0;          ///< Ēz / Ēh (0.30–0.60 is advised)
   std::optional<double> target;  ///< required Ēz (the room's target_Ez), lx
   Verdict verdict = Verdict::NotRequired;
 };
@@ -95,7 +97,8 @@ struct CylindricalIlluminance {
 Verdict cylindricalVerdict(const CylindricalIlluminance& c);
 
 /// Statistics of Ez and Eh at a room's points (already maintained), judged against `target`.
-CylindricalIlluminance cylindricalStatistics(std::span<const double> cylindrical, std::span<const double> horizontal,
+CylindricalIlluminance cylindricalStatistics(std::span<const double> cylindrical,
+                                             std::span<const double> horizontal,
                                              std::optional<double> target);
 
 }  // namespace luxplan::compliance

@@ -25,19 +25,20 @@ double gridDimension(double sideA, double sideB);
 /// The calculation points of one room on its work plane.
 struct CalcGrid {
   int room = -1;
-  double workPlaneZ = 0;     ///< absolute height of the work plane, m
-  double borderZone = 0;     ///< border actually excluded, m (reduced in very small rooms)
-  double dimension = 0;      ///< d of the grid rule, m
-  double maxSpacing = 0;     ///< p from the rule (or the room's forced spacing), m
-  Vec2 origin{0, 0};         ///< corner of the calculation area in plan, m
-  Vec2 axisU{1, 0}, axisV{0, 1};  ///< grid axes in plan (unit vectors)
-  double lengthU = 0, lengthV = 0;  ///< calculation area sides, m
-  int countU = 0, countV = 0;       ///< points per side of the rectangle
+  double workPlaneZ = 0;              ///< absolute height of the work plane, m
+  double borderZone = 0;              ///< border actually excluded, m (reduced in very small rooms)
+  double dimension = 0;               ///< d of the grid rule, m
+  double maxSpacing = 0;              ///< p from the rule (or the room's forced spacing), m
+  Vec2 origin{0, 0};                  ///< corner of the calculation area in plan, m
+  Vec2 axisU{1, 0}, axisV{0, 1};      ///< grid axes in plan (unit vectors)
+  double lengthU = 0, lengthV = 0;    ///< calculation area sides, m
+  int countU = 0, countV = 0;         ///< points per side of the rectangle
   double spacingU = 0, spacingV = 0;  ///< actual spacing, m
   std::vector<Vec3> points;           ///< cell centres inside the area, m
-  std::vector<std::array<int, 2>> cells;  ///< (iu, iv) of each point
+  std::vector<std::array<int, 2>> cells;    ///< (iu, iv) of each point
   std::size_t excludedInsideFurniture = 0;  ///< points dropped because they lie inside furniture
-  std::size_t excludedUnlit = 0;  ///< points dropped because no candidate luminaire cell can light them
+  std::size_t excludedUnlit =
+      0;  ///< points dropped because no candidate luminaire cell can light them
 
   /// Drops the points whose `drop` flag is set (and their cells), counting them as inside
   /// furniture.

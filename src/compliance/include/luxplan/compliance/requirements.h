@@ -10,18 +10,20 @@ namespace luxplan::compliance {
 
 /// One row of the requirements table.
 struct Requirement {
-  std::string type;            ///< room type key ("office", "corridor", "residential.kitchen")
-  std::string task;            ///< the task or activity the row is for
+  std::string type;  ///< room type key ("office", "corridor", "residential.kitchen")
+  std::string task;  ///< the task or activity the row is for
   double maintainedIlluminance = 0;  ///< required Em on the task area, lx
   double uniformity = 0;             ///< required U0 = Emin / Em
-  std::optional<double> ugrLimit;    ///< UGR_L (checked against the rooms' CIE 117 rating, docs/glare.md)
+  std::optional<double>
+      ugrLimit;  ///< UGR_L (checked against the rooms' CIE 117 rating, docs/glare.md)
   std::optional<double> colourRendering;  ///< minimum Ra of the luminaires (checked)
-  bool withinStandard = true;  ///< false for guidance values outside EN 12464-1's scope
-  std::string reference;       ///< where the row comes from (standard, edition, table/ref. no.)
-  std::optional<double> wallIlluminance;     ///< required mean maintained illuminance on the walls, lx
-  std::optional<double> ceilingIlluminance;  ///< required mean maintained illuminance on the ceiling, lx
+  bool withinStandard = true;             ///< false for guidance values outside EN 12464-1's scope
+  std::string reference;  ///< where the row comes from (standard, edition, table/ref. no.)
+  std::optional<double> wallIlluminance;  ///< required mean maintained illuminance on the walls, lx
+  std::optional<double>
+      ceilingIlluminance;  ///< required mean maintained illuminance on the ceiling, lx
   std::optional<double> wallCeilingUniformity;  ///< U0 on walls and ceiling (informative here)
-  std::string wallCeilingReference;  ///< where the wall and ceiling values come from
+  std::string wallCeilingReference;             ///< where the wall and ceiling values come from
 };
 
 /// The compiled-in table.

@@ -27,9 +27,9 @@ struct GlareSettings {
 
 struct Settings {
   GridRule gridRule = GridRule::En12464_2021;
-  double borderZone = 0.5;         ///< band along the walls excluded from the grid, m
-  double workPlaneHeight = 0.80;   ///< above the floor, m
-  double maintenanceFactor = 0.80; ///< maintained / initial illuminance (0, 1]
+  double borderZone = 0.5;            ///< band along the walls excluded from the grid, m
+  double workPlaneHeight = 0.80;      ///< above the floor, m
+  double maintenanceFactor = 0.80;    ///< maintained / initial illuminance (0, 1]
   std::optional<double> gridSpacing;  ///< forced grid spacing for every room, m (unset: the rule)
   GlareSettings glare;                ///< UGR observers
 };

@@ -33,30 +33,32 @@ ColourRendering colourRenderingOf(const Scene& scene, int room, std::optional<do
 /// A room's result; all illuminances are maintained values (computed × maintenance factor), lx.
 struct RoomResult {
   int room = -1;
-  double areaM2 = 0;       ///< footprint area, m²
+  double areaM2 = 0;  ///< footprint area, m²
   std::size_t pointCount = 0;
-  double average = 0;      ///< Em (Eavg over the grid), lx
-  double minimum = 0;      ///< Emin, lx
-  double maximum = 0;      ///< Emax, lx
-  double uniformity = 0;   ///< U0 = Emin / Em (0 when Em is 0)
+  double average = 0;            ///< Em (Eavg over the grid), lx
+  double minimum = 0;            ///< Emin, lx
+  double maximum = 0;            ///< Emax, lx
+  double uniformity = 0;         ///< U0 = Emin / Em (0 when Em is 0)
   double targetIlluminance = 0;  ///< required Em, lx
   double targetUniformity = 0;   ///< required U0
   Requirement requirement;       ///< the table row used (targets may be overridden by the room)
   bool requirementFromFallback = false;  ///< the room's type was unknown
-  double targetWallIlluminance = 0;     ///< required mean on the walls, lx (0: none)
-  double targetCeilingIlluminance = 0;  ///< required mean on the ceiling, lx (0: none)
-  double targetWallCeilingUniformity = 0;  ///< the row's U0 on walls and ceiling (informative, not checked)
-  SurfaceResult walls;    ///< the room's walls (computed only when asked for)
-  SurfaceResult ceiling;  ///< the room's ceiling
+  double targetWallIlluminance = 0;      ///< required mean on the walls, lx (0: none)
+  double targetCeilingIlluminance = 0;   ///< required mean on the ceiling, lx (0: none)
+  double targetWallCeilingUniformity =
+      0;                        ///< the row's U0 on walls and ceiling (informative, not checked)
+  SurfaceResult walls;          ///< the room's walls (computed only when asked for)
+  SurfaceResult ceiling;        ///< the room's ceiling
   bool wallsChecked = false;    ///< the wall requirement is part of the verdict
   bool ceilingChecked = false;  ///< the ceiling requirement is part of the verdict
   bool passWorkPlane = false;   ///< Em ≥ target Em and U0 ≥ target U0 on the work plane
   bool passWalls = true;        ///< walls meet their requirement (true when not checked)
   bool passCeiling = true;      ///< ceiling meets its requirement (true when not checked)
-  ColourRendering colourRendering;  ///< Ra; its verdict Fail fails the room, Unknown does not
+  ColourRendering colourRendering;       ///< Ra; its verdict Fail fails the room, Unknown does not
   std::optional<double> targetUgrLimit;  ///< UGR_L (the row's, or the room's override)
   RoomGlare glare;  ///< UGR by the observer method (set by the analysis); Fail fails the room
-  CylindricalIlluminance cylindrical;  ///< Ēz and modelling at the observers' eyes (set by the analysis)
+  CylindricalIlluminance
+      cylindrical;    ///< Ēz and modelling at the observers' eyes (set by the analysis)
   bool pass = false;  ///< passWorkPlane, passWalls, passCeiling and Ra not failing
 };
 
@@ -64,15 +66,15 @@ struct RoomResult {
 RoomResult requirementFor(const Room& room);
 
 /// Statistics of a room's grid from computed (initial) illuminances at its points, in lx.
-RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid, std::span<const double> illuminance,
-                        const Settings& settings);
+RoomResult evaluateRoom(const Scene& scene, const CalcGrid& grid,
+                        std::span<const double> illuminance, const Settings& settings);
 
 /// Adds the wall and ceiling results to `result` and updates the verdict. A surface is checked
 /// (its mean illuminance against the requirement) when the EN 12464-1:2021 edition is selected
 /// (settings.gridRule), the room has a requirement for it (> 0 lx) and the surface was computed.
 /// Its uniformity is reported, not checked.
-void applySurfaceResults(RoomResult& result, const SurfaceResult& walls, const SurfaceResult& ceiling,
-                         const Settings& settings);
+void applySurfaceResults(RoomResult& result, const SurfaceResult& walls,
+                         const SurfaceResult& ceiling, const Settings& settings);
 
 /// Sets the room's glare and cylindrical illuminance (compliance/glare.h) and updates the verdict.
 void applyGlare(RoomResult& result, RoomGlare glare, CylindricalIlluminance cylindrical);

@@ -36,18 +36,18 @@ template <typename A, typename B>
 #define LUXPLAN_CHECK(cond) \
   ((cond) ? static_cast<void>(0) : ::luxplan::detail::checkFailed(#cond, __FILE__, __LINE__))
 
-#define LUXPLAN_CHECK_MSG(cond, message)                                                   \
-  ((cond) ? static_cast<void>(0)                                                           \
+#define LUXPLAN_CHECK_MSG(cond, message) \
+  ((cond) ? static_cast<void>(0)         \
           : ::luxplan::detail::checkFailed(#cond, __FILE__, __LINE__, (message)))
 
 // The operands are evaluated once each.
-#define LUXPLAN_CHECK_OP_(a, b, op)                                                                \
-  do {                                                                                             \
-    const auto& luxplanCheckA_ = (a);                                                              \
-    const auto& luxplanCheckB_ = (b);                                                              \
-    if (!(luxplanCheckA_ op luxplanCheckB_))                                                       \
-      ::luxplan::detail::comparisonFailed(#a " " #op " " #b, __FILE__, __LINE__, #a, luxplanCheckA_, \
-                                          #b, luxplanCheckB_);                                     \
+#define LUXPLAN_CHECK_OP_(a, b, op)                                                  \
+  do {                                                                               \
+    const auto& luxplanCheckA_ = (a);                                                \
+    const auto& luxplanCheckB_ = (b);                                                \
+    if (!(luxplanCheckA_ op luxplanCheckB_))                                         \
+      ::luxplan::detail::comparisonFailed(#a " " #op " " #b, __FILE__, __LINE__, #a, \
+                                          luxplanCheckA_, #b, luxplanCheckB_);       \
   } while (false)
 
 #define LUXPLAN_CHECK_EQ(a, b) LUXPLAN_CHECK_OP_(a, b, ==)
@@ -60,7 +60,7 @@ template <typename A, typename B>
 #ifdef NDEBUG
 // Compiled out; the operands are still parsed (and must compile) but never evaluated.
 #define LUXPLAN_DCHECK(cond) static_cast<void>(sizeof(static_cast<bool>(cond)))
-#define LUXPLAN_DCHECK_OP_(a, b, op) static_cast<void>(sizeof((a) op (b)))
+#define LUXPLAN_DCHECK_OP_(a, b, op) static_cast<void>(sizeof((a)op(b)))
 #else
 #define LUXPLAN_DCHECK(cond) LUXPLAN_CHECK(cond)
 #define LUXPLAN_DCHECK_OP_(a, b, op) LUXPLAN_CHECK_OP_(a, b, op)

@@ -14,7 +14,8 @@ namespace luxplan {
 struct Diagnostics {
   std::vector<std::string> warnings;
   void warn(std::string message) {
-    if (std::find(warnings.begin(), warnings.end(), message) == warnings.end()) warnings.push_back(std::move(message));
+    if (std::find(warnings.begin(), warnings.end(), message) == warnings.end())
+      warnings.push_back(std::move(message));
   }
 };
 

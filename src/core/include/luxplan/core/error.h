@@ -2,8 +2,8 @@
 // What luxplan reports to its user. Three channels, each with its exit code in the CLI:
 //   luxplan::Error    bad input: the file and the place in it (exit 2); SettingError
 //                     (setting.h) for a setting's value, which the CLI names by its flag
-//   luxplan::IoError  the machine failed a read or a write: the file and the system's reason (exit 4)
-//   LUXPLAN_CHECK...  a bug in luxplan: check.h (exit 1)
+//   luxplan::IoError  the machine failed a read or a write: the file and the system's reason (exit
+//   4) LUXPLAN_CHECK...  a bug in luxplan: check.h (exit 1)
 // Numerical outcomes (did not converge, infeasible) are statuses in results, not exceptions.
 #pragma once
 

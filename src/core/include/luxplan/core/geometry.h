@@ -32,6 +32,6 @@ bool isSimple(const Polygon2& polygon);
 /// counter-clockwise. The outer boundary may have either orientation. Rings that cross
 /// themselves or each other give no triangles.
 std::vector<std::array<std::uint32_t, 3>> triangulate(const Polygon2& outer,
-                                                     const std::vector<Polygon2>& holes = {});
+                                                      const std::vector<Polygon2>& holes = {});
 
 }  // namespace luxplan

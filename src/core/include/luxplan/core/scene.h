@@ -49,18 +49,19 @@ struct NamedObserver {
 
 /// Per-room overrides of the calculation; unset values fall back to the project settings.
 struct RoomCalculation {
-  std::optional<double> workPlaneHeight;    ///< above the room floor, m
-  std::optional<double> borderZone;         ///< excluded band along the walls, m
-  std::optional<double> gridSpacing;        ///< forced grid spacing, m
-  std::optional<double> targetIlluminance;  ///< required maintained illuminance Em, lx
-  std::optional<double> targetUniformity;   ///< required U0 = Emin / Eavg
-  std::optional<double> targetWallIlluminance;     ///< required mean on the walls, lx (0: not checked)
-  std::optional<double> targetCeilingIlluminance;  ///< required mean on the ceiling, lx (0: not checked)
-  std::optional<double> targetColourRendering;     ///< required minimum Ra (0: not checked)
-  std::optional<double> targetUgrLimit;            ///< UGR_L (0: not checked)
-  std::optional<double> targetCylindrical;         ///< required mean cylindrical illuminance Ēz, lx
-  std::optional<double> eyeHeight;                 ///< glare observers' eyes above the floor, m (1.6 standing)
-  std::vector<NamedObserver> observers;            ///< glare observers the project names, besides the lattice
+  std::optional<double> workPlaneHeight;        ///< above the room floor, m
+  std::optional<double> borderZone;             ///< excluded band along the walls, m
+  std::optional<double> gridSpacing;            ///< forced grid spacing, m
+  std::optional<double> targetIlluminance;      ///< required maintained illuminance Em, lx
+  std::optional<double> targetUniformity;       ///< required U0 = Emin / Eavg
+  std::optional<double> targetWallIlluminance;  ///< required mean on the walls, lx (0: not checked)
+  std::optional<double>
+      targetCeilingIlluminance;  ///< required mean on the ceiling, lx (0: not checked)
+  std::optional<double> targetColourRendering;  ///< required minimum Ra (0: not checked)
+  std::optional<double> targetUgrLimit;         ///< UGR_L (0: not checked)
+  std::optional<double> targetCylindrical;      ///< required mean cylindrical illuminance Ēz, lx
+  std::optional<double> eyeHeight;  ///< glare observers' eyes above the floor, m (1.6 standing)
+  std::vector<NamedObserver> observers;  ///< glare observers the project names, besides the lattice
 };
 
 /// A room: the space the standard's requirements apply to.
@@ -92,12 +93,12 @@ struct Storey {
 /// A point luminaire: position, orientation and photometry at its nominal flux, times a scale.
 struct Luminaire {
   std::string id;
-  Vec3 position = Vec3::Zero();     ///< photometric centre, m
-  Vec3 aim = Vec3(0, 0, -1);        ///< direction of γ = 0 (nadir), unit vector
-  double spinDeg = 0;               ///< rotation of the C0 plane about the aim, degrees
+  Vec3 position = Vec3::Zero();  ///< photometric centre, m
+  Vec3 aim = Vec3(0, 0, -1);     ///< direction of γ = 0 (nadir), unit vector
+  double spinDeg = 0;            ///< rotation of the C0 plane about the aim, degrees
   std::shared_ptr<const photometry::Photometry> photometry;  ///< at the flux to emit, cd
-  std::string photometrySource;     ///< "isotropic", "lambertian" or the file path
-  double powerW = 0;                ///< electrical input power, W (0: unknown)
+  std::string photometrySource;  ///< "isotropic", "lambertian" or the file path
+  double powerW = 0;             ///< electrical input power, W (0: unknown)
   /// Ra given for this luminaire (the luminaire file's "ra"), overriding the photometry's.
   /// Its intensity towards a direction and its Ra are in luxplan/photometry/luminaire.h.
   std::optional<double> colourRenderingOverride;

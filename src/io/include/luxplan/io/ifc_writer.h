@@ -21,11 +21,11 @@ struct IfcExportSettings {
 };
 
 struct IfcExportResult {
-  std::string schema;          ///< "IFC4", "IFC2X3"
-  std::size_t fixtures = 0;    ///< light fixtures written
-  std::size_t types = 0;       ///< light fixture types written (one per photometry file)
-  std::size_t replaced = 0;    ///< fixtures of an earlier luxplan export taken out
-  std::size_t entities = 0;    ///< entity instances written
+  std::string schema;        ///< "IFC4", "IFC2X3"
+  std::size_t fixtures = 0;  ///< light fixtures written
+  std::size_t types = 0;     ///< light fixture types written (one per photometry file)
+  std::size_t replaced = 0;  ///< fixtures of an earlier luxplan export taken out
+  std::size_t entities = 0;  ///< entity instances written
   std::vector<std::filesystem::path> photometry;  ///< photometry files copied next to the output
 };
 
@@ -36,15 +36,17 @@ struct IfcExportResult {
 /// files are staged next to `out`. Fixtures that an earlier export wrote are replaced. Throws
 /// luxplan::Error (nothing staged) for a schema luxplan does not write, a luminaire below every
 /// storey, a luminaire whose photometry is not a file.
-IfcExportResult exportIfc(const std::filesystem::path& model, const Scene& scene, std::span<const Luminaire> luminaires,
-                          const IfcExportSettings& settings, const std::filesystem::path& out, AtomicOutputs& outputs);
+IfcExportResult exportIfc(const std::filesystem::path& model, const Scene& scene,
+                          std::span<const Luminaire> luminaires, const IfcExportSettings& settings,
+                          const std::filesystem::path& out, AtomicOutputs& outputs);
 
 /// `scene` (a floor plan, an OBJ, a project) as an IFC4 file's text: storeys, rooms as IfcSpace
 /// (the footprint extruded to the room's height, ObjectType the room's type), and every source
 /// element as IfcWall, IfcSlab, IfcCovering (ceilings), IfcDoor, IfcWindow, IfcFurniture or
 /// IfcBuildingElementProxy by its surfaces' role, with its triangles (IfcTriangulatedFaceSet)
 /// and its material. `date` goes into the header (ISO 8601).
-std::string sceneIfc(const Scene& scene, const std::string& name, const std::string& fileName, const std::string& date);
+std::string sceneIfc(const Scene& scene, const std::string& name, const std::string& fileName,
+                     const std::string& date);
 
 /// An IFC GlobalId (22 characters of IFC's base-64 alphabet, 128 bits) derived from `seed`.
 std::string ifcGlobalId(const std::string& seed);

@@ -57,7 +57,8 @@ class JsonObject {
   JsonObject object(const std::string& key) const;
   /// Calls `visit` for every element of the array at `key` (absent: nothing); elements must be
   /// objects.
-  void forEachObject(const std::string& key, const std::function<void(const JsonObject&)>& visit) const;
+  void forEachObject(const std::string& key,
+                     const std::function<void(const JsonObject&)>& visit) const;
   /// The raw node at `key` (must exist).
   const nlohmann::json& raw(const std::string& key) const;
 

@@ -29,6 +29,7 @@ struct ObjOptions {
 /// group or material name says (door, glass/window, furniture ...). The scene has no rooms.
 /// Errors (bad indices, unreadable numbers) throw luxplan::Error with file:line; degenerate faces,
 /// a missing MTL or unknown material are warnings.
-Scene readObj(const std::filesystem::path& file, const ObjOptions& options, Diagnostics& diagnostics);
+Scene readObj(const std::filesystem::path& file, const ObjOptions& options,
+              Diagnostics& diagnostics);
 
 }  // namespace luxplan::io

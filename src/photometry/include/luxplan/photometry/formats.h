@@ -14,7 +14,7 @@ namespace luxplan::photometry {
 
 /// One format: a name for people, its file extensions and its reader.
 struct Format {
-  const char* name;                   ///< "IES LM-63", "EULUMDAT"
+  const char* name;                         ///< "IES LM-63", "EULUMDAT"
   std::span<const char* const> extensions;  ///< lower case, with the dot: ".ies"
   Photometry (*read)(const std::filesystem::path& file);
 };

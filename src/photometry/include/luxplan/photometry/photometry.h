@@ -4,8 +4,8 @@
 
 #include <filesystem>
 #include <optional>
-#include <string_view>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "luxplan/core/geometry.h"
@@ -15,11 +15,11 @@ namespace luxplan::photometry {
 /// Which part of the C-plane circle the source file measured; the table is always expanded to
 /// the full 0..360 circle, this records what the file said.
 enum class Symmetry {
-  None,           ///< full 0..360 measured
-  Axial,          ///< one C-plane (rotationally symmetric)
-  C0C180,         ///< symmetric about the C0-C180 plane (0..180 measured)
-  C90C270,        ///< symmetric about the C90-C270 plane (90..270 measured)
-  Quadrant,       ///< symmetric about both planes (0..90 measured)
+  None,      ///< full 0..360 measured
+  Axial,     ///< one C-plane (rotationally symmetric)
+  C0C180,    ///< symmetric about the C0-C180 plane (0..180 measured)
+  C90C270,   ///< symmetric about the C90-C270 plane (90..270 measured)
+  Quadrant,  ///< symmetric about both planes (0..90 measured)
 };
 const char* toString(Symmetry symmetry);
 
@@ -30,14 +30,14 @@ const char* toString(Symmetry symmetry);
 /// across a linear luminaire, which CIE 190's crosswise and endwise views assume).
 struct LuminousArea {
   enum class Shape {
-    None,                 ///< the file gives no opening (an IES "point": 0 0 0)
-    Box,                  ///< flat rectangle sizeX × sizeY with side faces of the four heights
-    Disc,                 ///< round, diameter sizeX, with a cylindrical side of height heightC0
-    Ellipse,              ///< elliptical sizeX × sizeY with an elliptical side of height heightC0
-    Sphere,               ///< diameter sizeX
-    Ellipsoid,            ///< axes sizeX, sizeY and heightC0
-    CylinderAlongX,       ///< horizontal cylinder: length sizeX, diameter sizeY
-    CylinderAlongY,       ///< horizontal cylinder: length sizeY, diameter sizeX
+    None,            ///< the file gives no opening (an IES "point": 0 0 0)
+    Box,             ///< flat rectangle sizeX × sizeY with side faces of the four heights
+    Disc,            ///< round, diameter sizeX, with a cylindrical side of height heightC0
+    Ellipse,         ///< elliptical sizeX × sizeY with an elliptical side of height heightC0
+    Sphere,          ///< diameter sizeX
+    Ellipsoid,       ///< axes sizeX, sizeY and heightC0
+    CylinderAlongX,  ///< horizontal cylinder: length sizeX, diameter sizeY
+    CylinderAlongY,  ///< horizontal cylinder: length sizeY, diameter sizeX
   };
   Shape shape = Shape::None;
   double sizeX = 0, sizeY = 0;  ///< extents along C0–C180 and C90–C270, m
@@ -63,13 +63,14 @@ const char* toString(LuminousArea::Shape shape);
 
 /// Descriptive data a luminaire file carries besides its intensity table.
 struct Metadata {
-  std::string name;          ///< luminaire name or catalogue number
-  std::string manufacturer;  ///< maker, empty when the file gives none
-  std::string sourceFormat;  ///< "IES LM-63-2002", "EULUMDAT", "built-in", ...
+  std::string name;           ///< luminaire name or catalogue number
+  std::string manufacturer;   ///< maker, empty when the file gives none
+  std::string sourceFormat;   ///< "IES LM-63-2002", "EULUMDAT", "built-in", ...
   double declaredFluxLm = 0;  ///< total lamp flux the file declares in lm; 0 when it declares none
                               ///< (absolute photometry)
-  double lightOutputRatio = 0;  ///< luminaire flux / lamp flux declared by the file (0..1); 0 if unknown
-  double inputPowerW = 0;       ///< input power in W; 0 when the file gives none
+  double lightOutputRatio =
+      0;                   ///< luminaire flux / lamp flux declared by the file (0..1); 0 if unknown
+  double inputPowerW = 0;  ///< input power in W; 0 when the file gives none
   double widthM = 0, lengthM = 0, heightM = 0;  ///< luminous opening in m, as the file gives it
   LuminousArea luminousArea;                    ///< the same as a shape in the luminaire's frame
   /// Colour rendering index Ra the file gives (EULUMDAT: the lowest of its lamp sets; IES: a CRI
@@ -188,17 +189,17 @@ bool isBuiltIn(const std::string& name);
 /// "cross plane" is the great circle through the peak direction perpendicular to the peak plane
 /// (C90-C270 when the peak is at the nadir or zenith). A peak at a pole is reported at C0.
 struct Summary {
-  double integratedFluxLm = 0;   ///< flux from integrating the distribution, lm
-  double declaredFluxLm = 0;     ///< lamp flux declared in the file, lm (0: none)
-  double lightOutputRatio = 0;   ///< declared LOR (0..1), or integrated / declared when not given
-  double inputPowerW = 0;        ///< W (0: unknown)
-  double efficacyLmPerW = 0;     ///< integrated flux / input power, lm/W (0 when power unknown)
-  double peakIntensityCd = 0;    ///< largest tabulated intensity, cd
-  double peakCDeg = 0;           ///< C-plane of the peak, degrees in [0, 360) (0 at a pole)
-  double peakGammaDeg = 0;       ///< γ of the peak from the nadir, degrees in [0, 180]
-  double beamAngleDeg = 0;       ///< full angle to 50 % of the peak in the peak plane, 0..180°
-  double fieldAngleDeg = 0;      ///< full angle to 10 % of the peak in the peak plane, 0..180°
-  double beamAngleCrossDeg = 0;  ///< full angle to 50 % of the peak in the cross plane, 0..180°
+  double integratedFluxLm = 0;    ///< flux from integrating the distribution, lm
+  double declaredFluxLm = 0;      ///< lamp flux declared in the file, lm (0: none)
+  double lightOutputRatio = 0;    ///< declared LOR (0..1), or integrated / declared when not given
+  double inputPowerW = 0;         ///< W (0: unknown)
+  double efficacyLmPerW = 0;      ///< integrated flux / input power, lm/W (0 when power unknown)
+  double peakIntensityCd = 0;     ///< largest tabulated intensity, cd
+  double peakCDeg = 0;            ///< C-plane of the peak, degrees in [0, 360) (0 at a pole)
+  double peakGammaDeg = 0;        ///< γ of the peak from the nadir, degrees in [0, 180]
+  double beamAngleDeg = 0;        ///< full angle to 50 % of the peak in the peak plane, 0..180°
+  double fieldAngleDeg = 0;       ///< full angle to 10 % of the peak in the peak plane, 0..180°
+  double beamAngleCrossDeg = 0;   ///< full angle to 50 % of the peak in the cross plane, 0..180°
   double fieldAngleCrossDeg = 0;  ///< full angle to 10 % of the peak in the cross plane, 0..180°
   Symmetry symmetry = Symmetry::Axial;  ///< the symmetry the file declares
 };

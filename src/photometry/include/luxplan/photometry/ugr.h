@@ -22,7 +22,8 @@ std::optional<double> guthPositionIndex(double heightOverAhead, double sideOverA
 /// One luminaire's term L²ω/p² of the UGR sum (cd²·sr/m⁴), from its intensity I towards the eye
 /// (cd), its luminous area projected towards the eye A (m²), its distance r (m) and its position
 /// index p: L = I/A, ω = A/r², so the term is I²/(A r² p²).
-inline double ugrTerm(double intensityCd, double projectedAreaM2, double distanceM, double positionIndex) {
+inline double ugrTerm(double intensityCd, double projectedAreaM2, double distanceM,
+                      double positionIndex) {
   return intensityCd * intensityCd /
          (projectedAreaM2 * distanceM * distanceM * positionIndex * positionIndex);
 }
@@ -73,6 +74,7 @@ struct UgrTable {
 /// worked examples use 1). Throws luxplan::Error naming `source` when the file gives no
 /// luminous area, or when no luminaire of a standard room sends light towards the eye (an
 /// up-light: a UGR table does not apply).
-UgrTable ugrTable(const Photometry& photometry, const std::string& source, double spacingToHeight = 0.25);
+UgrTable ugrTable(const Photometry& photometry, const std::string& source,
+                  double spacingToHeight = 0.25);
 
 }  // namespace luxplan::photometry

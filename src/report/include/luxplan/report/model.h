@@ -103,28 +103,29 @@ struct RoomResult {
   bool passUniformity = false;   ///< U0 ≥ required U0
   SurfaceResult walls;
   SurfaceResult ceiling;
-  double surfaceSpacing = 0;  ///< sampling length on walls and ceiling, m
+  double surfaceSpacing = 0;                      ///< sampling length on walls and ceiling, m
   std::optional<double> colourRenderingRequired;  ///< minimum Ra (row or room override)
-  std::optional<double> colourRenderingLowest;    ///< lowest Ra of the room's luminaires that give one
-  int colourRenderingUnknown = 0;                 ///< the room's luminaires that give no Ra
-  std::string colourRenderingVerdict;             ///< "pass", "fail", "unknown", "not required"
-  std::optional<double> ugrLimit;     ///< UGR_L (row or room override)
-  std::optional<double> ugrMaximum;   ///< the largest UGR over the room's observers (CIE 117)
-  Vec3 ugrObserver = Vec3::Zero();    ///< the eye of the worst observer, m
-  Vec3 ugrDirection = Vec3::Zero();   ///< its (horizontal) direction of view
-  std::string ugrObserverName;        ///< the project's name of its position; empty on the lattice
-  std::size_t ugrObservers = 0;       ///< observer positions × directions rated
-  std::vector<Vec2> ugrEyes;          ///< the observers' positions in plan, m (each looks several ways)
-  std::string ugrVerdict;             ///< "pass", "fail", "unknown", "not required"
-  std::string ugrNote;                ///< why it is unknown
-  std::size_t cylindricalPoints = 0;  ///< the observers' eyes Ez is computed at
-  double cylindricalMean = 0;         ///< Ēz, maintained lx
-  double cylindricalUniformity = 0;   ///< U0,z
-  double eyeHorizontal = 0;           ///< Ēh at the same eyes, lx
-  double modelling = 0;               ///< Ēz / Ēh
+  std::optional<double>
+      colourRenderingLowest;           ///< lowest Ra of the room's luminaires that give one
+  int colourRenderingUnknown = 0;      ///< the room's luminaires that give no Ra
+  std::string colourRenderingVerdict;  ///< "pass", "fail", "unknown", "not required"
+  std::optional<double> ugrLimit;      ///< UGR_L (row or room override)
+  std::optional<double> ugrMaximum;    ///< the largest UGR over the room's observers (CIE 117)
+  Vec3 ugrObserver = Vec3::Zero();     ///< the eye of the worst observer, m
+  Vec3 ugrDirection = Vec3::Zero();    ///< its (horizontal) direction of view
+  std::string ugrObserverName;         ///< the project's name of its position; empty on the lattice
+  std::size_t ugrObservers = 0;        ///< observer positions × directions rated
+  std::vector<Vec2> ugrEyes;  ///< the observers' positions in plan, m (each looks several ways)
+  std::string ugrVerdict;     ///< "pass", "fail", "unknown", "not required"
+  std::string ugrNote;        ///< why it is unknown
+  std::size_t cylindricalPoints = 0;        ///< the observers' eyes Ez is computed at
+  double cylindricalMean = 0;               ///< Ēz, maintained lx
+  double cylindricalUniformity = 0;         ///< U0,z
+  double eyeHorizontal = 0;                 ///< Ēh at the same eyes, lx
+  double modelling = 0;                     ///< Ēz / Ēh
   std::optional<double> cylindricalTarget;  ///< required Ēz (target_Ez), lx
   std::string cylindricalVerdict;           ///< "pass", "fail", "unknown", "not required"
-  bool pass = false;          ///< every checked requirement met (an unknown Ra is not a fail)
+  bool pass = false;  ///< every checked requirement met (an unknown Ra is not a fail)
   Grid grid;
   Polygon2 outline;                            ///< footprint, m
   std::vector<std::array<Vec2, 3>> furniture;  ///< upward furniture faces in plan, m
@@ -177,10 +178,10 @@ struct CalculationSettings {
   double workPlaneHeight = 0;         ///< project default, m
   std::optional<double> gridSpacing;  ///< forced spacing, m
   double maintenanceFactor = 0;
-  double glareEyeHeight = 0;          ///< glare observers' eyes above the floor, project default, m
-  double glareSpacing = 0;            ///< between glare observers, m
-  double glareViewStepDeg = 0;        ///< between an eye's view directions, degrees
-  std::string transport;  ///< "direct only" / "direct + indirect (hierarchical radiosity)"
+  double glareEyeHeight = 0;    ///< glare observers' eyes above the floor, project default, m
+  double glareSpacing = 0;      ///< between glare observers, m
+  double glareViewStepDeg = 0;  ///< between an eye's view directions, degrees
+  std::string transport;        ///< "direct only" / "direct + indirect (hierarchical radiosity)"
   bool interreflections = false;
   double patchSize = 0;  ///< m
   double epsilon = 0;    ///< m²

@@ -33,14 +33,14 @@ struct RoomSurfaces {
 };
 
 struct AnalysisResult {
-  std::vector<compliance::CalcGrid> grids;          ///< one per room
-  std::vector<std::vector<double>> gridIlluminance; ///< maintained lx at each grid point
+  std::vector<compliance::CalcGrid> grids;           ///< one per room
+  std::vector<std::vector<double>> gridIlluminance;  ///< maintained lx at each grid point
   std::vector<compliance::RoomResult> rooms;
-  std::vector<RoomSurfaces> surfaces;               ///< one per room (empty when not computed)
+  std::vector<RoomSurfaces> surfaces;  ///< one per room (empty when not computed)
   std::vector<ProbeResult> probes;
   std::string transport = "direct only";  ///< what light transport was computed
   transport::DirectStats direct;
-  transport::RadiosityStats radiosity;     ///< zero when interreflections were not computed
+  transport::RadiosityStats radiosity;  ///< zero when interreflections were not computed
   transport::LightRefinementStats lightRefinement;  ///< links refined for this layout
   int solveIterations = 0;
   double solveResidual = 0;
@@ -74,8 +74,10 @@ struct AnalysisOptions {
 
 /// The EN 12464-1 calculation grid of every room in `rooms` (sorted scene indices; empty: every
 /// room), in room order, points inside furniture left out.
-std::vector<compliance::CalcGrid> roomGrids(const io::Project& project, const transport::RayCaster& caster,
-                                            Diagnostics& diagnostics, const std::vector<std::int32_t>& rooms = {});
+std::vector<compliance::CalcGrid> roomGrids(const io::Project& project,
+                                            const transport::RayCaster& caster,
+                                            Diagnostics& diagnostics,
+                                            const std::vector<std::int32_t>& rooms = {});
 /// Sampling length on walls and ceilings for a room's grid, m: its work-plane spacing p, within
 /// [0.25, 1] m.
 double surfaceSpacing(const compliance::CalcGrid& grid);
@@ -84,8 +86,10 @@ double surfaceSpacing(const compliance::CalcGrid& grid);
 std::vector<transport::GatherPoint> gridSamples(const std::vector<compliance::CalcGrid>& grids);
 
 /// Runs the analysis of `project` with its luminaires at its grids and at `probes`.
-AnalysisResult analyze(const io::Project& project, const std::vector<transport::SamplePoint>& probes,
-                       const AnalysisOptions& options, Progress& progress, Diagnostics& diagnostics);
+AnalysisResult analyze(const io::Project& project,
+                       const std::vector<transport::SamplePoint>& probes,
+                       const AnalysisOptions& options, Progress& progress,
+                       Diagnostics& diagnostics);
 
 /// Reads probes from a CSV file with the header x,y,z,nx,ny,nz (m; the normal is normalised).
 std::vector<transport::SamplePoint> readProbes(const std::filesystem::path& file);

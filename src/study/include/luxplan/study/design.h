@@ -65,14 +65,14 @@ struct DesignOutcome {
   /// With a part of the building (OperatorRequest::rooms): the project's luminaires outside its
   /// rooms, kept; their light counted towards the goal. Empty otherwise.
   std::vector<Luminaire> kept;
-  io::Project check;              ///< the project with `kept` and `layout` as its luminaires
+  io::Project check;  ///< the project with `kept` and `layout` as its luminaires
   /// With a part: the rooms outside it that exchange light with it, analysed with `check`'s
   /// luminaires (the part's new lights change their light too). Empty otherwise.
   AnalysisResult outside;
-  AnalysisResult analysis;        ///< forward analysis of `check`
-  double error = 0;               ///< normalised difference of the forward analysis from the goal
-  double installedW = 0;          ///< installed power of the layout (not of `kept`), W
-  std::size_t roomsPassing = 0;   ///< by the forward analysis
+  AnalysisResult analysis;       ///< forward analysis of `check`
+  double error = 0;              ///< normalised difference of the forward analysis from the goal
+  double installedW = 0;         ///< installed power of the layout (not of `kept`), W
+  std::size_t roomsPassing = 0;  ///< by the forward analysis
   double goalSeconds = 0, designSeconds = 0, checkSeconds = 0, totalSeconds = 0;
 };
 

@@ -48,7 +48,8 @@ struct OperatorStudy {
 /// Builds the study of `project` (whose scene must outlive it). Throws luxplan::Error for bad
 /// requests (mount, photometry, no candidates); warnings go to `diagnostics`.
 OperatorStudy buildOperatorStudy(const io::Project& project, const std::string& sceneArgument,
-                                 const OperatorRequest& request, Progress& progress, Diagnostics& diagnostics);
+                                 const OperatorRequest& request, Progress& progress,
+                                 Diagnostics& diagnostics);
 
 /// The cache directory: the request's, else $XDG_CACHE_HOME/luxplan, else ~/.cache/luxplan.
 std::filesystem::path cacheDirectory(const std::string& requested);

@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "luxplan/study/analysis.h"
 #include "luxplan/core/diagnostics.h"
 #include "luxplan/io/project.h"
 #include "luxplan/report/model.h"
+#include "luxplan/study/analysis.h"
 
 namespace luxplan::study {
 
