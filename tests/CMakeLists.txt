@@ -44,6 +44,7 @@ luxplan_add_test_binary(core_tests
     core/memory_test.cpp
     core/aside_file_test.cpp
     core/error_test.cpp
+    core/obj_writer_test.cpp
   LIBS luxplan::io
   LABELS core reader)
 # The IFC tests reach the reader's private layers (src/io/ifc/*.h).

@@ -8,6 +8,7 @@ add_executable(luxplan
   report_outputs.cpp
   room_table.cpp
   info_command.cpp
+  convert_command.cpp
   terminal.cpp
   model_options.cpp
   export_ifc_command.cpp

@@ -1,24 +1,18 @@
 // SPDX-License-Identifier: MIT
-// `luxplan info`: what a model file holds (schema, units, storeys, rooms, elements), and
-// `luxplan convert`: a model to OBJ + MTL with rooms as groups.
+// `luxplan info`: what a model file holds (schema, units, storeys, rooms, elements).
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <cmath>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include "commands.h"
 #include "luxplan/core/error.h"
 #include "luxplan/io/atomic_file.h"
-#include "luxplan/io/ifc_reader.h"
-#include "luxplan/io/ifc_writer.h"
 #include "luxplan/io/project.h"
-#include "luxplan/study/report_builder.h"
 #include "model_options.h"
 
 namespace luxplan::cli {
@@ -42,30 +36,6 @@ const char* formatName(io::InputKind kind) {
       return "ifc";
   }
   return "?";
-}
-
-// The model and, for IFC, what the reader reports; an IFC is read directly, so its own rooms
-// are shown (no default room is made).
-struct LoadedModel {
-  Scene scene;
-  io::IfcReport ifc;
-  bool isIfc = false;
-  Diagnostics diagnostics;
-};
-
-std::unique_ptr<LoadedModel> loadModel(const std::string& file, const ModelOptions& modelOptions) {
-  auto model = std::make_unique<LoadedModel>();
-  const io::LoadOptions options = loadOptionsOf(modelOptions);
-  if (io::inputKind(file) == io::InputKind::Ifc) {
-    io::IfcOptions ifc;
-    ifc.openDoors = options.openDoors;
-    model->scene = io::readIfc(file, ifc, model->diagnostics, &model->ifc);
-    io::checkModelSize(model->scene, file);
-    model->isIfc = true;
-  } else {
-    model->scene = io::loadProject(file, options, model->diagnostics).scene;
-  }
-  return model;
 }
 
 int runInfo(const InfoOptions& options) {
@@ -164,94 +134,6 @@ int runInfo(const InfoOptions& options) {
   return kExitOk;
 }
 
-struct ConvertOptions {
-  std::string input;
-  std::string output;
-  ModelOptions model;
-};
-
-// OBJ names may not contain white space.
-std::string objName(const std::string& text) {
-  std::string out;
-  for (char c : text) out += std::isspace(static_cast<unsigned char>(c)) ? '_' : c;
-  return out.empty() ? "_" : out;
-}
-
-int runConvert(const ConvertOptions& options) {
-  const std::filesystem::path output(options.output);
-  const bool ifc = output.extension() == ".ifc";
-  if (output.extension() != ".obj" && !ifc)
-    throw Error(options.output,
-                "the output must be an .obj file (its materials go beside it as .mtl) or an .ifc "
-                "file (IFC4)");
-  const auto model = loadModel(options.input, options.model);
-  const Scene& scene = model->scene;
-  for (const std::string& w : model->diagnostics.warnings) spdlog::warn("{}", w);
-  if (ifc) {
-    if (model->isIfc)
-      throw Error(options.input, "the model is an IFC already: export-ifc writes a layout into it");
-    io::writeFileAtomically(
-        output, io::sceneIfc(scene, std::filesystem::path(options.input).stem().string(),
-                             output.filename().string(), study::reportDate()));
-    std::cout << fmt::format("{}: IFC4, {} rooms, {} storeys, {} elements, {} triangles\n",
-                             options.output, scene.rooms.size(),
-                             std::max<std::size_t>(scene.storeys.size(), 1),
-                             scene.elements().size(), scene.triangleCount());
-    return kExitOk;
-  }
-
-  std::filesystem::path mtlPath = output;
-  mtlPath.replace_extension(".mtl");
-  std::ostringstream mtl;
-  mtl << "# luxplan convert " << options.input << ": diffuse reflectance as grey Kd\n";
-  for (const Material& m : scene.materials())
-    mtl << fmt::format("newmtl {}\nKd {:.4f} {:.4f} {:.4f}\n", objName(m.name), m.reflectance,
-                       m.reflectance, m.reflectance);
-
-  std::ostringstream obj;
-  obj << "# luxplan convert " << options.input << "\n# metres, z up (read back with --up z)\n";
-  obj << "mtllib " << mtlPath.filename().string() << "\n";
-  for (const Vec3& v : scene.vertices())
-    obj << fmt::format("v {:.6f} {:.6f} {:.6f}\n", v.x(), v.y(), v.z());
-  // Faces grouped by room (faces outside every room last), then by material.
-  std::vector<std::size_t> order(scene.triangleCount());
-  for (std::size_t t = 0; t < order.size(); ++t) order[t] = t;
-  auto roomKey = [&](std::size_t t) {
-    const auto r = scene.faceRooms()[t];
-    return r < 0 ? static_cast<long>(scene.rooms.size()) : static_cast<long>(r);
-  };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (roomKey(a) != roomKey(b)) return roomKey(a) < roomKey(b);
-    return scene.faceMaterials()[a] < scene.faceMaterials()[b];
-  });
-  long group = -1;
-  std::uint32_t current = UINT32_MAX;
-  for (std::size_t t : order) {
-    if (roomKey(t) != group) {
-      group = roomKey(t);
-      obj << "g "
-          << (group < static_cast<long>(scene.rooms.size())
-                  ? objName(scene.rooms[static_cast<std::size_t>(group)].name)
-                  : std::string("outside_rooms"))
-          << "\n";
-      current = UINT32_MAX;
-    }
-    if (scene.faceMaterials()[t] != current) {
-      current = scene.faceMaterials()[t];
-      obj << "usemtl " << objName(scene.materials()[current].name) << "\n";
-    }
-    const auto& tri = scene.triangles()[t];
-    obj << fmt::format("f {} {} {}\n", tri[0] + 1, tri[1] + 1, tri[2] + 1);
-  }
-  io::AtomicOutputs outputs;
-  outputs.stage(mtlPath, mtl.str());
-  outputs.stage(output, obj.str());
-  outputs.commit();
-  std::cout << fmt::format("{}: {} triangles, {} rooms, {} materials\n", options.output,
-                           scene.triangleCount(), scene.rooms.size(), scene.materials().size());
-  return kExitOk;
-}
-
 }  // namespace
 
 std::function<int()> addInfoCommand(CLI::App& app) {
@@ -265,20 +147,6 @@ std::function<int()> addInfoCommand(CLI::App& app) {
                   "Also write the description as JSON to this file ('-': stdout only)");
   addModelOptions(*cmd, options->model);
   return [options, cmd]() { return cmd->parsed() ? runInfo(*options) : -1; };
-}
-
-std::function<int()> addConvertCommand(CLI::App& app) {
-  auto options = std::make_shared<ConvertOptions>();
-  CLI::App* cmd = app.add_subcommand("convert",
-                                     "Write a model as OBJ + MTL (reflectance as Kd, one group per "
-                                     "room) or as IFC4 (storeys, rooms as IfcSpace, elements)");
-  cmd->add_option("input", options->input, "Model: .ifc, .obj, .plan.json or .luxplan.json project")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmd->add_option("output", options->output, "The .obj (the .mtl goes beside it) or .ifc to write")
-      ->required();
-  addModelOptions(*cmd, options->model);
-  return [options, cmd]() { return cmd->parsed() ? runConvert(*options) : -1; };
 }
 
 }  // namespace luxplan::cli

@@ -37,4 +37,19 @@ io::LoadOptions loadOptionsOf(const ModelOptions& options) {
   return load;
 }
 
+std::unique_ptr<LoadedModel> loadModel(const std::string& file, const ModelOptions& modelOptions) {
+  auto model = std::make_unique<LoadedModel>();
+  const io::LoadOptions options = loadOptionsOf(modelOptions);
+  if (io::inputKind(file) == io::InputKind::Ifc) {
+    io::IfcOptions ifc;
+    ifc.openDoors = options.openDoors;
+    model->scene = io::readIfc(file, ifc, model->diagnostics, &model->ifc);
+    io::checkModelSize(model->scene, file);
+    model->isIfc = true;
+  } else {
+    model->scene = io::loadProject(file, options, model->diagnostics).scene;
+  }
+  return model;
+}
+
 }  // namespace luxplan::cli

@@ -4,8 +4,11 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <string>
 
+#include "luxplan/core/diagnostics.h"
+#include "luxplan/io/ifc_reader.h"
 #include "luxplan/io/project.h"
 #include "luxplan/study/room_selection.h"
 
@@ -21,6 +24,16 @@ struct ModelOptions {
 void addModelOptions(CLI::App& command, ModelOptions& options);
 /// The load options they give.
 io::LoadOptions loadOptionsOf(const ModelOptions& options);
+
+/// A model as `info` and `convert` read it and, for IFC, what the reader reports. An IFC is
+/// read directly, so its own rooms are kept (no default room is made).
+struct LoadedModel {
+  Scene scene;
+  io::IfcReport ifc;
+  bool isIfc = false;
+  Diagnostics diagnostics;
+};
+std::unique_ptr<LoadedModel> loadModel(const std::string& file, const ModelOptions& options);
 
 /// Adds --storey and --rooms (a part of the building; comma-separated or repeated) to `command`.
 void addPartOptions(CLI::App& command, study::RoomSelection& selection);

@@ -1,11 +1,12 @@
 # SPDX-License-Identifier: MIT
-# luxplan::io — importers (OBJ, floor-plan JSON, project, IFC) and writers (IFC export of
+# luxplan::io — importers (OBJ, floor-plan JSON, project, IFC) and writers (OBJ + MTL, IFC export of
 # layouts, project), atomic output files, JSON files with located errors. Depends on core,
 # photometry, compliance, CGAL and nlohmann-json.
 add_library(luxplan_io
   atomic_file.cpp
   json_file.cpp
   obj_reader.cpp
+  obj_writer.cpp
   plan_reader.cpp
   plan_geometry.cpp
   ifc/step.cpp
