@@ -17,7 +17,14 @@ function(luxplan_add_test_binary name)
     LUXPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LUXPLAN_CLI_PATH="$<TARGET_FILE:luxplan>")
   if(ARG_LABELS)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+    # One "LABELS x" pair per label: gtest_discover_tests passes a list-valued property on
+    # unescaped, so "LABELS core;reader" labelled the tests "core" alone (and the ASan run,
+    # which takes the label reader, found no test). Repeated, the pairs add up.
+    set(properties "")
+    foreach(label IN LISTS ARG_LABELS)
+      list(APPEND properties LABELS ${label})
+    endforeach()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endif()
