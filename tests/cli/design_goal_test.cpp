@@ -28,6 +28,22 @@ const std::string kStudio = std::string(LUXPLAN_SOURCE_DIR) + "/data/studio/";
 const std::string kSmallDesign =
     " --mount free --spacing 0.5 --iterations 300 --chains 2 --no-cache -q";
 
+// The rows of a CSV file after its header, which must be `header`, each split at its commas.
+std::vector<std::vector<std::string>> readCsv(const fs::path& file, const std::string& header) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, header) << file;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::vector<std::string> row;
+    for (std::string cell; std::getline(fields, cell, ',');) row.push_back(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
 struct CurveRow {
   std::string stage;
   int step = 0;
@@ -35,21 +51,10 @@ struct CurveRow {
 };
 
 std::vector<CurveRow> readCurve(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "stage,step,best_normalized_error");
   std::vector<CurveRow> rows;
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    CurveRow row;
-    std::string step, error;
-    std::getline(fields, row.stage, ',');
-    std::getline(fields, step, ',');
-    std::getline(fields, error, ',');
-    row.step = std::stoi(step);
-    row.error = std::stod(error);
-    rows.push_back(row);
+  for (const auto& cell : readCsv(file, "stage,step,best_normalized_error")) {
+    EXPECT_EQ(cell.size(), 3u);
+    rows.push_back({cell.at(0), std::stoi(cell.at(1)), std::stod(cell.at(2))});
   }
   return rows;
 }
@@ -83,16 +88,11 @@ struct Point {
 };
 
 std::vector<Point> readPoints(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "room,iu,iv,x_m,y_m,z_m,E_lx");
   std::vector<Point> points;
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    std::vector<std::string> cell(7);
-    for (std::string& c : cell) std::getline(fields, c, ',');
-    points.push_back({cell[0], std::stod(cell[3]), std::stod(cell[4]), std::stod(cell[6])});
+  for (const auto& cell : readCsv(file, "room,iu,iv,x_m,y_m,z_m,E_lx")) {
+    EXPECT_EQ(cell.size(), 7u);
+    points.push_back(
+        {cell.at(0), std::stod(cell.at(3)), std::stod(cell.at(4)), std::stod(cell.at(6))});
   }
   return points;
 }
