@@ -84,10 +84,11 @@ luxplan_add_test_binary(transport_tests
     transport/operator_test.cpp
     transport/low_rank_builder_test.cpp
     transport/neighbourhood_test.cpp
-  LIBS luxplan::transport luxplan::io
+    transport/embree_device_test.cpp
+  LIBS luxplan::transport luxplan::io embree
   LABELS transport)
-# The low-rank builder's and the neighbourhood's tests reach the transport's private headers
-# (transport/src/*.h).
+# The low-rank builder's, the neighbourhood's and the Embree device's tests reach the
+# transport's private headers (transport/src/*.h); the last calls Embree itself.
 target_include_directories(transport_tests PRIVATE "${PROJECT_SOURCE_DIR}/transport/src")
 
 luxplan_add_test_binary(cli_tests

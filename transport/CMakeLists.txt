@@ -2,6 +2,7 @@
 # luxplan::transport — ray casting (Embree, kept private to this module) and light transport.
 add_library(luxplan_transport
   src/ray_caster.cpp
+  src/embree_device.cpp
   src/direct_light.cpp
   src/solids.cpp
   src/patch_region.cpp

@@ -11,38 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "embree_device.h"
 #include "luxplan/core/error.h"
 
 namespace luxplan::transport {
 namespace {
-
-const char* embreeErrorName(RTCError code) {
-  switch (code) {
-    case RTC_ERROR_NONE:
-      return "no error";
-    case RTC_ERROR_UNKNOWN:
-      return "unknown error";
-    case RTC_ERROR_INVALID_ARGUMENT:
-      return "invalid argument";
-    case RTC_ERROR_INVALID_OPERATION:
-      return "invalid operation";
-    case RTC_ERROR_OUT_OF_MEMORY:
-      return "out of memory";
-    case RTC_ERROR_UNSUPPORTED_CPU:
-      return "unsupported CPU";
-    case RTC_ERROR_CANCELLED:
-      return "cancelled";
-  }
-  return "unknown error";
-}
-
-// Embree reports every failure of any call (a build that ran out of memory, an invalid argument
-// inside a traversal) here, on the thread that made the call. luxplan never passes Embree what
-// it could refuse, so each is a broken invariant: the check names Embree's code and message.
-void embreeError(void* /*userPtr*/, RTCError code, const char* message) {
-  LUXPLAN_CHECK_MSG(code == RTC_ERROR_NONE, std::string("Embree: ") + embreeErrorName(code) + ": " +
-                                                (message != nullptr ? message : ""));
-}
 
 Vec3 closestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b) {
   const Vec3 ab = b - a;
@@ -211,10 +184,7 @@ struct RayCaster::Impl {
 };
 
 RayCaster::RayCaster(const Scene& scene) : m_impl(std::make_unique<Impl>()) {
-  m_impl->device = rtcNewDevice(nullptr);
-  LUXPLAN_CHECK_MSG(m_impl->device != nullptr, std::string("Embree: cannot create a device: ") +
-                                                   embreeErrorName(rtcGetDeviceError(nullptr)));
-  rtcSetDeviceErrorFunction(m_impl->device, &embreeError, nullptr);
+  m_impl->device = detail::newEmbreeDevice();  // Embree's errors fail a check
   m_impl->scene = rtcNewScene(m_impl->device);
   rtcSetSceneBuildQuality(m_impl->scene, RTC_BUILD_QUALITY_HIGH);
   m_impl->triangles = scene.triangleCount();
@@ -237,7 +207,7 @@ RayCaster::RayCaster(const Scene& scene) : m_impl(std::make_unique<Impl>()) {
     rtcAttachGeometry(m_impl->scene, geometry);
     rtcReleaseGeometry(geometry);
   }
-  rtcCommitScene(m_impl->scene);  // a failed build calls embreeError
+  rtcCommitScene(m_impl->scene);  // a failed build fails the device's check
 }
 
 RayCaster::~RayCaster() = default;
