@@ -26,7 +26,7 @@ DesignDialog::DesignDialog(QWidget* parent)
   setWindowTitle(tr("Design luminaire layout"));
   auto* form = new QFormLayout(this);
   m_auto->setChecked(true);
-  m_lights->setRange(1, 1000);
+  m_lights->setRange(1, study::kMostLights);
   m_lights->setValue(10);
   m_lights->setEnabled(false);
   connect(m_auto, &QCheckBox::toggled, m_lights, [this](bool on) { m_lights->setEnabled(!on); });

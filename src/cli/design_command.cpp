@@ -105,8 +105,9 @@ int run(const DesignOptions& options) {
     const auto [stop, failure] = std::from_chars(options.lights.data(), end, lights);
     if (failure != std::errc() || stop != end || options.lights.empty())
       throw Error("--lights", "\"" + options.lights + "\" is not a number of lights or auto");
-    if (lights < 1 || lights > 1000)
-      throw Error("--lights", "the number of lights must be 1 to 1000");
+    if (lights < 1 || lights > study::kMostLights)
+      throw Error("--lights",
+                  "the number of lights must be 1 to " + std::to_string(study::kMostLights));
   }
   const optimize::Method method = optimize::parseMethod(options.method);
 

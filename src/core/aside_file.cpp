@@ -5,9 +5,9 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/system_reason.h"
 
 namespace luxplan {
 
@@ -20,13 +20,15 @@ bool AsideFile::create(const std::filesystem::path& directory, std::string& reas
   std::string name = (directory / "luxplan-aside-XXXXXX").string();
   const int fd = ::mkstemp(name.data());
   if (fd < 0) {
-    reason = "cannot create a file in " + directory.string() + ": " + std::strerror(errno);
+    const int code = errno;
+    reason = "cannot create a file in " + directory.string() + ": " + systemReason(code);
     return false;
   }
   ::unlink(name.c_str());
   m_file.reset(::fdopen(fd, "w+b"));
   if (!m_file) {
-    reason = "cannot open a file in " + directory.string() + ": " + std::strerror(errno);
+    const int code = errno;
+    reason = "cannot open a file in " + directory.string() + ": " + systemReason(code);
     ::close(fd);
     return false;
   }
@@ -37,8 +39,9 @@ bool AsideFile::writeBytes(const void* data, std::size_t bytes, std::string& rea
   if (bytes == 0) return true;
   errno = 0;
   if (!m_file || std::fwrite(data, 1, bytes, m_file.get()) != bytes) {
+    const int code = errno;
     reason = "cannot write " + std::to_string(bytes) + " bytes in " + m_directory.string() + ": " +
-             (errno != 0 ? std::strerror(errno) : "short write");
+             systemReason(code, "short write");
     return false;
   }
   m_written += bytes;
@@ -48,8 +51,8 @@ bool AsideFile::writeBytes(const void* data, std::size_t bytes, std::string& rea
 bool AsideFile::finishWriting(std::string& reason) {
   errno = 0;
   if (!m_file || std::fflush(m_file.get()) != 0) {
-    reason = "cannot write in " + m_directory.string() + ": " +
-             (errno != 0 ? std::strerror(errno) : "not open");
+    const int code = errno;
+    reason = "cannot write in " + m_directory.string() + ": " + systemReason(code, "not open");
     return false;
   }
   return true;
@@ -62,10 +65,12 @@ void AsideFile::rewind() {
 void AsideFile::readBytes(void* data, std::size_t bytes) {
   if (bytes == 0) return;
   errno = 0;
-  if (!m_file || std::fread(data, 1, bytes, m_file.get()) != bytes)
+  if (!m_file || std::fread(data, 1, bytes, m_file.get()) != bytes) {
+    const int code = errno;
     throw IoError(m_directory.string(),
-                  std::string("cannot read back what was set aside in a temporary file: ") +
-                      (errno != 0 ? std::strerror(errno) : "the file is short"));
+                  "cannot read back what was set aside in a temporary file: " +
+                      systemReason(code, "the file is short"));
+  }
 }
 
 }  // namespace luxplan

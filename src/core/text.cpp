@@ -4,11 +4,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/system_reason.h"
 
 namespace luxplan {
 
@@ -20,8 +20,7 @@ std::ifstream openInputFile(const std::filesystem::path& file) {
   if (in) return in;
   const int code = errno;  // before the calls below can change it
   if (!std::filesystem::exists(file, ignored)) throw Error(file.string(), "no such file");
-  throw IoError(file.string(), std::string("cannot open file: ") +
-                                   (code != 0 ? std::strerror(code) : "the system gave no reason"));
+  throw IoError(file.string(), "cannot open file: " + systemReason(code));
 }
 
 std::string readTextFile(const std::filesystem::path& file) {

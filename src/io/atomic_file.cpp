@@ -4,11 +4,11 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <system_error>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/system_reason.h"
 
 namespace luxplan::io {
 
@@ -33,10 +33,11 @@ void AtomicOutputs::stage(const std::filesystem::path& target, const std::string
   const std::filesystem::path temporary = directory / name;
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out)
+    if (!out) {
+      const int code = errno;  // before building the message can change it
       throw IoError(target.string(),
-                    "cannot write file " + temporary.string() + ": " +
-                        (errno != 0 ? std::strerror(errno) : "the system gave no reason"));
+                    "cannot write file " + temporary.string() + ": " + systemReason(code));
+    }
     m_staged.push_back({temporary, target});
     out << content;
     out.flush();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "luxplan/core/error.h"
+#include "luxplan/core/text.h"
 
 namespace luxplan::photometry {
 namespace {
@@ -20,11 +21,6 @@ const std::array<Format, 2> kFormats = {{
     {"IES LM-63", kIesExtensions, &readIes},
     {"EULUMDAT", kEulumdatExtensions, &readEulumdat},
 }};
-
-std::string lowerCase(std::string text) {
-  for (char& ch : text) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  return text;
-}
 
 std::string upperCase(std::string text) {
   for (char& ch : text) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
@@ -47,7 +43,7 @@ std::string inWords(const Words& words) {
 std::span<const Format> formats() { return kFormats; }
 
 const Format* formatOf(const std::filesystem::path& file) {
-  const std::string extension = lowerCase(file.extension().string());
+  const std::string extension = toLower(file.extension().string());
   for (const Format& format : kFormats)
     if (std::find(format.extensions.begin(), format.extensions.end(), extension) !=
         format.extensions.end())

@@ -604,8 +604,9 @@ std::unique_ptr<DesignOutcome> design(const io::Project& project, const std::str
                                       const DesignRequest& request, Progress& progress,
                                       Diagnostics& diagnostics) {
   const auto start = Clock::now();
-  if (request.lights && (*request.lights < 1 || *request.lights > 1000))
-    throw SettingError(Setting::Lights, "must be 1 to 1000, or automatic");
+  if (request.lights && (*request.lights < 1 || *request.lights > kMostLights))
+    throw SettingError(Setting::Lights,
+                       "must be 1 to " + std::to_string(kMostLights) + ", or automatic");
   auto outcome = std::make_unique<DesignOutcome>();
   DesignOutcome& out = *outcome;
   out.autoCount = !request.lights;

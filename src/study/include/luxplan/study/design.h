@@ -18,10 +18,13 @@
 
 namespace luxplan::study {
 
+/// The most luminaires one design places (the CLI's and the GUI's bound on the count).
+inline constexpr int kMostLights = 1000;
+
 /// What to design for and how.
 struct DesignRequest {
-  std::optional<int>
-      lights;  ///< number of luminaires (1..1000); empty: auto (the fewest that meet every room)
+  std::optional<int> lights;  ///< number of luminaires (1..kMostLights); empty: auto (the fewest
+                              ///< that meet every room)
   std::vector<Luminaire> goalLayout;  ///< goal: this layout's illuminance (empty: not this goal)
   std::filesystem::path goalPaint;    ///< goal: painted regions JSON (empty: not this goal)
   optimize::Method method = optimize::Method::CoverageSA;
